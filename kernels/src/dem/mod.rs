@@ -1,0 +1,1 @@
+//! The sequential DEM loop: state, neighbour search, integration, walls and servo.

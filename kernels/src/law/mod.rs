@@ -1,0 +1,1 @@
+//! Contact force laws: normal force, tangential history, Coulomb slip, damping.

@@ -1,0 +1,59 @@
+//! # curvdem-kernels
+//!
+//! The `no_std` core of curvdem (with `alloc`): every formula of the Hertz–Mindlin (HM) and
+//! linear-spring (LS) contact models for spheres and superellipsoids, the contact detection
+//! that feeds them, and a minimal sequential DEM loop.
+//!
+//! Layers, each depending only on those above it:
+//!
+//! | module      | what it holds                                                           |
+//! |-------------|-------------------------------------------------------------------------|
+//! | [`math`]    | the one place where `std` or `libm` is chosen                           |
+//! | [`tol`]     | every named tolerance of the crate, with its reason                     |
+//! | [`linalg`]  | `Vec3`, `Mat3`, `Quat`: the small fixed-size algebra the kernels need   |
+//! | [`special`] | complete elliptic integrals, contact-ellipse semi-axis ratio            |
+//! | [`shape`]   | sphere and superellipsoid: surface, curvature, mass properties, support |
+//! | [`geom`]    | contact detection, one file per shape pair, and a dispatcher            |
+//! | [`phys`]    | contact stiffness: HM (sphere, elliptical) and LS                       |
+//! | [`law`]     | contact forces: normal force, tangential history, Coulomb slip          |
+//! | [`dem`]     | particle state, neighbour search, integration, walls and servo, step    |
+//! | [`measure`] | stress tensor, strains, coordination, fabric                            |
+//!
+//! Kernels do no I/O and keep no global state. Invalid input returns [`Error`] naming the
+//! offending field and its valid range.
+#![cfg_attr(not(feature = "std"), no_std)]
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+extern crate alloc;
+
+pub mod error;
+pub mod linalg;
+pub mod math;
+pub mod tol;
+
+pub mod dem;
+pub mod geom;
+pub mod law;
+pub mod measure;
+pub mod phys;
+pub mod shape;
+pub mod special;
+
+pub use error::Error;
+pub use linalg::{Mat3, Quat, Vec3};
+
+/// Which evaluation scheme a kernel with several implementations uses.
+///
+/// `Paper` reproduces the approximations printed in Zhao, Evans & Zhou (2018), Appendices 2–3
+/// (Abramowitz & Stegun polynomials, the Antoine et al. 2006 fit); `Accurate` is close to
+/// double-precision round-off. Each kernel documents the measured error of both.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Method {
+    /// Near round-off accuracy (the default).
+    #[default]
+    Accurate,
+    /// The paper's published approximations, with their published error bounds.
+    Paper,
+}

@@ -1,0 +1,66 @@
+//! The math backend, chosen in one place: the platform's libm through `std` when the `std`
+//! feature is on, the pure-Rust `libm` crate otherwise. Every kernel calls these functions,
+//! never `f64::sqrt` and friends directly, so that `no_std` builds stay identical in meaning.
+
+#![allow(missing_docs)]
+
+#[cfg(feature = "std")]
+mod backend {
+    #[inline(always)] pub fn sqrt(x: f64) -> f64 { x.sqrt() }
+    #[inline(always)] pub fn cbrt(x: f64) -> f64 { x.cbrt() }
+    #[inline(always)] pub fn powf(x: f64, y: f64) -> f64 { x.powf(y) }
+    #[inline(always)] pub fn powi(x: f64, n: i32) -> f64 { x.powi(n) }
+    #[inline(always)] pub fn exp(x: f64) -> f64 { x.exp() }
+    #[inline(always)] pub fn ln(x: f64) -> f64 { x.ln() }
+    #[inline(always)] pub fn log10(x: f64) -> f64 { x.log10() }
+    #[inline(always)] pub fn log1p(x: f64) -> f64 { x.ln_1p() }
+    #[inline(always)] pub fn sin(x: f64) -> f64 { x.sin() }
+    #[inline(always)] pub fn cos(x: f64) -> f64 { x.cos() }
+    #[inline(always)] pub fn sin_cos(x: f64) -> (f64, f64) { x.sin_cos() }
+    #[inline(always)] pub fn tan(x: f64) -> f64 { x.tan() }
+    #[inline(always)] pub fn atan2(y: f64, x: f64) -> f64 { y.atan2(x) }
+    #[inline(always)] pub fn asin(x: f64) -> f64 { x.asin() }
+    #[inline(always)] pub fn acos(x: f64) -> f64 { x.acos() }
+    #[inline(always)] pub fn atan(x: f64) -> f64 { x.atan() }
+    #[inline(always)] pub fn hypot(x: f64, y: f64) -> f64 { x.hypot(y) }
+    #[inline(always)] pub fn lgamma(x: f64) -> f64 { libm::lgamma(x) }
+    #[inline(always)] pub fn tgamma(x: f64) -> f64 { libm::tgamma(x) }
+}
+
+#[cfg(not(feature = "std"))]
+mod backend {
+    #[inline(always)] pub fn sqrt(x: f64) -> f64 { libm::sqrt(x) }
+    #[inline(always)] pub fn cbrt(x: f64) -> f64 { libm::cbrt(x) }
+    #[inline(always)] pub fn powf(x: f64, y: f64) -> f64 { libm::pow(x, y) }
+    #[inline(always)] pub fn powi(x: f64, n: i32) -> f64 { libm::pow(x, n as f64) }
+    #[inline(always)] pub fn exp(x: f64) -> f64 { libm::exp(x) }
+    #[inline(always)] pub fn ln(x: f64) -> f64 { libm::log(x) }
+    #[inline(always)] pub fn log10(x: f64) -> f64 { libm::log10(x) }
+    #[inline(always)] pub fn log1p(x: f64) -> f64 { libm::log1p(x) }
+    #[inline(always)] pub fn sin(x: f64) -> f64 { libm::sin(x) }
+    #[inline(always)] pub fn cos(x: f64) -> f64 { libm::cos(x) }
+    #[inline(always)] pub fn sin_cos(x: f64) -> (f64, f64) { libm::sincos(x) }
+    #[inline(always)] pub fn tan(x: f64) -> f64 { libm::tan(x) }
+    #[inline(always)] pub fn atan2(y: f64, x: f64) -> f64 { libm::atan2(y, x) }
+    #[inline(always)] pub fn asin(x: f64) -> f64 { libm::asin(x) }
+    #[inline(always)] pub fn acos(x: f64) -> f64 { libm::acos(x) }
+    #[inline(always)] pub fn atan(x: f64) -> f64 { libm::atan(x) }
+    #[inline(always)] pub fn hypot(x: f64, y: f64) -> f64 { libm::hypot(x, y) }
+    #[inline(always)] pub fn lgamma(x: f64) -> f64 { libm::lgamma(x) }
+    #[inline(always)] pub fn tgamma(x: f64) -> f64 { libm::tgamma(x) }
+}
+
+pub use backend::*;
+
+/// `|x|` without a backend call.
+#[inline(always)]
+pub fn abs(x: f64) -> f64 { f64::from_bits(x.to_bits() & !(1u64 << 63)) }
+
+/// `sign(t)·|t|^e`, the signed power of the superellipsoid parametrisation.
+#[inline]
+pub fn signed_pow(t: f64, e: f64) -> f64 {
+    if t == 0.0 { 0.0 } else { let p = powf(abs(t), e); if t < 0.0 { -p } else { p } }
+}
+
+/// π, re-exported for convenience.
+pub const PI: f64 = core::f64::consts::PI;

@@ -1,0 +1,1 @@
+//! Measures of a packing: stress tensor, strains, coordination, fabric.

@@ -1,0 +1,17 @@
+//! Shapes: sphere and superellipsoid — surface, curvature, mass properties, support.
+
+pub mod sphere;
+pub mod superellipsoid;
+
+pub use sphere::Sphere;
+pub use superellipsoid::Superellipsoid;
+
+/// A particle shape. Spheres take the cheaper sphere paths everywhere.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Shape {
+    /// A sphere.
+    Sphere(Sphere),
+    /// A superellipsoid (ellipsoids are the case ε1 = ε2 = 1).
+    Superellipsoid(Superellipsoid),
+}

@@ -1,0 +1,1 @@
+//! Special functions: complete elliptic integrals and the contact-ellipse semi-axis ratio.

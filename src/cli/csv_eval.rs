@@ -1,0 +1,56 @@
+//! `curvdem eval KERNEL`: read CSV rows with a header on stdin, append output columns, write
+//! CSV on stdout. Extra input columns pass through. Numbers are written with 17 significant
+//! digits so that they round-trip.
+
+use std::io::{Read, Write};
+
+/// A kernel evaluable row by row from named input columns.
+pub trait RowKernel {
+    /// Input column names, in the order `eval` receives them.
+    fn inputs(&self) -> &'static [&'static str];
+    /// Output column names, in the order `eval` returns them.
+    fn outputs(&self) -> &'static [&'static str];
+    /// Evaluates one row; the error message names the offending column.
+    fn eval(&self, inputs: &[f64], outputs: &mut Vec<f64>) -> Result<(), String>;
+}
+
+/// Formats a float with 17 significant digits (round-trip exact); NaN and inf as words.
+pub fn fmt17(x: f64) -> String {
+    if x.is_finite() { format!("{:.16e}", x) } else if x.is_nan() { "NaN".into() } else if x > 0.0 { "inf".into() } else { "-inf".into() }
+}
+
+/// Runs `kernel` over the CSV on `input`, writing to `output`. Errors name row (1-based data
+/// row) and column.
+pub fn run_csv(kernel: &dyn RowKernel, input: impl Read, output: impl Write) -> Result<(), String> {
+    let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(input);
+    let headers = rdr.headers().map_err(|e| format!("reading CSV header: {e}"))?.clone();
+    let mut idx = Vec::new();
+    for name in kernel.inputs() {
+        match headers.iter().position(|h| h == *name) {
+            Some(i) => idx.push(i),
+            None => return Err(format!("missing input column `{name}` (need: {})", kernel.inputs().join(","))),
+        }
+    }
+    let mut wtr = csv::Writer::from_writer(output);
+    let mut out_header: Vec<String> = headers.iter().map(String::from).collect();
+    out_header.extend(kernel.outputs().iter().map(|s| s.to_string()));
+    wtr.write_record(&out_header).map_err(|e| e.to_string())?;
+    let mut inputs = vec![0.0; idx.len()];
+    let mut outputs = Vec::with_capacity(kernel.outputs().len());
+    for (row, rec) in rdr.records().enumerate() {
+        let rec = rec.map_err(|e| format!("row {}: {e}", row + 1))?;
+        for (k, &i) in idx.iter().enumerate() {
+            let field = rec.get(i).unwrap_or("");
+            inputs[k] = field.parse::<f64>().map_err(|_| {
+                format!("row {}, column `{}`: `{field}` is not a number", row + 1, kernel.inputs()[k])
+            })?;
+        }
+        outputs.clear();
+        kernel.eval(&inputs, &mut outputs).map_err(|e| format!("row {}: {e}", row + 1))?;
+        let mut out: Vec<String> = rec.iter().map(String::from).collect();
+        out.extend(outputs.iter().map(|&v| fmt17(v)));
+        wtr.write_record(&out).map_err(|e| e.to_string())?;
+    }
+    wtr.flush().map_err(|e| e.to_string())?;
+    Ok(())
+}

@@ -1,0 +1,3 @@
+//! The command-line interface: one module per sub-command.
+
+pub mod csv_eval;

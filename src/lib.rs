@@ -1,0 +1,4 @@
+//! curvdem: the laboratory on top of `curvdem-kernels` — scenes, test protocols
+//! (preparation, triaxial), analysis, output, and the command-line interface.
+
+pub mod cli;
