@@ -1,6 +1,7 @@
 //! The `curvdem` command-line tool.
 
 use clap::{Parser, Subcommand};
+use curvdem::cli;
 
 #[derive(Parser)]
 #[command(name = "curvdem", version, about = "DEM with curvature-related (Hertz–Mindlin) contact models")]
@@ -15,18 +16,23 @@ enum Command {
     Eval {
         /// Kernel name.
         kernel: String,
-        /// Evaluation method.
+        /// Evaluation method: accurate or paper.
         #[arg(long, default_value = "accurate")]
         method: String,
     },
 }
 
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Eval { kernel, method } => {
+            let k = cli::eval_kernel(&kernel, cli::parse_method(&method)?)?;
+            cli::csv_eval::run_csv(k.as_ref(), std::io::stdin().lock(), std::io::stdout().lock())
+        }
+    }
+}
+
 fn main() {
-    let cli = Cli::parse();
-    let result: Result<(), String> = match cli.command {
-        Command::Eval { kernel, method } => Err(format!("unknown kernel `{kernel}` (method {method})")),
-    };
-    if let Err(e) = result {
+    if let Err(e) = run(Cli::parse()) {
         eprintln!("error: {e}");
         std::process::exit(2);
     }

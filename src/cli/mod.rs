@@ -1,3 +1,24 @@
 //! The command-line interface: one module per sub-command.
 
 pub mod csv_eval;
+
+use crate::cli::csv_eval::RowKernel;
+use curvdem_kernels::Method;
+
+/// Parses `--method`.
+pub fn parse_method(s: &str) -> Result<Method, String> {
+    match s {
+        "accurate" => Ok(Method::Accurate),
+        "paper" => Ok(Method::Paper),
+        _ => Err(format!("--method must be `accurate` or `paper`, got `{s}`")),
+    }
+}
+
+/// The kernels `curvdem eval` knows, by name. Each entry lives in its own module.
+pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>, String> {
+    let _ = method;
+    match name {
+        // one arm per kernel, e.g. "elliptic" => Ok(Box::new(eval_special::Elliptic(method))),
+        _ => Err(format!("unknown kernel `{name}`")),
+    }
+}

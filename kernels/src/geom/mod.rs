@@ -61,3 +61,21 @@ pub struct Pose {
     /// Orientation, body → world.
     pub orientation: Quat,
 }
+
+/// An infinite plane `{x : normal·x = offset}`; `normal` is unit and points to the side where
+/// particles live (into the specimen for a box wall).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
+pub struct Plane {
+    /// Unit normal, pointing to the particles' side.
+    pub normal: Vec3,
+    /// Signed distance of the plane from the origin along `normal`, m.
+    pub offset: f64,
+}
+
+pub mod contact_sphere_plane;
+pub mod contact_sphere_sphere;
+
+pub use contact_sphere_plane::contact_sphere_plane;
+pub use contact_sphere_sphere::contact_sphere_sphere;
