@@ -2,9 +2,12 @@
 
 pub mod sphere;
 pub mod superellipsoid;
+pub mod superellipsoid_support;
+pub mod superellipsoid_surface;
 
 pub use sphere::Sphere;
 pub use superellipsoid::Superellipsoid;
+pub use superellipsoid_surface::ParamDerivatives;
 
 /// A particle shape. Spheres take the cheaper sphere paths everywhere.
 #[derive(Clone, Copy, Debug, PartialEq)]

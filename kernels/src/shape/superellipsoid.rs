@@ -6,6 +6,15 @@
 //!
 //! parametrised by `x = rx s(cos θ, ε1) s(cos φ, ε2)`, `y = ry s(sin θ, ε1) s(cos φ, ε2)`,
 //! `z = rz s(sin φ, ε2)` with `s(t, ε) = sign(t)|t|^ε`, θ ∈ [−π, π], φ ∈ [−π/2, π/2].
+//!
+//! Methods, all in the body frame (the names are a contract for contact detection):
+//!
+//! | method | file |
+//! |---|---|
+//! | `implicit` (F = f − 1), `implicit_radial` (f^(ε2/2) − 1), `implicit_gradient`, `implicit_hessian` | `superellipsoid_surface.rs` |
+//! | `point(θ, φ)`, `param_derivatives(θ, φ)` → [`ParamDerivatives`](super::ParamDerivatives), `angles_of(p)` | `superellipsoid_surface.rs` |
+//! | `outward_normal(p)` | `superellipsoid_surface.rs` |
+//! | `support_point(d)`, `point_with_normal(n)`, `support_value(d)`, `bounding_radius()`, `aabb_half_extents(q)` | `superellipsoid_support.rs` |
 
 use crate::error::{check_open, check_positive, Error};
 

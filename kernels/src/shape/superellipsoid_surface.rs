@@ -1,0 +1,231 @@
+//! Superellipsoid surface in the body frame: implicit function with gradient and Hessian, the
+//! parametric map `R(θ, φ)` with its derivatives, its inverse, and the outward unit normal.
+//!
+//! Notation: `X = x/rx`, `Y = y/ry`, `Z = z/rz`, `p1 = 2/ε1`, `p2 = 2/ε2`, `e = ε1/ε2`,
+//! `u = |X|^p1 + |Y|^p1`. The inside–outside function (paper eq. 5 with ERRATA item 2) is
+//!
+//! `f(p) = u^e + |Z|^p2`,  and [`Superellipsoid::implicit`] returns `F(p) = f(p) − 1`
+//!
+//! (negative inside, zero on the surface, positive outside). `f` is homogeneous of degree `p2`
+//! (`f(λp) = λ^p2 f(p)`), so `f^(ε2/2)` is the ratio of `|p|` to the distance of the surface
+//! along the same ray; [`Superellipsoid::implicit_radial`] returns `f^(ε2/2) − 1`.
+//!
+//! Parametrisation (paper eq. 30 with ERRATA item 1): with `s(t, ε) = sign(t)|t|^ε`,
+//! `R(θ, φ) = (rx s(cos θ, ε1) s(cos φ, ε2), ry s(sin θ, ε1) s(cos φ, ε2), rz s(sin φ, ε2))`,
+//! θ ∈ (−π, π], φ ∈ [−π/2, π/2]. Its derivatives are the paper's eq. 31–35 (checked term by
+//! term, consistent with the form without the ε prefactors), written here in the equivalent
+//! form `d²/dθ² s(cos θ, ε) = ε[(ε − 1) sin²θ s(cos θ, ε − 2) − s(cos θ, ε)]`, which is exact
+//! for ε = 1 (no `0·∞` at cos θ = 0).
+//!
+//! Singular sets and how they are made finite: where a factor `|t|^k` with `k < 0` appears
+//! (`t` = cos θ, sin θ, cos φ, sin φ in the parametric derivatives; `X`, `Y`, `Z`, `u` in the
+//! Hessian), `|t|` is floored at [`SINGULAR_FLOOR`]. The value returned there is a finite
+//! stand-in for a derivative that is genuinely infinite (ε < 1 in the parametric derivatives,
+//! ε > 1 in the Hessian); elsewhere the floor changes nothing.
+
+use crate::linalg::{Mat3, Vec3};
+use crate::math::{self, abs, signed_pow};
+use crate::shape::superellipsoid::Superellipsoid;
+
+/// Floor on `|t|` in factors `|t|^k` with `k < 0` (parametric derivatives and Hessian):
+/// keeps every output finite at singular points while leaving the values at `|t| > 1e-12`
+/// unchanged. With `k >= −2` the largest factor is `1e24`, whose square still fits in f64.
+pub const SINGULAR_FLOOR: f64 = 1e-12;
+
+/// `|t|^k`, with `|t|` floored at [`SINGULAR_FLOOR`] when `k < 0`.
+#[inline(always)]
+fn pabs(t: f64, k: f64) -> f64 {
+    let a = abs(t);
+    if k < 0.0 { math::powf(if a > SINGULAR_FLOOR { a } else { SINGULAR_FLOOR }, k) } else if k == 0.0 { 1.0 } else { math::powf(a, k) }
+}
+
+/// `sign(t)|t|^k` with the same floor (zero at `t = 0`).
+#[inline(always)]
+fn spow_floor(t: f64, k: f64) -> f64 {
+    if t == 0.0 { 0.0 } else if t < 0.0 { -pabs(t, k) } else { pabs(t, k) }
+}
+
+/// `(s(t, ε), d/dα s(t, ε), d²/dα² s(t, ε))` for `t = cos α` (`is_cos`) or `t = sin α`, with
+/// `(c, s) = (cos α, sin α)`.
+#[inline(always)]
+fn angle_power(c: f64, s: f64, eps: f64, is_cos: bool) -> (f64, f64, f64) {
+    let (t, other, sgn) = if is_cos { (c, s, -1.0) } else { (s, c, 1.0) };
+    let d0 = signed_pow(t, eps);
+    // d/dα s(t, ε) = ε |t|^(ε−1) · dt/dα, with dt/dα = −sin α (cos) or cos α (sin).
+    let d1 = eps * pabs(t, eps - 1.0) * sgn * other;
+    // d²/dα² s(t, ε) = ε[(ε − 1) other² s(t, ε − 2) − s(t, ε)].
+    let d2 = if eps == 1.0 { -d0 } else { eps * ((eps - 1.0) * other * other * spow_floor(t, eps - 2.0) - d0) };
+    (d0, d1, d2)
+}
+
+/// The parametric point and its first and second derivatives at `(θ, φ)`, body frame.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
+pub struct ParamDerivatives {
+    /// `R(θ, φ)`.
+    pub r: Vec3,
+    /// `∂R/∂θ` (paper eq. 31).
+    pub r_t: Vec3,
+    /// `∂R/∂φ` (eq. 32).
+    pub r_p: Vec3,
+    /// `∂²R/∂θ²` (eq. 34).
+    pub r_tt: Vec3,
+    /// `∂²R/∂θ∂φ` (eq. 33).
+    pub r_tp: Vec3,
+    /// `∂²R/∂φ²` (eq. 35).
+    pub r_pp: Vec3,
+}
+
+/// Gradient pieces shared by [`Superellipsoid::implicit_gradient`] and the Hessian.
+#[derive(Clone, Copy)]
+pub(crate) struct ImplicitParts {
+    /// `(X, Y, Z)`.
+    pub q: Vec3,
+    /// `u = |X|^p1 + |Y|^p1`.
+    pub u: f64,
+}
+
+impl Superellipsoid {
+    #[inline(always)]
+    pub(crate) fn parts(&self, p: Vec3) -> ImplicitParts {
+        let q = Vec3::new(p.x / self.rx, p.y / self.ry, p.z / self.rz);
+        let p1 = 2.0 / self.eps1;
+        let u = math::powf(abs(q.x), p1) + math::powf(abs(q.y), p1);
+        ImplicitParts { q, u }
+    }
+
+    /// Barr's inside–outside function minus one, `F(p) = f(p) − 1` with
+    /// `f = (|x/rx|^(2/ε1) + |y/ry|^(2/ε1))^(ε1/ε2) + |z/rz|^(2/ε2)` (paper eq. 5, ERRATA 2):
+    /// negative inside, zero on the surface, positive outside. Exact (a few ulps) for finite `p`.
+    pub fn implicit(&self, p: Vec3) -> f64 {
+        if self.is_ellipsoid() {
+            let q = Vec3::new(p.x / self.rx, p.y / self.ry, p.z / self.rz);
+            return q.norm2() - 1.0;
+        }
+        let ip = self.parts(p);
+        math::powf(ip.u, self.eps1 / self.eps2) + math::powf(abs(ip.q.z), 2.0 / self.eps2) - 1.0
+    }
+
+    /// The better-scaled inside–outside function `G(p) = f(p)^(ε2/2) − 1`, homogeneous of
+    /// degree one plus a constant: `G(p) = |p| / |p_s| − 1` with `p_s` the surface point on the
+    /// ray through `p`. Same zero set and normal direction as [`Self::implicit`].
+    pub fn implicit_radial(&self, p: Vec3) -> f64 { math::powf(self.implicit(p) + 1.0, 0.5 * self.eps2) - 1.0 }
+
+    /// `∇F(p)` (= `∇f`), body frame, 1/m. Exact limits on the coordinate planes and axes
+    /// (every exponent of the gradient is positive for 0 < ε < 2), never NaN for finite `p`.
+    pub fn implicit_gradient(&self, p: Vec3) -> Vec3 {
+        if self.is_ellipsoid() {
+            return Vec3::new(2.0 * p.x / (self.rx * self.rx), 2.0 * p.y / (self.ry * self.ry), 2.0 * p.z / (self.rz * self.rz));
+        }
+        let ip = self.parts(p);
+        self.gradient_from(&ip)
+    }
+
+    #[inline(always)]
+    pub(crate) fn gradient_from(&self, ip: &ImplicitParts) -> Vec3 {
+        let (p1, p2, e) = (2.0 / self.eps1, 2.0 / self.eps2, self.eps1 / self.eps2);
+        let q = ip.q;
+        // ∂f/∂X = e u^(e−1) p1 s(X, p1 − 1); the product tends to 0 on the z axis.
+        let (gx, gy) = if ip.u > 0.0 && ip.u.is_finite() {
+            let k = e * math::powf(ip.u, e - 1.0) * p1;
+            (k * signed_pow(q.x, p1 - 1.0), k * signed_pow(q.y, p1 - 1.0))
+        } else {
+            (0.0, 0.0)
+        };
+        let gz = p2 * signed_pow(q.z, p2 - 1.0);
+        Vec3::new(gx / self.rx, gy / self.ry, gz / self.rz)
+    }
+
+    /// The Hessian `∇∇F(p)`, body frame, 1/m². Symmetric. Where a term diverges (ε1 > 1 on
+    /// x = 0 or y = 0, ε2 > 1 on z = 0, and on the z axis when ε2 ≠ ε1) the coordinates are
+    /// floored at [`SINGULAR_FLOOR`] (relative), so the result is finite and large.
+    pub fn implicit_hessian(&self, p: Vec3) -> Mat3 {
+        if self.is_ellipsoid() {
+            return Mat3::diag(Vec3::new(2.0 / (self.rx * self.rx), 2.0 / (self.ry * self.ry), 2.0 / (self.rz * self.rz)));
+        }
+        let q = Vec3::new(p.x / self.rx, p.y / self.ry, p.z / self.rz);
+        let h = self.hessian_scaled(q);
+        let inv = Vec3::new(1.0 / self.rx, 1.0 / self.ry, 1.0 / self.rz);
+        let mut m = h;
+        for i in 0..3 { for j in 0..3 { m.m[i][j] *= inv[i] * inv[j]; } }
+        m
+    }
+
+    /// Hessian of `f` with respect to `(X, Y, Z)`.
+    #[inline(always)]
+    fn hessian_scaled(&self, q: Vec3) -> Mat3 {
+        let (p1, p2, e) = (2.0 / self.eps1, 2.0 / self.eps2, self.eps1 / self.eps2);
+        let fl = |t: f64| { let a = abs(t); if a > SINGULAR_FLOOR { a } else { SINGULAR_FLOOR } };
+        let (a, b, c) = (fl(q.x), fl(q.y), fl(q.z));
+        let sx = if q.x < 0.0 { -1.0 } else { 1.0 };
+        let sy = if q.y < 0.0 { -1.0 } else { 1.0 };
+        let (ap, bp) = (math::powf(a, p1), math::powf(b, p1));
+        let u = ap + bp;
+        let w = math::powf(u, e); // u^e
+        // ga/u = p1 a^(p1−1)/u = p1 (a^p1/u)/a, bounded by p1/a.
+        let gau = p1 * (ap / u) / a;
+        let gbu = p1 * (bp / u) / b;
+        // f_XX = e(e−1) u^(e−2) ga² + e u^(e−1) p1(p1−1) a^(p1−2)
+        //      = e w [(e−1)(ga/u)² + p1(p1−1)(a^p1/u)/a²].
+        let hxx = e * w * ((e - 1.0) * gau * gau + p1 * (p1 - 1.0) * (ap / u) / (a * a));
+        let hyy = e * w * ((e - 1.0) * gbu * gbu + p1 * (p1 - 1.0) * (bp / u) / (b * b));
+        let hxy = e * w * (e - 1.0) * gau * gbu * sx * sy;
+        let hzz = p2 * (p2 - 1.0) * math::powf(c, p2 - 2.0);
+        Mat3 { m: [[hxx, hxy, 0.0], [hxy, hyy, 0.0], [0.0, 0.0, hzz]] }
+    }
+
+    /// The outward unit normal at `p` (body frame): `∇f/|∇f|`, continuous on the whole surface
+    /// (edges and tips included, the gradient has positive exponents). Off the surface it is the
+    /// normal of the level set through `p`. At `p = 0` (no direction) it returns `+z`.
+    pub fn outward_normal(&self, p: Vec3) -> Vec3 {
+        let g = self.implicit_gradient(p);
+        // Rescale before normalising so tiny gradients do not underflow.
+        let m = g.abs().max_elem();
+        if m > 0.0 && m.is_finite() { let g = g / m; g / g.norm() } else { Vec3::Z }
+    }
+
+    /// The parametric point `R(θ, φ)` (paper eq. 30 without the ε prefactors, ERRATA 1).
+    pub fn point(&self, theta: f64, phi: f64) -> Vec3 {
+        let (st, ct) = math::sin_cos(theta);
+        let (sp, cp) = math::sin_cos(phi);
+        let cf = signed_pow(cp, self.eps2);
+        Vec3::new(self.rx * signed_pow(ct, self.eps1) * cf, self.ry * signed_pow(st, self.eps1) * cf, self.rz * signed_pow(sp, self.eps2))
+    }
+
+    /// `R` and its first and second derivatives (paper eq. 31–35). Finite everywhere: at
+    /// cos θ, sin θ, cos φ or sin φ = 0 the singular factors use [`SINGULAR_FLOOR`].
+    pub fn param_derivatives(&self, theta: f64, phi: f64) -> ParamDerivatives {
+        let (st, ct) = math::sin_cos(theta);
+        let (sp, cp) = math::sin_cos(phi);
+        let (c0, c1, c2) = angle_power(ct, st, self.eps1, true);
+        let (s0, s1, s2) = angle_power(ct, st, self.eps1, false);
+        let (k0, k1, k2) = angle_power(cp, sp, self.eps2, true);
+        let (z0, z1, z2) = angle_power(cp, sp, self.eps2, false);
+        let (rx, ry, rz) = (self.rx, self.ry, self.rz);
+        ParamDerivatives {
+            r: Vec3::new(rx * c0 * k0, ry * s0 * k0, rz * z0),
+            r_t: Vec3::new(rx * c1 * k0, ry * s1 * k0, 0.0),
+            r_p: Vec3::new(rx * c0 * k1, ry * s0 * k1, rz * z1),
+            r_tt: Vec3::new(rx * c2 * k0, ry * s2 * k0, 0.0),
+            r_tp: Vec3::new(rx * c1 * k1, ry * s1 * k1, 0.0),
+            r_pp: Vec3::new(rx * c0 * k2, ry * s0 * k2, rz * z2),
+        }
+    }
+
+    /// The inverse of [`Self::point`]: `(θ, φ)` with θ ∈ (−π, π], φ ∈ [−π/2, π/2]. A point off
+    /// the surface is first projected along its ray (`p / f(p)^(ε2/2)`). On the z axis θ = 0;
+    /// at `p = 0`, `(0, 0)`.
+    pub fn angles_of(&self, p: Vec3) -> (f64, f64) {
+        let f = self.implicit(p) + 1.0;
+        let p = if f > 0.0 && f.is_finite() { p / math::powf(f, 0.5 * self.eps2) } else { return (0.0, 0.0) };
+        let q = Vec3::new(p.x / self.rx, p.y / self.ry, p.z / self.rz);
+        let (i1, i2) = (1.0 / self.eps1, 1.0 / self.eps2);
+        // X = s(cos θ, ε1) |cos φ|^ε2 ⇒ s(X, 1/ε1) ∝ cos θ.
+        let theta = math::atan2(signed_pow(q.y, i1), signed_pow(q.x, i1));
+        // (|X|^(2/ε1) + |Y|^(2/ε1))^(ε1/2) = |cos φ|^ε2 and Z = s(sin φ, ε2).
+        let w = math::powf(math::powf(abs(q.x), 2.0 * i1) + math::powf(abs(q.y), 2.0 * i1), 0.5 * self.eps1);
+        let phi = math::atan2(signed_pow(q.z, i2), math::powf(w, i2));
+        (theta, phi)
+    }
+}
