@@ -27,9 +27,10 @@ use crate::linalg::{Mat3, Vec3};
 use crate::math::{self, abs, signed_pow};
 use crate::shape::superellipsoid::Superellipsoid;
 
-/// Floor on `|t|` in factors `|t|^k` with `k < 0` (parametric derivatives and Hessian):
-/// keeps every output finite at singular points while leaving the values at `|t| > 1e-12`
-/// unchanged. With `k >= −2` the largest factor is `1e24`, whose square still fits in f64.
+/// Floor on `|t|` in factors `|t|^k` (parametric derivatives: where `k < 0`; Hessian: all
+/// coordinates): keeps every output finite at singular points while leaving the values at
+/// `|t| > 1e-12` unchanged. With `k >= −2` the largest factor is `1e24`, whose square still
+/// fits in f64.
 pub const SINGULAR_FLOOR: f64 = 1e-12;
 
 /// `|t|^k`, with `|t|` floored at [`SINGULAR_FLOOR`] when `k < 0`.
@@ -154,25 +155,45 @@ impl Superellipsoid {
 
     /// Hessian of `f` with respect to `(X, Y, Z)`.
     #[inline(always)]
-    fn hessian_scaled(&self, q: Vec3) -> Mat3 {
+    fn hessian_scaled(&self, q: Vec3) -> Mat3 { self.grad_hess_scaled(q).1 }
+
+    /// Gradient and Hessian of `f` with respect to `(X, Y, Z)` from four `powf` calls, with the
+    /// floors of [`SINGULAR_FLOOR`] (the gradient differs from the exact
+    /// [`Self::implicit_gradient`] only inside the floor band, by O(1e-12) relative).
+    #[inline(always)]
+    pub(crate) fn grad_hess_scaled(&self, q: Vec3) -> (Vec3, Mat3) {
         let (p1, p2, e) = (2.0 / self.eps1, 2.0 / self.eps2, self.eps1 / self.eps2);
         let fl = |t: f64| { let a = abs(t); if a > SINGULAR_FLOOR { a } else { SINGULAR_FLOOR } };
-        let (a, b, c) = (fl(q.x), fl(q.y), fl(q.z));
         let sx = if q.x < 0.0 { -1.0 } else { 1.0 };
         let sy = if q.y < 0.0 { -1.0 } else { 1.0 };
-        let (ap, bp) = (math::powf(a, p1), math::powf(b, p1));
-        let u = ap + bp;
+        let sz = if q.z < 0.0 { -1.0 } else { 1.0 };
+        // Every coordinate is floored (not only where p − 2 < 0): this keeps the result
+        // continuous in ε at face centres (|X|^(p−2) with p − 2 → 0⁺ is 0 at X = 0 but ≈ 1 at
+        // X = 1e-12) and keeps u > 0 on the z axis.
+        let (a, b) = (fl(q.x), fl(q.y));
+        // One powf per coordinate: a^(p1−2), then a^(p1−1) and a^p1 by multiplication.
+        let (a2, b2) = (math::powf(a, p1 - 2.0), math::powf(b, p1 - 2.0));
+        let (a1, b1) = (a2 * a, b2 * b);
+        let r = (a2, b2, a1, b1, a1 * a + b1 * b);
+        let (a2, b2, a1, b1, u) = r;
         let w = math::powf(u, e); // u^e
-        // ga/u = p1 a^(p1−1)/u = p1 (a^p1/u)/a, bounded by p1/a.
-        let gau = p1 * (ap / u) / a;
-        let gbu = p1 * (bp / u) / b;
+        // Divided by u: a1 = a^(p1−1)/u ≤ 1/a, a2 = a^(p1−2)/u ≤ 1/a². If u underflows
+        // (ε1 ≲ 0.05 near the z axis) the x–y terms are dropped rather than made NaN.
+        let (a1, b1, a2, b2) = if u > f64::MIN_POSITIVE { (a1 / u, b1 / u, a2 / u, b2 / u) } else { (0.0, 0.0, 0.0, 0.0) };
+        let gau = p1 * a1;
+        let gbu = p1 * b1;
+        // f_X  = e u^(e−1) p1 a^(p1−1) sx = e w (ga/u) sx,
         // f_XX = e(e−1) u^(e−2) ga² + e u^(e−1) p1(p1−1) a^(p1−2)
-        //      = e w [(e−1)(ga/u)² + p1(p1−1)(a^p1/u)/a²].
-        let hxx = e * w * ((e - 1.0) * gau * gau + p1 * (p1 - 1.0) * (ap / u) / (a * a));
-        let hyy = e * w * ((e - 1.0) * gbu * gbu + p1 * (p1 - 1.0) * (bp / u) / (b * b));
-        let hxy = e * w * (e - 1.0) * gau * gbu * sx * sy;
-        let hzz = p2 * (p2 - 1.0) * math::powf(c, p2 - 2.0);
-        Mat3 { m: [[hxx, hxy, 0.0], [hxy, hyy, 0.0], [0.0, 0.0, hzz]] }
+        //      = e w [(e−1)(ga/u)² + p1(p1−1) a^(p1−2)/u].
+        let ew = e * w;
+        let hxx = ew * ((e - 1.0) * gau * gau + p1 * (p1 - 1.0) * a2);
+        let hyy = ew * ((e - 1.0) * gbu * gbu + p1 * (p1 - 1.0) * b2);
+        let hxy = ew * (e - 1.0) * gau * gbu * sx * sy;
+        let c = fl(q.z);
+        let c2 = math::powf(c, p2 - 2.0);
+        let hzz = p2 * (p2 - 1.0) * c2;
+        let g = Vec3::new(ew * gau * sx * if q.x == 0.0 { 0.0 } else { 1.0 }, ew * gbu * sy * if q.y == 0.0 { 0.0 } else { 1.0 }, p2 * c2 * abs(q.z) * sz);
+        (g, Mat3 { m: [[hxx, hxy, 0.0], [hxy, hyy, 0.0], [0.0, 0.0, hzz]] })
     }
 
     /// The outward unit normal at `p` (body frame): `∇f/|∇f|`, continuous on the whole surface

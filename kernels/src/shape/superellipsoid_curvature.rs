@@ -1,0 +1,240 @@
+//! Principal curvatures and directions of a superellipsoid, by two independent routes, and
+//! their regularisation for the Hertz–Mindlin stiffness.
+//!
+//! Convention: with the outward normal, a convex body has `ρI ≥ ρII ≥ 0`; `dir1` is the unit
+//! tangent of ρI in the body frame (the contact code rotates it). At an umbilic (ρI = ρII,
+//! e.g. any point of a sphere, the poles of a spheroid) every tangent is a principal
+//! direction and `dir1` is a deterministic unit tangent.
+//!
+//! * **Implicit route** ([`Superellipsoid::curvature_implicit`], the default behind
+//!   [`Superellipsoid::curvature`]): the shape operator of a level set,
+//!   `S = P H P / |∇f|` with `P = I − n nᵀ`, `n = ∇f/|∇f|` (e.g. Goldman 2005, "Curvature
+//!   formulas for implicit curves and surfaces", eq. 3.1), reduced to the 2×2 matrix on an
+//!   orthonormal tangent basis and diagonalised in closed form.
+//! * **Parametric route** ([`Superellipsoid::curvature_parametric`]): paper Appendix 4,
+//!   eq. 31–41, with the fundamental forms `E, F, G` and `L, M, N`. ERRATA: with the outward
+//!   normal of eq. 36 (`R_θ × R_φ`, which is outward), `L` and `N` are negative on a convex body
+//!   and eq. 39–41 return `ρ ≤ 0`, with `ρI` of eq. 41 the one of *smaller* magnitude; the
+//!   curvatures here are those of `−II` (equivalently, eq. 41 with `Q → −Q`). The paper's
+//!   `M1 = 0` holds exactly: `R_θφ = (d ln|cos φ|^ε2/dφ) R_θ ∥ R_θ ⊥ n`. `F1 ≠ 0` in general.
+//!
+//! Accuracy (measured, `kernels/tests/shape_curvature.rs`, reference
+//! `reference/vectors/shape_curvature.csv` from 40-digit numerical differentiation): see the
+//! doc comments of the two routes.
+//!
+//! Singular points: for ε < 1 the curvature vanishes at face centres (e.g. ρ ∝ |x/rx|^(2/ε1−2)
+//! across x = 0) and is large but finite along the rounded edges; for ε > 1 it diverges on
+//! the planes x = 0, y = 0 (ε1) and z = 0 (ε2), so at tips and along those meridians. The
+//! implicit route evaluates diverging factors with the coordinate floored at
+//! [`SINGULAR_FLOOR`](super::superellipsoid_surface::SINGULAR_FLOOR), so it returns a finite
+//! (large) value there, never NaN. The parametric route falls back to the implicit route
+//! within [`PARAM_FALLBACK_BAND`] of its singular parameter lines.
+
+use crate::geom::CurvatureFrame;
+use crate::linalg::{Mat3, Vec3};
+use crate::math::{self, abs};
+use crate::shape::superellipsoid::Superellipsoid;
+use crate::shape::Sphere;
+
+/// Distance (in |cos θ|, |sin θ|, |cos φ|, |sin φ|) from a singular parameter line inside
+/// which [`Superellipsoid::curvature_parametric`] delegates to the implicit route. Near those
+/// lines the parametric derivatives contain `|t|^(ε−2)` factors whose products cancel
+/// catastrophically; at `|t| = 1e-3` the loss is ≲ 1e-6 relative (measured against the
+/// reference), beyond which the implicit route is the better answer.
+pub const PARAM_FALLBACK_BAND: f64 = 1e-3;
+
+/// Curvature floor, in units of 1/(largest semi-axis): the regularised curvature is at least
+/// `CURVATURE_FLOOR_FACTOR / r_max`, i.e. no surface is treated as flatter than a sphere of
+/// radius `100 r_max`. At a face centre (ε < 1) both principal curvatures vanish and two such
+/// faces in contact give `A + B = 0`, an infinite HM stiffness (and `B = 0` alone sends the
+/// contact ellipse to an infinite strip). With the floor, a face-to-face contact has
+/// `R* = 1/(A + B) ≤ 50 r_max`: its stiffness at equal overlap (∝ sqrt(R*)) is at most 10×
+/// that of two spheres of radius `r_max`.
+///
+/// Measured effect (`shape_curvature::regularisation_*`, 200×200 area-weighted grid, paper
+/// family): the floor acts on 2.0 % of the surface for (η, ε) = (1, 0.5), 0.63 % for
+/// (1.5, 0.5), nowhere for ε ≥ 0.8. (A factor 0.1 would act on 35 % of the ε = 0.5 surface.)
+pub const CURVATURE_FLOOR_FACTOR: f64 = 0.01;
+
+/// Curvature ceiling, in units of 1/(smallest semi-axis): the regularised curvature is at most
+/// `CURVATURE_CEILING_FACTOR / r_min` (radius of curvature ≥ 1 % of the smallest semi-axis).
+/// At tips and sharp meridians (ε > 1) ρ → ∞ and the HM stiffness would vanish; Hertz theory
+/// needs `R ≫ δ` anyway and DEM overlaps are ~1e-3–1e-2 of the size. A tip-to-tip contact then
+/// has `R* ≥ r_min/200`, a stiffness at least 1/10 of that of two spheres of radius `r_min`:
+/// with the floor, HM stiffnesses stay within a factor 10 of the sphere values either way.
+///
+/// Measured effect: the ceiling acts on 0.001 % of the surface for (η, ε) = (1.5, 1.4) and
+/// nowhere (on the grid) for ε ≤ 1.2.
+pub const CURVATURE_CEILING_FACTOR: f64 = 100.0;
+
+/// Bounds applied to principal curvatures before they enter the HM stiffness.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
+pub struct CurvatureLimits {
+    /// Smallest curvature used, 1/m.
+    pub rho_min: f64,
+    /// Largest curvature used, 1/m.
+    pub rho_max: f64,
+}
+
+impl CurvatureLimits {
+    /// Clamps both curvatures of `c` to `[rho_min, rho_max]` (NaN becomes `rho_max`); `dir1`
+    /// is kept. With both bodies regularised, `A + B = (ρI + ρII + ρI' + ρII')/2 >= 2 rho_min`.
+    pub fn apply(&self, c: CurvatureFrame) -> CurvatureFrame {
+        let cl = |r: f64| if r.is_nan() { self.rho_max } else { r.max(self.rho_min).min(self.rho_max) };
+        CurvatureFrame { rho1: cl(c.rho1), rho2: cl(c.rho2), dir1: c.dir1 }
+    }
+    /// True when [`Self::apply`] changes `c`.
+    pub fn acts_on(&self, c: &CurvatureFrame) -> bool {
+        !(c.rho1 >= self.rho_min && c.rho1 <= self.rho_max && c.rho2 >= self.rho_min && c.rho2 <= self.rho_max)
+    }
+}
+
+/// Principal curvatures from a gradient `g` and Hessian `h` of an implicit function at a point
+/// of its level set (curvature positive where the sublevel set is convex).
+#[inline]
+pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame {
+    let s = g.abs().max_elem();
+    if !(s > 0.0 && s.is_finite() && g.is_finite()) {
+        return CurvatureFrame { rho1: 0.0, rho2: 0.0, dir1: Vec3::X };
+    }
+    let gs = g / s;
+    let gn = gs.norm();
+    let n = gs / gn;
+    let gnorm = gn * s;
+    let t1 = n.any_orthonormal();
+    let t2 = n.cross(t1);
+    let (h1, h2) = (h.mul_vec(t1), h.mul_vec(t2));
+    let a = t1.dot(h1) / gnorm;
+    let b = 0.5 * (t1.dot(h2) + t2.dot(h1)) / gnorm;
+    let c = t2.dot(h2) / gnorm;
+    frame_from_2x2(a, b, c, t1, t2)
+}
+
+/// Eigen-decomposition of the symmetric 2×2 shape operator `[[a, b], [b, c]]` on the tangent
+/// basis `(t1, t2)`.
+#[inline]
+fn frame_from_2x2(a: f64, b: f64, c: f64, t1: Vec3, t2: Vec3) -> CurvatureFrame {
+    let mean = 0.5 * (a + c);
+    let half = 0.5 * (a - c);
+    let dlt = math::hypot(half, b);
+    let rho1 = mean + dlt;
+    // ρII = det/ρI avoids the cancellation of mean − dlt when ρII ≪ ρI.
+    let rho2 = if rho1 > 0.0 && mean > 0.0 { (a * c - b * b) / rho1 } else { mean - dlt };
+    // Eigenvector of ρI: (b, ρI − a) or (ρI − c, b), whichever is better conditioned.
+    let (v1, v2) = if a >= c { (dlt + half, b) } else { (b, dlt - half) };
+    let v = t1 * v1 + t2 * v2;
+    let dir1 = match v.try_normalize() { Some(d) => d, None => t1 };
+    sanitize(CurvatureFrame { rho1, rho2, dir1 }, t1)
+}
+
+/// Last line of defence against overflow at extreme exponents: never NaN, never infinite.
+#[inline(always)]
+fn sanitize(c: CurvatureFrame, t1: Vec3) -> CurvatureFrame {
+    let fin = |r: f64| if r.is_nan() { 0.0 } else { r.max(-f64::MAX).min(f64::MAX) };
+    let (r1, r2) = (fin(c.rho1), fin(c.rho2));
+    let (rho1, rho2) = if r2 > r1 { (r2, r1) } else { (r1, r2) };
+    let t1 = if t1.is_finite() { t1 } else { Vec3::X };
+    CurvatureFrame { rho1, rho2, dir1: if c.dir1.is_finite() { c.dir1 } else { t1 } }
+}
+
+impl Sphere {
+    /// Curvature of a sphere at the surface point `p`: ρI = ρII = 1/r, `dir1` a deterministic
+    /// unit tangent (umbilic). Exact.
+    pub fn curvature(&self, p: Vec3) -> CurvatureFrame {
+        let n = p.try_normalize().unwrap_or(Vec3::Z);
+        CurvatureFrame { rho1: 1.0 / self.radius, rho2: 1.0 / self.radius, dir1: n.any_orthonormal() }
+    }
+}
+
+impl Superellipsoid {
+    /// Principal curvatures and direction at the surface point `p` (body frame), the default
+    /// route: spheres exactly (1/r), ellipsoids by the implicit route with the constant
+    /// Hessian, other shapes by [`Self::curvature_implicit`]. `p` off the surface gives the
+    /// curvature of the level set of `f` through `p`.
+    pub fn curvature(&self, p: Vec3) -> CurvatureFrame {
+        if self.is_sphere() {
+            return Sphere { radius: self.rx }.curvature(p);
+        }
+        if self.is_ellipsoid() {
+            let g = Vec3::new(p.x / (self.rx * self.rx), p.y / (self.ry * self.ry), p.z / (self.rz * self.rz));
+            let h = Mat3::diag(Vec3::new(1.0 / (self.rx * self.rx), 1.0 / (self.ry * self.ry), 1.0 / (self.rz * self.rz)));
+            return curvature_from_gradient_hessian(g, &h);
+        }
+        self.curvature_implicit(p)
+    }
+
+    /// Curvature at `R(θ, φ)` by the default route.
+    pub fn curvature_at(&self, theta: f64, phi: f64) -> CurvatureFrame { self.curvature(self.point(theta, phi)) }
+
+    /// The implicit route for any exponents (no fast path): the Hessian of `f` projected on the
+    /// tangent plane and divided by `|∇f|`. Finite everywhere on the surface.
+    pub fn curvature_implicit(&self, p: Vec3) -> CurvatureFrame {
+        let q = Vec3::new(p.x / self.rx, p.y / self.ry, p.z / self.rz);
+        let (gq, hq) = self.grad_hess_scaled(q);
+        let inv = Vec3::new(1.0 / self.rx, 1.0 / self.ry, 1.0 / self.rz);
+        let g = gq.mul_elem(inv);
+        let mut h = hq;
+        for i in 0..3 { for j in 0..3 { h.m[i][j] *= inv[i] * inv[j]; } }
+        curvature_from_gradient_hessian(g, &h)
+    }
+
+    /// The parametric route of paper Appendix 4 (eq. 31–41) at `(θ, φ)`, with the sign of the
+    /// second fundamental form taken for the outward normal (see the module's ERRATA note):
+    /// `K = (L'N' − M'²)/(EG − F²)`, `H = (EN' − 2FM' + GL')/(2(EG − F²))` with
+    /// `(L', M', N') = −(L, M, N)`, `ρ = H ± sqrt(H² − K)`, evaluated as the eigen-decomposition
+    /// of the shape operator `J⁻ᵀ II' J⁻¹` on the orthonormal tangent basis
+    /// `(R_θ/|R_θ|, n × R_θ/|R_θ|)` (same roots, no cancellation at umbilics). Within [`PARAM_FALLBACK_BAND`] of a singular
+    /// parameter line (cos θ or sin θ = 0 when ε1 ≠ 1; cos φ = 0; sin φ = 0 when ε2 ≠ 1) it
+    /// returns [`Self::curvature_implicit`] at `R(θ, φ)`.
+    pub fn curvature_parametric(&self, theta: f64, phi: f64) -> CurvatureFrame {
+        let (st, ct) = math::sin_cos(theta);
+        let (sp, cp) = math::sin_cos(phi);
+        let band = PARAM_FALLBACK_BAND;
+        if (self.eps1 != 1.0 && (abs(st) < band || abs(ct) < band)) || abs(cp) < band || (self.eps2 != 1.0 && abs(sp) < band) {
+            return self.curvature_implicit(self.point(theta, phi));
+        }
+        let d = self.param_derivatives(theta, phi);
+        let (e, f) = (d.r_t.dot(d.r_t), d.r_t.dot(d.r_p));
+        let nv = d.r_t.cross(d.r_p);
+        let w2 = nv.norm2(); // = EG − F² (Lagrange's identity), without the cancellation
+        let n = nv / math::sqrt(w2);
+        let (l, m, nn) = (-d.r_tt.dot(n), -d.r_tp.dot(n), -d.r_pp.dot(n));
+        // Orthonormal tangent basis t1 = R_θ/√E, t2 = n × t1, in which R_θ = (j11, 0) and
+        // R_φ = (j12, j22); the shape operator there is S = J⁻ᵀ II' J⁻¹ (symmetric), whose
+        // eigenvalues are the roots of eq. 41 with H and K as above, computed without the
+        // sqrt(H² − K) cancellation at umbilics.
+        let j11 = math::sqrt(e);
+        let (j12, j22) = (f / j11, math::sqrt(w2) / j11);
+        let (p11, p12, p22) = (1.0 / j11, -j12 / (j11 * j22), 1.0 / j22);
+        let s11 = p11 * p11 * l;
+        let s12 = p11 * (l * p12 + m * p22);
+        let s22 = p12 * p12 * l + 2.0 * p12 * p22 * m + p22 * p22 * nn;
+        let t1 = d.r_t / j11;
+        let t2 = n.cross(t1);
+        frame_from_2x2(s11, s12, s22, t1, t2)
+    }
+
+    /// The second fundamental form coefficients `(L, M, N)` of paper eq. 38 with the paper's
+    /// normal (eq. 36), unmodified: negative `L`, `N` on a convex body; `M` is zero up to
+    /// round-off. Exposed to document and test the paper's sign convention.
+    pub fn second_fundamental_form_paper(&self, theta: f64, phi: f64) -> (f64, f64, f64) {
+        let d = self.param_derivatives(theta, phi);
+        let n = d.r_t.cross(d.r_p);
+        let n = n / n.norm();
+        (d.r_tt.dot(n), d.r_tp.dot(n), d.r_pp.dot(n))
+    }
+
+    /// The curvature bounds of the HM stiffness for this shape:
+    /// `rho_min = CURVATURE_FLOOR_FACTOR / max(rx, ry, rz)`,
+    /// `rho_max = CURVATURE_CEILING_FACTOR / min(rx, ry, rz)`. For a sphere `1/r` is inside.
+    pub fn curvature_limits(&self) -> CurvatureLimits {
+        let rmax = self.rx.max(self.ry).max(self.rz);
+        let rmin = self.rx.min(self.ry).min(self.rz);
+        CurvatureLimits { rho_min: CURVATURE_FLOOR_FACTOR / rmax, rho_max: CURVATURE_CEILING_FACTOR / rmin }
+    }
+
+    /// [`Self::curvature`] clamped by [`Self::curvature_limits`]: what the HM stiffness uses.
+    pub fn curvature_regularized(&self, p: Vec3) -> CurvatureFrame { self.curvature_limits().apply(self.curvature(p)) }
+}
