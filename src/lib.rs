@@ -2,3 +2,5 @@
 //! (preparation, triaxial), analysis, output, and the command-line interface.
 
 pub mod cli;
+pub mod io_util;
+pub mod plot;
