@@ -266,7 +266,7 @@ mod tests {
     #[test]
     fn linear_ticks_cover_the_range_with_round_steps() {
         let t = linear_ticks(0.0, 0.37);
-        assert!(t.first().unwrap() >= &0.0 && t.last().unwrap() <= &0.37 + 1e-12);
+        assert!(t[0] >= 0.0 && t[t.len() - 1] <= 0.37 + 1e-12);
         assert!(t.len() >= 3 && t.len() <= 8, "{t:?}");
         let step = t[1] - t[0];
         assert!((step - 0.05).abs() < 1e-12 || (step - 0.1).abs() < 1e-12, "{step}");
