@@ -233,7 +233,8 @@ impl Chart {
             // Legend entry.
             let ly = y1 + 14.0 + 16.0 * k as f64;
             let lx = x0 + 10.0;
-            let _ = writeln!(o, r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{color}" stroke-width="2"/>"#, lx + 18.0);
+            let dash = if s.style == Style::Dashed { r#" stroke-dasharray="6,4""# } else { "" };
+            let _ = writeln!(o, r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{color}" stroke-width="2"{dash}/>"#, lx + 18.0);
             let _ = writeln!(o, r#"<text x="{}" y="{}">{}</text>"#, lx + 24.0, ly + 4.0, esc(&s.name));
         }
         o.push_str("</svg>\n");
