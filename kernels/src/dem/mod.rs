@@ -1,1 +1,693 @@
 //! The sequential DEM loop: state, neighbour search, integration, walls and servo.
+//!
+//! [`World`] holds the particles (struct of arrays), six box walls, the contact model and
+//! the contact list, and advances them with [`World::step`]. One step, at time `t`:
+//!
+//! 1. rebuild the Verlet list if a particle moved more than half the skin ([`neighbour`]);
+//! 2. for each listed pair in `(i, j)` order: geometry ([`crate::geom`]) → stiffness
+//!    ([`crate::phys`]) → law ([`crate::law`]): `Fn = Kn δ` (+ optional viscous normal
+//!    damping), tangential force with history and Coulomb slip, forces applied at the contact
+//!    point (torques); then each particle against the six walls (linear spring `Kn_wall`,
+//!    frictionless);
+//! 3. the watchdog (overlap limit, non-finite force);
+//! 4. Cundall local damping per degree of freedom, then leapfrog (second order):
+//!    `v(t+h/2) = v(t−h/2) + h F/m`, `x(t+h) = x(t) + h v(t+h/2)`; spheres: `ω += h T/I`;
+//!    non-spherical bodies: kick of the world angular momentum `L += h T`, then the free
+//!    rotation by the DLM splitting ([`rotation`]);
+//! 5. walls move (velocity or servo, [`wall`]); the watchdog checks non-finite states and
+//!    energy blow-up; only then is the new state committed, so a tripped step leaves the last
+//!    good state in place.
+//!
+//! Deterministic: no hashing, fixed summation order, no dependence on the rebuild schedule
+//! (pairs not in contact contribute nothing, and the history is carried by pair).
+
+pub mod neighbour;
+pub mod rotation;
+mod step;
+pub mod wall;
+
+use alloc::vec::Vec;
+use core::fmt;
+
+use crate::error::{check_closed, check_positive, Error};
+use crate::geom::{contact_sphere_plane, contact_sphere_sphere};
+use crate::law::{local_damping_vec, tangential_update, viscous_normal_coefficient, ContactHistory, TangentialHistory};
+use crate::linalg::{Quat, Vec3};
+use crate::math;
+use crate::phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked;
+use crate::phys::{ElasticMaterial, LinearSpring};
+use crate::shape::{Shape, Sphere};
+
+pub use neighbour::NeighbourList;
+pub use wall::{box_extent, wall_area, wall_coordinate, ServoParams, Wall, WallControl};
+
+/// The paper's scaled density of quartz: ρ = 2650 · 10⁶ kg/m³ (density scaling, §"DEM
+/// simulations").
+pub const PAPER_DENSITY: f64 = 2650e6;
+
+/// The contact stiffness model of particle–particle contacts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum ContactModel {
+    /// Linear spring (LS): constant `kn`, `ks`.
+    LinearSpring(LinearSpring),
+    /// Hertz–Mindlin (HM) no-slip, from the (single) particle material.
+    HertzMindlin(ElasticMaterial),
+}
+
+/// Parameters of the loop. Defaults are the paper's (§"DEM simulations", Table 2) where it
+/// gives them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Params {
+    /// Particle–particle stiffness model.
+    pub model: ContactModel,
+    /// Interparticle friction coefficient μ, in [0, inf).
+    pub friction: f64,
+    /// Cundall local damping coefficient α, in [0, 1) (paper: 0.3).
+    pub local_damping: f64,
+    /// Viscous normal damping ratio β, in [0, 1) (0: none; used for impact cases).
+    pub normal_damping: f64,
+    /// What the tangential history stores.
+    pub history: TangentialHistory,
+    /// Wall–particle normal stiffness, N/m (paper: 1e6), linear, frictionless.
+    pub wall_kn: f64,
+    /// Body acceleration (gravity), m/s².
+    pub gravity: Vec3,
+    /// Verlet skin, as a fraction of the largest bounding radius, in (0, inf).
+    pub skin_fraction: f64,
+    /// Watchdog: largest allowed overlap as a fraction of the smaller particle size (radius,
+    /// or smallest semi-axis), in (0, 1].
+    pub max_overlap_fraction: f64,
+    /// Watchdog: the mechanical energy (kinetic + elastic) may not exceed this factor times
+    /// the energy budget (initial energy + work of walls and gravity), in (1, inf).
+    pub energy_blowup_factor: f64,
+    /// Servo constants.
+    pub servo: ServoParams,
+    /// Record the list of active contacts every step (needed by the measures).
+    pub record_contacts: bool,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            model: ContactModel::HertzMindlin(ElasticMaterial::QUARTZ),
+            friction: 0.5,
+            local_damping: 0.3,
+            normal_damping: 0.0,
+            history: TangentialHistory::Force,
+            wall_kn: LinearSpring::WALL.kn,
+            gravity: Vec3::ZERO,
+            skin_fraction: 0.2,
+            max_overlap_fraction: crate::tol::DEM_MAX_OVERLAP_FRACTION,
+            energy_blowup_factor: crate::tol::DEM_ENERGY_BLOWUP_FACTOR,
+            servo: ServoParams::default(),
+            record_contacts: true,
+        }
+    }
+}
+
+impl Params {
+    /// Checks every field; the error names it and its range.
+    pub fn validate(&self) -> Result<(), Error> {
+        match self.model {
+            ContactModel::LinearSpring(ls) => {
+                LinearSpring::new(ls.kn, ls.ks)?;
+            }
+            ContactModel::HertzMindlin(m) => {
+                ElasticMaterial::new(m.shear_modulus, m.poisson)?;
+            }
+        }
+        if !(self.friction >= 0.0 && self.friction.is_finite()) {
+            return Err(Error::invalid("friction", self.friction, "0 <= friction < inf"));
+        }
+        if !(self.local_damping >= 0.0 && self.local_damping < 1.0) {
+            return Err(Error::invalid("local_damping", self.local_damping, "0 <= local_damping < 1"));
+        }
+        if !(self.normal_damping >= 0.0 && self.normal_damping < 1.0) {
+            return Err(Error::invalid("normal_damping", self.normal_damping, "0 <= normal_damping < 1"));
+        }
+        check_positive("wall_kn", self.wall_kn)?;
+        if !self.gravity.is_finite() {
+            return Err(Error::invalid("gravity", f64::NAN, "finite components"));
+        }
+        check_positive("skin_fraction", self.skin_fraction)?;
+        if !(self.max_overlap_fraction > 0.0 && self.max_overlap_fraction <= 1.0) {
+            return Err(Error::invalid("max_overlap_fraction", self.max_overlap_fraction, "0 < max_overlap_fraction <= 1"));
+        }
+        if !(self.energy_blowup_factor > 1.0) {
+            return Err(Error::invalid("energy_blowup_factor", self.energy_blowup_factor, "1 < energy_blowup_factor < inf"));
+        }
+        if !(self.servo.alpha > 0.0 && self.servo.alpha <= 1.0) {
+            return Err(Error::invalid("servo.alpha", self.servo.alpha, "0 < alpha <= 1"));
+        }
+        check_positive("servo.max_velocity", self.servo.max_velocity)?;
+        Ok(())
+    }
+}
+
+/// A particle to add to a [`World`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParticleSpec {
+    /// Shape (body frame).
+    pub shape: Shape,
+    /// Centre, m.
+    pub position: Vec3,
+    /// Orientation, body → world (ignored for spheres).
+    pub orientation: Quat,
+    /// Velocity, m/s.
+    pub velocity: Vec3,
+    /// Angular velocity, world frame, rad/s.
+    pub angular_velocity: Vec3,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Principal moments of inertia (body axes), kg m².
+    pub inertia: Vec3,
+}
+
+impl ParticleSpec {
+    /// A sphere of radius `r` at rest at `position` with density `density` (kg/m³):
+    /// `m = ρ 4/3 π r³`, `I = 2/5 m r²`.
+    pub fn sphere(r: f64, position: Vec3, density: f64) -> Result<Self, Error> {
+        let s = Sphere::new(r)?;
+        check_positive("density", density)?;
+        let m = density * s.volume();
+        Ok(ParticleSpec {
+            shape: Shape::Sphere(s),
+            position,
+            orientation: Quat::IDENTITY,
+            velocity: Vec3::ZERO,
+            angular_velocity: Vec3::ZERO,
+            mass: m,
+            inertia: Vec3::splat(0.4 * m * r * r),
+        })
+    }
+}
+
+/// One active particle–particle contact, as recorded by the last step.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ContactRecord {
+    /// Body `i` (`i < j`).
+    pub i: u32,
+    /// Body `j`.
+    pub j: u32,
+    /// Overlap δ, m.
+    pub delta: f64,
+    /// Unit normal from `i` to `j`.
+    pub normal: Vec3,
+    /// Contact point, world frame.
+    pub point: Vec3,
+    /// Normal force magnitude (elastic part `Kn δ`), N.
+    pub fn_: f64,
+    /// Tangential force on `j`, N.
+    pub fs: Vec3,
+    /// Normal secant stiffness `Kn`, N/m.
+    pub kn_secant: f64,
+    /// Tangential stiffness `ks`, N/m.
+    pub ks: f64,
+    /// Sliding (`|Fs| = μ Fn`).
+    pub sliding: bool,
+}
+
+impl ContactRecord {
+    /// Total contact force on `j` (elastic normal plus tangential), N.
+    #[inline]
+    pub fn force(&self) -> Vec3 { self.normal * self.fn_ + self.fs }
+}
+
+/// The other party of a watchdog diagnostic.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Other {
+    /// Another particle, and the index of the pair in the neighbour list.
+    Particle {
+        /// Particle index.
+        j: u32,
+        /// Pair index in the neighbour list.
+        pair: u32,
+    },
+    /// Box wall `k` (0 x-min … 5 z-max).
+    Wall(u8),
+}
+
+/// Why the watchdog stopped a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Trip {
+    /// A non-finite force, position, velocity or orientation.
+    NonFinite(&'static str),
+    /// Mechanical energy above `energy_blowup_factor ×` the energy budget.
+    EnergyBlowUp {
+        /// Kinetic + elastic energy, J.
+        energy: f64,
+        /// Initial energy plus external work, J.
+        budget: f64,
+    },
+    /// An overlap above `max_overlap_fraction` of the particle size.
+    Overlap {
+        /// Overlap, m.
+        delta: f64,
+        /// Overlap / size.
+        fraction: f64,
+    },
+}
+
+/// A step that could not be completed; the world keeps the state before it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// The watchdog tripped at step `step` on particle `particle` (and `other`).
+    Watchdog {
+        /// Index of the failing step (0-based count of completed steps).
+        step: u64,
+        /// The reason.
+        trip: Trip,
+        /// The particle.
+        particle: u32,
+        /// The contact partner, if any.
+        other: Option<Other>,
+    },
+    /// A kernel refused an input (e.g. an unsupported shape pair).
+    Kernel {
+        /// Index of the failing step.
+        step: u64,
+        /// The particle.
+        particle: u32,
+        /// The kernel's error.
+        error: Error,
+    },
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepError::Watchdog { step, trip, particle, other } => {
+                write!(f, "watchdog at step {step}, particle {particle}")?;
+                match other {
+                    Some(Other::Particle { j, pair }) => write!(f, ", contact with particle {j} (pair {pair})")?,
+                    Some(Other::Wall(k)) => write!(f, ", contact with wall {k}")?,
+                    None => {}
+                }
+                match trip {
+                    Trip::NonFinite(what) => write!(f, ": non-finite {what}"),
+                    Trip::EnergyBlowUp { energy, budget } => write!(f, ": energy {energy:e} J exceeds the budget {budget:e} J (blow-up)"),
+                    Trip::Overlap { delta, fraction } => write!(f, ": overlap {delta:e} m = {fraction:.4} of the particle size"),
+                }
+            }
+            StepError::Kernel { step, particle, error } => write!(f, "step {step}, particle {particle}: {error}"),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for StepError {}
+
+/// Per-pair stiffness constants precomputed from the model.
+#[derive(Clone, Copy, Debug)]
+enum Stiff {
+    Ls { kn: f64, ks: f64 },
+    /// `kn = cn a`, `ks = cs a` with `a = sqrt(R* δ)` (HM sphere, eq. 3–4).
+    Hm { cn: f64, cs: f64 },
+}
+
+impl Stiff {
+    fn from_model(m: &ContactModel) -> Self {
+        match m {
+            ContactModel::LinearSpring(ls) => Stiff::Ls { kn: ls.kn, ks: ls.ks },
+            ContactModel::HertzMindlin(mat) => {
+                // The HM-sphere kernel is linear in a = sqrt(R* δ): evaluate it at a = 1.
+                let h = hertz_mindlin_sphere_unchecked(1.0, 1.0, mat, mat);
+                Stiff::Hm { cn: h.kn, cs: h.ks }
+            }
+        }
+    }
+}
+
+/// The simulated system.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct World {
+    params: Params,
+    dt: f64,
+    time: f64,
+    steps: u64,
+    // particles (struct of arrays)
+    shape: Vec<Shape>,
+    is_sphere: Vec<bool>,
+    radius: Vec<f64>,
+    size: Vec<f64>,
+    mass: Vec<f64>,
+    inertia: Vec<Vec3>,
+    pos: Vec<Vec3>,
+    vel: Vec<Vec3>,
+    omega: Vec<Vec3>,
+    orient: Vec<Quat>,
+    angmom: Vec<Vec3>,
+    walls: [Wall; 6],
+    nl: NeighbourList,
+    hist: Vec<ContactHistory>,
+    contacts: Vec<ContactRecord>,
+    energy_budget: f64,
+    budget_stale: bool,
+    elastic_energy: f64,
+    active: usize,
+    #[cfg_attr(feature = "serde", serde(skip))]
+    scratch: Scratch,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Scratch {
+    force: Vec<Vec3>,
+    torque: Vec<Vec3>,
+    hist: Vec<ContactHistory>,
+    contacts: Vec<ContactRecord>,
+    pos: Vec<Vec3>,
+    vel: Vec<Vec3>,
+    omega: Vec<Vec3>,
+    orient: Vec<Quat>,
+    angmom: Vec<Vec3>,
+}
+
+/// Cost counters of [`World::step`] calls, for the ns per particle-step / contact-step report.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepStats {
+    /// Particle-steps done.
+    pub particle_steps: u64,
+    /// Contact-steps done (active particle–particle contacts summed over steps).
+    pub contact_steps: u64,
+}
+
+impl World {
+    /// An empty world in the box `[lo, hi]` with parameters `params` and time step `dt`
+    /// (checked against the critical step when particles are present, see [`World::set_dt`]).
+    pub fn new(params: Params, lo: Vec3, hi: Vec3) -> Result<Self, Error> {
+        params.validate()?;
+        for a in 0..3 {
+            if !(hi[a] > lo[a]) || !lo[a].is_finite() || !hi[a].is_finite() {
+                return Err(Error::invalid("box", hi[a] - lo[a], "finite lo < hi on every axis"));
+            }
+        }
+        Ok(World {
+            params,
+            dt: 0.0,
+            time: 0.0,
+            steps: 0,
+            shape: Vec::new(),
+            is_sphere: Vec::new(),
+            radius: Vec::new(),
+            size: Vec::new(),
+            mass: Vec::new(),
+            inertia: Vec::new(),
+            pos: Vec::new(),
+            vel: Vec::new(),
+            omega: Vec::new(),
+            orient: Vec::new(),
+            angmom: Vec::new(),
+            walls: wall::box_walls(lo, hi),
+            nl: NeighbourList::new(0.0),
+            hist: Vec::new(),
+            contacts: Vec::new(),
+            energy_budget: 0.0,
+            budget_stale: true,
+            elastic_energy: 0.0,
+            active: 0,
+            scratch: Scratch::default(),
+        })
+    }
+
+    /// Adds a particle; returns its index. Errors name `mass`, `inertia`, `position`,
+    /// `velocity`, `angular_velocity` or `orientation`.
+    pub fn add_particle(&mut self, p: ParticleSpec) -> Result<usize, Error> {
+        check_positive("mass", p.mass)?;
+        for k in 0..3 {
+            check_positive("inertia", p.inertia[k])?;
+        }
+        if !p.position.is_finite() {
+            return Err(Error::invalid("position", f64::NAN, "finite components"));
+        }
+        if !p.velocity.is_finite() {
+            return Err(Error::invalid("velocity", f64::NAN, "finite components"));
+        }
+        if !p.angular_velocity.is_finite() {
+            return Err(Error::invalid("angular_velocity", f64::NAN, "finite components"));
+        }
+        let (sphere, radius, size) = match p.shape {
+            Shape::Sphere(s) => {
+                check_positive("radius", s.radius)?;
+                (true, s.radius, s.radius)
+            }
+            Shape::Superellipsoid(se) => {
+                let se = crate::shape::Superellipsoid::new(se.rx, se.ry, se.rz, se.eps1, se.eps2)?;
+                // Every convex superellipsoid (ε < 2) lies inside its bounding box.
+                let r = math::sqrt(se.rx * se.rx + se.ry * se.ry + se.rz * se.rz);
+                (false, r, se.rx.min(se.ry).min(se.rz))
+            }
+        };
+        let q = if sphere {
+            Quat::IDENTITY
+        } else {
+            let n = p.orientation.norm();
+            if !(n > 0.0 && n.is_finite()) {
+                return Err(Error::invalid("orientation", n, "non-zero finite quaternion"));
+            }
+            p.orientation.try_normalize().unwrap_or(Quat::IDENTITY)
+        };
+        self.shape.push(p.shape);
+        self.is_sphere.push(sphere);
+        self.radius.push(radius);
+        self.size.push(size);
+        self.mass.push(p.mass);
+        self.inertia.push(p.inertia);
+        self.pos.push(p.position);
+        self.vel.push(p.velocity);
+        self.omega.push(p.angular_velocity);
+        self.orient.push(q);
+        self.angmom.push(if sphere { Vec3::ZERO } else { rotation::angular_momentum(q, p.angular_velocity, p.inertia) });
+        self.invalidate();
+        Ok(self.pos.len() - 1)
+    }
+
+    fn invalidate(&mut self) {
+        self.nl.ref_pos.clear();
+        self.budget_stale = true;
+    }
+
+    // ---------------------------------------------------------------- parameters
+
+    /// The parameters.
+    pub fn params(&self) -> &Params { &self.params }
+
+    /// Replaces the parameters (e.g. to switch LS → HM between stages). The contact histories
+    /// are kept.
+    pub fn set_params(&mut self, p: Params) -> Result<(), Error> {
+        p.validate()?;
+        self.params = p;
+        self.invalidate();
+        Ok(())
+    }
+
+    /// The critical time step estimate `min_i sqrt(min(m_i, I_min,i / r_i²) / k_max)`, with
+    /// `k_max` the largest tangent stiffness: LS `max(kn, ks, Kn_wall)`; HM the largest `kn`,
+    /// `ks` of the current contacts and of a contact between the largest and smallest particle
+    /// at an overlap of `DEM_HM_REFERENCE_OVERLAP` times the smaller size, and `Kn_wall`.
+    /// `inf` for an empty world.
+    pub fn critical_timestep(&self) -> f64 {
+        let mut kmax = self.params.wall_kn;
+        match Stiff::from_model(&self.params.model) {
+            Stiff::Ls { kn, ks } => kmax = kmax.max(kn).max(ks),
+            Stiff::Hm { cn, cs } => {
+                let rmax = self.size.iter().cloned().fold(0.0, f64::max);
+                let rmin = self.size.iter().cloned().fold(f64::INFINITY, f64::min);
+                if rmin.is_finite() {
+                    let a = math::sqrt(0.5 * rmax * crate::tol::DEM_HM_REFERENCE_OVERLAP * rmin);
+                    kmax = kmax.max(cn.max(cs) * a);
+                }
+                for c in &self.contacts {
+                    kmax = kmax.max(1.5 * c.kn_secant).max(c.ks);
+                }
+            }
+        }
+        let mut dt = f64::INFINITY;
+        for i in 0..self.pos.len() {
+            let r = self.radius[i];
+            let imin = self.inertia[i].x.min(self.inertia[i].y).min(self.inertia[i].z);
+            let m = self.mass[i].min(imin / (r * r));
+            dt = dt.min(math::sqrt(m / kmax));
+        }
+        dt
+    }
+
+    /// Sets the time step. A step above [`World::critical_timestep`] is refused (error naming
+    /// `dt`) unless `force`. Returns the fraction `dt / dt_crit`.
+    pub fn set_dt(&mut self, dt: f64, force: bool) -> Result<f64, Error> {
+        check_positive("dt", dt)?;
+        let crit = self.critical_timestep();
+        if dt > crit && !force {
+            return Err(Error::invalid("dt", dt, "0 < dt <= critical time step (pass force to override)"));
+        }
+        self.dt = dt;
+        Ok(dt / crit)
+    }
+
+    /// Sets the time step to `fraction` of the critical step; returns it.
+    pub fn set_dt_fraction(&mut self, fraction: f64) -> Result<f64, Error> {
+        check_closed("dt_fraction", fraction, f64::MIN_POSITIVE, 1.0, "0 < dt_fraction <= 1")?;
+        let dt = fraction * self.critical_timestep();
+        if !dt.is_finite() {
+            return Err(Error::invalid("dt_fraction", fraction, "needs particles (critical step is infinite)"));
+        }
+        self.dt = dt;
+        Ok(dt)
+    }
+
+    /// The time step, s.
+    pub fn dt(&self) -> f64 { self.dt }
+    /// Simulated time, s.
+    pub fn time(&self) -> f64 { self.time }
+    /// Steps completed.
+    pub fn steps(&self) -> u64 { self.steps }
+
+    // ---------------------------------------------------------------- walls
+
+    /// The six box walls (0 x-min, 1 x-max, 2 y-min, 3 y-max, 4 z-min, 5 z-max).
+    pub fn walls(&self) -> &[Wall; 6] { &self.walls }
+
+    /// Sets how wall `k` is driven. Errors name `wall` (0..=5) or `control` (finite).
+    pub fn set_wall_control(&mut self, k: usize, control: WallControl) -> Result<(), Error> {
+        if k >= 6 {
+            return Err(Error::invalid("wall", k as f64, "0 <= wall <= 5"));
+        }
+        match control {
+            WallControl::Velocity(v) | WallControl::Stress(v) if !v.is_finite() => {
+                return Err(Error::invalid("control", v, "finite"));
+            }
+            _ => {}
+        }
+        self.walls[k].control = control;
+        if let WallControl::Fixed = control {
+            self.walls[k].velocity = 0.0;
+        }
+        Ok(())
+    }
+
+    /// Sets all six walls to the stress servo with target `sigma` (Pa).
+    pub fn set_isotropic_stress(&mut self, sigma: f64) -> Result<(), Error> {
+        for k in 0..6 {
+            self.set_wall_control(k, WallControl::Stress(sigma))?;
+        }
+        Ok(())
+    }
+
+    /// Moves box wall `k` to coordinate `x` along its axis.
+    pub fn set_wall_coordinate(&mut self, k: usize, x: f64) -> Result<(), Error> {
+        if k >= 6 {
+            return Err(Error::invalid("wall", k as f64, "0 <= wall <= 5"));
+        }
+        if !x.is_finite() {
+            return Err(Error::invalid("coordinate", x, "finite"));
+        }
+        self.walls[k].plane.offset = if k % 2 == 0 { x } else { -x };
+        self.budget_stale = true;
+        Ok(())
+    }
+
+    /// The normal stress on wall `k` at the last step, Pa (compression positive).
+    pub fn wall_stress(&self, k: usize) -> f64 { self.walls[k].force / wall_area(&self.walls, k) }
+
+    /// The box's corners.
+    pub fn box_extent(&self) -> (Vec3, Vec3) { box_extent(&self.walls) }
+
+    /// The box volume, m³.
+    pub fn box_volume(&self) -> f64 {
+        let (lo, hi) = self.box_extent();
+        let d = hi - lo;
+        d.x * d.y * d.z
+    }
+
+    // ---------------------------------------------------------------- state access
+
+    /// Number of particles.
+    pub fn len(&self) -> usize { self.pos.len() }
+    /// True when there are no particles.
+    pub fn is_empty(&self) -> bool { self.pos.is_empty() }
+    /// Positions, m.
+    pub fn positions(&self) -> &[Vec3] { &self.pos }
+    /// Velocities (at the last half step), m/s.
+    pub fn velocities(&self) -> &[Vec3] { &self.vel }
+    /// Angular velocities, world frame, rad/s.
+    pub fn angular_velocities(&self) -> &[Vec3] { &self.omega }
+    /// Orientations (body → world).
+    pub fn orientations(&self) -> &[Quat] { &self.orient }
+    /// Shapes.
+    pub fn shapes(&self) -> &[Shape] { &self.shape }
+    /// Masses, kg.
+    pub fn masses(&self) -> &[f64] { &self.mass }
+    /// Principal moments of inertia, kg m².
+    pub fn inertias(&self) -> &[Vec3] { &self.inertia }
+    /// Bounding radii, m.
+    pub fn bounding_radii(&self) -> &[f64] { &self.radius }
+    /// Particle sizes used by the overlap watchdog (radius, or smallest semi-axis), m.
+    pub fn sizes(&self) -> &[f64] { &self.size }
+    /// Active particle–particle contacts of the last step, in `(i, j)` order (empty unless
+    /// `record_contacts`).
+    pub fn contacts(&self) -> &[ContactRecord] { &self.contacts }
+    /// Elastic energy stored in the contacts at the last step, J.
+    pub fn elastic_energy(&self) -> f64 { self.elastic_energy }
+    /// The neighbour list.
+    pub fn neighbour_list(&self) -> &NeighbourList { &self.nl }
+
+    /// Sets every particle's velocity and angular velocity to zero (the paper's energy
+    /// dissipation during specimen generation).
+    pub fn zero_velocities(&mut self) {
+        self.vel.iter_mut().for_each(|v| *v = Vec3::ZERO);
+        self.omega.iter_mut().for_each(|v| *v = Vec3::ZERO);
+        self.angmom.iter_mut().for_each(|v| *v = Vec3::ZERO);
+        self.budget_stale = true;
+    }
+
+    /// Sets particle `i`'s velocity and angular velocity.
+    pub fn set_velocity(&mut self, i: usize, v: Vec3, omega: Vec3) -> Result<(), Error> {
+        if i >= self.len() {
+            return Err(Error::invalid("particle", i as f64, "0 <= particle < len"));
+        }
+        if !v.is_finite() || !omega.is_finite() {
+            return Err(Error::invalid("velocity", f64::NAN, "finite components"));
+        }
+        self.vel[i] = v;
+        self.omega[i] = omega;
+        if !self.is_sphere[i] {
+            self.angmom[i] = rotation::angular_momentum(self.orient[i], omega, self.inertia[i]);
+        }
+        self.budget_stale = true;
+        Ok(())
+    }
+
+    /// Translational + rotational kinetic energy, J.
+    pub fn kinetic_energy(&self) -> f64 {
+        let mut e = 0.0;
+        for i in 0..self.len() {
+            e += 0.5 * self.mass[i] * self.vel[i].norm2();
+            e += if self.is_sphere[i] {
+                0.5 * self.inertia[i].x * self.omega[i].norm2()
+            } else {
+                rotation::rotational_energy(self.orient[i], self.angmom[i], self.inertia[i])
+            };
+        }
+        e
+    }
+
+    // ---------------------------------------------------------------- stepping
+
+    /// Advances `n` steps, stopping at the first failure (the state before the failing step
+    /// is kept). Returns the cost counters.
+    pub fn step(&mut self, n: u64) -> Result<StepStats, StepError> {
+        if !(self.dt > 0.0) {
+            return Err(StepError::Kernel { step: self.steps, particle: 0, error: Error::invalid("dt", self.dt, "set a time step first: 0 < dt") });
+        }
+        let mut st = StepStats::default();
+        for _ in 0..n {
+            self.step_once()?;
+            st.particle_steps += self.len() as u64;
+            st.contact_steps += self.active as u64;
+        }
+        Ok(st)
+    }
+}

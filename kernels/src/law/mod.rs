@@ -1,1 +1,19 @@
 //! Contact force laws: normal force, tangential history, Coulomb slip, damping.
+//!
+//! The third layer of a contact, after geometry ([`crate::geom`]: overlap, normal, point) and
+//! stiffness ([`crate::phys`]: `Kn`, `kn`, `ks`). A law turns those into forces and updates the
+//! contact's history; it knows nothing about particles, neighbour lists or integration.
+//!
+//! Sign convention: the contact normal `n` points from body `i` to body `j`; the forces
+//! returned are those acting on `j` (those on `i` are their negatives).
+
+pub mod damping;
+pub mod tangential;
+
+pub use damping::{local_damping, local_damping_vec, viscous_normal_coefficient};
+pub use tangential::{tangential_update, ContactHistory, TangentialHistory};
+
+/// Normal force of paper eq. 1a, `Fn = Kn δ`, with `Kn` the secant stiffness (`Kn = kn` for
+/// LS, `Kn = 2kn/3` for HM). Non-negative for `δ ≥ 0`.
+#[inline(always)]
+pub fn normal_force(kn_secant: f64, delta: f64) -> f64 { kn_secant * delta }

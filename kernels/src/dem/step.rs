@@ -1,0 +1,217 @@
+//! One step of [`World`]: forces, watchdog, integration, walls, commit.
+
+use super::*;
+
+impl World {
+    pub(super) fn step_once(&mut self) -> Result<(), StepError> {
+        let n = self.len();
+        let h = self.dt;
+        let step = self.steps;
+        // 1. neighbour list
+        if self.nl.ref_pos.is_empty() && n > 0 {
+            let rmax = self.radius.iter().cloned().fold(0.0, f64::max);
+            self.nl.skin = self.params.skin_fraction * rmax;
+        }
+        if self.nl.needs_rebuild(&self.pos) {
+            self.nl.build(&self.pos, &self.radius, &mut self.hist);
+        }
+        let World { params, pos, vel, omega, orient, angmom, shape: _, is_sphere, radius, size, mass, inertia, walls, nl, hist, scratch: s, .. } = self;
+        let p = *params;
+        let stiff = Stiff::from_model(&p.model);
+        let maxfrac = p.max_overlap_fraction;
+        s.force.clear();
+        s.force.extend(mass.iter().map(|&m| p.gravity * m));
+        s.torque.clear();
+        s.torque.resize(n, Vec3::ZERO);
+        s.hist.clear();
+        s.contacts.clear();
+        let mut eel = 0.0;
+        let mut active = 0usize;
+
+        // 2. particle–particle contacts, in pair order
+        for (k, pr) in nl.pairs.iter().enumerate() {
+            let (i, j) = (pr[0] as usize, pr[1] as usize);
+            if !(is_sphere[i] && is_sphere[j]) {
+                return Err(StepError::Kernel { step, particle: i as u32, error: Error::Unsupported("superellipsoid contacts in the DEM loop") });
+            }
+            let (ri, rj) = (radius[i], radius[j]);
+            let Some(c) = contact_sphere_sphere(pos[i], ri, pos[j], rj) else {
+                s.hist.push(ContactHistory::default());
+                continue;
+            };
+            let frac = c.delta / size[i].min(size[j]);
+            if frac > maxfrac {
+                return Err(StepError::Watchdog { step, trip: Trip::Overlap { delta: c.delta, fraction: frac }, particle: i as u32, other: Some(Other::Particle { j: j as u32, pair: k as u32 }) });
+            }
+            let (kn_sec, kn_tan, ks) = match stiff {
+                Stiff::Ls { kn, ks } => (kn, kn, ks),
+                Stiff::Hm { cn, cs } => {
+                    let a = math::sqrt(ri * rj / (ri + rj) * c.delta);
+                    (2.0 / 3.0 * cn * a, cn * a, cs * a)
+                }
+            };
+            let nrm = c.normal;
+            let fn_el = kn_sec * c.delta;
+            let ai = c.point - pos[i];
+            let aj = c.point - pos[j];
+            let vrel = (vel[j] + omega[j].cross(aj)) - (vel[i] + omega[i].cross(ai));
+            let vn = nrm.dot(vrel);
+            let vt = vrel - nrm * vn;
+            let mut fn_tot = fn_el;
+            if p.normal_damping > 0.0 {
+                let m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
+                fn_tot -= viscous_normal_coefficient(p.normal_damping, m_eff, kn_tan) * vn;
+            }
+            let mut hk = hist[k];
+            let fs = tangential_update(p.history, &mut hk, nrm, vt * h, ks, fn_el, p.friction);
+            let f = nrm * fn_tot + fs;
+            s.force[j] += f;
+            s.force[i] -= f;
+            s.torque[j] += aj.cross(f);
+            s.torque[i] -= ai.cross(f);
+            eel += elastic_normal_energy(&stiff, fn_el, c.delta);
+            if ks > 0.0 {
+                eel += 0.5 * fs.norm2() / ks;
+            }
+            s.hist.push(hk);
+            active += 1;
+            if p.record_contacts {
+                s.contacts.push(ContactRecord { i: i as u32, j: j as u32, delta: c.delta, normal: nrm, point: c.point, fn_: fn_el, fs, kn_secant: kn_sec, ks, sliding: hk.sliding });
+            }
+        }
+
+        // particle–wall contacts (linear, frictionless)
+        let mut nw = *walls;
+        for w in nw.iter_mut() {
+            w.force = 0.0;
+            w.stiffness = 0.0;
+            w.contacts = 0;
+        }
+        let kw = p.wall_kn;
+        for i in 0..n {
+            if !is_sphere[i] {
+                return Err(StepError::Kernel { step, particle: i as u32, error: Error::Unsupported("superellipsoid–wall contacts in the DEM loop") });
+            }
+            for (wk, w) in nw.iter_mut().enumerate() {
+                let Some(c) = contact_sphere_plane(pos[i], radius[i], &w.plane) else { continue };
+                let frac = c.delta / size[i];
+                if frac > maxfrac {
+                    return Err(StepError::Watchdog { step, trip: Trip::Overlap { delta: c.delta, fraction: frac }, particle: i as u32, other: Some(Other::Wall(wk as u8)) });
+                }
+                let mut fmag = kw * c.delta;
+                if p.normal_damping > 0.0 {
+                    let rate = w.velocity - vel[i].dot(w.plane.normal);
+                    fmag += viscous_normal_coefficient(p.normal_damping, mass[i], kw) * rate;
+                }
+                s.force[i] += w.plane.normal * fmag;
+                w.force += fmag;
+                w.stiffness += kw;
+                w.contacts += 1;
+                eel += 0.5 * kw * c.delta * c.delta;
+            }
+        }
+
+        // 4. integration into the scratch state
+        s.pos.clear();
+        s.vel.clear();
+        s.omega.clear();
+        s.orient.clear();
+        s.angmom.clear();
+        let alpha = p.local_damping;
+        let mut ke_old = 0.0;
+        let mut ke = 0.0;
+        let mut work = 0.0;
+        let mut ke_max = (0.0f64, 0usize);
+        for i in 0..n {
+            let m = mass[i];
+            let f = local_damping_vec(s.force[i], vel[i], alpha);
+            let v = vel[i] + f * (h / m);
+            let x = pos[i] + v * h;
+            let t = local_damping_vec(s.torque[i], omega[i], alpha);
+            let (w, q, l, erot, erot_old) = if is_sphere[i] {
+                let ii = inertia[i].x;
+                let w = omega[i] + t * (h / ii);
+                (w, orient[i], angmom[i], 0.5 * ii * w.norm2(), 0.5 * ii * omega[i].norm2())
+            } else {
+                let l = angmom[i] + t * h;
+                let (q, w) = rotation::dlm_step(orient[i], l, inertia[i], h);
+                (w, q, l, rotation::rotational_energy(q, l, inertia[i]), rotation::rotational_energy(orient[i], angmom[i], inertia[i]))
+            };
+            if !(x.is_finite() && v.is_finite() && w.is_finite() && q.is_finite()) {
+                return Err(StepError::Watchdog { step, trip: Trip::NonFinite("position, velocity or rotation"), particle: i as u32, other: None });
+            }
+            let ek = 0.5 * m * v.norm2() + erot;
+            if ek > ke_max.0 {
+                ke_max = (ek, i);
+            }
+            ke += ek;
+            ke_old += 0.5 * m * vel[i].norm2() + erot_old;
+            work += m * p.gravity.dot(x - pos[i]);
+            s.pos.push(x);
+            s.vel.push(v);
+            s.omega.push(w);
+            s.orient.push(q);
+            s.angmom.push(l);
+        }
+
+        // 5. walls
+        for (k, w) in nw.iter_mut().enumerate() {
+            let v = match w.control {
+                WallControl::Fixed => 0.0,
+                WallControl::Velocity(v) => v,
+                WallControl::Stress(target) => {
+                    let area = wall_area(walls, k);
+                    wall::servo_velocity(&p.servo, target, w.force / area, area, w.stiffness, h)
+                }
+            };
+            w.velocity = v;
+            w.plane.offset += v * h;
+            w.displacement += v * h;
+            work += w.force * v * h;
+        }
+        if !nw.iter().all(|w| w.plane.offset.is_finite()) {
+            return Err(StepError::Watchdog { step, trip: Trip::NonFinite("wall position"), particle: 0, other: None });
+        }
+
+        // energy watchdog
+        let mut budget = self.energy_budget;
+        if self.budget_stale {
+            budget = ke_old + eel;
+        }
+        budget += work.max(0.0);
+        let energy = ke + eel;
+        if energy > p.energy_blowup_factor * budget && energy > 0.0 {
+            return Err(StepError::Watchdog { step, trip: Trip::EnergyBlowUp { energy, budget }, particle: ke_max.1 as u32, other: None });
+        }
+
+        // commit
+        core::mem::swap(pos, &mut s.pos);
+        core::mem::swap(vel, &mut s.vel);
+        core::mem::swap(omega, &mut s.omega);
+        core::mem::swap(orient, &mut s.orient);
+        core::mem::swap(angmom, &mut s.angmom);
+        core::mem::swap(hist, &mut s.hist);
+        *walls = nw;
+        if p.record_contacts {
+            core::mem::swap(&mut self.contacts, &mut s.contacts);
+        } else {
+            self.contacts.clear();
+        }
+        self.energy_budget = budget;
+        self.budget_stale = false;
+        self.elastic_energy = eel;
+        self.active = active;
+        self.steps += 1;
+        self.time += h;
+        Ok(())
+    }
+}
+
+/// Elastic energy of the normal spring: LS `½ Fn δ`; HM `∫ Fn dδ = ⅖ Fn δ` (`Fn ∝ δ^{3/2}`).
+#[inline(always)]
+fn elastic_normal_energy(s: &Stiff, fn_: f64, delta: f64) -> f64 {
+    match s {
+        Stiff::Ls { .. } => 0.5 * fn_ * delta,
+        Stiff::Hm { .. } => 0.4 * fn_ * delta,
+    }
+}
