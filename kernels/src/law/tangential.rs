@@ -96,14 +96,18 @@ mod tests {
     /// Round-off allowed when a force is rebuilt from components (a few ulps).
     const ROUNDOFF: f64 = 1e-12;
 
+    // Binary-exact inputs (powers of two) so that the expected values are exact.
+    const DU: f64 = 1.0 / 1048576.0; // 2^-20 m
+    const KS: f64 = 131072.0; // 2^17 N/m, so ks·DU = 1/8 N
+
     #[test]
     fn force_mode_is_eq_1b_in_a_fixed_plane() {
         let mut h = ContactHistory::default();
         let n = Vec3::Z;
-        let f1 = tangential_update(TangentialHistory::Force, &mut h, n, Vec3::new(1e-6, 0.0, 0.0), 1e5, 10.0, 0.5);
-        assert_eq!(f1, Vec3::new(-0.1, 0.0, 0.0));
-        let f2 = tangential_update(TangentialHistory::Force, &mut h, n, Vec3::new(0.0, 2e-6, 0.0), 1e5, 10.0, 0.5);
-        assert_eq!(f2, Vec3::new(-0.1, -0.2, 0.0));
+        let f1 = tangential_update(TangentialHistory::Force, &mut h, n, Vec3::new(DU, 0.0, 0.0), KS, 10.0, 0.5);
+        assert_eq!(f1, Vec3::new(-0.125, 0.0, 0.0));
+        let f2 = tangential_update(TangentialHistory::Force, &mut h, n, Vec3::new(0.0, 2.0 * DU, 0.0), KS, 10.0, 0.5);
+        assert_eq!(f2, Vec3::new(-0.125, -0.25, 0.0));
         assert!(!h.sliding);
     }
 
@@ -120,16 +124,27 @@ mod tests {
 
     #[test]
     fn modes_differ_when_stiffness_drops() {
-        // load with ks = 1e5 then unload with ks halved and no new displacement
-        let du = Vec3::new(1e-6, 0.0, 0.0);
+        // load with ks then unload with ks halved and no new displacement
+        let du = Vec3::new(DU, 0.0, 0.0);
         let mut hf = ContactHistory::default();
         let mut hd = ContactHistory::default();
-        tangential_update(TangentialHistory::Force, &mut hf, Vec3::Z, du, 1e5, 10.0, 0.5);
-        tangential_update(TangentialHistory::Displacement, &mut hd, Vec3::Z, du, 1e5, 10.0, 0.5);
-        let ff = tangential_update(TangentialHistory::Force, &mut hf, Vec3::Z, Vec3::ZERO, 5e4, 10.0, 0.5);
-        let fd = tangential_update(TangentialHistory::Displacement, &mut hd, Vec3::Z, Vec3::ZERO, 5e4, 10.0, 0.5);
-        assert_eq!(ff.x, -0.1); // force kept
-        assert_eq!(fd.x, -0.05); // recomputed from the displacement
+        tangential_update(TangentialHistory::Force, &mut hf, Vec3::Z, du, KS, 10.0, 0.5);
+        tangential_update(TangentialHistory::Displacement, &mut hd, Vec3::Z, du, KS, 10.0, 0.5);
+        let ff = tangential_update(TangentialHistory::Force, &mut hf, Vec3::Z, Vec3::ZERO, 0.5 * KS, 10.0, 0.5);
+        let fd = tangential_update(TangentialHistory::Displacement, &mut hd, Vec3::Z, Vec3::ZERO, 0.5 * KS, 10.0, 0.5);
+        assert_eq!(ff.x, -0.125); // force kept
+        assert_eq!(fd.x, -0.0625); // recomputed from the displacement
+    }
+
+    /// Regression: in displacement mode a sliding contact must store the truncated
+    /// displacement, so that reversing the motion releases the force at once.
+    #[test]
+    fn displacement_mode_truncates_on_slip() {
+        let mut h = ContactHistory::default();
+        tangential_update(TangentialHistory::Displacement, &mut h, Vec3::Z, Vec3::new(1.0, 0.0, 0.0), KS, 0.25, 1.0);
+        assert_eq!(h.h.x, 0.25 / KS);
+        let f = tangential_update(TangentialHistory::Displacement, &mut h, Vec3::Z, Vec3::new(-0.25 / KS, 0.0, 0.0), KS, 0.25, 1.0);
+        assert_eq!(f.x, 0.0);
     }
 
     proptest! {
