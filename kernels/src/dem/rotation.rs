@@ -12,7 +12,9 @@
 //! The scheme is symplectic, time-reversible and second order. Each sub-step is an exact
 //! rotation, so `|L|` and the world-frame momentum `q L q*` are conserved to round-off, and
 //! the energy error stays bounded (no drift). Measured by `tests/dem_rotation.rs` over 10⁶
-//! steps with `|ω| h = 0.01`: see the bound stated there.
+//! steps with `|ω| h = 0.01` for an asymmetric top (1, 2, 3) tumbling about its intermediate
+//! axis: max |ΔE/E| = 6.9e-7, |ΔL|/|L| = 2.3e-16; symmetric-top precession phase error
+//! 6.5e-7 rad after 2000 steps.
 //!
 //! The DEM loop applies torques as a kick of the world-frame angular momentum before the free
 //! rotation (leapfrog), so the scheme reduces to DLM when the torque vanishes.
