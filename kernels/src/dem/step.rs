@@ -164,10 +164,11 @@ impl World {
                     wall::servo_velocity(&p.servo, target, w.force / area, area, w.stiffness, h)
                 }
             };
+            // work of the previous step's displacement, by the trapezoid rule on the force
+            work += 0.5 * (walls[k].force + w.force) * walls[k].velocity * h;
             w.velocity = v;
             w.plane.offset += v * h;
             w.displacement += v * h;
-            work += w.force * v * h;
         }
         if !nw.iter().all(|w| w.plane.offset.is_finite()) {
             return Err(StepError::Watchdog { step, trip: Trip::NonFinite("wall position"), particle: 0, other: None });
