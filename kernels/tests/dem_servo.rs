@@ -1,0 +1,83 @@
+//! The stress servo holding 100 kPa on a random packing (the paper's consolidation, stage b,
+//! LS1), with its overshoot and settling time measured and bounded.
+
+use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
+use curvdem_kernels::measure;
+use curvdem_kernels::phys::LinearSpring;
+use curvdem_kernels::Vec3;
+
+/// Target stress, Pa (paper: σ0 = 100 kPa).
+const SIGMA0: f64 = 1e5;
+/// Settling band: the mean wall stress is "settled" once it stays within ±2 % of σ0.
+const BAND: f64 = 0.02;
+/// Bound on the overshoot above σ0 after the first crossing. Measured (216 spheres, LS1,
+/// α = 0.5, v_max = 0.01 m/s, dt = 0.5 dt_crit): 0.17 %, first reach after 17 780 steps,
+/// settled within ±2 % after 21 540 steps (0.47 s of simulated time after the first reach).
+const MAX_OVERSHOOT: f64 = 0.05;
+/// Every wall within this band of σ0 at the end of the hold.
+const HOLD_REL: f64 = 0.02;
+
+/// splitmix64, seeded: the test's only source of randomness.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_14EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// `m³` spheres with radii uniform in [0.8, 1] r0 on a jittered grid of pitch 2.2 r0.
+pub fn jittered_packing(m: usize, r0: f64, seed: u64, params: Params) -> World {
+    let mut rng = Rng(seed);
+    let pitch = 2.2 * r0;
+    let l = pitch * m as f64;
+    let mut w = World::new(params, Vec3::ZERO, Vec3::splat(l)).unwrap();
+    for i in 0..m {
+        for j in 0..m {
+            for k in 0..m {
+                let r = r0 * (0.8 + 0.2 * rng.next());
+                let slack = 0.5 * pitch - r;
+                let c = Vec3::new(i as f64 + 0.5, j as f64 + 0.5, k as f64 + 0.5) * pitch
+                    + Vec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5) * (2.0 * slack * 0.99);
+                w.add_particle(ParticleSpec::sphere(r, c, PAPER_DENSITY).unwrap()).unwrap();
+            }
+        }
+    }
+    w
+}
+
+#[test]
+fn servo_holds_100_kpa_on_a_random_packing() {
+    let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), servo: ServoParams { alpha: 0.5, max_velocity: 0.01 }, ..Params::default() };
+    let mut w = jittered_packing(6, 3e-4, 42, p);
+    w.set_dt_fraction(0.5).unwrap();
+    w.set_isotropic_stress(SIGMA0).unwrap();
+    let chunk: usize = 20;
+    let mut history = Vec::new();
+    for _ in 0..1500 {
+        w.step(chunk as u64).unwrap();
+        let s: f64 = (0..6).map(|k| w.wall_stress(k)).sum::<f64>() / 6.0;
+        history.push((w.time(), s));
+    }
+    let first = history.iter().position(|&(_, s)| s >= SIGMA0).expect("never reached the target");
+    let t_first = history[first].0;
+    let peak = history[first..].iter().map(|&(_, s)| s).fold(0.0, f64::max);
+    let overshoot = peak / SIGMA0 - 1.0;
+    let last_out = history.iter().rposition(|&(_, s)| (s / SIGMA0 - 1.0).abs() > BAND).unwrap_or(0);
+    let t_settle = history[(last_out + 1).min(history.len() - 1)].0;
+    let end = *history.last().unwrap();
+    eprintln!(
+        "first reach {:.4e} s ({} steps), overshoot {:.3} %, settled (±{} %) at {:.4e} s ({} steps) of {:.4e} s; Z = {:.2}",
+        t_first, (first + 1) * chunk, 100.0 * overshoot, 100.0 * BAND, t_settle, (last_out + 2) * chunk, end.0, measure::coordination_number(&w)
+    );
+    eprintln!("neighbour-list builds: {} in {} steps", w.neighbour_list().builds, w.steps());
+    assert!(overshoot < MAX_OVERSHOOT, "overshoot {overshoot}");
+    assert!(last_out + 1 < history.len() * 3 / 4, "not settled in the first three quarters of the hold");
+    for k in 0..6 {
+        let r = w.wall_stress(k) / SIGMA0 - 1.0;
+        assert!(r.abs() < HOLD_REL, "wall {k}: {:.4} of target", r);
+    }
+}
