@@ -1,6 +1,7 @@
 //! curvdem: the laboratory on top of `curvdem-kernels` — scenes, test protocols
 //! (preparation, triaxial), analysis, output, and the command-line interface.
 
+pub mod checkpoint;
 pub mod cli;
 pub mod io_util;
 pub mod plot;
