@@ -4,3 +4,23 @@
 /// Relative accuracy target of `Method::Accurate` special functions (elliptic integrals,
 /// ellipse ratio): a few ulps of f64 (2.2e-16) times the condition number of the formulas.
 pub const ACCURATE_SPECIAL_REL: f64 = 1e-14;
+
+/// Relative accuracy target of the accurate ellipse-ratio solver (issue spec: 1e-13; the
+/// Newton iteration stops at round-off, measured 3e-16).
+pub const ACCURATE_RATIO_REL: f64 = 1e-13;
+
+/// Relative accuracy target of the accurate Hertz–Mindlin stiffness against the quadrature
+/// reference: the reference's own quadrature is good to ~1e-25, the kernel's error is that of
+/// α, K, E (≤ 1e-14) propagated through a handful of products and square roots.
+pub const ACCURATE_STIFFNESS_REL: f64 = 1e-11;
+
+/// The elliptical Hertz–Mindlin formula must reproduce the sphere formula (eq. 3–4) to this
+/// relative accuracy when both bodies are spheres (the two share no code path for α, K, E).
+pub const SPHERE_LIMIT_REL: f64 = 1e-12;
+
+/// Published absolute error bound of A&S 17.3.34 for K (paper Appendix 2).
+pub const PAPER_K_ABS: f64 = 3e-5;
+/// Published absolute error bound of A&S 17.3.36 for E (paper Appendix 2).
+pub const PAPER_E_ABS: f64 = 4e-5;
+/// Published absolute error bound of the Antoine et al. (2006) fit for α (paper Appendix 3).
+pub const PAPER_ALPHA_ABS: f64 = 5.86e-6;

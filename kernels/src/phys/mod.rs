@@ -9,3 +9,5 @@ pub mod material;
 pub use hertz_mindlin_sphere::{hertz_mindlin_sphere, HmSphere};
 pub use linear_spring::LinearSpring;
 pub use material::ElasticMaterial;
+pub mod hertz_mindlin_elliptic;
+pub use hertz_mindlin_elliptic::{hertz_mindlin_elliptic, relative_curvatures, ContactCurvatures, HmElliptic};

@@ -1,0 +1,210 @@
+//! Hertz–Mindlin (no-slip) stiffness of a general elliptical contact (paper eq. 13–25).
+//!
+//! Geometry. Each body's curvature tensor at the contact point has principal values
+//! `ρI ≥ ρII ≥ 0` (convex); `ω` is the angle between the two bodies' ρI directions. The gap
+//! is `h = A x² + B y²` with `2A ≥ 2B` the eigenvalues of the summed tensor
+//! `S = diag(ρI_i, ρII_i) + R(ω) diag(ρI_j, ρII_j) R(ω)ᵀ`; this equals eq. 13–15
+//! (`A, B = ρs (1 ± Fρ)/4`). [`relative_curvatures`] takes `A` from the trace and the
+//! eigenvalue gap, and `B = det S / (4A)` with `det S = ρI_i ρII_i + ρI_j ρII_j
+//! + ρI_i (ρI_j sin²ω + ρII_j cos²ω) + ρII_i (ρI_j cos²ω + ρII_j sin²ω)` (a sum of non-negative
+//! terms), so `B` keeps full relative accuracy even for `β = A/B → 1e8`.
+//!
+//! Normal (Hertz; Johnson 1985 §4.2). The contact ellipse has minor semi-axis `a` along the
+//! direction of `A` and major semi-axis `b = a/α`, `α` from eq. 18 ([`crate::special::ellipse_ratio`]),
+//! `K, E` at `m = e² = 1 − α²`:
+//! * eq. 17: `a² = δ E / ((A + B) K)`,
+//! * eq. 19: `Fn = (4π/(3α)) G* sqrt(E/((A+B)K³)) δ^{3/2} = (4π/3) G* b δ / K`,
+//! * eq. 21: `Kn = Fn/δ`; eq. 22: `kn = dFn/dδ = 2π G* b / K = 3 Kn / 2`,
+//!   with `1/G* = (1−νi)/Gi + (1−νj)/Gj` (eq. 20, `G* = E*/2`).
+//!
+//! Tangential (Mindlin 1949, no slip). With the traction `q ∝ (1 − x²/a² − y²/b²)^{-1/2}`
+//! and the Cerruti kernel, the centre displacement per unit force gives (derived in
+//! reference/generate/hm_reference.py and checked there by quadrature)
+//! * eq. 23: `kx = 2π b / (μ1 K − μ2 D1)`   — force along the minor axis `a` (direction of A),
+//! * eq. 24: `ky = 2π b / (μ1 K + μ2 D2)`   — force along the major axis `b`,
+//!   with `D1 = (K − E)/e²`, `D2 = ((1 − e²)K − E)/e²`, `μ1, μ2` of eq. 25. Both use the
+//!   *major* semi-axis `b`, as printed; `kx ≥ ky`, `kx/ky ∈ [1, 1/(1 − ν)] ⊂ [1, 2]`.
+//! * `ks = (kx + ky)/2` (the paper's isotropic simplification).
+//!
+//! Sphere limit (`A = B = 1/(2R*)`, `α = 1`, `K = π/2`, `D1 = −D2 = π/4`): eq. 3–4 exactly.
+//!
+//! Valid: curvatures finite, `ρI ≥ ρII ≥ 0`, `ρs > 0`, `β = A/B ≤ 1e8`, `δ ≥ 0` finite,
+//! materials with `G > 0`, `0 ≤ ν ≤ 0.5`. `A + B = 0` (two flat faces) and `B = 0` (a ridge
+//! on a flat) are errors; the shape module supplies a curvature floor.
+//!
+//! Measured against `reference/vectors/hm_elliptic.csv` (Boussinesq and Cerruti quadrature,
+//! 40 digits): see `kernels/tests/hm_elliptic.rs` for the measured maxima quoted in
+//! [`hertz_mindlin_elliptic`].
+
+use crate::error::Error;
+use crate::math;
+use crate::phys::material::{contact_shear_modulus, mindlin_mu, ElasticMaterial};
+use crate::special::ellipse_ratio::{ellipse_ratio_accurate, ellipse_ratio_paper, EllipseRatio, BETA_MAX};
+use crate::Method;
+
+/// Principal curvatures of both bodies at the contact (1/m) and the angle between their
+/// larger-curvature directions (rad).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
+pub struct ContactCurvatures {
+    /// ρI of body i (larger), 1/m.
+    pub rho1_i: f64,
+    /// ρII of body i (smaller, ≥ 0), 1/m.
+    pub rho2_i: f64,
+    /// ρI of body j, 1/m.
+    pub rho1_j: f64,
+    /// ρII of body j, 1/m.
+    pub rho2_j: f64,
+    /// Angle between the ρI directions of i and j, rad.
+    pub omega: f64,
+}
+
+/// Hertz–Mindlin force and stiffnesses of an elliptical contact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub struct HmElliptic {
+    /// Semi-axis ratio α = a/b ≤ 1.
+    pub alpha: f64,
+    /// Minor semi-axis a, m.
+    pub a: f64,
+    /// Major semi-axis b, m.
+    pub b: f64,
+    /// Normal force Fn, N (eq. 19).
+    pub fn_: f64,
+    /// Normal secant stiffness Kn = Fn/δ, N/m (eq. 21).
+    pub kn_secant: f64,
+    /// Normal tangent stiffness kn = dFn/dδ, N/m (eq. 22).
+    pub kn: f64,
+    /// Tangential stiffness along the minor axis, N/m (eq. 23).
+    pub kx: f64,
+    /// Tangential stiffness along the major axis, N/m (eq. 24).
+    pub ky: f64,
+    /// ks = (kx + ky)/2, N/m.
+    pub ks: f64,
+}
+
+/// Relative curvatures `(A, B)`, `A ≥ B` (eq. 13–15), without checks.
+#[inline]
+pub fn relative_curvatures_unchecked(c: &ContactCurvatures) -> (f64, f64) {
+    let (s, co) = math::sin_cos(c.omega);
+    let (s2, c2) = (s * s, co * co);
+    let di = c.rho1_i - c.rho2_i;
+    let dj = c.rho1_j - c.rho2_j;
+    let rho_s = c.rho1_i + c.rho2_i + c.rho1_j + c.rho2_j;
+    // (ρs Fρ)² = di² + dj² + 2 di dj cos 2ω, written as (di + dj cos2ω)² + (dj sin2ω)².
+    let cos2w = c2 - s2;
+    let sin2w = 2.0 * s * co;
+    let gap = math::hypot(di + dj * cos2w, dj * sin2w);
+    let a = 0.25 * (rho_s + gap);
+    let det = c.rho1_i * c.rho2_i
+        + c.rho1_j * c.rho2_j
+        + c.rho1_i * (c.rho1_j * s2 + c.rho2_j * c2)
+        + c.rho2_i * (c.rho1_j * c2 + c.rho2_j * s2);
+    let b = if a > 0.0 { det / (4.0 * a) } else { 0.0 };
+    (a, b)
+}
+
+fn check_curvatures(c: &ContactCurvatures) -> Result<(), Error> {
+    const R: &str = "0 <= rho2 <= rho1 < inf";
+    for (name, v) in [("rho1_i", c.rho1_i), ("rho2_i", c.rho2_i), ("rho1_j", c.rho1_j), ("rho2_j", c.rho2_j)] {
+        if !(v >= 0.0 && v.is_finite()) {
+            return Err(Error::invalid(name, v, R));
+        }
+    }
+    if c.rho2_i > c.rho1_i { return Err(Error::invalid("rho2_i", c.rho2_i, "0 <= rho2_i <= rho1_i")); }
+    if c.rho2_j > c.rho1_j { return Err(Error::invalid("rho2_j", c.rho2_j, "0 <= rho2_j <= rho1_j")); }
+    if !c.omega.is_finite() { return Err(Error::invalid("omega", c.omega, "finite (rad)")); }
+    let rho_s = c.rho1_i + c.rho2_i + c.rho1_j + c.rho2_j;
+    if !(rho_s > 0.0) {
+        return Err(Error::invalid("rho_sum", rho_s, "0 < rho1_i + rho2_i + rho1_j + rho2_j (two flat faces have no Hertz contact)"));
+    }
+    Ok(())
+}
+
+/// Relative curvatures `(A, B)`, `A ≥ B > 0`, of eq. 13–15, checked.
+///
+/// Errors: a curvature negative, non-finite or `ρII > ρI` (field named); `rho_sum = 0`;
+/// `beta = A/B > 1e8` (including `B = 0`).
+pub fn relative_curvatures(c: &ContactCurvatures) -> Result<(f64, f64), Error> {
+    check_curvatures(c)?;
+    let (a, b) = relative_curvatures_unchecked(c);
+    if !(a <= BETA_MAX * b) {
+        return Err(Error::invalid("beta", a / b, "1 <= A/B <= 1e8"));
+    }
+    Ok((a, b))
+}
+
+fn check_material(name: &'static str, m: &ElasticMaterial) -> Result<(), Error> {
+    let _ = name;
+    if !(m.shear_modulus > 0.0 && m.shear_modulus.is_finite()) {
+        return Err(Error::invalid(if name == "i" { "G_i" } else { "G_j" }, m.shear_modulus, "0 < G < inf"));
+    }
+    if !(m.poisson >= 0.0 && m.poisson <= 0.5) {
+        return Err(Error::invalid(if name == "i" { "nu_i" } else { "nu_j" }, m.poisson, "0 <= nu <= 0.5"));
+    }
+    Ok(())
+}
+
+/// Hertz–Mindlin no-slip stiffness of an elliptical contact at overlap `delta` (m).
+///
+/// Accuracy measured against the quadrature reference (`kernels/tests/hm_elliptic.rs`):
+/// accurate method ≤ 2e-15 relative on every output (sphere limit exact to 1 ulp);
+/// paper method ≤ 3e-5 relative on `α, a, b, Fn, kn, kx, ky`.
+///
+/// Errors: see [`relative_curvatures`]; `delta` outside `[0, inf)`; `G_i`, `G_j`, `nu_i`,
+/// `nu_j` outside `G > 0`, `0 ≤ ν ≤ 0.5`; [`Error::NotConverged`] never seen in tests.
+pub fn hertz_mindlin_elliptic(
+    curv: &ContactCurvatures,
+    delta: f64,
+    mat_i: &ElasticMaterial,
+    mat_j: &ElasticMaterial,
+    method: Method,
+) -> Result<HmElliptic, Error> {
+    let (a_rel, b_rel) = relative_curvatures(curv)?;
+    if !(delta >= 0.0 && delta.is_finite()) {
+        return Err(Error::invalid("delta", delta, "0 <= delta < inf"));
+    }
+    check_material("i", mat_i)?;
+    check_material("j", mat_j)?;
+    let beta = a_rel / b_rel;
+    let ratio = match method {
+        Method::Paper => ellipse_ratio_paper(beta),
+        Method::Accurate => ellipse_ratio_accurate(beta)?,
+    };
+    Ok(hm_from_ratio(&ratio, a_rel + b_rel, delta, mat_i, mat_j))
+}
+
+/// The DEM hot path: no input checks. Valid inputs as for [`hertz_mindlin_elliptic`]; the
+/// accurate method falls back to the paper fit's α if its Newton iteration ever fails.
+#[inline]
+pub fn hertz_mindlin_elliptic_unchecked(
+    curv: &ContactCurvatures,
+    delta: f64,
+    mat_i: &ElasticMaterial,
+    mat_j: &ElasticMaterial,
+    method: Method,
+) -> HmElliptic {
+    let (a_rel, b_rel) = relative_curvatures_unchecked(curv);
+    let beta = a_rel / b_rel;
+    let ratio = match method {
+        Method::Paper => ellipse_ratio_paper(beta),
+        Method::Accurate => ellipse_ratio_accurate(beta).unwrap_or_else(|_| ellipse_ratio_paper(beta)),
+    };
+    hm_from_ratio(&ratio, a_rel + b_rel, delta, mat_i, mat_j)
+}
+
+#[inline(always)]
+fn hm_from_ratio(r: &EllipseRatio, sum_ab: f64, delta: f64, mat_i: &ElasticMaterial, mat_j: &ElasticMaterial) -> HmElliptic {
+    let g_star = contact_shear_modulus(mat_i, mat_j);
+    let (mu1, mu2) = mindlin_mu(mat_i, mat_j);
+    let ke = &r.ke;
+    let a = math::sqrt(delta * ke.e / (sum_ab * ke.k));
+    let b = a / r.alpha;
+    let two_pi_b = 2.0 * core::f64::consts::PI * b;
+    let kn = two_pi_b * g_star / ke.k;
+    let kn_secant = kn * (2.0 / 3.0);
+    let kx = two_pi_b / (mu1 * ke.k - mu2 * ke.d1);
+    let ky = two_pi_b / (mu1 * ke.k + mu2 * ke.d2);
+    HmElliptic { alpha: r.alpha, a, b, fn_: kn_secant * delta, kn_secant, kn, kx, ky, ks: 0.5 * (kx + ky) }
+}
