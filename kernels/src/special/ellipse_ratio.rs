@@ -15,9 +15,11 @@
 //!   Valid `1 ≤ β ≤ 1e8`. Measured against `reference/vectors/ellipse_ratio.csv` (mpmath
 //!   findroot on eq. 18 at 60 digits): max relative error 3.3e-16 (`kernels/tests/special_ellipse_ratio.rs`).
 //! * [`Method::Paper`]: the fit of Antoine et al. (2006), paper eq. 28–29 and Table 4,
-//!   `α = β^γ(log10 β)`. The paper states an absolute error ≤ 5.86e-6 "for 1e-8 ≤ α ≤ 1e8",
-//!   which cannot be meant literally (α ≤ 1); measured against the exact root, the bound holds
-//!   for `1 ≤ β ≤ 1e8`... see [`PAPER_BETA_MAX`] and reference/ERRATA.md for the measured range.
+//!   `α = β^γ(x)`, with `x = (log10 β)²` — not `log10 β` as printed (reference/ERRATA.md
+//!   item 4: with the printed `x` the fit is off by up to 3.3e-3 absolute, 59 % relative).
+//!   The paper states an absolute error ≤ 5.86e-6 "for 1e-8 ≤ α ≤ 1e8", which cannot be
+//!   meant literally (α ≤ 1); measured against the exact root it holds for `1 ≤ β ≤ 1e8`
+//!   (max 1.7e-6 absolute, 5.8e-6 relative; see [`PAPER_BETA_MAX`]).
 
 use crate::error::Error;
 use crate::math;
@@ -63,10 +65,12 @@ pub fn ellipse_ratio(beta: f64, method: Method) -> Result<EllipseRatio, Error> {
     }
 }
 
-/// The paper fit's exponent `γ(β)` (eq. 29).
+/// The paper fit's exponent `γ(β)` (eq. 29) with `x = (log10 β)²` (reference/ERRATA.md item 4:
+/// the paper prints `x = log10 β`, which is off by up to 3.3e-3 in α).
 #[inline(always)]
 fn gamma_fit(ln_beta: f64) -> f64 {
-    let x = ln_beta * core::f64::consts::LOG10_E;
+    let l10 = ln_beta * core::f64::consts::LOG10_E;
+    let x = l10 * l10;
     let g = &GAMMA;
     let num = 1.0 + x * (g[0] + x * (g[1] + x * (g[2] + x * g[3])));
     let den = 1.0 + x * (g[4] + x * (g[5] + x * (g[6] + x * g[7])));
@@ -121,6 +125,9 @@ const NEWTON_DV_MAX: f64 = 2.0;
 /// Accurate method without the range check (needs `1 ≤ β ≤ 1e8`).
 #[inline]
 pub fn ellipse_ratio_accurate(beta: f64) -> Result<EllipseRatio, Error> {
+    if !(beta >= 1.0) {
+        return Err(Error::invalid("beta", beta, "1 <= beta"));
+    }
     if beta == 1.0 {
         let ke = elliptic_agm(0.0, 1.0).ke;
         return Ok(EllipseRatio { alpha: 1.0, m: 0.0, m1: 1.0, ke });
