@@ -4,3 +4,35 @@
 /// Relative accuracy target of `Method::Accurate` special functions (elliptic integrals,
 /// ellipse ratio): a few ulps of f64 (2.2e-16) times the condition number of the formulas.
 pub const ACCURATE_SPECIAL_REL: f64 = 1e-14;
+
+/// Contact detection (geom): the common-normal Newton iteration stops when its predicted
+/// correction of the contact normal is below this angle (rad). The penetration depth is
+/// stationary in the normal, so its error is about `K |Δn|²/2` with `K` the summed radii of
+/// curvature: far below round-off of δ for any `K` below 1e8 body radii.
+pub const CONTACT_NORMAL_ANGLE: f64 = 1e-9;
+
+/// Contact detection: Armijo line-search slack for round-off, in units of the pair's length
+/// scale. Support points are computed to a few ulps of the body size (2.2e-16 each, a few
+/// operations deep), so a decrease smaller than this is noise, not an increase.
+pub const CONTACT_ROUNDOFF_REL: f64 = 64.0 * f64::EPSILON;
+
+/// Contact detection: smallest radius of curvature used by the Newton model, relative to the
+/// pair's length scale. Sharp tips (ε → 2) have radii of curvature → 0 and make the model
+/// Hessian `R_i + R_j − δ I` indefinite; the eigenvalues are floored at this value (a
+/// Levenberg–Marquardt shift), which only slows convergence, never changes the solution.
+pub const CONTACT_MIN_RADIUS_REL: f64 = 1e-6;
+
+/// Contact detection: largest radius of curvature used by the Newton model, relative to the
+/// pair's length scale. Flat faces (ε → 0) have zero curvature at their centres; capping the
+/// radius at 1e12 body sizes keeps the 2×2 solve finite without moving its solution.
+pub const CONTACT_MAX_RADIUS_REL: f64 = 1e12;
+
+/// Contact input validation: a pose quaternion must have `| |q| − 1 | ≤` this. Quaternions
+/// integrated in f64 and renormalised each step stay within ~1e-15; 1e-9 rejects only
+/// unnormalised input.
+pub const POSE_QUAT_NORM: f64 = 1e-9;
+
+/// Contact curvatures: a surface point is treated as umbilic (ρI direction undefined, ω
+/// reported as 0) when `ρI − ρII ≤` this times ρI. At that level the ω term of eq. 14
+/// changes F_ρ by less than 1e-10.
+pub const CONTACT_UMBILIC_REL: f64 = 1e-10;

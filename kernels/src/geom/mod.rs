@@ -2,6 +2,20 @@
 //!
 //! Every routine works on two posed bodies `i`, `j` and returns a [`Contact`] whose normal
 //! points from `i` to `j`, or `None` when the bodies are separated.
+//!
+//! | pair                          | method                                              | file |
+//! |-------------------------------|-----------------------------------------------------|------|
+//! | sphere–sphere                 | closed form                                         | [`contact_sphere_sphere`] |
+//! | sphere–plane                  | closed form                                         | [`contact_sphere_plane`] |
+//! | superellipsoid–plane          | support point with the plane's normal               | [`contact_superellipsoid_plane`] |
+//! | sphere–superellipsoid         | common-normal Newton ([`common_normal`]), warm start | [`contact_sphere_superellipsoid`] |
+//! | superellipsoid–superellipsoid | common-normal Newton ([`common_normal`]), warm start | [`contact_superellipsoid_superellipsoid`] |
+//!
+//! [`dispatch::contact`] picks the routine from the [`Shape`](crate::shape::Shape) pair after
+//! a broad phase ([`broad_phase`]: bounding spheres, then AABBs) and ends in
+//! [`Error::Unsupported`](crate::Error::Unsupported). Curvatures at the contact (the inputs
+//! of the elliptical Hertz–Mindlin stiffness) are computed only on request by
+//! [`dispatch::contact_curvatures`].
 
 use crate::linalg::{Quat, Vec3};
 
@@ -74,8 +88,56 @@ pub struct Plane {
     pub offset: f64,
 }
 
+/// Per-contact state a caller keeps between steps to warm-start the iterative solvers: the
+/// last common normal (or separating direction), stored in body `i`'s frame so that a rigid
+/// motion of the pair leaves it valid. `Default` is "no history" (a cold start).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
+pub struct WarmStart {
+    /// Last normal from `i` to `j`, in `i`'s body frame (unit when `valid`).
+    pub normal_body_i: Vec3,
+    /// True when `normal_body_i` holds a previous solution.
+    pub valid: bool,
+}
+
+/// Curvatures of both bodies at a contact, with the angle between their principal directions.
+///
+/// `omega` (ω, eq. 14 of Zhao, Evans & Zhou 2018) is the angle in the tangent plane between
+/// the ρI directions of `i` and `j`, taken as lines (sign-free): `ω = atan2(|d_i × d_j|·n,
+/// |d_i·d_j|)` after projecting both onto the plane ⊥ `n`, so ω ∈ [0, π/2]. Eq. 14 uses only
+/// cos 2ω, which is the same for the ρII directions. When a body is umbilic at the contact
+/// (ρI = ρII, e.g. a sphere) its ρI direction is undefined, the term it multiplies in eq. 14
+/// vanishes, and ω is reported as 0.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
+pub struct ContactCurvatures {
+    /// Body `i` at `Contact::point_i`.
+    pub i: CurvatureFrame,
+    /// Body `j` at `Contact::point_j`.
+    pub j: CurvatureFrame,
+    /// ω ∈ [0, π/2], rad.
+    pub omega: f64,
+}
+
+pub mod broad_phase;
+pub mod common_normal;
 pub mod contact_sphere_plane;
 pub mod contact_sphere_sphere;
+pub mod dispatch;
+pub mod support;
+
+pub use dispatch::{contact, contact_curvatures, contact_plane};
 
 pub use contact_sphere_plane::contact_sphere_plane;
 pub use contact_sphere_sphere::contact_sphere_sphere;
+pub mod contact_sphere_superellipsoid;
+pub mod contact_superellipsoid_plane;
+pub mod contact_superellipsoid_superellipsoid;
+pub mod curvature;
+
+pub use contact_sphere_superellipsoid::{contact_sphere_superellipsoid, contact_superellipsoid_sphere};
+pub use contact_superellipsoid_plane::contact_superellipsoid_plane;
+pub use contact_superellipsoid_superellipsoid::contact_superellipsoid_superellipsoid;
+pub use curvature::superellipsoid_curvature_frame;

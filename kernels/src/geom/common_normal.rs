@@ -1,0 +1,266 @@
+//! The common-normal solver for two convex bodies given by their support maps.
+//!
+//! # Formulation
+//!
+//! For convex bodies `a` and `b` with support functions `h_a(n) = max_{x∈a} n·x`, the overlap
+//! along a unit direction `n` (pointing from `a` to `b`) is
+//!
+//! `g(n) = h_a(n) + h_b(−n) = n·(p_a(n) − p_b(−n))`,
+//!
+//! where `p_a(n)` is the point of `a` with outward normal `n` (its support point) and
+//! `p_b(−n)` the point of `b` with outward normal `−n`. By the separating-axis theorem the
+//! bodies are disjoint iff `g(n) < 0` for some `n`, and the penetration depth (the minimum
+//! translation distance) is `δ = min_n g(n)`. The stationarity condition of `g` on the unit
+//! sphere is the *common-normal* condition: `p_a − p_b` is parallel to `n`, and `n` is the
+//! outward normal of `a` at `p_a` and the inward normal of `b` at `p_b`.
+//!
+//! The Riemannian gradient of `g` on the sphere is the tangential part of `p_a − p_b`; its
+//! Hessian is `R_a + R_b − δ I`, with `R` the radius-of-curvature tensors (`dp/dn`). Newton's
+//! method on the two tangent coordinates of `n`, with the Hessian eigenvalues floored
+//! ([`tol::CONTACT_MIN_RADIUS_REL`]), a step cap and an Armijo backtracking line search, is
+//! monotone in `g`; any trial direction with `g < 0` is a certificate of separation.
+//!
+//! A Newton run that stalls or exceeds its budget is followed by a fallback: `g` is sampled
+//! on a Fibonacci sphere of [`FALLBACK_DIRECTIONS`] directions, and a strongly damped Newton
+//! run starts from the best one. If that fails too, the solve is reported as failed.
+
+use crate::geom::support::{Sym2, SupportMap};
+use crate::linalg::Vec3;
+use crate::math;
+use crate::tol;
+
+/// Newton iterations before the fallback is tried.
+pub const MAX_ITERATIONS: u32 = 40;
+/// Directions sampled by the fallback.
+pub const FALLBACK_DIRECTIONS: u32 = 256;
+/// Newton iterations of the fallback run.
+pub const FALLBACK_ITERATIONS: u32 = 200;
+/// Largest Newton step (rad) of the primary run; larger steps are scaled down.
+const MAX_STEP: f64 = 0.5;
+/// Largest Newton step (rad) of the fallback run.
+const FALLBACK_MAX_STEP: f64 = 0.1;
+/// Armijo sufficient-decrease constant.
+const ARMIJO: f64 = 1e-4;
+/// Line-search halvings before a run is declared stalled.
+const MAX_HALVINGS: u32 = 40;
+
+/// The result of a solve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Outcome {
+    /// A separating direction was found: no contact.
+    Separated {
+        /// A separating direction (from `a` towards `b`): `g(normal) < 0`.
+        normal: Vec3,
+        /// Support-pair evaluations used.
+        iterations: u32,
+    },
+    /// The common normal was found with `δ = g(n) ≥ 0`.
+    Overlap {
+        /// Unit normal from `a` to `b`.
+        normal: Vec3,
+        /// Support point of `a` (deepest point of `a` inside `b`).
+        point_a: Vec3,
+        /// Support point of `b` (deepest point of `b` inside `a`).
+        point_b: Vec3,
+        /// Penetration depth.
+        delta: f64,
+        /// Newton iterations used (including the fallback's).
+        iterations: u32,
+        /// True when the fallback produced the result.
+        fallback: bool,
+    },
+    /// Neither the Newton run nor the fallback converged.
+    Failed {
+        /// Iterations used.
+        iterations: u32,
+        /// Last predicted normal correction, rad.
+        residual: f64,
+    },
+}
+
+#[derive(Clone, Copy)]
+struct Eval {
+    n: Vec3,
+    t1: Vec3,
+    t2: Vec3,
+    pa: Vec3,
+    pb: Vec3,
+    ra: Sym2,
+    rb: Sym2,
+    delta: f64,
+    g1: f64,
+    g2: f64,
+}
+
+#[inline]
+fn evaluate<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3) -> Option<Eval> {
+    let t1 = n.any_orthonormal();
+    let t2 = n.cross(t1);
+    let sa = a.support_radii(n, t1, t2)?;
+    let sb = b.support_radii(-n, t1, t2)?;
+    let w = sa.point - sb.point;
+    let e = Eval { n, t1, t2, pa: sa.point, pb: sb.point, ra: sa.radii, rb: sb.radii, delta: n.dot(w), g1: t1.dot(w), g2: t2.dot(w) };
+    if e.delta.is_finite() && e.g1.is_finite() && e.g2.is_finite() { Some(e) } else { None }
+}
+
+enum Run {
+    Done(Outcome),
+    Stalled { iterations: u32, residual: f64 },
+}
+
+/// One damped Newton run from `n0`.
+fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, fallback: bool) -> Run {
+    let round = tol::CONTACT_ROUNDOFF_REL * scale;
+    let mut cur = match n0.try_normalize().and_then(|n| evaluate(a, b, n)) {
+        Some(e) => e,
+        None => return Run::Stalled { iterations: 0, residual: f64::INFINITY },
+    };
+    let mut residual = f64::INFINITY;
+    for it in 0..max_iter {
+        if cur.delta < 0.0 {
+            return Run::Done(Outcome::Separated { normal: cur.n, iterations: it + 1 });
+        }
+        // Model Hessian K = R_a + R_b − δ I, eigenvalues floored.
+        let k = cur.ra.add(cur.rb).add(Sym2::iso(-cur.delta));
+        let (lmax, lmin) = k.eigenvalues();
+        if !(lmax.is_finite() && lmin.is_finite()) {
+            return Run::Stalled { iterations: it, residual };
+        }
+        let shift = if lmin < floor { floor - lmin } else { 0.0 };
+        let (ka, kb, kc) = (k.a + shift, k.b, k.c + shift);
+        let det = ka * kc - kb * kb;
+        let mut s1 = -(kc * cur.g1 - kb * cur.g2) / det;
+        let mut s2 = -(ka * cur.g2 - kb * cur.g1) / det;
+        let len = math::hypot(s1, s2);
+        if !len.is_finite() {
+            return Run::Stalled { iterations: it, residual };
+        }
+        residual = len;
+        if len <= tol::CONTACT_NORMAL_ANGLE {
+            return Run::Done(Outcome::Overlap {
+                normal: cur.n, point_a: cur.pa, point_b: cur.pb, delta: cur.delta, iterations: it, fallback,
+            });
+        }
+        if len > max_step {
+            s1 *= max_step / len;
+            s2 *= max_step / len;
+        }
+        let mut accepted = false;
+        for _ in 0..MAX_HALVINGS {
+            let trial = (cur.n + cur.t1 * s1 + cur.t2 * s2).try_normalize().and_then(|n| evaluate(a, b, n));
+            if let Some(e) = trial {
+                if e.delta < 0.0 {
+                    return Run::Done(Outcome::Separated { normal: e.n, iterations: it + 1 });
+                }
+                let slope = cur.g1 * s1 + cur.g2 * s2;
+                if e.delta <= cur.delta + ARMIJO * slope + round {
+                    cur = e;
+                    accepted = true;
+                    break;
+                }
+            }
+            s1 *= 0.5;
+            s2 *= 0.5;
+        }
+        if !accepted {
+            return Run::Stalled { iterations: it + 1, residual };
+        }
+    }
+    Run::Stalled { iterations: max_iter, residual }
+}
+
+/// The `k`-th of `count` directions of a Fibonacci sphere (nearly uniform).
+pub fn fibonacci_direction(k: u32, count: u32) -> Vec3 {
+    let golden = math::PI * (3.0 - math::sqrt(5.0));
+    let z = 1.0 - (2.0 * k as f64 + 1.0) / count as f64;
+    let rho = math::sqrt((1.0 - z * z).max(0.0));
+    let (s, c) = math::sin_cos(golden * k as f64);
+    Vec3::new(rho * c, rho * s, z)
+}
+
+/// Solves for the common normal of `a` and `b`, starting from the direction `n0` (from `a`
+/// towards `b`). `scale` is the pair's length scale (the smaller bounding radius).
+pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome {
+    let floor = tol::CONTACT_MIN_RADIUS_REL * scale;
+    let used = match newton(a, b, n0, scale, MAX_ITERATIONS, MAX_STEP, floor, false) {
+        Run::Done(o) => return o,
+        Run::Stalled { iterations, .. } => iterations,
+    };
+    // Fallback: global sampling of g, then a damped run from the best direction.
+    let mut best = (f64::INFINITY, Vec3::ZERO);
+    for k in 0..FALLBACK_DIRECTIONS {
+        let n = fibonacci_direction(k, FALLBACK_DIRECTIONS);
+        let (pa, pb) = match (a.support(n), b.support(-n)) {
+            (Some(pa), Some(pb)) => (pa, pb),
+            _ => continue,
+        };
+        let g = n.dot(pa - pb);
+        if g < 0.0 {
+            return Outcome::Separated { normal: n, iterations: used + k + 1 };
+        }
+        if g < best.0 {
+            best = (g, n);
+        }
+    }
+    if !best.0.is_finite() {
+        return Outcome::Failed { iterations: used + FALLBACK_DIRECTIONS, residual: f64::INFINITY };
+    }
+    let base = used + FALLBACK_DIRECTIONS;
+    match newton(a, b, best.1, scale, FALLBACK_ITERATIONS, FALLBACK_MAX_STEP, floor * 1e3, true) {
+        Run::Done(Outcome::Overlap { normal, point_a, point_b, delta, iterations, .. }) => {
+            Outcome::Overlap { normal, point_a, point_b, delta, iterations: base + iterations, fallback: true }
+        }
+        Run::Done(Outcome::Separated { normal, iterations }) => Outcome::Separated { normal, iterations: base + iterations },
+        Run::Done(Outcome::Failed { iterations, residual }) | Run::Stalled { iterations, residual } => {
+            Outcome::Failed { iterations: base + iterations, residual }
+        }
+    }
+}
+
+/// The iterative contact of two support maps placed in a frame whose origin is `origin`
+/// (world), with the warm start kept in the frame of body `i` (orientation `q_i`). Shared by
+/// the sphere–superellipsoid and superellipsoid–superellipsoid routines.
+pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
+    a: &A,
+    b: &B,
+    origin: Vec3,
+    q_i: crate::linalg::Quat,
+    warm: &mut crate::geom::WarmStart,
+) -> Result<Option<crate::geom::Contact>, crate::Error> {
+    use crate::geom::{Contact, ContactStatus};
+    let scale = a.bounding_radius().min(b.bounding_radius());
+    let n0 = if warm.valid {
+        q_i.rotate(warm.normal_body_i)
+    } else {
+        match (b.centre() - a.centre()).try_normalize() {
+            Some(d) => d,
+            None => q_i.rotate(Vec3::X),
+        }
+    };
+    match solve(a, b, n0, scale) {
+        Outcome::Separated { normal, .. } => {
+            *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true };
+            Ok(None)
+        }
+        Outcome::Overlap { normal, point_a, point_b, delta, iterations, fallback } => {
+            *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true };
+            if !(delta > 0.0) {
+                return Ok(None);
+            }
+            let (pi, pj) = (origin + point_a, origin + point_b);
+            Ok(Some(Contact {
+                delta,
+                normal,
+                point: (pi + pj) * 0.5,
+                point_i: pi,
+                point_j: pj,
+                iterations,
+                status: if fallback { ContactStatus::Fallback } else { ContactStatus::Converged },
+            }))
+        }
+        Outcome::Failed { iterations, residual } => {
+            *warm = crate::geom::WarmStart::default();
+            Err(crate::Error::NotConverged { what: "contact common normal", iterations, residual })
+        }
+    }
+}

@@ -1,0 +1,143 @@
+//! The contact dispatcher: validation, broad phase, and the per-pair routine; curvatures on
+//! request.
+
+use crate::error::Error;
+use crate::geom::broad_phase::{bounding_spheres_overlap, Aabb};
+use crate::geom::{Contact, ContactCurvatures, CurvatureFrame, Plane, Pose, WarmStart};
+use crate::geom::{contact_sphere_plane, contact_sphere_sphere};
+use crate::linalg::Vec3;
+use crate::shape::Shape;
+use crate::tol;
+
+/// Checks a pose: finite position, finite unit quaternion (within [`tol::POSE_QUAT_NORM`]).
+pub fn validate_pose(pose: &Pose, position: &'static str, orientation: &'static str) -> Result<(), Error> {
+    let p = pose.position;
+    for v in [p.x, p.y, p.z] {
+        if !v.is_finite() {
+            return Err(Error::invalid(position, v, "finite"));
+        }
+    }
+    let n = pose.orientation.norm();
+    if !((n - 1.0).abs() <= tol::POSE_QUAT_NORM) {
+        return Err(Error::invalid(orientation, n, "unit quaternion: | |q| - 1 | <= 1e-9"));
+    }
+    Ok(())
+}
+
+/// Checks a shape's parameters (the fields are public, so a shape may bypass its constructor).
+pub fn validate_shape(shape: &Shape) -> Result<(), Error> {
+    match shape {
+        Shape::Sphere(s) => crate::shape::Sphere::new(s.radius).map(|_| ()),
+        Shape::Superellipsoid(s) => crate::shape::Superellipsoid::new(s.rx, s.ry, s.rz, s.eps1, s.eps2).map(|_| ()),
+        #[allow(unreachable_patterns)]
+        _ => Err(Error::Unsupported("shape kind without validation")),
+    }
+}
+
+/// Bounding radius and body-frame half-box of a shape.
+fn bounds(shape: &Shape) -> Result<(f64, Vec3), Error> {
+    match shape {
+        Shape::Sphere(s) => Ok((s.radius, Vec3::splat(s.radius))),
+        Shape::Superellipsoid(s) => Ok((s.bounding_radius(), Vec3::new(s.rx, s.ry, s.rz))),
+        #[allow(unreachable_patterns)]
+        _ => Err(Error::Unsupported("shape kind without bounds")),
+    }
+}
+
+/// Contact between two posed shapes, normal from `i` to `j`; `Ok(None)` when separated.
+///
+/// Validation (errors name `pose_i.*`, `pose_j.*` or the shape field), then the broad phase
+/// (bounding spheres, then world AABBs), then the pair routine. `warm` is read as the
+/// starting normal of the iterative pairs and updated with the new normal or separating
+/// direction; closed-form pairs leave it untouched. An iterative solve that fails even
+/// after its fallback returns [`Error::NotConverged`], never a contact.
+pub fn contact(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
+    validate_shape(shape_i)?;
+    validate_shape(shape_j)?;
+    validate_pose(pose_i, "pose_i.position", "pose_i.orientation")?;
+    validate_pose(pose_j, "pose_j.position", "pose_j.orientation")?;
+    let (bi, hi) = bounds(shape_i)?;
+    let (bj, hj) = bounds(shape_j)?;
+    if !bounding_spheres_overlap(pose_i.position, bi, pose_j.position, bj) {
+        return Ok(None);
+    }
+    if !Aabb::of_oriented_box(hi, pose_i).overlaps(&Aabb::of_oriented_box(hj, pose_j)) {
+        return Ok(None);
+    }
+    match (shape_i, shape_j) {
+        (Shape::Sphere(a), Shape::Sphere(b)) => {
+            if pose_i.position == pose_j.position {
+                return Err(Error::Unsupported("concentric spheres: the contact normal is undefined"));
+            }
+            Ok(contact_sphere_sphere(pose_i.position, a.radius, pose_j.position, b.radius))
+        }
+        (Shape::Sphere(a), Shape::Superellipsoid(b)) => {
+            crate::geom::contact_sphere_superellipsoid(pose_i.position, a.radius, b, pose_j, pose_i, warm)
+        }
+        (Shape::Superellipsoid(a), Shape::Sphere(b)) => {
+            crate::geom::contact_superellipsoid_sphere(a, pose_i, pose_j.position, b.radius, warm)
+        }
+        (Shape::Superellipsoid(a), Shape::Superellipsoid(b)) => {
+            crate::geom::contact_superellipsoid_superellipsoid(a, pose_i, b, pose_j, warm)
+        }
+        #[allow(unreachable_patterns)]
+        _ => Err(Error::Unsupported("no contact routine for this shape pair")),
+    }
+}
+
+/// Contact between a posed shape (body `i`) and a plane (body `j`); the normal is
+/// `−plane.normal`. `Ok(None)` when separated. Errors name `plane.normal` (unit within
+/// [`tol::POSE_QUAT_NORM`]), `plane.offset`, or the pose/shape fields.
+pub fn contact_plane(shape: &Shape, pose: &Pose, plane: &Plane) -> Result<Option<Contact>, Error> {
+    validate_shape(shape)?;
+    validate_pose(pose, "pose_i.position", "pose_i.orientation")?;
+    let nn = plane.normal.norm();
+    if !((nn - 1.0).abs() <= tol::POSE_QUAT_NORM) {
+        return Err(Error::invalid("plane.normal", nn, "unit vector: | |n| - 1 | <= 1e-9"));
+    }
+    if !plane.offset.is_finite() {
+        return Err(Error::invalid("plane.offset", plane.offset, "finite"));
+    }
+    match shape {
+        Shape::Sphere(s) => Ok(contact_sphere_plane(pose.position, s.radius, plane)),
+        Shape::Superellipsoid(s) => Ok(crate::geom::contact_superellipsoid_plane(s, pose, plane)),
+        #[allow(unreachable_patterns)]
+        _ => Err(Error::Unsupported("no plane contact routine for this shape")),
+    }
+}
+
+/// The angle ω ∈ [0, π/2] between two tangent directions taken as lines, in the plane ⊥ `n`
+/// (both are projected onto it first). Returns 0 if either projection vanishes.
+pub fn principal_angle(d_i: Vec3, d_j: Vec3, n: Vec3) -> f64 {
+    let a = d_i - n * n.dot(d_i);
+    let b = d_j - n * n.dot(d_j);
+    let c = crate::math::abs(a.dot(b));
+    let s = crate::math::abs(a.cross(b).dot(n));
+    if a.norm2() == 0.0 || b.norm2() == 0.0 { 0.0 } else { crate::math::atan2(s, c) }
+}
+
+/// Curvatures of one posed shape at the world point `p` with world outward normal `n`.
+fn curvature_frame(shape: &Shape, pose: &Pose, p: Vec3, n: Vec3) -> Result<CurvatureFrame, Error> {
+    match shape {
+        Shape::Sphere(s) => {
+            let k = 1.0 / s.radius;
+            Ok(CurvatureFrame { rho1: k, rho2: k, dir1: n.any_orthonormal() })
+        }
+        Shape::Superellipsoid(s) => crate::geom::superellipsoid_curvature_frame(s, pose, p),
+        #[allow(unreachable_patterns)]
+        _ => Err(Error::Unsupported("no curvature routine for this shape")),
+    }
+}
+
+/// Principal curvatures and directions of both bodies at a contact found by [`contact`], and
+/// the angle ω between the ρI directions (see [`ContactCurvatures`]). Separate from
+/// [`contact`] so that linear-spring runs do not pay for it.
+pub fn contact_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, c: &Contact) -> Result<ContactCurvatures, Error> {
+    validate_shape(shape_i)?;
+    validate_shape(shape_j)?;
+    let ci = curvature_frame(shape_i, pose_i, c.point_i, c.normal)?;
+    let cj = curvature_frame(shape_j, pose_j, c.point_j, -c.normal)?;
+    let umbilic = |f: &CurvatureFrame| (f.rho1 - f.rho2) <= tol::CONTACT_UMBILIC_REL * f.rho1;
+    let omega = if umbilic(&ci) || umbilic(&cj) { 0.0 } else { principal_angle(ci.dir1, cj.dir1, c.normal) };
+    Ok(ContactCurvatures { i: ci, j: cj, omega })
+}

@@ -1,0 +1,144 @@
+//! Support maps: the farthest point of a posed convex body in a world direction, with the
+//! local radius-of-curvature tensor there. These are the only shape-specific inputs of the
+//! common-normal solver in [`crate::geom::common_normal`].
+
+use crate::linalg::{Quat, Vec3};
+use crate::shape::Superellipsoid;
+
+/// A 2×2 symmetric tensor `[a b; b c]` in a tangent basis `(t1, t2)`.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Sym2 {
+    /// `t1·T·t1`.
+    pub a: f64,
+    /// `t1·T·t2 = t2·T·t1`.
+    pub b: f64,
+    /// `t2·T·t2`.
+    pub c: f64,
+}
+
+impl Sym2 {
+    /// The isotropic tensor `s I`.
+    #[inline]
+    pub const fn iso(s: f64) -> Self { Sym2 { a: s, b: 0.0, c: s } }
+    /// Sum.
+    #[inline]
+    pub fn add(self, o: Sym2) -> Sym2 { Sym2 { a: self.a + o.a, b: self.b + o.b, c: self.c + o.c } }
+    /// Eigenvalues `(λmax, λmin)`.
+    #[inline]
+    pub fn eigenvalues(self) -> (f64, f64) {
+        let m = 0.5 * (self.a + self.c);
+        let h = 0.5 * (self.a - self.c);
+        let r = crate::math::hypot(h, self.b);
+        (m + r, m - r)
+    }
+}
+
+/// A support point with normal `n`: `point` is the (world-frame) point of the body surface
+/// whose outward unit normal is `n`, i.e. the maximiser of `n·x` over the body; `radii` is
+/// the derivative `dp/dn` restricted to the tangent plane (the inverse of the Weingarten map,
+/// i.e. the radius-of-curvature tensor), in the tangent basis the caller supplied.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct SupportPoint {
+    /// Surface point, world frame, relative to the solver's origin.
+    pub point: Vec3,
+    /// Radius-of-curvature tensor in the caller's tangent basis, m.
+    pub radii: Sym2,
+}
+
+/// A convex body seen through its support map, for the common-normal solver.
+pub trait SupportMap {
+    /// Point with outward unit normal `n` (world frame); `None` when it cannot be computed
+    /// finitely.
+    fn support(&self, n: Vec3) -> Option<Vec3>;
+    /// Point with outward unit normal `n` and its radius-of-curvature tensor in the tangent
+    /// basis `(t1, t2)` (orthonormal, both ⊥ `n`).
+    fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint>;
+    /// Radius of a bounding sphere about the body centre, m.
+    fn bounding_radius(&self) -> f64;
+    /// The body centre, in the solver's frame.
+    fn centre(&self) -> Vec3;
+}
+
+/// A sphere of radius `r` centred at `c`: support `c + r n`, radii `r I`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SphereSupport {
+    /// Centre.
+    pub c: Vec3,
+    /// Radius.
+    pub r: f64,
+}
+
+impl SupportMap for SphereSupport {
+    #[inline]
+    fn support(&self, n: Vec3) -> Option<Vec3> { Some(self.c + n * self.r) }
+    #[inline]
+    fn support_radii(&self, n: Vec3, _t1: Vec3, _t2: Vec3) -> Option<SupportPoint> {
+        Some(SupportPoint { point: self.c + n * self.r, radii: Sym2::iso(self.r) })
+    }
+    #[inline]
+    fn bounding_radius(&self) -> f64 { self.r }
+    #[inline]
+    fn centre(&self) -> Vec3 { self.c }
+}
+
+/// A posed superellipsoid seen through the shape's support point
+/// ([`Superellipsoid::point_with_normal`]) and its implicit gradient and Hessian.
+///
+/// The radius-of-curvature tensor is the inverse of the Weingarten map `M = Tᵀ ∇∇f T / |∇f|`
+/// (T the tangent basis in the body frame). Its eigenvalues are floored at
+/// `1/(CONTACT_MAX_RADIUS_REL · scale)` before inversion, so flat face centres (ε < 1) give a
+/// large finite radius instead of a division by zero.
+#[derive(Clone, Copy, Debug)]
+pub struct SuperellipsoidSupport<'a> {
+    /// The shape (body frame).
+    pub shape: &'a Superellipsoid,
+    /// Centre, in the solver's frame.
+    pub c: Vec3,
+    /// Orientation, body → world.
+    pub q: Quat,
+    /// Smallest curvature the Newton model uses, 1/m.
+    pub min_curvature: f64,
+}
+
+impl<'a> SuperellipsoidSupport<'a> {
+    /// The support map of `shape` centred at `c` with orientation `q`; `scale` is the pair's
+    /// length scale.
+    #[inline]
+    pub fn new(shape: &'a Superellipsoid, c: Vec3, q: Quat, scale: f64) -> Self {
+        SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale) }
+    }
+}
+
+impl SupportMap for SuperellipsoidSupport<'_> {
+    #[inline]
+    fn support(&self, n: Vec3) -> Option<Vec3> {
+        let p = self.c + self.q.rotate(self.shape.point_with_normal(self.q.inverse_rotate(n)));
+        if p.is_finite() { Some(p) } else { None }
+    }
+    #[inline]
+    fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint> {
+        let nb = self.q.inverse_rotate(n);
+        let pb = self.shape.point_with_normal(nb);
+        let g = self.shape.implicit_gradient(pb).norm();
+        let h = self.shape.implicit_hessian(pb);
+        let (u, v) = (self.q.inverse_rotate(t1), self.q.inverse_rotate(t2));
+        let (hu, hv) = (h.mul_vec(u), h.mul_vec(v));
+        let m = Sym2 { a: u.dot(hu) / g, b: 0.5 * (u.dot(hv) + v.dot(hu)) / g, c: v.dot(hv) / g };
+        // Floor the Weingarten eigenvalues, then invert the 2×2.
+        let (_, kmin) = m.eigenvalues();
+        let shift = if kmin < self.min_curvature { self.min_curvature - kmin } else { 0.0 };
+        let (a, b, c) = (m.a + shift, m.b, m.c + shift);
+        let det = a * c - b * b;
+        let radii = Sym2 { a: c / det, b: -b / det, c: a / det };
+        let point = self.c + self.q.rotate(pb);
+        if point.is_finite() && radii.a.is_finite() && radii.b.is_finite() && radii.c.is_finite() {
+            Some(SupportPoint { point, radii })
+        } else {
+            None
+        }
+    }
+    #[inline]
+    fn bounding_radius(&self) -> f64 { self.shape.bounding_radius() }
+    #[inline]
+    fn centre(&self) -> Vec3 { self.c }
+}
