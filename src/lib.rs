@@ -2,3 +2,4 @@
 //! (preparation, triaxial), analysis, output, and the command-line interface.
 
 pub mod cli;
+pub mod crosscheck;

@@ -20,6 +20,16 @@ enum Command {
         #[arg(long, default_value = "accurate")]
         method: String,
     },
+    /// Cross-code regression suite against YADE and LIGGGHTS; writes a report under --out and
+    /// exits non-zero listing every failing quantity.
+    Crosscheck {
+        /// Output directory of the report.
+        #[arg(long, default_value = "crosscheck-report")]
+        out: std::path::PathBuf,
+        /// The CI variant (shorter paths, fewer points).
+        #[arg(long)]
+        quick: bool,
+    },
 }
 
 fn run(cli: Cli) -> Result<(), String> {
@@ -28,6 +38,7 @@ fn run(cli: Cli) -> Result<(), String> {
             let k = cli::eval_kernel(&kernel, cli::parse_method(&method)?)?;
             cli::csv_eval::run_csv(k.as_ref(), std::io::stdin().lock(), std::io::stdout().lock())
         }
+        Command::Crosscheck { out, quick } => curvdem::crosscheck::run(&out, quick),
     }
 }
 

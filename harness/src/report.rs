@@ -1,0 +1,68 @@
+//! The cross-check report: `report.md`, `checks.csv`, `differences.csv` and the per-case
+//! traces and SVG overlays under one output directory.
+
+use crate::case::ContactModel;
+use crate::compare::{Check, Difference};
+use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The outcome of a cross-check run.
+pub struct Outcome {
+    /// Every failing quantity, one line each, and every error (missing program, failed run).
+    pub failures: Vec<String>,
+    /// Number of checks made.
+    pub n_checks: usize,
+}
+
+/// Runs all implemented cases into `out` and writes the report. `quick` is the CI variant.
+pub fn run_all(out: &Path, quick: bool) -> Result<Outcome, String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut errors = Vec::new();
+    for p in ["yade", "liggghts"] {
+        if let Err(e) = crate::run::require(p) {
+            errors.push(e);
+        }
+    }
+    let models = [ContactModel::Hm(ElasticMaterial::QUARTZ), ContactModel::Ls(LinearSpring::LS1)];
+    let c1 = crate::two_sphere::run(out, &models, quick);
+    errors.extend(c1.errors.iter().cloned());
+    write(out, quick, &c1.checks, &c1.differences, &errors, &c1.markdown, &c1.wall)?;
+    let mut failures = errors;
+    failures.extend(c1.checks.iter().filter(|c| !c.pass()).map(Check::failure_line));
+    Ok(Outcome { failures, n_checks: c1.checks.len() })
+}
+
+fn write(out: &Path, quick: bool, checks: &[Check], diffs: &[Difference], errors: &[String], body: &str, wall: &[(String, f64)]) -> Result<(), String> {
+    let mut md = String::new();
+    let n_fail = checks.iter().filter(|c| !c.pass()).count();
+    let _ = writeln!(md, "# curvdem cross-check against YADE and LIGGGHTS\n");
+    let _ = writeln!(md, "Mode: {}. Checks: {}, failing: {}, errors: {}. Definitions: `reference/crosscheck/DEFINITIONS.md`.\n", if quick { "quick" } else { "full" }, checks.len(), n_fail, errors.len());
+    if !errors.is_empty() {
+        let _ = writeln!(md, "## Errors\n");
+        for e in errors {
+            let _ = writeln!(md, "- {}", e.replace('\n', " "));
+        }
+        md.push('\n');
+    }
+    let _ = writeln!(md, "## Checks\n\n| case | code | quantity | value | tol | pass | reason |\n|---|---|---|---|---|---|---|");
+    let mut csv = String::from("case,code,quantity,value,tol,pass,reason\n");
+    for c in checks {
+        let _ = writeln!(md, "| {} | {} | {} | {:.3e} | {:.0e} | {} | {} |", c.case, c.code, c.quantity, c.value, c.tol, if c.pass() { "yes" } else { "**NO**" }, c.reason);
+        let _ = writeln!(csv, "{},{},\"{}\",{:e},{:e},{},\"{}\"", c.case, c.code, c.quantity, c.value, c.tol, c.pass(), c.reason);
+    }
+    md.push('\n');
+    md.push_str(body);
+    let _ = writeln!(md, "## Wall time of the external runs\n\n| run | s |\n|---|---|");
+    for (k, s) in wall {
+        let _ = writeln!(md, "| {k} | {s:.2} |");
+    }
+    let mut dcsv = String::from("case,code,definition,max_rel\n");
+    for d in diffs {
+        let _ = writeln!(dcsv, "{},{},\"{}\",{:e}", d.case, d.code, d.definition, d.max_rel);
+    }
+    for (name, text) in [("report.md", md), ("checks.csv", csv), ("differences.csv", dcsv)] {
+        std::fs::write(out.join(name), text).map_err(|e| format!("{name}: {e}"))?;
+    }
+    Ok(())
+}

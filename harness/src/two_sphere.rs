@@ -1,0 +1,221 @@
+//! Case 1: two spheres, HM and LS — normal sweep (Fn, kn, ks) and the tangential path (ramp to
+//! sliding, hold while δ goes up and down, unload–reload), in YADE (with and without
+//! `avoidGranularRatcheting`) and LIGGGHTS, each against the definition it documents.
+
+use crate::case::{normal_sweep, tangential_path, ContactModel, PathCase};
+use crate::compare::{max_rel_each, max_rel_peak, Check, Difference};
+use crate::reference::{closed_form, replay_tangential, Arm, History, TangentialDef};
+use crate::svg::{line_chart, Series};
+use crate::tol::{CLOSED_FORM_REL, PATH_REL};
+use crate::trace::Trace;
+use crate::yade::YadeOptions;
+use std::fmt::Write as _;
+use std::path::Path;
+
+const CF_REASON: &str = "closed form in double precision on the code's own overlap (tol::CLOSED_FORM_REL)";
+const PATH_REASON: &str = "step-by-step replay of the documented history rule (tol::PATH_REL)";
+
+/// A code run of case 1 and the tangential definition it documents.
+struct Variant {
+    code: &'static str,
+    def: TangentialDef,
+}
+
+const VARIANTS: [Variant; 3] = [
+    Variant { code: "yade", def: TangentialDef { history: History::Force, arm: Arm::Radius } },
+    Variant { code: "yade-noAGR", def: TangentialDef { history: History::Force, arm: Arm::MidPlane } },
+    Variant { code: "liggghts", def: TangentialDef { history: History::Displacement, arm: Arm::MidPlane } },
+];
+
+const ALL_DEFS: [TangentialDef; 4] = [
+    TangentialDef { history: History::Force, arm: Arm::Radius },
+    TangentialDef { history: History::Force, arm: Arm::MidPlane },
+    TangentialDef { history: History::Displacement, arm: Arm::Radius },
+    TangentialDef { history: History::Displacement, arm: Arm::MidPlane },
+];
+
+fn run_variant_sweep(dir: &Path, v: &Variant, c: &crate::case::SweepCase) -> Result<Trace, String> {
+    let stem = format!("{}_{}", c.name, v.code);
+    match v.code {
+        "yade" => crate::yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
+        "yade-noAGR" => crate::yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: false }, &stem),
+        _ => crate::liggghts::run_sweep(dir, c, &stem),
+    }
+}
+
+fn run_variant_path(dir: &Path, v: &Variant, c: &PathCase) -> Result<Trace, String> {
+    let stem = format!("{}_{}", c.name, v.code);
+    match v.code {
+        "yade" => crate::yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
+        "yade-noAGR" => crate::yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: false }, &stem),
+        _ => crate::liggghts::run_path(dir, c, &stem),
+    }
+}
+
+/// Results of case 1.
+#[derive(Default)]
+pub struct Case1 {
+    /// Checked quantities.
+    pub checks: Vec<Check>,
+    /// Informational differences between definitions.
+    pub differences: Vec<Difference>,
+    /// Errors that prevented a comparison (each also counts as a failure).
+    pub errors: Vec<String>,
+    /// Markdown section.
+    pub markdown: String,
+    /// Wall time of the external runs, s, per code.
+    pub wall: Vec<(String, f64)>,
+}
+
+fn check(case: &str, code: &str, quantity: &str, value: f64, tol: f64, reason: &'static str) -> Check {
+    Check { case: case.into(), code: code.into(), quantity: quantity.into(), value, tol, reason }
+}
+
+/// Runs case 1 for both models into `dir`. `quick` shortens the path (fewer steps per stage).
+pub fn run(dir: &Path, models: &[ContactModel], quick: bool) -> Case1 {
+    let mut res = Case1::default();
+    let n_sweep = if quick { 7 } else { 13 };
+    let steps = if quick { 200 } else { 1000 };
+    let _ = writeln!(res.markdown, "## Case 1: two spheres\n");
+    let _ = writeln!(
+        res.markdown,
+        "Radii r1 = {} m, r2 = {} m, μ = {}. Sweep: {n_sweep} overlaps log-spaced in 1e-8…1e-5 m, one step with a spin giving a \
+         tangential displacement of 1e-3 δ. Path: δ0 = 1e-6 m, {steps} steps per stage (ramp to sliding; partial unload; hold while \
+         δ → 2δ0 → δ0/2 → δ0; unload through zero; reload).\n",
+        crate::case::R1, crate::case::R2, crate::case::MU
+    );
+    for model in models {
+        sweep(dir, model, n_sweep, &mut res);
+        path(dir, model, steps, &mut res);
+    }
+    res
+}
+
+fn sweep(dir: &Path, model: &ContactModel, n: usize, res: &mut Case1) {
+    let c = normal_sweep(*model, n);
+    let _ = writeln!(res.markdown, "### {} ({})\n", c.name, model.tag());
+    let _ = writeln!(res.markdown, "| code | δ (m) | Fn (N) | rel err Fn | rel err kn | rel err ks (reported) | rel err ks (from Ft) |\n|---|---|---|---|---|---|---|");
+    for v in &VARIANTS {
+        let t = match run_variant_sweep(dir, v, &c) {
+            Ok(t) => t,
+            Err(e) => {
+                res.errors.push(format!("{} / {}: {e}", c.name, v.code));
+                continue;
+            }
+        };
+        res.wall.push((format!("{} {}", c.name, v.code), t.wall_seconds));
+        if t.samples.len() != c.deltas.len() {
+            res.errors.push(format!("{} / {}: {} samples for {} pairs", c.name, v.code, t.samples.len(), c.deltas.len()));
+            continue;
+        }
+        let (mut fn_c, mut fn_r, mut kn_c, mut kn_r, mut ks_c, mut ks_r, mut kst_c) = (vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
+        for (i, s) in t.samples.iter().enumerate() {
+            let cf = match closed_form(model, c.r1, c.r2, s.delta) {
+                Ok(cf) => cf,
+                Err(e) => {
+                    res.errors.push(format!("{} / {}: {e}", c.name, v.code));
+                    return;
+                }
+            };
+            fn_c.push(s.fn_);
+            fn_r.push(cf.fn_);
+            ks_r.push(cf.ks);
+            kst_c.push(s.ft / (c.omega(i) * c.dt * v.def.arm(c.r2, s.delta)));
+            if let (Some(kn), Some(ks)) = (s.kn, s.ks) {
+                kn_c.push(kn);
+                ks_c.push(ks);
+                kn_r.push(cf.kn);
+            }
+            let e = |a: f64, b: f64| if b != 0.0 { format!("{:.2e}", ((a - b) / b).abs()) } else { "-".into() };
+            let kn_s = s.kn.map_or("-".into(), |k| e(k, cf.kn));
+            let ks_s = s.ks.map_or("-".into(), |k| e(k, cf.ks));
+            let _ = writeln!(res.markdown, "| {} | {:.4e} | {:.6e} | {} | {kn_s} | {ks_s} | {} |", v.code, s.delta, s.fn_, e(s.fn_, cf.fn_), e(*kst_c.last().unwrap(), cf.ks));
+        }
+        res.checks.push(check(&c.name, v.code, "Fn(δ) max rel err", max_rel_each(&fn_c, &fn_r), CLOSED_FORM_REL, CF_REASON));
+        res.checks.push(check(&c.name, v.code, "ks from Ft = ks·ω·dt·arm, max rel err", max_rel_each(&kst_c, &ks_r), CLOSED_FORM_REL, CF_REASON));
+        if !kn_c.is_empty() {
+            let ks_r2: Vec<f64> = ks_r.clone();
+            res.checks.push(check(&c.name, v.code, "kn reported, max rel err", max_rel_each(&kn_c, &kn_r), CLOSED_FORM_REL, CF_REASON));
+            res.checks.push(check(&c.name, v.code, "ks reported, max rel err", max_rel_each(&ks_c, &ks_r2), CLOSED_FORM_REL, CF_REASON));
+        }
+    }
+    res.markdown.push('\n');
+}
+
+fn path(dir: &Path, model: &ContactModel, steps: usize, res: &mut Case1) {
+    let c = tangential_path(*model, steps);
+    let omegas: Vec<f64> = c.stages.iter().flat_map(|s| std::iter::repeat(s.omega2).take(s.steps)).collect();
+    let _ = writeln!(res.markdown, "### {} ({})\n", c.name, model.tag());
+    let mut table = String::from("| code | documented rule | rel err Ft (own rule) | rel err Fn |");
+    for d in &ALL_DEFS {
+        let _ = write!(table, " vs {} |", d.label());
+    }
+    table.push_str("\n|---|---|---|---|");
+    table.push_str(&"---|".repeat(ALL_DEFS.len()));
+    table.push('\n');
+    let mut series_data: Vec<(String, Vec<f64>)> = Vec::new();
+    let mut csv = String::from("code,step,delta,fn,ft,ft_reference\n");
+    for v in &VARIANTS {
+        let t = match run_variant_path(dir, v, &c) {
+            Ok(t) => t,
+            Err(e) => {
+                res.errors.push(format!("{} / {}: {e}", c.name, v.code));
+                continue;
+            }
+        };
+        res.wall.push((format!("{} {}", c.name, v.code), t.wall_seconds));
+        if t.samples.len() != omegas.len() {
+            res.errors.push(format!("{} / {}: {} samples for {} steps", c.name, v.code, t.samples.len(), omegas.len()));
+            continue;
+        }
+        let deltas: Vec<f64> = t.samples.iter().map(|s| s.delta).collect();
+        let ft: Vec<f64> = t.samples.iter().map(|s| s.ft).collect();
+        let fnc: Vec<f64> = t.samples.iter().map(|s| s.fn_).collect();
+        let fnr: Result<Vec<f64>, String> = deltas.iter().map(|&d| closed_form(model, c.r1, c.r2, d).map(|x| x.fn_)).collect();
+        let own = replay_tangential(model, c.r1, c.r2, c.mu, c.dt, v.def, &deltas, &omegas);
+        let (fnr, own) = match (fnr, own) {
+            (Ok(a), Ok(b)) => (a, b),
+            (Err(e), _) | (_, Err(e)) => {
+                res.errors.push(format!("{} / {}: {e}", c.name, v.code));
+                continue;
+            }
+        };
+        let e_own = max_rel_peak(&ft, &own);
+        let e_fn = max_rel_peak(&fnc, &fnr);
+        res.checks.push(check(&c.name, v.code, &format!("Ft path vs {}", v.def.label()), e_own, PATH_REL, PATH_REASON));
+        res.checks.push(check(&c.name, v.code, "Fn(δ) along path, max err / peak", e_fn, CLOSED_FORM_REL, CF_REASON));
+        let _ = write!(table, "| {} | {} | {:.2e} | {:.2e} |", v.code, v.def.label(), e_own, e_fn);
+        for d in &ALL_DEFS {
+            match replay_tangential(model, c.r1, c.r2, c.mu, c.dt, *d, &deltas, &omegas) {
+                Ok(r) => {
+                    let m = max_rel_peak(&ft, &r);
+                    let _ = write!(table, " {m:.2e} |");
+                    res.differences.push(Difference { case: c.name.clone(), code: v.code.into(), definition: d.label(), max_rel: m });
+                }
+                Err(_) => table.push_str(" - |"),
+            }
+        }
+        table.push('\n');
+        for (k, s) in t.samples.iter().enumerate() {
+            let _ = writeln!(csv, "{},{},{:e},{:e},{:e},{:e}", v.code, k + 1, s.delta, s.fn_, s.ft, own[k]);
+        }
+        series_data.push((v.code.to_string(), ft));
+    }
+    res.markdown.push_str(&table);
+    let _ = writeln!(res.markdown, "\nEach row: the code's tangential force against the replay of every rule on the code's own overlaps (max |ΔFt| / peak). Trace: `{}.csv`; plot: `{}.svg`.\n\n![{}]({}.svg)\n", c.name, c.name, c.name, c.name);
+    let _ = std::fs::write(dir.join(format!("{}.csv", c.name)), csv);
+    let colors = ["#1f77b4", "#2ca02c", "#d62728"];
+    let dashes = ["", "6 3", "2 2"];
+    let series: Vec<Series> = series_data
+        .iter()
+        .enumerate()
+        .map(|(i, (label, ft))| Series {
+            label,
+            points: ft.iter().enumerate().map(|(k, &f)| ((k + 1) as f64, f)).collect(),
+            color: colors[i % 3],
+            dash: dashes[i % 3],
+        })
+        .collect();
+    let svg = line_chart(&format!("{}: tangential force on sphere 2", c.name), "step", "Ft (N)", &series);
+    let _ = std::fs::write(dir.join(format!("{}.svg", c.name)), svg);
+}

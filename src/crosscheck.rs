@@ -1,0 +1,16 @@
+//! `curvdem crosscheck [--quick] --out DIR`: runs the cross-code regression suite against YADE
+//! and LIGGGHTS (crate `curvdem-harness`) and writes its report under DIR.
+
+use std::path::Path;
+
+/// Runs the suite; `Ok(())` when every quantity passes, otherwise an error listing every
+/// failing quantity (and every missing program or failed run).
+pub fn run(out: &Path, quick: bool) -> Result<(), String> {
+    let o = curvdem_harness::report::run_all(out, quick)?;
+    eprintln!("crosscheck: {} checks, report in {}", o.n_checks, out.join("report.md").display());
+    if o.failures.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("{} failing:\n  {}", o.failures.len(), o.failures.join("\n  ")))
+    }
+}
