@@ -27,10 +27,16 @@ pub fn run_all(out: &Path, quick: bool) -> Result<Outcome, String> {
     let models = [ContactModel::Hm(ElasticMaterial::QUARTZ), ContactModel::Ls(LinearSpring::LS1)];
     let c1 = crate::two_sphere::run(out, &models, quick);
     errors.extend(c1.errors.iter().cloned());
-    write(out, quick, &c1.checks, &c1.differences, &errors, &c1.markdown, &c1.wall)?;
+    let c2 = crate::impact::run(out, quick);
+    errors.extend(c2.errors.iter().cloned());
+    let checks: Vec<Check> = c1.checks.iter().chain(&c2.checks).cloned().collect();
+    let diffs: Vec<Difference> = c1.differences.iter().chain(&c2.differences).cloned().collect();
+    let wall: Vec<(String, f64)> = c1.wall.iter().chain(&c2.wall).cloned().collect();
+    let body = format!("{}{}", c1.markdown, c2.markdown);
+    write(out, quick, &checks, &diffs, &errors, &body, &wall)?;
     let mut failures = errors;
-    failures.extend(c1.checks.iter().filter(|c| !c.pass()).map(Check::failure_line));
-    Ok(Outcome { failures, n_checks: c1.checks.len() })
+    failures.extend(checks.iter().filter(|c| !c.pass()).map(Check::failure_line));
+    Ok(Outcome { failures, n_checks: checks.len() })
 }
 
 fn write(out: &Path, quick: bool, checks: &[Check], diffs: &[Difference], errors: &[String], body: &str, wall: &[(String, f64)]) -> Result<(), String> {

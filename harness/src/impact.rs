@@ -1,0 +1,361 @@
+//! Case 2: normal impacts (Chung & Ooi 2011, tests 1 and 2): elastic sphere–sphere and
+//! sphere–wall impacts in YADE and LIGGGHTS against Hertz theory — maximum force, maximum
+//! overlap, contact duration and restitution.
+//!
+//! Hertz theory with `m*`, `R*`, `E*` and the approach speed `v0`:
+//! `δmax = (15 m* v0² / (16 E* √R*))^{2/5}`, `Fmax = (4/3) E* √R* δmax^{3/2}`,
+//! `tc = 2.9432751843247046… δmax / v0` (the factor is `(4/5) B(2/5, 1/2)`), `e = 1`.
+//! `reference/vectors/hertz_impact.csv` has the same quantities by quadrature and root-finding
+//! (30 digits); `tests/crosscheck_impact_theory.rs` checks the two routes agree.
+//!
+//! Each code runs at `dt` and `dt/2`; a quantity passes when its error at `dt/2` is within
+//! twice the change from halving (the time-discretisation error, first or second order) plus
+//! a rounding floor.
+
+use crate::compare::{Check, Difference};
+use crate::run::run_logged;
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Hertz's contact-duration factor `tc v0/δmax = (4/5) B(2/5, 1/2)` (30-digit value from
+/// `reference/generate/hertz_impact.py`, two routes agreeing to 1e-17).
+pub const HERTZ_DURATION_FACTOR: f64 = 2.943_275_184_324_704_657;
+
+/// Rounding floor of the impact measures: ~1e3 steps of double-precision integration.
+pub const IMPACT_FLOOR_REL: f64 = 1e-11;
+
+/// The factor on the halving change that the error at `dt/2` may reach (covers first-order
+/// measures such as the zero-crossing duration, where the error equals the change).
+pub const HALVING_FACTOR: f64 = 2.0;
+
+/// Sphere–sphere (two identical spheres approaching at ±v0/2) or sphere–wall.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Two identical spheres.
+    SphereSphere,
+    /// A sphere against a plane wall of stiffer material.
+    SphereWall,
+}
+
+/// An elastic normal impact.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ImpactCase {
+    /// Name (matches `reference/vectors/hertz_impact.csv`).
+    pub name: &'static str,
+    /// Geometry.
+    pub kind: Kind,
+    /// Young's modulus of the spheres, Pa.
+    pub young: f64,
+    /// Poisson ratio of the spheres.
+    pub poisson: f64,
+    /// Density, kg/m³.
+    pub density: f64,
+    /// Radius, m.
+    pub radius: f64,
+    /// Relative approach speed, m/s.
+    pub v0: f64,
+    /// Young's modulus of the wall (sphere–wall only), Pa.
+    pub wall_young: f64,
+}
+
+/// Chung & Ooi (2011) tests 1 (glass, limestone; r = 10 mm, ±10 m/s) and 2 (aluminium and
+/// magnesium alloy; r = 0.1 m, 0.2 m/s; the "rigid" wall 1000 times stiffer, same ν).
+pub fn chung_ooi_cases() -> Vec<ImpactCase> {
+    let ss = |name, young, poisson, density| ImpactCase { name, kind: Kind::SphereSphere, young, poisson, density, radius: 0.010, v0: 20.0, wall_young: 0.0 };
+    let sw = |name, young: f64, poisson, density| ImpactCase { name, kind: Kind::SphereWall, young, poisson, density, radius: 0.10, v0: 0.2, wall_young: 1000.0 * young };
+    vec![ss("T1_glass", 4.8e10, 0.20, 2800.0), ss("T1_limestone", 2.0e10, 0.25, 2500.0), sw("T2_al_alloy", 7.0e10, 0.33, 2699.0), sw("T2_mg_alloy", 4.5e10, 0.35, 1800.0)]
+}
+
+/// Hertz theory of an elastic impact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HertzImpact {
+    /// Maximum overlap, m.
+    pub delta_max: f64,
+    /// Maximum force, N.
+    pub f_max: f64,
+    /// Contact duration, s.
+    pub t_c: f64,
+}
+
+impl ImpactCase {
+    /// Mass of one sphere, kg.
+    pub fn mass(&self) -> f64 {
+        4.0 / 3.0 * PI * self.radius.powi(3) * self.density
+    }
+    /// Effective radius with the wall taken as a plane (`R* = r`) or as YADE's default wall
+    /// geometry (`wall_half_radius`: `R* = r/2`).
+    pub fn r_eff(&self, wall_half_radius: bool) -> f64 {
+        match self.kind {
+            Kind::SphereSphere => self.radius / 2.0,
+            Kind::SphereWall if wall_half_radius => self.radius / 2.0,
+            Kind::SphereWall => self.radius,
+        }
+    }
+    /// Hertz theory; `wall_half_radius` selects YADE's default wall R* = r/2.
+    pub fn theory(&self, wall_half_radius: bool) -> HertzImpact {
+        let nu2 = 1.0 - self.poisson * self.poisson;
+        let (m_eff, e_eff) = match self.kind {
+            Kind::SphereSphere => (self.mass() / 2.0, self.young / (2.0 * nu2)),
+            Kind::SphereWall => (self.mass(), 1.0 / (nu2 / self.young + nu2 / self.wall_young)),
+        };
+        let r_eff = self.r_eff(wall_half_radius);
+        let delta_max = (15.0 * m_eff * self.v0 * self.v0 / (16.0 * e_eff * r_eff.sqrt())).powf(0.4);
+        let f_max = 4.0 / 3.0 * e_eff * r_eff.sqrt() * delta_max.powf(1.5);
+        HertzImpact { delta_max, f_max, t_c: HERTZ_DURATION_FACTOR * delta_max / self.v0 }
+    }
+    /// Initial gap, m: four steps of free flight at the approach speed.
+    fn gap(&self, dt: f64) -> f64 {
+        4.0 * self.v0 * dt
+    }
+    /// Steps to run: free flight to contact, the contact, and margin.
+    fn steps(&self, dt: f64) -> usize {
+        (1.5 * self.theory(false).t_c.max(self.theory(true).t_c) / dt) as usize + 12
+    }
+}
+
+/// One step of an impact run: positions (x) of the moving bodies, velocities and the force on
+/// sphere 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ImpactSample {
+    x0: f64,
+    x1: f64,
+    v0: f64,
+    v1: f64,
+    f0: f64,
+}
+
+/// Measured impact quantities.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measured {
+    /// Maximum overlap, m.
+    pub delta_max: f64,
+    /// Maximum normal force, N.
+    pub f_max: f64,
+    /// Contact duration from the interpolated zero crossings of the overlap, s.
+    pub t_c: f64,
+    /// Coefficient of restitution (separation over approach speed).
+    pub e: f64,
+}
+
+fn measure(c: &ImpactCase, dt: f64, s: &[ImpactSample]) -> Result<Measured, String> {
+    let overlap = |p: &ImpactSample| match c.kind {
+        Kind::SphereSphere => 2.0 * c.radius - (p.x1 - p.x0),
+        Kind::SphereWall => c.radius + p.x0,
+    };
+    let d: Vec<f64> = s.iter().map(overlap).collect();
+    let delta_max = d.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let f_max = s.iter().map(|p| -p.f0).fold(f64::NEG_INFINITY, f64::max);
+    let first = d.iter().position(|&x| x > 0.0).ok_or("no contact")?;
+    let last = d.iter().rposition(|&x| x > 0.0).ok_or("no contact")?;
+    if first == 0 || last + 1 >= d.len() {
+        return Err("contact not bracketed by the run".into());
+    }
+    let cross = |a: usize, b: usize| a as f64 + d[a] / (d[a] - d[b]);
+    let t_c = (cross(last, last + 1) - cross(first - 1, first)) * dt;
+    let end = s.last().unwrap();
+    let e = match c.kind {
+        Kind::SphereSphere => (end.v1 - end.v0) / c.v0,
+        Kind::SphereWall => -end.v0 / c.v0,
+    };
+    Ok(Measured { delta_max, f_max, t_c, e })
+}
+
+fn yade_script(c: &ImpactCase, dt: f64, hertzian: bool, out: &str) -> String {
+    let mut s = String::new();
+    let g = c.gap(dt);
+    let _ = writeln!(s, "# Generated by curvdem-harness; do not edit.\nR, DT, N = {:e}, {dt:e}, {}", c.radius, c.steps(dt));
+    let _ = writeln!(s, "m = O.materials.append(FrictMat(young={:e}, poisson={:e}, density={:e}, frictionAngle=0))", c.young, c.poisson, c.density);
+    match c.kind {
+        Kind::SphereSphere => {
+            let _ = writeln!(s, "a = O.bodies.append(sphere(({:e}, 0, 0), R, material=m))", -c.radius - g / 2.0);
+            let _ = writeln!(s, "b = O.bodies.append(sphere(({:e}, 0, 0), R, material=m))", c.radius + g / 2.0);
+            let _ = writeln!(s, "O.bodies[a].state.vel = Vector3({:e}, 0, 0)\nO.bodies[b].state.vel = Vector3({:e}, 0, 0)", c.v0 / 2.0, -c.v0 / 2.0);
+            let _ = writeln!(s, "ig2 = [Ig2_Sphere_Sphere_ScGeom()]");
+        }
+        Kind::SphereWall => {
+            let _ = writeln!(s, "mw = O.materials.append(FrictMat(young={:e}, poisson={:e}, density={:e}, frictionAngle=0))", c.wall_young, c.poisson, c.density);
+            let _ = writeln!(s, "a = O.bodies.append(sphere(({:e}, 0, 0), R, material=m))", -c.radius - g);
+            let _ = writeln!(s, "b = O.bodies.append(wall(position=0, axis=0, material=mw))");
+            let _ = writeln!(s, "O.bodies[a].state.vel = Vector3({:e}, 0, 0)", c.v0);
+            let _ = writeln!(s, "ig2 = [Ig2_Wall_Sphere_ScGeom(hertzian={})]", if hertzian { "True" } else { "False" });
+        }
+    }
+    let _ = writeln!(s, "O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]), InteractionLoop(ig2, [Ip2_FrictMat_FrictMat_MindlinPhys()], [Law2_ScGeom_MindlinPhys_Mindlin()]), NewtonIntegrator(damping=0, gravity=(0, 0, 0))]");
+    let _ = writeln!(s, "O.dt = DT");
+    let _ = writeln!(s, "with open({out:?}, 'w') as f:\n    f.write('step,x0,x1,v0,v1,f0\\n')\n    for k in range(N):");
+    let _ = writeln!(s, "        O.step()\n        A, B = O.bodies[a].state, O.bodies[b].state");
+    let _ = writeln!(s, "        f.write('%d,%r,%r,%r,%r,%r\\n' % (k + 1, A.pos[0], B.pos[0], A.vel[0], B.vel[0], O.forces.f(a)[0]))");
+    s
+}
+
+fn liggghts_deck(c: &ImpactCase, dt: f64, out: &str) -> String {
+    let mut s = String::new();
+    let g = c.gap(dt);
+    let box_half = 3.0 * c.radius;
+    let _ = writeln!(s, "# Generated by curvdem-harness; do not edit.\nunits si\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\ncommunicate single vel yes\nhard_particles yes");
+    let _ = writeln!(s, "region box block {:e} {:e} {:e} {:e} {:e} {:e} units box\ncreate_box 2 box", -box_half, box_half, -box_half, box_half, -box_half, box_half);
+    let _ = writeln!(s, "neighbor {:e} bin\nneigh_modify delay 0", 0.1 * c.radius);
+    let wall_e = if c.kind == Kind::SphereWall { c.wall_young } else { c.young };
+    let _ = writeln!(s, "fix m1 all property/global youngsModulus peratomtype {:e} {wall_e:e}", c.young);
+    let _ = writeln!(s, "fix m2 all property/global poissonsRatio peratomtype {:e} {:e}", c.poisson, c.poisson);
+    let _ = writeln!(s, "fix m3 all property/global coefficientRestitution peratomtypepair 2 1 1 1 1");
+    let _ = writeln!(s, "fix m4 all property/global coefficientFriction peratomtypepair 2 0 0 0 0");
+    let _ = writeln!(s, "pair_style gran model hertz tangential history\npair_coeff * *\ntimestep {dt:e}");
+    match c.kind {
+        Kind::SphereSphere => {
+            let _ = writeln!(s, "create_atoms 1 single {:e} 0 0 units box\ncreate_atoms 1 single {:e} 0 0 units box", -c.radius - g / 2.0, c.radius + g / 2.0);
+            let _ = writeln!(s, "set atom * diameter {:e} density {:e}", 2.0 * c.radius, c.density);
+            let _ = writeln!(s, "group g1 id 1\ngroup g2 id 2\nvelocity g1 set {:e} 0 0 units box\nvelocity g2 set {:e} 0 0 units box", c.v0 / 2.0, -c.v0 / 2.0);
+        }
+        Kind::SphereWall => {
+            let _ = writeln!(s, "fix w all wall/gran model hertz tangential history primitive type 2 xplane 0");
+            let _ = writeln!(s, "create_atoms 1 single {:e} 0 0 units box", -c.radius - g);
+            let _ = writeln!(s, "set atom * diameter {:e} density {:e}", 2.0 * c.radius, c.density);
+            let _ = writeln!(s, "velocity all set {:e} 0 0 units box", c.v0);
+        }
+    }
+    let _ = writeln!(s, "fix i all nve/sphere");
+    let _ = writeln!(s, "dump d all custom 1 {out} id x vx fx\ndump_modify d format \"%d %.17g %.17g %.17g\"\nrun {}", c.steps(dt));
+    s
+}
+
+fn parse_yade(text: &str) -> Result<Vec<ImpactSample>, String> {
+    text.lines()
+        .skip(1)
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("yade impact row `{l}`: {e}"))?;
+            if v.len() != 6 {
+                return Err(format!("yade impact row `{l}`: expected 6 columns"));
+            }
+            Ok(ImpactSample { x0: v[1], x1: v[2], v0: v[3], v1: v[4], f0: v[5] })
+        })
+        .collect()
+}
+
+fn parse_liggghts(text: &str, n_atoms: usize) -> Result<Vec<ImpactSample>, String> {
+    let mut out: Vec<(u64, ImpactSample)> = Vec::new();
+    let mut lines = text.lines();
+    while let Some(l) = lines.next() {
+        if !l.starts_with("ITEM: TIMESTEP") {
+            continue;
+        }
+        let step: u64 = lines.next().ok_or("dump truncated")?.trim().parse().map_err(|e| format!("dump step: {e}"))?;
+        for _ in 0..6 {
+            lines.next();
+        }
+        let head = lines.next().ok_or("dump truncated")?;
+        if !head.starts_with("ITEM: ATOMS id x vx fx") {
+            return Err(format!("dump: unexpected columns `{head}`"));
+        }
+        let mut rows = [[0.0; 3]; 2];
+        for _ in 0..n_atoms {
+            let r = lines.next().ok_or("dump truncated")?;
+            let v: Vec<f64> = r.split_whitespace().map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("dump row `{r}`: {e}"))?;
+            let id = v[0] as usize;
+            if v.len() != 4 || !(1..=2).contains(&id) {
+                return Err(format!("dump row `{r}`: bad row"));
+            }
+            rows[id - 1] = [v[1], v[2], v[3]];
+        }
+        if step > 0 && out.last().map_or(true, |(k, _)| *k != step) {
+            out.push((step, ImpactSample { x0: rows[0][0], x1: rows[1][0], v0: rows[0][1], v1: rows[1][1], f0: rows[0][2] }));
+        }
+    }
+    Ok(out.into_iter().map(|(_, s)| s).collect())
+}
+
+fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64), String> {
+    let stem = format!("{}_{code}_{tag}", c.name);
+    let (secs, samples) = if code == "liggghts" {
+        let out = format!("{stem}.dump");
+        let file = format!("{stem}.in");
+        std::fs::write(dir.join(&file), liggghts_deck(c, dt, &out)).map_err(|e| e.to_string())?;
+        let secs = run_logged("liggghts", &["-in", &file, "-log", "none"], dir, &format!("{stem}.log"))?;
+        let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
+        (secs, parse_liggghts(&text, if c.kind == Kind::SphereSphere { 2 } else { 1 })?)
+    } else {
+        let out = format!("{stem}.csv");
+        let py = format!("{stem}.py");
+        std::fs::write(dir.join(&py), yade_script(c, dt, code == "yade", &out)).map_err(|e| e.to_string())?;
+        let secs = run_logged("yade", &["-n", "-x", &py], dir, &format!("{stem}.log"))?;
+        let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
+        (secs, parse_yade(&text)?)
+    };
+    Ok((measure(c, dt, &samples).map_err(|e| format!("{stem}: {e}"))?, secs))
+}
+
+/// Results of case 2.
+#[derive(Default)]
+pub struct Case2 {
+    /// Checked quantities.
+    pub checks: Vec<Check>,
+    /// Informational differences (YADE's default wall R* = r/2).
+    pub differences: Vec<Difference>,
+    /// Errors (each a failure).
+    pub errors: Vec<String>,
+    /// Markdown section.
+    pub markdown: String,
+    /// Wall time per run, s.
+    pub wall: Vec<(String, f64)>,
+}
+
+const DT_REASON: &str = "error at dt/2 within 2× the change from halving dt, plus 1e-11 rounding (impact::HALVING_FACTOR)";
+
+/// Runs case 2 into `dir`; `quick` uses ~100 steps per contact, the full run ~400.
+pub fn run(dir: &Path, quick: bool) -> Case2 {
+    let mut res = Case2::default();
+    let per_contact = if quick { 100.0 } else { 400.0 };
+    let _ = writeln!(res.markdown, "## Case 2: elastic normal impacts (Chung & Ooi 2011, tests 1–2)\n");
+    let _ = writeln!(res.markdown, "dt = tc/{per_contact} and dt/2. Relative errors against Hertz theory at dt / at dt/2. `yade` uses `Ig2_Wall_Sphere_ScGeom(hertzian=True)` (R* = r); `yade-default` the default wall geometry, compared with theory at R* = r/2.\n");
+    let _ = writeln!(res.markdown, "| case | code | quantity | theory | err (dt) | err (dt/2) | tol | pass |\n|---|---|---|---|---|---|---|---|");
+    for c in chung_ooi_cases() {
+        let mut codes = vec!["yade", "liggghts"];
+        if c.kind == Kind::SphereWall {
+            codes.push("yade-default");
+        }
+        for code in codes {
+            let half_r = code == "yade-default";
+            let th = c.theory(half_r);
+            let dt = th.t_c / per_contact;
+            let runs = (run_code(dir, &c, code, dt, "dt"), run_code(dir, &c, code, dt / 2.0, "dt2"));
+            let (m1, m2) = match runs {
+                (Ok(a), Ok(b)) => {
+                    res.wall.push((format!("{} {code} dt", c.name), a.1));
+                    res.wall.push((format!("{} {code} dt/2", c.name), b.1));
+                    (a.0, b.0)
+                }
+                (Err(e), _) | (_, Err(e)) => {
+                    res.errors.push(format!("{} / {code}: {e}", c.name));
+                    continue;
+                }
+            };
+            for (q, t, a, b) in [("Fmax", th.f_max, m1.f_max, m2.f_max), ("δmax", th.delta_max, m1.delta_max, m2.delta_max), ("tc", th.t_c, m1.t_c, m2.t_c), ("e", 1.0, m1.e, m2.e)] {
+                let (e1, e2) = (((a - t) / t).abs(), ((b - t) / t).abs());
+                let tol = HALVING_FACTOR * ((a - b) / t).abs() + IMPACT_FLOOR_REL;
+                let chk = Check { case: c.name.into(), code: code.into(), quantity: format!("{q} rel err at dt/2"), value: e2, tol, reason: DT_REASON };
+                let _ = writeln!(res.markdown, "| {} | {code} | {q} | {t:.6e} | {e1:.2e} | {e2:.2e} | {tol:.1e} | {} |", c.name, if chk.pass() { "yes" } else { "**NO**" });
+                res.checks.push(chk);
+                if code == "yade-default" {
+                    let tr = match q { "Fmax" => c.theory(false).f_max, "δmax" => c.theory(false).delta_max, "tc" => c.theory(false).t_c, _ => 1.0 };
+                    res.differences.push(Difference { case: c.name.into(), code: code.into(), definition: format!("{q}, Hertz theory with R* = r"), max_rel: ((b - tr) / tr).abs() });
+                }
+            }
+        }
+    }
+    res.markdown.push('\n');
+    res
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wall_theory_at_half_radius_differs_by_the_radius_scaling() {
+        // δmax ∝ R*^{-1/5}, Fmax ∝ R*^{1/5}·… : halving R* raises δmax by 2^{1/5}.
+        let c = &chung_ooi_cases()[2];
+        let ratio = c.theory(true).delta_max / c.theory(false).delta_max;
+        assert!((ratio - 2f64.powf(0.2)).abs() < crate::tol::CLOSED_FORM_REL * 10.0, "{ratio}");
+    }
+}
