@@ -5,3 +5,4 @@ pub mod checkpoint;
 pub mod cli;
 pub mod io_util;
 pub mod plot;
+pub mod crosscheck;
