@@ -86,10 +86,10 @@ def alpha_of_beta(beta):
     f = lambda u: mp.log(beta_of_alpha(mp.exp(u))) - mp.log(B)
     # starting guess: alpha ~ beta^(-2/3) near 1, ~ (beta ln beta)^(-1/2) far away
     u0 = -mp.mpf(2) / 3 * mp.log(B) if B < 10 else -mp.log(B * mp.log(4 * B)) / 2
-    u = mp.findroot(f, (u0, u0 * mp.mpf('0.9')), solver='secant', tol=mp.mpf(10) ** -55, maxsteps=200)
+    u = mp.findroot(f, (u0, u0 * mp.mpf('0.9')), solver='secant', tol=mp.mpf(10) ** -(mp.mp.dps - 5), maxsteps=200)
     al = mp.exp(u)
     res = abs(beta_of_alpha(al) / B - 1)
-    assert res < mp.mpf('1e-40') * max(1, 1 / (B - 1)), (beta, res)
+    assert res < mp.mpf(10) ** -(mp.mp.dps - 20) * max(1, 1 / (B - 1)), (beta, res)
     return al
 
 

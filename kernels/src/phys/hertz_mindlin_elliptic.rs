@@ -101,8 +101,9 @@ pub fn relative_curvatures_unchecked(c: &ContactCurvatures) -> (f64, f64) {
         + c.rho1_j * c.rho2_j
         + c.rho1_i * (c.rho1_j * s2 + c.rho2_j * c2)
         + c.rho2_i * (c.rho1_j * c2 + c.rho2_j * s2);
+    // B ≤ A holds exactly; rounding can put det/(4A) an ulp above A for circular contacts.
     let b = if a > 0.0 { det / (4.0 * a) } else { 0.0 };
-    (a, b)
+    (a, if b > a { a } else { b })
 }
 
 fn check_curvatures(c: &ContactCurvatures) -> Result<(), Error> {
