@@ -1,6 +1,7 @@
 //! The command-line interface: one module per sub-command.
 
 pub mod csv_eval;
+pub mod eval_special;
 
 use crate::cli::csv_eval::RowKernel;
 use curvdem_kernels::Method;
@@ -19,6 +20,10 @@ pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>, Str
     let _ = method;
     match name {
         // one arm per kernel, e.g. "elliptic" => Ok(Box::new(eval_special::Elliptic(method))),
+        "elliptic" => Ok(Box::new(eval_special::Elliptic(method))),
+        "ellipse-ratio" => Ok(Box::new(eval_special::EllipseRatio(method))),
+        "hm" => Ok(Box::new(eval_special::Hm(method))),
+        "hm-sphere" => Ok(Box::new(eval_special::HmSphere)),
         _ => Err(format!("unknown kernel `{name}`")),
     }
 }
