@@ -1,6 +1,7 @@
 //! The command-line interface: one module per sub-command.
 
 pub mod csv_eval;
+pub mod eval_shape;
 
 use crate::cli::csv_eval::RowKernel;
 use curvdem_kernels::Method;
@@ -19,6 +20,7 @@ pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>, Str
     let _ = method;
     match name {
         // one arm per kernel, e.g. "elliptic" => Ok(Box::new(eval_special::Elliptic(method))),
+        "curvature" => Ok(Box::new(eval_shape::Curvature)),
         _ => Err(format!("unknown kernel `{name}`")),
     }
 }
