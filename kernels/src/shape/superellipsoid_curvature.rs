@@ -118,7 +118,9 @@ pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame {
 fn frame_from_2x2(a: f64, b: f64, c: f64, t1: Vec3, t2: Vec3) -> CurvatureFrame {
     let mean = 0.5 * (a + c);
     let half = 0.5 * (a - c);
-    let dlt = math::hypot(half, b);
+    // sqrt of the sum of squares rather than hypot: the entries are at most ~1e24 (floors),
+    // far from overflow, and this is the hot path.
+    let dlt = math::sqrt(half * half + b * b);
     let rho1 = mean + dlt;
     // ρII = det/ρI avoids the cancellation of mean − dlt when ρII ≪ ρI.
     let rho2 = if rho1 > 0.0 && mean > 0.0 { (a * c - b * b) / rho1 } else { mean - dlt };

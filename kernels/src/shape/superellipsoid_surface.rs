@@ -176,7 +176,7 @@ impl Superellipsoid {
         let (a1, b1) = (a2 * a, b2 * b);
         let r = (a2, b2, a1, b1, a1 * a + b1 * b);
         let (a2, b2, a1, b1, u) = r;
-        let w = math::powf(u, e); // u^e
+        let w = if e == 1.0 { u } else { math::powf(u, e) }; // u^e (the paper's ε1 = ε2: no call)
         // Divided by u: a1 = a^(p1−1)/u ≤ 1/a, a2 = a^(p1−2)/u ≤ 1/a². If u underflows
         // (ε1 ≲ 0.05 near the z axis) the x–y terms are dropped rather than made NaN.
         let (a1, b1, a2, b2) = if u > f64::MIN_POSITIVE { (a1 / u, b1 / u, a2 / u, b2 / u) } else { (0.0, 0.0, 0.0, 0.0) };
