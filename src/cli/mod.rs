@@ -2,6 +2,7 @@
 
 pub mod csv_eval;
 pub mod eval_special;
+pub mod eval_shape;
 
 use crate::cli::csv_eval::RowKernel;
 use curvdem_kernels::Method;
@@ -24,6 +25,7 @@ pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>, Str
         "ellipse-ratio" => Ok(Box::new(eval_special::EllipseRatio(method))),
         "hm" => Ok(Box::new(eval_special::Hm(method))),
         "hm-sphere" => Ok(Box::new(eval_special::HmSphere)),
+        "curvature" => Ok(Box::new(eval_shape::Curvature)),
         _ => Err(format!("unknown kernel `{name}`")),
     }
 }
