@@ -1,0 +1,247 @@
+//! Contact detection: closed forms through the general path, constructed common-normal
+//! configurations, a brute-force global check, symmetry, rigid-motion invariance,
+//! separation, continuity along trajectories, warm starts, and input errors.
+
+use curvdem_kernels::geom::common_normal::fibonacci_direction;
+use curvdem_kernels::geom::{contact, contact_plane, contact_sphere_sphere, ContactStatus, Plane, Pose, WarmStart};
+use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
+use curvdem_kernels::{Error, Quat, Vec3};
+use proptest::prelude::*;
+
+/// Agreement of the general path with closed forms and constructed configurations, relative to
+/// the body size: support points carry ~1e-15 relative error, the solver stops at a normal
+/// correction of 1e-9 rad (δ error ~ R·1e-18); 1e-11 leaves room for cancellation in δ and
+/// the conditioning of near-flat faces.
+const LENGTH_REL: f64 = 1e-11;
+/// Normal agreement (rad) with a constructed configuration: the Newton stopping criterion is
+/// 1e-9 rad, but near-flat regions (ε = 0.3) amplify support-point round-off into the normal.
+const NORMAL_ANGLE: f64 = 1e-6;
+/// Brute-force global check: no sampled direction may give an overlap smaller than δ by more
+/// than this (relative to size); the support points are exact, so any violation would mean a
+/// non-global stationary point.
+const BRUTE_REL: f64 = 1e-12;
+/// Directions of the brute-force check.
+const BRUTE_DIRECTIONS: u32 = 4000;
+
+fn unit_quat() -> impl Strategy<Value = Quat> {
+    (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0)
+        .prop_filter_map("non-zero", |(w, x, y, z)| Quat::new(w, x, y, z).try_normalize())
+}
+fn unit_vec() -> impl Strategy<Value = Vec3> {
+    (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0).prop_filter_map("non-zero", |(x, y, z)| {
+        let v = Vec3::new(x, y, z);
+        if v.norm() > 0.1 { v.try_normalize() } else { None }
+    })
+}
+/// The paper's shape range plus margins: ε ∈ [0.3, 1.9], η ∈ [1, 3].
+fn paper_shape() -> impl Strategy<Value = Superellipsoid> {
+    (0.5f64..1.5, 1.0f64..3.0, 0.3f64..1.9).prop_map(|(r, eta, eps)| Superellipsoid::paper_family(r, eta, eps).unwrap())
+}
+
+fn pose(p: Vec3, q: Quat) -> Pose { Pose { position: p, orientation: q } }
+
+/// World support point of a posed superellipsoid (the shape's own support map).
+fn support(s: &Superellipsoid, p: &Pose, n: Vec3) -> Vec3 {
+    p.position + p.orientation.rotate(s.support_point(p.orientation.inverse_rotate(n)))
+}
+
+/// Places `j` so that its deepest point along `-n` is `delta` behind `i`'s point with
+/// normal `n`: a common-normal configuration with overlap `delta` along `n`.
+fn construct(si: &Superellipsoid, pi: &Pose, sj: &Superellipsoid, qj: Quat, n: Vec3, delta: f64) -> Pose {
+    let a = support(si, pi, n);
+    let b_rel = qj.rotate(sj.support_point(qj.inverse_rotate(-n)));
+    pose(a - b_rel - n * delta, qj)
+}
+
+/// Brute force: the smallest overlap `h_i(n) + h_j(-n)` over a Fibonacci sphere.
+fn brute_min_overlap(si: &Superellipsoid, pi: &Pose, sj: &Superellipsoid, pj: &Pose) -> f64 {
+    (0..BRUTE_DIRECTIONS)
+        .map(|k| {
+            let n = fibonacci_direction(k, BRUTE_DIRECTIONS);
+            n.dot(support(si, pi, n) - support(sj, pj, -n))
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn se(s: Superellipsoid) -> Shape { Shape::Superellipsoid(s) }
+
+#[test]
+fn spheres_through_the_general_path_match_the_closed_form() {
+    let cases = [(1.0, 0.7, Vec3::new(1.6, 0.2, -0.1)), (0.5, 2.0, Vec3::new(-0.3, 2.4, 0.4)), (1.0, 1.0, Vec3::new(0.0, 0.0, 2.0 - 1e-8))];
+    for (ri, rj, d) in cases {
+        let (ci, cj) = (Vec3::new(0.3, -0.2, 0.1), Vec3::new(0.3, -0.2, 0.1) + d);
+        let exact = contact_sphere_sphere(ci, ri, cj, rj).unwrap();
+        let (a, b) = (Superellipsoid::new(ri, ri, ri, 1.0, 1.0).unwrap(), Superellipsoid::new(rj, rj, rj, 1.0, 1.0).unwrap());
+        let qi = Quat::new(0.9, 0.1, -0.3, 0.2).try_normalize().unwrap();
+        let qj = Quat::new(0.2, 0.7, 0.1, -0.4).try_normalize().unwrap();
+        for (shape_i, shape_j) in [(se(a), se(b)), (Shape::Sphere(Sphere::new(ri).unwrap()), se(b)), (se(a), Shape::Sphere(Sphere::new(rj).unwrap()))] {
+            let c = contact(&shape_i, &pose(ci, qi), &shape_j, &pose(cj, qj), &mut WarmStart::default()).unwrap().unwrap();
+            let scale = ri.min(rj);
+            assert!((c.delta - exact.delta).abs() <= LENGTH_REL * scale, "{} vs {}", c.delta, exact.delta);
+            assert!((c.normal - exact.normal).norm() <= NORMAL_ANGLE);
+            assert!((c.point_i - exact.point_i).norm() <= LENGTH_REL * scale * 10.0);
+            assert!((c.point_j - exact.point_j).norm() <= LENGTH_REL * scale * 10.0);
+            assert_eq!(c.status, ContactStatus::Converged);
+        }
+    }
+}
+
+#[test]
+fn concentric_spheres_are_an_error_not_a_silent_miss() {
+    let s = Shape::Sphere(Sphere::new(1.0).unwrap());
+    let p = Pose::default();
+    assert!(matches!(contact(&s, &p, &s, &p, &mut WarmStart::default()), Err(Error::Unsupported(_))));
+}
+
+#[test]
+fn invalid_input_names_the_field() {
+    let s = se(Superellipsoid::paper_family(1.0, 1.5, 0.8).unwrap());
+    let bad_q = pose(Vec3::ZERO, Quat::new(1.0, 0.1, 0.0, 0.0));
+    let ok = pose(Vec3::new(1.0, 0.0, 0.0), Quat::IDENTITY);
+    match contact(&s, &bad_q, &s, &ok, &mut WarmStart::default()) {
+        Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, "pose_i.orientation"),
+        other => panic!("expected InvalidParameter, got {other:?}"),
+    }
+    let nan_p = pose(Vec3::new(f64::NAN, 0.0, 0.0), Quat::IDENTITY);
+    match contact(&s, &ok, &s, &nan_p, &mut WarmStart::default()) {
+        Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, "pose_j.position"),
+        other => panic!("expected InvalidParameter, got {other:?}"),
+    }
+    let bad_shape = Shape::Superellipsoid(Superellipsoid { rx: 1.0, ry: 1.0, rz: 1.0, eps1: 2.5, eps2: 1.0 });
+    match contact(&bad_shape, &ok, &s, &Pose::default(), &mut WarmStart::default()) {
+        Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, "eps1"),
+        other => panic!("expected InvalidParameter, got {other:?}"),
+    }
+    let plane = Plane { normal: Vec3::new(0.0, 0.0, 2.0), offset: 0.0 };
+    match contact_plane(&s, &ok, &plane) {
+        Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, "plane.normal"),
+        other => panic!("expected InvalidParameter, got {other:?}"),
+    }
+}
+
+#[test]
+fn superellipsoid_plane_matches_dense_surface_scan() {
+    // Brute force: the lowest of 721 × 361 parametric surface points below the plane z = 0.
+    let s = Superellipsoid::new(1.0, 0.7, 1.8, 0.4, 1.5).unwrap();
+    let q = Quat::new(0.8, 0.3, -0.5, 0.1).try_normalize().unwrap();
+    let p = pose(Vec3::new(0.1, 0.2, 0.3), q);
+    let plane = Plane { normal: Vec3::Z, offset: 0.0 };
+    let c = contact_plane(&se(s), &p, &plane).unwrap().unwrap();
+    let mut lowest = f64::INFINITY;
+    for a in 0..=720 {
+        for b in 0..=360 {
+            let (t, ph) = (-std::f64::consts::PI + a as f64 * std::f64::consts::PI / 360.0, -std::f64::consts::FRAC_PI_2 + b as f64 * std::f64::consts::PI / 360.0);
+            lowest = lowest.min((p.position + q.rotate(s.point(t, ph))).z);
+        }
+    }
+    // Grid spacing 0.5° on a body of size ~2: the scan is within 2·(size·dθ)²/R of the minimum.
+    const SCAN_REL: f64 = 1e-3;
+    assert!(c.delta >= -lowest - LENGTH_REL, "kernel δ {} < scanned {}", c.delta, -lowest);
+    assert!(c.delta <= -lowest + SCAN_REL, "kernel δ {} vs scanned {}", c.delta, -lowest);
+    assert_eq!(c.normal, -Vec3::Z);
+    assert!(c.point_j.z.abs() <= LENGTH_REL);
+    // Lifted clear of the plane: no contact.
+    let lifted = pose(p.position + Vec3::new(0.0, 0.0, c.delta * 1.0001), q);
+    assert!(contact_plane(&se(s), &lifted, &plane).unwrap().is_none());
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, rng_seed: proptest::test_runner::RngSeed::Fixed(0xc0_47ac7), ..ProptestConfig::default() })]
+
+    /// Constructed common-normal configurations: δ and n recovered, and no direction of a dense
+    /// sample gives a smaller overlap (the stationary point found is the global minimum).
+    #[test]
+    fn constructed_contacts_are_recovered_and_global(si in paper_shape(), sj in paper_shape(), qi in unit_quat(), qj in unit_quat(),
+                                                     n in unit_vec(), log_d in -8.0f64..-1.0, shift in unit_vec()) {
+        let pi = pose(shift * 3.0, qi);
+        let scale = si.bounding_radius().min(sj.bounding_radius()).min(si.rx).min(sj.rx);
+        let delta = 10f64.powf(log_d) * scale;
+        let pj = construct(&si, &pi, &sj, qj, n, delta);
+        let c = contact(&se(si), &pi, &se(sj), &pj, &mut WarmStart::default());
+        let c = c.unwrap();
+        // A constructed configuration may have a smaller global minimum elsewhere (then it is
+        // still an overlap); the brute force decides which δ is right.
+        let brute = brute_min_overlap(&si, &pi, &sj, &pj).min(delta);
+        let c = c.expect("overlapping pair reported as separated");
+        prop_assert!(c.delta <= brute + BRUTE_REL * scale + LENGTH_REL * scale, "δ {} brute {}", c.delta, brute);
+        if brute >= delta - LENGTH_REL * scale {
+            prop_assert!((c.delta - delta).abs() <= LENGTH_REL * scale, "δ {} vs constructed {}", c.delta, delta);
+        }
+        prop_assert!(c.delta > 0.0 && c.normal.is_finite() && (c.normal.norm() - 1.0).abs() < 1e-14);
+    }
+
+    /// Swapping i and j gives the same δ and the reversed normal; the surface points swap.
+    #[test]
+    fn swapping_bodies_reverses_the_normal(si in paper_shape(), sj in paper_shape(), qi in unit_quat(), qj in unit_quat(),
+                                            n in unit_vec(), log_d in -6.0f64..-1.0) {
+        let pi = pose(Vec3::new(0.2, -0.4, 0.9), qi);
+        let scale = si.rx.min(sj.rx);
+        let pj = construct(&si, &pi, &sj, qj, n, 10f64.powf(log_d) * scale);
+        let a = contact(&se(si), &pi, &se(sj), &pj, &mut WarmStart::default()).unwrap().unwrap();
+        let b = contact(&se(sj), &pj, &se(si), &pi, &mut WarmStart::default()).unwrap().unwrap();
+        prop_assert!((a.delta - b.delta).abs() <= LENGTH_REL * scale, "{} vs {}", a.delta, b.delta);
+        prop_assert!((a.normal + b.normal).norm() <= NORMAL_ANGLE);
+        prop_assert!((a.point_i - b.point_j).norm() <= NORMAL_ANGLE * scale * 10.0);
+    }
+
+    /// A rigid motion of the pair moves the normal and points and leaves δ unchanged.
+    #[test]
+    fn rigid_motion_invariance(si in paper_shape(), sj in paper_shape(), qi in unit_quat(), qj in unit_quat(),
+                               n in unit_vec(), log_d in -6.0f64..-1.0, rot in unit_quat(), t in unit_vec()) {
+        let pi = pose(Vec3::new(-0.3, 0.1, 0.4), qi);
+        let scale = si.rx.min(sj.rx);
+        let pj = construct(&si, &pi, &sj, qj, n, 10f64.powf(log_d) * scale);
+        let a = contact(&se(si), &pi, &se(sj), &pj, &mut WarmStart::default()).unwrap().unwrap();
+        let tr = t * 5.0;
+        let mv = |p: &Pose| pose(rot.rotate(p.position) + tr, rot.mul(p.orientation));
+        let b = contact(&se(si), &mv(&pi), &se(sj), &mv(&pj), &mut WarmStart::default()).unwrap().unwrap();
+        prop_assert!((a.delta - b.delta).abs() <= LENGTH_REL * scale * 10.0, "{} vs {}", a.delta, b.delta);
+        prop_assert!((rot.rotate(a.normal) - b.normal).norm() <= NORMAL_ANGLE);
+        prop_assert!((rot.rotate(a.point) + tr - b.point).norm() <= NORMAL_ANGLE * scale * 10.0);
+    }
+
+    /// Constructed gaps (the normal is a separating axis) give no contact.
+    #[test]
+    fn separated_pairs_give_no_contact(si in paper_shape(), sj in paper_shape(), qi in unit_quat(), qj in unit_quat(),
+                                       n in unit_vec(), log_gap in -8.0f64..0.0) {
+        let pi = pose(Vec3::ZERO, qi);
+        let pj = construct(&si, &pi, &sj, qj, n, -(10f64.powf(log_gap)) * si.rx.min(sj.rx));
+        let mut w = WarmStart::default();
+        prop_assert!(contact(&se(si), &pi, &se(sj), &pj, &mut w).unwrap().is_none());
+        // Sphere–superellipsoid too.
+        let sph = Sphere::new(sj.rx).unwrap();
+        let ps = pose(support(&si, &pi, n) + n * (sj.rx + 10f64.powf(log_gap) * sj.rx), Quat::IDENTITY);
+        prop_assert!(contact(&se(si), &pi, &Shape::Sphere(sph), &ps, &mut WarmStart::default()).unwrap().is_none());
+    }
+}
+
+/// δ is continuous along a smooth trajectory (MTD is 1-Lipschitz in a translation, and moves
+/// by at most `R_bound · angle` under a rotation), and the warm start keeps the iteration
+/// count low.
+#[test]
+fn delta_is_continuous_along_a_trajectory_and_warm_starts_are_cheap() {
+    for (eps_i, eps_j) in [(0.5, 1.4), (1.0, 1.0), (0.3, 1.9), (1.2, 0.8)] {
+        let si = Superellipsoid::paper_family(1.0, 1.5, eps_i).unwrap();
+        let sj = Superellipsoid::paper_family(0.8, 1.2, eps_j).unwrap();
+        let pi = pose(Vec3::ZERO, Quat::from_axis_angle(Vec3::new(0.0, 0.6, 0.8), 0.3));
+        let n0 = Vec3::new(0.5, 0.5, 0.70710678118654757);
+        let pj0 = construct(&si, &pi, &sj, Quat::IDENTITY, n0, 0.02);
+        let mut warm = WarmStart::default();
+        let mut prev: Option<(f64, Pose)> = None;
+        let steps = 2000;
+        let mut warm_iters = 0u32;
+        for k in 0..=steps {
+            let s = k as f64 / steps as f64;
+            let pj = pose(pj0.position + Vec3::new(0.1 * (6.0 * s).sin(), 0.05 * s, -0.02 * s), Quat::from_axis_angle(Vec3::new(1.0, 0.0, 0.0), 0.8 * s));
+            let c = contact(&se(si), &pi, &se(sj), &pj, &mut warm).unwrap();
+            let d = c.map_or(0.0, |c| c.delta);
+            if let Some(c) = c { if k > 0 { warm_iters = warm_iters.max(c.iterations); } }
+            if let Some((dp, pp)) = prev {
+                let moved = (pj.position - pp.position).norm() + sj.bounding_radius() * 0.8 / steps as f64;
+                assert!((d - dp).abs() <= moved + LENGTH_REL, "ε=({eps_i},{eps_j}) step {k}: δ {dp} → {d}, bound {moved}");
+            }
+            prev = Some((d, pj));
+        }
+        assert!(warm_iters <= 6, "ε=({eps_i},{eps_j}): warm-started solve took {warm_iters} iterations");
+    }
+}
