@@ -135,8 +135,14 @@ fn curvature_frame(shape: &Shape, pose: &Pose, p: Vec3, n: Vec3) -> Result<Curva
 pub fn contact_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, c: &Contact) -> Result<ContactCurvatures, Error> {
     validate_shape(shape_i)?;
     validate_shape(shape_j)?;
-    let ci = curvature_frame(shape_i, pose_i, c.point_i, c.normal)?;
-    let cj = curvature_frame(shape_j, pose_j, c.point_j, -c.normal)?;
+    // The ρI directions are projected onto the contact tangent plane: at edges of flat
+    // superellipsoids (ρI ~ 1e9/m) the shape's direction can lean out of it by a few 1e-2.
+    let tangent = |mut f: CurvatureFrame| {
+        f.dir1 = (f.dir1 - c.normal * c.normal.dot(f.dir1)).try_normalize().unwrap_or_else(|| c.normal.any_orthonormal());
+        f
+    };
+    let ci = tangent(curvature_frame(shape_i, pose_i, c.point_i, c.normal)?);
+    let cj = tangent(curvature_frame(shape_j, pose_j, c.point_j, -c.normal)?);
     let umbilic = |f: &CurvatureFrame| (f.rho1 - f.rho2) <= tol::CONTACT_UMBILIC_REL * f.rho1;
     let omega = if umbilic(&ci) || umbilic(&cj) { 0.0 } else { principal_angle(ci.dir1, cj.dir1, c.normal) };
     Ok(ContactCurvatures { i: ci, j: cj, omega })
