@@ -1,6 +1,7 @@
 //! The command-line interface: one module per sub-command.
 
 pub mod csv_eval;
+pub mod eval_contact;
 
 use crate::cli::csv_eval::RowKernel;
 use curvdem_kernels::Method;
@@ -18,6 +19,7 @@ pub fn parse_method(s: &str) -> Result<Method, String> {
 pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>, String> {
     let _ = method;
     match name {
+        "contact" => Ok(Box::new(eval_contact::ContactKernel)),
         // one arm per kernel, e.g. "elliptic" => Ok(Box::new(eval_special::Elliptic(method))),
         _ => Err(format!("unknown kernel `{name}`")),
     }
