@@ -3,6 +3,7 @@
 pub mod csv_eval;
 pub mod eval_special;
 pub mod eval_shape;
+pub mod eval_contact;
 
 use crate::cli::csv_eval::RowKernel;
 use curvdem_kernels::Method;
@@ -20,6 +21,7 @@ pub fn parse_method(s: &str) -> Result<Method, String> {
 pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>, String> {
     let _ = method;
     match name {
+        "contact" => Ok(Box::new(eval_contact::ContactKernel)),
         // one arm per kernel, e.g. "elliptic" => Ok(Box::new(eval_special::Elliptic(method))),
         "elliptic" => Ok(Box::new(eval_special::Elliptic(method))),
         "ellipse-ratio" => Ok(Box::new(eval_special::EllipseRatio(method))),
