@@ -3,3 +3,4 @@
 
 pub mod cli;
 pub mod checkpoint;
+pub mod scene;

@@ -20,6 +20,14 @@ enum Command {
         #[arg(long, default_value = "accurate")]
         method: String,
     },
+    /// Run a DEM scene (TOML); prints the cost in ns per particle-step and per contact-step.
+    Run {
+        /// Scene file.
+        scene: std::path::PathBuf,
+        /// Resume from the scene's checkpoint if it exists.
+        #[arg(long)]
+        resume: bool,
+    },
 }
 
 fn run(cli: Cli) -> Result<(), String> {
@@ -27,6 +35,14 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Eval { kernel, method } => {
             let k = cli::eval_kernel(&kernel, cli::parse_method(&method)?)?;
             cli::csv_eval::run_csv(k.as_ref(), std::io::stdin().lock(), std::io::stdout().lock())
+        }
+        Command::Run { scene, resume } => {
+            let (w, r) = curvdem::scene::run(&scene, resume)?;
+            let m = curvdem_kernels::measure::stress_from_walls(&w);
+            println!("steps {} (this run {}), time {:.6e} s, dt {:.6e} s = {:.3} of critical", r.steps, r.steps_here, w.time(), r.dt, r.dt_fraction);
+            println!("particles {}, contacts {}, Z {:.3}, wall stress [{:.6e}, {:.6e}, {:.6e}] Pa", w.len(), w.contacts().len(), curvdem_kernels::measure::coordination_number(&w), m.x, m.y, m.z);
+            println!("cost {:.1} ns per particle-step, {:.1} ns per contact-step", r.ns_per_particle_step, r.ns_per_contact_step);
+            Ok(())
         }
     }
 }
