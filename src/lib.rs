@@ -4,3 +4,5 @@
 pub mod cli;
 pub mod checkpoint;
 pub mod scene;
+pub mod io_util;
+pub mod plot;
