@@ -45,7 +45,7 @@ use serde::Deserialize;
 use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, WallControl, World};
 use curvdem_kernels::law::TangentialHistory;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
-use curvdem_kernels::shape::{Shape, Superellipsoid};
+use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Quat, Vec3};
 
 /// The scene file.
@@ -299,8 +299,7 @@ impl Scene {
 }
 
 /// Reads `x,y,z,radius` (spheres) or `x,y,z,rx,ry,rz,eps1,eps2,qw,qx,qy,qz` (superellipsoids)
-/// rows. Mass properties: spheres from `density`; superellipsoids need the shape module's mass
-/// properties.
+/// rows; mass and inertia from `density` (superellipsoids: the shape module's closed forms).
 pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>, String> {
     let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).comment(Some(b'#')).from_path(path).map_err(|e| format!("particles.csv {}: {e}", path.display()))?;
     let headers = rdr.headers().map_err(|e| format!("particles.csv header: {e}"))?.clone();
@@ -325,8 +324,12 @@ pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>
             let v: Vec<f64> = se.iter().zip(se_cols).map(|(&i, n)| num(i, n)).collect::<Result<_, _>>()?;
             let s = Superellipsoid::new(v[0], v[1], v[2], v[3], v[4]).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?;
             let q = Quat::new(v[5], v[6], v[7], v[8]);
-            let (mass, inertia) = superellipsoid_mass_properties(&s, density).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?;
-            ParticleSpec { shape: Shape::Superellipsoid(s), position: pos, orientation: q, velocity: Vec3::ZERO, angular_velocity: Vec3::ZERO, mass, inertia }
+            let n = q.norm();
+            if !(n > 0.0 && n.is_finite()) {
+                return Err(format!("particles.csv row {}: quaternion (qw,qx,qy,qz) has norm {n}: valid range is 0 < norm < inf (it is normalised)", row + 1));
+            }
+            let q = Quat::new(q.w / n, q.x / n, q.y / n, q.z / n);
+            ParticleSpec::superellipsoid(s, pos, q, density).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?
         } else {
             let r = num(ir.unwrap(), "radius")?;
             ParticleSpec::sphere(r, pos, density).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?
@@ -334,11 +337,6 @@ pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>
         out.push(spec);
     }
     Ok(out)
-}
-
-/// Mass and principal inertia of a superellipsoid (delegates to the shape module).
-pub fn superellipsoid_mass_properties(_s: &Superellipsoid, _density: f64) -> Result<(f64, Vec3), String> {
-    Err("superellipsoid mass properties are not available in this build".into())
 }
 
 /// splitmix64, the generator's seeded RNG.

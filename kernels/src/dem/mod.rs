@@ -30,7 +30,7 @@ use alloc::vec::Vec;
 use core::fmt;
 
 use crate::error::{check_closed, check_positive, Error};
-use crate::geom::{contact_sphere_plane, contact_sphere_sphere};
+use crate::geom::{contact_sphere_plane, contact_sphere_sphere, Pose, WarmStart};
 use crate::law::{local_damping_vec, tangential_update, viscous_normal_coefficient, ContactHistory, TangentialHistory};
 use crate::linalg::{Quat, Vec3};
 use crate::math;
@@ -166,6 +166,21 @@ pub struct ParticleSpec {
 }
 
 impl ParticleSpec {
+    /// A superellipsoid at rest at `position` with orientation `orientation` and density
+    /// `density` (kg/m³); mass and principal inertia from the shape module's closed forms.
+    pub fn superellipsoid(s: crate::shape::Superellipsoid, position: Vec3, orientation: Quat, density: f64) -> Result<Self, Error> {
+        let s = crate::shape::Superellipsoid::new(s.rx, s.ry, s.rz, s.eps1, s.eps2)?;
+        Ok(ParticleSpec {
+            shape: Shape::Superellipsoid(s),
+            position,
+            orientation,
+            velocity: Vec3::ZERO,
+            angular_velocity: Vec3::ZERO,
+            mass: s.mass(density)?,
+            inertia: s.inertia(density)?,
+        })
+    }
+
     /// A sphere of radius `r` at rest at `position` with density `density` (kg/m³):
     /// `m = ρ 4/3 π r³`, `I = 2/5 m r²`.
     pub fn sphere(r: f64, position: Vec3, density: f64) -> Result<Self, Error> {
@@ -265,12 +280,14 @@ pub enum StepError {
         /// The contact partner, if any.
         other: Option<Other>,
     },
-    /// A kernel refused an input (e.g. an unsupported shape pair).
+    /// A kernel refused an input (e.g. a contact solve that did not converge).
     Kernel {
         /// Index of the failing step.
         step: u64,
         /// The particle.
         particle: u32,
+        /// The contact partner, if any.
+        other: Option<Other>,
         /// The kernel's error.
         error: Error,
     },
@@ -292,13 +309,32 @@ impl fmt::Display for StepError {
                     Trip::Overlap { delta, fraction } => write!(f, ": overlap {delta:e} m = {fraction:.4} of the particle size"),
                 }
             }
-            StepError::Kernel { step, particle, error } => write!(f, "step {step}, particle {particle}: {error}"),
+            StepError::Kernel { step, particle, other, error } => {
+                write!(f, "step {step}, particle {particle}")?;
+                match other {
+                    Some(Other::Particle { j, pair }) => write!(f, ", contact with particle {j} (pair {pair})")?,
+                    Some(Other::Wall(k)) => write!(f, ", contact with wall {k}")?,
+                    None => {}
+                }
+                write!(f, ": {error}")
+            }
         }
     }
 }
 
 #[cfg(feature = "std")]
 impl std::error::Error for StepError {}
+
+/// What a listed pair carries from step to step: the force-law history and the contact
+/// solver's warm start.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct PairState {
+    /// Tangential history and sliding flag.
+    pub hist: ContactHistory,
+    /// Warm start of the iterative contact detection (superellipsoids).
+    pub warm: WarmStart,
+}
 
 /// Per-pair stiffness constants precomputed from the model.
 #[derive(Clone, Copy, Debug)]
@@ -343,7 +379,7 @@ pub struct World {
     angmom: Vec<Vec3>,
     walls: [Wall; 6],
     nl: NeighbourList,
-    hist: Vec<ContactHistory>,
+    hist: Vec<PairState>,
     contacts: Vec<ContactRecord>,
     energy_budget: f64,
     budget_stale: bool,
@@ -357,7 +393,8 @@ pub struct World {
 struct Scratch {
     force: Vec<Vec3>,
     torque: Vec<Vec3>,
-    hist: Vec<ContactHistory>,
+    hist: Vec<PairState>,
+    hist_swap: Vec<PairState>,
     contacts: Vec<ContactRecord>,
     pos: Vec<Vec3>,
     vel: Vec<Vec3>,
@@ -436,9 +473,7 @@ impl World {
             }
             Shape::Superellipsoid(se) => {
                 let se = crate::shape::Superellipsoid::new(se.rx, se.ry, se.rz, se.eps1, se.eps2)?;
-                // Every convex superellipsoid (ε < 2) lies inside its bounding box.
-                let r = math::sqrt(se.rx * se.rx + se.ry * se.ry + se.rz * se.rz);
-                (false, r, se.rx.min(se.ry).min(se.rz))
+                (false, se.bounding_radius(), se.rx.min(se.ry).min(se.rz))
             }
         };
         let q = if sphere {
@@ -680,7 +715,7 @@ impl World {
     /// is kept). Returns the cost counters.
     pub fn step(&mut self, n: u64) -> Result<StepStats, StepError> {
         if !(self.dt > 0.0) {
-            return Err(StepError::Kernel { step: self.steps, particle: 0, error: Error::invalid("dt", self.dt, "set a time step first: 0 < dt") });
+            return Err(StepError::Kernel { step: self.steps, particle: 0, other: None, error: Error::invalid("dt", self.dt, "set a time step first: 0 < dt") });
         }
         let mut st = StepStats::default();
         for _ in 0..n {

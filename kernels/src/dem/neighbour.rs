@@ -9,7 +9,6 @@
 
 use alloc::vec::Vec;
 
-use crate::law::ContactHistory;
 use crate::linalg::Vec3;
 
 /// The Verlet list and what its rebuild test needs.
@@ -35,7 +34,6 @@ struct Scratch {
     order: Vec<u32>,
     row: Vec<u32>,
     new_pairs: Vec<[u32; 2]>,
-    new_hist: Vec<ContactHistory>,
 }
 
 impl NeighbourList {
@@ -52,8 +50,9 @@ impl NeighbourList {
     }
 
     /// Rebuilds the list for positions `pos` and bounding radii `radius`, carrying each
-    /// surviving pair's entry of `hist` (parallel to `pairs`) over to the new list.
-    pub fn build(&mut self, pos: &[Vec3], radius: &[f64], hist: &mut Vec<ContactHistory>) {
+    /// surviving pair's entry of `hist` (parallel to `pairs`) over to the new list; new pairs
+    /// get `T::default()`. `scratch` is a reusable buffer.
+    pub fn build<T: Copy + Default>(&mut self, pos: &[Vec3], radius: &[f64], hist: &mut Vec<T>, scratch: &mut Vec<T>) {
         let n = pos.len();
         self.builds += 1;
         self.ref_pos.clear();
@@ -127,20 +126,20 @@ impl NeighbourList {
             }
         }
         // carry the history over: both lists are sorted
-        s.new_hist.clear();
+        scratch.clear();
         let mut k = 0;
         for p in &s.new_pairs {
             while k < self.pairs.len() && self.pairs[k] < *p {
                 k += 1;
             }
             if k < self.pairs.len() && self.pairs[k] == *p {
-                s.new_hist.push(hist[k]);
+                scratch.push(hist[k]);
             } else {
-                s.new_hist.push(ContactHistory::default());
+                scratch.push(T::default());
             }
         }
         core::mem::swap(&mut self.pairs, &mut s.new_pairs);
-        core::mem::swap(hist, &mut s.new_hist);
+        core::mem::swap(hist, scratch);
     }
 }
 

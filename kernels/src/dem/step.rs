@@ -13,9 +13,9 @@ impl World {
             self.nl.skin = self.params.skin_fraction * rmax;
         }
         if self.nl.needs_rebuild(&self.pos) {
-            self.nl.build(&self.pos, &self.radius, &mut self.hist);
+            self.nl.build(&self.pos, &self.radius, &mut self.hist, &mut self.scratch.hist_swap);
         }
-        let World { params, pos, vel, omega, orient, angmom, shape: _, is_sphere, radius, size, mass, inertia, walls, nl, hist, scratch: s, .. } = self;
+        let World { params, pos, vel, omega, orient, angmom, shape, is_sphere, radius, size, mass, inertia, walls, nl, hist, scratch: s, .. } = self;
         let p = *params;
         let stiff = Stiff::from_model(&p.model);
         let maxfrac = p.max_overlap_fraction;
@@ -31,25 +31,50 @@ impl World {
         // 2. particle–particle contacts, in pair order
         for (k, pr) in nl.pairs.iter().enumerate() {
             let (i, j) = (pr[0] as usize, pr[1] as usize);
-            if !(is_sphere[i] && is_sphere[j]) {
-                return Err(StepError::Kernel { step, particle: i as u32, error: Error::Unsupported("superellipsoid contacts in the DEM loop") });
-            }
             let (ri, rj) = (radius[i], radius[j]);
-            let Some(c) = contact_sphere_sphere(pos[i], ri, pos[j], rj) else {
-                s.hist.push(ContactHistory::default());
-                continue;
+            let mut ps = hist[k];
+            let other = Some(Other::Particle { j: j as u32, pair: k as u32 });
+            let (c, kn_sec, kn_tan, ks) = if is_sphere[i] && is_sphere[j] {
+                let Some(c) = contact_sphere_sphere(pos[i], ri, pos[j], rj) else {
+                    s.hist.push(PairState::default());
+                    continue;
+                };
+                let (kn_sec, kn_tan, ks) = match stiff {
+                    Stiff::Ls { kn, ks } => (kn, kn, ks),
+                    Stiff::Hm { cn, cs } => {
+                        let a = math::sqrt(ri * rj / (ri + rj) * c.delta);
+                        (2.0 / 3.0 * cn * a, cn * a, cs * a)
+                    }
+                };
+                (c, kn_sec, kn_tan, ks)
+            } else {
+                let pi = Pose { position: pos[i], orientation: orient[i] };
+                let pj = Pose { position: pos[j], orientation: orient[j] };
+                let c = match crate::geom::contact(&shape[i], &pi, &shape[j], &pj, &mut ps.warm) {
+                    Ok(Some(c)) => c,
+                    Ok(None) => {
+                        s.hist.push(PairState { hist: ContactHistory::default(), warm: ps.warm });
+                        continue;
+                    }
+                    Err(error) => return Err(StepError::Kernel { step, particle: i as u32, other, error }),
+                };
+                let (kn_sec, kn_tan, ks) = match &p.model {
+                    ContactModel::LinearSpring(ls) => (ls.kn, ls.kn, ls.ks),
+                    ContactModel::HertzMindlin(mat) => {
+                        let cc = crate::geom::contact_curvatures(&shape[i], &pi, &shape[j], &pj, &c)
+                            .map_err(|error| StepError::Kernel { step, particle: i as u32, other, error })?;
+                        let (fi, fj) = (regularised(&shape[i], cc.i), regularised(&shape[j], cc.j));
+                        let curv = crate::phys::hertz_mindlin_elliptic::ContactCurvatures { rho1_i: fi.rho1, rho2_i: fi.rho2, rho1_j: fj.rho1, rho2_j: fj.rho2, omega: cc.omega };
+                        let hm = crate::phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic_unchecked(&curv, c.delta, mat, mat, crate::Method::Accurate);
+                        (hm.kn_secant, hm.kn, hm.ks)
+                    }
+                };
+                (c, kn_sec, kn_tan, ks)
             };
             let frac = c.delta / size[i].min(size[j]);
             if frac > maxfrac {
-                return Err(StepError::Watchdog { step, trip: Trip::Overlap { delta: c.delta, fraction: frac }, particle: i as u32, other: Some(Other::Particle { j: j as u32, pair: k as u32 }) });
+                return Err(StepError::Watchdog { step, trip: Trip::Overlap { delta: c.delta, fraction: frac }, particle: i as u32, other });
             }
-            let (kn_sec, kn_tan, ks) = match stiff {
-                Stiff::Ls { kn, ks } => (kn, kn, ks),
-                Stiff::Hm { cn, cs } => {
-                    let a = math::sqrt(ri * rj / (ri + rj) * c.delta);
-                    (2.0 / 3.0 * cn * a, cn * a, cs * a)
-                }
-            };
             let nrm = c.normal;
             let fn_el = kn_sec * c.delta;
             let ai = c.point - pos[i];
@@ -62,8 +87,8 @@ impl World {
                 let m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
                 fn_tot -= viscous_normal_coefficient(p.normal_damping, m_eff, kn_tan) * vn;
             }
-            let mut hk = hist[k];
-            let fs = tangential_update(p.history, &mut hk, nrm, vt * h, ks, fn_el, p.friction);
+            let fs = tangential_update(p.history, &mut ps.hist, nrm, vt * h, ks, fn_el, p.friction);
+            let hk = ps.hist;
             let f = nrm * fn_tot + fs;
             s.force[j] += f;
             s.force[i] -= f;
@@ -73,7 +98,7 @@ impl World {
             if ks > 0.0 {
                 eel += 0.5 * fs.norm2() / ks;
             }
-            s.hist.push(hk);
+            s.hist.push(ps);
             active += 1;
             if p.record_contacts {
                 s.contacts.push(ContactRecord { i: i as u32, j: j as u32, delta: c.delta, normal: nrm, point: c.point, fn_: fn_el, fs, kn_secant: kn_sec, ks, sliding: hk.sliding });
@@ -89,21 +114,31 @@ impl World {
         }
         let kw = p.wall_kn;
         for i in 0..n {
-            if !is_sphere[i] {
-                return Err(StepError::Kernel { step, particle: i as u32, error: Error::Unsupported("superellipsoid–wall contacts in the DEM loop") });
-            }
             for (wk, w) in nw.iter_mut().enumerate() {
-                let Some(c) = contact_sphere_plane(pos[i], radius[i], &w.plane) else { continue };
+                let c = if is_sphere[i] {
+                    contact_sphere_plane(pos[i], radius[i], &w.plane)
+                } else {
+                    let pose = Pose { position: pos[i], orientation: orient[i] };
+                    crate::geom::contact_plane(&shape[i], &pose, &w.plane)
+                        .map_err(|error| StepError::Kernel { step, particle: i as u32, other: Some(Other::Wall(wk as u8)), error })?
+                };
+                let Some(c) = c else { continue };
                 let frac = c.delta / size[i];
                 if frac > maxfrac {
                     return Err(StepError::Watchdog { step, trip: Trip::Overlap { delta: c.delta, fraction: frac }, particle: i as u32, other: Some(Other::Wall(wk as u8)) });
                 }
                 let mut fmag = kw * c.delta;
                 if p.normal_damping > 0.0 {
-                    let rate = w.velocity - vel[i].dot(w.plane.normal);
+                    let arm = c.point - pos[i];
+                    let vp = vel[i] + omega[i].cross(arm);
+                    let rate = w.velocity - vp.dot(w.plane.normal);
                     fmag += viscous_normal_coefficient(p.normal_damping, mass[i], kw) * rate;
                 }
-                s.force[i] += w.plane.normal * fmag;
+                let f = w.plane.normal * fmag;
+                s.force[i] += f;
+                if !is_sphere[i] {
+                    s.torque[i] += (c.point - pos[i]).cross(f);
+                }
                 w.force += fmag;
                 w.stiffness += kw;
                 w.contacts += 1;
@@ -214,5 +249,15 @@ fn elastic_normal_energy(s: &Stiff, fn_: f64, delta: f64) -> f64 {
     match s {
         Stiff::Ls { .. } => 0.5 * fn_ * delta,
         Stiff::Hm { .. } => 0.4 * fn_ * delta,
+    }
+}
+
+/// The shape module's curvature bounds applied to a superellipsoid's curvatures (tips and
+/// flat faces, see `CURVATURE_CEILING_FACTOR`); spheres unchanged.
+#[inline]
+fn regularised(shape: &Shape, f: crate::geom::CurvatureFrame) -> crate::geom::CurvatureFrame {
+    match shape {
+        Shape::Superellipsoid(s) => s.curvature_limits().apply(f),
+        _ => f,
     }
 }
