@@ -389,7 +389,7 @@ pub struct World {
     scratch: Scratch,
 }
 
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default)]
 struct Scratch {
     force: Vec<Vec3>,
     torque: Vec<Vec3>,
@@ -401,6 +401,11 @@ struct Scratch {
     omega: Vec<Vec3>,
     orient: Vec<Quat>,
     angmom: Vec<Vec3>,
+}
+
+/// Scratch buffers carry no state between steps: they never make two worlds differ.
+impl PartialEq for Scratch {
+    fn eq(&self, _: &Self) -> bool { true }
 }
 
 /// Cost counters of [`World::step`] calls, for the ns per particle-step / contact-step report.

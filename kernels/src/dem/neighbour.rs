@@ -27,7 +27,7 @@ pub struct NeighbourList {
     scratch: Scratch,
 }
 
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default)]
 struct Scratch {
     cell_of: Vec<u32>,
     start: Vec<u32>,
@@ -141,6 +141,11 @@ impl NeighbourList {
         core::mem::swap(&mut self.pairs, &mut s.new_pairs);
         core::mem::swap(hist, scratch);
     }
+}
+
+/// Scratch buffers carry no state: they never make two lists differ.
+impl PartialEq for Scratch {
+    fn eq(&self, _: &Self) -> bool { true }
 }
 
 #[inline(always)]
