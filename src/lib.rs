@@ -3,6 +3,7 @@
 
 pub mod checkpoint;
 pub mod cli;
+pub mod crosscheck;
 pub mod io_util;
 pub mod plot;
-pub mod crosscheck;
+pub mod scene;

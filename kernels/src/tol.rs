@@ -19,6 +19,7 @@ pub const DEM_ENERGY_BLOWUP_FACTOR: f64 = 10.0;
 /// HM tangent stiffness is evaluated before contacts exist. 1 % exceeds the overlaps of the
 /// paper's packings (≈ 0.1 % at 100 kPa).
 pub const DEM_HM_REFERENCE_OVERLAP: f64 = 0.01;
+
 /// Relative accuracy target of the accurate ellipse-ratio solver (issue spec: 1e-13; the
 /// Newton iteration stops at round-off, measured 3e-16).
 pub const ACCURATE_RATIO_REL: f64 = 1e-13;
@@ -34,10 +35,13 @@ pub const SPHERE_LIMIT_REL: f64 = 1e-12;
 
 /// Published absolute error bound of A&S 17.3.34 for K (paper Appendix 2).
 pub const PAPER_K_ABS: f64 = 3e-5;
+
 /// Published absolute error bound of A&S 17.3.36 for E (paper Appendix 2).
 pub const PAPER_E_ABS: f64 = 4e-5;
+
 /// Published absolute error bound of the Antoine et al. (2006) fit for α (paper Appendix 3).
 pub const PAPER_ALPHA_ABS: f64 = 5.86e-6;
+
 /// Contact detection (geom): the common-normal Newton iteration stops when its predicted
 /// correction of the contact normal is below this angle (rad). The penetration depth is
 /// stationary in the normal, so its error is about `K |Δn|²/2` with `K` the summed radii of
