@@ -142,7 +142,7 @@ pub fn tangential_path(model: ContactModel, steps_per_stage: usize) -> PathCase 
     let vn = delta0 / (n as f64 * dt);
     let stages = vec![
         Stage { steps: n, v1: 0.0, omega2: omega },          // ramp to sliding
-        Stage { steps: n / 2, v1: 0.0, omega2: -omega },     // partial unload
+        Stage { steps: n / 4, v1: 0.0, omega2: -omega },     // partial unload to about μFn/2
         Stage { steps: n, v1: vn, omega2: 0.0 },             // hold, δ up to 2 δ0
         Stage { steps: 3 * n / 2, v1: -vn, omega2: 0.0 },    // hold, δ down to δ0/2
         Stage { steps: n / 2, v1: vn, omega2: 0.0 },         // hold, δ back to δ0
