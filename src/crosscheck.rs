@@ -5,8 +5,8 @@ use std::path::Path;
 
 /// Runs the suite; `Ok(())` when every quantity passes, otherwise an error listing every
 /// failing quantity (and every missing program or failed run).
-pub fn run(out: &Path, quick: bool) -> Result<(), String> {
-    let o = curvdem_harness::report::run_all(out, quick)?;
+pub fn run(out: &Path, quick: bool, only: &[String]) -> Result<(), String> {
+    let o = curvdem_harness::report::run_selected(out, quick, only)?;
     eprintln!("crosscheck: {} checks, report in {}", o.n_checks, out.join("report.md").display());
     if o.failures.is_empty() {
         Ok(())

@@ -29,6 +29,9 @@ enum Command {
         /// The CI variant (shorter paths, fewer points).
         #[arg(long)]
         quick: bool,
+        /// Run only these case groups (repeatable): two-sphere, impact. Default: all.
+        #[arg(long = "case")]
+        cases: Vec<String>,
     },
 }
 
@@ -38,7 +41,7 @@ fn run(cli: Cli) -> Result<(), String> {
             let k = cli::eval_kernel(&kernel, cli::parse_method(&method)?)?;
             cli::csv_eval::run_csv(k.as_ref(), std::io::stdin().lock(), std::io::stdout().lock())
         }
-        Command::Crosscheck { out, quick } => curvdem::crosscheck::run(&out, quick),
+        Command::Crosscheck { out, quick, cases } => curvdem::crosscheck::run(&out, quick, &cases),
     }
 }
 

@@ -57,14 +57,79 @@ pub struct ImpactCase {
     pub v0: f64,
     /// Young's modulus of the wall (sphere–wall only), Pa.
     pub wall_young: f64,
+    /// LIGGGHTS `coefficientRestitution` (1 = elastic); YADE gets the same damping force through
+    /// `betan` = [`damping_ratio`] of it.
+    pub restitution: f64,
 }
 
 /// Chung & Ooi (2011) tests 1 (glass, limestone; r = 10 mm, ±10 m/s) and 2 (aluminium and
 /// magnesium alloy; r = 0.1 m, 0.2 m/s; the "rigid" wall 1000 times stiffer, same ν).
 pub fn chung_ooi_cases() -> Vec<ImpactCase> {
-    let ss = |name, young, poisson, density| ImpactCase { name, kind: Kind::SphereSphere, young, poisson, density, radius: 0.010, v0: 20.0, wall_young: 0.0 };
-    let sw = |name, young: f64, poisson, density| ImpactCase { name, kind: Kind::SphereWall, young, poisson, density, radius: 0.10, v0: 0.2, wall_young: 1000.0 * young };
+    let ss = |name, young, poisson, density| ImpactCase { name, kind: Kind::SphereSphere, young, poisson, density, radius: 0.010, v0: 20.0, wall_young: 0.0, restitution: 1.0 };
+    let sw = |name, young: f64, poisson, density| ImpactCase { name, kind: Kind::SphereWall, young, poisson, density, radius: 0.10, v0: 0.2, wall_young: 1000.0 * young, restitution: 1.0 };
     vec![ss("T1_glass", 4.8e10, 0.20, 2800.0), ss("T1_limestone", 2.0e10, 0.25, 2500.0), sw("T2_al_alloy", 7.0e10, 0.33, 2699.0), sw("T2_mg_alloy", 4.5e10, 0.35, 1800.0)]
+}
+
+/// Chung & Ooi (2011) test 3: aluminium oxide and cast iron spheres, r = 2.5 mm, 3.9 m/s
+/// normal impact on a wall (1000 times stiffer), at several restitution coefficients.
+pub fn chung_ooi_test3(restitutions: &[f64]) -> Vec<ImpactCase> {
+    let mut v = Vec::new();
+    for &(name, young, poisson, density) in &[("T3_al_oxide", 3.8e11, 0.23, 4000.0), ("T3_cast_iron", 1.0e11, 0.25, 7000.0)] {
+        for &e in restitutions {
+            let name: &'static str = Box::leak(format!("{name}_e{e}").into_boxed_str());
+            v.push(ImpactCase { name, kind: Kind::SphereWall, young, poisson, density, radius: 2.5e-3, v0: 3.9, wall_young: 1000.0 * young, restitution: e });
+        }
+    }
+    v
+}
+
+/// LIGGGHTS' Hertz damping, `γn = 2 √(5/6) β √(m* Sn)` with `Sn = 2 E* √(R* δ)` (the tangent
+/// stiffness) and `β = −ln e/√(ln² e + π²)`, written as YADE's `cn = 2 betan √(m* kn)`:
+/// `betan = √(5/6) β`. Zero for `e = 1`.
+pub fn damping_ratio(e: f64) -> f64 {
+    if e >= 1.0 {
+        return 0.0;
+    }
+    let l = e.ln();
+    (5.0f64 / 6.0).sqrt() * (-l) / (l * l + PI * PI).sqrt()
+}
+
+/// Step of the reference integration of the dimensionless damped Hertz impact.
+pub const RESTITUTION_REF_STEP: f64 = 2e-5;
+
+/// The restitution coefficient of the damped Hertz impact
+/// `x'' = −x^{3/2} − 2 √(3/2) b x^{1/4} x'`, `x(0) = 0`, `x'(0) = 1` (dimensionless: overlap over
+/// `(m* v0²/K)^{2/5}`, `K = (4/3) E* √R*`, so `e` does not depend on the impact speed), by
+/// classical RK4 with step `h`, until the overlap returns to zero; `clamp` stops the contact
+/// when the total force would become attractive (the particle leaves with the velocity it has
+/// then). An independent route: no DEM code, a different integrator and a step ~1e3 times
+/// smaller than the codes'.
+pub fn restitution_reference(b: f64, clamp: bool, h: f64) -> f64 {
+    let c = 2.0 * 1.5f64.sqrt() * b;
+    let acc = |x: f64, v: f64| {
+        let xp = x.max(0.0);
+        -xp * xp.sqrt() - c * xp.sqrt().sqrt() * v
+    };
+    let (mut x, mut v) = (0.0f64, 1.0f64);
+    for _ in 0..100_000_000usize {
+        let (k1x, k1v) = (v, acc(x, v));
+        let (k2x, k2v) = (v + 0.5 * h * k1v, acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v));
+        let (k3x, k3v) = (v + 0.5 * h * k2v, acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v));
+        let (k4x, k4v) = (v + h * k3v, acc(x + h * k3x, v + h * k3v));
+        let xn = x + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+        let vn = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        if clamp && vn < 0.0 && acc(xn, vn) > 0.0 {
+            return -vn;
+        }
+        if xn <= 0.0 && vn < 0.0 {
+            // interpolate the velocity at the zero crossing
+            let f = x / (x - xn);
+            return -(v + f * (vn - v));
+        }
+        x = xn;
+        v = vn;
+    }
+    f64::NAN
 }
 
 /// Hertz theory of an elastic impact.
@@ -181,7 +246,7 @@ fn yade_script(c: &ImpactCase, dt: f64, hertzian: bool, out: &str) -> String {
             let _ = writeln!(s, "ig2 = [Ig2_Wall_Sphere_ScGeom(hertzian={})]", if hertzian { "True" } else { "False" });
         }
     }
-    let _ = writeln!(s, "O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]), InteractionLoop(ig2, [Ip2_FrictMat_FrictMat_MindlinPhys()], [Law2_ScGeom_MindlinPhys_Mindlin()]), NewtonIntegrator(damping=0, gravity=(0, 0, 0))]");
+    let _ = writeln!(s, "O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]), InteractionLoop(ig2, [Ip2_FrictMat_FrictMat_MindlinPhys({})], [Law2_ScGeom_MindlinPhys_Mindlin()]), NewtonIntegrator(damping=0, gravity=(0, 0, 0))]", if c.restitution < 1.0 { format!("betan={:e}", damping_ratio(c.restitution)) } else { String::new() });
     let _ = writeln!(s, "O.dt = DT");
     let _ = writeln!(s, "with open({out:?}, 'w') as f:\n    f.write('step,x0,x1,v0,v1,f0\\n')\n    for k in range(N):");
     let _ = writeln!(s, "        O.step()\n        A, B = O.bodies[a].state, O.bodies[b].state");
@@ -199,7 +264,8 @@ fn liggghts_deck(c: &ImpactCase, dt: f64, out: &str) -> String {
     let wall_e = if c.kind == Kind::SphereWall { c.wall_young } else { c.young };
     let _ = writeln!(s, "fix m1 all property/global youngsModulus peratomtype {:e} {wall_e:e}", c.young);
     let _ = writeln!(s, "fix m2 all property/global poissonsRatio peratomtype {:e} {:e}", c.poisson, c.poisson);
-    let _ = writeln!(s, "fix m3 all property/global coefficientRestitution peratomtypepair 2 1 1 1 1");
+    let e = c.restitution;
+    let _ = writeln!(s, "fix m3 all property/global coefficientRestitution peratomtypepair 2 {e:e} {e:e} {e:e} {e:e}");
     let _ = writeln!(s, "fix m4 all property/global coefficientFriction peratomtypepair 2 0 0 0 0");
     let _ = writeln!(s, "pair_style gran model hertz tangential history\npair_coeff * *\ntimestep {dt:e}");
     match c.kind {
@@ -344,7 +410,50 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
         }
     }
     res.markdown.push('\n');
+    restitution(dir, quick, per_contact, &mut res);
     res
+}
+
+const E_REASON: &str = "error at dt/2 within 2× the change from halving dt, plus the reference's own step error and 1e-11";
+
+/// Chung & Ooi test 3: restitution with damping, each code against the damped-Hertz reference
+/// for its documented damping force (the same force in both codes, see `damping_ratio`).
+fn restitution(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
+    let es: &[f64] = if quick { &[0.5, 0.9] } else { &[0.1, 0.3, 0.5, 0.7, 0.9] };
+    let _ = writeln!(res.markdown, "### Restitution with damping (Chung & Ooi test 3)\n");
+    let _ = writeln!(res.markdown, "Reference: RK4 of the dimensionless damped Hertz impact (`impact::restitution_reference`), step h and h/2 (difference = its error), without and with the no-attraction clamp.\n");
+    let _ = writeln!(res.markdown, "| case | code | e input | e ref (unclamped) | e ref (clamped) | e (dt) | e (dt/2) | err (dt/2) | tol | pass |\n|---|---|---|---|---|---|---|---|---|---|");
+    for c in chung_ooi_test3(es) {
+        let b = damping_ratio(c.restitution);
+        let r1 = restitution_reference(b, false, RESTITUTION_REF_STEP);
+        let r2 = restitution_reference(b, false, RESTITUTION_REF_STEP / 2.0);
+        let rc1 = restitution_reference(b, true, RESTITUTION_REF_STEP);
+        let rc = restitution_reference(b, true, RESTITUTION_REF_STEP / 2.0);
+        let dt = c.theory(false).t_c / per_contact;
+        for code in ["yade", "liggghts"] {
+            let (m1, m2) = match (run_code(dir, &c, code, dt, "dt"), run_code(dir, &c, code, dt / 2.0, "dt2")) {
+                (Ok(a), Ok(b)) => {
+                    res.wall.push((format!("{} {code} dt", c.name), a.1));
+                    res.wall.push((format!("{} {code} dt/2", c.name), b.1));
+                    (a.0, b.0)
+                }
+                (Err(e), _) | (_, Err(e)) => {
+                    res.errors.push(format!("{} / {code}: {e}", c.name));
+                    continue;
+                }
+            };
+            // YADE's Mindlin law never lets the normal force become attractive (measured: it
+            // matches the clamped reference); LIGGGHTS' `model hertz` does (no `limitForce`).
+            let (rf, ref_err, label) = if code == "yade" { (rc, (rc1 - rc).abs(), "clamped") } else { (r2, (r1 - r2).abs(), "unclamped") };
+            let err = (m2.e - rf).abs();
+            let tol = HALVING_FACTOR * (m1.e - m2.e).abs() + ref_err + IMPACT_FLOOR_REL;
+            let chk = Check { case: c.name.into(), code: code.into(), quantity: format!("e vs damped-Hertz reference ({label}) at dt/2"), value: err, tol, reason: E_REASON };
+            let _ = writeln!(res.markdown, "| {} | {code} | {} | {r2:.8} | {rc:.8} | {:.8} | {:.8} | {err:.2e} | {tol:.1e} | {} |", c.name, c.restitution, m1.e, m2.e, if chk.pass() { "yes" } else { "**NO**" });
+            res.checks.push(chk);
+            res.differences.push(Difference { case: c.name.into(), code: code.into(), definition: "e = input coefficientRestitution".into(), max_rel: (m2.e - c.restitution).abs() / c.restitution });
+        }
+    }
+    res.markdown.push('\n');
 }
 
 #[cfg(test)]

@@ -17,6 +17,20 @@ pub struct Outcome {
 
 /// Runs all implemented cases into `out` and writes the report. `quick` is the CI variant.
 pub fn run_all(out: &Path, quick: bool) -> Result<Outcome, String> {
+    run_selected(out, quick, &[])
+}
+
+/// The case groups, by the name `--case` takes.
+pub const CASES: [&str; 2] = ["two-sphere", "impact"];
+
+/// Runs the case groups named in `only` (all when empty) into `out` and writes the report.
+pub fn run_selected(out: &Path, quick: bool, only: &[String]) -> Result<Outcome, String> {
+    for o in only {
+        if !CASES.contains(&o.as_str()) {
+            return Err(format!("unknown case `{o}`; known: {}", CASES.join(", ")));
+        }
+    }
+    let want = |c: &str| only.is_empty() || only.iter().any(|o| o == c);
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut errors = Vec::new();
     for p in ["yade", "liggghts"] {
@@ -25,9 +39,9 @@ pub fn run_all(out: &Path, quick: bool) -> Result<Outcome, String> {
         }
     }
     let models = [ContactModel::Hm(ElasticMaterial::QUARTZ), ContactModel::Ls(LinearSpring::LS1)];
-    let c1 = crate::two_sphere::run(out, &models, quick);
+    let c1 = if want("two-sphere") { crate::two_sphere::run(out, &models, quick) } else { Default::default() };
     errors.extend(c1.errors.iter().cloned());
-    let c2 = crate::impact::run(out, quick);
+    let c2 = if want("impact") { crate::impact::run(out, quick) } else { Default::default() };
     errors.extend(c2.errors.iter().cloned());
     let checks: Vec<Check> = c1.checks.iter().chain(&c2.checks).cloned().collect();
     let diffs: Vec<Difference> = c1.differences.iter().chain(&c2.differences).cloned().collect();
