@@ -53,20 +53,24 @@ pub struct ImpactCase {
     pub density: f64,
     /// Radius, m.
     pub radius: f64,
-    /// Relative approach speed, m/s.
+    /// Relative approach speed, m/s (its normal part `v0 cos(incidence)` enters Hertz theory).
     pub v0: f64,
     /// Young's modulus of the wall (sphere–wall only), Pa.
     pub wall_young: f64,
     /// LIGGGHTS `coefficientRestitution` (1 = elastic); YADE gets the same damping force through
     /// `betan` = [`damping_ratio`] of it.
     pub restitution: f64,
+    /// Incidence angle from the wall normal, rad (0 = normal impact).
+    pub incidence: f64,
+    /// Friction coefficient (oblique impacts).
+    pub mu: f64,
 }
 
 /// Chung & Ooi (2011) tests 1 (glass, limestone; r = 10 mm, ±10 m/s) and 2 (aluminium and
 /// magnesium alloy; r = 0.1 m, 0.2 m/s; the "rigid" wall 1000 times stiffer, same ν).
 pub fn chung_ooi_cases() -> Vec<ImpactCase> {
-    let ss = |name, young, poisson, density| ImpactCase { name, kind: Kind::SphereSphere, young, poisson, density, radius: 0.010, v0: 20.0, wall_young: 0.0, restitution: 1.0 };
-    let sw = |name, young: f64, poisson, density| ImpactCase { name, kind: Kind::SphereWall, young, poisson, density, radius: 0.10, v0: 0.2, wall_young: 1000.0 * young, restitution: 1.0 };
+    let ss = |name, young, poisson, density| ImpactCase { name, kind: Kind::SphereSphere, young, poisson, density, radius: 0.010, v0: 20.0, wall_young: 0.0, restitution: 1.0, incidence: 0.0, mu: 0.0 };
+    let sw = |name, young: f64, poisson, density| ImpactCase { name, kind: Kind::SphereWall, young, poisson, density, radius: 0.10, v0: 0.2, wall_young: 1000.0 * young, restitution: 1.0, incidence: 0.0, mu: 0.0 };
     vec![ss("T1_glass", 4.8e10, 0.20, 2800.0), ss("T1_limestone", 2.0e10, 0.25, 2500.0), sw("T2_al_alloy", 7.0e10, 0.33, 2699.0), sw("T2_mg_alloy", 4.5e10, 0.35, 1800.0)]
 }
 
@@ -77,10 +81,69 @@ pub fn chung_ooi_test3(restitutions: &[f64]) -> Vec<ImpactCase> {
     for &(name, young, poisson, density) in &[("T3_al_oxide", 3.8e11, 0.23, 4000.0), ("T3_cast_iron", 1.0e11, 0.25, 7000.0)] {
         for &e in restitutions {
             let name: &'static str = Box::leak(format!("{name}_e{e}").into_boxed_str());
-            v.push(ImpactCase { name, kind: Kind::SphereWall, young, poisson, density, radius: 2.5e-3, v0: 3.9, wall_young: 1000.0 * young, restitution: e });
+            v.push(ImpactCase { name, kind: Kind::SphereWall, young, poisson, density, radius: 2.5e-3, v0: 3.9, wall_young: 1000.0 * young, restitution: e, incidence: 0.0, mu: 0.0 });
         }
     }
     v
+}
+
+/// Chung & Ooi (2011) test 4: elastic oblique impacts of an aluminium oxide sphere (r = 2.5 mm,
+/// 3.9 m/s, μ = 0.092) on a wall (1000 times stiffer) at incidence angles `angles_deg` from the
+/// normal.
+pub fn chung_ooi_test4(angles_deg: &[f64]) -> Vec<ImpactCase> {
+    angles_deg
+        .iter()
+        .map(|&a| {
+            let name: &'static str = Box::leak(format!("T4_al_oxide_{a}deg").into_boxed_str());
+            ImpactCase { name, kind: Kind::SphereWall, young: 3.8e11, poisson: 0.23, density: 4000.0, radius: 2.5e-3, v0: 3.9, wall_young: 3.8e14, restitution: 1.0, incidence: a.to_radians(), mu: 0.092 }
+        })
+        .collect()
+}
+
+/// Gross-sliding limit of an oblique impact of a solid sphere: with the normal restitution
+/// `e`, the tangential impulse is `μ (1 + e) m vn`, so `vt_out = vt − μ (1 + e) vn` and the rebound
+/// spin is `ω r = (5/2) μ (1 + e) vn`. It holds when the contact slides throughout,
+/// `vt/vn ≥ (7/2) μ (1 + e)`.
+pub fn gross_sliding(vn: f64, vt: f64, mu: f64, e: f64) -> (f64, f64) {
+    (vt - mu * (1.0 + e) * vn, 2.5 * mu * (1.0 + e) * vn)
+}
+
+/// The force-weighted mean overlap of an elastic Hertz impact over its maximum,
+/// `c = ∫ Fn δ dt / (δmax ∫ Fn dt)` (dimensionless `∫ x^{5/2} dτ / (x_max ∫ x^{3/2} dτ)` of
+/// `x'' = −x^{3/2}`, `x(0) = 0`, `x'(0) = 1`), by RK4 with step `h` and rectangle sums
+/// (0.81757644 at h = 1e-5). A lever arm `r − k δ` lowers the gross-sliding spin by the factor
+/// `1 − k c δmax/r`.
+pub fn force_weighted_overlap(h: f64) -> f64 {
+    let acc = |x: f64| -x.max(0.0).powf(1.5);
+    let (mut x, mut v, mut i1, mut i2, mut xm) = (0.0f64, 1.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for _ in 0..100_000_000usize {
+        let (k1x, k1v) = (v, acc(x));
+        let (k2x, k2v) = (v + 0.5 * h * k1v, acc(x + 0.5 * h * k1x));
+        let (k3x, k3v) = (v + 0.5 * h * k2v, acc(x + 0.5 * h * k2x));
+        let (k4x, k4v) = (v + h * k3v, acc(x + h * k3x));
+        i1 += h * x.max(0.0).powf(1.5);
+        i2 += h * x.max(0.0).powf(2.5);
+        xm = xm.max(x);
+        x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+        v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        if x <= 0.0 && v < 0.0 {
+            break;
+        }
+    }
+    i2 / (i1 * xm)
+}
+
+/// The lever arm of a wall contact's tangential force, `r − k δ`: YADE's
+/// `Ig2_Wall_Sphere_ScGeom(hertzian=True)` puts the contact point on the wall plane (`k = 1`),
+/// LIGGGHTS on the mid-plane of the overlap (`k = 1/2`); measured by the oblique impacts.
+pub fn wall_arm_k(code: &str) -> f64 {
+    if code == "liggghts" { 0.5 } else { 1.0 }
+}
+
+/// Model error of the first-order lever-arm correction: terms of order `(δmax/r)²`.
+pub fn arm_model_tol(c: &ImpactCase) -> f64 {
+    let q = c.theory(false).delta_max / c.radius;
+    4.0 * q * q
 }
 
 /// LIGGGHTS' Hertz damping, `γn = 2 √(5/6) β √(m* Sn)` with `Sn = 2 E* √(R* δ)` (the tangent
@@ -165,13 +228,14 @@ impl ImpactCase {
             Kind::SphereWall => (self.mass(), 1.0 / (nu2 / self.young + nu2 / self.wall_young)),
         };
         let r_eff = self.r_eff(wall_half_radius);
-        let delta_max = (15.0 * m_eff * self.v0 * self.v0 / (16.0 * e_eff * r_eff.sqrt())).powf(0.4);
+        let vn = self.v0 * self.incidence.cos();
+        let delta_max = (15.0 * m_eff * vn * vn / (16.0 * e_eff * r_eff.sqrt())).powf(0.4);
         let f_max = 4.0 / 3.0 * e_eff * r_eff.sqrt() * delta_max.powf(1.5);
-        HertzImpact { delta_max, f_max, t_c: HERTZ_DURATION_FACTOR * delta_max / self.v0 }
+        HertzImpact { delta_max, f_max, t_c: HERTZ_DURATION_FACTOR * delta_max / vn }
     }
-    /// Initial gap, m: four steps of free flight at the approach speed.
+    /// Initial gap, m: four steps of free flight at the normal approach speed.
     fn gap(&self, dt: f64) -> f64 {
-        4.0 * self.v0 * dt
+        4.0 * self.v0 * self.incidence.cos() * dt
     }
     /// Steps to run: free flight to contact, the contact, and margin.
     fn steps(&self, dt: f64) -> usize {
@@ -188,6 +252,8 @@ struct ImpactSample {
     v0: f64,
     v1: f64,
     f0: f64,
+    vy0: f64,
+    wz0: f64,
 }
 
 /// Measured impact quantities.
@@ -201,6 +267,10 @@ pub struct Measured {
     pub t_c: f64,
     /// Coefficient of restitution (separation over approach speed).
     pub e: f64,
+    /// Final tangential velocity of sphere 0 (y), m/s.
+    pub vt_out: f64,
+    /// Final spin of sphere 0 about z, rad/s.
+    pub w_out: f64,
 }
 
 fn measure(c: &ImpactCase, dt: f64, s: &[ImpactSample]) -> Result<Measured, String> {
@@ -221,16 +291,16 @@ fn measure(c: &ImpactCase, dt: f64, s: &[ImpactSample]) -> Result<Measured, Stri
     let end = s.last().unwrap();
     let e = match c.kind {
         Kind::SphereSphere => (end.v1 - end.v0) / c.v0,
-        Kind::SphereWall => -end.v0 / c.v0,
+        Kind::SphereWall => -end.v0 / (c.v0 * c.incidence.cos()),
     };
-    Ok(Measured { delta_max, f_max, t_c, e })
+    Ok(Measured { delta_max, f_max, t_c, e, vt_out: end.vy0, w_out: end.wz0 })
 }
 
 fn yade_script(c: &ImpactCase, dt: f64, hertzian: bool, out: &str) -> String {
     let mut s = String::new();
     let g = c.gap(dt);
     let _ = writeln!(s, "# Generated by curvdem-harness; do not edit.\nR, DT, N = {:e}, {dt:e}, {}", c.radius, c.steps(dt));
-    let _ = writeln!(s, "m = O.materials.append(FrictMat(young={:e}, poisson={:e}, density={:e}, frictionAngle=0))", c.young, c.poisson, c.density);
+    let _ = writeln!(s, "import math\nm = O.materials.append(FrictMat(young={:e}, poisson={:e}, density={:e}, frictionAngle=math.atan({:e})))", c.young, c.poisson, c.density, c.mu);
     match c.kind {
         Kind::SphereSphere => {
             let _ = writeln!(s, "a = O.bodies.append(sphere(({:e}, 0, 0), R, material=m))", -c.radius - g / 2.0);
@@ -239,18 +309,18 @@ fn yade_script(c: &ImpactCase, dt: f64, hertzian: bool, out: &str) -> String {
             let _ = writeln!(s, "ig2 = [Ig2_Sphere_Sphere_ScGeom()]");
         }
         Kind::SphereWall => {
-            let _ = writeln!(s, "mw = O.materials.append(FrictMat(young={:e}, poisson={:e}, density={:e}, frictionAngle=0))", c.wall_young, c.poisson, c.density);
+            let _ = writeln!(s, "mw = O.materials.append(FrictMat(young={:e}, poisson={:e}, density={:e}, frictionAngle=math.atan({:e})))", c.wall_young, c.poisson, c.density, c.mu);
             let _ = writeln!(s, "a = O.bodies.append(sphere(({:e}, 0, 0), R, material=m))", -c.radius - g);
             let _ = writeln!(s, "b = O.bodies.append(wall(position=0, axis=0, material=mw))");
-            let _ = writeln!(s, "O.bodies[a].state.vel = Vector3({:e}, 0, 0)", c.v0);
+            let _ = writeln!(s, "O.bodies[a].state.vel = Vector3({:e}, {:e}, 0)", c.v0 * c.incidence.cos(), c.v0 * c.incidence.sin());
             let _ = writeln!(s, "ig2 = [Ig2_Wall_Sphere_ScGeom(hertzian={})]", if hertzian { "True" } else { "False" });
         }
     }
     let _ = writeln!(s, "O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]), InteractionLoop(ig2, [Ip2_FrictMat_FrictMat_MindlinPhys({})], [Law2_ScGeom_MindlinPhys_Mindlin()]), NewtonIntegrator(damping=0, gravity=(0, 0, 0))]", if c.restitution < 1.0 { format!("betan={:e}", damping_ratio(c.restitution)) } else { String::new() });
     let _ = writeln!(s, "O.dt = DT");
-    let _ = writeln!(s, "with open({out:?}, 'w') as f:\n    f.write('step,x0,x1,v0,v1,f0\\n')\n    for k in range(N):");
+    let _ = writeln!(s, "with open({out:?}, 'w') as f:\n    f.write('step,x0,x1,v0,v1,f0,vy0,wz0\\n')\n    for k in range(N):");
     let _ = writeln!(s, "        O.step()\n        A, B = O.bodies[a].state, O.bodies[b].state");
-    let _ = writeln!(s, "        f.write('%d,%r,%r,%r,%r,%r\\n' % (k + 1, A.pos[0], B.pos[0], A.vel[0], B.vel[0], O.forces.f(a)[0]))");
+    let _ = writeln!(s, "        f.write('%d,%r,%r,%r,%r,%r,%r,%r\\n' % (k + 1, A.pos[0], B.pos[0], A.vel[0], B.vel[0], O.forces.f(a)[0], A.vel[1], A.angVel[2]))");
     s
 }
 
@@ -266,7 +336,8 @@ fn liggghts_deck(c: &ImpactCase, dt: f64, out: &str) -> String {
     let _ = writeln!(s, "fix m2 all property/global poissonsRatio peratomtype {:e} {:e}", c.poisson, c.poisson);
     let e = c.restitution;
     let _ = writeln!(s, "fix m3 all property/global coefficientRestitution peratomtypepair 2 {e:e} {e:e} {e:e} {e:e}");
-    let _ = writeln!(s, "fix m4 all property/global coefficientFriction peratomtypepair 2 0 0 0 0");
+    let m = c.mu;
+    let _ = writeln!(s, "fix m4 all property/global coefficientFriction peratomtypepair 2 {m:e} {m:e} {m:e} {m:e}");
     let _ = writeln!(s, "pair_style gran model hertz tangential history\npair_coeff * *\ntimestep {dt:e}");
     match c.kind {
         Kind::SphereSphere => {
@@ -278,11 +349,11 @@ fn liggghts_deck(c: &ImpactCase, dt: f64, out: &str) -> String {
             let _ = writeln!(s, "fix w all wall/gran model hertz tangential history primitive type 2 xplane 0");
             let _ = writeln!(s, "create_atoms 1 single {:e} 0 0 units box", -c.radius - g);
             let _ = writeln!(s, "set atom * diameter {:e} density {:e}", 2.0 * c.radius, c.density);
-            let _ = writeln!(s, "velocity all set {:e} 0 0 units box", c.v0);
+            let _ = writeln!(s, "velocity all set {:e} {:e} 0 units box", c.v0 * c.incidence.cos(), c.v0 * c.incidence.sin());
         }
     }
     let _ = writeln!(s, "fix i all nve/sphere");
-    let _ = writeln!(s, "dump d all custom 1 {out} id x vx fx\ndump_modify d format \"%d %.17g %.17g %.17g\"\nrun {}", c.steps(dt));
+    let _ = writeln!(s, "dump d all custom 1 {out} id x vx fx vy omegaz\ndump_modify d format \"%d %.17g %.17g %.17g %.17g %.17g\"\nrun {}", c.steps(dt));
     s
 }
 
@@ -291,10 +362,10 @@ fn parse_yade(text: &str) -> Result<Vec<ImpactSample>, String> {
         .skip(1)
         .map(|l| {
             let v: Vec<f64> = l.split(',').map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("yade impact row `{l}`: {e}"))?;
-            if v.len() != 6 {
-                return Err(format!("yade impact row `{l}`: expected 6 columns"));
+            if v.len() != 8 {
+                return Err(format!("yade impact row `{l}`: expected 8 columns"));
             }
-            Ok(ImpactSample { x0: v[1], x1: v[2], v0: v[3], v1: v[4], f0: v[5] })
+            Ok(ImpactSample { x0: v[1], x1: v[2], v0: v[3], v1: v[4], f0: v[5], vy0: v[6], wz0: v[7] })
         })
         .collect()
 }
@@ -311,21 +382,21 @@ fn parse_liggghts(text: &str, n_atoms: usize) -> Result<Vec<ImpactSample>, Strin
             lines.next();
         }
         let head = lines.next().ok_or("dump truncated")?;
-        if !head.starts_with("ITEM: ATOMS id x vx fx") {
+        if !head.starts_with("ITEM: ATOMS id x vx fx vy omegaz") {
             return Err(format!("dump: unexpected columns `{head}`"));
         }
-        let mut rows = [[0.0; 3]; 2];
+        let mut rows = [[0.0; 5]; 2];
         for _ in 0..n_atoms {
             let r = lines.next().ok_or("dump truncated")?;
             let v: Vec<f64> = r.split_whitespace().map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("dump row `{r}`: {e}"))?;
             let id = v[0] as usize;
-            if v.len() != 4 || !(1..=2).contains(&id) {
+            if v.len() != 6 || !(1..=2).contains(&id) {
                 return Err(format!("dump row `{r}`: bad row"));
             }
-            rows[id - 1] = [v[1], v[2], v[3]];
+            rows[id - 1] = [v[1], v[2], v[3], v[4], v[5]];
         }
         if step > 0 && out.last().map_or(true, |(k, _)| *k != step) {
-            out.push((step, ImpactSample { x0: rows[0][0], x1: rows[1][0], v0: rows[0][1], v1: rows[1][1], f0: rows[0][2] }));
+            out.push((step, ImpactSample { x0: rows[0][0], x1: rows[1][0], v0: rows[0][1], v1: rows[1][1], f0: rows[0][2], vy0: rows[0][3], wz0: rows[0][4] }));
         }
     }
     Ok(out.into_iter().map(|(_, s)| s).collect())
@@ -411,8 +482,79 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
     }
     res.markdown.push('\n');
     restitution(dir, quick, per_contact, &mut res);
+    oblique(dir, quick, per_contact, &mut res);
     res
 }
+
+const SLIDE_REASON: &str = "gross-sliding limit (closed form, measured e; spin with the code's lever arm r − kδ to first order, (δ/r)² model term): error at dt/2 within 2× the halving change, plus 1e-11";
+
+/// Chung & Ooi test 4: oblique impacts. Above the gross-sliding angle (tan θ ≥ 7μ) both codes
+/// are checked against [`gross_sliding`]; below it the result depends on the tangential model
+/// and the codes are compared with each other.
+fn oblique(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
+    let angles: &[f64] = if quick { &[10.0, 45.0, 70.0] } else { &[2.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 45.0, 60.0, 70.0, 80.0] };
+    let _ = writeln!(res.markdown, "### Oblique impacts (Chung & Ooi test 4)\n");
+    let _ = writeln!(res.markdown, "Gross sliding for tan θ ≥ 7μ (θ ≥ {:.1}°): et = 1 − μ(1 + e)/tan θ, ω r = (5/2) μ (1 + e) vn (1 − k c δmax/r) with the code's lever arm r − kδ (YADE k = 1, LIGGGHTS k = 1/2) and c = 0.8176 (`impact::force_weighted_overlap`).\n", (7.0f64 * 0.092).atan().to_degrees());
+    let _ = writeln!(res.markdown, "| case | code | et (dt/2) | et theory | ω r (dt/2), m/s | ω r theory | err et | err ω | tol et | tol ω | pass |\n|---|---|---|---|---|---|---|---|---|---|---|");
+    let cw = force_weighted_overlap(1e-5);
+    let mut svg_pts: Vec<(String, Vec<(f64, f64)>)> = vec![("yade".into(), vec![]), ("liggghts".into(), vec![]), ("gross sliding".into(), vec![])];
+    for c in chung_ooi_test4(angles) {
+        let vn = c.v0 * c.incidence.cos();
+        let vt = c.v0 * c.incidence.sin();
+        let dt = c.theory(false).t_c / per_contact;
+        let sliding = vt / vn >= 3.5 * c.mu * 2.0;
+        let mut ets = Vec::new();
+        for (ci, code) in ["yade", "liggghts"].into_iter().enumerate() {
+            let (m1, m2) = match (run_code(dir, &c, code, dt, "dt"), run_code(dir, &c, code, dt / 2.0, "dt2")) {
+                (Ok(a), Ok(b)) => {
+                    res.wall.push((format!("{} {code} dt", c.name), a.1));
+                    res.wall.push((format!("{} {code} dt/2", c.name), b.1));
+                    (a.0, b.0)
+                }
+                (Err(e), _) | (_, Err(e)) => {
+                    res.errors.push(format!("{} / {code}: {e}", c.name));
+                    continue;
+                }
+            };
+            let et = m2.vt_out / vt;
+            let wr = m2.w_out.abs() * c.radius;
+            ets.push(et);
+            svg_pts[ci].1.push((c.incidence.to_degrees(), et));
+            if sliding {
+                let arm = 1.0 - wall_arm_k(code) * cw * c.theory(false).delta_max / c.radius;
+                let (vt_th, wr_th) = gross_sliding(vn, vt, c.mu, m2.e);
+                let (vt_th1, wr_th1) = gross_sliding(vn, vt, c.mu, m1.e);
+                res.differences.push(Difference { case: c.name.into(), code: code.into(), definition: "ω r, gross sliding with lever arm r".into(), max_rel: (wr - wr_th).abs() / wr_th });
+                let (wr_th, wr_th1) = (wr_th * arm, wr_th1 * arm);
+                let et_th = vt_th / vt;
+                let e_et = (et - et_th).abs() / et_th;
+                let e_w = (wr - wr_th).abs() / wr_th;
+                let tol_et = HALVING_FACTOR * ((m1.vt_out - vt_th1) - (m2.vt_out - vt_th)).abs() / vt_th + IMPACT_FLOOR_REL;
+                let tol_w = HALVING_FACTOR * ((m1.w_out.abs() * c.radius - wr_th1) - (wr - wr_th)).abs() / wr_th + arm_model_tol(&c) + IMPACT_FLOOR_REL;
+                let a = Check { case: c.name.into(), code: code.into(), quantity: "et vs gross sliding at dt/2".into(), value: e_et, tol: tol_et, reason: SLIDE_REASON };
+                let b = Check { case: c.name.into(), code: code.into(), quantity: "ω r vs gross sliding at dt/2".into(), value: e_w, tol: tol_w, reason: SLIDE_REASON };
+                let ok = a.pass() && b.pass();
+                let _ = writeln!(res.markdown, "| {} | {code} | {et:.8} | {et_th:.8} | {wr:.8} | {wr_th:.8} | {e_et:.2e} | {e_w:.2e} | {tol_et:.1e} | {tol_w:.1e} | {} |", c.name, if ok { "yes" } else { "**NO**" });
+                res.checks.push(a);
+                res.checks.push(b);
+                if ci == 0 {
+                    svg_pts[2].1.push((c.incidence.to_degrees(), et_th));
+                }
+            } else {
+                let _ = writeln!(res.markdown, "| {} | {code} | {et:.8} | (sticking) | {wr:.8} | - | - | - | - | - | - |", c.name);
+            }
+        }
+        if ets.len() == 2 {
+            res.differences.push(Difference { case: c.name.into(), code: "yade vs liggghts".into(), definition: "tangential restitution et".into(), max_rel: (ets[0] - ets[1]).abs() / ets[1].abs() });
+        }
+    }
+    let _ = writeln!(res.markdown, "\n![oblique](oblique_et.svg)\n");
+    let colors = ["#1f77b4", "#d62728", "#000000"];
+    let dashes = ["", "6 3", "2 2"];
+    let series: Vec<crate::svg::Series> = svg_pts.iter().enumerate().map(|(i, (l, p))| crate::svg::Series { label: l, points: p.clone(), color: colors[i], dash: dashes[i] }).collect();
+    let _ = std::fs::write(dir.join("oblique_et.svg"), crate::svg::line_chart("Chung & Ooi test 4: tangential restitution", "incidence angle (deg)", "et = vt_out/vt_in", &series));
+}
+
 
 const E_REASON: &str = "error at dt/2 within 2× the change from halving dt, plus the reference's own step error and 1e-11";
 
