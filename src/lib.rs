@@ -3,3 +3,7 @@
 
 pub mod cli;
 pub mod crosscheck;
+pub mod checkpoint;
+pub mod scene;
+pub mod io_util;
+pub mod plot;
