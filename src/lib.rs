@@ -4,3 +4,4 @@
 pub mod cli;
 pub mod io_util;
 pub mod plot;
+pub mod lab;
