@@ -8,3 +8,7 @@ pub mod gsd;
 pub mod rng;
 pub mod shapes;
 pub mod specimen;
+pub mod measures;
+pub mod record;
+pub mod snapshot;
+pub mod vtk;

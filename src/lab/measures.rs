@@ -1,0 +1,181 @@
+//! Measures of a packing computed from a [`Snapshot`](crate::lab::snapshot::Snapshot): the
+//! paper's stress (eq. 6–7), strains (eq. 8), coordination, sliding and weak contact
+//! proportions, and fabric anisotropies (eq. 11–12).
+//!
+//! Conventions: stresses compressive positive. Strains: `εz = ln(H0/H)` compression positive
+//! (as the paper's figures plot it; its eq. 8a prints `−ln(H0/H)`, see reference/ERRATA.md),
+//! `εv = ln(V/V0)` dilation positive (eq. 8b).
+
+use crate::lab::snapshot::Snapshot;
+use curvdem_kernels::Vec3;
+
+/// A symmetric 3×3 matrix as rows.
+pub type Sym3 = [[f64; 3]; 3];
+
+/// The paper's eq. 6: `σij = (1/V) Σc fi lj`, with `f` the force on `j` and `l = xj − xi` the
+/// branch vector, V the box volume. Symmetrised (the antisymmetric part is zero at equilibrium).
+pub fn contact_stress(s: &Snapshot) -> Sym3 {
+    let mut m = [[0.0; 3]; 3];
+    for c in &s.contacts {
+        let f = c.force().to_array();
+        let l = (s.particles[c.j].position - s.particles[c.i].position).to_array();
+        for a in 0..3 {
+            for b in 0..3 {
+                m[a][b] += f[a] * l[b];
+            }
+        }
+    }
+    let v = s.box_volume();
+    let mut out = [[0.0; 3]; 3];
+    for a in 0..3 {
+        for b in 0..3 {
+            out[a][b] = 0.5 * (m[a][b] + m[b][a]) / v;
+        }
+    }
+    out
+}
+
+/// `p = σii/3` and `q = sqrt(3/2 σ'ij σ'ij)` (eq. 7).
+pub fn p_q(m: &Sym3) -> (f64, f64) {
+    let p = (m[0][0] + m[1][1] + m[2][2]) / 3.0;
+    let mut dd = 0.0;
+    for a in 0..3 {
+        for b in 0..3 {
+            let d = m[a][b] - if a == b { p } else { 0.0 };
+            dd += d * d;
+        }
+    }
+    (p, (1.5 * dd).sqrt())
+}
+
+/// A diagonal stress as a matrix.
+pub fn diag(s: [f64; 3]) -> Sym3 { [[s[0], 0.0, 0.0], [0.0, s[1], 0.0], [0.0, 0.0, s[2]]] }
+
+/// Eigenvalues of a symmetric 3×3 matrix, descending (cyclic Jacobi rotations to round-off).
+pub fn eigenvalues(m: &Sym3) -> [f64; 3] {
+    let mut a = *m;
+    for _sweep in 0..50 {
+        let off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+        let scale = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2] + off;
+        if off <= f64::EPSILON * f64::EPSILON * scale || off == 0.0 { break; }
+        for (p, q) in [(0usize, 1usize), (0, 2), (1, 2)] {
+            if a[p][q] == 0.0 { continue; }
+            let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+            let t = if theta == 0.0 { 1.0 } else { t };
+            let c = 1.0 / (t * t + 1.0).sqrt();
+            let s = t * c;
+            // A ← Jᵀ A J with the rotation in the (p, q) plane.
+            for k in 0..3 {
+                let (akp, akq) = (a[k][p], a[k][q]);
+                a[k][p] = c * akp - s * akq;
+                a[k][q] = s * akp + c * akq;
+            }
+            for k in 0..3 {
+                let (apk, aqk) = (a[p][k], a[q][k]);
+                a[p][k] = c * apk - s * aqk;
+                a[q][k] = s * apk + c * aqk;
+            }
+        }
+    }
+    let mut e = [a[0][0], a[1][1], a[2][2]];
+    e.sort_by(|x, y| y.total_cmp(x));
+    e
+}
+
+/// Intermediate principal stress ratio `b = (σ2 − σ3)/(σ1 − σ3)`; 0 when `σ1 = σ3`.
+pub fn b_value(m: &Sym3) -> f64 {
+    let e = eigenvalues(m);
+    if e[0] - e[2] > 0.0 { (e[1] - e[2]) / (e[0] - e[2]) } else { 0.0 }
+}
+
+/// Fabric tensor of eq. 11, `Φij = (1/N) Σ ni nj`, over the given vectors.
+pub fn fabric<I: IntoIterator<Item = Vec3>>(vectors: I) -> Option<Sym3> {
+    let mut m = [[0.0; 3]; 3];
+    let mut n = 0usize;
+    for v in vectors {
+        let a = v.to_array();
+        for i in 0..3 {
+            for j in 0..3 {
+                m[i][j] += a[i] * a[j];
+            }
+        }
+        n += 1;
+    }
+    if n == 0 { return None; }
+    for row in &mut m {
+        for x in row.iter_mut() {
+            *x /= n as f64;
+        }
+    }
+    Some(m)
+}
+
+/// Anisotropy of a fabric tensor, `A = sqrt(3/2 Φ'ij Φ'ij) / Φkk`.
+///
+/// For unit vectors (`Φkk = 1`) this is the paper's eq. 12. For force vectors we divide by
+/// `Φkk` outside the root so that `A` stays dimensionless (eq. 12 as printed puts `Φkk` under
+/// the root, which leaves units of force; see reference/ERRATA.md).
+pub fn anisotropy(phi: &Sym3) -> f64 {
+    let (p, q) = p_q(phi);
+    let tr = 3.0 * p;
+    if tr > 0.0 { q / tr } else { 0.0 }
+}
+
+/// The micro-measures of one record.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Micro {
+    /// Mean coordination number `Z = 2 Nc / Np` (all particles, rattlers included).
+    pub z: f64,
+    /// Mean normal contact force ⟨fn⟩, N.
+    pub mean_fn: f64,
+    /// Proportion of sliding contacts ζs.
+    pub zeta_s: f64,
+    /// Proportion of weak contacts ζw (fn < ⟨fn⟩).
+    pub zeta_w: f64,
+    /// Contact normal anisotropy Ac.
+    pub a_c: f64,
+    /// Branch vector anisotropy Abv (unit branch vectors).
+    pub a_bv: f64,
+    /// Contact force anisotropy Af (force vectors, see [`anisotropy`]).
+    pub a_f: f64,
+    /// Mean normal-secant stiffness ⟨Kn⟩, N/m.
+    pub mean_kn: f64,
+    /// Mean tangential stiffness ⟨ks⟩, N/m.
+    pub mean_ks: f64,
+    /// Number of particle–particle contacts.
+    pub contacts: usize,
+}
+
+/// Computes the micro-measures (zero when there are no contacts).
+pub fn micro(s: &Snapshot) -> Micro {
+    let nc = s.contacts.len();
+    let np = s.particles.len().max(1);
+    if nc == 0 { return Micro::default(); }
+    let n = nc as f64;
+    let mean_fn = s.contacts.iter().map(|c| c.fn_).sum::<f64>() / n;
+    let zeta_s = s.contacts.iter().filter(|c| c.sliding).count() as f64 / n;
+    let zeta_w = s.contacts.iter().filter(|c| c.fn_ < mean_fn).count() as f64 / n;
+    let a_c = fabric(s.contacts.iter().map(|c| c.normal)).map(|f| anisotropy(&f)).unwrap_or(0.0);
+    let a_bv = fabric(s.contacts.iter().filter_map(|c| (s.particles[c.j].position - s.particles[c.i].position).try_normalize()))
+        .map(|f| anisotropy(&f))
+        .unwrap_or(0.0);
+    let a_f = fabric(s.contacts.iter().map(|c| c.force())).map(|f| anisotropy(&f)).unwrap_or(0.0);
+    Micro {
+        z: 2.0 * n / np as f64,
+        mean_fn,
+        zeta_s,
+        zeta_w,
+        a_c,
+        a_bv,
+        a_f,
+        mean_kn: s.contacts.iter().map(|c| c.kn).sum::<f64>() / n,
+        mean_ks: s.contacts.iter().map(|c| c.ks).sum::<f64>() / n,
+        contacts: nc,
+    }
+}
+
+/// The inertial number `I = ε̇ d sqrt(ρ/p)`.
+pub fn inertial_number(strain_rate: f64, d: f64, density: f64, p: f64) -> f64 {
+    if p > 0.0 { strain_rate * d * (density / p).sqrt() } else { f64::INFINITY }
+}

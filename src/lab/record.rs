@@ -1,0 +1,148 @@
+//! The recorder: one CSV row per recording interval with the paper's macro- and
+//! micro-measures (p, q, q/p, εz, εv, e, Z, ⟨fn⟩, ζs, ζw, Ac, Abv, Af, b, ⟨Kn⟩, ⟨ks⟩) plus the
+//! wall stresses, the inertial number and the kinetic energy.
+
+use crate::lab::measures::{self, Micro};
+use crate::lab::snapshot::Snapshot;
+use std::path::Path;
+
+/// One recorded row. Column names are the field names.
+#[derive(Clone, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct Record {
+    /// Protocol phase (e.g. `iso-HM`, `compression`).
+    pub phase: String,
+    /// DEM steps since the start of the phase.
+    pub step: u64,
+    /// Simulated time, s.
+    pub time: f64,
+    /// Axial strain `ln(H0/H)`, compression positive (0 outside shear).
+    pub ez: f64,
+    /// Volumetric strain `ln(V/V0)`, dilation positive (0 outside shear).
+    pub ev: f64,
+    /// Box void ratio.
+    pub e: f64,
+    /// Mean stress from contacts (eq. 6–7), Pa.
+    pub p: f64,
+    /// Deviatoric stress from contacts, Pa.
+    pub q: f64,
+    /// Stress ratio q/p from contacts.
+    pub qp: f64,
+    /// Mean stress from the walls, Pa.
+    pub p_wall: f64,
+    /// Deviatoric stress from the walls, Pa.
+    pub q_wall: f64,
+    /// Wall stress on the x walls, Pa.
+    pub sx: f64,
+    /// Wall stress on the y walls, Pa.
+    pub sy: f64,
+    /// Wall stress on the z walls, Pa.
+    pub sz: f64,
+    /// Intermediate principal stress ratio b of the contact stress.
+    pub b: f64,
+    /// Mean coordination number.
+    pub z: f64,
+    /// Mean normal contact force, N.
+    pub mean_fn: f64,
+    /// Sliding contact proportion.
+    pub zeta_s: f64,
+    /// Weak contact proportion.
+    pub zeta_w: f64,
+    /// Contact normal anisotropy.
+    pub a_c: f64,
+    /// Branch vector anisotropy.
+    pub a_bv: f64,
+    /// Contact force anisotropy.
+    pub a_f: f64,
+    /// Mean normal-secant stiffness, N/m.
+    pub mean_kn: f64,
+    /// Mean tangential stiffness, N/m.
+    pub mean_ks: f64,
+    /// Number of particle–particle contacts.
+    pub contacts: usize,
+    /// Inertial number `ε̇ d50 sqrt(ρ/p)` (0 outside shear).
+    pub inertial: f64,
+    /// Translational kinetic energy, J.
+    pub kinetic: f64,
+}
+
+/// Reference state for strains: height and volume at the start of shear.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct StrainRef {
+    /// Initial height H0, m.
+    pub h0: f64,
+    /// Initial box volume V0, m³.
+    pub v0: f64,
+}
+
+/// Builds a record from a snapshot. `strain` is `None` outside shear.
+pub fn make_record(phase: &str, step: u64, s: &Snapshot, strain: Option<StrainRef>, inertial: f64, kinetic: f64) -> Record {
+    let sig = measures::contact_stress(s);
+    let (p, q) = measures::p_q(&sig);
+    let w = s.wall_stress();
+    let (p_wall, q_wall) = measures::p_q(&measures::diag(w));
+    let m: Micro = measures::micro(s);
+    let (ez, ev) = match strain {
+        Some(r) => ((r.h0 / s.extents().z).ln(), (s.box_volume() / r.v0).ln()),
+        None => (0.0, 0.0),
+    };
+    Record {
+        phase: phase.to_string(),
+        step,
+        time: s.time,
+        ez,
+        ev,
+        e: s.box_volume() / s.solid_volume() - 1.0,
+        p,
+        q,
+        qp: if p > 0.0 { q / p } else { 0.0 },
+        p_wall,
+        q_wall,
+        sx: w[0],
+        sy: w[1],
+        sz: w[2],
+        b: measures::b_value(&sig),
+        z: m.z,
+        mean_fn: m.mean_fn,
+        zeta_s: m.zeta_s,
+        zeta_w: m.zeta_w,
+        a_c: m.a_c,
+        a_bv: m.a_bv,
+        a_f: m.a_f,
+        mean_kn: m.mean_kn,
+        mean_ks: m.mean_ks,
+        contacts: m.contacts,
+        inertial,
+        kinetic,
+    }
+}
+
+/// Appends records to a CSV file, one flushed line per record, so that an interrupted run
+/// keeps everything recorded so far. The header is written when the file is new or empty.
+pub struct Recorder {
+    w: csv::Writer<std::fs::File>,
+}
+
+impl Recorder {
+    /// Opens `path` for appending (creating parent directories).
+    pub fn append(path: &Path) -> std::io::Result<Self> {
+        if let Some(d) = path.parent() {
+            std::fs::create_dir_all(d)?;
+        }
+        let f = std::fs::OpenOptions::new().create(true).append(true).open(path)?;
+        let fresh = f.metadata()?.len() == 0;
+        let w = csv::WriterBuilder::new().has_headers(fresh).from_writer(f);
+        Ok(Recorder { w })
+    }
+
+    /// Writes one record and flushes it.
+    pub fn write(&mut self, r: &Record) -> std::io::Result<()> {
+        self.w.serialize(r).map_err(std::io::Error::other)?;
+        self.w.flush()
+    }
+}
+
+/// Reads a record CSV back.
+pub fn read_records(path: &Path) -> Result<Vec<Record>, String> {
+    let mut r = csv::Reader::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    r.deserialize().map(|x| x.map_err(|e| format!("{}: {e}", path.display()))).collect()
+}
