@@ -12,3 +12,4 @@ pub mod measures;
 pub mod record;
 pub mod snapshot;
 pub mod vtk;
+pub mod protocol;

@@ -1,0 +1,484 @@
+//! The paper's protocols as state machines over a [`Rig`]: preparation steps (a)–(d) and the
+//! three loading paths (axisymmetric compression, axisymmetric extension, constant-b true
+//! triaxial compression).
+//!
+//! The protocols only move walls and read forces; the DEM system (particles, contacts, time
+//! integration, damping) is behind the [`Rig`] trait.
+//!
+//! **Stress servo** (after Zhao et al. 2015 and the usual PFC servo): every `control_interval`
+//! steps each stress-controlled wall gets the inward velocity
+//! `v = α (σ_target − σ_wall) A / (k_wall Δt)`, where `σ_wall` is that wall's own stress
+//! (force over current face area), `A` the face area, `k_wall` the summed normal stiffness of
+//! its contacts (at least one wall contact's stiffness, so an empty wall approaches) and `α` the
+//! relaxation factor; `|v|` is capped at `max_wall_step · d50 / Δt`. Each of the six walls moves
+//! individually, as in the paper.
+//!
+//! **Strain control**: a strain-controlled axis keeps a constant true strain rate,
+//! `dH/dt = −ε̇ H` (compression) with the two walls moving symmetrically.
+
+use crate::lab::measures;
+use crate::lab::record::{make_record, Record, StrainRef};
+use crate::lab::snapshot::Snapshot;
+use curvdem_kernels::Vec3;
+
+/// The contact law between particles.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum ContactModel {
+    /// No-slip Hertz–Mindlin: shear modulus G (Pa) and Poisson ratio ν.
+    Hm {
+        /// Shear modulus, Pa.
+        shear_modulus: f64,
+        /// Poisson ratio.
+        poisson: f64,
+    },
+    /// Linear spring: constant kn = Kn and ks, N/m.
+    Ls {
+        /// Normal stiffness, N/m.
+        kn: f64,
+        /// Tangential stiffness, N/m.
+        ks: f64,
+    },
+}
+
+/// The DEM system as the protocols see it. Wall index `w`: 0 = x_lo, 1 = x_hi, 2 = y_lo,
+/// 3 = y_hi, 4 = z_lo, 5 = z_hi.
+pub trait Rig: Clone {
+    /// Time step, s.
+    fn dt(&self) -> f64;
+    /// Advances `n` time steps with the current wall velocities.
+    fn step(&mut self, n: u64) -> Result<(), String>;
+    /// Sets each wall's velocity along its axis (positive = towards +axis), m/s.
+    fn set_wall_velocities(&mut self, v: [f64; 6]);
+    /// Inner faces of the walls: (smallest, largest) coordinates, m.
+    fn walls(&self) -> (Vec3, Vec3);
+    /// Normal force of each wall on the particles, compressive positive, N.
+    fn wall_forces(&self) -> [f64; 6];
+    /// Summed normal stiffness of each wall's contacts, N/m.
+    fn wall_stiffness(&self) -> [f64; 6];
+    /// Translational kinetic energy of the particles, J.
+    fn kinetic_energy(&self) -> f64;
+    /// Sets every particle velocity (and angular velocity) to zero.
+    fn zero_velocities(&mut self);
+    /// Replaces the particle–particle contact law (histories are kept).
+    fn set_contact_model(&mut self, m: ContactModel);
+    /// The current picture of the system.
+    fn snapshot(&self) -> Snapshot;
+}
+
+/// Parameters of the protocols. Defaults: the paper's values where it gives them, otherwise
+/// ours (stated in each field's doc).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ProtocolConfig {
+    /// Confining stress σ0, Pa (paper: 100 kPa).
+    pub confining: f64,
+    /// Box void ratio the gas is compressed to before cycling (paper: 0.6).
+    pub initial_void_ratio: f64,
+    /// Wall displacement per step while compressing the gas, in units of d50 (ours).
+    pub gas_wall_step: f64,
+    /// Cycling with periodic velocity zeroing: total steps (ours).
+    pub cycle_steps: u64,
+    /// Steps between velocity zeroings (ours).
+    pub zero_interval: u64,
+    /// Servo relaxation factor α in (0, 1] (ours).
+    pub servo_alpha: f64,
+    /// Largest wall displacement per step under the servo, units of d50 (ours).
+    pub max_wall_step: f64,
+    /// Steps between servo updates.
+    pub control_interval: u64,
+    /// Consolidation ends when every wall stress is within this fraction of σ0 ...
+    pub iso_tolerance: f64,
+    /// ... and the contact-stress p agrees with the wall p within this fraction ...
+    pub iso_stress_agreement: f64,
+    /// ... at `iso_checks` consecutive checks, `iso_check_interval` steps apart.
+    pub iso_checks: u32,
+    /// Steps between consolidation checks.
+    pub iso_check_interval: u64,
+    /// Step budget of one consolidation phase; exceeding it is an error.
+    pub iso_max_steps: u64,
+    /// Axial strain rate ε̇, 1/s (paper: 0.01/s).
+    pub strain_rate: f64,
+    /// Final axial strain |εz| (paper: 0.40).
+    pub final_strain: f64,
+    /// Intermediate principal stress ratio of the true-triaxial path (paper: 0.5).
+    pub b: f64,
+    /// Record interval in axial strain (ours: 0.002) ...
+    pub record_strain: f64,
+    /// ... and the finer interval used below `fine_until` for the small-strain figure.
+    pub record_strain_fine: f64,
+    /// Axial strain below which the fine interval is used.
+    pub fine_until: f64,
+}
+
+impl Default for ProtocolConfig {
+    fn default() -> Self {
+        ProtocolConfig {
+            confining: 100e3,
+            initial_void_ratio: 0.6,
+            gas_wall_step: 2e-4,
+            cycle_steps: 4000,
+            zero_interval: 200,
+            servo_alpha: 0.25,
+            max_wall_step: 1e-4,
+            control_interval: 1,
+            iso_tolerance: 0.01,
+            iso_stress_agreement: 0.03,
+            iso_checks: 5,
+            iso_check_interval: 500,
+            iso_max_steps: 2_000_000,
+            strain_rate: 0.01,
+            final_strain: 0.40,
+            b: 0.5,
+            record_strain: 0.002,
+            record_strain_fine: 0.0002,
+            fine_until: 0.01,
+        }
+    }
+}
+
+impl ProtocolConfig {
+    /// Checks every field; errors name the field and its valid range.
+    pub fn validate(&self) -> Result<(), String> {
+        let pos = |name: &str, v: f64| if v > 0.0 && v.is_finite() { Ok(()) } else { Err(format!("{name} = {v}: valid range is 0 < {name} < inf")) };
+        pos("confining", self.confining)?;
+        pos("initial_void_ratio", self.initial_void_ratio)?;
+        pos("gas_wall_step", self.gas_wall_step)?;
+        pos("max_wall_step", self.max_wall_step)?;
+        pos("strain_rate", self.strain_rate)?;
+        pos("record_strain", self.record_strain)?;
+        pos("record_strain_fine", self.record_strain_fine)?;
+        pos("iso_tolerance", self.iso_tolerance)?;
+        pos("iso_stress_agreement", self.iso_stress_agreement)?;
+        if !(self.servo_alpha > 0.0 && self.servo_alpha <= 1.0) {
+            return Err(format!("servo_alpha = {}: valid range is 0 < servo_alpha <= 1", self.servo_alpha));
+        }
+        if !(self.final_strain > 0.0 && self.final_strain < 1.0) {
+            return Err(format!("final_strain = {}: valid range is 0 < final_strain < 1", self.final_strain));
+        }
+        if !(0.0..=1.0).contains(&self.b) {
+            return Err(format!("b = {}: valid range is 0 <= b <= 1", self.b));
+        }
+        if !(self.fine_until >= 0.0) {
+            return Err(format!("fine_until = {}: valid range is 0 <= fine_until", self.fine_until));
+        }
+        for (n, v) in [("zero_interval", self.zero_interval), ("control_interval", self.control_interval), ("iso_check_interval", self.iso_check_interval), ("iso_max_steps", self.iso_max_steps)] {
+            if v == 0 { return Err(format!("{n} = 0: valid range is 1 <= {n}")); }
+        }
+        if self.iso_checks == 0 { return Err("iso_checks = 0: valid range is 1 <= iso_checks".into()); }
+        Ok(())
+    }
+}
+
+/// How one axis is driven.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AxisControl {
+    /// Walls at rest.
+    Fixed,
+    /// Constant true strain rate `−d ln H/dt = rate` (positive compresses).
+    Strain(f64),
+    /// Both walls servo-controlled to this stress, Pa.
+    Stress(f64),
+    /// Both walls move inward at this speed, m/s.
+    Close(f64),
+}
+
+/// The loading paths of the paper.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum Loading {
+    /// Axisymmetric compression: z strain-controlled (compression), x and y at σ0.
+    Compression,
+    /// Axisymmetric extension: z strain-controlled (extension), x and y at σ0.
+    Extension,
+    /// True triaxial compression at constant b: z compressed, y at σ0 = σ3,
+    /// x servo-controlled to σ2 = σ3 + b (σz − σ3).
+    ConstantB,
+}
+
+impl Loading {
+    /// Parses `compression`, `extension`, `b` / `constant-b`.
+    pub fn parse(s: &str) -> Result<Loading, String> {
+        match s.to_ascii_lowercase().as_str() {
+            "compression" | "tc" => Ok(Loading::Compression),
+            "extension" | "te" => Ok(Loading::Extension),
+            "b" | "constant-b" | "true-triaxial" => Ok(Loading::ConstantB),
+            _ => Err(format!("loading must be compression, extension or constant-b, got `{s}`")),
+        }
+    }
+    /// A short name used in file names.
+    pub fn name(self) -> &'static str {
+        match self {
+            Loading::Compression => "compression",
+            Loading::Extension => "extension",
+            Loading::ConstantB => "constant-b",
+        }
+    }
+}
+
+/// Wall velocities for the given axis controls, from the current wall state.
+pub fn wall_velocities<R: Rig>(rig: &R, ctl: [AxisControl; 3], cfg: &ProtocolConfig, d50: f64) -> [f64; 6] {
+    let (lo, hi) = rig.walls();
+    let ext = hi - lo;
+    let area = [ext.y * ext.z, ext.x * ext.z, ext.x * ext.y];
+    let f = rig.wall_forces();
+    let k = rig.wall_stiffness();
+    let dt = rig.dt();
+    let vmax = cfg.max_wall_step * d50 / dt;
+    let mut v = [0.0; 6];
+    for a in 0..3 {
+        match ctl[a] {
+            AxisControl::Fixed => {}
+            AxisControl::Strain(rate) => {
+                let vin = 0.5 * rate * ext[a];
+                v[2 * a] = vin;
+                v[2 * a + 1] = -vin;
+            }
+            AxisControl::Close(speed) => {
+                v[2 * a] = speed;
+                v[2 * a + 1] = -speed;
+            }
+            AxisControl::Stress(target) => {
+                for side in 0..2 {
+                    let w = 2 * a + side;
+                    let sigma = f[w] / area[a];
+                    let kw = k[w].max(WALL_STIFFNESS_FLOOR);
+                    let vin = (cfg.servo_alpha * (target - sigma) * area[a] / (kw * dt)).clamp(-vmax, vmax);
+                    v[w] = if side == 0 { vin } else { -vin };
+                }
+            }
+        }
+    }
+    v
+}
+
+/// A record falls due when |εz| is within this of the scheduled strain: the strain is a log of
+/// wall positions accumulated in steps of ~1e-7, so 1e-12 only absorbs round-off.
+pub const RECORD_STRAIN_SLACK: f64 = 1e-12;
+
+/// Smallest stiffness the servo divides by: one particle–wall contact of the paper
+/// (LS, Kn = 1e6 N/m), so that a wall with no contacts approaches at the capped speed.
+pub const WALL_STIFFNESS_FLOOR: f64 = 1e6;
+
+/// Progress of a phase, for the progress bar.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Progress<'a> {
+    /// Phase name.
+    pub phase: &'a str,
+    /// Steps done in this phase.
+    pub steps: u64,
+    /// Fraction done in [0, 1] when known.
+    pub fraction: Option<f64>,
+    /// A short status text (e.g. `p = 99.8 kPa`).
+    pub status: String,
+}
+
+/// What a phase reports back.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PhaseResult {
+    /// Steps used.
+    pub steps: u64,
+    /// The last record.
+    pub last: Record,
+}
+
+fn advance<R: Rig>(rig: &mut R, ctl: [AxisControl; 3], cfg: &ProtocolConfig, d50: f64, n: u64) -> Result<(), String> {
+    let mut left = n;
+    while left > 0 {
+        let m = cfg.control_interval.min(left);
+        let v = wall_velocities(rig, ctl, cfg, d50);
+        rig.set_wall_velocities(v);
+        rig.step(m)?;
+        left -= m;
+    }
+    Ok(())
+}
+
+/// Step (a), first half: all six walls close at `gas_wall_step · d50` per step until the box void
+/// ratio reaches `initial_void_ratio`; then the walls stop.
+pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
+    let s0 = rig.snapshot();
+    let vs = s0.solid_volume();
+    let target_v = vs * (1.0 + cfg.initial_void_ratio);
+    let v_start = s0.box_volume();
+    let speed = cfg.gas_wall_step * d50 / rig.dt();
+    let mut steps = 0u64;
+    const CHUNK: u64 = 100;
+    loop {
+        let (lo, hi) = rig.walls();
+        let e = hi - lo;
+        let v = e.x * e.y * e.z;
+        if v <= target_v { break; }
+        // Final chunk: shorten so the walls stop at the target volume (cube: L³ = target).
+        let l_target = target_v.cbrt();
+        let gap = 0.5 * (e.x.min(e.y).min(e.z) - l_target).max(0.0);
+        let n = ((gap / (speed * rig.dt())).ceil() as u64).clamp(1, CHUNK);
+        advance(rig, [AxisControl::Close(speed); 3], cfg, d50, n)?;
+        steps += n;
+        let frac = ((v_start - v) / (v_start - target_v)).clamp(0.0, 1.0);
+        progress(&Progress { phase: "gas", steps, fraction: Some(frac), status: format!("e = {:.3}", v / vs - 1.0) });
+        if steps > cfg.iso_max_steps { return Err(format!("gas compression exceeded iso_max_steps = {}", cfg.iso_max_steps)); }
+    }
+    rig.set_wall_velocities([0.0; 6]);
+    let s = rig.snapshot();
+    Ok(PhaseResult { steps, last: make_record("gas", steps, &s, None, 0.0, rig.kinetic_energy()) })
+}
+
+/// Step (a), second half: fixed walls, velocities zeroed every `zero_interval` steps.
+pub fn cycle<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
+    rig.set_wall_velocities([0.0; 6]);
+    let mut steps = 0;
+    while steps < cfg.cycle_steps {
+        let n = cfg.zero_interval.min(cfg.cycle_steps - steps);
+        rig.step(n)?;
+        rig.zero_velocities();
+        steps += n;
+        progress(&Progress { phase: "cycle", steps, fraction: Some(steps as f64 / cfg.cycle_steps as f64), status: String::new() });
+    }
+    let s = rig.snapshot();
+    Ok(PhaseResult { steps, last: make_record("cycle", steps, &s, None, 0.0, rig.kinetic_energy()) })
+}
+
+/// Steps (b)–(d): isotropic consolidation to σ0 by the servo with the given contact model.
+/// Ends when all wall stresses are within `iso_tolerance` of σ0 and the contact-stress p agrees
+/// with the wall p within `iso_stress_agreement`, at `iso_checks` consecutive checks.
+pub fn consolidate<R: Rig>(rig: &mut R, model: ContactModel, name: &str, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
+    rig.set_contact_model(model);
+    let ctl = [AxisControl::Stress(cfg.confining); 3];
+    let mut steps = 0u64;
+    let mut ok = 0u32;
+    loop {
+        advance(rig, ctl, cfg, d50, cfg.iso_check_interval)?;
+        steps += cfg.iso_check_interval;
+        let s = rig.snapshot();
+        let w = s.wall_stress();
+        let worst = w.iter().map(|x| (x / cfg.confining - 1.0).abs()).fold(0.0, f64::max);
+        let (p, _) = measures::p_q(&measures::contact_stress(&s));
+        let pw = (w[0] + w[1] + w[2]) / 3.0;
+        let agree = if pw > 0.0 { (p / pw - 1.0).abs() } else { f64::INFINITY };
+        ok = if worst < cfg.iso_tolerance && agree < cfg.iso_stress_agreement { ok + 1 } else { 0 };
+        progress(&Progress {
+            phase: name,
+            steps,
+            fraction: None,
+            status: format!("p_wall = {:.1} kPa, p = {:.1} kPa, e = {:.4}", pw / 1e3, p / 1e3, s.box_volume() / s.solid_volume() - 1.0),
+        });
+        if ok >= cfg.iso_checks {
+            rig.set_wall_velocities([0.0; 6]);
+            return Ok(PhaseResult { steps, last: make_record(name, steps, &s, None, 0.0, rig.kinetic_energy()) });
+        }
+        if steps >= cfg.iso_max_steps {
+            return Err(format!(
+                "{name}: consolidation did not settle within iso_max_steps = {} (worst wall stress error {:.2} %, p_contact/p_wall − 1 = {:.2} %)",
+                cfg.iso_max_steps,
+                100.0 * worst,
+                100.0 * agree
+            ));
+        }
+    }
+}
+
+/// The state of a shear phase; serialisable so that an interrupted run can resume.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ShearState {
+    /// Loading path.
+    pub loading: Loading,
+    /// Height and volume at the start of shear.
+    pub strain_ref: StrainRef,
+    /// Steps done.
+    pub steps: u64,
+    /// |εz| at which the next record is due.
+    pub next_record: f64,
+    /// True once the final strain is reached.
+    pub done: bool,
+}
+
+impl ShearState {
+    /// The start of shear from the rig's current box.
+    pub fn start<R: Rig>(rig: &R, loading: Loading) -> Self {
+        let (lo, hi) = rig.walls();
+        let e = hi - lo;
+        ShearState { loading, strain_ref: StrainRef { h0: e.z, v0: e.x * e.y * e.z }, steps: 0, next_record: 0.0, done: false }
+    }
+    /// Current axial strain ln(H0/H) (compression positive).
+    pub fn axial_strain<R: Rig>(&self, rig: &R) -> f64 {
+        let (lo, hi) = rig.walls();
+        (self.strain_ref.h0 / (hi.z - lo.z)).ln()
+    }
+}
+
+/// The axis controls of a loading path given the current wall stresses.
+pub fn shear_controls(loading: Loading, cfg: &ProtocolConfig, wall_stress: [f64; 3]) -> [AxisControl; 3] {
+    let s0 = cfg.confining;
+    match loading {
+        Loading::Compression => [AxisControl::Stress(s0), AxisControl::Stress(s0), AxisControl::Strain(cfg.strain_rate)],
+        Loading::Extension => [AxisControl::Stress(s0), AxisControl::Stress(s0), AxisControl::Strain(-cfg.strain_rate)],
+        Loading::ConstantB => {
+            let s2 = s0 + cfg.b * (wall_stress[2] - s0).max(0.0);
+            [AxisControl::Stress(s2), AxisControl::Stress(s0), AxisControl::Strain(cfg.strain_rate)]
+        }
+    }
+}
+
+/// Runs (or resumes) a shear phase until |εz| reaches `final_strain` or `max_steps` more steps
+/// have been done (then returns with `state.done == false`, e.g. to write a checkpoint).
+/// `record` receives every record.
+#[allow(clippy::too_many_arguments)]
+pub fn shear<R: Rig>(
+    rig: &mut R,
+    state: &mut ShearState,
+    cfg: &ProtocolConfig,
+    d50: f64,
+    density: f64,
+    max_steps: u64,
+    record: &mut dyn FnMut(&Record) -> Result<(), String>,
+    progress: &mut dyn FnMut(&Progress),
+) -> Result<(), String> {
+    let name = state.loading.name();
+    let mut done_here = 0u64;
+    while done_here < max_steps {
+        let ez = state.axial_strain(rig).abs();
+        if ez + RECORD_STRAIN_SLACK >= state.next_record || ez >= cfg.final_strain {
+            let s = rig.snapshot();
+            let (p, _) = measures::p_q(&measures::contact_stress(&s));
+            let inertial = measures::inertial_number(cfg.strain_rate, d50, density, p);
+            let r = make_record(name, state.steps, &s, Some(state.strain_ref), inertial, rig.kinetic_energy());
+            record(&r)?;
+            let di = if ez < cfg.fine_until { cfg.record_strain_fine } else { cfg.record_strain };
+            state.next_record = ((ez / di).floor() + 1.0) * di;
+            progress(&Progress {
+                phase: name,
+                steps: state.steps,
+                fraction: Some((ez / cfg.final_strain).min(1.0)),
+                status: format!("εz = {:.4}, q/p = {:.3}, εv = {:.4}", r.ez, r.qp, r.ev),
+            });
+            if ez >= cfg.final_strain {
+                state.done = true;
+                rig.set_wall_velocities([0.0; 6]);
+                return Ok(());
+            }
+        }
+        let w = rig.snapshot_wall_stress();
+        let ctl = shear_controls(state.loading, cfg, w);
+        let v = wall_velocities(rig, ctl, cfg, d50);
+        rig.set_wall_velocities(v);
+        rig.step(cfg.control_interval)?;
+        state.steps += cfg.control_interval;
+        done_here += cfg.control_interval;
+    }
+    Ok(())
+}
+
+/// Cheap wall stresses (no contact list), for controllers.
+pub trait WallStress {
+    /// Wall stress per axis, Pa.
+    fn snapshot_wall_stress(&self) -> [f64; 3];
+}
+
+impl<R: Rig> WallStress for R {
+    fn snapshot_wall_stress(&self) -> [f64; 3] {
+        let (lo, hi) = self.walls();
+        let e = hi - lo;
+        let area = [e.y * e.z, e.x * e.z, e.x * e.y];
+        let f = self.wall_forces();
+        [0.5 * (f[0] + f[1]) / area[0], 0.5 * (f[2] + f[3]) / area[1], 0.5 * (f[4] + f[5]) / area[2]]
+    }
+}
