@@ -5,3 +5,4 @@ pub mod cli;
 pub mod io_util;
 pub mod plot;
 pub mod lab;
+pub mod checkpoint;
