@@ -91,6 +91,14 @@ fn superellipsoid_volume_closed_form_against_quadrature() {
         let (a, b) = (shapes::superellipsoid_volume(&s), volume_by_quadrature(&s));
         assert!((a / b - 1.0).abs() < VOLUME_QUAD_TOL, "eta {eta} eps {e1},{e2}: {a} vs {b}");
     }
+    // The kernel's volume agrees with the Γ closed form.
+    for (eta, eps) in [(1.0, 0.5), (1.25, 1.0), (1.5, 1.4)] {
+        let s = Superellipsoid::paper_family(1.0, eta, eps).unwrap();
+        let k = shapes::volume(&Shape::Superellipsoid(s));
+        assert!((k / shapes::superellipsoid_volume(&s) - 1.0).abs() < GAMMA_TOL * 100.0, "{eta} {eps}");
+        let rb = shapes::bounding_radius(&Shape::Superellipsoid(s));
+        assert!((rb / shapes::superellipsoid_bounding_radius(&s) - 1.0).abs() < 2.0 * shapes::BOUNDING_SAFETY, "{eta} {eps}");
+    }
     // Ellipsoid limit, exact.
     let s = Superellipsoid::paper_family(2.0, 1.5, 1.0).unwrap();
     assert!((shapes::superellipsoid_volume(&s) / (4.0 / 3.0 * std::f64::consts::PI * 2.0 * 2.0 * 3.0) - 1.0).abs() < GAMMA_TOL * 10.0);

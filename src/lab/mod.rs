@@ -13,3 +13,8 @@ pub mod record;
 pub mod snapshot;
 pub mod vtk;
 pub mod protocol;
+pub mod world_rig;
+pub mod progress;
+pub mod triaxial;
+pub mod cli;
+pub mod figures;

@@ -184,6 +184,7 @@ pub enum AxisControl {
 
 /// The loading paths of the paper.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum Loading {
     /// Axisymmetric compression: z strain-controlled (compression), x and y at σ0.
     Compression,

@@ -1,5 +1,9 @@
 //! Mass properties the lab needs to size and place grains: volume and bounding radius.
 //!
+//! [`volume`] and [`bounding_radius`] call the kernel's `Superellipsoid::volume` and
+//! `Superellipsoid::bounding_radius`; the routines below derive the same quantities by another
+//! route (Γ closed form, grid search) and serve as cross-checks in `tests/lab_gsd_specimen.rs`.
+//!
 //! Superellipsoid volume (surface of `kernels::shape::superellipsoid`, normalised coordinates):
 //! the cross-section at height z is the super-ellipse `|x|^(2/ε1) + |y|^(2/ε1) ≤ (1 − |z|^(2/ε2))^(ε2/ε1)`
 //! of area `A1 (1 − |z|^(2/ε2))^ε2`, `A1 = 4 Γ(1+ε1/2)² / Γ(1+ε1)`; integrating over z,
@@ -49,7 +53,7 @@ pub fn gamma(x: f64) -> f64 {
 pub fn volume(shape: &Shape) -> f64 {
     match shape {
         Shape::Sphere(s) => s.volume(),
-        Shape::Superellipsoid(s) => superellipsoid_volume(s),
+        Shape::Superellipsoid(s) => s.volume(),
     }
 }
 
@@ -64,8 +68,7 @@ pub fn superellipsoid_volume(s: &Superellipsoid) -> f64 {
 pub fn bounding_radius(shape: &Shape) -> f64 {
     match shape {
         Shape::Sphere(s) => s.radius,
-        Shape::Superellipsoid(s) if s.is_ellipsoid() => s.rx.max(s.ry).max(s.rz),
-        Shape::Superellipsoid(s) => superellipsoid_bounding_radius(s),
+        Shape::Superellipsoid(s) => s.bounding_radius(),
     }
 }
 

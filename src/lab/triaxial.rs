@@ -1,0 +1,419 @@
+//! The paper's laboratory run end to end: generate a group's specimen, prepare it (steps
+//! (a)–(d)), shear each specimen along the requested loading paths, record, snapshot,
+//! checkpoint, and summarise.
+//!
+//! Output directory layout (`DIR`):
+//!
+//! | file | content |
+//! |---|---|
+//! | `scene.toml` | the effective scene (every parameter, defaults filled in) |
+//! | `prep.csv` | one record at the end of each preparation phase |
+//! | `G1-HM.world.json` | the consolidated specimen G1-HM (checkpoint; LS1/LS2 start from it) |
+//! | `G1-LS1.world.json` | the re-consolidated G1-LS1, likewise for every model |
+//! | `G1-HM-compression.csv` | the shear records of one specimen and loading path |
+//! | `G1-HM-compression_{start,end}_{particles,contacts}.{csv,vtk}` | snapshots |
+//! | `G1-HM-compression.ckpt.json`, `.state.json` | the running checkpoint (removed when done) |
+//! | `summary.csv`, `summary.txt` | the summary table |
+
+use crate::checkpoint;
+use crate::io_util::write_atomic;
+use crate::lab::gsd::Gsd;
+use crate::lab::progress::ProgressBar;
+use crate::lab::protocol::{self, ContactModel, Loading, ProtocolConfig, Rig, ShearState};
+use crate::lab::record::{read_records, Record, Recorder};
+use crate::lab::specimen::{self, Group, SpecimenConfig, DEFAULT_GAS_FRACTION};
+use crate::lab::vtk;
+use crate::lab::world_rig::{kernel_model, DemRig};
+use curvdem_kernels::dem::Params;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// A specimen's contact model (paper Table 2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+pub enum ModelName {
+    /// Hertz–Mindlin.
+    HM,
+    /// Linear spring, kn = ks = 3e5 N/m.
+    LS1,
+    /// Linear spring, kn = ks = 3e4 N/m.
+    LS2,
+}
+
+impl ModelName {
+    /// Parses `HM`, `LS1`, `LS2` (case-insensitive).
+    pub fn parse(s: &str) -> Result<ModelName, String> {
+        match s.to_ascii_uppercase().as_str() {
+            "HM" => Ok(ModelName::HM),
+            "LS1" => Ok(ModelName::LS1),
+            "LS2" => Ok(ModelName::LS2),
+            _ => Err(format!("model must be HM, LS1 or LS2, got `{s}`")),
+        }
+    }
+    /// `HM`, `LS1`, `LS2`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelName::HM => "HM",
+            ModelName::LS1 => "LS1",
+            ModelName::LS2 => "LS2",
+        }
+    }
+}
+
+/// Material constants (paper Table 2 and §"Specimen preparation").
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Material {
+    /// Scaled density, kg/m³ (paper: 2650 × 10⁶).
+    pub density: f64,
+    /// Interparticle friction (paper: 0.3), also during preparation.
+    pub friction: f64,
+    /// Cundall local damping (paper: 0.3).
+    pub local_damping: f64,
+    /// Wall–particle normal stiffness, N/m (paper: 1e6, frictionless).
+    pub wall_kn: f64,
+    /// HM shear modulus, Pa (paper: 29 GPa).
+    pub shear_modulus: f64,
+    /// HM Poisson ratio (paper: 0.31).
+    pub poisson: f64,
+    /// LS1 stiffness kn = ks, N/m (paper: 3e5).
+    pub ls1: f64,
+    /// LS2 stiffness kn = ks, N/m (paper: 3e4).
+    pub ls2: f64,
+    /// The LS model of preparation step (b) (paper: "LS"; we take LS1).
+    pub prep_model: ModelName,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        Material { density: 2650e6, friction: 0.3, local_damping: 0.3, wall_kn: 1e6, shear_modulus: 29e9, poisson: 0.31, ls1: 3e5, ls2: 3e4, prep_model: ModelName::LS1 }
+    }
+}
+
+impl Material {
+    /// The protocol's contact model for a model name.
+    pub fn model(&self, m: ModelName) -> ContactModel {
+        match m {
+            ModelName::HM => ContactModel::Hm { shear_modulus: self.shear_modulus, poisson: self.poisson },
+            ModelName::LS1 => ContactModel::Ls { kn: self.ls1, ks: self.ls1 },
+            ModelName::LS2 => ContactModel::Ls { kn: self.ls2, ks: self.ls2 },
+        }
+    }
+}
+
+/// A scene: everything a run needs. Every field has the paper's default (see
+/// `reference/lab/paper.toml`).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scene {
+    /// Particle group.
+    pub group: Group,
+    /// Number of particles (paper: ~5000).
+    pub particles: usize,
+    /// Specimens to prepare and shear (paper: HM, LS1, LS2).
+    pub models: Vec<ModelName>,
+    /// Loading paths (paper: compression for all groups; extension and constant-b for G3).
+    pub loadings: Vec<Loading>,
+    /// RNG seed of the specimen.
+    pub seed: u64,
+    /// Grain size distribution.
+    pub gsd: Gsd,
+    /// Bounding-sphere packing fraction of the generated gas.
+    pub gas_fraction: f64,
+    /// Material constants.
+    pub material: Material,
+    /// Protocol parameters.
+    pub protocol: ProtocolConfig,
+    /// Time step as a fraction of the critical step (ours: 0.2).
+    pub dt_fraction: f64,
+    /// Steps between checkpoints during shear.
+    pub checkpoint_every: u64,
+}
+
+impl Default for Scene {
+    fn default() -> Self {
+        Scene {
+            group: Group::G1,
+            particles: 5000,
+            models: vec![ModelName::HM, ModelName::LS1, ModelName::LS2],
+            loadings: vec![Loading::Compression],
+            seed: 1,
+            gsd: Gsd::ottawa_20_30(),
+            gas_fraction: DEFAULT_GAS_FRACTION,
+            material: Material::default(),
+            protocol: ProtocolConfig::default(),
+            dt_fraction: 0.2,
+            checkpoint_every: 20_000,
+        }
+    }
+}
+
+impl Scene {
+    /// The embedded demo: 500 spheres, HM and LS1, compression to 10 % axial strain.
+    pub fn demo() -> Self {
+        let mut s = Scene { particles: 500, models: vec![ModelName::HM, ModelName::LS1], ..Scene::default() };
+        s.protocol.final_strain = 0.10;
+        s
+    }
+
+    /// Parses a TOML scene (unknown keys are errors).
+    pub fn from_toml(text: &str) -> Result<Scene, String> {
+        let s: Scene = toml::from_str(text).map_err(|e| format!("scene: {e}"))?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// The scene as TOML.
+    pub fn to_toml(&self) -> String { toml::to_string(self).unwrap_or_default() }
+
+    /// Checks every field; errors name it and its range.
+    pub fn validate(&self) -> Result<(), String> {
+        self.gsd.validate()?;
+        self.protocol.validate()?;
+        if self.particles == 0 { return Err("particles = 0: valid range is 1 <= particles".into()); }
+        if self.models.is_empty() { return Err("models: give at least one of HM, LS1, LS2".into()); }
+        if self.loadings.is_empty() { return Err("loadings: give at least one of compression, extension, constant-b".into()); }
+        if !(self.dt_fraction > 0.0 && self.dt_fraction <= 1.0) { return Err(format!("dt_fraction = {}: valid range is 0 < dt_fraction <= 1", self.dt_fraction)); }
+        if self.checkpoint_every == 0 { return Err("checkpoint_every = 0: valid range is 1 <= checkpoint_every".into()); }
+        let m = &self.material;
+        for (n, v) in [("material.density", m.density), ("material.wall_kn", m.wall_kn), ("material.shear_modulus", m.shear_modulus), ("material.ls1", m.ls1), ("material.ls2", m.ls2)] {
+            if !(v > 0.0 && v.is_finite()) { return Err(format!("{n} = {v}: valid range is 0 < {n} < inf")); }
+        }
+        if !(0.0..=0.5).contains(&m.poisson) { return Err(format!("material.poisson = {}: valid range is 0 <= poisson <= 0.5", m.poisson)); }
+        if !(m.friction >= 0.0 && m.friction.is_finite()) { return Err(format!("material.friction = {}: valid range is 0 <= friction < inf", m.friction)); }
+        if !(0.0..1.0).contains(&m.local_damping) { return Err(format!("material.local_damping = {}: valid range is 0 <= local_damping < 1", m.local_damping)); }
+        if m.prep_model == ModelName::HM { return Err("material.prep_model: step (b) uses an LS model (LS1 or LS2)".into()); }
+        Ok(())
+    }
+
+    /// The kernel parameters for a model.
+    pub fn params(&self, m: ModelName) -> Params {
+        Params {
+            model: kernel_model(self.material.model(m)),
+            friction: self.material.friction,
+            local_damping: self.material.local_damping,
+            wall_kn: self.material.wall_kn,
+            ..Params::default()
+        }
+    }
+}
+
+/// One row of the summary table.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SummaryRow {
+    /// Specimen, e.g. `G1-HM`.
+    pub specimen: String,
+    /// Loading path.
+    pub loading: String,
+    /// Void ratio after consolidation.
+    pub e0: f64,
+    /// Coordination number after consolidation.
+    pub z0: f64,
+    /// Mean normal contact force after consolidation, N.
+    pub fn0: f64,
+    /// Peak q/p.
+    pub peak_qp: f64,
+    /// εz at the peak.
+    pub ez_at_peak: f64,
+    /// q/p at the end.
+    pub qp_end: f64,
+    /// εv at the end.
+    pub ev_end: f64,
+    /// Mean Kn after consolidation, N/m.
+    pub kn0: f64,
+    /// Mean ks after consolidation, N/m.
+    pub ks0: f64,
+    /// Largest inertial number during shear.
+    pub inertial_max: f64,
+    /// Largest relative deviation of the lateral wall stress from its target during shear.
+    pub servo_error: f64,
+    /// Largest relative difference between contact and wall mean stress during shear.
+    pub stress_mismatch: f64,
+}
+
+/// Summarises the records of one shear run.
+pub fn summarise(specimen: &str, loading: Loading, confining: f64, recs: &[Record]) -> Option<SummaryRow> {
+    let first = recs.first()?;
+    let last = recs.last()?;
+    let peak = recs.iter().max_by(|a, b| a.qp.total_cmp(&b.qp))?;
+    let servo_error = recs
+        .iter()
+        .skip(1)
+        .map(|r| match loading {
+            Loading::ConstantB => (r.sy / confining - 1.0).abs(),
+            _ => (r.sx / confining - 1.0).abs().max((r.sy / confining - 1.0).abs()),
+        })
+        .fold(0.0, f64::max);
+    let stress_mismatch = recs.iter().map(|r| if r.p_wall > 0.0 { (r.p / r.p_wall - 1.0).abs() } else { 0.0 }).fold(0.0, f64::max);
+    Some(SummaryRow {
+        specimen: specimen.to_string(),
+        loading: loading.name().to_string(),
+        e0: first.e,
+        z0: first.z,
+        fn0: first.mean_fn,
+        peak_qp: peak.qp,
+        ez_at_peak: peak.ez,
+        qp_end: last.qp,
+        ev_end: last.ev,
+        kn0: first.mean_kn,
+        ks0: first.mean_ks,
+        inertial_max: recs.iter().map(|r| r.inertial).fold(0.0, f64::max),
+        servo_error,
+        stress_mismatch,
+    })
+}
+
+/// The summary as a fixed-width text table.
+pub fn summary_table(rows: &[SummaryRow]) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "{:<8} {:<11} {:>6} {:>6} {:>9} {:>7} {:>7} {:>7} {:>8} {:>9} {:>9} {:>8}", "specimen", "loading", "e0", "Z0", "<fn>0 N", "peakq/p", "at ez", "q/p end", "ev end", "Kn0 N/m", "ks0 N/m", "I max");
+    for r in rows {
+        let _ = writeln!(
+            o,
+            "{:<8} {:<11} {:>6.3} {:>6.3} {:>9.4} {:>7.3} {:>7.4} {:>7.3} {:>8.4} {:>9.3e} {:>9.3e} {:>8.1e}",
+            r.specimen, r.loading, r.e0, r.z0, r.fn0, r.peak_qp, r.ez_at_peak, r.qp_end, r.ev_end, r.kn0, r.ks0, r.inertial_max
+        );
+    }
+    o
+}
+
+/// Options of a run.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// Output directory.
+    pub out: PathBuf,
+    /// Continue from the checkpoints in `out`.
+    pub resume: bool,
+    /// No progress bar.
+    pub quiet: bool,
+    /// Stop (with checkpoints written) after this many shear steps in this invocation; for
+    /// tests of `--resume`.
+    pub stop_after: Option<u64>,
+}
+
+fn save_world(rig: &DemRig, path: &Path) -> Result<(), String> { checkpoint::save(&rig.world, path) }
+
+fn load_world(path: &Path, dt_fraction: f64) -> Result<DemRig, String> { Ok(DemRig::from_world(checkpoint::load(path)?, dt_fraction)) }
+
+/// Runs a scene. Returns the summary rows (also written to `summary.csv` / `summary.txt`).
+pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
+    scene.validate()?;
+    let out = &opt.out;
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    write_atomic(&out.join("scene.toml"), scene.to_toml().as_bytes()).map_err(|e| e.to_string())?;
+    let mut bar = ProgressBar::new(opt.quiet);
+    let g = scene.group.name();
+    let cfg = &scene.protocol;
+    let d50 = scene.gsd.diameter_at(0.5);
+    let hm_path = out.join(format!("{g}-HM.world.json"));
+
+    // Steps (a)–(c): the G-HM specimen.
+    let hm = if opt.resume && hm_path.exists() {
+        bar.message(&format!("resuming: {} found", hm_path.display()));
+        load_world(&hm_path, scene.dt_fraction)?
+    } else {
+        let _ = std::fs::remove_file(out.join("prep.csv"));
+        let mut prep = Recorder::append(&out.join("prep.csv")).map_err(|e| e.to_string())?;
+        let sp = specimen::generate(&SpecimenConfig { group: scene.group, particles: scene.particles, gsd: scene.gsd.clone(), gas_fraction: scene.gas_fraction, seed: scene.seed })?;
+        bar.message(&format!("{g}: {} grains generated, gas void ratio {:.3}, box {:.3} mm", sp.grains.len(), sp.void_ratio(), 1e3 * (sp.hi.x - sp.lo.x)));
+        let mut rig = DemRig::new(&sp, scene.params(scene.material.prep_model), scene.material.density, scene.dt_fraction)?;
+        let label = format!("{g}-prep");
+        let mut pr = |p: &protocol::Progress| bar.report(&label, p);
+        let r = protocol::compress_gas(&mut rig, cfg, d50, &mut pr)?;
+        prep.write(&r.last).map_err(|e| e.to_string())?;
+        let r = protocol::cycle(&mut rig, cfg, &mut pr)?;
+        prep.write(&r.last).map_err(|e| e.to_string())?;
+        let prep_name = format!("iso-{}", scene.material.prep_model.name());
+        let r = protocol::consolidate(&mut rig, scene.material.model(scene.material.prep_model), &prep_name, cfg, d50, &mut pr)?;
+        prep.write(&r.last).map_err(|e| e.to_string())?;
+        let r = protocol::consolidate(&mut rig, scene.material.model(ModelName::HM), "iso-HM", cfg, d50, &mut pr)?;
+        prep.write(&r.last).map_err(|e| e.to_string())?;
+        bar.message(&format!("{g}-HM consolidated: e = {:.4}, Z = {:.3}, p = {:.1} kPa", r.last.e, r.last.z, r.last.p / 1e3));
+        save_world(&rig, &hm_path)?;
+        rig
+    };
+
+    let mut rows = Vec::new();
+    let mut budget = opt.stop_after;
+    for &m in &scene.models {
+        let spec = format!("{g}-{}", m.name());
+        // Step (d): LS1 / LS2 from the G-HM configuration.
+        let cons_path = out.join(format!("{spec}.world.json"));
+        let consolidated = if m == ModelName::HM {
+            hm.clone()
+        } else if opt.resume && cons_path.exists() {
+            load_world(&cons_path, scene.dt_fraction)?
+        } else {
+            let mut rig = hm.clone();
+            let mut prep = Recorder::append(&out.join("prep.csv")).map_err(|e| e.to_string())?;
+            let label = spec.clone();
+            let r = protocol::consolidate(&mut rig, scene.material.model(m), &format!("iso-{}", m.name()), cfg, d50, &mut |p| bar.report(&label, p))?;
+            prep.write(&r.last).map_err(|e| e.to_string())?;
+            bar.message(&format!("{spec} consolidated: e = {:.4}, Z = {:.3}, p = {:.1} kPa", r.last.e, r.last.z, r.last.p / 1e3));
+            save_world(&rig, &cons_path)?;
+            rig
+        };
+        for &loading in &scene.loadings {
+            let run = format!("{spec}-{}", loading.name());
+            let csv = out.join(format!("{run}.csv"));
+            let ckpt = out.join(format!("{run}.ckpt.json"));
+            let state_path = out.join(format!("{run}.state.json"));
+            let done_marker = out.join(format!("{run}_end_particles.csv"));
+            if !(opt.resume && done_marker.exists()) {
+                let (mut rig, mut state) = if opt.resume && ckpt.exists() && state_path.exists() {
+                    let rig = load_world(&ckpt, scene.dt_fraction)?;
+                    let st: ShearState = serde_json::from_str(&std::fs::read_to_string(&state_path).map_err(|e| e.to_string())?).map_err(|e| format!("{}: {e}", state_path.display()))?;
+                    // Drop records written after the checkpoint.
+                    let recs: Vec<Record> = read_records(&csv).unwrap_or_default().into_iter().filter(|r| r.step < st.steps).collect();
+                    let _ = std::fs::remove_file(&csv);
+                    let mut w = Recorder::append(&csv).map_err(|e| e.to_string())?;
+                    for r in &recs {
+                        w.write(r).map_err(|e| e.to_string())?;
+                    }
+                    bar.message(&format!("{run}: resuming at step {}", st.steps));
+                    (rig, st)
+                } else {
+                    let rig = consolidated.clone();
+                    let st = ShearState::start(&rig, loading);
+                    let _ = std::fs::remove_file(&csv);
+                    vtk::write_snapshot(out, &format!("{run}_start"), &rig.snapshot()).map_err(|e| e.to_string())?;
+                    (rig, st)
+                };
+                let mut rec = Recorder::append(&csv).map_err(|e| e.to_string())?;
+                loop {
+                    let chunk = match budget {
+                        Some(b) => scene.checkpoint_every.min(b),
+                        None => scene.checkpoint_every,
+                    };
+                    let label = run.clone();
+                    protocol::shear(&mut rig, &mut state, cfg, d50, scene.material.density, chunk, &mut |r| rec.write(r).map_err(|e| e.to_string()), &mut |p| bar.report(&label, p))?;
+                    if let Some(b) = budget.as_mut() {
+                        *b = b.saturating_sub(chunk);
+                    }
+                    if state.done { break; }
+                    // Checkpoint: world first, then the state that refers to it.
+                    save_world(&rig, &ckpt)?;
+                    write_atomic(&state_path, serde_json::to_string(&state).map_err(|e| e.to_string())?.as_bytes()).map_err(|e| e.to_string())?;
+                    if budget == Some(0) {
+                        bar.message(&format!("{run}: stopped at step {} (checkpoint written; continue with --resume)", state.steps));
+                        return Ok(rows);
+                    }
+                }
+                vtk::write_snapshot(out, &format!("{run}_end"), &rig.snapshot()).map_err(|e| e.to_string())?;
+                let _ = std::fs::remove_file(&ckpt);
+                let _ = std::fs::remove_file(&state_path);
+            }
+            let recs = read_records(&csv)?;
+            if let Some(row) = summarise(&spec, loading, cfg.confining, &recs) {
+                bar.message(&format!("{run}: peak q/p {:.3} at εz {:.4}, end q/p {:.3}, εv {:.4}", row.peak_qp, row.ez_at_peak, row.qp_end, row.ev_end));
+                rows.push(row);
+            }
+        }
+    }
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in &rows {
+        w.serialize(r).map_err(|e| e.to_string())?;
+    }
+    write_atomic(&out.join("summary.csv"), &w.into_inner().map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+    write_atomic(&out.join("summary.txt"), summary_table(&rows).as_bytes()).map_err(|e| e.to_string())?;
+    Ok(rows)
+}

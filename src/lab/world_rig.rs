@@ -1,0 +1,104 @@
+//! The [`Rig`] of the protocols on top of the kernel's DEM loop (`curvdem_kernels::dem::World`).
+//!
+//! Walls are driven by velocity: the protocol's servo ([`crate::lab::protocol`]) computes each
+//! wall's velocity every `control_interval` steps from the wall loads the world reports.
+
+use crate::lab::protocol::{ContactModel, Rig};
+use crate::lab::shapes;
+use crate::lab::snapshot::{ContactState, ParticleState, Snapshot};
+use crate::lab::specimen::Specimen;
+use curvdem_kernels::dem::{self, ParticleSpec, Params, WallControl, World};
+use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
+use curvdem_kernels::shape::Shape;
+use curvdem_kernels::Vec3;
+
+/// The DEM world plus the time-step rule.
+#[derive(Clone, Debug)]
+pub struct DemRig {
+    /// The simulated system.
+    pub world: World,
+    /// Time step as a fraction of the critical step, re-applied when the contact model changes.
+    pub dt_fraction: f64,
+    /// Particle volumes, m³ (constant).
+    volumes: Vec<f64>,
+}
+
+/// The kernel's contact model for a protocol model.
+pub fn kernel_model(m: ContactModel) -> dem::ContactModel {
+    match m {
+        ContactModel::Hm { shear_modulus, poisson } => dem::ContactModel::HertzMindlin(ElasticMaterial { shear_modulus, poisson }),
+        ContactModel::Ls { kn, ks } => dem::ContactModel::LinearSpring(LinearSpring { kn, ks }),
+    }
+}
+
+/// Mass and principal inertia of a grain of density `rho`.
+pub fn mass_properties(shape: &Shape, rho: f64) -> Result<(f64, Vec3), String> {
+    match shape {
+        Shape::Sphere(s) => {
+            let m = rho * s.volume();
+            Ok((m, Vec3::splat(0.4 * m * s.radius * s.radius)))
+        }
+        Shape::Superellipsoid(s) => Ok((s.mass(rho).map_err(|e| e.to_string())?, s.inertia(rho).map_err(|e| e.to_string())?)),
+    }
+}
+
+impl DemRig {
+    /// Builds the world from a generated specimen.
+    pub fn new(specimen: &Specimen, params: Params, density: f64, dt_fraction: f64) -> Result<Self, String> {
+        let mut world = World::new(params, specimen.lo, specimen.hi).map_err(|e| e.to_string())?;
+        let mut volumes = Vec::with_capacity(specimen.grains.len());
+        for g in &specimen.grains {
+            let (mass, inertia) = mass_properties(&g.shape, density)?;
+            world
+                .add_particle(ParticleSpec { shape: g.shape, position: g.position, orientation: g.orientation, velocity: Vec3::ZERO, angular_velocity: Vec3::ZERO, mass, inertia })
+                .map_err(|e| e.to_string())?;
+            volumes.push(g.volume);
+        }
+        world.set_dt_fraction(dt_fraction).map_err(|e| e.to_string())?;
+        Ok(DemRig { world, dt_fraction, volumes })
+    }
+
+    /// Rebuilds the rig around a restored world (volumes recomputed from the shapes).
+    pub fn from_world(world: World, dt_fraction: f64) -> Self {
+        let volumes = world.shapes().iter().map(shapes::volume).collect();
+        DemRig { world, dt_fraction, volumes }
+    }
+}
+
+impl Rig for DemRig {
+    fn dt(&self) -> f64 { self.world.dt() }
+    fn step(&mut self, n: u64) -> Result<(), String> { self.world.step(n).map(|_| ()).map_err(|e| e.to_string()) }
+    fn set_wall_velocities(&mut self, v: [f64; 6]) {
+        for (k, &vk) in v.iter().enumerate() {
+            // The world's wall speed is inward: +axis for lower walls, −axis for upper walls.
+            let inward = if k % 2 == 0 { vk } else { -vk };
+            // Indices and finite speeds are valid by construction: the only error cases.
+            let _ = self.world.set_wall_control(k, WallControl::Velocity(if inward.is_finite() { inward } else { 0.0 }));
+        }
+    }
+    fn walls(&self) -> (Vec3, Vec3) { self.world.box_extent() }
+    fn wall_forces(&self) -> [f64; 6] { core::array::from_fn(|k| self.world.walls()[k].force) }
+    fn wall_stiffness(&self) -> [f64; 6] { core::array::from_fn(|k| self.world.walls()[k].stiffness) }
+    fn kinetic_energy(&self) -> f64 { self.world.kinetic_energy() }
+    fn zero_velocities(&mut self) { self.world.zero_velocities(); }
+    fn set_contact_model(&mut self, m: ContactModel) {
+        let mut p = *self.world.params();
+        p.model = kernel_model(m);
+        // Valid by construction (the protocol's models are validated when the scene is read).
+        let _ = self.world.set_params(p);
+        let _ = self.world.set_dt_fraction(self.dt_fraction);
+    }
+    fn snapshot(&self) -> Snapshot {
+        let w = &self.world;
+        let particles = (0..w.len())
+            .map(|i| ParticleState { shape: w.shapes()[i], position: w.positions()[i], orientation: w.orientations()[i], velocity: w.velocities()[i], volume: self.volumes[i] })
+            .collect();
+        let contacts = w
+            .contacts()
+            .iter()
+            .map(|c| ContactState { i: c.i as usize, j: c.j as usize, point: c.point, normal: c.normal, delta: c.delta, fn_: c.fn_, ft: c.fs, kn: c.kn_secant, ks: c.ks, sliding: c.sliding })
+            .collect();
+        let (lo, hi) = w.box_extent();
+        Snapshot { time: w.time(), particles, contacts, lo, hi, wall_forces: self.wall_forces() }
+    }
+}
