@@ -1,8 +1,8 @@
 //! The packing measures against independent identities.
 
-use curvdem::lab::measures::{anisotropy, b_value, contact_stress, diag, eigenvalues, fabric, micro, p_q};
+use curvdem::lab::measures::{anisotropy, b_value, contact_stress, diag, eigenvalues, fabric, full_stress, micro, p_q};
 use curvdem::lab::rng::Rng;
-use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot};
+use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot, WallContactState};
 use curvdem_kernels::shape::{Shape, Sphere};
 use curvdem_kernels::{Quat, Vec3};
 
@@ -66,10 +66,31 @@ fn two_spheres(fn_: f64) -> Snapshot {
         time: 0.0,
         particles: vec![p(0.5), p(2.5)],
         contacts: vec![ContactState { i: 0, j: 1, point: Vec3::new(1.5, 1.0, 1.0), normal: Vec3::X, delta: 0.0, fn_, ft: Vec3::ZERO, kn: 5.0, ks: 4.0, sliding: true }],
+        wall_contacts: vec![],
         lo: Vec3::ZERO,
         hi: Vec3::new(4.0, 2.0, 2.0),
         wall_forces: [0.0; 6],
     }
+}
+
+#[test]
+fn full_stress_equals_wall_stress_in_equilibrium() {
+    // A chain wall | A | B | wall along x, every contact carrying F: the wall stress is F/A_x.
+    // Love–Weber with the wall contacts: (2F + F·1 + F·1)/V = F/A_x exactly; eq. 6 alone gives
+    // half of it (the boundary layer is missing).
+    let f = 3.0;
+    let mut s = two_spheres(f);
+    s.particles[0].position.x = 1.0;
+    s.particles[1].position.x = 3.0;
+    s.wall_contacts = vec![
+        WallContactState { particle: 0, wall: 0, point: Vec3::new(0.0, 1.0, 1.0), force: Vec3::X * f },
+        WallContactState { particle: 1, wall: 1, point: Vec3::new(4.0, 1.0, 1.0), force: -Vec3::X * f },
+    ];
+    s.wall_forces = [f, f, 0.0, 0.0, 0.0, 0.0];
+    let full = full_stress(&s);
+    let wall = s.wall_stress();
+    assert!((full[0][0] - wall[0]).abs() < TOL, "{} vs {}", full[0][0], wall[0]);
+    assert!((contact_stress(&s)[0][0] - 0.5 * wall[0]).abs() < TOL);
 }
 
 #[test]

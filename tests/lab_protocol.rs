@@ -19,12 +19,13 @@ struct MockRig {
     l_ref: f64,
     v: [f64; 6],
     model: Option<ContactModel>,
+    friction: f64,
     steps: u64,
 }
 
 impl MockRig {
     fn new(l: f64, l_ref: f64) -> Self {
-        MockRig { lo: Vec3::ZERO, hi: Vec3::splat(l), l_ref, v: [0.0; 6], model: None, steps: 0 }
+        MockRig { lo: Vec3::ZERO, hi: Vec3::splat(l), l_ref, v: [0.0; 6], model: None, friction: -1.0, steps: 0 }
     }
     fn stress(&self) -> [f64; 3] {
         let e = self.hi - self.lo;
@@ -62,6 +63,7 @@ impl Rig for MockRig {
     fn kinetic_energy(&self) -> f64 { 0.0 }
     fn zero_velocities(&mut self) {}
     fn set_contact_model(&mut self, m: ContactModel) { self.model = Some(m); }
+    fn set_friction(&mut self, mu: f64) { self.friction = mu; }
     fn snapshot(&self) -> Snapshot {
         let e = self.hi - self.lo;
         let c = (self.lo + self.hi) * 0.5;
@@ -80,7 +82,7 @@ impl Rig for MockRig {
             let n = d / d.norm();
             contacts.push(ContactState { i: 2 * k, j: 2 * k + 1, point: c, normal: n, delta: 0.0, fn_: s[k] * vol / l, ft: Vec3::ZERO, kn: 1.0, ks: 1.0, sliding: false });
         }
-        Snapshot { time: self.steps as f64 * DT, particles, contacts, lo: self.lo, hi: self.hi, wall_forces: self.wall_forces() }
+        Snapshot { time: self.steps as f64 * DT, particles, contacts, wall_contacts: vec![], lo: self.lo, hi: self.hi, wall_forces: self.wall_forces() }
     }
 }
 
@@ -110,7 +112,8 @@ fn gas_compression_stops_at_target_void_ratio() {
     let mut rig = MockRig::new(5e-3, 1.0);
     let cfg = ProtocolConfig { gas_wall_step: 1e-2, ..quick_cfg() };
     let vs = rig.snapshot().solid_volume();
-    protocol::compress_gas(&mut rig, &cfg, D50, &mut |_| {}).unwrap();
+    protocol::compress_gas(&mut rig, &cfg, 0.3, D50, &mut |_| {}).unwrap();
+    assert_eq!(rig.friction, 0.3, "friction restored after the gas phase");
     let e = rig.snapshot().box_volume() / vs - 1.0;
     // The last chunk overshoots by at most one step of the six walls: relative volume change
     // 6 · gas_wall_step · d50 / L.

@@ -35,6 +35,26 @@ pub fn contact_stress(s: &Snapshot) -> Sym3 {
     out
 }
 
+/// Eq. 6 completed by the particle–wall contacts, `σ = (1/V) [Σpp f ⊗ l + Σpw f ⊗ (xp − xc)]`
+/// (force on the particle, lever from the contact point to the centre). In static equilibrium
+/// this equals the wall stress exactly (Love–Weber: the average stress is fixed by the boundary
+/// tractions), whereas eq. 6 alone misses the boundary layer and falls short by roughly
+/// `d/L` per axis — 17 % in a box of 6 diameters, 7 % at the paper's 5000 particles.
+pub fn full_stress(s: &Snapshot) -> Sym3 {
+    let mut out = contact_stress(s);
+    let v = s.box_volume();
+    for w in &s.wall_contacts {
+        let f = w.force.to_array();
+        let l = (s.particles[w.particle].position - w.point).to_array();
+        for a in 0..3 {
+            for b in 0..3 {
+                out[a][b] += 0.5 * (f[a] * l[b] + f[b] * l[a]) / v;
+            }
+        }
+    }
+    out
+}
+
 /// `p = σii/3` and `q = sqrt(3/2 σ'ij σ'ij)` (eq. 7).
 pub fn p_q(m: &Sym3) -> (f64, f64) {
     let p = (m[0][0] + m[1][1] + m[2][2]) / 3.0;

@@ -61,6 +61,8 @@ pub trait Rig: Clone {
     fn zero_velocities(&mut self);
     /// Replaces the particle–particle contact law (histories are kept).
     fn set_contact_model(&mut self, m: ContactModel);
+    /// Sets the interparticle friction coefficient.
+    fn set_friction(&mut self, mu: f64);
     /// The current picture of the system.
     fn snapshot(&self) -> Snapshot;
 }
@@ -76,6 +78,12 @@ pub struct ProtocolConfig {
     pub initial_void_ratio: f64,
     /// Wall displacement per step while compressing the gas, in units of d50 (ours).
     pub gas_wall_step: f64,
+    /// Interparticle friction while the gas is compressed (ours: 0, so that the packing can
+    /// reach the target void ratio; the paper's friction applies from the cycling on).
+    pub gas_friction: f64,
+    /// The gas compression also stops when a wall stress exceeds this, Pa (ours: 10 σ0): a
+    /// packing that jams above the target void ratio is left there for the servo.
+    pub gas_stress_cap: f64,
     /// Cycling with periodic velocity zeroing: total steps (ours).
     pub cycle_steps: u64,
     /// Steps between velocity zeroings (ours).
@@ -88,7 +96,8 @@ pub struct ProtocolConfig {
     pub control_interval: u64,
     /// Consolidation ends when every wall stress is within this fraction of σ0 ...
     pub iso_tolerance: f64,
-    /// ... and the contact-stress p agrees with the wall p within this fraction ...
+    /// ... and the contact-stress p (with wall contacts) agrees with the wall p within this
+    /// fraction (a measure of static equilibrium) ...
     pub iso_stress_agreement: f64,
     /// ... at `iso_checks` consecutive checks, `iso_check_interval` steps apart.
     pub iso_checks: u32,
@@ -115,7 +124,9 @@ impl Default for ProtocolConfig {
         ProtocolConfig {
             confining: 100e3,
             initial_void_ratio: 0.6,
-            gas_wall_step: 2e-4,
+            gas_wall_step: 5e-5,
+            gas_friction: 0.0,
+            gas_stress_cap: 1e6,
             cycle_steps: 4000,
             zero_interval: 200,
             servo_alpha: 0.25,
@@ -143,6 +154,10 @@ impl ProtocolConfig {
         pos("confining", self.confining)?;
         pos("initial_void_ratio", self.initial_void_ratio)?;
         pos("gas_wall_step", self.gas_wall_step)?;
+        pos("gas_stress_cap", self.gas_stress_cap)?;
+        if !(self.gas_friction >= 0.0 && self.gas_friction.is_finite()) {
+            return Err(format!("gas_friction = {}: valid range is 0 <= gas_friction < inf", self.gas_friction));
+        }
         pos("max_wall_step", self.max_wall_step)?;
         pos("strain_rate", self.strain_rate)?;
         pos("record_strain", self.record_strain)?;
@@ -293,9 +308,11 @@ fn advance<R: Rig>(rig: &mut R, ctl: [AxisControl; 3], cfg: &ProtocolConfig, d50
     Ok(())
 }
 
-/// Step (a), first half: all six walls close at `gas_wall_step · d50` per step until the box void
-/// ratio reaches `initial_void_ratio`; then the walls stop.
-pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
+/// Step (a), first half: with friction `gas_friction`, all six walls close at
+/// `gas_wall_step · d50` per step until the box void ratio reaches `initial_void_ratio` (or a
+/// wall stress exceeds `gas_stress_cap`); then the walls stop and `friction` is restored.
+pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, friction: f64, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
+    rig.set_friction(cfg.gas_friction);
     let s0 = rig.snapshot();
     let vs = s0.solid_volume();
     let target_v = vs * (1.0 + cfg.initial_void_ratio);
@@ -307,7 +324,7 @@ pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, d50: f64, progres
         let (lo, hi) = rig.walls();
         let e = hi - lo;
         let v = e.x * e.y * e.z;
-        if v <= target_v { break; }
+        if v <= target_v || rig.snapshot_wall_stress().iter().any(|&x| x > cfg.gas_stress_cap) { break; }
         // Final chunk: shorten so the walls stop at the target volume (cube: L³ = target).
         let l_target = target_v.cbrt();
         let gap = 0.5 * (e.x.min(e.y).min(e.z) - l_target).max(0.0);
@@ -319,6 +336,7 @@ pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, d50: f64, progres
         if steps > cfg.iso_max_steps { return Err(format!("gas compression exceeded iso_max_steps = {}", cfg.iso_max_steps)); }
     }
     rig.set_wall_velocities([0.0; 6]);
+    rig.set_friction(friction);
     let s = rig.snapshot();
     Ok(PhaseResult { steps, last: make_record("gas", steps, &s, None, 0.0, rig.kinetic_energy()) })
 }
@@ -352,7 +370,7 @@ pub fn consolidate<R: Rig>(rig: &mut R, model: ContactModel, name: &str, cfg: &P
         let s = rig.snapshot();
         let w = s.wall_stress();
         let worst = w.iter().map(|x| (x / cfg.confining - 1.0).abs()).fold(0.0, f64::max);
-        let (p, _) = measures::p_q(&measures::contact_stress(&s));
+        let (p, _) = measures::p_q(&measures::full_stress(&s));
         let pw = (w[0] + w[1] + w[2]) / 3.0;
         let agree = if pw > 0.0 { (p / pw - 1.0).abs() } else { f64::INFINITY };
         ok = if worst < cfg.iso_tolerance && agree < cfg.iso_stress_agreement { ok + 1 } else { 0 };

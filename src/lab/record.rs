@@ -27,6 +27,9 @@ pub struct Record {
     pub q: f64,
     /// Stress ratio q/p from contacts.
     pub qp: f64,
+    /// Mean stress from particle–particle and particle–wall contacts, Pa
+    /// ([`measures::full_stress`]).
+    pub p_full: f64,
     /// Mean stress from the walls, Pa.
     pub p_wall: f64,
     /// Deviatoric stress from the walls, Pa.
@@ -95,6 +98,7 @@ pub fn make_record(phase: &str, step: u64, s: &Snapshot, strain: Option<StrainRe
         p,
         q,
         qp: if p > 0.0 { q / p } else { 0.0 },
+        p_full: measures::p_q(&measures::full_stress(s)).0,
         p_wall,
         q_wall,
         sx: w[0],

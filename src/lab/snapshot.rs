@@ -49,6 +49,19 @@ impl ContactState {
     pub fn force(&self) -> Vec3 { self.normal * self.fn_ + self.ft }
 }
 
+/// One particle–wall contact.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct WallContactState {
+    /// The particle.
+    pub particle: usize,
+    /// The wall (0 x_lo … 5 z_hi).
+    pub wall: usize,
+    /// Contact point (midway through the overlap), m.
+    pub point: Vec3,
+    /// Force of the wall on the particle, N.
+    pub force: Vec3,
+}
+
 /// Everything the recorders need at one instant.
 #[derive(Clone, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Snapshot {
@@ -58,6 +71,9 @@ pub struct Snapshot {
     pub particles: Vec<ParticleState>,
     /// Particle–particle contacts.
     pub contacts: Vec<ContactState>,
+    /// Particle–wall contacts (empty when the rig does not report them).
+    #[serde(default)]
+    pub wall_contacts: Vec<WallContactState>,
     /// Inner faces of the walls: smallest coordinates, m.
     pub lo: Vec3,
     /// Inner faces of the walls: largest coordinates, m.

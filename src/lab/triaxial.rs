@@ -243,7 +243,7 @@ pub fn summarise(specimen: &str, loading: Loading, confining: f64, recs: &[Recor
             _ => (r.sx / confining - 1.0).abs().max((r.sy / confining - 1.0).abs()),
         })
         .fold(0.0, f64::max);
-    let stress_mismatch = recs.iter().map(|r| if r.p_wall > 0.0 { (r.p / r.p_wall - 1.0).abs() } else { 0.0 }).fold(0.0, f64::max);
+    let stress_mismatch = recs.iter().map(|r| if r.p_wall > 0.0 { (r.p_full / r.p_wall - 1.0).abs() } else { 0.0 }).fold(0.0, f64::max);
     Some(SummaryRow {
         specimen: specimen.to_string(),
         loading: loading.name().to_string(),
@@ -318,7 +318,7 @@ pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
         let mut rig = DemRig::new(&sp, scene.params(scene.material.prep_model), scene.material.density, scene.dt_fraction)?;
         let label = format!("{g}-prep");
         let mut pr = |p: &protocol::Progress| bar.report(&label, p);
-        let r = protocol::compress_gas(&mut rig, cfg, d50, &mut pr)?;
+        let r = protocol::compress_gas(&mut rig, cfg, scene.material.friction, d50, &mut pr)?;
         prep.write(&r.last).map_err(|e| e.to_string())?;
         let r = protocol::cycle(&mut rig, cfg, &mut pr)?;
         prep.write(&r.last).map_err(|e| e.to_string())?;

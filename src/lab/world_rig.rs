@@ -5,7 +5,7 @@
 
 use crate::lab::protocol::{ContactModel, Rig};
 use crate::lab::shapes;
-use crate::lab::snapshot::{ContactState, ParticleState, Snapshot};
+use crate::lab::snapshot::{ContactState, ParticleState, Snapshot, WallContactState};
 use crate::lab::specimen::Specimen;
 use curvdem_kernels::dem::{self, ParticleSpec, Params, WallControl, World};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
@@ -88,6 +88,12 @@ impl Rig for DemRig {
         let _ = self.world.set_params(p);
         let _ = self.world.set_dt_fraction(self.dt_fraction);
     }
+    fn set_friction(&mut self, mu: f64) {
+        let mut p = *self.world.params();
+        p.friction = mu;
+        // Valid by construction (validated with the scene).
+        let _ = self.world.set_params(p);
+    }
     fn snapshot(&self) -> Snapshot {
         let w = &self.world;
         let particles = (0..w.len())
@@ -99,6 +105,23 @@ impl Rig for DemRig {
             .map(|c| ContactState { i: c.i as usize, j: c.j as usize, point: c.point, normal: c.normal, delta: c.delta, fn_: c.fn_, ft: c.fs, kn: c.kn_secant, ks: c.ks, sliding: c.sliding })
             .collect();
         let (lo, hi) = w.box_extent();
-        Snapshot { time: w.time(), particles, contacts, lo, hi, wall_forces: self.wall_forces() }
+        let kw = w.params().wall_kn;
+        let mut wall_contacts = Vec::new();
+        for i in 0..w.len() {
+            let (x, q) = (w.positions()[i], w.orientations()[i]);
+            for (k, wall) in w.walls().iter().enumerate() {
+                let n = wall.plane.normal;
+                // The particle's deepest point towards the wall: its support point along −n.
+                let deepest = match &w.shapes()[i] {
+                    Shape::Sphere(s) => x - n * s.radius,
+                    Shape::Superellipsoid(e) => x + q.rotate(e.support_point(q.inverse_rotate(-n))),
+                };
+                let delta = wall.plane.offset - n.dot(deepest);
+                if delta > 0.0 {
+                    wall_contacts.push(WallContactState { particle: i, wall: k, point: deepest + n * (0.5 * delta), force: n * (kw * delta) });
+                }
+            }
+        }
+        Snapshot { time: w.time(), particles, contacts, wall_contacts, lo, hi, wall_forces: self.wall_forces() }
     }
 }
