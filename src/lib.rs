@@ -5,5 +5,6 @@ pub mod checkpoint;
 pub mod cli;
 pub mod crosscheck;
 pub mod io_util;
+pub mod lab;
 pub mod plot;
 pub mod scene;
