@@ -47,6 +47,96 @@ curvdem_status curvdem_hm_sphere(double r_i, double r_j, double delta,
 /* Linear-spring normal force kn*delta, validating kn in (0, inf) and ks in [0, inf). */
 curvdem_status curvdem_linear_spring_normal_force(double kn, double ks, double delta, double *out_fn);
 
+
+enum { CURVDEM_METHOD_ACCURATE = 0, CURVDEM_METHOD_PAPER = 1 };
+
+/* Principal curvatures (1/m, rho1 >= rho2 >= 0) of both bodies at the contact and the angle
+ * omega (rad) between their rho1 directions. */
+typedef struct {
+    double rho1_i, rho2_i, rho1_j, rho2_j, omega;
+} curvdem_curvature_pair;
+
+typedef struct {
+    double alpha;     /* a/b <= 1 */
+    double a, b;      /* minor and major semi-axes, m */
+    double fn;        /* normal force, N */
+    double kn_secant; /* N/m */
+    double kn;        /* N/m */
+    double kx, ky;    /* tangential stiffness along the minor and major axes, N/m */
+    double ks;        /* (kx + ky)/2, N/m */
+} curvdem_hm_elliptic_result;
+
+/* Elliptical Hertz–Mindlin stiffness (paper eq. 13-25) at overlap delta (m). */
+curvdem_status curvdem_hm_elliptic(const curvdem_curvature_pair *curvatures, double delta,
+                                   const curvdem_material *mat_i, const curvdem_material *mat_j,
+                                   int32_t method, curvdem_hm_elliptic_result *out);
+
+typedef struct {
+    double rx, ry, rz; /* semi-axes, m, (0, inf) */
+    double eps1, eps2; /* exponents, (0, 2) */
+} curvdem_superellipsoid;
+
+typedef struct {
+    double point[3];  /* R(theta, phi), body frame, m */
+    double normal[3]; /* outward unit normal */
+    double rho1, rho2; /* principal curvatures, 1/m */
+    double dir1[3];   /* unit direction of rho1 (any unit tangent at umbilic points) */
+} curvdem_surface_curvature;
+
+/* Surface point, normal and principal curvatures at parametric angles (theta, phi). */
+curvdem_status curvdem_superellipsoid_curvature(const curvdem_superellipsoid *shape, double theta,
+                                                double phi, curvdem_surface_curvature *out);
+
+enum { CURVDEM_SHAPE_SPHERE = 0, CURVDEM_SHAPE_SUPERELLIPSOID = 1 };
+
+typedef struct {
+    int32_t kind;                 /* CURVDEM_SHAPE_*; a sphere's radius is shape.rx */
+    curvdem_superellipsoid shape;
+    double position[3];           /* centre, world frame, m */
+    double orientation[4];        /* unit quaternion w, x, y, z (body -> world) */
+} curvdem_body;
+
+/* Per-contact warm start: zero-initialise, keep between steps. */
+typedef struct {
+    double normal_body_i[3];
+    int32_t valid;
+} curvdem_warm_start;
+
+typedef struct {
+    int32_t touching;   /* 1 if the bodies overlap (else all fields are zero) */
+    int32_t status;     /* 0 converged or closed form, 1 converged through the fallback */
+    uint32_t iterations;
+    double delta;       /* penetration depth, m */
+    double normal[3];   /* unit normal from i to j */
+    double point[3];    /* contact point */
+    double point_i[3];  /* deepest point of i inside j */
+    double point_j[3];  /* deepest point of j inside i */
+} curvdem_contact_result;
+
+/* Contact detection; warm may be NULL. A failed solve returns CURVDEM_NOT_CONVERGED. */
+curvdem_status curvdem_contact(const curvdem_body *body_i, const curvdem_body *body_j,
+                               curvdem_warm_start *warm, curvdem_contact_result *out);
+
+/* Curvatures of both bodies at a contact from curvdem_contact (HM needs them; LS does not). */
+curvdem_status curvdem_contact_curvatures(const curvdem_body *body_i, const curvdem_body *body_j,
+                                          const curvdem_contact_result *contact,
+                                          curvdem_curvature_pair *out);
+
+enum { CURVDEM_HISTORY_FORCE = 0, CURVDEM_HISTORY_DISPLACEMENT = 1 };
+
+/* Tangential history of one contact: zero-initialise when the contact forms. */
+typedef struct {
+    double h[3];     /* stored force (N) or displacement (m) */
+    int32_t sliding; /* non-zero while sliding */
+} curvdem_tangential_history;
+
+/* One step of the incremental tangential law with Coulomb slip: rotates the history into the
+ * plane normal to `normal`, adds the increment du (of j relative to i), caps at mu*fn, and
+ * writes the tangential force on j. */
+curvdem_status curvdem_tangential_update(int32_t mode, curvdem_tangential_history *hist,
+                                         const double normal[3], const double du[3], double ks,
+                                         double fn, double mu, double out_fs[3]);
+
 #ifdef __cplusplus
 }
 #endif

@@ -18,8 +18,12 @@
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+use curvdem_kernels::geom::{self, ContactStatus, Pose, WarmStart};
+use curvdem_kernels::law::tangential::{tangential_update, ContactHistory, TangentialHistory};
+use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic, ContactCurvatures};
 use curvdem_kernels::phys::{self, ElasticMaterial, LinearSpring};
-use curvdem_kernels::Error;
+use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
+use curvdem_kernels::{Error, Method, Quat, Vec3};
 
 /// Success.
 pub const CURVDEM_OK: i32 = 0;
@@ -146,5 +150,331 @@ pub unsafe extern "C" fn curvdem_linear_spring_normal_force(kn: f64, ks: f64, de
     guarded(|| {
         let ls = LinearSpring::new(kn, ks)?;
         write(out_fn, "out_fn", ls.normal_force(delta))
+    })
+}
+
+/// `Method::Accurate` (round-off accuracy).
+pub const CURVDEM_METHOD_ACCURATE: i32 = 0;
+/// `Method::Paper` (the paper's approximations).
+pub const CURVDEM_METHOD_PAPER: i32 = 1;
+
+fn method(m: i32) -> Result<Method, CurvdemStatus> {
+    match m {
+        CURVDEM_METHOD_ACCURATE => Ok(Method::Accurate),
+        CURVDEM_METHOD_PAPER => Ok(Method::Paper),
+        _ => Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, "method", m as f64, "CURVDEM_METHOD_ACCURATE (0) or CURVDEM_METHOD_PAPER (1)")),
+    }
+}
+
+/// Principal curvatures of both bodies at a contact and the angle between their ρI
+/// directions: the input of the elliptical Hertz–Mindlin stiffness. Same layout as
+/// `curvdem_kernels::phys::hertz_mindlin_elliptic::ContactCurvatures`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CurvdemContactCurvatures {
+    /// ρI of body i, 1/m.
+    pub rho1_i: f64,
+    /// ρII of body i, 1/m.
+    pub rho2_i: f64,
+    /// ρI of body j, 1/m.
+    pub rho1_j: f64,
+    /// ρII of body j, 1/m.
+    pub rho2_j: f64,
+    /// Angle between the ρI directions, rad.
+    pub omega: f64,
+}
+
+/// Elliptical Hertz–Mindlin result (see `curvdem_kernels::phys::hertz_mindlin_elliptic`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CurvdemHmElliptic {
+    /// Semi-axis ratio a/b ≤ 1.
+    pub alpha: f64,
+    /// Minor semi-axis, m.
+    pub a: f64,
+    /// Major semi-axis, m.
+    pub b: f64,
+    /// Normal force, N.
+    pub fn_: f64,
+    /// Normal secant stiffness, N/m.
+    pub kn_secant: f64,
+    /// Normal tangent stiffness, N/m.
+    pub kn: f64,
+    /// Tangential stiffness along the minor axis, N/m.
+    pub kx: f64,
+    /// Tangential stiffness along the major axis, N/m.
+    pub ky: f64,
+    /// (kx + ky)/2, N/m.
+    pub ks: f64,
+}
+
+/// Elliptical Hertz–Mindlin stiffness from the contact curvatures at overlap `delta`.
+#[no_mangle]
+pub unsafe extern "C" fn curvdem_hm_elliptic(
+    curvatures: *const CurvdemContactCurvatures,
+    delta: f64,
+    mat_i: *const CurvdemMaterial,
+    mat_j: *const CurvdemMaterial,
+    method_code: i32,
+    out: *mut CurvdemHmElliptic,
+) -> CurvdemStatus {
+    guarded(|| {
+        let c = read(curvatures, "curvatures")?;
+        let mi = read(mat_i, "mat_i")?.validated()?;
+        let mj = read(mat_j, "mat_j")?.validated()?;
+        let cc = ContactCurvatures { rho1_i: c.rho1_i, rho2_i: c.rho2_i, rho1_j: c.rho1_j, rho2_j: c.rho2_j, omega: c.omega };
+        let r = hertz_mindlin_elliptic(&cc, delta, &mi, &mj, method(method_code)?)?;
+        write(out, "out", CurvdemHmElliptic { alpha: r.alpha, a: r.a, b: r.b, fn_: r.fn_, kn_secant: r.kn_secant, kn: r.kn, kx: r.kx, ky: r.ky, ks: r.ks })
+    })
+}
+
+/// A superellipsoid: semi-axes (m) and exponents in (0, 2).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CurvdemSuperellipsoid {
+    /// Semi-axis along body x, m.
+    pub rx: f64,
+    /// Semi-axis along body y, m.
+    pub ry: f64,
+    /// Semi-axis along body z, m.
+    pub rz: f64,
+    /// Exponent ε1 (x–y cross-section).
+    pub eps1: f64,
+    /// Exponent ε2 (meridian).
+    pub eps2: f64,
+}
+
+impl CurvdemSuperellipsoid {
+    fn validated(self) -> Result<Superellipsoid, CurvdemStatus> {
+        Superellipsoid::new(self.rx, self.ry, self.rz, self.eps1, self.eps2).map_err(CurvdemStatus::from)
+    }
+}
+
+/// A surface point with its outward normal and principal curvatures, body frame.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CurvdemSurfaceCurvature {
+    /// The point R(θ, φ), m.
+    pub point: [f64; 3],
+    /// Outward unit normal.
+    pub normal: [f64; 3],
+    /// Larger principal curvature, 1/m.
+    pub rho1: f64,
+    /// Smaller principal curvature, 1/m.
+    pub rho2: f64,
+    /// Unit direction of ρI (any unit tangent at umbilic points).
+    pub dir1: [f64; 3],
+}
+
+/// Point, normal and principal curvatures of a superellipsoid at parametric angles
+/// (θ, φ), body frame; the same as `curvdem eval curvature`.
+#[no_mangle]
+pub unsafe extern "C" fn curvdem_superellipsoid_curvature(
+    shape: *const CurvdemSuperellipsoid,
+    theta: f64,
+    phi: f64,
+    out: *mut CurvdemSurfaceCurvature,
+) -> CurvdemStatus {
+    guarded(|| {
+        let s = read(shape, "shape")?.validated()?;
+        for (name, v) in [("theta", theta), ("phi", phi)] {
+            if !v.is_finite() {
+                return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, name, v, "finite angle (rad)"));
+            }
+        }
+        let p = s.point(theta, phi);
+        let n = s.outward_normal(p);
+        let c = s.curvature(p);
+        write(out, "out", CurvdemSurfaceCurvature { point: p.to_array(), normal: n.to_array(), rho1: c.rho1, rho2: c.rho2, dir1: c.dir1.to_array() })
+    })
+}
+
+/// A sphere body (`shape.rx` is the radius; the other shape fields are ignored).
+pub const CURVDEM_SHAPE_SPHERE: i32 = 0;
+/// A superellipsoid body.
+pub const CURVDEM_SHAPE_SUPERELLIPSOID: i32 = 1;
+
+/// A posed body.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CurvdemBody {
+    /// `CURVDEM_SHAPE_SPHERE` or `CURVDEM_SHAPE_SUPERELLIPSOID`.
+    pub kind: i32,
+    /// Shape parameters.
+    pub shape: CurvdemSuperellipsoid,
+    /// Centre, world frame, m.
+    pub position: [f64; 3],
+    /// Orientation quaternion (w, x, y, z), body → world, unit.
+    pub orientation: [f64; 4],
+}
+
+impl CurvdemBody {
+    fn shape_pose(self) -> Result<(Shape, Pose), CurvdemStatus> {
+        let shape = match self.kind {
+            CURVDEM_SHAPE_SPHERE => Shape::Sphere(Sphere::new(self.shape.rx)?),
+            CURVDEM_SHAPE_SUPERELLIPSOID => Shape::Superellipsoid(self.shape.validated()?),
+            k => return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, "kind", k as f64, "CURVDEM_SHAPE_SPHERE (0) or CURVDEM_SHAPE_SUPERELLIPSOID (1)")),
+        };
+        let [w, x, y, z] = self.orientation;
+        Ok((shape, Pose { position: Vec3::from_array(self.position), orientation: Quat::new(w, x, y, z) }))
+    }
+}
+
+/// Per-contact warm-start state; zero-initialise for a cold start and keep it between steps.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CurvdemWarmStart {
+    /// Last normal, body i's frame.
+    pub normal_body_i: [f64; 3],
+    /// Non-zero when `normal_body_i` holds a previous solution.
+    pub valid: i32,
+}
+
+/// The contact of two bodies.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CurvdemContact {
+    /// 1 when the bodies overlap, else 0 (then the other fields are zero).
+    pub touching: i32,
+    /// 0 converged (or closed form), 1 converged through the fallback.
+    pub status: i32,
+    /// Iterations used.
+    pub iterations: u32,
+    /// Penetration depth, m.
+    pub delta: f64,
+    /// Unit normal from i to j.
+    pub normal: [f64; 3],
+    /// Contact point, world frame.
+    pub point: [f64; 3],
+    /// Deepest point of i inside j.
+    pub point_i: [f64; 3],
+    /// Deepest point of j inside i.
+    pub point_j: [f64; 3],
+}
+
+/// Contact detection between two posed bodies (see `curvdem_kernels::geom::contact`).
+/// `warm` may be NULL (cold start); otherwise it is read and updated. A solve that fails
+/// returns `CURVDEM_NOT_CONVERGED`.
+#[no_mangle]
+pub unsafe extern "C" fn curvdem_contact(
+    body_i: *const CurvdemBody,
+    body_j: *const CurvdemBody,
+    warm: *mut CurvdemWarmStart,
+    out: *mut CurvdemContact,
+) -> CurvdemStatus {
+    guarded(|| {
+        let (si, pi) = read(body_i, "body_i")?.shape_pose()?;
+        let (sj, pj) = read(body_j, "body_j")?.shape_pose()?;
+        let mut ws = if warm.is_null() {
+            WarmStart::default()
+        } else {
+            let w = *warm;
+            WarmStart { normal_body_i: Vec3::from_array(w.normal_body_i), valid: w.valid != 0 }
+        };
+        if out.is_null() {
+            return Err(CurvdemStatus::null("out"));
+        }
+        let result = match geom::contact(&si, &pi, &sj, &pj, &mut ws)? {
+            None => CurvdemContact::default(),
+            Some(c) => CurvdemContact {
+                touching: 1,
+                status: match c.status { ContactStatus::Converged => 0, ContactStatus::Fallback => 1, ContactStatus::Failed => 2 },
+                iterations: c.iterations,
+                delta: c.delta,
+                normal: c.normal.to_array(),
+                point: c.point.to_array(),
+                point_i: c.point_i.to_array(),
+                point_j: c.point_j.to_array(),
+            },
+        };
+        if !warm.is_null() {
+            *warm = CurvdemWarmStart { normal_body_i: ws.normal_body_i.to_array(), valid: ws.valid as i32 };
+        }
+        write(out, "out", result)
+    })
+}
+
+/// Principal curvatures of both bodies at a contact found by `curvdem_contact`, with ω.
+#[no_mangle]
+pub unsafe extern "C" fn curvdem_contact_curvatures(
+    body_i: *const CurvdemBody,
+    body_j: *const CurvdemBody,
+    contact: *const CurvdemContact,
+    out: *mut CurvdemContactCurvatures,
+) -> CurvdemStatus {
+    guarded(|| {
+        let (si, pi) = read(body_i, "body_i")?.shape_pose()?;
+        let (sj, pj) = read(body_j, "body_j")?.shape_pose()?;
+        let c = read(contact, "contact")?;
+        if c.touching == 0 {
+            return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, "contact.touching", 0.0, "1 (a contact from curvdem_contact)"));
+        }
+        let gc = geom::Contact {
+            delta: c.delta,
+            normal: Vec3::from_array(c.normal),
+            point: Vec3::from_array(c.point),
+            point_i: Vec3::from_array(c.point_i),
+            point_j: Vec3::from_array(c.point_j),
+            iterations: c.iterations,
+            status: ContactStatus::Converged,
+        };
+        let k = geom::contact_curvatures(&si, &pi, &sj, &pj, &gc)?;
+        write(out, "out", CurvdemContactCurvatures { rho1_i: k.i.rho1, rho2_i: k.i.rho2, rho1_j: k.j.rho1, rho2_j: k.j.rho2, omega: k.omega })
+    })
+}
+
+/// Tangential history stores the force (paper eq. 1b; YADE).
+pub const CURVDEM_HISTORY_FORCE: i32 = 0;
+/// Tangential history stores the displacement (LIGGGHTS).
+pub const CURVDEM_HISTORY_DISPLACEMENT: i32 = 1;
+
+/// The tangential history of one contact; zero-initialise when the contact forms.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CurvdemTangentialHistory {
+    /// Stored tangential force (N) or displacement (m).
+    pub h: [f64; 3],
+    /// Non-zero while sliding.
+    pub sliding: i32,
+}
+
+/// One step of the incremental tangential law with Coulomb slip
+/// (`curvdem_kernels::law::tangential::tangential_update`): updates `hist`, writes the
+/// tangential force on body j to `out_fs`.
+#[no_mangle]
+pub unsafe extern "C" fn curvdem_tangential_update(
+    mode: i32,
+    hist: *mut CurvdemTangentialHistory,
+    normal: *const [f64; 3],
+    du: *const [f64; 3],
+    ks: f64,
+    fn_: f64,
+    mu: f64,
+    out_fs: *mut [f64; 3],
+) -> CurvdemStatus {
+    guarded(|| {
+        let mode = match mode {
+            CURVDEM_HISTORY_FORCE => TangentialHistory::Force,
+            CURVDEM_HISTORY_DISPLACEMENT => TangentialHistory::Displacement,
+            m => return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, "mode", m as f64, "CURVDEM_HISTORY_FORCE (0) or CURVDEM_HISTORY_DISPLACEMENT (1)")),
+        };
+        for (name, v, lo) in [("ks", ks, 0.0), ("fn", fn_, 0.0), ("mu", mu, 0.0)] {
+            if !(v >= lo && v.is_finite()) {
+                return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, name, v, "0 <= value < inf"));
+            }
+        }
+        let n = Vec3::from_array(read(normal, "normal")?);
+        let d = Vec3::from_array(read(du, "du")?);
+        if hist.is_null() {
+            return Err(CurvdemStatus::null("hist"));
+        }
+        if out_fs.is_null() {
+            return Err(CurvdemStatus::null("out_fs"));
+        }
+        let h0 = *hist;
+        let mut state = ContactHistory { h: Vec3::from_array(h0.h), sliding: h0.sliding != 0 };
+        let fs = tangential_update(mode, &mut state, n, d, ks, fn_, mu);
+        *hist = CurvdemTangentialHistory { h: state.h.to_array(), sliding: state.sliding as i32 };
+        write(out_fs, "out_fs", fs.to_array())
     })
 }
