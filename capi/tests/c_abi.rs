@@ -19,6 +19,10 @@ fn profile_dir() -> PathBuf {
 }
 
 fn compile_and_run(source: &str, compiler: &str, out_name: &str) -> String {
+    compile_and_run_with(source, compiler, out_name, &[])
+}
+
+fn compile_and_run_with(source: &str, compiler: &str, out_name: &str, include_dirs: &[&str]) -> String {
     let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let lib = profile_dir().join("libcurvdem_c.a");
     assert!(lib.exists(), "static library not built at {}", lib.display());
@@ -27,6 +31,7 @@ fn compile_and_run(source: &str, compiler: &str, out_name: &str) -> String {
         .args(["-O2", "-Wall", "-Wextra", "-Werror", if compiler == "gcc" { "-std=c11" } else { "-std=c++17" }])
         .arg("-I")
         .arg(manifest.join("include"))
+        .args(include_dirs.iter().flat_map(|d| ["-I".to_string(), manifest.join(d).display().to_string()]))
         .arg(manifest.join(source))
         .arg(&lib)
         .args(["-lm", "-lpthread", "-ldl", "-o"])
@@ -151,4 +156,10 @@ fn c_results_equal_rust_results_bit_for_bit() {
     assert!(stdout.contains("status bad_eps1 1 eps1"), "{stdout}");
     assert!(stdout.contains("status bad_method 1 method"), "{stdout}");
     assert!(stdout.contains("status bad_mu 1 mu"), "{stdout}");
+}
+
+#[test]
+fn cpp_liggghts_style_model_compiles_and_passes_its_checks() {
+    let stdout = compile_and_run_with("examples/liggghts_style/main.cpp", "g++", "curvdem_liggghts_style", &["examples/liggghts_style"]);
+    assert!(stdout.starts_with("touching steps "), "{stdout}");
 }
