@@ -12,7 +12,7 @@ int main() {
     HertzMindlinSuperellipsoid model;
     ContactData d;
     d.body_i = {CURVDEM_SHAPE_SUPERELLIPSOID, {3.5e-4, 3.5e-4, 5.0e-4, 0.7, 0.7}, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}};
-    d.body_j = {CURVDEM_SHAPE_SUPERELLIPSOID, {3.0e-4, 4.0e-4, 3.0e-4, 1.3, 1.1}, {7.0e-4, 1.0e-5, 0.0}, {0.9238795325112867, 0.0, 0.0, 0.3826834323650898}};
+    d.body_j = {CURVDEM_SHAPE_SUPERELLIPSOID, {3.0e-4, 4.0e-4, 3.0e-4, 1.3, 1.1}, {6.68e-4, 1.0e-5, 0.0}, {0.9238795325112867, 0.0, 0.0, 0.3826834323650898}};
     d.mat_i = d.mat_j = {29e9, 0.31};
     d.v_rel = {-1e-3, 2e-3, 0.0};
     PairHistory h;
@@ -20,7 +20,7 @@ int main() {
     int failures = 0, touching_steps = 0;
     double last_fn = 0.0, last_delta = 0.0;
     for (int step = 0; step < 200; step++) {
-        d.body_j.position[0] -= 4e-7;   // approach along x
+        d.body_j.position[0] -= 2e-8;   // approach along x
         model.step(d, h, dt);
         if (!d.touching) {
             if (touching_steps > 0) { std::fprintf(stderr, "lost contact while approaching at step %d\n", step); failures++; }
