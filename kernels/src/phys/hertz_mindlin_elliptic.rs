@@ -33,7 +33,7 @@
 //! on a flat) are errors; the shape module supplies a curvature floor.
 //!
 //! Measured against `reference/vectors/hm_elliptic.csv` (Boussinesq and Cerruti quadrature,
-//! 40 digits): see `kernels/tests/hm_elliptic.rs` for the measured maxima quoted in
+//! 34 digits): see `kernels/tests/hm_elliptic.rs` for the measured maxima quoted in
 //! [`hertz_mindlin_elliptic`].
 
 use crate::error::Error;
@@ -95,7 +95,8 @@ pub fn relative_curvatures_unchecked(c: &ContactCurvatures) -> (f64, f64) {
     // (ρs Fρ)² = di² + dj² + 2 di dj cos 2ω, written as (di + dj cos2ω)² + (dj sin2ω)².
     let cos2w = c2 - s2;
     let sin2w = 2.0 * s * co;
-    let gap = math::hypot(di + dj * cos2w, dj * sin2w);
+    let (gx, gy) = (di + dj * cos2w, dj * sin2w);
+    let gap = math::sqrt(gx * gx + gy * gy); // curvatures ≤ 1e150: no overflow
     let a = 0.25 * (rho_s + gap);
     let det = c.rho1_i * c.rho2_i
         + c.rho1_j * c.rho2_j
@@ -150,8 +151,10 @@ fn check_material(name: &'static str, m: &ElasticMaterial) -> Result<(), Error> 
 /// Hertz–Mindlin no-slip stiffness of an elliptical contact at overlap `delta` (m).
 ///
 /// Accuracy measured against the quadrature reference (`kernels/tests/hm_elliptic.rs`):
-/// accurate method ≤ 2e-15 relative on every output (sphere limit exact to 1 ulp);
-/// paper method ≤ 3e-5 relative on `α, a, b, Fn, kn, kx, ky`.
+/// accurate method ≤ 2.3e-15 relative on every output over 18 cases (β from 1 to 1e8, two
+/// materials, ν from 0 to 0.5); sphere limit within 1e-12 (property test); paper method
+/// ≤ 1.6e-5 relative on every output. Cost: see reference/charts/special_speed_accuracy.csv
+/// (accurate ≈ 1.9× paper).
 ///
 /// Errors: see [`relative_curvatures`]; `delta` outside `[0, inf)`; `G_i`, `G_j`, `nu_i`,
 /// `nu_j` outside `G > 0`, `0 ≤ ν ≤ 0.5`; [`Error::NotConverged`] never seen in tests.

@@ -8,12 +8,14 @@
 //!
 //! * [`Method::Accurate`]: Newton iteration on `g(v) = ln β(v) − ln β_target` in `v = ln α²`
 //!   (nearly linear in `v` at both ends: `ln β ≈ −3v/4` for `β → 1`, `≈ −v − ln(ln(4/α) − 1)`
-//!   for `β → ∞`), started from the paper fit, with the derivative in closed form from the
-//!   same AGM evaluation; both `m` and `m1 = α²` are updated separately so that each keeps full
+//!   for `β → ∞`), started from a piecewise polynomial fit of the exact root (error 3.2e-10 in
+//!   `v`), with the derivative in closed form from the same AGM evaluation, so that one AGM
+//!   evaluation and one Newton step suffice over `1 ≤ β ≤ 1e8`; both `m` and `m1 = α²` are updated separately so that each keeps full
 //!   relative accuracy. Safeguard: the step is limited to `|Δv| ≤ 2`, and failure to converge
 //!   in 12 steps returns [`Error::NotConverged`]. `β = 1` gives `α = 1` exactly.
 //!   Valid `1 ≤ β ≤ 1e8`. Measured against `reference/vectors/ellipse_ratio.csv` (mpmath
-//!   findroot on eq. 18 at 60 digits): max relative error 3.3e-16 (`kernels/tests/special_ellipse_ratio.rs`).
+//!   findroot on eq. 18 at 60 digits, 58 values of β from 1 + 2⁻⁵² to 1e8): max relative error
+//!   1.6e-15 in α and 3.0e-16 in 1 − α (`kernels/tests/special_ellipse_ratio.rs`).
 //! * [`Method::Paper`]: the fit of Antoine et al. (2006), paper eq. 28–29 and Table 4,
 //!   `α = β^γ(x)`, with `x = (log10 β)²` — not `log10 β` as printed (reference/ERRATA.md
 //!   item 4: with the printed `x` the fit is off by up to 3.3e-3 absolute, 59 % relative).
@@ -23,7 +25,7 @@
 
 use crate::error::Error;
 use crate::math;
-use crate::special::elliptic::{elliptic_agm, elliptic_paper, EllipticKE};
+use crate::special::elliptic::{elliptic_agm, elliptic_paper_log, EllipticKE};
 use crate::Method;
 
 /// Largest `β` accepted by both methods (the paper fit's validated range, and the range over
@@ -83,9 +85,9 @@ pub fn ellipse_ratio_paper(beta: f64) -> EllipseRatio {
     let lb = math::ln(beta);
     let v = 2.0 * gamma_fit(lb) * lb; // ln α²
     let m1 = math::exp(v);
-    let m = neg_expm1(v);
+    let m = if v > -1e-3 { neg_expm1(v) } else { 1.0 - m1 };
     let alpha = math::sqrt(m1);
-    EllipseRatio { alpha, m, m1, ke: elliptic_paper(m1) }
+    EllipseRatio { alpha, m, m1, ke: elliptic_paper_log(m1, -v) }
 }
 
 /// `1 − e^v` for `v ≤ 0`, accurate also for small `|v|` (series below 1e-3: 5 terms leave
@@ -114,10 +116,46 @@ fn neg_expm1_any(v: f64) -> f64 {
     }
 }
 
-/// Newton steps below this `|Δv|` end the iteration: the next step would be `~Δv²` (1e-18),
-/// below round-off; the last step is applied by a first-order update of `K, E, D1, D2`.
-const NEWTON_DV_STOP: f64 = 1e-9;
-/// Iteration budget (2 steps suffice from the paper fit over the whole range).
+/// Starting guess of the Newton iteration: `v = ln α² ≈ t P_k(u)`, `t = log10 β ∈ [0, 8]`,
+/// `k = ⌊t⌋`, `u = 2(t − k) − 1`, with degree-9 polynomials fitted to the exact root
+/// (reference/generate/special_fit_correction.py; max error of v 3.2e-10). One Newton step
+/// then lands below round-off.
+const START_POLY: [[f64; 10]; 8] = [
+    [-3.0522484217095474, 0.03390349383013697, 0.013526730008178518, -0.0030003721500358087, -0.00027790614824484594, 0.0002101731182047626, -1.3933093665506122e-05, -1.1518068835027673e-05, 2.2349878247030984e-06, 3.8421489820156547e-07],
+    [-2.9537446790497786, 0.054767944371788814, -0.0008570684005407614, -0.0011369355577827557, 0.00029275532766605413, -3.45294225377648e-05, -1.5512777593122936e-06, 1.6964499007927116e-06, -3.8270257541078824e-07, 3.3495809889605935e-08],
+    [-2.8531151951648916, 0.044455664739192706, -0.0031657690468783863, 3.521039505442147e-05, 4.6032707679827264e-05, -1.1199633724664427e-05, 1.710136834104312e-06, -1.7743069331259652e-07, 5.139229461930161e-09, 2.4566960364752297e-09],
+    [-2.7761180863476564, 0.03305043294427147, -0.002437751400780719, 0.00014677125985824085, -2.266332493290384e-06, -1.2648525362890122e-06, 2.8155628674446797e-07, -4.0963693248940945e-08, 4.778520188694051e-09, -4.3117690689278784e-10],
+    [-2.718657000706212, 0.024926653695334037, -0.0016658909208071898, 0.00010668263460980205, -5.610632880744091e-06, 1.1446647836833827e-07, 2.6775743767418767e-08, -5.638501435765305e-09, 7.69489910270495e-10, -8.322494890197565e-11],
+    [-2.6746987533508344, 0.019376129542577357, -0.0011476109367726797, 6.850630989741797e-05, -3.844775834188755e-06, 1.809529494746514e-07, -4.336141712294805e-09, -4.538271392063827e-10, 9.914183970650542e-11, -1.2084373617505542e-11],
+    [-2.6400449293188695, 0.015498245828058916, -0.0008155874370091735, 4.416213811600851e-05, -2.3498161489664947e-06, 1.1727942200518823e-07, -5.02056342436914e-09, 1.3070156167690148e-10, 6.445543561388637e-12, -1.5198495000058942e-12],
+    [-2.6119916380453434, 0.012699128185384921, -0.0005987391648026822, 2.9329815776755958e-05, -1.4389791981395705e-06, 6.880191993735576e-08, -3.093924723911911e-09, 1.2183446451648496e-10, -3.2614745598008738e-12, -8.352891880197683e-14],
+];
+
+#[inline(always)]
+fn start_guess(ln_beta: f64) -> f64 {
+    let t = ln_beta * core::f64::consts::LOG10_E;
+    if !(t < 8.0) {
+        return 2.0 * gamma_fit(ln_beta) * ln_beta;
+    }
+    let k = t as usize; // t ≥ 0: floor
+    let u = 2.0 * (t - k as f64) - 1.0;
+    let p = &START_POLY[k];
+    let mut acc = p[9];
+    let mut i = 9;
+    while i > 0 {
+        i -= 1;
+        acc = acc * u + p[i];
+    }
+    t * acc
+}
+
+/// Newton steps below this `|Δv|` end the iteration: the error left after the step is
+/// `~ |g''/2g'| Δv² < 1e-15`, and the first-order update of `K, E, D1, D2` to the final point
+/// leaves `~Δv²/2 < 5e-15` relative. From the Chebyshev start (`|Δv| ≤ 1.2e-8`) this takes one
+/// AGM evaluation.
+const NEWTON_DV_STOP: f64 = 1e-7;
+/// Iteration budget (one step suffices from the starting guess over the whole range; more are
+/// taken only beyond it, from the paper fit).
 const NEWTON_MAX_ITER: u32 = 12;
 /// Largest Newton step in `v = ln α²` (the safeguard; `v` spans only 0 … −21 over the range).
 const NEWTON_DV_MAX: f64 = 2.0;
@@ -132,17 +170,21 @@ pub fn ellipse_ratio_accurate(beta: f64) -> Result<EllipseRatio, Error> {
         let ke = elliptic_agm(0.0, 1.0).ke;
         return Ok(EllipseRatio { alpha: 1.0, m: 0.0, m1: 1.0, ke });
     }
-    let lbt = math::log1p(beta - 1.0);
-    let v0 = 2.0 * gamma_fit(lbt) * lbt;
+    let bt1 = beta - 1.0; // exact (Sterbenz) for β ≤ 2, and then relative to β anyway
+    let lbt = math::log1p(bt1);
+    let v0 = start_guess(lbt);
     let mut m1 = math::exp(v0);
-    let mut m = neg_expm1(v0);
+    let mut m = if v0 > -1e-3 { neg_expm1(v0) } else { 1.0 - m1 };
     let mut dv_last = f64::INFINITY;
     for _ in 0..NEWTON_MAX_ITER {
         let agm = elliptic_agm(m, m1);
         let EllipticKE { k, e: _, d1, d2 } = agm.ke;
         let v = agm.v;
         let bm1 = k * m * (0.5 - (2.0 - m) * v) / (m1 * d1); // β − 1
-        let g = math::log1p(bm1) - lbt;
+        // g = ln(β(m)/β_t) = ln(1 + x), x = (β(m) − β_t)/β_t; near the root |x| ≤ 1e-7 and
+        // three series terms are exact to 1e-28.
+        let x = (bm1 - bt1) / beta;
+        let g = if math::abs(x) < 1e-4 { x * (1.0 - x * (0.5 - x * (1.0 / 3.0 - 0.25 * x))) } else { math::log1p(x) };
         // dg/dv = −m1 d ln β/dm
         let dg = -m1 * k * v / (-d2) + (d1 - 2.0 * k * v) / (2.0 * d1) - 1.0;
         let mut dv = -g / dg;

@@ -92,10 +92,10 @@ pub fn elliptic_agm(m: f64, m1: f64) -> EllipticAgm {
     for n in 0..12 {
         let a_next = 0.5 * (a + b);
         let b_next = math::sqrt(a * b);
-        // c_{n+1}² = c_n⁴ / (16 a_{n+1}²); as a ratio to m²:
-        let denom = 16.0 * a_next * a_next;
-        w = if n == 0 { 1.0 / denom } else { w * c_sq / denom };
-        c_sq = if n == 0 { m * m / denom } else { c_sq * c_sq / denom };
+        // c_{n+1}² = c_n⁴ / (16 a_{n+1}²); as a ratio to m²: one division per step.
+        let r = 1.0 / (16.0 * a_next * a_next);
+        w = if n == 0 { r } else { w * c_sq * r };
+        c_sq = if n == 0 { m * m * r } else { c_sq * c_sq * r };
         pow2 *= 2.0;
         v += pow2 * w;
         a = a_next;
@@ -120,9 +120,10 @@ const AS_E: [f64; 5] = [1.0, 0.4630151, 0.1077812, 0.2452727, 0.0412496];
 
 /// Below this `m` the paper method takes `D1`, `D2` from their Maclaurin series: the printed
 /// differences `(K − E)/m` lose `(3e-5 + 4e-5)/m` absolute, which exceeds 1.4e-4 below 0.5,
-/// while 24 series terms are exact to 1e-9 there.
+/// while 14 series terms are within 2e-6 there (the terms fall as `0.5ⁿ/(πn)`), finer than
+/// the A&S polynomials themselves.
 pub const PAPER_SERIES_BELOW: f64 = 0.5;
-const SERIES_TERMS: usize = 24;
+const SERIES_TERMS: usize = 14;
 
 /// Maclaurin coefficients of `D1` (`c_n² (2n+1)/(2n+2)`) and `D2` (`−c_n²/(2n+2)`), times π/2,
 /// where `c_n = (2n−1)!!/(2n)!!`; computed at compile time from the recurrence
@@ -158,7 +159,12 @@ fn horner(c: &[f64; SERIES_TERMS], x: f64) -> f64 {
 /// `D1`, `D2` as described in the module documentation.
 #[inline]
 pub fn elliptic_paper(m1: f64) -> EllipticKE {
-    let l = -math::ln(m1); // ln(1/m1)
+    elliptic_paper_log(m1, -math::ln(m1))
+}
+
+/// [`elliptic_paper`] with `ln(1/m1)` supplied by the caller (the ellipse-ratio fit has it).
+#[inline]
+pub fn elliptic_paper_log(m1: f64, l: f64) -> EllipticKE {
     let k = AS_K[0] + m1 * (AS_K[1] + m1 * AS_K[2]) + (AS_K[3] + m1 * (AS_K[4] + m1 * AS_K[5])) * l;
     let e = AS_E[0] + m1 * (AS_E[1] + m1 * AS_E[2]) + m1 * (AS_E[3] + m1 * AS_E[4]) * l;
     let m = 1.0 - m1;
