@@ -71,7 +71,7 @@ fn measure() -> Vec<(String, String, f64, f64)> {
     rows.push(("elliptic".into(), "accurate".into(), time(&ms, |&m| { black_box(elliptic_agm(m, 1.0 - m)); }), err_of(&acc, false)));
     rows.push(("elliptic".into(), "paper".into(), time(&ms, |&m| { black_box(elliptic_paper(1.0 - m)); }), err_of(&pap, true)));
     let ms_pos: Vec<f64> = ms.iter().copied().filter(|&m| m > 0.0).collect();
-    rows.push(("elliptic".into(), "naive D1,D2".into(), time(&ms_pos, |&m| { black_box(elliptic_d_naive(m).ok()); }), err_of(&nai, false)));
+    rows.push(("elliptic".into(), "naive-D1-D2".into(), time(&ms_pos, |&m| { black_box(elliptic_d_naive(m).ok()); }), err_of(&nai, false)));
 
     // ellipse ratio
     let bs: Vec<f64> = rat.iter().map(|r| r["beta"]).collect();

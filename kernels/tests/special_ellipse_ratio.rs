@@ -121,3 +121,12 @@ proptest! {
         prop_assert!(rel(back, beta) < 1e-11, "beta {beta:e} back {back:e}");
     }
 }
+
+/// Regression: β = 1e8 exactly (log10 β = 8, the end of the starting-guess table) fell back to
+/// the paper fit and needed three Newton steps instead of one; it must match the reference.
+#[test]
+fn regression_beta_max_end_of_table() {
+    let r = read_vectors("ellipse_ratio.csv").into_iter().find(|r| r["beta"] == 1e8).expect("row");
+    let s = ellipse_ratio(1e8, Method::Accurate).unwrap();
+    assert!(rel(s.alpha, r["alpha"]) <= ACCURATE_RATIO_REL);
+}

@@ -134,10 +134,10 @@ const START_POLY: [[f64; 10]; 8] = [
 #[inline(always)]
 fn start_guess(ln_beta: f64) -> f64 {
     let t = ln_beta * core::f64::consts::LOG10_E;
-    if !(t < 8.0) {
+    if !(t <= 8.0) {
         return 2.0 * gamma_fit(ln_beta) * ln_beta;
     }
-    let k = t as usize; // t ≥ 0: floor
+    let k = if t < 7.0 { t as usize } else { 7 }; // t ≥ 0: floor, t = 8 in the last piece
     let u = 2.0 * (t - k as f64) - 1.0;
     let p = &START_POLY[k];
     let mut acc = p[9];
