@@ -18,7 +18,7 @@
 //!   with the complementary parameter `m1 = 1 − m`, see reference/ERRATA.md item 3); published
 //!   absolute bounds 3e-5 (K) and 4e-5 (E), measured 2.98e-5 and 3.90e-5 (D1 1.8e-5,
 //!   D2 4.7e-5 absolute). `D1`, `D2` from the printed differences for `m ≥ 0.5`, from their
-//!   Maclaurin series (24 terms) below, because the differences are 0/0 at `m = 0`.
+//!   Maclaurin series (14 terms) below, because the differences are 0/0 at `m = 0`.
 //!   Valid `0 ≤ m < 1`.
 
 use crate::error::Error;
