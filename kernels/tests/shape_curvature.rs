@@ -284,3 +284,43 @@ fn regressions() {
         }
     }
 }
+
+/// Measures the disagreement of the two routes on a deterministic grid of shapes and angles,
+/// and as a function of the distance from a singular parameter line (which sets
+/// `PARAM_FALLBACK_BAND`).
+#[test]
+fn route_agreement_measured() {
+    let mut worst: f64 = 0.0;
+    let shapes = [(1.0, 1.0, 1.5, 0.5, 0.5), (1.0, 1.0, 1.25, 0.8, 0.8), (1.0, 1.0, 1.0, 1.4, 1.4), (0.7, 1.3, 2.0, 0.3, 1.8), (2.0, 0.6, 1.1, 1.7, 0.4), (1.0, 2.0, 3.0, 1.0, 1.0)];
+    for &(a, b, c, e1, e2) in &shapes {
+        let s = Superellipsoid::new(a, b, c, e1, e2).unwrap();
+        for i in 0..60 { for j in 0..30 {
+            let t = -PI + 2.0 * PI * (i as f64 + 0.37) / 60.0;
+            let p = -FRAC_PI_2 + PI * (j as f64 + 0.41) / 30.0;
+            if !away(t, p) { continue; }
+            let (x, y) = (s.curvature(s.point(t, p)), s.curvature_parametric(t, p));
+            worst = worst.max((x.rho1 - y.rho1).abs().max((x.rho2 - y.rho2).abs()) / x.rho1);
+        } }
+    }
+    eprintln!("routes: worst relative disagreement on the grid {worst:.2e}");
+    assert!(worst < ROUTES_REL);
+    // Distance from each singular parameter line: the Appendix 4 route stays accurate up to
+    // the derivative floor; measured here down to 10·PARAM_FALLBACK_BAND (1e-5).
+    let mut at_band: f64 = 0.0;
+    for &(e1, e2) in &[(0.5, 1.4), (1.4, 0.5), (0.3, 1.8)] {
+        let s = Superellipsoid::new(1.0, 1.3, 0.8, e1, e2).unwrap();
+        for line in 0..4 {
+            let mut msg = format!("eps ({e1},{e2}) line {line}:");
+            for k in [1e-2, 1e-3, 1e-4, 10.0 * PARAM_FALLBACK_BAND] {
+                let (t, p) = match line { 0 => (FRAC_PI_2 - k, 0.4), 1 => (k, 0.4), 2 => (0.6, k), _ => (0.6, FRAC_PI_2 - k) };
+                let x = s.curvature(s.point(t, p));
+                let y = s.curvature_parametric(t, p);
+                let e = (x.rho1 - y.rho1).abs().max((x.rho2 - y.rho2).abs()) / x.rho1;
+                if k == 10.0 * PARAM_FALLBACK_BAND { at_band = at_band.max(e); }
+                msg += &format!(" {k:.0e}: {e:.1e}");
+            }
+            eprintln!("{msg}");
+        }
+    }
+    assert!(at_band < ROUTES_REL);
+}

@@ -256,3 +256,23 @@ fn invalid_parameters_are_named() {
         }
     }
 }
+
+/// Measures the support map's accuracy on a grid: the outward normal at `support_point(d)`
+/// against `d` (angle) and the implicit residual.
+#[test]
+fn support_point_accuracy_measured() {
+    let (mut worst_ang, mut worst_res): (f64, f64) = (0.0, 0.0);
+    for &(a, b, c, e1, e2) in &[(1.0, 1.0, 1.5, 0.5, 0.5), (1.0, 1.0, 1.0, 1.4, 1.4), (0.7, 1.3, 2.0, 0.3, 1.8), (2.0, 0.6, 1.1, 1.7, 0.4), (1.0, 1.2, 0.9, 1.9, 1.9)] {
+        let s = Superellipsoid::new(a, b, c, e1, e2).unwrap();
+        for i in 0..40 { for j in 0..20 {
+            let t = -std::f64::consts::PI + 2.0 * std::f64::consts::PI * (i as f64 + 0.3) / 40.0;
+            let p = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * (j as f64 + 0.6) / 20.0;
+            let d = Vec3::new(p.cos() * t.cos(), p.cos() * t.sin(), p.sin());
+            let x = s.support_point(d);
+            worst_ang = worst_ang.max(s.outward_normal(x).cross(d).norm());
+            worst_res = worst_res.max(s.implicit(x).abs());
+        } }
+    }
+    eprintln!("support: worst normal angle {worst_ang:.2e} rad, worst |F| {worst_res:.2e}");
+    assert!(worst_ang < 1e-12 && worst_res < SURFACE_RESIDUAL);
+}

@@ -18,9 +18,12 @@
 //!   curvatures here are those of `−II` (equivalently, eq. 41 with `Q → −Q`). The paper's
 //!   `M1 = 0` holds exactly: `R_θφ = (d ln|cos φ|^ε2/dφ) R_θ ∥ R_θ ⊥ n`. `F1 ≠ 0` in general.
 //!
-//! Accuracy (measured, `kernels/tests/shape_curvature.rs`, reference
-//! `reference/vectors/shape_curvature.csv` from 40-digit numerical differentiation): see the
-//! doc comments of the two routes.
+//! Accuracy (measured, `kernels/tests/shape_curvature.rs`, against
+//! `reference/vectors/shape_curvature.csv`, 184 points on 23 shapes from 60-digit numerical
+//! differentiation): worst relative error of (ρI, ρII) 1.4e-14 for both routes, principal
+//! direction `1 − |cos| ≤ 3.3e-16`, normal 5e-16; the routes agree to 1.2e-14 on a 60×30
+//! grid of six shapes (spec: ≤ 1e-10). Cost: see `benches/shape.rs` (about 6 `powf` calls'
+//! worth for the implicit route).
 //!
 //! Singular points: for ε < 1 the curvature vanishes at face centres (e.g. ρ ∝ |x/rx|^(2/ε1−2)
 //! across x = 0) and is large but finite along the rounded edges; for ε > 1 it diverges on
@@ -37,11 +40,13 @@ use crate::shape::superellipsoid::Superellipsoid;
 use crate::shape::Sphere;
 
 /// Distance (in |cos θ|, |sin θ|, |cos φ|, |sin φ|) from a singular parameter line inside
-/// which [`Superellipsoid::curvature_parametric`] delegates to the implicit route. Near those
-/// lines the parametric derivatives contain `|t|^(ε−2)` factors whose products cancel
-/// catastrophically; at `|t| = 1e-3` the loss is ≲ 1e-6 relative (measured against the
-/// reference), beyond which the implicit route is the better answer.
-pub const PARAM_FALLBACK_BAND: f64 = 1e-3;
+/// which [`Superellipsoid::curvature_parametric`] delegates to the implicit route. Measured
+/// (`shape_curvature::route_agreement_measured`, ε ∈ {0.3, 0.5, 1.4, 1.8}): the two routes
+/// agree to ≤ 3e-15 relative down to 1e-5 from every line. Closer than ~1e-7 the coordinate
+/// floor of the implicit route (|X| = |t|^ε < 1e-12) changes diverging curvatures (ε > 1) by
+/// O(1) — values ≳ 1e10/r, far above the regularisation ceiling, so the regularised
+/// curvature is unaffected.
+pub const PARAM_FALLBACK_BAND: f64 = 1e-6;
 
 /// Curvature floor, in units of 1/(largest semi-axis): the regularised curvature is at least
 /// `CURVATURE_FLOOR_FACTOR / r_max`, i.e. no surface is treated as flatter than a sphere of
