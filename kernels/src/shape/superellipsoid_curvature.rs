@@ -22,8 +22,12 @@
 //! `reference/vectors/shape_curvature.csv`, 184 points on 23 shapes from 60-digit numerical
 //! differentiation): worst relative error of (ρI, ρII) 1.4e-14 for both routes, principal
 //! direction `1 − |cos| ≤ 3.3e-16`, normal 5e-16; the routes agree to 1.2e-14 on a 60×30
-//! grid of six shapes (spec: ≤ 1e-10). Cost: see `benches/shape.rs` (about 6 `powf` calls'
-//! worth for the implicit route).
+//! grid of six shapes (spec: ≤ 1e-10).
+//!
+//! Cost (`kernels/tests/shape_timing.rs`, min of interleaved runs, in units of one `powf`
+//! call ≈ 20 ns on the development machine): implicit route 10.6 (paper family, ε1 = ε2, three
+//! `powf`) and 12.0 (general, four `powf`); parametric route 21.4; ellipsoid fast path 6.2;
+//! sphere 2.2. The 2×2 eigen-solve and tangent frame cost about as much as the powers.
 //!
 //! Singular points: for ε < 1 the curvature vanishes at face centres (e.g. ρ ∝ |x/rx|^(2/ε1−2)
 //! across x = 0) and is large but finite along the rounded edges; for ε > 1 it diverges on
@@ -104,16 +108,21 @@ pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame {
     if !(s > 0.0 && s.is_finite() && g.is_finite()) {
         return CurvatureFrame { rho1: 0.0, rho2: 0.0, dir1: Vec3::X };
     }
-    let gs = g / s;
-    let gn = gs.norm();
-    let n = gs / gn;
-    let gnorm = gn * s;
-    let t1 = n.any_orthonormal();
+    // Reciprocals instead of component-wise divisions (hot path).
+    let gs = g * (1.0 / s);
+    let inv = 1.0 / gs.norm();
+    let n = gs * inv;
+    let ginv = inv / s; // 1/|g|
+    // Tangent t1 ⟂ n from the coordinate axis least aligned with n (deterministic).
+    let an = n.abs();
+    let helper = if an.x <= an.y && an.x <= an.z { Vec3::X } else if an.y <= an.z { Vec3::Y } else { Vec3::Z };
+    let t = n.cross(helper);
+    let t1 = t * (1.0 / t.norm());
     let t2 = n.cross(t1);
     let (h1, h2) = (h.mul_vec(t1), h.mul_vec(t2));
-    let a = t1.dot(h1) / gnorm;
-    let b = 0.5 * (t1.dot(h2) + t2.dot(h1)) / gnorm;
-    let c = t2.dot(h2) / gnorm;
+    let a = t1.dot(h1) * ginv;
+    let b = 0.5 * (t1.dot(h2) + t2.dot(h1)) * ginv;
+    let c = t2.dot(h2) * ginv;
     frame_from_2x2(a, b, c, t1, t2)
 }
 
@@ -132,7 +141,8 @@ fn frame_from_2x2(a: f64, b: f64, c: f64, t1: Vec3, t2: Vec3) -> CurvatureFrame 
     // Eigenvector of ρI: (b, ρI − a) or (ρI − c, b), whichever is better conditioned.
     let (v1, v2) = if a >= c { (dlt + half, b) } else { (b, dlt - half) };
     let v = t1 * v1 + t2 * v2;
-    let dir1 = match v.try_normalize() { Some(d) => d, None => t1 };
+    let vn = v.norm();
+    let dir1 = if vn > 0.0 && vn.is_finite() { v * (1.0 / vn) } else { t1 };
     sanitize(CurvatureFrame { rho1, rho2, dir1 }, t1)
 }
 
@@ -165,9 +175,9 @@ impl Superellipsoid {
             return Sphere { radius: self.rx }.curvature(p);
         }
         if self.is_ellipsoid() {
-            let g = Vec3::new(p.x / (self.rx * self.rx), p.y / (self.ry * self.ry), p.z / (self.rz * self.rz));
-            let h = Mat3::diag(Vec3::new(1.0 / (self.rx * self.rx), 1.0 / (self.ry * self.ry), 1.0 / (self.rz * self.rz)));
-            return curvature_from_gradient_hessian(g, &h);
+            // f/2 = |p/r|²/2: gradient p/r², Hessian diag(1/r²).
+            let d = Vec3::new(1.0 / (self.rx * self.rx), 1.0 / (self.ry * self.ry), 1.0 / (self.rz * self.rz));
+            return curvature_from_gradient_hessian(p.mul_elem(d), &Mat3::diag(d));
         }
         self.curvature_implicit(p)
     }
@@ -178,9 +188,9 @@ impl Superellipsoid {
     /// The implicit route for any exponents (no fast path): the Hessian of `f` projected on the
     /// tangent plane and divided by `|∇f|`. Finite everywhere on the surface.
     pub fn curvature_implicit(&self, p: Vec3) -> CurvatureFrame {
-        let q = Vec3::new(p.x / self.rx, p.y / self.ry, p.z / self.rz);
-        let (gq, hq) = self.grad_hess_scaled(q);
         let inv = Vec3::new(1.0 / self.rx, 1.0 / self.ry, 1.0 / self.rz);
+        let q = p.mul_elem(inv);
+        let (gq, hq) = self.grad_hess_scaled(q);
         let g = gq.mul_elem(inv);
         let mut h = hq;
         for i in 0..3 { for j in 0..3 { h.m[i][j] *= inv[i] * inv[j]; } }

@@ -179,7 +179,8 @@ impl Superellipsoid {
         let w = if e == 1.0 { u } else { math::powf(u, e) }; // u^e (the paper's ε1 = ε2: no call)
         // Divided by u: a1 = a^(p1−1)/u ≤ 1/a, a2 = a^(p1−2)/u ≤ 1/a². If u underflows
         // (ε1 ≲ 0.05 near the z axis) the x–y terms are dropped rather than made NaN.
-        let (a1, b1, a2, b2) = if u > f64::MIN_POSITIVE { (a1 / u, b1 / u, a2 / u, b2 / u) } else { (0.0, 0.0, 0.0, 0.0) };
+        let iu = if u > f64::MIN_POSITIVE { 1.0 / u } else { 0.0 };
+        let (a1, b1, a2, b2) = (a1 * iu, b1 * iu, a2 * iu, b2 * iu);
         let gau = p1 * a1;
         let gbu = p1 * b1;
         // f_X  = e u^(e−1) p1 a^(p1−1) sx = e w (ga/u) sx,
