@@ -262,6 +262,26 @@ fn regularisation_bounds_relative_curvatures_and_acts_on_little_area() {
     }
 }
 
+/// Regression: with ε = 1 ± 1e-10 on the equator (z = 0), |Z|^(p2 − 2) with p2 − 2 = 2e-10
+/// evaluated at Z = 0 gave ρII = 0 instead of ≈ 1/r (the coordinate floor now applies to all
+/// coordinates, so the result is continuous in ε).
+#[test]
+fn regression_near_sphere_equator_rho2_was_zero() {
+    let s = Superellipsoid::new(1.7, 1.7, 1.7, 1.0 + 1e-10, 1.0 - 1e-10).unwrap();
+    let c = s.curvature_at(-1.0, 0.0);
+    assert!((c.rho2 - 1.0 / 1.7).abs() < 1e-8, "{c:?}");
+}
+
+/// Regression: the parametric route computed ρ = H ± sqrt(H² − K), which at an umbilic loses
+/// half the digits (2e-8 on the unit sphere at (θ, φ) = (−2.026, −1.162)); it now
+/// diagonalises the symmetric shape operator on an orthonormal tangent basis.
+#[test]
+fn regression_parametric_route_at_umbilic_lost_half_the_digits() {
+    let s = Superellipsoid::new(1.0, 1.0, 1.0, 1.0, 1.0).unwrap();
+    let c = s.curvature_parametric(-2.025910169183911, -1.1621505843914393);
+    assert!((c.rho1 - 1.0).abs() < ROUNDOFF && (c.rho2 - 1.0).abs() < ROUNDOFF, "{c:?}");
+}
+
 /// Named regression cases.
 #[test]
 fn regressions() {
@@ -275,7 +295,8 @@ fn regressions() {
         let c = s.curvature(Vec3::new(0.0, 0.0, 1.0));
         assert!(c.rho1.is_finite() && c.rho2.is_finite() && c.dir1.is_finite(), "{e1},{e2}: {c:?}");
     }
-    // Extreme exponents do not overflow into NaN.
+    // Extreme exponents do not overflow into NaN (ε = (0.02, 1.98) at the pole gave a NaN
+    // direction: u underflowed to 0 and was divided by).
     for (e1, e2) in [(0.02, 0.02), (1.98, 1.98), (0.02, 1.98)] {
         let s = Superellipsoid::new(1.0, 2.0, 0.5, e1, e2).unwrap();
         for (t, p) in [(0.3, 0.4), (1e-9, 0.2), (0.7, 1e-12), (0.0, 0.0), (0.4, FRAC_PI_2)] {
