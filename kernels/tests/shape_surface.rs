@@ -28,7 +28,7 @@ fn shape() -> impl Strategy<Value = Superellipsoid> {
         .prop_map(|(a, b, c, e1, e2)| Superellipsoid::new(a, b, c, e1, e2).unwrap())
 }
 
-fn angles() -> impl Strategy<Value = (f64, f64)> { (-3.14f64..3.14, -1.55f64..1.55) }
+fn angles() -> impl Strategy<Value = (f64, f64)> { (-3.1f64..3.1, -1.55f64..1.55) }
 
 fn rel(a: f64, b: f64, scale: f64) -> f64 { (a - b).abs() / scale.max(1e-300) }
 

@@ -8,6 +8,9 @@ use curvdem_kernels::Vec3;
 use std::hint::black_box;
 use std::time::Instant;
 
+/// A timed closure.
+type Case<'a> = (&'static str, Box<dyn FnMut() -> f64 + 'a>);
+
 fn min_ns(f: &mut dyn FnMut() -> f64) -> f64 {
     let iters = 2000;
     let mut best = f64::INFINITY;
@@ -30,7 +33,7 @@ fn timing_min_of_runs() {
     let sph = Superellipsoid::new(1.0, 1.0, 1.0, 1.0, 1.0).unwrap();
     let (t, p) = (0.7, 0.4);
     let (x, xg, xe, xs) = (s.point(t, p), gen.point(t, p), ell.point(t, p), sph.point(t, p));
-    let mut cases: Vec<(&str, Box<dyn FnMut() -> f64>)> = vec![
+    let mut cases: Vec<Case> = vec![
         ("one powf (baseline)", Box::new(|| curvdem_kernels::math::powf(black_box(0.37), black_box(2.5)))),
         ("curvature, implicit, paper shape (eps1 = eps2)", Box::new(|| s.curvature(black_box(x)).rho1)),
         ("curvature, implicit, general shape", Box::new(|| gen.curvature(black_box(xg)).rho1)),

@@ -149,7 +149,7 @@ fn frame_from_2x2(a: f64, b: f64, c: f64, t1: Vec3, t2: Vec3) -> CurvatureFrame 
 /// Last line of defence against overflow at extreme exponents: never NaN, never infinite.
 #[inline(always)]
 fn sanitize(c: CurvatureFrame, t1: Vec3) -> CurvatureFrame {
-    let fin = |r: f64| if r.is_nan() { 0.0 } else { r.max(-f64::MAX).min(f64::MAX) };
+    let fin = |r: f64| if r.is_nan() { 0.0 } else { r.clamp(-f64::MAX, f64::MAX) };
     let (r1, r2) = (fin(c.rho1), fin(c.rho2));
     let (rho1, rho2) = if r2 > r1 { (r2, r1) } else { (r1, r2) };
     let t1 = if t1.is_finite() { t1 } else { Vec3::X };
