@@ -53,8 +53,9 @@ fn reproduces_reference_vectors() {
 fn nan_free_at_singular_angles_and_umbilics() {
     let mut input = String::from("rx,ry,rz,eps1,eps2,theta,phi\n");
     for (e1, e2) in [(0.5, 0.5), (1.4, 1.4), (1.0, 1.0), (0.3, 1.8)] {
-        for (t, p) in [(0.0, 0.0), (1.5707963267948966, 0.0), (0.3, 1.5707963267948966), (3.141592653589793, -1.5707963267948966)] {
-            input += &format!("1,1,1.5,{e1},{e2},{t},{p}\n");
+        use std::f64::consts::{FRAC_PI_2, PI};
+        for (t, p) in [(0.0, 0.0), (FRAC_PI_2, 0.0), (0.3, FRAC_PI_2), (PI, -FRAC_PI_2)] {
+            input += &format!("1,1,1.5,{e1},{e2},{t:?},{p:?}\n");
         }
     }
     input += "2,2,2,1,1,0.4,0.2\n";

@@ -15,6 +15,8 @@
 //! | `point(θ, φ)`, `param_derivatives(θ, φ)` → [`ParamDerivatives`](super::ParamDerivatives), `angles_of(p)` | `superellipsoid_surface.rs` |
 //! | `outward_normal(p)` | `superellipsoid_surface.rs` |
 //! | `support_point(d)`, `point_with_normal(n)`, `support_value(d)`, `bounding_radius()`, `aabb_half_extents(q)` | `superellipsoid_support.rs` |
+//! | `curvature(p)`, `curvature_at(θ, φ)`, `curvature_implicit(p)`, `curvature_parametric(θ, φ)`, `curvature_limits()`, `curvature_regularized(p)` | `superellipsoid_curvature.rs` |
+//! | `volume()`, `second_moments()`, `inertia_per_density()`, `inertia(ρ)`, `mass(ρ)`, `equivalent_diameter()`, `paper_family_with_diameter(d, η, ε)` | `superellipsoid_mass.rs` |
 
 use crate::error::{check_open, check_positive, Error};
 
