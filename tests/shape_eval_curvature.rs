@@ -1,4 +1,4 @@
-//! `curvdem eval curvature` end to end: the binary reproduces the 40-digit reference vectors,
+//! `curvdem eval curvature` end to end: the binary reproduces the high-precision reference vectors,
 //! stays NaN-free at singular angles and names invalid columns.
 
 use std::io::Write;

@@ -1,4 +1,4 @@
-//! Principal curvatures of the superellipsoid: spot values against the 40-digit reference,
+//! Principal curvatures of the superellipsoid: spot values against the 30-digit reference (60-digit working precision),
 //! agreement of the implicit and parametric routes, closed-form limits, invariances, the
 //! paper's sign convention, singular points and the HM regularisation.
 
