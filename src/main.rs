@@ -20,6 +20,46 @@ enum Command {
         #[arg(long, default_value = "accurate")]
         method: String,
     },
+    /// Cross-code regression suite against YADE and LIGGGHTS; writes a report under --out and
+    /// exits non-zero listing every failing quantity.
+    Crosscheck {
+        /// Output directory of the report.
+        #[arg(long, default_value = "crosscheck-report")]
+        out: std::path::PathBuf,
+        /// The CI variant (shorter paths, fewer points).
+        #[arg(long)]
+        quick: bool,
+        /// Run only these case groups (repeatable): two-sphere, impact. Default: all.
+        #[arg(long = "case")]
+        cases: Vec<String>,
+    },
+    /// Run a DEM scene (TOML); prints the cost in ns per particle-step and per contact-step.
+    Run {
+        /// Scene file.
+        scene: std::path::PathBuf,
+        /// Resume from the scene's checkpoint if it exists.
+        #[arg(long)]
+        resume: bool,
+    },
+    /// The paper's true-triaxial laboratory. With no arguments: the embedded demo (500 spheres,
+    /// HM and LS1, compression to 10 % axial strain). Otherwise the paper's defaults, overridden
+    /// by a TOML scene file and then by the flags.
+    Triaxial(curvdem::lab::cli::TriaxialArgs),
+    /// The embedded demo (same as `curvdem triaxial` with no arguments).
+    Demo {
+        /// Output directory.
+        #[arg(long, default_value = "curvdem-demo")]
+        out: std::path::PathBuf,
+    },
+    /// Figures (SVG) from the CSV output of one or more `curvdem triaxial` directories.
+    Plot {
+        /// Run directories.
+        #[arg(required = true)]
+        dirs: Vec<std::path::PathBuf>,
+        /// Where to write the SVG files (default: DIR/plots of the first directory).
+        #[arg(long)]
+        out: Option<std::path::PathBuf>,
+    },
 }
 
 fn run(cli: Cli) -> Result<(), String> {
@@ -28,6 +68,18 @@ fn run(cli: Cli) -> Result<(), String> {
             let k = cli::eval_kernel(&kernel, cli::parse_method(&method)?)?;
             cli::csv_eval::run_csv(k.as_ref(), std::io::stdin().lock(), std::io::stdout().lock())
         }
+        Command::Crosscheck { out, quick, cases } => curvdem::crosscheck::run(&out, quick, &cases),
+        Command::Run { scene, resume } => {
+            let (w, r) = curvdem::scene::run(&scene, resume)?;
+            let m = curvdem_kernels::measure::stress_from_walls(&w);
+            println!("steps {} (this run {}), time {:.6e} s, dt {:.6e} s = {:.3} of critical", r.steps, r.steps_here, w.time(), r.dt, r.dt_fraction);
+            println!("particles {}, contacts {}, Z {:.3}, wall stress [{:.6e}, {:.6e}, {:.6e}] Pa", w.len(), w.contacts().len(), curvdem_kernels::measure::coordination_number(&w), m.x, m.y, m.z);
+            println!("cost {:.1} ns per particle-step, {:.1} ns per contact-step", r.ns_per_particle_step, r.ns_per_contact_step);
+            Ok(())
+        }
+        Command::Triaxial(a) => curvdem::lab::cli::triaxial(a),
+        Command::Demo { out } => curvdem::lab::cli::demo(out),
+        Command::Plot { dirs, out } => curvdem::lab::cli::plot(&dirs, out),
     }
 }
 

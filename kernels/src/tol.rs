@@ -4,3 +4,72 @@
 /// Relative accuracy target of `Method::Accurate` special functions (elliptic integrals,
 /// ellipse ratio): a few ulps of f64 (2.2e-16) times the condition number of the formulas.
 pub const ACCURATE_SPECIAL_REL: f64 = 1e-14;
+
+/// DEM watchdog: default largest overlap as a fraction of the smaller particle size. The
+/// paper's specimens at 100 kPa have δ/r ≈ 1e-3 (HM) to 1e-2 (LS2); 5 % is far beyond any
+/// quasi-static state and well below where the contact laws lose meaning.
+pub const DEM_MAX_OVERLAP_FRACTION: f64 = 0.05;
+
+/// DEM watchdog: default factor by which the mechanical energy may exceed the energy budget
+/// (initial energy + work of walls and gravity) before the run is called a blow-up. Leapfrog's
+/// energy error at a stable step is a few percent at most; an instability grows geometrically.
+pub const DEM_ENERGY_BLOWUP_FACTOR: f64 = 10.0;
+
+/// HM critical-step estimate: the reference overlap (fraction of the smaller size) at which the
+/// HM tangent stiffness is evaluated before contacts exist. 1 % exceeds the overlaps of the
+/// paper's packings (≈ 0.1 % at 100 kPa).
+pub const DEM_HM_REFERENCE_OVERLAP: f64 = 0.01;
+
+/// Relative accuracy target of the accurate ellipse-ratio solver (issue spec: 1e-13; the
+/// Newton iteration stops at round-off, measured 3e-16).
+pub const ACCURATE_RATIO_REL: f64 = 1e-13;
+
+/// Relative accuracy target of the accurate Hertz–Mindlin stiffness against the quadrature
+/// reference: the reference's own quadrature is good to ~1e-25, the kernel's error is that of
+/// α, K, E (≤ 1e-14) propagated through a handful of products and square roots.
+pub const ACCURATE_STIFFNESS_REL: f64 = 1e-11;
+
+/// The elliptical Hertz–Mindlin formula must reproduce the sphere formula (eq. 3–4) to this
+/// relative accuracy when both bodies are spheres (the two share no code path for α, K, E).
+pub const SPHERE_LIMIT_REL: f64 = 1e-12;
+
+/// Published absolute error bound of A&S 17.3.34 for K (paper Appendix 2).
+pub const PAPER_K_ABS: f64 = 3e-5;
+
+/// Published absolute error bound of A&S 17.3.36 for E (paper Appendix 2).
+pub const PAPER_E_ABS: f64 = 4e-5;
+
+/// Published absolute error bound of the Antoine et al. (2006) fit for α (paper Appendix 3).
+pub const PAPER_ALPHA_ABS: f64 = 5.86e-6;
+
+/// Contact detection (geom): the common-normal Newton iteration stops when its predicted
+/// correction of the contact normal is below this angle (rad). The penetration depth is
+/// stationary in the normal, so its error is about `K |Δn|²/2` with `K` the summed radii of
+/// curvature: far below round-off of δ for any `K` below 1e8 body radii.
+pub const CONTACT_NORMAL_ANGLE: f64 = 1e-9;
+
+/// Contact detection: Armijo line-search slack for round-off, in units of the pair's length
+/// scale. Support points are computed to a few ulps of the body size (2.2e-16 each, a few
+/// operations deep), so a decrease smaller than this is noise, not an increase.
+pub const CONTACT_ROUNDOFF_REL: f64 = 64.0 * f64::EPSILON;
+
+/// Contact detection: smallest radius of curvature used by the Newton model, relative to the
+/// pair's length scale. Sharp tips (ε → 2) have radii of curvature → 0 and make the model
+/// Hessian `R_i + R_j − δ I` indefinite; the eigenvalues are floored at this value (a
+/// Levenberg–Marquardt shift), which only slows convergence, never changes the solution.
+pub const CONTACT_MIN_RADIUS_REL: f64 = 1e-6;
+
+/// Contact detection: largest radius of curvature used by the Newton model, relative to the
+/// pair's length scale. Flat faces (ε → 0) have zero curvature at their centres; capping the
+/// radius at 1e12 body sizes keeps the 2×2 solve finite without moving its solution.
+pub const CONTACT_MAX_RADIUS_REL: f64 = 1e12;
+
+/// Contact input validation: a pose quaternion must have `| |q| − 1 | ≤` this. Quaternions
+/// integrated in f64 and renormalised each step stay within ~1e-15; 1e-9 rejects only
+/// unnormalised input.
+pub const POSE_QUAT_NORM: f64 = 1e-9;
+
+/// Contact curvatures: a surface point is treated as umbilic (ρI direction undefined, ω
+/// reported as 0) when `ρI − ρII ≤` this times ρI. At that level the ω term of eq. 14
+/// changes F_ρ by less than 1e-10.
+pub const CONTACT_UMBILIC_REL: f64 = 1e-10;
