@@ -18,9 +18,16 @@
 //!   curvatures here are those of `−II` (equivalently, eq. 41 with `Q → −Q`). The paper's
 //!   `M1 = 0` holds exactly: `R_θφ = (d ln|cos φ|^ε2/dφ) R_θ ∥ R_θ ⊥ n`. `F1 ≠ 0` in general.
 //!
-//! Accuracy (measured, `kernels/tests/shape_curvature.rs`, reference
-//! `reference/vectors/shape_curvature.csv` from 40-digit numerical differentiation): see the
-//! doc comments of the two routes.
+//! Accuracy (measured, `kernels/tests/shape_curvature.rs`, against
+//! `reference/vectors/shape_curvature.csv`, 184 points on 23 shapes from 60-digit numerical
+//! differentiation): worst relative error of (ρI, ρII) 1.4e-14 for both routes, principal
+//! direction `1 − |cos| ≤ 3.3e-16`, normal 5e-16; the routes agree to 1.2e-14 on a 60×30
+//! grid of six shapes (spec: ≤ 1e-10).
+//!
+//! Cost (`kernels/tests/shape_timing.rs`, min of interleaved runs, in units of one `powf`
+//! call ≈ 20 ns on the development machine): implicit route 10.6 (paper family, ε1 = ε2, three
+//! `powf`) and 12.0 (general, four `powf`); parametric route 21.4; ellipsoid fast path 6.2;
+//! sphere 2.2. The 2×2 eigen-solve and tangent frame cost about as much as the powers.
 //!
 //! Singular points: for ε < 1 the curvature vanishes at face centres (e.g. ρ ∝ |x/rx|^(2/ε1−2)
 //! across x = 0) and is large but finite along the rounded edges; for ε > 1 it diverges on
@@ -37,11 +44,13 @@ use crate::shape::superellipsoid::Superellipsoid;
 use crate::shape::Sphere;
 
 /// Distance (in |cos θ|, |sin θ|, |cos φ|, |sin φ|) from a singular parameter line inside
-/// which [`Superellipsoid::curvature_parametric`] delegates to the implicit route. Near those
-/// lines the parametric derivatives contain `|t|^(ε−2)` factors whose products cancel
-/// catastrophically; at `|t| = 1e-3` the loss is ≲ 1e-6 relative (measured against the
-/// reference), beyond which the implicit route is the better answer.
-pub const PARAM_FALLBACK_BAND: f64 = 1e-3;
+/// which [`Superellipsoid::curvature_parametric`] delegates to the implicit route. Measured
+/// (`shape_curvature::route_agreement_measured`, ε ∈ {0.3, 0.5, 1.4, 1.8}): the two routes
+/// agree to ≤ 3e-15 relative down to 1e-5 from every line. Closer than ~1e-7 the coordinate
+/// floor of the implicit route (|X| = |t|^ε < 1e-12) changes diverging curvatures (ε > 1) by
+/// O(1) — values ≳ 1e10/r, far above the regularisation ceiling, so the regularised
+/// curvature is unaffected.
+pub const PARAM_FALLBACK_BAND: f64 = 1e-6;
 
 /// Curvature floor, in units of 1/(largest semi-axis): the regularised curvature is at least
 /// `CURVATURE_FLOOR_FACTOR / r_max`, i.e. no surface is treated as flatter than a sphere of
@@ -99,16 +108,21 @@ pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame {
     if !(s > 0.0 && s.is_finite() && g.is_finite()) {
         return CurvatureFrame { rho1: 0.0, rho2: 0.0, dir1: Vec3::X };
     }
-    let gs = g / s;
-    let gn = gs.norm();
-    let n = gs / gn;
-    let gnorm = gn * s;
-    let t1 = n.any_orthonormal();
+    // Reciprocals instead of component-wise divisions (hot path).
+    let gs = g * (1.0 / s);
+    let inv = 1.0 / gs.norm();
+    let n = gs * inv;
+    let ginv = inv / s; // 1/|g|
+    // Tangent t1 ⟂ n from the coordinate axis least aligned with n (deterministic).
+    let an = n.abs();
+    let helper = if an.x <= an.y && an.x <= an.z { Vec3::X } else if an.y <= an.z { Vec3::Y } else { Vec3::Z };
+    let t = n.cross(helper);
+    let t1 = t * (1.0 / t.norm());
     let t2 = n.cross(t1);
     let (h1, h2) = (h.mul_vec(t1), h.mul_vec(t2));
-    let a = t1.dot(h1) / gnorm;
-    let b = 0.5 * (t1.dot(h2) + t2.dot(h1)) / gnorm;
-    let c = t2.dot(h2) / gnorm;
+    let a = t1.dot(h1) * ginv;
+    let b = 0.5 * (t1.dot(h2) + t2.dot(h1)) * ginv;
+    let c = t2.dot(h2) * ginv;
     frame_from_2x2(a, b, c, t1, t2)
 }
 
@@ -127,14 +141,15 @@ fn frame_from_2x2(a: f64, b: f64, c: f64, t1: Vec3, t2: Vec3) -> CurvatureFrame 
     // Eigenvector of ρI: (b, ρI − a) or (ρI − c, b), whichever is better conditioned.
     let (v1, v2) = if a >= c { (dlt + half, b) } else { (b, dlt - half) };
     let v = t1 * v1 + t2 * v2;
-    let dir1 = match v.try_normalize() { Some(d) => d, None => t1 };
+    let vn = v.norm();
+    let dir1 = if vn > 0.0 && vn.is_finite() { v * (1.0 / vn) } else { t1 };
     sanitize(CurvatureFrame { rho1, rho2, dir1 }, t1)
 }
 
 /// Last line of defence against overflow at extreme exponents: never NaN, never infinite.
 #[inline(always)]
 fn sanitize(c: CurvatureFrame, t1: Vec3) -> CurvatureFrame {
-    let fin = |r: f64| if r.is_nan() { 0.0 } else { r.max(-f64::MAX).min(f64::MAX) };
+    let fin = |r: f64| if r.is_nan() { 0.0 } else { r.clamp(-f64::MAX, f64::MAX) };
     let (r1, r2) = (fin(c.rho1), fin(c.rho2));
     let (rho1, rho2) = if r2 > r1 { (r2, r1) } else { (r1, r2) };
     let t1 = if t1.is_finite() { t1 } else { Vec3::X };
@@ -160,9 +175,9 @@ impl Superellipsoid {
             return Sphere { radius: self.rx }.curvature(p);
         }
         if self.is_ellipsoid() {
-            let g = Vec3::new(p.x / (self.rx * self.rx), p.y / (self.ry * self.ry), p.z / (self.rz * self.rz));
-            let h = Mat3::diag(Vec3::new(1.0 / (self.rx * self.rx), 1.0 / (self.ry * self.ry), 1.0 / (self.rz * self.rz)));
-            return curvature_from_gradient_hessian(g, &h);
+            // f/2 = |p/r|²/2: gradient p/r², Hessian diag(1/r²).
+            let d = Vec3::new(1.0 / (self.rx * self.rx), 1.0 / (self.ry * self.ry), 1.0 / (self.rz * self.rz));
+            return curvature_from_gradient_hessian(p.mul_elem(d), &Mat3::diag(d));
         }
         self.curvature_implicit(p)
     }
@@ -173,9 +188,9 @@ impl Superellipsoid {
     /// The implicit route for any exponents (no fast path): the Hessian of `f` projected on the
     /// tangent plane and divided by `|∇f|`. Finite everywhere on the surface.
     pub fn curvature_implicit(&self, p: Vec3) -> CurvatureFrame {
-        let q = Vec3::new(p.x / self.rx, p.y / self.ry, p.z / self.rz);
-        let (gq, hq) = self.grad_hess_scaled(q);
         let inv = Vec3::new(1.0 / self.rx, 1.0 / self.ry, 1.0 / self.rz);
+        let q = p.mul_elem(inv);
+        let (gq, hq) = self.grad_hess_scaled(q);
         let g = gq.mul_elem(inv);
         let mut h = hq;
         for i in 0..3 { for j in 0..3 { h.m[i][j] *= inv[i] * inv[j]; } }
