@@ -9,6 +9,7 @@ use crate::svg::{line_chart, Series};
 use crate::tol::{CLOSED_FORM_REL, PATH_REL};
 use crate::trace::Trace;
 use crate::yade::YadeOptions;
+use curvdem_kernels::law::tangential::TangentialHistory;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -21,10 +22,12 @@ struct Variant {
     def: TangentialDef,
 }
 
-const VARIANTS: [Variant; 3] = [
+const VARIANTS: [Variant; 5] = [
     Variant { code: "yade", def: TangentialDef { history: History::Force, arm: Arm::Radius } },
     Variant { code: "yade-noAGR", def: TangentialDef { history: History::Force, arm: Arm::MidPlane } },
     Variant { code: "liggghts", def: TangentialDef { history: History::Displacement, arm: Arm::MidPlane } },
+    Variant { code: "curvdem-force", def: TangentialDef { history: History::Force, arm: Arm::MidPlane } },
+    Variant { code: "curvdem-displacement", def: TangentialDef { history: History::Displacement, arm: Arm::MidPlane } },
 ];
 
 const ALL_DEFS: [TangentialDef; 4] = [
@@ -39,6 +42,8 @@ fn run_variant_sweep(dir: &Path, v: &Variant, c: &crate::case::SweepCase) -> Res
     match v.code {
         "yade" => crate::yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
         "yade-noAGR" => crate::yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: false }, &stem),
+        "curvdem-force" => crate::curvdem_run::run_sweep(c, TangentialHistory::Force),
+        "curvdem-displacement" => crate::curvdem_run::run_sweep(c, TangentialHistory::Displacement),
         _ => crate::liggghts::run_sweep(dir, c, &stem),
     }
 }
@@ -48,6 +53,8 @@ fn run_variant_path(dir: &Path, v: &Variant, c: &PathCase) -> Result<Trace, Stri
     match v.code {
         "yade" => crate::yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
         "yade-noAGR" => crate::yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: false }, &stem),
+        "curvdem-force" => crate::curvdem_run::run_path(c, TangentialHistory::Force),
+        "curvdem-displacement" => crate::curvdem_run::run_path(c, TangentialHistory::Displacement),
         _ => crate::liggghts::run_path(dir, c, &stem),
     }
 }
@@ -121,10 +128,12 @@ fn sweep(dir: &Path, model: &ContactModel, n: usize, res: &mut Case1) {
             fn_r.push(cf.fn_);
             ks_r.push(cf.ks);
             kst_c.push(s.ft / (c.omega(i) * c.dt * v.def.arm(c.r2, s.delta)));
-            if let (Some(kn), Some(ks)) = (s.kn, s.ks) {
+            if let Some(kn) = s.kn {
                 kn_c.push(kn);
-                ks_c.push(ks);
                 kn_r.push(cf.kn);
+            }
+            if let Some(ks) = s.ks {
+                ks_c.push(ks);
             }
             let e = |a: f64, b: f64| if b != 0.0 { format!("{:.2e}", ((a - b) / b).abs()) } else { "-".into() };
             let kn_s = s.kn.map_or("-".into(), |k| e(k, cf.kn));
@@ -134,9 +143,10 @@ fn sweep(dir: &Path, model: &ContactModel, n: usize, res: &mut Case1) {
         res.checks.push(check(&c.name, v.code, "Fn(δ) max rel err", max_rel_each(&fn_c, &fn_r), CLOSED_FORM_REL, CF_REASON));
         res.checks.push(check(&c.name, v.code, "ks from Ft = ks·ω·dt·arm, max rel err", max_rel_each(&kst_c, &ks_r), CLOSED_FORM_REL, CF_REASON));
         if !kn_c.is_empty() {
-            let ks_r2: Vec<f64> = ks_r.clone();
             res.checks.push(check(&c.name, v.code, "kn reported, max rel err", max_rel_each(&kn_c, &kn_r), CLOSED_FORM_REL, CF_REASON));
-            res.checks.push(check(&c.name, v.code, "ks reported, max rel err", max_rel_each(&ks_c, &ks_r2), CLOSED_FORM_REL, CF_REASON));
+        }
+        if !ks_c.is_empty() {
+            res.checks.push(check(&c.name, v.code, "ks reported, max rel err", max_rel_each(&ks_c, &ks_r), CLOSED_FORM_REL, CF_REASON));
         }
     }
     res.markdown.push('\n');
@@ -204,16 +214,16 @@ fn path(dir: &Path, model: &ContactModel, steps: usize, res: &mut Case1) {
     res.markdown.push_str(&table);
     let _ = writeln!(res.markdown, "\nEach row: the code's tangential force against the replay of every rule on the code's own overlaps (max |ΔFt| / peak). Trace: `{}.csv`; plot: `{}.svg`.\n\n![{}]({}.svg)\n", c.name, c.name, c.name, c.name);
     let _ = std::fs::write(dir.join(format!("{}.csv", c.name)), csv);
-    let colors = ["#1f77b4", "#2ca02c", "#d62728"];
-    let dashes = ["", "6 3", "2 2"];
+    let colors = ["#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e"];
+    let dashes = ["", "6 3", "2 2", "8 2 2 2", "1 3"];
     let series: Vec<Series> = series_data
         .iter()
         .enumerate()
         .map(|(i, (label, ft))| Series {
             label,
             points: ft.iter().enumerate().map(|(k, &f)| ((k + 1) as f64, f)).collect(),
-            color: colors[i % 3],
-            dash: dashes[i % 3],
+            color: colors[i % 5],
+            dash: dashes[i % 5],
         })
         .collect();
     let svg = line_chart(&format!("{}: tangential force on sphere 2", c.name), "step", "Ft (N)", &series);
