@@ -83,3 +83,32 @@ pub fn run_path(c: &PathCase, history: TangentialHistory) -> Result<Trace, Strin
     }
     Ok(Trace { samples, wall_seconds: t0.elapsed().as_secs_f64() })
 }
+
+/// A sphere–sphere elastic impact (Chung & Ooi test 1) in the curvdem loop: Hertz–Mindlin with
+/// `G = E/(2(1 + ν))`, no damping, frictionless. Returns the wall time and the per-step
+/// samples (positions and velocities after the step, force of the step on sphere 0).
+pub(crate) fn run_impact(c: &crate::impact::ImpactCase, dt: f64) -> Result<(f64, Vec<crate::impact::ImpactSample>), String> {
+    if c.kind != crate::impact::Kind::SphereSphere {
+        return Err("curvdem runs only sphere–sphere impacts (its walls are linear springs)".into());
+    }
+    let t0 = Instant::now();
+    let g = c.young / (2.0 * (1.0 + c.poisson));
+    let mat = curvdem_kernels::phys::ElasticMaterial::new(g, c.poisson).map_err(|e| e.to_string())?;
+    let mut w = world(&ContactModel::Hm(mat), 0.0, TangentialHistory::Force, 4.0 * c.radius)?;
+    let gap = 4.0 * c.v0 * dt;
+    let a = w.add_particle(ParticleSpec::sphere(c.radius, Vec3::new(-c.radius - gap / 2.0, 0.0, 0.0), c.density).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+    let b = w.add_particle(ParticleSpec::sphere(c.radius, Vec3::new(c.radius + gap / 2.0, 0.0, 0.0), c.density).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+    w.set_velocity(a, Vec3::new(c.v0 / 2.0, 0.0, 0.0), Vec3::ZERO).map_err(|e| e.to_string())?;
+    w.set_velocity(b, Vec3::new(-c.v0 / 2.0, 0.0, 0.0), Vec3::ZERO).map_err(|e| e.to_string())?;
+    w.set_dt(dt, false).map_err(|e| e.to_string())?;
+    let n = (1.5 * c.theory(false).t_c / dt) as usize + 12;
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..n {
+        w.step(1).map_err(|e| e.to_string())?;
+        // force on sphere 0 = minus the force on sphere 1 (j) of the only contact
+        let f0 = w.contacts().first().map_or(0.0, |k| -k.force().x);
+        let (p, v, om) = (w.positions(), w.velocities(), w.angular_velocities());
+        out.push(crate::impact::ImpactSample { x0: p[a].x, x1: p[b].x, v0: v[a].x, v1: v[b].x, f0, vy0: v[a].y, wz0: om[a].z });
+    }
+    Ok((t0.elapsed().as_secs_f64(), out))
+}

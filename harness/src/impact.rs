@@ -246,14 +246,14 @@ impl ImpactCase {
 /// One step of an impact run: positions (x) of the moving bodies, velocities and the force on
 /// sphere 0.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct ImpactSample {
-    x0: f64,
-    x1: f64,
-    v0: f64,
-    v1: f64,
-    f0: f64,
-    vy0: f64,
-    wz0: f64,
+pub(crate) struct ImpactSample {
+    pub(crate) x0: f64,
+    pub(crate) x1: f64,
+    pub(crate) v0: f64,
+    pub(crate) v1: f64,
+    pub(crate) f0: f64,
+    pub(crate) vy0: f64,
+    pub(crate) wz0: f64,
 }
 
 /// Measured impact quantities.
@@ -273,7 +273,7 @@ pub struct Measured {
     pub w_out: f64,
 }
 
-fn measure(c: &ImpactCase, dt: f64, s: &[ImpactSample]) -> Result<Measured, String> {
+pub(crate) fn measure(c: &ImpactCase, dt: f64, s: &[ImpactSample]) -> Result<Measured, String> {
     let overlap = |p: &ImpactSample| match c.kind {
         Kind::SphereSphere => 2.0 * c.radius - (p.x1 - p.x0),
         Kind::SphereWall => c.radius + p.x0,
@@ -404,7 +404,9 @@ fn parse_liggghts(text: &str, n_atoms: usize) -> Result<Vec<ImpactSample>, Strin
 
 fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64), String> {
     let stem = format!("{}_{code}_{tag}", c.name);
-    let (secs, samples) = if code == "liggghts" {
+    let (secs, samples) = if code == "curvdem" {
+        crate::curvdem_run::run_impact(c, dt)?
+    } else if code == "liggghts" {
         let out = format!("{stem}.dump");
         let file = format!("{stem}.in");
         std::fs::write(dir.join(&file), liggghts_deck(c, dt, &out)).map_err(|e| e.to_string())?;
@@ -450,6 +452,10 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
         let mut codes = vec!["yade", "liggghts"];
         if c.kind == Kind::SphereWall {
             codes.push("yade-default");
+        } else {
+            // curvdem's walls are the paper's linear, frictionless walls: only the
+            // sphere–sphere impacts are run in curvdem.
+            codes.push("curvdem");
         }
         for code in codes {
             let half_r = code == "yade-default";
