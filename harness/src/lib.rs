@@ -7,6 +7,7 @@
 
 pub mod case;
 pub mod compare;
+pub mod cost;
 pub mod curvdem_run;
 pub mod impact;
 pub mod liggghts;

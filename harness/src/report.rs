@@ -21,7 +21,7 @@ pub fn run_all(out: &Path, quick: bool) -> Result<Outcome, String> {
 }
 
 /// The case groups, by the name `--case` takes.
-pub const CASES: [&str; 2] = ["two-sphere", "impact"];
+pub const CASES: [&str; 3] = ["two-sphere", "impact", "cost"];
 
 /// Runs the case groups named in `only` (all when empty) into `out` and writes the report.
 pub fn run_selected(out: &Path, quick: bool, only: &[String]) -> Result<Outcome, String> {
@@ -43,10 +43,12 @@ pub fn run_selected(out: &Path, quick: bool, only: &[String]) -> Result<Outcome,
     errors.extend(c1.errors.iter().cloned());
     let c2 = if want("impact") { crate::impact::run(out, quick) } else { Default::default() };
     errors.extend(c2.errors.iter().cloned());
-    let checks: Vec<Check> = c1.checks.iter().chain(&c2.checks).cloned().collect();
+    let c4 = if want("cost") { crate::cost::run(out, quick) } else { Default::default() };
+    errors.extend(c4.errors.iter().cloned());
+    let checks: Vec<Check> = c1.checks.iter().chain(&c2.checks).chain(&c4.checks).cloned().collect();
     let diffs: Vec<Difference> = c1.differences.iter().chain(&c2.differences).cloned().collect();
     let wall: Vec<(String, f64)> = c1.wall.iter().chain(&c2.wall).cloned().collect();
-    let body = format!("{}{}", c1.markdown, c2.markdown);
+    let body = format!("{}{}{}", c1.markdown, c2.markdown, c4.markdown);
     write(out, quick, &checks, &diffs, &errors, &body, &wall)?;
     let mut failures = errors;
     failures.extend(checks.iter().filter(|c| !c.pass()).map(Check::failure_line));
