@@ -616,3 +616,45 @@ mod tests {
         assert!((ratio - 2f64.powf(0.2)).abs() < crate::tol::CLOSED_FORM_REL * 10.0, "{ratio}");
     }
 }
+
+#[cfg(test)]
+mod reference_tests {
+    use super::*;
+    use crate::tol::RK4_REFERENCE_ABS;
+
+    /// `c = B(7/5, 1/2)/2` (the phase-plane integral of the elastic Hertz impact in Beta
+    /// functions), 30-digit mpmath value.
+    const C_BETA: f64 = 0.817_576_440_090_195_738;
+
+    #[test]
+    fn force_weighted_overlap_matches_beta_function() {
+        let c = force_weighted_overlap(RESTITUTION_REF_STEP);
+        assert!((c - C_BETA).abs() < RK4_REFERENCE_ABS, "{c}");
+    }
+
+    #[test]
+    fn unclamped_liggghts_damping_restores_its_input_restitution() {
+        // identity measured by the cross-check and used to read LIGGGHTS' definition: with
+        // β = −ln e/√(ln²e + π²) and the √(5/6) factor, the unclamped damped Hertz impact
+        // rebounds with exactly e.
+        for e in [0.2, 0.5, 0.8, 0.95] {
+            let r = restitution_reference(damping_ratio(e), false, RESTITUTION_REF_STEP);
+            assert!((r - e).abs() < RK4_REFERENCE_ABS, "e = {e}: {r}");
+        }
+    }
+
+    #[test]
+    fn clamping_raises_restitution_and_vanishes_without_damping() {
+        let b = damping_ratio(0.5);
+        assert!(restitution_reference(b, true, RESTITUTION_REF_STEP) > restitution_reference(b, false, RESTITUTION_REF_STEP));
+        let e = restitution_reference(0.0, true, RESTITUTION_REF_STEP);
+        assert!((e - 1.0).abs() < RK4_REFERENCE_ABS, "{e}");
+    }
+
+    #[test]
+    fn gross_sliding_limit_is_the_coulomb_impulse() {
+        // vt loses μ(1+e)vn = 0.4; the spin gains ω r = (5/2)μ(1+e)vn = 1 (I = 2/5 m r²)
+        let (vt, wr) = gross_sliding(2.0, 3.0, 0.1, 1.0);
+        assert!((3.0 - vt - 0.4).abs() < crate::tol::CLOSED_FORM_REL && (wr - 1.0).abs() < crate::tol::CLOSED_FORM_REL);
+    }
+}

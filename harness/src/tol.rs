@@ -17,3 +17,10 @@ pub const PATH_REL: f64 = 1e-10;
 /// 50 · ε · 1e-2 N ≈ 1e-16 N.
 #[cfg(test)]
 pub const REPLAY_SUM_ABS: f64 = 1e-15;
+
+/// RK4 references of the impact module (`impact::restitution_reference`,
+/// `impact::force_weighted_overlap`) at their default step: the `x^{1/4}` and `x^{3/2}` terms are
+/// not smooth at `x = 0`, which limits RK4 to ~h^{1.5}–h² there; measured error ≤ 3e-8 at
+/// h = 2e-5 against the exact values (e = input for the unclamped LIGGGHTS damping; the Beta
+/// function for the force-weighted overlap). 1e-7 bounds both.
+pub const RK4_REFERENCE_ABS: f64 = 1e-7;
