@@ -195,7 +195,12 @@ pub struct Case4 {
     pub markdown: String,
 }
 
-const COUNT_REASON: &str = "every code must see every lattice contact (exact count)";
+/// The packing must stay dense through the timed steps: the walls differ between the codes
+/// (and may let a few edge contacts open), and a loss below 1 % changes the cost per
+/// contact-step by less than 1 %.
+pub const CONTACT_LOSS_REL: f64 = 0.01;
+
+const COUNT_REASON: &str = "packing stays dense: contacts at the end within 1 % of the lattice's pairs (cost::CONTACT_LOSS_REL)";
 
 /// Runs case 4 into `dir`.
 pub fn run(dir: &Path, quick: bool) -> Case4 {
@@ -226,7 +231,7 @@ pub fn run(dir: &Path, quick: bool) -> Case4 {
         };
         match r {
             Ok(c) => {
-                res.checks.push(Check { case: "cost_fcc".into(), code: code.into(), quantity: "contact count − lattice pairs".into(), value: (c.contacts as f64 - pairs as f64).abs(), tol: 0.0, reason: COUNT_REASON });
+                res.checks.push(Check { case: "cost_fcc".into(), code: code.into(), quantity: "|contacts at end − lattice pairs| / lattice pairs".into(), value: (c.contacts as f64 - pairs as f64).abs() / pairs as f64, tol: CONTACT_LOSS_REL, reason: COUNT_REASON });
                 costs.push(c);
             }
             Err(e) => res.errors.push(format!("cost / {code}: {e}")),

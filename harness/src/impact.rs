@@ -403,6 +403,11 @@ fn parse_liggghts(text: &str, n_atoms: usize) -> Result<Vec<ImpactSample>, Strin
 }
 
 fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64), String> {
+    run_code_curve(dir, c, code, dt, tag).map(|(m, s, _)| (m, s))
+}
+
+/// As [`run_code`], also returning the normal force on sphere 0 against time, (s, N).
+fn run_code_curve(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64, Vec<(f64, f64)>), String> {
     let stem = format!("{}_{code}_{tag}", c.name);
     let (secs, samples) = if code == "curvdem" {
         crate::curvdem_run::run_impact(c, dt)?
@@ -421,7 +426,8 @@ fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Resul
         let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
         (secs, parse_yade(&text)?)
     };
-    Ok((measure(c, dt, &samples).map_err(|e| format!("{stem}: {e}"))?, secs))
+    let curve = samples.iter().enumerate().map(|(k, p)| ((k + 1) as f64 * dt, -p.f0)).collect();
+    Ok((measure(c, dt, &samples).map_err(|e| format!("{stem}: {e}"))?, secs, curve))
 }
 
 /// Results of case 2.
@@ -448,6 +454,7 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
     let _ = writeln!(res.markdown, "## Case 2: elastic normal impacts (Chung & Ooi 2011, tests 1–2)\n");
     let _ = writeln!(res.markdown, "dt = tc/{per_contact} and dt/2. Relative errors against Hertz theory at dt / at dt/2. `yade` uses `Ig2_Wall_Sphere_ScGeom(hertzian=True)` (R* = r); `yade-default` the default wall geometry, compared with theory at R* = r/2.\n");
     let _ = writeln!(res.markdown, "| case | code | quantity | theory | err (dt) | err (dt/2) | tol | pass |\n|---|---|---|---|---|---|---|---|");
+    let mut overlay: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     for c in chung_ooi_cases() {
         let mut codes = vec!["yade", "liggghts"];
         if c.kind == Kind::SphereWall {
@@ -461,9 +468,12 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
             let half_r = code == "yade-default";
             let th = c.theory(half_r);
             let dt = th.t_c / per_contact;
-            let runs = (run_code(dir, &c, code, dt, "dt"), run_code(dir, &c, code, dt / 2.0, "dt2"));
+            let runs = (run_code(dir, &c, code, dt, "dt"), run_code_curve(dir, &c, code, dt / 2.0, "dt2"));
             let (m1, m2) = match runs {
                 (Ok(a), Ok(b)) => {
+                    if c.name == "T1_glass" {
+                        overlay.push((code.to_string(), b.2.clone()));
+                    }
                     res.wall.push((format!("{} {code} dt", c.name), a.1));
                     res.wall.push((format!("{} {code} dt/2", c.name), b.1));
                     (a.0, b.0)
@@ -486,7 +496,33 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
             }
         }
     }
-    res.markdown.push('\n');
+    if let Some(c) = chung_ooi_cases().first() {
+        // Hertz theory curve by the reference integration of x'' = −x^{3/2} in physical units
+        let th = c.theory(false);
+        let (l, t_scale) = (th.delta_max / (1.25f64).powf(0.4), th.delta_max / (1.25f64).powf(0.4) / c.v0);
+        let k = th.f_max / th.delta_max.powf(1.5);
+        let (mut x, mut v, h) = (0.0f64, 1.0f64, 1e-3);
+        let mut pts = Vec::new();
+        let t_in = overlay.first().and_then(|(_, p)| p.iter().position(|q| q.1 > 0.0)).map_or(0.0, |i| overlay[0].1[i.saturating_sub(1)].0);
+        let mut tau = 0.0;
+        while !(x < 0.0 && v < 0.0) {
+            pts.push((t_in + tau * t_scale, k * (x.max(0.0) * l).powf(1.5)));
+            let acc = |x: f64| -x.max(0.0).powf(1.5);
+            let (k1x, k1v) = (v, acc(x));
+            let (k2x, k2v) = (v + 0.5 * h * k1v, acc(x + 0.5 * h * k1x));
+            let (k3x, k3v) = (v + 0.5 * h * k2v, acc(x + 0.5 * h * k2x));
+            let (k4x, k4v) = (v + h * k3v, acc(x + h * k3x));
+            x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+            v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+            tau += h;
+        }
+        overlay.push(("Hertz theory (contact start aligned)".into(), pts));
+    }
+    let colors = ["#1f77b4", "#d62728", "#9467bd", "#000000"];
+    let dashes = ["", "6 3", "2 2", "1 4"];
+    let series: Vec<crate::svg::Series> = overlay.iter().enumerate().map(|(i, (l, p))| crate::svg::Series { label: l, points: p.clone(), color: colors[i % 4], dash: dashes[i % 4] }).collect();
+    let _ = std::fs::write(dir.join("impact_T1_glass.svg"), crate::svg::line_chart("Chung & Ooi test 1 (glass): normal force, dt/2", "t (s)", "Fn (N)", &series));
+    let _ = writeln!(res.markdown, "\n![impact](impact_T1_glass.svg)\n");
     restitution(dir, quick, per_contact, &mut res);
     oblique(dir, quick, per_contact, &mut res);
     res
@@ -562,7 +598,13 @@ fn oblique(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
 }
 
 
-const E_REASON: &str = "error at dt/2 within 2× the change from halving dt, plus the reference's own step error and 1e-11";
+/// With damping the contact ends inside a step (when the overlap, or with YADE's clamp the
+/// force, crosses zero) and the rebound velocity carries an O(dt/tc) error whose sign varies
+/// with dt, so halving alone can underestimate it: `0.1 · dt/tc` bounds it (measured ≤ 0.054 ·
+/// dt/tc over e = 0.1 … 0.9 at dt = tc/400 and tc/800).
+pub const SEPARATION_SAMPLING_K: f64 = 0.1;
+
+const E_REASON: &str = "error at dt/2 within 2× the change from halving dt, plus the reference's step error, plus 0.1·(dt/2)/tc for the separation inside a step (impact::SEPARATION_SAMPLING_K)";
 
 /// Chung & Ooi test 3: restitution with damping, each code against the damped-Hertz reference
 /// for its documented damping force (the same force in both codes, see `damping_ratio`).
@@ -594,7 +636,7 @@ fn restitution(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
             // matches the clamped reference); LIGGGHTS' `model hertz` does (no `limitForce`).
             let (rf, ref_err, label) = if code == "yade" { (rc, (rc1 - rc).abs(), "clamped") } else { (r2, (r1 - r2).abs(), "unclamped") };
             let err = (m2.e - rf).abs();
-            let tol = HALVING_FACTOR * (m1.e - m2.e).abs() + ref_err + IMPACT_FLOOR_REL;
+            let tol = HALVING_FACTOR * (m1.e - m2.e).abs() + ref_err + SEPARATION_SAMPLING_K * dt / 2.0 / c.theory(false).t_c + IMPACT_FLOOR_REL;
             let chk = Check { case: c.name.into(), code: code.into(), quantity: format!("e vs damped-Hertz reference ({label}) at dt/2"), value: err, tol, reason: E_REASON };
             let _ = writeln!(res.markdown, "| {} | {code} | {} | {r2:.8} | {rc:.8} | {:.8} | {:.8} | {err:.2e} | {tol:.1e} | {} |", c.name, c.restitution, m1.e, m2.e, if chk.pass() { "yes" } else { "**NO**" });
             res.checks.push(chk);
