@@ -16,7 +16,7 @@ pub struct Series<'a> {
 
 /// Renders the series into a 720×420 SVG with linear axes.
 pub fn line_chart(title: &str, xlabel: &str, ylabel: &str, series: &[Series]) -> String {
-    let (w, h, l, r, t, b) = (720.0, 420.0, 80.0, 20.0, 40.0, 50.0);
+    let (w, h, l, r, t, b) = (720.0, 420.0, 80.0, 45.0, 40.0, 50.0);
     let pts = series.iter().flat_map(|s| s.points.iter()).filter(|p| p.0.is_finite() && p.1.is_finite());
     let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
     for &(x, y) in pts {
