@@ -246,14 +246,14 @@ impl ImpactCase {
 /// One step of an impact run: positions (x) of the moving bodies, velocities and the force on
 /// sphere 0.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct ImpactSample {
-    x0: f64,
-    x1: f64,
-    v0: f64,
-    v1: f64,
-    f0: f64,
-    vy0: f64,
-    wz0: f64,
+pub(crate) struct ImpactSample {
+    pub(crate) x0: f64,
+    pub(crate) x1: f64,
+    pub(crate) v0: f64,
+    pub(crate) v1: f64,
+    pub(crate) f0: f64,
+    pub(crate) vy0: f64,
+    pub(crate) wz0: f64,
 }
 
 /// Measured impact quantities.
@@ -273,7 +273,7 @@ pub struct Measured {
     pub w_out: f64,
 }
 
-fn measure(c: &ImpactCase, dt: f64, s: &[ImpactSample]) -> Result<Measured, String> {
+pub(crate) fn measure(c: &ImpactCase, dt: f64, s: &[ImpactSample]) -> Result<Measured, String> {
     let overlap = |p: &ImpactSample| match c.kind {
         Kind::SphereSphere => 2.0 * c.radius - (p.x1 - p.x0),
         Kind::SphereWall => c.radius + p.x0,
@@ -403,8 +403,15 @@ fn parse_liggghts(text: &str, n_atoms: usize) -> Result<Vec<ImpactSample>, Strin
 }
 
 fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64), String> {
+    run_code_curve(dir, c, code, dt, tag).map(|(m, s, _)| (m, s))
+}
+
+/// As [`run_code`], also returning the normal force on sphere 0 against time, (s, N).
+fn run_code_curve(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64, Vec<(f64, f64)>), String> {
     let stem = format!("{}_{code}_{tag}", c.name);
-    let (secs, samples) = if code == "liggghts" {
+    let (secs, samples) = if code == "curvdem" {
+        crate::curvdem_run::run_impact(c, dt)?
+    } else if code == "liggghts" {
         let out = format!("{stem}.dump");
         let file = format!("{stem}.in");
         std::fs::write(dir.join(&file), liggghts_deck(c, dt, &out)).map_err(|e| e.to_string())?;
@@ -419,7 +426,8 @@ fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Resul
         let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
         (secs, parse_yade(&text)?)
     };
-    Ok((measure(c, dt, &samples).map_err(|e| format!("{stem}: {e}"))?, secs))
+    let curve = samples.iter().enumerate().map(|(k, p)| ((k + 1) as f64 * dt, -p.f0)).collect();
+    Ok((measure(c, dt, &samples).map_err(|e| format!("{stem}: {e}"))?, secs, curve))
 }
 
 /// Results of case 2.
@@ -446,18 +454,26 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
     let _ = writeln!(res.markdown, "## Case 2: elastic normal impacts (Chung & Ooi 2011, tests 1–2)\n");
     let _ = writeln!(res.markdown, "dt = tc/{per_contact} and dt/2. Relative errors against Hertz theory at dt / at dt/2. `yade` uses `Ig2_Wall_Sphere_ScGeom(hertzian=True)` (R* = r); `yade-default` the default wall geometry, compared with theory at R* = r/2.\n");
     let _ = writeln!(res.markdown, "| case | code | quantity | theory | err (dt) | err (dt/2) | tol | pass |\n|---|---|---|---|---|---|---|---|");
+    let mut overlay: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     for c in chung_ooi_cases() {
         let mut codes = vec!["yade", "liggghts"];
         if c.kind == Kind::SphereWall {
             codes.push("yade-default");
+        } else {
+            // curvdem's walls are the paper's linear, frictionless walls: only the
+            // sphere–sphere impacts are run in curvdem.
+            codes.push("curvdem");
         }
         for code in codes {
             let half_r = code == "yade-default";
             let th = c.theory(half_r);
             let dt = th.t_c / per_contact;
-            let runs = (run_code(dir, &c, code, dt, "dt"), run_code(dir, &c, code, dt / 2.0, "dt2"));
+            let runs = (run_code(dir, &c, code, dt, "dt"), run_code_curve(dir, &c, code, dt / 2.0, "dt2"));
             let (m1, m2) = match runs {
                 (Ok(a), Ok(b)) => {
+                    if c.name == "T1_glass" {
+                        overlay.push((code.to_string(), b.2.clone()));
+                    }
                     res.wall.push((format!("{} {code} dt", c.name), a.1));
                     res.wall.push((format!("{} {code} dt/2", c.name), b.1));
                     (a.0, b.0)
@@ -480,7 +496,33 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
             }
         }
     }
-    res.markdown.push('\n');
+    if let Some(c) = chung_ooi_cases().first() {
+        // Hertz theory curve by the reference integration of x'' = −x^{3/2} in physical units
+        let th = c.theory(false);
+        let (l, t_scale) = (th.delta_max / (1.25f64).powf(0.4), th.delta_max / (1.25f64).powf(0.4) / c.v0);
+        let k = th.f_max / th.delta_max.powf(1.5);
+        let (mut x, mut v, h) = (0.0f64, 1.0f64, 1e-3);
+        let mut pts = Vec::new();
+        let t_in = overlay.first().and_then(|(_, p)| p.iter().position(|q| q.1 > 0.0)).map_or(0.0, |i| overlay[0].1[i.saturating_sub(1)].0);
+        let mut tau = 0.0;
+        while !(x < 0.0 && v < 0.0) {
+            pts.push((t_in + tau * t_scale, k * (x.max(0.0) * l).powf(1.5)));
+            let acc = |x: f64| -x.max(0.0).powf(1.5);
+            let (k1x, k1v) = (v, acc(x));
+            let (k2x, k2v) = (v + 0.5 * h * k1v, acc(x + 0.5 * h * k1x));
+            let (k3x, k3v) = (v + 0.5 * h * k2v, acc(x + 0.5 * h * k2x));
+            let (k4x, k4v) = (v + h * k3v, acc(x + h * k3x));
+            x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+            v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+            tau += h;
+        }
+        overlay.push(("Hertz theory (contact start aligned)".into(), pts));
+    }
+    let colors = ["#1f77b4", "#d62728", "#9467bd", "#000000"];
+    let dashes = ["", "6 3", "2 2", "1 4"];
+    let series: Vec<crate::svg::Series> = overlay.iter().enumerate().map(|(i, (l, p))| crate::svg::Series { label: l, points: p.clone(), color: colors[i % 4], dash: dashes[i % 4] }).collect();
+    let _ = std::fs::write(dir.join("impact_T1_glass.svg"), crate::svg::line_chart("Chung & Ooi test 1 (glass): normal force, dt/2", "t (s)", "Fn (N)", &series));
+    let _ = writeln!(res.markdown, "\n![impact](impact_T1_glass.svg)\n");
     restitution(dir, quick, per_contact, &mut res);
     oblique(dir, quick, per_contact, &mut res);
     res
@@ -556,7 +598,13 @@ fn oblique(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
 }
 
 
-const E_REASON: &str = "error at dt/2 within 2× the change from halving dt, plus the reference's own step error and 1e-11";
+/// With damping the contact ends inside a step (when the overlap, or with YADE's clamp the
+/// force, crosses zero) and the rebound velocity carries an O(dt/tc) error whose sign varies
+/// with dt, so halving alone can underestimate it: `0.1 · dt/tc` bounds it (measured ≤ 0.054 ·
+/// dt/tc over e = 0.1 … 0.9 at dt = tc/400 and tc/800).
+pub const SEPARATION_SAMPLING_K: f64 = 0.1;
+
+const E_REASON: &str = "error at dt/2 within 2× the change from halving dt, plus the reference's step error, plus 0.1·(dt/2)/tc for the separation inside a step (impact::SEPARATION_SAMPLING_K)";
 
 /// Chung & Ooi test 3: restitution with damping, each code against the damped-Hertz reference
 /// for its documented damping force (the same force in both codes, see `damping_ratio`).
@@ -588,7 +636,7 @@ fn restitution(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
             // matches the clamped reference); LIGGGHTS' `model hertz` does (no `limitForce`).
             let (rf, ref_err, label) = if code == "yade" { (rc, (rc1 - rc).abs(), "clamped") } else { (r2, (r1 - r2).abs(), "unclamped") };
             let err = (m2.e - rf).abs();
-            let tol = HALVING_FACTOR * (m1.e - m2.e).abs() + ref_err + IMPACT_FLOOR_REL;
+            let tol = HALVING_FACTOR * (m1.e - m2.e).abs() + ref_err + SEPARATION_SAMPLING_K * dt / 2.0 / c.theory(false).t_c + IMPACT_FLOOR_REL;
             let chk = Check { case: c.name.into(), code: code.into(), quantity: format!("e vs damped-Hertz reference ({label}) at dt/2"), value: err, tol, reason: E_REASON };
             let _ = writeln!(res.markdown, "| {} | {code} | {} | {r2:.8} | {rc:.8} | {:.8} | {:.8} | {err:.2e} | {tol:.1e} | {} |", c.name, c.restitution, m1.e, m2.e, if chk.pass() { "yes" } else { "**NO**" });
             res.checks.push(chk);
@@ -608,5 +656,47 @@ mod tests {
         let c = &chung_ooi_cases()[2];
         let ratio = c.theory(true).delta_max / c.theory(false).delta_max;
         assert!((ratio - 2f64.powf(0.2)).abs() < crate::tol::CLOSED_FORM_REL * 10.0, "{ratio}");
+    }
+}
+
+#[cfg(test)]
+mod reference_tests {
+    use super::*;
+    use crate::tol::RK4_REFERENCE_ABS;
+
+    /// `c = B(7/5, 1/2)/2` (the phase-plane integral of the elastic Hertz impact in Beta
+    /// functions), 30-digit mpmath value.
+    const C_BETA: f64 = 0.817_576_440_090_195_738;
+
+    #[test]
+    fn force_weighted_overlap_matches_beta_function() {
+        let c = force_weighted_overlap(RESTITUTION_REF_STEP);
+        assert!((c - C_BETA).abs() < RK4_REFERENCE_ABS, "{c}");
+    }
+
+    #[test]
+    fn unclamped_liggghts_damping_restores_its_input_restitution() {
+        // identity measured by the cross-check and used to read LIGGGHTS' definition: with
+        // β = −ln e/√(ln²e + π²) and the √(5/6) factor, the unclamped damped Hertz impact
+        // rebounds with exactly e.
+        for e in [0.2, 0.5, 0.8, 0.95] {
+            let r = restitution_reference(damping_ratio(e), false, RESTITUTION_REF_STEP);
+            assert!((r - e).abs() < RK4_REFERENCE_ABS, "e = {e}: {r}");
+        }
+    }
+
+    #[test]
+    fn clamping_raises_restitution_and_vanishes_without_damping() {
+        let b = damping_ratio(0.5);
+        assert!(restitution_reference(b, true, RESTITUTION_REF_STEP) > restitution_reference(b, false, RESTITUTION_REF_STEP));
+        let e = restitution_reference(0.0, true, RESTITUTION_REF_STEP);
+        assert!((e - 1.0).abs() < RK4_REFERENCE_ABS, "{e}");
+    }
+
+    #[test]
+    fn gross_sliding_limit_is_the_coulomb_impulse() {
+        // vt loses μ(1+e)vn = 0.4; the spin gains ω r = (5/2)μ(1+e)vn = 1 (I = 2/5 m r²)
+        let (vt, wr) = gross_sliding(2.0, 3.0, 0.1, 1.0);
+        assert!((3.0 - vt - 0.4).abs() < crate::tol::CLOSED_FORM_REL && (wr - 1.0).abs() < crate::tol::CLOSED_FORM_REL);
     }
 }
