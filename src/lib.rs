@@ -4,7 +4,12 @@
 pub mod checkpoint;
 pub mod cli;
 pub mod crosscheck;
-pub mod io_util;
 pub mod lab;
-pub mod plot;
 pub mod scene;
+
+pub use curvdem_output::plot;
+
+/// Atomic file output (re-exported from `curvdem-output`).
+pub mod io_util {
+    pub use curvdem_output::write_atomic;
+}

@@ -518,9 +518,7 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
         }
         overlay.push(("Hertz theory (contact start aligned)".into(), pts));
     }
-    let colors = ["#1f77b4", "#d62728", "#9467bd", "#000000"];
-    let dashes = ["", "6 3", "2 2", "1 4"];
-    let series: Vec<crate::svg::Series> = overlay.iter().enumerate().map(|(i, (l, p))| crate::svg::Series { label: l, points: p.clone(), color: colors[i % 4], dash: dashes[i % 4] }).collect();
+    let series: Vec<(&str, Vec<(f64, f64)>)> = overlay.iter().map(|(l, p)| (l.as_str(), p.clone())).collect();
     let _ = std::fs::write(dir.join("impact_T1_glass.svg"), crate::svg::line_chart("Chung & Ooi test 1 (glass): normal force, dt/2", "t (s)", "Fn (N)", &series));
     let _ = writeln!(res.markdown, "\n![impact](impact_T1_glass.svg)\n");
     restitution(dir, quick, per_contact, &mut res);
@@ -591,9 +589,7 @@ fn oblique(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
         }
     }
     let _ = writeln!(res.markdown, "\n![oblique](oblique_et.svg)\n");
-    let colors = ["#1f77b4", "#d62728", "#000000"];
-    let dashes = ["", "6 3", "2 2"];
-    let series: Vec<crate::svg::Series> = svg_pts.iter().enumerate().map(|(i, (l, p))| crate::svg::Series { label: l, points: p.clone(), color: colors[i], dash: dashes[i] }).collect();
+    let series: Vec<(&str, Vec<(f64, f64)>)> = svg_pts.iter().map(|(l, p)| (&l[..], p.clone())).collect();
     let _ = std::fs::write(dir.join("oblique_et.svg"), crate::svg::line_chart("Chung & Ooi test 4: tangential restitution", "incidence angle (deg)", "et = vt_out/vt_in", &series));
 }
 

@@ -5,7 +5,7 @@
 use crate::case::{normal_sweep, tangential_path, ContactModel, PathCase};
 use crate::compare::{max_rel_each, max_rel_peak, Check, Difference};
 use crate::reference::{closed_form, replay_tangential, Arm, History, TangentialDef};
-use crate::svg::{line_chart, Series};
+use crate::svg::line_chart;
 use crate::tol::{CLOSED_FORM_REL, PATH_REL};
 use crate::trace::Trace;
 use crate::yade::YadeOptions;
@@ -214,17 +214,9 @@ fn path(dir: &Path, model: &ContactModel, steps: usize, res: &mut Case1) {
     res.markdown.push_str(&table);
     let _ = writeln!(res.markdown, "\nEach row: the code's tangential force against the replay of every rule on the code's own overlaps (max |ΔFt| / peak). Trace: `{}.csv`; plot: `{}.svg`.\n\n![{}]({}.svg)\n", c.name, c.name, c.name, c.name);
     let _ = std::fs::write(dir.join(format!("{}.csv", c.name)), csv);
-    let colors = ["#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e"];
-    let dashes = ["", "6 3", "2 2", "8 2 2 2", "1 3"];
-    let series: Vec<Series> = series_data
+    let series: Vec<(&str, Vec<(f64, f64)>)> = series_data
         .iter()
-        .enumerate()
-        .map(|(i, (label, ft))| Series {
-            label,
-            points: ft.iter().enumerate().map(|(k, &f)| ((k + 1) as f64, f)).collect(),
-            color: colors[i % 5],
-            dash: dashes[i % 5],
-        })
+        .map(|(label, ft)| (&label[..], ft.iter().enumerate().map(|(k, &f)| ((k + 1) as f64, f)).collect()))
         .collect();
     let svg = line_chart(&format!("{}: tangential force on sphere 2", c.name), "step", "Ft (N)", &series);
     let _ = std::fs::write(dir.join(format!("{}.svg", c.name)), svg);

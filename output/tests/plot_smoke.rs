@@ -1,6 +1,6 @@
 //! Renders a sample chart so that its look can be checked by eye (`target/plot_smoke.svg`),
 //! and checks its structure.
-use curvdem::plot::{Axis, Chart, Series, Style};
+use curvdem_output::plot::{Axis, Chart, Series, Style};
 
 #[test]
 fn sample_chart_has_axes_legend_and_series() {

@@ -11,6 +11,10 @@ pub enum Style {
     Line,
     /// A dashed polyline.
     Dashed,
+    /// A dotted polyline.
+    Dotted,
+    /// A dash-dot polyline.
+    DashDot,
     /// Markers only.
     Points,
     /// A polyline with markers.
@@ -139,6 +143,19 @@ impl Scale {
     }
 }
 
+/// The `stroke-dasharray` attribute of a line style.
+fn dash_attr(style: Style) -> &'static str {
+    match style {
+        Style::Dashed => r#" stroke-dasharray="6,4""#,
+        Style::Dotted => r#" stroke-dasharray="1.5,3""#,
+        Style::DashDot => r#" stroke-dasharray="8,3,2,3""#,
+        Style::Line | Style::Points | Style::LinePoints => "",
+    }
+}
+
+/// Line styles to tell overlaid curves apart, in order of use.
+pub const OVERLAY_STYLES: [Style; 4] = [Style::Line, Style::Dashed, Style::Dotted, Style::DashDot];
+
 fn usable(v: f64, log: bool) -> bool { v.is_finite() && (!log || v > 0.0) }
 
 fn data_range(axis: &Axis, vals: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -217,12 +234,12 @@ impl Chart {
                 .filter(|p| usable(p.0, self.x.log) && usable(p.1, self.y.log))
                 .map(|p| (sx.map(p.0), sy.map(p.1)))
                 .collect();
-            if matches!(s.style, Style::Line | Style::Dashed | Style::LinePoints) && pts.len() > 1 {
+            let dash = dash_attr(s.style);
+            if matches!(s.style, Style::Line | Style::Dashed | Style::Dotted | Style::DashDot | Style::LinePoints) && pts.len() > 1 {
                 let mut d = String::new();
                 for (n, (px, py)) in pts.iter().enumerate() {
                     let _ = write!(d, "{}{px:.2},{py:.2}", if n == 0 { "M" } else { " L" });
                 }
-                let dash = if s.style == Style::Dashed { r#" stroke-dasharray="6,4""# } else { "" };
                 let _ = writeln!(o, r#"<path d="{d}" fill="none" stroke="{color}" stroke-width="1.6"{dash} clip-path="url(#plot)"/>"#);
             }
             if matches!(s.style, Style::Points | Style::LinePoints) {
@@ -233,7 +250,6 @@ impl Chart {
             // Legend entry.
             let ly = y1 + 14.0 + 16.0 * k as f64;
             let lx = x0 + 10.0;
-            let dash = if s.style == Style::Dashed { r#" stroke-dasharray="6,4""# } else { "" };
             let _ = writeln!(o, r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{color}" stroke-width="2"{dash}/>"#, lx + 18.0);
             let _ = writeln!(o, r#"<text x="{}" y="{}">{}</text>"#, lx + 24.0, ly + 4.0, esc(&s.name));
         }
@@ -243,7 +259,7 @@ impl Chart {
 
     /// Writes the SVG to `path` atomically (temporary file, then rename).
     pub fn write(&self, path: &std::path::Path) -> std::io::Result<()> {
-        crate::io_util::write_atomic(path, self.to_svg().as_bytes())
+        crate::atomic::write_atomic(path, self.to_svg().as_bytes())
     }
 }
 

@@ -1,4 +1,4 @@
-//! Output helpers shared by the commands: atomic file writes.
+//! Atomic file writes: a reader, or a kill mid-write, never sees a partial file.
 
 use std::io::Write;
 use std::path::Path;
