@@ -129,7 +129,7 @@ impl Default for ProtocolConfig {
             gas_stress_cap: 1e6,
             cycle_steps: 4000,
             zero_interval: 200,
-            servo_alpha: 0.25,
+            servo_alpha: 0.5,
             max_wall_step: 1e-4,
             control_interval: 1,
             iso_tolerance: 0.01,

@@ -1,0 +1,112 @@
+//! The reduced laboratory run of CI: a few hundred spheres (G1) prepared by the paper's steps
+//! (a)–(d) and sheared in axisymmetric compression, with robust physics checks; and the
+//! end-to-end pipeline with an interrupted and resumed run.
+
+use curvdem::lab::measures;
+use curvdem::lab::protocol::{self, Loading, Rig, ShearState};
+use curvdem::lab::record::Record;
+use curvdem::lab::specimen::{generate, SpecimenConfig};
+use curvdem::lab::triaxial::{self, ModelName, RunOptions, Scene};
+use curvdem::lab::world_rig::DemRig;
+
+/// Particles of the reduced run (the paper: ~5000).
+const N: usize = 300;
+/// Final axial strain of the reduced run: past the peak of the densest packing we can make.
+const FINAL_STRAIN: f64 = 0.08;
+/// Strain rate of the reduced run, 1/s: twice the paper's, inertial number still ~2e-3.
+const STRAIN_RATE: f64 = 0.02;
+/// Lateral servo: the mean of |σ_lateral/σ0 − 1| over the shear records must stay below 5 %
+/// (measured 2.7 %: the servo lags the dilating specimen by a few percent, a bias, since the
+/// gain uses the stiff wall contacts and not the softer packing behind them), and no record may
+/// deviate by more than 15 % (instantaneous wall loads of ~40 grains per wall fluctuate).
+const SERVO_MEAN_TOL: f64 = 0.05;
+const SERVO_MAX_TOL: f64 = 0.15;
+/// Mean stress from contacts (particle–particle and particle–wall, Love–Weber) against the
+/// wall stress: they differ only by the out-of-balance forces of a quasi-static run.
+const STRESS_AGREEMENT_TOL: f64 = 0.02;
+/// The peak must exceed the final q/p by at least this (softening, not noise).
+const SOFTENING_MARGIN: f64 = 0.03;
+
+#[test]
+fn reduced_g1_run_physics_checks() {
+    let mut scene = Scene { particles: N, ..Scene::default() };
+    scene.protocol.final_strain = FINAL_STRAIN;
+    scene.protocol.strain_rate = STRAIN_RATE;
+    let cfg = scene.protocol.clone();
+    let d50 = scene.gsd.diameter_at(0.5);
+    let sp = generate(&SpecimenConfig::paper(scene.group, N)).unwrap();
+    let mut rig = DemRig::new(&sp, scene.params(ModelName::LS1), scene.material.density, scene.dt_fraction).unwrap();
+    let none = &mut |_: &protocol::Progress| {};
+    protocol::compress_gas(&mut rig, &cfg, scene.material.friction, d50, none).unwrap();
+    protocol::cycle(&mut rig, &cfg, none).unwrap();
+    protocol::consolidate(&mut rig, scene.material.model(ModelName::LS1), "iso-LS", &cfg, d50, none).unwrap();
+    let hm = protocol::consolidate(&mut rig, scene.material.model(ModelName::HM), "iso-HM", &cfg, d50, none).unwrap();
+    // Step (d): LS1 and LS2 from the G1-HM configuration.
+    let mut r1 = rig.clone();
+    let ls1 = protocol::consolidate(&mut r1, scene.material.model(ModelName::LS1), "iso-LS1", &cfg, d50, none).unwrap();
+    let mut r2 = rig.clone();
+    let ls2 = protocol::consolidate(&mut r2, scene.material.model(ModelName::LS2), "iso-LS2", &cfg, d50, none).unwrap();
+    // Paper Table 3: the softer LS2 contacts give the larger coordination number.
+    assert!(ls2.last.z > ls1.last.z, "Z(LS2) = {} must exceed Z(LS1) = {}", ls2.last.z, ls1.last.z);
+    // All three consolidated at σ0, by the wall and by the contacts.
+    for r in [&hm.last, &ls1.last, &ls2.last] {
+        assert!((r.p_wall / cfg.confining - 1.0).abs() < cfg.iso_tolerance * 3.0, "{}: p_wall {}", r.phase, r.p_wall);
+        assert!((r.p_full / r.p_wall - 1.0).abs() < cfg.iso_stress_agreement, "{}: {} vs {}", r.phase, r.p_full, r.p_wall);
+    }
+
+    // Shear G1-HM.
+    let mut st = ShearState::start(&rig, Loading::Compression);
+    let mut recs: Vec<Record> = Vec::new();
+    protocol::shear(&mut rig, &mut st, &cfg, d50, scene.material.density, u64::MAX, &mut |r| { recs.push(r.clone()); Ok(()) }, none).unwrap();
+    assert!(st.done && recs.last().unwrap().ez >= FINAL_STRAIN);
+    let shear = &recs[1..];
+    let dev = |r: &Record| ((r.sx / cfg.confining - 1.0).abs()).max((r.sy / cfg.confining - 1.0).abs());
+    let mean_dev = shear.iter().map(dev).sum::<f64>() / shear.len() as f64;
+    let max_dev = shear.iter().map(dev).fold(0.0, f64::max);
+    assert!(mean_dev < SERVO_MEAN_TOL, "lateral servo: mean deviation {mean_dev}");
+    assert!(max_dev < SERVO_MAX_TOL, "lateral servo: max deviation {max_dev}");
+    for r in &recs {
+        assert!((r.p_full / r.p_wall - 1.0).abs() < STRESS_AGREEMENT_TOL, "εz = {}: p_contacts {} vs p_walls {}", r.ez, r.p_full, r.p_wall);
+    }
+    let peak = recs.iter().map(|r| r.qp).fold(0.0, f64::max);
+    let end = recs.last().unwrap().qp;
+    let agree = recs.iter().map(|r| (r.p_full / r.p_wall - 1.0).abs()).fold(0.0, f64::max);
+    eprintln!(
+        "reduced G1: e0 {:.4}, Z(HM) {:.3}, Z(LS1) {:.3}, Z(LS2) {:.3}; servo mean {:.4} max {:.4}; p agreement {:.4}; peak q/p {:.3}, end {:.3}",
+        hm.last.e, hm.last.z, ls1.last.z, ls2.last.z, mean_dev, max_dev, agree, peak, end
+    );
+    assert!(peak > end + SOFTENING_MARGIN, "peak q/p {peak} must exceed the final {end}");
+    // The inertial number stays in the quasi-static range.
+    assert!(recs.iter().all(|r| r.inertial < 1e-2));
+    // The stress ratio from the contact stress tensor and from the walls agree in sign and size.
+    let last = recs.last().unwrap();
+    let (p, q) = measures::p_q(&measures::full_stress(&rig.snapshot()));
+    assert!(q / p > 0.0 && (q / p - last.q_wall / last.p_wall).abs() < 0.1 * last.q_wall / last.p_wall);
+}
+
+#[test]
+fn interrupted_run_resumes_to_the_same_records() {
+    let mut scene = Scene { particles: 60, models: vec![ModelName::HM], ..Scene::default() };
+    scene.protocol.final_strain = 0.004;
+    scene.protocol.strain_rate = STRAIN_RATE;
+    scene.checkpoint_every = 2000;
+    let base = std::env::temp_dir().join(format!("curvdem-lab-resume-{}", std::process::id()));
+    let (a, b) = (base.join("straight"), base.join("resumed"));
+    let rows_a = triaxial::run(&scene, &RunOptions { out: a.clone(), resume: false, quiet: true, stop_after: None }).unwrap();
+    let partial = triaxial::run(&scene, &RunOptions { out: b.clone(), resume: false, quiet: true, stop_after: Some(3000) }).unwrap();
+    assert!(partial.is_empty(), "the interrupted run stops before its summary");
+    assert!(b.join("G1-HM-compression.ckpt.json").exists());
+    let rows_b = triaxial::run(&scene, &RunOptions { out: b.clone(), resume: true, quiet: true, stop_after: None }).unwrap();
+    assert_eq!(rows_a, rows_b);
+    let ra = std::fs::read_to_string(a.join("G1-HM-compression.csv")).unwrap();
+    let rb = std::fs::read_to_string(b.join("G1-HM-compression.csv")).unwrap();
+    assert_eq!(ra, rb, "resumed records must be identical to the uninterrupted run");
+    assert!(!b.join("G1-HM-compression.ckpt.json").exists());
+    for f in ["G1-HM-compression_end_particles.vtk", "G1-HM-compression_start_contacts.vtk", "summary.txt", "scene.toml"] {
+        assert!(b.join(f).exists(), "{f}");
+    }
+    // The figures come from the CSV.
+    let n = curvdem::lab::figures::write_all(&[b.clone()], &b.join("plots")).unwrap();
+    assert!(n >= 9 && b.join("plots/fig4_G1_compression_qp.svg").exists());
+    std::fs::remove_dir_all(&base).unwrap();
+}
