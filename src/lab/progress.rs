@@ -5,6 +5,9 @@ use crate::lab::protocol::Progress;
 use std::io::{IsTerminal, Write};
 use std::time::{Duration, Instant};
 
+/// A rate is shown once the phase has run this long, s (before that it is noise).
+const MIN_RATE_SECONDS: f64 = 0.5;
+
 /// The progress printer.
 pub struct ProgressBar {
     tty: bool,
@@ -33,8 +36,8 @@ impl ProgressBar {
 
     /// The line for a progress report after `elapsed` seconds in the phase.
     pub fn line(label: &str, p: &Progress, elapsed: f64) -> String {
-        let rate = p.steps as f64 / elapsed.max(1e-9);
-        let rate = if rate >= 1e3 { format!("{:.1}k steps/s", rate / 1e3) } else { format!("{rate:.0} steps/s") };
+        let rate = p.steps as f64 / elapsed;
+        let rate = if !(elapsed > MIN_RATE_SECONDS) { "-- steps/s".to_string() } else if rate >= 1e3 { format!("{:.1}k steps/s", rate / 1e3) } else { format!("{rate:.0} steps/s") };
         match p.fraction {
             Some(f) => {
                 const W: usize = 24;

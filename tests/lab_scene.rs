@@ -1,0 +1,53 @@
+//! Scene files and the command-line overrides.
+
+use curvdem::lab::cli::{scene_from_args, TriaxialArgs};
+use curvdem::lab::protocol::Loading;
+use curvdem::lab::specimen::Group;
+use curvdem::lab::triaxial::{ModelName, Scene};
+use std::path::PathBuf;
+
+fn reference(name: &str) -> PathBuf { PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("reference/lab").join(name) }
+
+#[test]
+fn paper_toml_is_the_default_scene() {
+    let s = Scene::from_toml(&std::fs::read_to_string(reference("paper.toml")).unwrap()).unwrap();
+    assert_eq!(s, Scene::default());
+    assert_eq!(Scene::from_toml(&Scene::default().to_toml()).unwrap(), Scene::default());
+}
+
+#[test]
+fn demo_toml_is_the_embedded_demo() {
+    let s = Scene::from_toml(&std::fs::read_to_string(reference("demo.toml")).unwrap()).unwrap();
+    assert_eq!(s, Scene::demo());
+    assert_eq!(s.particles, 500);
+    assert_eq!(s.models, vec![ModelName::HM, ModelName::LS1]);
+}
+
+#[test]
+fn unknown_keys_and_bad_values_are_errors_naming_the_field() {
+    assert!(Scene::from_toml("particels = 10").unwrap_err().contains("particels"));
+    let e = Scene::from_toml("[protocol]\nstrain_rate = -1.0").unwrap_err();
+    assert!(e.contains("strain_rate"), "{e}");
+    let e = Scene::from_toml("[material]\npoisson = 0.7").unwrap_err();
+    assert!(e.contains("poisson") && e.contains("0.5"), "{e}");
+    assert!(Scene::from_toml("models = []").unwrap_err().contains("models"));
+}
+
+#[test]
+fn flags_override_the_scene_file() {
+    let a = TriaxialArgs {
+        scene: Some(reference("demo.toml")),
+        group: Some("g3".into()),
+        model: vec!["LS2".into()],
+        loading: vec!["extension".into(), "constant-b".into()],
+        particles: Some(42),
+        ..TriaxialArgs::default()
+    };
+    let s = scene_from_args(&a).unwrap();
+    assert_eq!((s.group, s.particles), (Group::G3, 42));
+    assert_eq!(s.models, vec![ModelName::LS2]);
+    assert_eq!(s.loadings, vec![Loading::Extension, Loading::ConstantB]);
+    assert_eq!(s.protocol.final_strain, 0.10);
+    let bad = TriaxialArgs { model: vec!["LS3".into()], ..TriaxialArgs::default() };
+    assert!(scene_from_args(&bad).unwrap_err().contains("LS3"));
+}
