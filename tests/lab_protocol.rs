@@ -109,7 +109,8 @@ fn consolidation_reaches_confining_stress_and_sets_model() {
 #[test]
 fn gas_compression_stops_at_target_void_ratio() {
     // Solid volume of the mock is 1/2 of the box: e = 1 at start; target 0.6 needs compression.
-    let mut rig = MockRig::new(5e-3, 1.0);
+    // l_ref below every box size reached: the mock gas carries no stress.
+    let mut rig = MockRig::new(5e-3, 1e-3);
     let cfg = ProtocolConfig { gas_wall_step: 1e-2, ..quick_cfg() };
     let vs = rig.snapshot().solid_volume();
     protocol::compress_gas(&mut rig, &cfg, 0.3, D50, &mut |_| {}).unwrap();
@@ -119,6 +120,21 @@ fn gas_compression_stops_at_target_void_ratio() {
     // 6 · gas_wall_step · d50 / L.
     let one_step = 6.0 * cfg.gas_wall_step * D50 / 4e-3;
     assert!(e <= cfg.initial_void_ratio && e > cfg.initial_void_ratio - 2.0 * one_step, "{e}");
+}
+
+#[test]
+fn gas_compression_stops_at_the_stress_cap_when_the_packing_jams_early() {
+    // The mock "jams" at L = 4.9 mm, above the target size 4.64 mm (e = 0.6).
+    let mut rig = MockRig::new(5e-3, 4.9e-3);
+    let cfg = ProtocolConfig { gas_wall_step: 1e-4, ..quick_cfg() };
+    let vs = rig.snapshot().solid_volume();
+    protocol::compress_gas(&mut rig, &cfg, 0.3, D50, &mut |_| {}).unwrap();
+    let e = rig.snapshot().box_volume() / vs - 1.0;
+    assert!(e > cfg.initial_void_ratio, "{e}");
+    let s = rig.stress();
+    assert!(s.iter().any(|&x| x > cfg.gas_stress_cap), "{s:?}");
+    // Stopped within one chunk (100 steps) of the cap: stress below twice the cap.
+    assert!(s.iter().all(|&x| x < 2.0 * cfg.gas_stress_cap), "{s:?}");
 }
 
 fn run_shear(loading: Loading) -> (MockRig, Vec<curvdem::lab::record::Record>) {
