@@ -24,6 +24,7 @@ use curvdem_kernels::shape::{Shape, Superellipsoid};
 pub const BOUNDING_SAFETY: f64 = 1e-6;
 
 /// Γ(x) for x > 0 by the Lanczos approximation (g = 7, n = 9 coefficients of Godfrey).
+#[allow(clippy::excessive_precision)]
 pub fn gamma(x: f64) -> f64 {
     const G: f64 = 7.0;
     const C: [f64; 9] = [
