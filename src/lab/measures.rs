@@ -1,4 +1,4 @@
-//! Measures of a packing computed from a [`Snapshot`](crate::lab::snapshot::Snapshot): the
+//! Measures of a packing computed from a `Snapshot`: the
 //! paper's stress (eq. 6–7), strains (eq. 8), coordination, sliding and weak contact
 //! proportions, and fabric anisotropies (eq. 11–12).
 //!
