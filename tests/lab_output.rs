@@ -1,0 +1,81 @@
+//! Output formats: VTK legacy files, snapshot tables, the CSV recorder, run-file names, the
+//! progress line.
+
+use curvdem::lab::figures::parse_run_name;
+use curvdem::lab::progress::ProgressBar;
+use curvdem::lab::protocol::Progress;
+use curvdem::lab::record::{read_records, Record, Recorder};
+use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot};
+use curvdem::lab::vtk;
+use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
+use curvdem_kernels::{Quat, Vec3};
+
+fn snap() -> Snapshot {
+    let sph = Shape::Sphere(Sphere { radius: 1e-3 });
+    let se = Shape::Superellipsoid(Superellipsoid::paper_family(1e-3, 1.5, 0.5).unwrap());
+    let p = |shape, x| ParticleState { shape, position: Vec3::new(x, 0.0, 0.0), orientation: Quat::IDENTITY, velocity: Vec3::X, volume: 4e-9 };
+    Snapshot {
+        time: 1.0,
+        particles: vec![p(sph, 0.0), p(se, 2e-3), p(sph, 4e-3)],
+        contacts: vec![
+            ContactState { i: 0, j: 1, point: Vec3::new(1e-3, 0.0, 0.0), normal: Vec3::X, delta: 1e-6, fn_: 0.5, ft: Vec3::ZERO, kn: 3e5, ks: 3e5, sliding: false },
+            ContactState { i: 1, j: 2, point: Vec3::new(3e-3, 0.0, 0.0), normal: Vec3::X, delta: 1e-6, fn_: 0.25, ft: Vec3::Y * 0.1, kn: 3e5, ks: 3e5, sliding: true },
+        ],
+        wall_contacts: vec![],
+        lo: Vec3::splat(-1e-3),
+        hi: Vec3::splat(5e-3),
+        wall_forces: [0.0; 6],
+    }
+}
+
+#[test]
+fn vtk_files_have_consistent_counts() {
+    let s = snap();
+    let p = vtk::particles_vtk(&s, "t");
+    assert!(p.starts_with("# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 double\n"));
+    assert!(p.contains("VERTICES 3 6\n") && p.contains("POINT_DATA 3\n") && p.contains("quat 4 3 double\n"));
+    // Every VECTORS block of the particle file has 3 rows.
+    for block in p.split("VECTORS ").skip(1) {
+        let rows = block.lines().skip(1).take_while(|l| l.split_whitespace().count() == 3).count();
+        assert!(rows >= 3, "{block}");
+    }
+    let c = vtk::contacts_vtk(&s, "t");
+    assert!(c.contains("LINES 2 6\n2 0 1\n2 1 2\n") && c.contains("CELL_DATA 2\n"));
+    assert_eq!(vtk::particles_csv(&s).lines().count(), 4);
+    assert_eq!(vtk::contacts_csv(&s).lines().count(), 3);
+    assert!(vtk::particles_csv(&s).lines().nth(2).unwrap().contains(",0.5,0.5,"), "ε of the superellipsoid");
+}
+
+#[test]
+fn recorder_appends_without_repeating_the_header() {
+    let path = std::env::temp_dir().join(format!("curvdem-lab-rec-{}.csv", std::process::id()));
+    let _ = std::fs::remove_file(&path);
+    let r = |step| Record { phase: "compression".into(), step, ..Record::default() };
+    Recorder::append(&path).unwrap().write(&r(1)).unwrap();
+    let mut w = Recorder::append(&path).unwrap();
+    w.write(&r(2)).unwrap();
+    w.write(&r(3)).unwrap();
+    let back = read_records(&path).unwrap();
+    assert_eq!(back.iter().map(|r| r.step).collect::<Vec<_>>(), vec![1, 2, 3]);
+    assert_eq!(std::fs::read_to_string(&path).unwrap().matches("phase,step").count(), 1);
+    std::fs::remove_file(&path).unwrap();
+}
+
+#[test]
+fn run_names() {
+    assert_eq!(parse_run_name("G3-LS2-constant-b.csv"), Some(("G3".into(), "LS2".into(), "constant-b".into())));
+    assert_eq!(parse_run_name("G1-HM-compression.csv").unwrap().2, "compression");
+    for bad in ["G1-HM-compression_start_particles.csv", "prep.csv", "summary.csv", "G4-HM-compression.csv", "G1-XX-extension.csv"] {
+        assert_eq!(parse_run_name(bad), None, "{bad}");
+    }
+}
+
+#[test]
+fn progress_line_shows_rate_and_eta() {
+    let p = Progress { phase: "compression", steps: 50_000, fraction: Some(0.25), status: "q/p = 0.5".into() };
+    let l = ProgressBar::line("G1-HM", &p, 10.0);
+    assert!(l.contains("25.0%") && l.contains("5.0k steps/s") && l.contains("ETA 30s"), "{l}");
+    assert!(ProgressBar::line("x", &p, 0.0).contains("-- steps/s"));
+    assert_eq!(ProgressBar::hms(3725.0), "1h02m");
+    assert_eq!(ProgressBar::hms(f64::INFINITY), "?");
+}
