@@ -79,3 +79,18 @@ fn progress_line_shows_rate_and_eta() {
     assert_eq!(ProgressBar::hms(3725.0), "1h02m");
     assert_eq!(ProgressBar::hms(f64::INFINITY), "?");
 }
+
+/// A density histogram integrates to one (sum of density × bin width), to round-off.
+const HIST_TOL: f64 = 1e-12;
+
+#[test]
+fn histogram_is_a_density() {
+    let x: Vec<f64> = (0..1000).map(|i| ((i * 7919) % 1000) as f64 / 10.0).collect();
+    let h = curvdem::lab::figures::histogram(&x, 25);
+    assert_eq!(h.len(), 25);
+    let w = h[1].0 - h[0].0;
+    assert!((h.iter().map(|p| p.1 * w).sum::<f64>() - 1.0).abs() < HIST_TOL);
+    assert!(curvdem::lab::figures::histogram(&[], 5).is_empty());
+    // Equal values: one bin of unit width holds all the mass.
+    assert_eq!(curvdem::lab::figures::histogram(&[2.0, 2.0], 3)[0].1, 1.0);
+}

@@ -1,6 +1,7 @@
 //! The paper's figures as SVG, from the CSV records of one or more run directories: analogues
 //! of Fig. 2 (GSD), Fig. 4 (q/p and εv against εz), Fig. 5 (q/p at small strains), Fig. 9
-//! (⟨fn⟩ and Z), Fig. 10 (ζs, ζw), Fig. 11 (Ac, Abv), Fig. 12 (Af) and Fig. 13 (extension
+//! (⟨fn⟩ and Z), Fig. 6 (Kn, ks histograms) and Fig. 8 (PDF of fn/⟨fn⟩) from the contact
+//! snapshots, Fig. 10 (ζs, ζw), Fig. 11 (Ac, Abv), Fig. 12 (Af) and Fig. 13 (extension
 //! and constant b). One chart per file; the paper's panels (a)–(c) are the groups G1–G3.
 
 use crate::lab::gsd::{empirical_passing, Gsd};
@@ -105,6 +106,36 @@ pub fn write_all(dirs: &[PathBuf], out: &Path) -> Result<usize, String> {
         put(format!("fig12_{g}_af.svg"), chart(format!("{g}: contact force anisotropy Af"), "Af", rs, &[("", |r| r.a_f, Style::Line)], None))?;
         put(format!("stiffness_{g}.svg"), chart(format!("{g}: mean contact stiffness"), "N/m", rs, &[("Kn", |r| r.mean_kn, Style::Line), ("ks", |r| r.mean_ks, Style::Dashed)], None))?;
     }
+    // Fig. 6 (stiffness histograms) and Fig. 8 (PDF of fn/⟨fn⟩) from the contact snapshots.
+    for ((g, l), rs) in &by {
+        if l != "compression" { continue; }
+        for when in ["start", "end"] {
+            let (mut kn, mut ks, mut fnp) = (
+                Chart::new(format!("{g}: normal-secant stiffness Kn, {when} of shear"), Axis::linear("Kn (N/m)"), Axis::linear("probability density (m/N)")),
+                Chart::new(format!("{g}: tangential stiffness ks, {when} of shear"), Axis::linear("ks (N/m)"), Axis::linear("probability density (m/N)")),
+                Chart::new(format!("{g}: PDF of fn/⟨fn⟩, {when} of shear"), Axis::linear("fn/⟨fn⟩"), Axis::log("PDF")),
+            );
+            let mut any = false;
+            for r in rs {
+                let Some(dir) = dirs.iter().find(|d| d.join(format!("{}-{}-{}.csv", r.group, r.model, r.loading)).exists()) else { continue };
+                let path = dir.join(format!("{}-{}-{}_{when}_contacts.csv", r.group, r.model, r.loading));
+                let Ok(cols) = read_columns(&path, &["fn", "kn", "ks"]) else { continue };
+                if cols[0].is_empty() { continue; }
+                any = true;
+                let name = format!("{}-{}", r.group, r.model);
+                let mean = cols[0].iter().sum::<f64>() / cols[0].len() as f64;
+                let norm: Vec<f64> = cols[0].iter().map(|f| f / mean).collect();
+                fnp = fnp.with(Series::new(name.clone(), histogram(&norm, 30), Style::LinePoints));
+                kn = kn.with(Series::new(name.clone(), histogram(&cols[1], 30), Style::LinePoints));
+                ks = ks.with(Series::new(name, histogram(&cols[2], 30), Style::LinePoints));
+            }
+            if any {
+                put(format!("fig6_{g}_kn_{when}.svg"), kn)?;
+                put(format!("fig6_{g}_ks_{when}.svg"), ks)?;
+                put(format!("fig8_{g}_fn_pdf_{when}.svg"), fnp)?;
+            }
+        }
+    }
     // Fig. 2: the generated GSD against the target curve, from the first start snapshot.
     for d in dirs {
         let Ok(rd) = std::fs::read_dir(d) else { continue };
@@ -124,6 +155,36 @@ pub fn write_all(dirs: &[PathBuf], out: &Path) -> Result<usize, String> {
         }
     }
     Ok(n)
+}
+
+/// A probability-density histogram: `(bin centre, density)` over `bins` equal bins spanning
+/// the data (a single value gives one bin of unit width around it).
+pub fn histogram(x: &[f64], bins: usize) -> Vec<(f64, f64)> {
+    if x.is_empty() || bins == 0 { return Vec::new(); }
+    let lo = x.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = x.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let w = if hi > lo { (hi - lo) / bins as f64 } else { 1.0 };
+    let mut c = vec![0usize; bins];
+    for &v in x {
+        c[(((v - lo) / w) as usize).min(bins - 1)] += 1;
+    }
+    let n = x.len() as f64;
+    c.iter().enumerate().map(|(i, &k)| (lo + (i as f64 + 0.5) * w, k as f64 / (n * w))).collect()
+}
+
+/// Named numeric columns of a CSV file.
+pub fn read_columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>, String> {
+    let mut r = csv::Reader::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let h = r.headers().map_err(|e| e.to_string())?.clone();
+    let idx: Vec<usize> = names.iter().map(|n| h.iter().position(|c| c == *n).ok_or_else(|| format!("{}: no `{n}` column", path.display()))).collect::<Result<_, _>>()?;
+    let mut out = vec![Vec::new(); names.len()];
+    for row in r.records() {
+        let row = row.map_err(|e| e.to_string())?;
+        for (k, &i) in idx.iter().enumerate() {
+            out[k].push(row.get(i).unwrap_or("").parse::<f64>().map_err(|e| format!("{}: {e}", path.display()))?);
+        }
+    }
+    Ok(out)
 }
 
 /// Volume-equivalent diameters from a particle snapshot CSV (column `volume`).
