@@ -217,6 +217,31 @@ pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -
     }
 }
 
+/// Cold-start check: the smallest overlap `g` among, for each body, its three axes and the
+/// four normals of the faces of its inscribed octahedron (∝ (±1/rx, ±1/ry, ±1/rz)), each
+/// oriented towards the other body (14 support pairs). Sharp superellipsoids (ε → 2) touch
+/// face to face or face to vertex, where Newton from the centre line can stop at a
+/// non-global stationary point.
+fn best_candidate<A: SupportMap, B: SupportMap>(a: &A, b: &B, q_i: crate::linalg::Quat) -> (f64, Vec3) {
+    let d = b.centre() - a.centre();
+    let g = |n: Vec3| match (a.support(n), b.support(-n)) { (Some(pa), Some(pb)) => n.dot(pa - pb), _ => f64::INFINITY };
+    let mut best = (f64::INFINITY, q_i.rotate(Vec3::X));
+    for (q, h) in [a.frame(), b.frame()] {
+        let inv = Vec3::new(1.0 / h.x, 1.0 / h.y, 1.0 / h.z);
+        let cands = [
+            Vec3::X, Vec3::Y, Vec3::Z,
+            inv, Vec3::new(-inv.x, inv.y, inv.z), Vec3::new(inv.x, -inv.y, inv.z), Vec3::new(inv.x, inv.y, -inv.z),
+        ];
+        for c in cands {
+            let Some(mut n) = q.rotate(c).try_normalize() else { continue };
+            if n.dot(d) < 0.0 { n = -n; }
+            let v = g(n);
+            if v < best.0 { best = (v, n); }
+        }
+    }
+    best
+}
+
 /// The iterative contact of two support maps placed in a frame whose origin is `origin`
 /// (world), with the warm start kept in the frame of body `i` (orientation `q_i`). Shared by
 /// the sphere–superellipsoid and superellipsoid–superellipsoid routines.
@@ -229,15 +254,30 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
 ) -> Result<Option<crate::geom::Contact>, crate::Error> {
     use crate::geom::{Contact, ContactStatus};
     let scale = a.bounding_radius().min(b.bounding_radius());
-    let n0 = if warm.valid {
-        q_i.rotate(warm.normal_body_i)
+    let cold = !warm.valid;
+    let n0 = if cold {
+        match (b.centre() - a.centre()).try_normalize() { Some(d) => d, None => q_i.rotate(Vec3::X) }
     } else {
-        match (b.centre() - a.centre()).try_normalize() {
-            Some(d) => d,
-            None => q_i.rotate(Vec3::X),
-        }
+        q_i.rotate(warm.normal_body_i)
     };
-    match solve(a, b, n0, scale) {
+    let mut out = solve(a, b, n0, scale);
+    // Cold starts: a stationary point is accepted only if no candidate direction beats it;
+    // otherwise Newton restarts from the best candidate and the smaller overlap wins.
+    if cold {
+        if let Outcome::Overlap { delta, iterations, .. } = out {
+            let (g, n) = best_candidate(a, b, q_i);
+            if g < delta - tol::CONTACT_ROUNDOFF_REL * scale {
+                out = match solve(a, b, n, scale) {
+                    Outcome::Overlap { delta: d2, .. } if d2 > delta => out,
+                    Outcome::Overlap { normal, point_a, point_b, delta, iterations: k, fallback } => {
+                        Outcome::Overlap { normal, point_a, point_b, delta, iterations: iterations + k, fallback }
+                    }
+                    other => other,
+                };
+            }
+        }
+    }
+    match out {
         Outcome::Separated { normal, .. } => {
             *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true };
             Ok(None)

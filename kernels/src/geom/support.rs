@@ -57,6 +57,8 @@ pub trait SupportMap {
     fn bounding_radius(&self) -> f64;
     /// The body centre, in the solver's frame.
     fn centre(&self) -> Vec3;
+    /// Body orientation and semi-axes, for cold-start candidate directions.
+    fn frame(&self) -> (Quat, Vec3);
 }
 
 /// A sphere of radius `r` centred at `c`: support `c + r n`, radii `r I`.
@@ -79,6 +81,8 @@ impl SupportMap for SphereSupport {
     fn bounding_radius(&self) -> f64 { self.r }
     #[inline]
     fn centre(&self) -> Vec3 { self.c }
+    #[inline]
+    fn frame(&self) -> (Quat, Vec3) { (Quat::IDENTITY, Vec3::splat(self.r)) }
 }
 
 /// A posed superellipsoid seen through the shape's support point
@@ -141,4 +145,6 @@ impl SupportMap for SuperellipsoidSupport<'_> {
     fn bounding_radius(&self) -> f64 { self.shape.bounding_radius() }
     #[inline]
     fn centre(&self) -> Vec3 { self.c }
+    #[inline]
+    fn frame(&self) -> (Quat, Vec3) { (self.q, Vec3::new(self.shape.rx, self.shape.ry, self.shape.rz)) }
 }
