@@ -60,6 +60,8 @@ struct Cell {
     failed: usize,
     missed: usize,
     non_global: usize,
+    separated_ref: usize,
+    false_contact: usize,
     iter_cold_sum: u64,
     iter_cold_max: u32,
     iter_warm_sum: u64,
@@ -98,7 +100,11 @@ fn main() {
                     let mut warm = WarmStart::default();
                     let _ = contact(&a, &pi, &b, &before, &mut warm);
                     let warm_res = contact(&a, &pi, &b, &pj, &mut warm);
+                    let separated_ref = brute < 0.0;
+                    if separated_ref { c.separated_ref += 1; }
                     match cold {
+                        Ok(Some(_)) if separated_ref => c.false_contact += 1,
+                        Ok(None) if separated_ref => c.converged += 1,
                         Ok(Some(k)) => {
                             c.converged += 1;
                             if k.status == ContactStatus::Fallback { c.fallback += 1; }
@@ -113,7 +119,7 @@ fn main() {
                         Err(Error::NotConverged { .. }) => c.failed += 1,
                         Err(e) => panic!("unexpected error {e}"),
                     }
-                    if let Ok(Some(k)) = warm_res {
+                    if let (Ok(Some(k)), false) = (warm_res, separated_ref) {
                         c.iter_warm_sum += k.iterations as u64;
                         c.iter_warm_max = c.iter_warm_max.max(k.iterations);
                     }
@@ -124,12 +130,14 @@ fn main() {
     }
     let mut csv = String::new();
     csv.push_str("# Convergence map of the superellipsoid contact solver; made by examples/contact_convergence_map.rs (seeded).\n");
-    csv.push_str("# converged = cold solve found the contact (Newton or fallback); non_global = a brute-force direction beat it; errors vs min(constructed, brute force), relative to r = 1.\n");
-    csv.push_str("eps,eta,delta_decade,cases,converged_fraction,fallback_fraction,failed,missed,non_global,mean_iter_cold,max_iter_cold,mean_iter_warm,max_iter_warm,max_abs_err,max_rel_err\n");
+    csv.push_str("# converged = cold solve gave the right answer (the contact, or none when the brute force found a separating direction: separated_ref);\n");
+    csv.push_str("# missed = overlapping pair reported as separated; false_contact = separated pair reported as a contact; non_global = a brute-force direction beat the kernel's delta by > 1e-12 r;\n");
+    csv.push_str("# errors vs min(constructed, brute force), relative to r = 1. Sharp shapes (eps -> 2): constructed common-normal configurations can be separated, hence separated_ref.\n");
+    csv.push_str("eps,eta,delta_decade,cases,separated_ref,converged_fraction,fallback_fraction,failed,missed,false_contact,non_global,mean_iter_cold,max_iter_cold,mean_iter_warm,max_iter_warm,max_abs_err,max_rel_err\n");
     for c in &cells {
         let conv = c.converged.max(1) as f64;
-        writeln!(csv, "{},{},{},{},{:.6},{:.6},{},{},{},{:.3},{},{:.3},{},{:.3e},{:.3e}",
-            c.eps, c.eta, c.decade, c.cases, c.converged as f64 / c.cases as f64, c.fallback as f64 / c.cases as f64, c.failed, c.missed, c.non_global,
+        writeln!(csv, "{},{},{},{},{},{:.6},{:.6},{},{},{},{},{:.3},{},{:.3},{},{:.3e},{:.3e}",
+            c.eps, c.eta, c.decade, c.cases, c.separated_ref, c.converged as f64 / c.cases as f64, c.fallback as f64 / c.cases as f64, c.failed, c.missed, c.false_contact, c.non_global,
             c.iter_cold_sum as f64 / conv, c.iter_cold_max, c.iter_warm_sum as f64 / conv, c.iter_warm_max, c.abs_err_max, c.rel_err_max).unwrap();
     }
     std::fs::create_dir_all(&out_dir).unwrap();
@@ -139,13 +147,15 @@ fn main() {
     let conv: usize = cells.iter().map(|c| c.converged).sum();
     let fb: usize = cells.iter().map(|c| c.fallback).sum();
     let ng: usize = cells.iter().map(|c| c.non_global).sum();
-    let fail: usize = cells.iter().map(|c| c.failed + c.missed).sum();
+    let fail: usize = cells.iter().map(|c| c.failed + c.missed + c.false_contact).sum();
+    let sep: usize = cells.iter().map(|c| c.separated_ref).sum();
+    eprintln!("separated by brute force: {sep}; failed {}, missed {}, false contacts {}", cells.iter().map(|c| c.failed).sum::<usize>(), cells.iter().map(|c| c.missed).sum::<usize>(), cells.iter().map(|c| c.false_contact).sum::<usize>());
     let paper: Vec<&Cell> = cells.iter().filter(|c| c.eps >= 0.5 && c.eps <= 1.4 && c.eta <= 1.5).collect();
     let pt: usize = paper.iter().map(|c| c.cases).sum();
-    let pc: usize = paper.iter().map(|c| c.converged - c.fallback).sum();
+    let pc: usize = paper.iter().map(|c| c.converged - c.fallback - c.non_global).sum();
     let pw: f64 = paper.iter().map(|c| c.iter_warm_sum as f64).sum::<f64>() / paper.iter().map(|c| c.converged).sum::<usize>() as f64;
-    eprintln!("cases {tot}: converged {conv} ({:.4} %), via fallback {fb}, failed/missed {fail}, non-global {ng}", 100.0 * conv as f64 / tot as f64);
-    eprintln!("paper range (eps 0.5-1.4, eta 1-1.5): {pt} cases, Newton-converged without fallback {:.4} %, mean warm iterations {pw:.2}", 100.0 * pc as f64 / pt as f64);
+    eprintln!("cases {tot}: right answer {conv} ({:.4} %), via fallback {fb}, failed/missed/false {fail}, non-global {ng}", 100.0 * conv as f64 / tot as f64);
+    eprintln!("paper range (eps 0.5-1.4, eta 1-1.5): {pt} cases, right answer by Newton without fallback, global {:.4} %, mean warm iterations {pw:.2}", 100.0 * pc as f64 / pt as f64);
     eprintln!("max rel error {:.2e}, max abs error {:.2e}", cells.iter().map(|c| c.rel_err_max).fold(0.0, f64::max), cells.iter().map(|c| c.abs_err_max).fold(0.0, f64::max));
     // Charts.
     let styles = [Style::LinePoints, Style::Line, Style::Dashed, Style::Points];
