@@ -243,17 +243,18 @@ fn best_candidate<A: SupportMap, B: SupportMap>(a: &A, b: &B, q_i: crate::linalg
 }
 
 /// The iterative contact of two support maps placed in a frame whose origin is `origin`
-/// (world), with the warm start kept in the frame of body `i` (orientation `q_i`). Shared by
+/// (world), with the warm start kept in the frame of body `i` (orientation `q_i`); `scale` is
+/// the pair's length scale (the smallest semi-axis). Shared by
 /// the sphere–superellipsoid and superellipsoid–superellipsoid routines.
 pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
     a: &A,
     b: &B,
     origin: Vec3,
     q_i: crate::linalg::Quat,
+    scale: f64,
     warm: &mut crate::geom::WarmStart,
 ) -> Result<Option<crate::geom::Contact>, crate::Error> {
     use crate::geom::{Contact, ContactStatus};
-    let scale = a.bounding_radius().min(b.bounding_radius());
     let cold = !warm.valid;
     let n0 = if cold {
         match (b.centre() - a.centre()).try_normalize() { Some(d) => d, None => q_i.rotate(Vec3::X) }

@@ -16,9 +16,9 @@ use crate::shape::Superellipsoid;
 /// measured accuracy: see `reference/charts/contact_convergence.csv` and the crate README
 /// (ε ∈ [0.3, 1.9], aspect ratio η ∈ [1, 3], δ/r ∈ [1e-8, 0.1]).
 pub fn contact_superellipsoid_superellipsoid(a: &Superellipsoid, pose_a: &Pose, b: &Superellipsoid, pose_b: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
-    let scale = a.bounding_radius().min(b.bounding_radius());
+    let scale = a.rx.min(a.ry).min(a.rz).min(b.rx).min(b.ry).min(b.rz);
     let o = pose_a.position;
     let sa = SuperellipsoidSupport::new(a, crate::linalg::Vec3::ZERO, pose_a.orientation, scale);
     let sb = SuperellipsoidSupport::new(b, pose_b.position - o, pose_b.orientation, scale);
-    iterative_contact(&sa, &sb, o, pose_a.orientation, warm)
+    iterative_contact(&sa, &sb, o, pose_a.orientation, scale, warm)
 }

@@ -38,7 +38,7 @@ pub fn validate_shape(shape: &Shape) -> Result<(), Error> {
 fn bounds(shape: &Shape) -> Result<(f64, Vec3), Error> {
     match shape {
         Shape::Sphere(s) => Ok((s.radius, Vec3::splat(s.radius))),
-        Shape::Superellipsoid(s) => Ok((s.bounding_radius(), Vec3::new(s.rx, s.ry, s.rz))),
+        Shape::Superellipsoid(s) => Ok((crate::geom::broad_phase::superellipsoid_radius_bound(s), Vec3::new(s.rx, s.ry, s.rz))),
         #[allow(unreachable_patterns)]
         _ => Err(Error::Unsupported("shape kind without bounds")),
     }
