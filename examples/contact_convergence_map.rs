@@ -10,7 +10,8 @@
 //! solution one step earlier (j rotated by 1e-3 rad, moved by 1e-4 r). Seeded, deterministic.
 //!
 //! Run: `cargo run --release --example contact_convergence_map -- reference/charts`
-//! (writes contact_convergence.csv, contact_convergence.svg, contact_error.svg there).
+//! (writes contact_convergence.csv, contact_convergence.svg, contact_error.svg,
+//! contact_fraction.svg there).
 
 use curvdem::plot::{Axis, Chart, Series, Style};
 use curvdem_kernels::geom::common_normal::fibonacci_direction;
@@ -96,11 +97,18 @@ fn main() {
                         .map(|k| { let m = fibonacci_direction(k, BRUTE); m.dot(support(&si, &pi, m) - support(&sj, &pj, -m)) })
                         .fold(d0, f64::min);
                     c.cases += 1;
-                    let cold = contact(&a, &pi, &b, &pj, &mut WarmStart::default());
                     let mut warm = WarmStart::default();
                     let _ = contact(&a, &pi, &b, &before, &mut warm);
                     let warm_res = contact(&a, &pi, &b, &pj, &mut warm);
-                    let separated_ref = brute < 0.0;
+                    let mut cold_warm = WarmStart::default();
+                    let cold = contact(&a, &pi, &b, &pj, &mut cold_warm);
+                    // A "separated" answer carries its separating direction (stored in the warm
+                    // start): if g < 0 there, the brute force merely missed that direction.
+                    let cert = if let (Ok(None), true) = (&cold, cold_warm.valid) {
+                        let m = pi.orientation.rotate(cold_warm.normal_body_i);
+                        m.dot(support(&si, &pi, m) - support(&sj, &pj, -m)) < 0.0
+                    } else { false };
+                    let separated_ref = brute < 0.0 || cert;
                     if separated_ref { c.separated_ref += 1; }
                     match cold {
                         Ok(Some(_)) if separated_ref => c.false_contact += 1,
@@ -130,7 +138,7 @@ fn main() {
     }
     let mut csv = String::new();
     csv.push_str("# Convergence map of the superellipsoid contact solver; made by examples/contact_convergence_map.rs (seeded).\n");
-    csv.push_str("# converged = cold solve gave the right answer (the contact, or none when the brute force found a separating direction: separated_ref);\n");
+    csv.push_str("# converged = cold solve gave the right answer (the contact, or none when the brute force or the kernel's own separating direction, re-checked, shows g < 0: separated_ref);\n");
     csv.push_str("# missed = overlapping pair reported as separated; false_contact = separated pair reported as a contact; non_global = a brute-force direction beat the kernel's delta by > 1e-12 r;\n");
     csv.push_str("# errors vs min(constructed, brute force), relative to r = 1. Sharp shapes (eps -> 2): constructed common-normal configurations can be separated, hence separated_ref.\n");
     csv.push_str("eps,eta,delta_decade,cases,separated_ref,converged_fraction,fallback_fraction,failed,missed,false_contact,non_global,mean_iter_cold,max_iter_cold,mean_iter_warm,max_iter_warm,max_abs_err,max_rel_err\n");
@@ -177,4 +185,14 @@ fn main() {
         ch = ch.with(Series::new(format!("ε = {e}"), pts, styles[k % 4]));
     }
     ch.write(std::path::Path::new(&format!("{out_dir}/contact_error.svg"))).unwrap();
+    let mut ch = Chart::new("Contact solver: fraction right and global (cold start, all η)", Axis::linear("ε"), Axis::linear("fraction").with_range(0.5, 1.0));
+    for (k, d) in [-8, -6, -4, -2, -1].iter().enumerate() {
+        let pts = epss.iter().map(|&e| {
+            let cs: Vec<&Cell> = cells.iter().filter(|c| c.eps == e && c.decade == *d).collect();
+            let ok: usize = cs.iter().map(|c| c.converged - c.non_global).sum();
+            (e, ok as f64 / cs.iter().map(|c| c.cases).sum::<usize>() as f64)
+        }).collect();
+        ch = ch.with(Series::new(format!("δ/r ~ 1e{d}"), pts, styles[k % 4]));
+    }
+    ch.write(std::path::Path::new(&format!("{out_dir}/contact_fraction.svg"))).unwrap();
 }

@@ -12,9 +12,22 @@ use crate::shape::Superellipsoid;
 ///
 /// δ = min over unit `n` of `h_a(n) + h_b(−n)` (the minimum translation distance), `n` from
 /// `i` to `j`; `point_i`, `point_j` are the support points with normals `n` and `−n`, and
-/// `point` their midpoint. No broad phase here (the dispatcher does it). Valid range and
-/// measured accuracy: see `reference/charts/contact_convergence.csv` and the crate README
-/// (ε ∈ [0.3, 1.9], aspect ratio η ∈ [1, 3], δ/r ∈ [1e-8, 0.1]).
+/// `point` their midpoint. No broad phase here (the dispatcher does it).
+///
+/// Measured accuracy (`kernels/tests/geom_reference.rs`, 67 pairs against 40-digit
+/// references from `reference/generate/contact_reference.py`): δ within 1.7e-15 of the
+/// smaller semi-axis, normal within 9.2e-10 rad, surface points within 3.6e-9 semi-axes.
+///
+/// Valid region (`reference/charts/contact_convergence.csv`, 15 360 constructed cases over
+/// ε ∈ [0.3, 1.9], η ∈ [1, 3], δ/r ∈ [1e-8, 0.1], random orientations, cold start, checked
+/// against a 2000-direction brute force):
+/// - ε ∈ [0.3, 1.2], all η, all δ/r: every case right and global; |δ − δ_ref| ≤ 1.3e-7 δ
+///   (round-off of δ at δ/r = 1e-8), mean 4–6 cold iterations, 1.8 warm;
+/// - the paper's range (η ∈ [1, 1.5], ε ∈ [0.5, 1.4]): 4480 of 4480 right and global;
+/// - ε = 1.4 with η ≥ 2: 3 of 1280 stop at a non-global stationary point (δ overestimated);
+/// - ε ≥ 1.6: up to ~25 % non-global for η ≥ 2 and δ/r ≥ 1e-3, and for ε ≥ 1.8 at δ/r ≤ 1e-6
+///   up to 40 % [`Error::NotConverged`] (reported, never a wrong contact). Sharp tips are
+///   outside the validated region.
 pub fn contact_superellipsoid_superellipsoid(a: &Superellipsoid, pose_a: &Pose, b: &Superellipsoid, pose_b: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
     let scale = a.rx.min(a.ry).min(a.rz).min(b.rx).min(b.ry).min(b.rz);
     let o = pose_a.position;

@@ -18,7 +18,7 @@ pub fn validate_pose(pose: &Pose, position: &'static str, orientation: &'static 
         }
     }
     let n = pose.orientation.norm();
-    if !((n - 1.0).abs() <= tol::POSE_QUAT_NORM) {
+    if !(crate::math::abs(n - 1.0) <= tol::POSE_QUAT_NORM) {
         return Err(Error::invalid(orientation, n, "unit quaternion: | |q| - 1 | <= 1e-9"));
     }
     Ok(())
@@ -92,7 +92,7 @@ pub fn contact_plane(shape: &Shape, pose: &Pose, plane: &Plane) -> Result<Option
     validate_shape(shape)?;
     validate_pose(pose, "pose_i.position", "pose_i.orientation")?;
     let nn = plane.normal.norm();
-    if !((nn - 1.0).abs() <= tol::POSE_QUAT_NORM) {
+    if !(crate::math::abs(nn - 1.0) <= tol::POSE_QUAT_NORM) {
         return Err(Error::invalid("plane.normal", nn, "unit vector: | |n| - 1 | <= 1e-9"));
     }
     if !plane.offset.is_finite() {
