@@ -25,9 +25,10 @@ use crate::shape::Superellipsoid;
 ///   (round-off of δ at δ/r = 1e-8), mean 4–6 cold iterations, 1.8 warm;
 /// - the paper's range (η ∈ [1, 1.5], ε ∈ [0.5, 1.4]): 4480 of 4480 right and global;
 /// - ε = 1.4 with η ≥ 2: 3 of 1280 stop at a non-global stationary point (δ overestimated);
-/// - ε ≥ 1.6: up to ~25 % non-global for η ≥ 2 and δ/r ≥ 1e-3, and for ε ≥ 1.8 at δ/r ≤ 1e-6
-///   up to 40 % [`Error::NotConverged`] (reported, never a wrong contact). Sharp tips are
-///   outside the validated region.
+/// - ε ≥ 1.6: up to 28 % of a cell non-global (mostly η ≥ 2, δ/r ≥ 1e-3), and for ε ≥ 1.8
+///   at δ/r ≤ 1e-6 up to 38 % [`Error::NotConverged`] (reported, never a wrong contact).
+///   Sharp tips are outside the validated region. No overlapping pair was ever reported as
+///   separated (separation is certified by a direction with negative overlap).
 pub fn contact_superellipsoid_superellipsoid(a: &Superellipsoid, pose_a: &Pose, b: &Superellipsoid, pose_b: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
     let scale = a.rx.min(a.ry).min(a.rz).min(b.rx).min(b.ry).min(b.rz);
     let o = pose_a.position;
