@@ -89,6 +89,7 @@ impl SupportMap for SphereSupport {
 /// ([`Superellipsoid::point_with_normal`]) and its implicit gradient and Hessian.
 ///
 /// The radius-of-curvature tensor is the inverse of the Weingarten map `M = Tᵀ ∇∇f T / |∇f|`
+/// (|∇f| from Euler's relation for the homogeneous `f`, see `support_radii`)
 /// (T the tangent basis in the body frame). Its eigenvalues are floored at
 /// `1/(CONTACT_MAX_RADIUS_REL · scale)` before inversion, so flat face centres (ε < 1) give a
 /// large finite radius instead of a division by zero.
@@ -123,7 +124,10 @@ impl SupportMap for SuperellipsoidSupport<'_> {
     fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint> {
         let nb = self.q.inverse_rotate(n);
         let pb = self.shape.point_with_normal(nb);
-        let g = self.shape.implicit_gradient(pb).norm();
+        // |∇f| by Euler's relation: f is homogeneous of degree 2/ε2 (both of its terms are), so
+        // x·∇f = 2/ε2 on the surface, and ∇f = |∇f| nb there: |∇f| = 2 / (ε2 nb·x). Saves the
+        // six `powf` of the gradient; nb·x > 0 is the support value (the centre is inside).
+        let g = 2.0 / (self.shape.eps2 * nb.dot(pb));
         let h = self.shape.implicit_hessian(pb);
         let (u, v) = (self.q.inverse_rotate(t1), self.q.inverse_rotate(t2));
         let (hu, hv) = (h.mul_vec(u), h.mul_vec(v));
