@@ -131,7 +131,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
         let det = ka * kc - kb * kb;
         let mut s1 = -(kc * cur.g1 - kb * cur.g2) / det;
         let mut s2 = -(ka * cur.g2 - kb * cur.g1) / det;
-        let len = math::hypot(s1, s2);
+        let len = math::sqrt(s1 * s1 + s2 * s2);
         if !len.is_finite() {
             return Run::Stalled { iterations: it, residual };
         }

@@ -28,7 +28,9 @@ impl Sym2 {
     pub fn eigenvalues(self) -> (f64, f64) {
         let m = 0.5 * (self.a + self.c);
         let h = 0.5 * (self.a - self.c);
-        let r = crate::math::hypot(h, self.b);
+        // sqrt(h² + b²) rather than hypot (5× slower in glibc): entries are radii or
+        // curvatures within [1e-12, 1e12] body sizes, far from overflow.
+        let r = crate::math::sqrt(h * h + self.b * self.b);
         (m + r, m - r)
     }
 }
