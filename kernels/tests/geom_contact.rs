@@ -245,3 +245,35 @@ fn delta_is_continuous_along_a_trajectory_and_warm_starts_are_cheap() {
         assert!(warm_iters <= 6, "ε=({eps_i},{eps_j}): warm-started solve took {warm_iters} iterations");
     }
 }
+
+/// Regression: face-to-face contact of two cube-like bodies (ε = 0.3) along a body axis. The
+/// support map jumps across the flat faces, so a brute-force direction sample never reaches
+/// the exact normal; the kernel must still return δ exactly (it once made a global check
+/// in the tests fail, not the kernel: kept to pin the flat-face behaviour).
+#[test]
+fn regression_face_to_face_cubes_eps_0_3() {
+    let s = Superellipsoid::paper_family(0.5, 1.0, 0.3).unwrap();
+    let q = Quat::new(0.0, 0.0, 0.0, -1.0);
+    let pi = pose(Vec3::new(0.0, 0.0, 0.0), q);
+    let pj = construct(&s, &pi, &s, q, Vec3::Z, 0.05);
+    let c = contact(&se(s), &pi, &se(s), &pj, &mut WarmStart::default()).unwrap().unwrap();
+    assert!((c.delta - 0.05).abs() <= LENGTH_REL, "δ = {}", c.delta);
+    assert!((c.normal - Vec3::Z).norm() <= NORMAL_ANGLE);
+}
+
+/// The warm start is stored in body i's frame, so a rigid rotation of the whole pair leaves it
+/// converged: zero Newton iterations on the rotated pair.
+#[test]
+fn warm_start_survives_a_rigid_rotation_of_the_pair() {
+    let si = Superellipsoid::paper_family(1.0, 1.5, 0.5).unwrap();
+    let sj = Superellipsoid::paper_family(0.9, 1.2, 1.4).unwrap();
+    let pi = pose(Vec3::ZERO, Quat::IDENTITY);
+    let pj = construct(&si, &pi, &sj, Quat::from_axis_angle(Vec3::X, 0.4), Vec3::new(0.6, 0.0, 0.8), 1e-3);
+    let mut warm = WarmStart::default();
+    let a = contact(&se(si), &pi, &se(sj), &pj, &mut warm).unwrap().unwrap();
+    let rot = Quat::from_axis_angle(Vec3::new(0.0, 0.0, 1.0), 1.0);
+    let mv = |p: &Pose| pose(rot.rotate(p.position), rot.mul(p.orientation));
+    let b = contact(&se(si), &mv(&pi), &se(sj), &mv(&pj), &mut warm).unwrap().unwrap();
+    assert!((a.delta - b.delta).abs() <= LENGTH_REL);
+    assert_eq!(b.iterations, 0, "warm start in body i's frame should already be converged");
+}
