@@ -1,7 +1,5 @@
 //! Broad phase: cheap tests that reject pairs which cannot touch, before a narrow-phase
 //! routine runs. Both tests are conservative (they never reject a touching pair).
-//!
-//! [`Superellipsoid::bounding_radius`]: crate::shape::Superellipsoid::bounding_radius
 
 use crate::geom::Pose;
 use crate::linalg::Vec3;
@@ -57,7 +55,7 @@ pub fn bounding_spheres_overlap(c_i: Vec3, r_i: f64, c_j: Vec3, r_j: f64) -> boo
 /// An upper bound of a superellipsoid's bounding radius without `powf`: the x–y section
 /// reaches at most `max(rx, ry)` for ε1 ≥ 1 and `|(rx, ry)|` otherwise, and likewise for the
 /// meridian with ε2. Exact for ε1, ε2 ≥ 1; at most the box half-diagonal otherwise
-/// (the exact radius is [`Superellipsoid::bounding_radius`], which costs three `powf`).
+/// (the exact radius is [`crate::shape::Superellipsoid::bounding_radius`], which costs three `powf`).
 #[inline]
 pub fn superellipsoid_radius_bound(s: &crate::shape::Superellipsoid) -> f64 {
     let xy2 = if s.eps1 >= 1.0 { (s.rx * s.rx).max(s.ry * s.ry) } else { s.rx * s.rx + s.ry * s.ry };

@@ -10,7 +10,7 @@ use crate::shape::Superellipsoid;
 
 /// Contact of a sphere (centre `c`, radius `r`, orientation `pose_sphere.orientation` used only
 /// to store the warm start, body `i`) with superellipsoid `b` at `pose_b` (body `j`).
-/// Same contract as [`crate::geom::contact_superellipsoid_superellipsoid`].
+/// Same contract as [`crate::geom::contact_superellipsoid_superellipsoid()`].
 pub fn contact_sphere_superellipsoid(c: Vec3, r: f64, b: &Superellipsoid, pose_b: &Pose, pose_sphere: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
     let scale = r.min(b.rx).min(b.ry).min(b.rz);
     let sa = SphereSupport { c: Vec3::ZERO, r };

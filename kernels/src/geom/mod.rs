@@ -5,11 +5,11 @@
 //!
 //! | pair                          | method                                              | file |
 //! |-------------------------------|-----------------------------------------------------|------|
-//! | sphere–sphere                 | closed form                                         | [`contact_sphere_sphere`] |
-//! | sphere–plane                  | closed form                                         | [`contact_sphere_plane`] |
-//! | superellipsoid–plane          | support point with the plane's normal               | [`contact_superellipsoid_plane`] |
-//! | sphere–superellipsoid         | common-normal Newton ([`common_normal`]), warm start | [`contact_sphere_superellipsoid`] |
-//! | superellipsoid–superellipsoid | common-normal Newton ([`common_normal`]), warm start | [`contact_superellipsoid_superellipsoid`] |
+//! | sphere–sphere                 | closed form                                         | [`contact_sphere_sphere()`] |
+//! | sphere–plane                  | closed form                                         | [`contact_sphere_plane()`] |
+//! | superellipsoid–plane          | support point with the plane's normal               | [`contact_superellipsoid_plane()`] |
+//! | sphere–superellipsoid         | common-normal Newton ([`common_normal`]), warm start | [`contact_sphere_superellipsoid()`] |
+//! | superellipsoid–superellipsoid | common-normal Newton ([`common_normal`]), warm start | [`contact_superellipsoid_superellipsoid()`] |
 //!
 //! [`dispatch::contact`] picks the routine from the [`Shape`](crate::shape::Shape) pair after
 //! a broad phase ([`broad_phase`]: bounding spheres, then AABBs) and ends in
