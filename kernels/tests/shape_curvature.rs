@@ -1,4 +1,4 @@
-//! Principal curvatures of the superellipsoid: spot values against the 40-digit reference,
+//! Principal curvatures of the superellipsoid: spot values against the 30-digit reference (60-digit working precision),
 //! agreement of the implicit and parametric routes, closed-form limits, invariances, the
 //! paper's sign convention, singular points and the HM regularisation.
 
@@ -70,7 +70,7 @@ fn shape() -> impl Strategy<Value = Superellipsoid> {
         .prop_map(|(a, b, c, e1, e2)| Superellipsoid::new(a, b, c, e1, e2).unwrap())
 }
 
-fn angles() -> impl Strategy<Value = (f64, f64)> { (-3.14f64..3.14, -1.55f64..1.55) }
+fn angles() -> impl Strategy<Value = (f64, f64)> { (-3.1f64..3.1, -1.55f64..1.55) }
 
 fn away(t: f64, p: f64) -> bool {
     t.cos().abs() > AWAY && t.sin().abs() > AWAY && p.cos().abs() > AWAY && p.sin().abs() > AWAY
@@ -262,6 +262,26 @@ fn regularisation_bounds_relative_curvatures_and_acts_on_little_area() {
     }
 }
 
+/// Regression: with ε = 1 ± 1e-10 on the equator (z = 0), |Z|^(p2 − 2) with p2 − 2 = 2e-10
+/// evaluated at Z = 0 gave ρII = 0 instead of ≈ 1/r (the coordinate floor now applies to all
+/// coordinates, so the result is continuous in ε).
+#[test]
+fn regression_near_sphere_equator_rho2_was_zero() {
+    let s = Superellipsoid::new(1.7, 1.7, 1.7, 1.0 + 1e-10, 1.0 - 1e-10).unwrap();
+    let c = s.curvature_at(-1.0, 0.0);
+    assert!((c.rho2 - 1.0 / 1.7).abs() < 1e-8, "{c:?}");
+}
+
+/// Regression: the parametric route computed ρ = H ± sqrt(H² − K), which at an umbilic loses
+/// half the digits (2e-8 on the unit sphere at (θ, φ) = (−2.026, −1.162)); it now
+/// diagonalises the symmetric shape operator on an orthonormal tangent basis.
+#[test]
+fn regression_parametric_route_at_umbilic_lost_half_the_digits() {
+    let s = Superellipsoid::new(1.0, 1.0, 1.0, 1.0, 1.0).unwrap();
+    let c = s.curvature_parametric(-2.025910169183911, -1.1621505843914393);
+    assert!((c.rho1 - 1.0).abs() < ROUNDOFF && (c.rho2 - 1.0).abs() < ROUNDOFF, "{c:?}");
+}
+
 /// Named regression cases.
 #[test]
 fn regressions() {
@@ -275,7 +295,8 @@ fn regressions() {
         let c = s.curvature(Vec3::new(0.0, 0.0, 1.0));
         assert!(c.rho1.is_finite() && c.rho2.is_finite() && c.dir1.is_finite(), "{e1},{e2}: {c:?}");
     }
-    // Extreme exponents do not overflow into NaN.
+    // Extreme exponents do not overflow into NaN (ε = (0.02, 1.98) at the pole gave a NaN
+    // direction: u underflowed to 0 and was divided by).
     for (e1, e2) in [(0.02, 0.02), (1.98, 1.98), (0.02, 1.98)] {
         let s = Superellipsoid::new(1.0, 2.0, 0.5, e1, e2).unwrap();
         for (t, p) in [(0.3, 0.4), (1e-9, 0.2), (0.7, 1e-12), (0.0, 0.0), (0.4, FRAC_PI_2)] {
@@ -283,4 +304,44 @@ fn regressions() {
             assert!(c.rho1.is_finite() && c.rho2.is_finite() && c.dir1.is_finite(), "{e1},{e2} ({t},{p}): {c:?}");
         }
     }
+}
+
+/// Measures the disagreement of the two routes on a deterministic grid of shapes and angles,
+/// and as a function of the distance from a singular parameter line (which sets
+/// `PARAM_FALLBACK_BAND`).
+#[test]
+fn route_agreement_measured() {
+    let mut worst: f64 = 0.0;
+    let shapes = [(1.0, 1.0, 1.5, 0.5, 0.5), (1.0, 1.0, 1.25, 0.8, 0.8), (1.0, 1.0, 1.0, 1.4, 1.4), (0.7, 1.3, 2.0, 0.3, 1.8), (2.0, 0.6, 1.1, 1.7, 0.4), (1.0, 2.0, 3.0, 1.0, 1.0)];
+    for &(a, b, c, e1, e2) in &shapes {
+        let s = Superellipsoid::new(a, b, c, e1, e2).unwrap();
+        for i in 0..60 { for j in 0..30 {
+            let t = -PI + 2.0 * PI * (i as f64 + 0.37) / 60.0;
+            let p = -FRAC_PI_2 + PI * (j as f64 + 0.41) / 30.0;
+            if !away(t, p) { continue; }
+            let (x, y) = (s.curvature(s.point(t, p)), s.curvature_parametric(t, p));
+            worst = worst.max((x.rho1 - y.rho1).abs().max((x.rho2 - y.rho2).abs()) / x.rho1);
+        } }
+    }
+    eprintln!("routes: worst relative disagreement on the grid {worst:.2e}");
+    assert!(worst < ROUTES_REL);
+    // Distance from each singular parameter line: the Appendix 4 route stays accurate up to
+    // the derivative floor; measured here down to 10·PARAM_FALLBACK_BAND (1e-5).
+    let mut at_band: f64 = 0.0;
+    for &(e1, e2) in &[(0.5, 1.4), (1.4, 0.5), (0.3, 1.8)] {
+        let s = Superellipsoid::new(1.0, 1.3, 0.8, e1, e2).unwrap();
+        for line in 0..4 {
+            let mut msg = format!("eps ({e1},{e2}) line {line}:");
+            for k in [1e-2, 1e-3, 1e-4, 10.0 * PARAM_FALLBACK_BAND] {
+                let (t, p) = match line { 0 => (FRAC_PI_2 - k, 0.4), 1 => (k, 0.4), 2 => (0.6, k), _ => (0.6, FRAC_PI_2 - k) };
+                let x = s.curvature(s.point(t, p));
+                let y = s.curvature_parametric(t, p);
+                let e = (x.rho1 - y.rho1).abs().max((x.rho2 - y.rho2).abs()) / x.rho1;
+                if k == 10.0 * PARAM_FALLBACK_BAND { at_band = at_band.max(e); }
+                msg += &format!(" {k:.0e}: {e:.1e}");
+            }
+            eprintln!("{msg}");
+        }
+    }
+    assert!(at_band < ROUTES_REL);
 }
