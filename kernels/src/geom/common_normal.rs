@@ -109,6 +109,7 @@ enum Run {
 }
 
 /// One damped Newton run from `n0`.
+#[allow(clippy::too_many_arguments)]
 fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, fallback: bool) -> Run {
     let round = tol::CONTACT_ROUNDOFF_REL * scale;
     let mut cur = match n0.try_normalize().and_then(|n| evaluate(a, b, n)) {
@@ -121,7 +122,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
             return Run::Done(Outcome::Separated { normal: cur.n, iterations: it + 1 });
         }
         // Model Hessian K = R_a + R_b − δ I, eigenvalues floored.
-        let k = cur.ra.add(cur.rb).add(Sym2::iso(-cur.delta));
+        let k = cur.ra.plus(cur.rb).plus(Sym2::iso(-cur.delta));
         let (lmax, lmin) = k.eigenvalues();
         if !(lmax.is_finite() && lmin.is_finite()) {
             return Run::Stalled { iterations: it, residual };

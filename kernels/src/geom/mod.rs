@@ -17,6 +17,9 @@
 //! of the elliptical Hertz–Mindlin stiffness) are computed only on request by
 //! [`dispatch::contact_curvatures`].
 
+// `!(x > 0.0)` is deliberate throughout geom: NaN must fail the test and take the safe branch.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use crate::linalg::{Quat, Vec3};
 
 /// Principal curvatures and the world-frame direction of the larger one at a surface point.

@@ -22,7 +22,7 @@ impl Sym2 {
     pub const fn iso(s: f64) -> Self { Sym2 { a: s, b: 0.0, c: s } }
     /// Sum.
     #[inline]
-    pub fn add(self, o: Sym2) -> Sym2 { Sym2 { a: self.a + o.a, b: self.b + o.b, c: self.c + o.c } }
+    pub fn plus(self, o: Sym2) -> Sym2 { Sym2 { a: self.a + o.a, b: self.b + o.b, c: self.c + o.c } }
     /// Eigenvalues `(λmax, λmin)`.
     #[inline]
     pub fn eigenvalues(self) -> (f64, f64) {
