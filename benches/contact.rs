@@ -26,7 +26,7 @@ impl Rng {
             if v.norm() > 0.1 && v.norm() < 1.0 { return v.try_normalize().unwrap(); }
         }
     }
-    fn quat(&mut self) -> Quat { Quat::from_axis_angle(self.unit(), 6.283 * self.next()) }
+    fn quat(&mut self) -> Quat { Quat::from_axis_angle(self.unit(), std::f64::consts::TAU * self.next()) }
 }
 
 fn support(s: &Shape, p: &Pose, n: Vec3) -> Vec3 {

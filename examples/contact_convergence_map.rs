@@ -43,7 +43,7 @@ impl Rng {
             if v.norm() > 0.1 && v.norm() < 1.0 { return v.try_normalize().unwrap(); }
         }
     }
-    fn quat(&mut self) -> Quat { Quat::from_axis_angle(self.unit(), 6.283185307179586 * self.next()) }
+    fn quat(&mut self) -> Quat { Quat::from_axis_angle(self.unit(), std::f64::consts::TAU * self.next()) }
 }
 
 fn support(s: &Superellipsoid, p: &Pose, n: Vec3) -> Vec3 {
@@ -75,7 +75,7 @@ fn main() {
     let out_dir = std::env::args().nth(1).unwrap_or_else(|| "reference/charts".into());
     let epss = [0.3, 0.4, 0.5, 0.7, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8, 1.9];
     let etas = [1.0, 1.5, 2.0, 3.0];
-    let mut rng = Rng(0x00c0_47ac_7a9);
+    let mut rng = Rng(0x000c_047a_c7a9);
     let mut cells = Vec::new();
     for &eps in &epss {
         for &eta in &etas {
