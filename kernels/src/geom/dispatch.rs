@@ -18,7 +18,7 @@ pub fn validate_pose(pose: &Pose, position: &'static str, orientation: &'static 
         }
     }
     let n = pose.orientation.norm();
-    if !((n - 1.0).abs() <= tol::POSE_QUAT_NORM) {
+    if !(crate::math::abs(n - 1.0) <= tol::POSE_QUAT_NORM) {
         return Err(Error::invalid(orientation, n, "unit quaternion: | |q| - 1 | <= 1e-9"));
     }
     Ok(())
@@ -38,7 +38,7 @@ pub fn validate_shape(shape: &Shape) -> Result<(), Error> {
 fn bounds(shape: &Shape) -> Result<(f64, Vec3), Error> {
     match shape {
         Shape::Sphere(s) => Ok((s.radius, Vec3::splat(s.radius))),
-        Shape::Superellipsoid(s) => Ok((s.bounding_radius(), Vec3::new(s.rx, s.ry, s.rz))),
+        Shape::Superellipsoid(s) => Ok((crate::geom::broad_phase::superellipsoid_radius_bound(s), Vec3::new(s.rx, s.ry, s.rz))),
         #[allow(unreachable_patterns)]
         _ => Err(Error::Unsupported("shape kind without bounds")),
     }
@@ -92,7 +92,7 @@ pub fn contact_plane(shape: &Shape, pose: &Pose, plane: &Plane) -> Result<Option
     validate_shape(shape)?;
     validate_pose(pose, "pose_i.position", "pose_i.orientation")?;
     let nn = plane.normal.norm();
-    if !((nn - 1.0).abs() <= tol::POSE_QUAT_NORM) {
+    if !(crate::math::abs(nn - 1.0) <= tol::POSE_QUAT_NORM) {
         return Err(Error::invalid("plane.normal", nn, "unit vector: | |n| - 1 | <= 1e-9"));
     }
     if !plane.offset.is_finite() {

@@ -22,13 +22,15 @@ impl Sym2 {
     pub const fn iso(s: f64) -> Self { Sym2 { a: s, b: 0.0, c: s } }
     /// Sum.
     #[inline]
-    pub fn add(self, o: Sym2) -> Sym2 { Sym2 { a: self.a + o.a, b: self.b + o.b, c: self.c + o.c } }
+    pub fn plus(self, o: Sym2) -> Sym2 { Sym2 { a: self.a + o.a, b: self.b + o.b, c: self.c + o.c } }
     /// Eigenvalues `(λmax, λmin)`.
     #[inline]
     pub fn eigenvalues(self) -> (f64, f64) {
         let m = 0.5 * (self.a + self.c);
         let h = 0.5 * (self.a - self.c);
-        let r = crate::math::hypot(h, self.b);
+        // sqrt(h² + b²) rather than hypot (5× slower in glibc): entries are radii or
+        // curvatures within [1e-12, 1e12] body sizes, far from overflow.
+        let r = crate::math::sqrt(h * h + self.b * self.b);
         (m + r, m - r)
     }
 }
@@ -57,6 +59,8 @@ pub trait SupportMap {
     fn bounding_radius(&self) -> f64;
     /// The body centre, in the solver's frame.
     fn centre(&self) -> Vec3;
+    /// Body orientation and semi-axes, for cold-start candidate directions.
+    fn frame(&self) -> (Quat, Vec3);
 }
 
 /// A sphere of radius `r` centred at `c`: support `c + r n`, radii `r I`.
@@ -79,12 +83,15 @@ impl SupportMap for SphereSupport {
     fn bounding_radius(&self) -> f64 { self.r }
     #[inline]
     fn centre(&self) -> Vec3 { self.c }
+    #[inline]
+    fn frame(&self) -> (Quat, Vec3) { (Quat::IDENTITY, Vec3::splat(self.r)) }
 }
 
 /// A posed superellipsoid seen through the shape's support point
 /// ([`Superellipsoid::point_with_normal`]) and its implicit gradient and Hessian.
 ///
 /// The radius-of-curvature tensor is the inverse of the Weingarten map `M = Tᵀ ∇∇f T / |∇f|`
+/// (|∇f| from Euler's relation for the homogeneous `f`, see `support_radii`)
 /// (T the tangent basis in the body frame). Its eigenvalues are floored at
 /// `1/(CONTACT_MAX_RADIUS_REL · scale)` before inversion, so flat face centres (ε < 1) give a
 /// large finite radius instead of a division by zero.
@@ -119,7 +126,10 @@ impl SupportMap for SuperellipsoidSupport<'_> {
     fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint> {
         let nb = self.q.inverse_rotate(n);
         let pb = self.shape.point_with_normal(nb);
-        let g = self.shape.implicit_gradient(pb).norm();
+        // |∇f| by Euler's relation: f is homogeneous of degree 2/ε2 (both of its terms are), so
+        // x·∇f = 2/ε2 on the surface, and ∇f = |∇f| nb there: |∇f| = 2 / (ε2 nb·x). Saves the
+        // six `powf` of the gradient; nb·x > 0 is the support value (the centre is inside).
+        let g = 2.0 / (self.shape.eps2 * nb.dot(pb));
         let h = self.shape.implicit_hessian(pb);
         let (u, v) = (self.q.inverse_rotate(t1), self.q.inverse_rotate(t2));
         let (hu, hv) = (h.mul_vec(u), h.mul_vec(v));
@@ -141,4 +151,6 @@ impl SupportMap for SuperellipsoidSupport<'_> {
     fn bounding_radius(&self) -> f64 { self.shape.bounding_radius() }
     #[inline]
     fn centre(&self) -> Vec3 { self.c }
+    #[inline]
+    fn frame(&self) -> (Quat, Vec3) { (self.q, Vec3::new(self.shape.rx, self.shape.ry, self.shape.rz)) }
 }
