@@ -683,6 +683,27 @@ impl World {
         self.budget_stale = true;
     }
 
+    /// Scales the particle positions and the box homogeneously about the box centre by
+    /// `factor` per axis (all in (0, inf)), e.g. to compress a loose specimen quickly; the
+    /// velocities are kept.
+    pub fn affine_scale(&mut self, factor: Vec3) -> Result<(), Error> {
+        for a in 0..3 {
+            check_positive("factor", factor[a])?;
+        }
+        let (lo, hi) = self.box_extent();
+        let c = (lo + hi) * 0.5;
+        for p in self.pos.iter_mut() {
+            *p = c + (*p - c).mul_elem(factor);
+        }
+        let (lo, hi) = (c + (lo - c).mul_elem(factor), c + (hi - c).mul_elem(factor));
+        for k in 0..6 {
+            let a = wall::wall_axis(k);
+            self.walls[k].plane.offset = if k % 2 == 0 { lo[a] } else { -hi[a] };
+        }
+        self.invalidate();
+        Ok(())
+    }
+
     /// Sets particle `i`'s velocity and angular velocity.
     pub fn set_velocity(&mut self, i: usize, v: Vec3, omega: Vec3) -> Result<(), Error> {
         if i >= self.len() {

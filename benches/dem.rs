@@ -1,0 +1,251 @@
+//! DEM loop cost: ns per particle-step and per contact-step on dense packings at ~100 kPa
+//! (N ≈ 1000, 5000, 27 000), spheres and superellipsoids, HM and LS; and the idealised
+//! floor: a loop over a fixed contact list (no neighbour search, no walls).
+//!
+//! Packings are made once (jittered grid → affine compression → six-wall servo at 100 kPa
+//! with LS1, μ = 0.5) and cached as checkpoints under `target/bench_packings/`.
+//! Run briefly: `cargo bench --bench dem -- --warm-up-time 1 --measurement-time 2`.
+//! `DEM_BENCH_SIZES=1000,5000` limits the sizes; `DEM_BENCH_SHAPES=sphere` the shapes.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use curvdem::checkpoint;
+use curvdem::scene::{jittered_grid, GridSpec};
+use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
+use curvdem_kernels::law::{local_damping_vec, tangential_update, ContactHistory, TangentialHistory};
+use curvdem_kernels::measure;
+use curvdem_kernels::phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked;
+use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
+use curvdem_kernels::shape::Superellipsoid;
+use curvdem_kernels::{Quat, Vec3};
+
+const R0: f64 = 3e-4;
+const SIGMA0: f64 = 1e5;
+
+fn side(n: usize) -> usize { (n as f64).cbrt().round() as usize }
+
+fn cache_path(kind: &str, n: usize) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/bench_packings");
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(format!("{kind}_{n}.json"))
+}
+
+/// splitmix64 for the orientations.
+fn rng(s: &mut u64) -> f64 {
+    *s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    let mut z = *s;
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_14EB);
+    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// A dense packing of `m³` particles at ~100 kPa (cached).
+fn packing(kind: &str, m: usize) -> World {
+    let n = m * m * m;
+    let path = cache_path(kind, n);
+    if let Ok(w) = checkpoint::load(&path) {
+        return w;
+    }
+    let t0 = Instant::now();
+    let params = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), friction: 0.5, servo: ServoParams { alpha: 0.5, max_velocity: 0.02 }, ..Params::default() };
+    let l = 2.2 * R0 * m as f64;
+    let mut w = World::new(params, Vec3::ZERO, Vec3::splat(l)).unwrap();
+    let g = jittered_grid(GridSpec { n: [m, m, m], r0: R0, seed: 2018 }, Vec3::ZERO, PAPER_DENSITY).unwrap();
+    let mut s = 77u64;
+    for sp in g {
+        let spec = if kind == "sphere" {
+            sp
+        } else {
+            // paper-family superellipsoid η = 1.25, ε = 0.8 inside the sphere's bounding radius
+            let r = sp.shape_radius();
+            let se0 = Superellipsoid::paper_family(1.0, 1.25, 0.8).unwrap();
+            let k = r / se0.bounding_radius();
+            let se = Superellipsoid::paper_family(k, 1.25, 0.8).unwrap();
+            let q = Quat::new(rng(&mut s) - 0.5, rng(&mut s) - 0.5, rng(&mut s) - 0.5, rng(&mut s) - 0.5).try_normalize().unwrap();
+            ParticleSpec::superellipsoid(se, sp.position, q, PAPER_DENSITY).unwrap()
+        };
+        w.add_particle(spec).unwrap();
+    }
+    w.set_dt_fraction(0.5).unwrap();
+    // affine compression until the contacts carry ~20 kPa
+    for _ in 0..400 {
+        w.step(100).unwrap();
+        let p = measure::mean_stress(&measure::stress_from_contacts(&w));
+        if p > 0.2 * SIGMA0 {
+            break;
+        }
+        w.affine_scale(Vec3::splat(0.996)).unwrap();
+        w.zero_velocities();
+    }
+    w.set_isotropic_stress(SIGMA0).unwrap();
+    for _ in 0..100 {
+        w.step(200).unwrap();
+        if (0..6).all(|k| (w.wall_stress(k) / SIGMA0 - 1.0).abs() < 0.03) {
+            break;
+        }
+    }
+    eprintln!(
+        "packing {kind} N={n}: Z = {:.2}, wall stress {:.3e} Pa, {} steps, made in {:.1} s",
+        measure::coordination_number(&w),
+        (0..6).map(|k| w.wall_stress(k)).sum::<f64>() / 6.0,
+        w.steps(),
+        t0.elapsed().as_secs_f64()
+    );
+    checkpoint::save(&w, &path).unwrap();
+    w
+}
+
+trait ShapeRadius {
+    fn shape_radius(&self) -> f64;
+}
+impl ShapeRadius for ParticleSpec {
+    fn shape_radius(&self) -> f64 {
+        match self.shape {
+            curvdem_kernels::shape::Shape::Sphere(s) => s.radius,
+            curvdem_kernels::shape::Shape::Superellipsoid(s) => s.bounding_radius(),
+        }
+    }
+}
+
+fn with_model(mut w: World, model: ContactModel) -> World {
+    let p = Params { model, ..*w.params() };
+    w.set_params(p).unwrap();
+    w.set_dt_fraction(0.5).unwrap();
+    w.step(50).unwrap();
+    w
+}
+
+fn sizes() -> Vec<usize> {
+    std::env::var("DEM_BENCH_SIZES")
+        .map(|s| s.split(',').map(|x| x.trim().parse().unwrap()).collect())
+        .unwrap_or_else(|_| vec![1000, 5000, 27000])
+}
+
+fn shapes() -> Vec<String> {
+    std::env::var("DEM_BENCH_SHAPES").map(|s| s.split(',').map(String::from).collect()).unwrap_or_else(|_| vec!["sphere".into(), "superellipsoid".into()])
+}
+
+fn bench_loop(c: &mut Criterion) {
+    for kind in shapes() {
+        for n in sizes() {
+            let base = packing(&kind, side(n));
+            for (name, model) in [("HM", ContactModel::HertzMindlin(ElasticMaterial::QUARTZ)), ("LS", ContactModel::LinearSpring(LinearSpring::LS1))] {
+                let mut w = with_model(base.clone(), model);
+                let np = w.len();
+                let steps = 5u64;
+                let mut g = c.benchmark_group(format!("dem_{kind}_{name}"));
+                g.throughput(Throughput::Elements(np as u64 * steps));
+                g.sample_size(10);
+                let mut stats = (0u64, 0u64, 0u128);
+                g.bench_function(format!("N{np}"), |b| {
+                    b.iter_custom(|iters| {
+                        let t = Instant::now();
+                        for _ in 0..iters {
+                            let st = w.step(steps).unwrap();
+                            stats.0 += st.particle_steps;
+                            stats.1 += st.contact_steps;
+                        }
+                        let e = t.elapsed();
+                        stats.2 += e.as_nanos();
+                        e
+                    })
+                });
+                g.finish();
+                eprintln!(
+                    "RESULT {kind} {name} N={np}: {:.1} ns/particle-step, {:.1} ns/contact-step, Z = {:.2}",
+                    stats.2 as f64 / stats.0 as f64,
+                    stats.2 as f64 / stats.1 as f64,
+                    2.0 * stats.1 as f64 / stats.0 as f64
+                );
+            }
+        }
+    }
+}
+
+/// The floor: HM spheres over a fixed contact list, SoA state, no neighbour search, walls,
+/// watchdog or rollback; tangential force history (eq. 1b) and Cundall damping included.
+fn bench_ideal(c: &mut Criterion) {
+    if !shapes().iter().any(|s| s == "sphere") {
+        return;
+    }
+    for n in sizes() {
+        let w = with_model(packing("sphere", side(n)), ContactModel::HertzMindlin(ElasticMaterial::QUARTZ));
+        let pairs: Vec<[u32; 2]> = w.contacts().iter().map(|c| [c.i, c.j]).collect();
+        let np = w.len();
+        let mut x = w.positions().to_vec();
+        let mut v = w.velocities().to_vec();
+        let mut om = w.angular_velocities().to_vec();
+        let r = w.bounding_radii().to_vec();
+        let inv_m: Vec<f64> = w.masses().iter().map(|m| 1.0 / m).collect();
+        let inv_i: Vec<f64> = w.inertias().iter().map(|i| 1.0 / i.x).collect();
+        let mut hist = vec![ContactHistory::default(); pairs.len()];
+        let mut f = vec![Vec3::ZERO; np];
+        let mut t = vec![Vec3::ZERO; np];
+        let h = w.dt();
+        let unit = hertz_mindlin_sphere_unchecked(1.0, 1.0, &ElasticMaterial::QUARTZ, &ElasticMaterial::QUARTZ);
+        let (cn, cs) = (unit.kn, unit.ks);
+        let mut step = || {
+            f.iter_mut().for_each(|a| *a = Vec3::ZERO);
+            t.iter_mut().for_each(|a| *a = Vec3::ZERO);
+            for (k, p) in pairs.iter().enumerate() {
+                let (i, j) = (p[0] as usize, p[1] as usize);
+                let d = x[j] - x[i];
+                let dist = d.norm();
+                let delta = r[i] + r[j] - dist;
+                if delta <= 0.0 {
+                    hist[k] = ContactHistory::default();
+                    continue;
+                }
+                let n = d / dist;
+                let a = (r[i] * r[j] / (r[i] + r[j]) * delta).sqrt();
+                let fnn = 2.0 / 3.0 * cn * a * delta;
+                let ai = n * (r[i] - 0.5 * delta);
+                let aj = n * (-(r[j] - 0.5 * delta));
+                let vr = (v[j] + om[j].cross(aj)) - (v[i] + om[i].cross(ai));
+                let vt = vr - n * n.dot(vr);
+                let fs = tangential_update(TangentialHistory::Force, &mut hist[k], n, vt * h, cs * a, fnn, 0.5);
+                let fc = n * fnn + fs;
+                f[j] += fc;
+                f[i] -= fc;
+                t[j] += aj.cross(fc);
+                t[i] -= ai.cross(fc);
+            }
+            for i in 0..np {
+                let fd = local_damping_vec(f[i], v[i], 0.3);
+                v[i] += fd * (h * inv_m[i]);
+                x[i] += v[i] * h;
+                let td = local_damping_vec(t[i], om[i], 0.3);
+                om[i] += td * (h * inv_i[i]);
+            }
+        };
+        let steps = 5u64;
+        let mut g = c.benchmark_group("dem_ideal_sphere_HM");
+        g.throughput(Throughput::Elements(np as u64 * steps));
+        g.sample_size(10);
+        let mut tot = (0u64, 0u128);
+        g.bench_function(format!("N{np}"), |b| {
+            b.iter_custom(|iters| {
+                let t0 = Instant::now();
+                for _ in 0..iters * steps {
+                    step();
+                }
+                let e = t0.elapsed();
+                tot.0 += iters * steps;
+                tot.1 += e.as_nanos();
+                e
+            })
+        });
+        g.finish();
+        eprintln!(
+            "RESULT ideal sphere HM N={np}: {:.1} ns/particle-step, {:.1} ns/contact-step ({} contacts)",
+            tot.1 as f64 / (tot.0 as f64 * np as f64),
+            tot.1 as f64 / (tot.0 as f64 * pairs.len() as f64),
+            pairs.len()
+        );
+    }
+}
+
+criterion_group!(benches, bench_loop, bench_ideal);
+criterion_main!(benches);
