@@ -20,6 +20,28 @@ pub const DEM_ENERGY_BLOWUP_FACTOR: f64 = 10.0;
 /// paper's packings (≈ 0.1 % at 100 kPa).
 pub const DEM_HM_REFERENCE_OVERLAP: f64 = 0.01;
 
+/// Relative accuracy target of the accurate ellipse-ratio solver (issue spec: 1e-13; the
+/// Newton iteration stops at round-off, measured 3e-16).
+pub const ACCURATE_RATIO_REL: f64 = 1e-13;
+
+/// Relative accuracy target of the accurate Hertz–Mindlin stiffness against the quadrature
+/// reference: the reference's own quadrature is good to ~1e-25, the kernel's error is that of
+/// α, K, E (≤ 1e-14) propagated through a handful of products and square roots.
+pub const ACCURATE_STIFFNESS_REL: f64 = 1e-11;
+
+/// The elliptical Hertz–Mindlin formula must reproduce the sphere formula (eq. 3–4) to this
+/// relative accuracy when both bodies are spheres (the two share no code path for α, K, E).
+pub const SPHERE_LIMIT_REL: f64 = 1e-12;
+
+/// Published absolute error bound of A&S 17.3.34 for K (paper Appendix 2).
+pub const PAPER_K_ABS: f64 = 3e-5;
+
+/// Published absolute error bound of A&S 17.3.36 for E (paper Appendix 2).
+pub const PAPER_E_ABS: f64 = 4e-5;
+
+/// Published absolute error bound of the Antoine et al. (2006) fit for α (paper Appendix 3).
+pub const PAPER_ALPHA_ABS: f64 = 5.86e-6;
+
 /// Contact detection (geom): the common-normal Newton iteration stops when its predicted
 /// correction of the contact normal is below this angle (rad). The penetration depth is
 /// stationary in the normal, so its error is about `K |Δn|²/2` with `K` the summed radii of
@@ -51,23 +73,3 @@ pub const POSE_QUAT_NORM: f64 = 1e-9;
 /// reported as 0) when `ρI − ρII ≤` this times ρI. At that level the ω term of eq. 14
 /// changes F_ρ by less than 1e-10.
 pub const CONTACT_UMBILIC_REL: f64 = 1e-10;
-
-/// Relative accuracy target of the accurate ellipse-ratio solver (issue spec: 1e-13; the
-/// Newton iteration stops at round-off, measured 3e-16).
-pub const ACCURATE_RATIO_REL: f64 = 1e-13;
-
-/// Relative accuracy target of the accurate Hertz–Mindlin stiffness against the quadrature
-/// reference: the reference's own quadrature is good to ~1e-25, the kernel's error is that of
-/// α, K, E (≤ 1e-14) propagated through a handful of products and square roots.
-pub const ACCURATE_STIFFNESS_REL: f64 = 1e-11;
-
-/// The elliptical Hertz–Mindlin formula must reproduce the sphere formula (eq. 3–4) to this
-/// relative accuracy when both bodies are spheres (the two share no code path for α, K, E).
-pub const SPHERE_LIMIT_REL: f64 = 1e-12;
-
-/// Published absolute error bound of A&S 17.3.34 for K (paper Appendix 2).
-pub const PAPER_K_ABS: f64 = 3e-5;
-/// Published absolute error bound of A&S 17.3.36 for E (paper Appendix 2).
-pub const PAPER_E_ABS: f64 = 4e-5;
-/// Published absolute error bound of the Antoine et al. (2006) fit for α (paper Appendix 3).
-pub const PAPER_ALPHA_ABS: f64 = 5.86e-6;
