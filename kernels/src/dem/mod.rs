@@ -213,6 +213,9 @@ pub struct ContactRecord {
     pub normal: Vec3,
     /// Contact point, world frame.
     pub point: Vec3,
+    /// Branch vector `x_j − x_i` at the positions the contact was detected at, m.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub branch: Vec3,
     /// Normal force magnitude (elastic part `Kn δ`), N.
     pub fn_: f64,
     /// Tangential force on `j`, N.

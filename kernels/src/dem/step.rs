@@ -101,7 +101,7 @@ impl World {
             s.hist.push(ps);
             active += 1;
             if p.record_contacts {
-                s.contacts.push(ContactRecord { i: i as u32, j: j as u32, delta: c.delta, normal: nrm, point: c.point, fn_: fn_el, fs, kn_secant: kn_sec, ks, sliding: hk.sliding });
+                s.contacts.push(ContactRecord { i: i as u32, j: j as u32, delta: c.delta, normal: nrm, point: c.point, branch: pos[j] - pos[i], fn_: fn_el, fs, kn_secant: kn_sec, ks, sliding: hk.sliding });
             }
         }
 

@@ -9,14 +9,12 @@ use crate::math;
 
 /// Average stress from the contacts, paper eq. 6 (Christoffersen et al. 1981):
 /// `σ_ij = (1/V) Σ_c f_i^c l_j^c`, with `f` the contact force on `j` and `l = x_j − x_i`
-/// the branch vector; compression positive. `V` is the box volume. Wall contacts are not
+/// the branch vector (both as recorded by the last step); compression positive. `V` is the box volume. Wall contacts are not
 /// included (as in the paper's definition over particle–particle contacts).
 pub fn stress_from_contacts(world: &World) -> Mat3 {
-    let pos = world.positions();
     let mut s = Mat3::ZERO;
     for c in world.contacts() {
-        let l = pos[c.j as usize] - pos[c.i as usize];
-        s = s.add(&c.force().outer(l));
+        s = s.add(&c.force().outer(c.branch));
     }
     s.scale(1.0 / world.box_volume())
 }
@@ -88,7 +86,7 @@ pub fn weak_fraction(contacts: &[ContactRecord]) -> f64 {
 pub enum FabricOf {
     /// The unit contact normal.
     Normal,
-    /// The branch vector `x_j − x_i`.
+    /// The branch vector `x_j − x_i` (at detection).
     Branch,
     /// The contact force on `j`.
     Force,
@@ -98,14 +96,13 @@ pub enum FabricOf {
 /// contact. With `unit = true` each vector is normalised first (directional fabric, `Φ_kk = 1`);
 /// with `unit = false` the raw vectors are used (`Φ_kk` = mean squared length).
 pub fn fabric_tensor(world: &World, of: FabricOf, unit: bool) -> Mat3 {
-    let pos = world.positions();
     let cs = world.contacts();
     let mut phi = Mat3::ZERO;
     let mut count = 0usize;
     for c in cs {
         let v = match of {
             FabricOf::Normal => c.normal,
-            FabricOf::Branch => pos[c.j as usize] - pos[c.i as usize],
+            FabricOf::Branch => c.branch,
             FabricOf::Force => c.force(),
         };
         let v = if unit { match v.try_normalize() { Some(u) => u, None => continue } } else { v };
