@@ -10,13 +10,13 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
+mod ideal_loop;
+
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use curvdem::checkpoint;
 use curvdem::scene::{jittered_grid, GridSpec};
 use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
-use curvdem_kernels::law::{local_damping_vec, tangential_update, ContactHistory, TangentialHistory};
 use curvdem_kernels::measure;
-use curvdem_kernels::phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Quat, Vec3};
@@ -164,62 +164,16 @@ fn bench_loop(c: &mut Criterion) {
     }
 }
 
-/// The floor: HM spheres over a fixed contact list, SoA state, no neighbour search, walls,
-/// watchdog or rollback; tangential force history (eq. 1b) and Cundall damping included.
+/// The floor: see `ideal_loop.rs`.
 fn bench_ideal(c: &mut Criterion) {
     if !shapes().iter().any(|s| s == "sphere") {
         return;
     }
     for n in sizes() {
         let w = with_model(packing("sphere", side(n)), ContactModel::HertzMindlin(ElasticMaterial::QUARTZ));
-        let pairs: Vec<[u32; 2]> = w.contacts().iter().map(|c| [c.i, c.j]).collect();
-        let np = w.len();
-        let mut x = w.positions().to_vec();
-        let mut v = w.velocities().to_vec();
-        let mut om = w.angular_velocities().to_vec();
-        let r = w.bounding_radii().to_vec();
-        let inv_m: Vec<f64> = w.masses().iter().map(|m| 1.0 / m).collect();
-        let inv_i: Vec<f64> = w.inertias().iter().map(|i| 1.0 / i.x).collect();
-        let mut hist = vec![ContactHistory::default(); pairs.len()];
-        let mut f = vec![Vec3::ZERO; np];
-        let mut t = vec![Vec3::ZERO; np];
-        let h = w.dt();
-        let unit = hertz_mindlin_sphere_unchecked(1.0, 1.0, &ElasticMaterial::QUARTZ, &ElasticMaterial::QUARTZ);
-        let (cn, cs) = (unit.kn, unit.ks);
-        let mut step = || {
-            f.iter_mut().for_each(|a| *a = Vec3::ZERO);
-            t.iter_mut().for_each(|a| *a = Vec3::ZERO);
-            for (k, p) in pairs.iter().enumerate() {
-                let (i, j) = (p[0] as usize, p[1] as usize);
-                let d = x[j] - x[i];
-                let dist = d.norm();
-                let delta = r[i] + r[j] - dist;
-                if delta <= 0.0 {
-                    hist[k] = ContactHistory::default();
-                    continue;
-                }
-                let n = d / dist;
-                let a = (r[i] * r[j] / (r[i] + r[j]) * delta).sqrt();
-                let fnn = 2.0 / 3.0 * cn * a * delta;
-                let ai = n * (r[i] - 0.5 * delta);
-                let aj = n * (-(r[j] - 0.5 * delta));
-                let vr = (v[j] + om[j].cross(aj)) - (v[i] + om[i].cross(ai));
-                let vt = vr - n * n.dot(vr);
-                let fs = tangential_update(TangentialHistory::Force, &mut hist[k], n, vt * h, cs * a, fnn, 0.5);
-                let fc = n * fnn + fs;
-                f[j] += fc;
-                f[i] -= fc;
-                t[j] += aj.cross(fc);
-                t[i] -= ai.cross(fc);
-            }
-            for i in 0..np {
-                let fd = local_damping_vec(f[i], v[i], 0.3);
-                v[i] += fd * (h * inv_m[i]);
-                x[i] += v[i] * h;
-                let td = local_damping_vec(t[i], om[i], 0.3);
-                om[i] += td * (h * inv_i[i]);
-            }
-        };
+        let mut il = ideal_loop::IdealLoop::from_world(&w);
+        let np = il.len();
+        let nc = il.pairs.len();
         let steps = 5u64;
         let mut g = c.benchmark_group("dem_ideal_sphere_HM");
         g.throughput(Throughput::Elements(np as u64 * steps));
@@ -229,7 +183,7 @@ fn bench_ideal(c: &mut Criterion) {
             b.iter_custom(|iters| {
                 let t0 = Instant::now();
                 for _ in 0..iters * steps {
-                    step();
+                    il.step();
                 }
                 let e = t0.elapsed();
                 tot.0 += iters * steps;
@@ -239,10 +193,9 @@ fn bench_ideal(c: &mut Criterion) {
         });
         g.finish();
         eprintln!(
-            "RESULT ideal sphere HM N={np}: {:.1} ns/particle-step, {:.1} ns/contact-step ({} contacts)",
+            "RESULT ideal sphere HM N={np}: {:.1} ns/particle-step, {:.1} ns/contact-step ({nc} contacts)",
             tot.1 as f64 / (tot.0 as f64 * np as f64),
-            tot.1 as f64 / (tot.0 as f64 * pairs.len() as f64),
-            pairs.len()
+            tot.1 as f64 / (tot.0 as f64 * nc as f64),
         );
     }
 }

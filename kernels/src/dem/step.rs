@@ -24,6 +24,7 @@ impl World {
         s.torque.clear();
         s.torque.resize(n, Vec3::ZERO);
         s.hist.clear();
+        s.hist.resize(nl.pairs.len(), PairState::default());
         s.contacts.clear();
         let mut eel = 0.0;
         let mut active = 0usize;
@@ -36,7 +37,6 @@ impl World {
             let other = Some(Other::Particle { j: j as u32, pair: k as u32 });
             let (c, kn_sec, kn_tan, ks) = if is_sphere[i] && is_sphere[j] {
                 let Some(c) = contact_sphere_sphere(pos[i], ri, pos[j], rj) else {
-                    s.hist.push(PairState::default());
                     continue;
                 };
                 let (kn_sec, kn_tan, ks) = match stiff {
@@ -53,7 +53,7 @@ impl World {
                 let c = match crate::geom::contact(&shape[i], &pi, &shape[j], &pj, &mut ps.warm) {
                     Ok(Some(c)) => c,
                     Ok(None) => {
-                        s.hist.push(PairState { hist: ContactHistory::default(), warm: ps.warm });
+                        s.hist[k] = PairState { hist: ContactHistory::default(), warm: ps.warm };
                         continue;
                     }
                     Err(error) => return Err(StepError::Kernel { step, particle: i as u32, other, error }),
@@ -98,7 +98,7 @@ impl World {
             if ks > 0.0 {
                 eel += 0.5 * fs.norm2() / ks;
             }
-            s.hist.push(ps);
+            s.hist[k] = ps;
             active += 1;
             if p.record_contacts {
                 s.contacts.push(ContactRecord { i: i as u32, j: j as u32, delta: c.delta, normal: nrm, point: c.point, branch: pos[j] - pos[i], fn_: fn_el, fs, kn_secant: kn_sec, ks, sliding: hk.sliding });
@@ -146,47 +146,57 @@ impl World {
             }
         }
 
-        // 4. integration into the scratch state
-        s.pos.clear();
-        s.vel.clear();
-        s.omega.clear();
-        s.orient.clear();
-        s.angmom.clear();
+        // 4. integration into the scratch state (slices of equal, known length: no bounds
+        // checks in the loop)
+        s.pos.resize(n, Vec3::ZERO);
+        s.vel.resize(n, Vec3::ZERO);
+        s.omega.resize(n, Vec3::ZERO);
+        s.orient.resize(n, Quat::IDENTITY);
+        s.angmom.resize(n, Vec3::ZERO);
         let alpha = p.local_damping;
-        let mut ke_old = 0.0;
         let mut ke = 0.0;
         let mut work = 0.0;
-        let mut ke_max = (0.0f64, 0usize);
-        for i in 0..n {
-            let m = mass[i];
-            let f = local_damping_vec(s.force[i], vel[i], alpha);
-            let v = vel[i] + f * (h / m);
-            let x = pos[i] + v * h;
-            let t = local_damping_vec(s.torque[i], omega[i], alpha);
-            let (w, q, l, erot, erot_old) = if is_sphere[i] {
-                let ii = inertia[i].x;
-                let w = omega[i] + t * (h / ii);
-                (w, orient[i], angmom[i], 0.5 * ii * w.norm2(), 0.5 * ii * omega[i].norm2())
-            } else {
-                let l = angmom[i] + t * h;
-                let (q, w) = rotation::dlm_step(orient[i], l, inertia[i], h);
-                (w, q, l, rotation::rotational_energy(q, l, inertia[i]), rotation::rotational_energy(orient[i], angmom[i], inertia[i]))
-            };
-            if !(x.is_finite() && v.is_finite() && w.is_finite() && q.is_finite()) {
+        {
+            let (pos, vel, omega, orient, angmom) = (&pos[..n], &vel[..n], &omega[..n], &orient[..n], &angmom[..n]);
+            let (mass, inertia, is_sphere, force, torque) = (&mass[..n], &inertia[..n], &is_sphere[..n], &s.force[..n], &s.torque[..n]);
+            let (xo, vo, wo, qo, lo) = (&mut s.pos[..n], &mut s.vel[..n], &mut s.omega[..n], &mut s.orient[..n], &mut s.angmom[..n]);
+            let mut all_finite = true;
+            for i in 0..n {
+                let m = mass[i];
+                let f = local_damping_vec(force[i], vel[i], alpha);
+                let v = vel[i] + f * (h / m);
+                let x = pos[i] + v * h;
+                let t = local_damping_vec(torque[i], omega[i], alpha);
+                let erot = if is_sphere[i] {
+                    let ii = inertia[i].x;
+                    let w = omega[i] + t * (h / ii);
+                    wo[i] = w;
+                    qo[i] = orient[i];
+                    lo[i] = angmom[i];
+                    0.5 * ii * w.norm2()
+                } else {
+                    let l = angmom[i] + t * h;
+                    let (q, w) = rotation::dlm_step(orient[i], l, inertia[i], h);
+                    wo[i] = w;
+                    qo[i] = q;
+                    lo[i] = l;
+                    all_finite &= q.is_finite();
+                    rotation::rotational_energy(q, l, inertia[i])
+                };
+                all_finite &= x.is_finite() & v.is_finite() & wo[i].is_finite();
+                ke += 0.5 * m * v.norm2() + erot;
+                xo[i] = x;
+                vo[i] = v;
+            }
+            if !all_finite {
+                let i = (0..n).find(|&i| !(xo[i].is_finite() && vo[i].is_finite() && wo[i].is_finite() && qo[i].is_finite())).unwrap_or(0);
                 return Err(StepError::Watchdog { step, trip: Trip::NonFinite("position, velocity or rotation"), particle: i as u32, other: None });
             }
-            let ek = 0.5 * m * v.norm2() + erot;
-            if ek > ke_max.0 {
-                ke_max = (ek, i);
+            if p.gravity != Vec3::ZERO {
+                for i in 0..n {
+                    work += mass[i] * p.gravity.dot(xo[i] - pos[i]);
+                }
             }
-            ke += ek;
-            ke_old += 0.5 * m * vel[i].norm2() + erot_old;
-            work += m * p.gravity.dot(x - pos[i]);
-            s.pos.push(x);
-            s.vel.push(v);
-            s.omega.push(w);
-            s.orient.push(q);
-            s.angmom.push(l);
         }
 
         // 5. walls
@@ -212,12 +222,14 @@ impl World {
         // energy watchdog
         let mut budget = self.energy_budget;
         if self.budget_stale {
-            budget = ke_old + eel;
+            budget = kinetic_energy_of(mass, inertia, is_sphere, vel, omega, orient, angmom) + eel;
         }
         budget += work.max(0.0);
         let energy = ke + eel;
         if energy > p.energy_blowup_factor * budget && energy > 0.0 {
-            return Err(StepError::Watchdog { step, trip: Trip::EnergyBlowUp { energy, budget }, particle: ke_max.1 as u32, other: None });
+            let ek = |i: usize| 0.5 * mass[i] * s.vel[i].norm2();
+            let worst = (0..n).max_by(|&a, &b| ek(a).total_cmp(&ek(b))).unwrap_or(0);
+            return Err(StepError::Watchdog { step, trip: Trip::EnergyBlowUp { energy, budget }, particle: worst as u32, other: None });
         }
 
         // commit
@@ -260,4 +272,14 @@ fn regularised(shape: &Shape, f: crate::geom::CurvatureFrame) -> crate::geom::Cu
         Shape::Superellipsoid(s) => s.curvature_limits().apply(f),
         _ => f,
     }
+}
+
+/// Kinetic energy (translation + rotation) of a state, J.
+fn kinetic_energy_of(mass: &[f64], inertia: &[Vec3], is_sphere: &[bool], vel: &[Vec3], omega: &[Vec3], orient: &[Quat], angmom: &[Vec3]) -> f64 {
+    let mut e = 0.0;
+    for i in 0..mass.len() {
+        e += 0.5 * mass[i] * vel[i].norm2();
+        e += if is_sphere[i] { 0.5 * inertia[i].x * omega[i].norm2() } else { rotation::rotational_energy(orient[i], angmom[i], inertia[i]) };
+    }
+    e
 }
