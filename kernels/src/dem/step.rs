@@ -48,6 +48,13 @@ impl World {
                 };
                 (c, kn_sec, kn_tan, ks)
             } else {
+                // bounding spheres apart: no contact (skips the dispatcher's support-function
+                // broad phase, which costs powf calls)
+                let rs = ri + rj;
+                if (pos[j] - pos[i]).norm2() >= rs * rs {
+                    s.hist[k] = PairState { hist: ContactHistory::default(), warm: ps.warm };
+                    continue;
+                }
                 let pi = Pose { position: pos[i], orientation: orient[i] };
                 let pj = Pose { position: pos[j], orientation: orient[j] };
                 let c = match crate::geom::contact(&shape[i], &pi, &shape[j], &pj, &mut ps.warm) {
@@ -117,6 +124,9 @@ impl World {
             for (wk, w) in nw.iter_mut().enumerate() {
                 let c = if is_sphere[i] {
                     contact_sphere_plane(pos[i], radius[i], &w.plane)
+                } else if w.plane.normal.dot(pos[i]) - w.plane.offset >= radius[i] {
+                    // bounding sphere clear of the wall
+                    None
                 } else {
                     let pose = Pose { position: pos[i], orientation: orient[i] };
                     crate::geom::contact_plane(&shape[i], &pose, &w.plane)
