@@ -6,6 +6,18 @@
 //! with LS1, μ = 0.5) and cached as checkpoints under `target/bench_packings/`.
 //! Run briefly: `cargo bench --bench dem -- --warm-up-time 1 --measurement-time 2`.
 //! `DEM_BENCH_SIZES=1000,5000` limits the sizes; `DEM_BENCH_SHAPES=sphere` the shapes.
+//!
+//! Measured 2026-12-12 on the shared 2-core machine at load average 8–10, so absolute times
+//! are inflated several-fold; ratios within one run are what these numbers support.
+//! Sphere HM, ns per particle-step (loop / idealised floor): N = 1000: 328 / 47 (7.0×);
+//! N = 4913: 2219 / 170; N = 27 000: 2048 / 315 (6.5×); LS 452, 1750, 1827. Z ≈ 3.4–3.7.
+//! Contention-free instruction counts (callgrind, `tests/run_perf_probe.rs`, N = 1000 HM):
+//! 1486 instructions per particle-step for the loop vs 469 for the floor (3.2×). Where the
+//! difference goes: the Verlet list has 1.7× as many pairs as contacts, each distance-tested;
+//! six wall tests per particle; the double-buffered state (five arrays) and the 64-byte pair
+//! state rewritten every step (what makes a tripped step roll back); the 144-byte contact
+//! record per contact for the measures (≈ 30 % of the wall clock at N = 4913); energy
+//! bookkeeping for the watchdog; bounds checks on the pair loop's indexed arrays.
 
 use std::path::PathBuf;
 use std::time::Instant;
