@@ -18,6 +18,8 @@
 //! state rewritten every step (what makes a tripped step roll back); the 144-byte contact
 //! record per contact for the measures (≈ 30 % of the wall clock at N = 4913); energy
 //! bookkeeping for the watchdog; bounds checks on the pair loop's indexed arrays.
+//! Neighbour-list build alone (loose jittered grid): 568, 577, 595 ns per particle at
+//! N = 512, 4913, 50 653: flat, i.e. O(N); a build happens every few hundred steps.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -136,7 +138,7 @@ fn sizes() -> Vec<usize> {
 }
 
 fn shapes() -> Vec<String> {
-    std::env::var("DEM_BENCH_SHAPES").map(|s| s.split(',').map(String::from).collect()).unwrap_or_else(|_| vec!["sphere".into(), "superellipsoid".into()])
+    std::env::var("DEM_BENCH_SHAPES").map(|s| s.split(',').filter(|x| !x.is_empty()).map(String::from).collect()).unwrap_or_else(|_| vec!["sphere".into(), "superellipsoid".into()])
 }
 
 fn bench_loop(c: &mut Criterion) {
@@ -212,5 +214,37 @@ fn bench_ideal(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench_loop, bench_ideal);
+/// Neighbour-list build alone, N = 500 … 50 000 on jittered grids: O(N) means a flat cost per
+/// particle.
+fn bench_neighbour(c: &mut Criterion) {
+    let mut g = c.benchmark_group("neighbour_build");
+    g.sample_size(10);
+    for n in [500usize, 5000, 50_000] {
+        let m = side(n);
+        let specs = jittered_grid(GridSpec { n: [m, m, m], r0: R0, seed: 9 }, Vec3::ZERO, PAPER_DENSITY).unwrap();
+        let pos: Vec<Vec3> = specs.iter().map(|s| s.position).collect();
+        let rad: Vec<f64> = specs.iter().map(|s| s.shape_radius()).collect();
+        let mut nl = curvdem_kernels::dem::NeighbourList::new(0.2 * R0);
+        let mut hist: Vec<u8> = Vec::new();
+        let mut scratch: Vec<u8> = Vec::new();
+        g.throughput(Throughput::Elements(pos.len() as u64));
+        let mut tot = (0u64, 0u128);
+        g.bench_function(format!("N{}", pos.len()), |b| {
+            b.iter_custom(|iters| {
+                let t = Instant::now();
+                for _ in 0..iters {
+                    nl.build(&pos, &rad, &mut hist, &mut scratch);
+                }
+                let e = t.elapsed();
+                tot.0 += iters;
+                tot.1 += e.as_nanos();
+                e
+            })
+        });
+        eprintln!("RESULT neighbour build N={}: {:.1} ns/particle, {} pairs", pos.len(), tot.1 as f64 / (tot.0 as f64 * pos.len() as f64), nl.pairs.len());
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_loop, bench_ideal, bench_neighbour);
 criterion_main!(benches);
