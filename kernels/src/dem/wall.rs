@@ -41,8 +41,10 @@ pub struct ServoParams {
     pub max_velocity: f64,
 }
 
+/// Defaults: α = 0.5; `v_max` = 0.01 m/s, which moves a wall ≈ 1e-6 m per step at the paper's
+/// scaled density (Δt ≈ 1e-4 s), well below the overlap watchdog's limit for 0.3 mm grains.
 impl Default for ServoParams {
-    fn default() -> Self { ServoParams { alpha: 0.5, max_velocity: 1.0 } }
+    fn default() -> Self { ServoParams { alpha: 0.5, max_velocity: 0.01 } }
 }
 
 /// One wall and its last measured load.
