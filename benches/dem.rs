@@ -18,6 +18,9 @@
 //! state rewritten every step (what makes a tripped step roll back); the 144-byte contact
 //! record per contact for the measures (≈ 30 % of the wall clock at N = 4913); energy
 //! bookkeeping for the watchdog; bounds checks on the pair loop's indexed arrays.
+//! Superellipsoids (η = 1.25, ε = 0.8, N = 1000, Z ≈ 3.1–3.4, same load): HM 15.5 µs and LS
+//! 12.5 µs per contact-step (HM/LS = 1.24); about 60 % of it is `powf` inside the
+//! superellipsoid support maps of the contact detection. N = 5000 and 27 000 not run.
 //! Neighbour-list build alone (loose jittered grid): 568, 577, 595 ns per particle at
 //! N = 512, 4913, 50 653: flat, i.e. O(N); a build happens every few hundred steps.
 
