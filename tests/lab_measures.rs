@@ -25,11 +25,11 @@ fn eigenvalues_and_invariants_are_rotation_invariant() {
         let d = [rng.range(-1.0, 3.0), rng.range(-1.0, 3.0), rng.range(-1.0, 3.0)];
         let r = rng.rotation().to_mat3();
         // M = R D Rᵀ
-        let mut m = [[0.0; 3]; 3];
+        let mut m = curvdem_kernels::Mat3::ZERO;
         for i in 0..3 {
             for j in 0..3 {
                 for k in 0..3 {
-                    m[i][j] += r.m[i][k] * d[k] * r.m[j][k];
+                    m.m[i][j] += r.m[i][k] * d[k] * r.m[j][k];
                 }
             }
         }
@@ -89,8 +89,8 @@ fn full_stress_equals_wall_stress_in_equilibrium() {
     s.wall_forces = [f, f, 0.0, 0.0, 0.0, 0.0];
     let full = full_stress(&s);
     let wall = s.wall_stress();
-    assert!((full[0][0] - wall[0]).abs() < TOL, "{} vs {}", full[0][0], wall[0]);
-    assert!((contact_stress(&s)[0][0] - 0.5 * wall[0]).abs() < TOL);
+    assert!((full.m[0][0] - wall[0]).abs() < TOL, "{} vs {}", full.m[0][0], wall[0]);
+    assert!((contact_stress(&s).m[0][0] - 0.5 * wall[0]).abs() < TOL);
 }
 
 #[test]
@@ -98,8 +98,8 @@ fn contact_stress_of_one_contact() {
     // σxx = f l / V = 3 · 2 / 16.
     let s = two_spheres(3.0);
     let m = contact_stress(&s);
-    assert!((m[0][0] - 6.0 / 16.0).abs() < TOL);
-    assert!(m[1][1].abs() < TOL && m[0][1].abs() < TOL);
+    assert!((m.m[0][0] - 6.0 / 16.0).abs() < TOL);
+    assert!(m.m[1][1].abs() < TOL && m.m[0][1].abs() < TOL);
     let mi = micro(&s);
     assert_eq!(mi.contacts, 1);
     assert!((mi.z - 1.0).abs() < TOL && (mi.mean_fn - 3.0).abs() < TOL);

@@ -7,32 +7,14 @@
 //! `εv = ln(V/V0)` dilation positive (eq. 8b).
 
 use crate::lab::snapshot::Snapshot;
-use curvdem_kernels::Vec3;
-
-/// A symmetric 3×3 matrix as rows.
-pub type Sym3 = [[f64; 3]; 3];
+use curvdem_kernels::measure::{self as kmeasure, stress_from_pairs};
+use curvdem_kernels::{Mat3, Vec3};
 
 /// The paper's eq. 6: `σij = (1/V) Σc fi lj`, with `f` the force on `j` and `l = xj − xi` the
-/// branch vector, V the box volume. Symmetrised (the antisymmetric part is zero at equilibrium).
-pub fn contact_stress(s: &Snapshot) -> Sym3 {
-    let mut m = [[0.0; 3]; 3];
-    for c in &s.contacts {
-        let f = c.force().to_array();
-        let l = (s.particles[c.j].position - s.particles[c.i].position).to_array();
-        for a in 0..3 {
-            for b in 0..3 {
-                m[a][b] += f[a] * l[b];
-            }
-        }
-    }
-    let v = s.box_volume();
-    let mut out = [[0.0; 3]; 3];
-    for a in 0..3 {
-        for b in 0..3 {
-            out[a][b] = 0.5 * (m[a][b] + m[b][a]) / v;
-        }
-    }
-    out
+/// branch vector, V the box volume (`curvdem_kernels::measure::stress_from_pairs`).
+/// Symmetrised (the antisymmetric part is zero at equilibrium).
+pub fn contact_stress(s: &Snapshot) -> Mat3 {
+    symmetric_part(&stress_from_pairs(s.contacts.iter().map(|c| (c.force(), branch(s, c.i, c.j))), s.box_volume()))
 }
 
 /// Eq. 6 completed by the particle–wall contacts, `σ = (1/V) [Σpp f ⊗ l + Σpw f ⊗ (xp − xc)]`
@@ -40,40 +22,25 @@ pub fn contact_stress(s: &Snapshot) -> Sym3 {
 /// this equals the wall stress exactly (Love–Weber: the average stress is fixed by the boundary
 /// tractions), whereas eq. 6 alone misses the boundary layer and falls short by roughly
 /// `d/L` per axis — 17 % in a box of 6 diameters, 7 % at the paper's 5000 particles.
-pub fn full_stress(s: &Snapshot) -> Sym3 {
-    let mut out = contact_stress(s);
-    let v = s.box_volume();
-    for w in &s.wall_contacts {
-        let f = w.force.to_array();
-        let l = (s.particles[w.particle].position - w.point).to_array();
-        for a in 0..3 {
-            for b in 0..3 {
-                out[a][b] += 0.5 * (f[a] * l[b] + f[b] * l[a]) / v;
-            }
-        }
-    }
-    out
+pub fn full_stress(s: &Snapshot) -> Mat3 {
+    let particle_pairs = s.contacts.iter().map(|c| (c.force(), branch(s, c.i, c.j)));
+    let wall_pairs = s.wall_contacts.iter().map(|w| (w.force, s.particles[w.particle].position - w.point));
+    symmetric_part(&stress_from_pairs(particle_pairs.chain(wall_pairs), s.box_volume()))
 }
+
+fn branch(s: &Snapshot, i: usize, j: usize) -> Vec3 { s.particles[j].position - s.particles[i].position }
+
+fn symmetric_part(m: &Mat3) -> Mat3 { m.add(&m.transpose()).scale(0.5) }
 
 /// `p = σii/3` and `q = sqrt(3/2 σ'ij σ'ij)` (eq. 7).
-pub fn p_q(m: &Sym3) -> (f64, f64) {
-    let p = (m[0][0] + m[1][1] + m[2][2]) / 3.0;
-    let mut dd = 0.0;
-    for a in 0..3 {
-        for b in 0..3 {
-            let d = m[a][b] - if a == b { p } else { 0.0 };
-            dd += d * d;
-        }
-    }
-    (p, (1.5 * dd).sqrt())
-}
+pub fn p_q(m: &Mat3) -> (f64, f64) { (kmeasure::mean_stress(m), kmeasure::deviatoric_stress(m)) }
 
 /// A diagonal stress as a matrix.
-pub fn diag(s: [f64; 3]) -> Sym3 { [[s[0], 0.0, 0.0], [0.0, s[1], 0.0], [0.0, 0.0, s[2]]] }
+pub fn diag(s: [f64; 3]) -> Mat3 { Mat3::diag(Vec3::from_array(s)) }
 
 /// Eigenvalues of a symmetric 3×3 matrix, descending (cyclic Jacobi rotations to round-off).
-pub fn eigenvalues(m: &Sym3) -> [f64; 3] {
-    let mut a = *m;
+pub fn eigenvalues(m: &Mat3) -> [f64; 3] {
+    let mut a = m.m;
     for _sweep in 0..50 {
         let off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
         let scale = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2] + off;
@@ -104,43 +71,22 @@ pub fn eigenvalues(m: &Sym3) -> [f64; 3] {
 }
 
 /// Intermediate principal stress ratio `b = (σ2 − σ3)/(σ1 − σ3)`; 0 when `σ1 = σ3`.
-pub fn b_value(m: &Sym3) -> f64 {
+pub fn b_value(m: &Mat3) -> f64 {
     let e = eigenvalues(m);
     if e[0] - e[2] > 0.0 { (e[1] - e[2]) / (e[0] - e[2]) } else { 0.0 }
 }
 
-/// Fabric tensor of eq. 11, `Φij = (1/N) Σ ni nj`, over the given vectors.
-pub fn fabric<I: IntoIterator<Item = Vec3>>(vectors: I) -> Option<Sym3> {
-    let mut m = [[0.0; 3]; 3];
-    let mut n = 0usize;
-    for v in vectors {
-        let a = v.to_array();
-        for i in 0..3 {
-            for j in 0..3 {
-                m[i][j] += a[i] * a[j];
-            }
-        }
-        n += 1;
-    }
-    if n == 0 { return None; }
-    for row in &mut m {
-        for x in row.iter_mut() {
-            *x /= n as f64;
-        }
-    }
-    Some(m)
-}
+/// Fabric tensor of eq. 11, `Φij = (1/N) Σ ni nj`, over the given vectors
+/// (`curvdem_kernels::measure::fabric_of`).
+pub fn fabric<I: IntoIterator<Item = Vec3>>(vectors: I) -> Option<Mat3> { kmeasure::fabric_of(vectors) }
 
-/// Anisotropy of a fabric tensor, `A = sqrt(3/2 Φ'ij Φ'ij) / Φkk`.
+/// Anisotropy of a fabric tensor, `A = sqrt(3/2 Φ'ij Φ'ij) / Φkk`
+/// (`curvdem_kernels::measure::anisotropy`).
 ///
-/// For unit vectors (`Φkk = 1`) this is the paper's eq. 12. For force vectors we divide by
-/// `Φkk` outside the root so that `A` stays dimensionless (eq. 12 as printed puts `Φkk` under
-/// the root, which leaves units of force; see reference/ERRATA.md).
-pub fn anisotropy(phi: &Sym3) -> f64 {
-    let (p, q) = p_q(phi);
-    let tr = 3.0 * p;
-    if tr > 0.0 { q / tr } else { 0.0 }
-}
+/// For unit vectors (`Φkk = 1`) this is the paper's eq. 12. For force vectors `Φkk` divides
+/// outside the root so that `A` stays dimensionless (eq. 12 as printed puts `Φkk` under the
+/// root, which leaves units of force; see reference/ERRATA.md).
+pub fn anisotropy(phi: &Mat3) -> f64 { kmeasure::anisotropy(phi) }
 
 /// The micro-measures of one record.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]

@@ -12,11 +12,19 @@ use crate::math;
 /// the branch vector (both as recorded by the last step); compression positive. `V` is the box volume. Wall contacts are not
 /// included (as in the paper's definition over particle–particle contacts).
 pub fn stress_from_contacts(world: &World) -> Mat3 {
+    stress_from_pairs(world.contacts().iter().map(|c| (c.force(), c.branch)), world.box_volume())
+}
+
+/// Eq. 6 over any set of (force, lever) pairs: `σ_ij = (1/V) Σ f_i l_j`, summed in the order
+/// given. [`stress_from_contacts`] applies it to the contact list; callers holding their own
+/// records (snapshots, wall contacts with the lever from contact point to centre) use it
+/// directly.
+pub fn stress_from_pairs<I: IntoIterator<Item = (Vec3, Vec3)>>(pairs: I, volume: f64) -> Mat3 {
     let mut s = Mat3::ZERO;
-    for c in world.contacts() {
-        s = s.add(&c.force().outer(c.branch));
+    for (f, l) in pairs {
+        s = s.add(&f.outer(l));
     }
-    s.scale(1.0 / world.box_volume())
+    s.scale(1.0 / volume)
 }
 
 /// Principal stresses from the walls: `σ_aa = (F_lower + F_upper) / (2 A_a)` for each axis
@@ -96,20 +104,27 @@ pub enum FabricOf {
 /// contact. With `unit = true` each vector is normalised first (directional fabric, `Φ_kk = 1`);
 /// with `unit = false` the raw vectors are used (`Φ_kk` = mean squared length).
 pub fn fabric_tensor(world: &World, of: FabricOf, unit: bool) -> Mat3 {
-    let cs = world.contacts();
-    let mut phi = Mat3::ZERO;
-    let mut count = 0usize;
-    for c in cs {
+    let vectors = world.contacts().iter().filter_map(|c| {
         let v = match of {
             FabricOf::Normal => c.normal,
             FabricOf::Branch => c.branch,
             FabricOf::Force => c.force(),
         };
-        let v = if unit { match v.try_normalize() { Some(u) => u, None => continue } } else { v };
+        if unit { v.try_normalize() } else { Some(v) }
+    });
+    fabric_of(vectors).unwrap_or(Mat3::ZERO)
+}
+
+/// Eq. 11 over any set of vectors, `Φ_ij = (1/N) Σ v_i v_j`, summed in the order given;
+/// `None` for an empty set.
+pub fn fabric_of<I: IntoIterator<Item = Vec3>>(vectors: I) -> Option<Mat3> {
+    let mut phi = Mat3::ZERO;
+    let mut count = 0usize;
+    for v in vectors {
         phi = phi.add(&v.outer(v));
         count += 1;
     }
-    if count == 0 { Mat3::ZERO } else { phi.scale(1.0 / count as f64) }
+    if count == 0 { None } else { Some(phi.scale(1.0 / count as f64)) }
 }
 
 /// Anisotropy of eq. 12, `A = sqrt(3/2 Φ'_ij Φ'_ij) / Φ_kk` (see reference/ERRATA.md: the
