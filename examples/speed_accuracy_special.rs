@@ -1,5 +1,5 @@
 //! Speed against accuracy of the special functions and the Hertz–Mindlin stiffness, every
-//! method: ns per call (best of 7 timed runs over a fixed input batch) against the maximum
+//! method: ns per call (minimum over many short timed chunks, see `time`) against the maximum
 //! relative error over the committed reference vectors. Also the table of how the naive
 //! differences (K − E)/m fail as m → 0.
 //!
@@ -28,11 +28,15 @@ fn vectors(name: &str) -> Vec<HashMap<String, f64>> {
 
 fn rel(x: f64, r: f64) -> f64 { if r == 0.0 { x.abs() } else { ((x - r) / r).abs() } }
 
-/// Best-of-7 ns per call of `f` applied to every element of `xs`, repeated to ~20 ms.
+/// ns per call of `f` over the batch `xs`: the minimum over 400 short timed chunks of about
+/// 1000 calls each (≈ 50 µs). On a loaded machine a long timed run is likely to be preempted
+/// and a short one is not, so the minimum over many short chunks is the unloaded cost; chunks
+/// of the same length for every kernel keep the kernels comparable (a fixed repetition count
+/// over batches of different sizes would not).
 fn time<T>(xs: &[T], mut f: impl FnMut(&T)) -> f64 {
-    let reps = 500;
+    let reps = (1000 + xs.len() - 1) / xs.len();
     let mut best = f64::INFINITY;
-    for _ in 0..7 {
+    for _ in 0..400 {
         let t = Instant::now();
         for _ in 0..reps { for x in xs { f(black_box(x)); } }
         best = best.min(t.elapsed().as_nanos() as f64 / (reps * xs.len()) as f64);
@@ -112,11 +116,13 @@ fn report(rows: Vec<(String, String, f64, f64)>) {
 
     let out = format!("{}/reference/charts", env!("CARGO_MANIFEST_DIR"));
     std::fs::create_dir_all(&out).unwrap();
-    let mut csv = String::from("# cargo run --release --example speed_accuracy_special; max relative error over reference/vectors/*.csv\nkernel,method,ns_per_call,max_rel_err\n");
-    println!("{:<14} {:<12} {:>12} {:>14}", "kernel", "method", "ns/call", "max rel err");
+    let mut csv = String::from("# cargo run --release --example speed_accuracy_special; max relative error over reference/vectors/*.csv;\n# per_sphere = ns_per_call / ns_per_call of hm-sphere in the same run (compare these: the machine's load varies)\nkernel,method,ns_per_call,per_sphere,max_rel_err\n");
+    let sphere_ns = rows.iter().find(|r| r.0 == "hm-sphere").map(|r| r.2).unwrap();
+    println!("{:<14} {:<12} {:>12} {:>11} {:>14}", "kernel", "method", "ns/call", "per sphere", "max rel err");
     for (k, m, ns, e) in &rows {
-        println!("{k:<14} {m:<12} {ns:>12.1} {e:>14.2e}");
-        csv += &format!("{k},{m},{ns:.2},{e:.3e}\n");
+        let q = ns / sphere_ns;
+        println!("{k:<14} {m:<12} {ns:>12.1} {q:>11.2} {e:>14.2e}");
+        csv += &format!("{k},{m},{ns:.2},{q:.2},{e:.3e}\n");
     }
     std::fs::write(format!("{out}/special_speed_accuracy.csv"), csv).unwrap();
 

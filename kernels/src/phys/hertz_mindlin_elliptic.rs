@@ -38,7 +38,8 @@
 
 use crate::error::Error;
 use crate::math;
-use crate::phys::material::{contact_shear_modulus, mindlin_mu, ElasticMaterial};
+use crate::phys::material::ElasticMaterial;
+use crate::special::poly::estrin;
 use crate::special::ellipse_ratio::{ellipse_ratio_accurate, ellipse_ratio_paper, EllipseRatio, BETA_MAX};
 use crate::Method;
 
@@ -87,14 +88,20 @@ pub struct HmElliptic {
 /// Relative curvatures `(A, B)`, `A ≥ B` (eq. 13–15), without checks.
 #[inline]
 pub fn relative_curvatures_unchecked(c: &ContactCurvatures) -> (f64, f64) {
-    let (s, co) = math::sin_cos(c.omega);
-    let (s2, c2) = (s * s, co * co);
+    let (a, b, _) = relative_curvatures_beta(c);
+    (a, b)
+}
+
+/// `(A, B, β = A/B)` without checks. `β = 4A²/det S` is formed in parallel with
+/// `B = det S/(4A)` rather than after it (one division less on the dependency chain that
+/// leads through `ln β` to every output); `β ≥ 1` is enforced as `B ≤ A` is.
+#[inline(always)]
+fn relative_curvatures_beta(c: &ContactCurvatures) -> (f64, f64, f64) {
+    let (s2, c2, sin2w, cos2w) = doubled_angle(c.omega);
     let di = c.rho1_i - c.rho2_i;
     let dj = c.rho1_j - c.rho2_j;
     let rho_s = c.rho1_i + c.rho2_i + c.rho1_j + c.rho2_j;
     // (ρs Fρ)² = di² + dj² + 2 di dj cos 2ω, written as (di + dj cos2ω)² + (dj sin2ω)².
-    let cos2w = c2 - s2;
-    let sin2w = 2.0 * s * co;
     let (gx, gy) = (di + dj * cos2w, dj * sin2w);
     let gap = math::sqrt(gx * gx + gy * gy); // curvatures ≤ 1e150: no overflow
     let a = 0.25 * (rho_s + gap);
@@ -104,7 +111,55 @@ pub fn relative_curvatures_unchecked(c: &ContactCurvatures) -> (f64, f64) {
         + c.rho2_i * (c.rho1_j * c2 + c.rho2_j * s2);
     // B ≤ A holds exactly; rounding can put det/(4A) an ulp above A for circular contacts.
     let b = if a > 0.0 { det / (4.0 * a) } else { 0.0 };
-    (a, if b > a { a } else { b })
+    let beta = (4.0 * a) * a / det;
+    (a, if b > a { a } else { b }, if beta < 1.0 { 1.0 } else { beta })
+}
+
+/// `|ω|` up to which [`doubled_angle`] reduces by itself; beyond, it calls [`math::sin_cos`].
+/// The two-part `π/2` below leaves an absolute error ≤ 637 × (3.5e-27 + 2⁻⁵³ × 6.1e-11)
+/// < 1e-23 in the reduced angle, far below the rounding of `ω` itself.
+const OMEGA_FAST_MAX: f64 = 1e3;
+/// `π/2` to 33 bits (so `k · PIO2_HI` is exact for `|k| < 2²⁰`) and the rest, to 53 bits.
+const PIO2_HI: f64 = 1.5707963267341256;
+const PIO2_LO: f64 = 6.077100506506192e-11;
+/// Taylor coefficients `(−1)ⁿ/(2n+1)!` and `(−1)ⁿ/(2n)!`: on `|r| ≤ π/4` the first omitted
+/// terms are `(π/4)¹⁹/19! < 1e-19` and `(π/4)²⁰/20! < 4e-21`, below half an ulp.
+const SIN_TAYLOR: [f64; 9] = taylor(1);
+const COS_TAYLOR: [f64; 10] = taylor(0);
+const fn taylor<const N: usize>(first: u32) -> [f64; N] {
+    let mut c = [0.0; N];
+    let mut f = 1.0f64; // 1/n!
+    let mut n = 1u32;
+    while n <= first { f /= n as f64; n += 1; }
+    let mut i = 0;
+    while i < N {
+        c[i] = if i % 2 == 0 { f } else { -f };
+        f /= (n * (n + 1)) as f64;
+        n += 2;
+        i += 1;
+    }
+    c
+}
+
+/// `(sin²ω, cos²ω, sin 2ω, cos 2ω)`, all the curvature sum needs. The tensor of body j is
+/// `π`-periodic in `ω`, so `ω = r + kπ/2`, `|r| ≤ π/4`, and for odd `k` the squares swap and
+/// `sin 2ω` changes sign; `sin r`, `cos r` by their Taylor series (1 ulp), in Estrin's form. This avoids the
+/// platform `sin_cos`, which costs about three times the whole sphere formula
+/// (measured with `examples/speed_accuracy_special.rs`' timer: 18.6 ns against 5.7 ns).
+#[inline(always)]
+fn doubled_angle(omega: f64) -> (f64, f64, f64, f64) {
+    if !(math::abs(omega) <= OMEGA_FAST_MAX) {
+        let (s, c) = math::sin_cos(omega);
+        return (s * s, c * c, 2.0 * s * c, c * c - s * s);
+    }
+    let kf = omega * core::f64::consts::FRAC_2_PI;
+    let k = (if kf >= 0.0 { kf + 0.5 } else { kf - 0.5 }) as i32; // nearest integer
+    let kf = k as f64;
+    let r = (omega - kf * PIO2_HI) - kf * PIO2_LO;
+    let z = r * r;
+    let (sr, cr) = (r * estrin(&SIN_TAYLOR, z), estrin(&COS_TAYLOR, z));
+    let (s2r, c2r, scr) = (sr * sr, cr * cr, 2.0 * sr * cr);
+    if k & 1 == 0 { (s2r, c2r, scr, c2r - s2r) } else { (c2r, s2r, -scr, s2r - c2r) }
 }
 
 fn check_curvatures(c: &ContactCurvatures) -> Result<(), Error> {
@@ -165,13 +220,16 @@ pub fn hertz_mindlin_elliptic(
     mat_j: &ElasticMaterial,
     method: Method,
 ) -> Result<HmElliptic, Error> {
-    let (a_rel, b_rel) = relative_curvatures(curv)?;
+    check_curvatures(curv)?;
+    let (a_rel, b_rel, beta) = relative_curvatures_beta(curv);
+    if !(a_rel <= BETA_MAX * b_rel) {
+        return Err(Error::invalid("beta", a_rel / b_rel, "1 <= A/B <= 1e8"));
+    }
     if !(delta >= 0.0 && delta.is_finite()) {
         return Err(Error::invalid("delta", delta, "0 <= delta < inf"));
     }
     check_material("i", mat_i)?;
     check_material("j", mat_j)?;
-    let beta = a_rel / b_rel;
     let ratio = match method {
         Method::Paper => ellipse_ratio_paper(beta),
         Method::Accurate => ellipse_ratio_accurate(beta)?,
@@ -189,8 +247,7 @@ pub fn hertz_mindlin_elliptic_unchecked(
     mat_j: &ElasticMaterial,
     method: Method,
 ) -> HmElliptic {
-    let (a_rel, b_rel) = relative_curvatures_unchecked(curv);
-    let beta = a_rel / b_rel;
+    let (a_rel, b_rel, beta) = relative_curvatures_beta(curv);
     let ratio = match method {
         Method::Paper => ellipse_ratio_paper(beta),
         Method::Accurate => ellipse_ratio_accurate(beta).unwrap_or_else(|_| ellipse_ratio_paper(beta)),
@@ -198,17 +255,29 @@ pub fn hertz_mindlin_elliptic_unchecked(
     hm_from_ratio(&ratio, a_rel + b_rel, delta, mat_i, mat_j)
 }
 
+/// Eq. 17–25 from the ellipse ratio. Written so that one division waits for `K, E` (the
+/// semi-axis `b² = δE/((A+B) K m1)`), the material constants cost one division
+/// (`1/μ1 = Gi Gj/(Gi+Gj)`, `τ = μ2/μ1 = (νi Gj + νj Gi)/(Gi+Gj)`, `G* = (1/μ1)/(1 − τ)`), and
+/// the three stiffness denominators `K(1 − τ)`, `K − τD1`, `K + τD2` share one reciprocal;
+/// all are O(1) (`K ≤ 12` for β ≤ 1e8, `τ ≤ 1/2`), so their product cannot overflow.
 #[inline(always)]
 fn hm_from_ratio(r: &EllipseRatio, sum_ab: f64, delta: f64, mat_i: &ElasticMaterial, mat_j: &ElasticMaterial) -> HmElliptic {
-    let g_star = contact_shear_modulus(mat_i, mat_j);
-    let (mu1, mu2) = mindlin_mu(mat_i, mat_j);
+    let (gi, gj) = (mat_i.shear_modulus, mat_j.shear_modulus);
+    let rg = 1.0 / (gi + gj);
+    let inv_mu1 = gi * (gj * rg); // 1/μ1, no overflow for any finite G
+    let tau = (mat_i.poisson * gj + mat_j.poisson * gi) * rg; // μ2/μ1 ∈ [0, 1/2]
     let ke = &r.ke;
-    let a = math::sqrt(delta * ke.e / (sum_ab * ke.k));
-    let b = a / r.alpha;
-    let two_pi_b = 2.0 * core::f64::consts::PI * b;
-    let kn = two_pi_b * g_star / ke.k;
+    let b = math::sqrt(delta * ke.e / (sum_ab * ke.k * r.m1));
+    let a = r.alpha * b;
+    let dn = ke.k * (1.0 - tau); // K/(G* μ1)
+    let dx = ke.k - tau * ke.d1;
+    let dy = ke.k + tau * ke.d2;
+    let pxy = dx * dy;
+    let q = 1.0 / (dn * pxy);
+    let c = 2.0 * core::f64::consts::PI * b * inv_mu1;
+    let kn = c * (pxy * q); // 2π b G*/K
+    let kx = c * (dn * dy * q); // 2π b/(μ1 K − μ2 D1)
+    let ky = c * (dn * dx * q); // 2π b/(μ1 K + μ2 D2)
     let kn_secant = kn * (2.0 / 3.0);
-    let kx = two_pi_b / (mu1 * ke.k - mu2 * ke.d1);
-    let ky = two_pi_b / (mu1 * ke.k + mu2 * ke.d2);
     HmElliptic { alpha: r.alpha, a, b, fn_: kn_secant * delta, kn_secant, kn, kx, ky, ks: 0.5 * (kx + ky) }
 }

@@ -25,6 +25,7 @@
 
 use crate::error::Error;
 use crate::math;
+use crate::special::poly::estrin;
 use crate::special::elliptic::{elliptic_agm, elliptic_paper_log, EllipticKE};
 use crate::Method;
 
@@ -74,8 +75,8 @@ fn gamma_fit(ln_beta: f64) -> f64 {
     let l10 = ln_beta * core::f64::consts::LOG10_E;
     let x = l10 * l10;
     let g = &GAMMA;
-    let num = 1.0 + x * (g[0] + x * (g[1] + x * (g[2] + x * g[3])));
-    let den = 1.0 + x * (g[4] + x * (g[5] + x * (g[6] + x * g[7])));
+    let num = estrin(&[1.0, g[0], g[1], g[2], g[3]], x);
+    let den = estrin(&[1.0, g[4], g[5], g[6], g[7]], x);
     -2.0 * num / (3.0 * den)
 }
 
@@ -83,10 +84,11 @@ fn gamma_fit(ln_beta: f64) -> f64 {
 #[inline]
 pub fn ellipse_ratio_paper(beta: f64) -> EllipseRatio {
     let lb = math::ln(beta);
-    let v = 2.0 * gamma_fit(lb) * lb; // ln α²
-    let m1 = math::exp(v);
+    let ln_alpha = gamma_fit(lb) * lb;
+    let v = 2.0 * ln_alpha; // ln α²
+    let alpha = math::exp(ln_alpha); // α = β^γ: one exp, and m1 = α² without a sqrt
+    let m1 = alpha * alpha;
     let m = if v > -1e-3 { neg_expm1(v) } else { 1.0 - m1 };
-    let alpha = math::sqrt(m1);
     EllipseRatio { alpha, m, m1, ke: elliptic_paper_log(m1, -v) }
 }
 
@@ -137,16 +139,9 @@ fn start_guess(ln_beta: f64) -> f64 {
     if !(t <= 8.0) {
         return 2.0 * gamma_fit(ln_beta) * ln_beta;
     }
-    let k = if t < 7.0 { t as usize } else { 7 }; // t ≥ 0: floor, t = 8 in the last piece
+    let k = if t < 7.0 { t as i32 as usize } else { 7 }; // t ≥ 0: floor, t = 8 in the last piece
     let u = 2.0 * (t - k as f64) - 1.0;
-    let p = &START_POLY[k];
-    let mut acc = p[9];
-    let mut i = 9;
-    while i > 0 {
-        i -= 1;
-        acc = acc * u + p[i];
-    }
-    t * acc
+    t * estrin(&START_POLY[k], u)
 }
 
 /// Newton steps below this `|Δv|` end the iteration: the error left after the step is
@@ -171,7 +166,9 @@ pub fn ellipse_ratio_accurate(beta: f64) -> Result<EllipseRatio, Error> {
         return Ok(EllipseRatio { alpha: 1.0, m: 0.0, m1: 1.0, ke });
     }
     let bt1 = beta - 1.0; // exact (Sterbenz) for β ≤ 2, and then relative to β anyway
-    let lbt = math::log1p(bt1);
+    let inv_beta = 1.0 / beta; // off the dependency chain: β is known before everything else
+    // ln β (not log1p(β − 1)): β is the exact input, so ln is as accurate, and cheaper.
+    let lbt = math::ln(beta);
     let v0 = start_guess(lbt);
     let mut m1 = math::exp(v0);
     let mut m = if v0 > -1e-3 { neg_expm1(v0) } else { 1.0 - m1 };
@@ -180,24 +177,28 @@ pub fn ellipse_ratio_accurate(beta: f64) -> Result<EllipseRatio, Error> {
         let agm = elliptic_agm(m, m1);
         let EllipticKE { k, e: _, d1, d2 } = agm.ke;
         let v = agm.v;
-        let bm1 = k * m * (0.5 - (2.0 - m) * v) / (m1 * d1); // β − 1
+        // One reciprocal for 1/(m1 D1), 1/D1 and 1/D2 (all O(1) but m1 ≥ 1e-9: no overflow).
+        let q = 1.0 / (m1 * d1 * d2);
+        let inv_m1d1 = d2 * q;
+        let kv = k * v;
+        let bm1 = k * m * (0.5 - (2.0 - m) * v) * inv_m1d1; // β − 1
         // g = ln(β(m)/β_t) = ln(1 + x), x = (β(m) − β_t)/β_t; near the root |x| ≤ 1e-7 and
         // three series terms are exact to 1e-28.
-        let x = (bm1 - bt1) / beta;
+        let x = (bm1 - bt1) * inv_beta;
         let g = if math::abs(x) < 1e-4 { x * (1.0 - x * (0.5 - x * (1.0 / 3.0 - 0.25 * x))) } else { math::log1p(x) };
-        // dg/dv = −m1 d ln β/dm
-        let dg = -m1 * k * v / (-d2) + (d1 - 2.0 * k * v) / (2.0 * d1) - 1.0;
+        // dg/dv = −m1 d ln β/dm = m1 K V/D2 + (D1 − 2KV)/(2 D1) − 1
+        let dg = kv * (m1 * m1 * d1 * q) - kv * (m1 * inv_m1d1) - 0.5;
         let mut dv = -g / dg;
         if dv > NEWTON_DV_MAX { dv = NEWTON_DV_MAX; }
         if dv < -NEWTON_DV_MAX { dv = -NEWTON_DV_MAX; }
-        let dm = -m1 * expm1(dv); // change of m
+        let em1 = expm1(dv); // m1_new/m1 − 1
         if math::abs(dv) < NEWTON_DV_STOP {
-            // First-order update of the integrals to the final point:
-            // dK/dm = −D2/(2 m1), dE/dm = −D1/2, dD1/dm = (D1 − 2KV)/(2 m1), dD2 = dD1 − dK.
-            let dk = -d2 / (2.0 * m1) * dm;
-            let dd1 = (d1 - 2.0 * k * v) / (2.0 * m1) * dm;
-            let m_new = m + dm;
-            let m1_new = m1 + m1 * expm1(dv);
+            // First-order update of the integrals to the final point, dm = −m1 (e^{Δv} − 1):
+            // dK = −D2/(2 m1) dm = (D2/2)(e^{Δv} − 1), dD1 = (D1 − 2KV)/(2 m1) dm, dD2 = dD1 − dK.
+            let dk = 0.5 * d2 * em1;
+            let dd1 = -(0.5 * d1 - kv) * em1;
+            let m_new = m - m1 * em1;
+            let m1_new = m1 + m1 * em1;
             let k_new = k + dk;
             let d1_new = d1 + dd1;
             let d2_new = d2 + dd1 - dk;
@@ -209,6 +210,7 @@ pub fn ellipse_ratio_accurate(beta: f64) -> Result<EllipseRatio, Error> {
                 ke: EllipticKE { k: k_new, e: e_new, d1: d1_new, d2: d2_new },
             });
         }
+        let dm = -m1 * em1; // change of m
         dv_last = dv;
         m += dm;
         m1 *= math::exp(dv);

@@ -17,12 +17,13 @@
 //! * [`Method::Paper`]: Abramowitz & Stegun 17.3.34 and 17.3.36 (the paper's Appendix 2, Table 4,
 //!   with the complementary parameter `m1 = 1 − m`, see reference/ERRATA.md item 3); published
 //!   absolute bounds 3e-5 (K) and 4e-5 (E), measured 2.98e-5 and 3.90e-5 (D1 1.8e-5,
-//!   D2 4.7e-5 absolute). `D1`, `D2` from the printed differences for `m ≥ 0.5`, from their
-//!   Maclaurin series (14 terms) below, because the differences are 0/0 at `m = 0`.
+//!   D2 4.7e-5 absolute). `D1` from the printed difference for `m ≥ 0.5`, from its Maclaurin
+//!   series (14 terms) below, because the difference is 0/0 at `m = 0`; `D2 = D1 − K`.
 //!   Valid `0 ≤ m < 1`.
 
 use crate::error::Error;
 use crate::math;
+use crate::special::poly::estrin;
 use crate::Method;
 
 /// `K`, `E` and the two differences `D1 = (K − E)/m`, `D2 = ((1 − m)K − E)/m` at one `m`.
@@ -125,35 +126,20 @@ const AS_E: [f64; 5] = [1.0, 0.4630151, 0.1077812, 0.2452727, 0.0412496];
 pub const PAPER_SERIES_BELOW: f64 = 0.5;
 const SERIES_TERMS: usize = 14;
 
-/// Maclaurin coefficients of `D1` (`c_n² (2n+1)/(2n+2)`) and `D2` (`−c_n²/(2n+2)`), times π/2,
-/// where `c_n = (2n−1)!!/(2n)!!`; computed at compile time from the recurrence
-/// `c_{n+1} = c_n (2n+1)/(2n+2)`.
-const SERIES: ([f64; SERIES_TERMS], [f64; SERIES_TERMS]) = {
+/// Maclaurin coefficients of `D1`, `(π/2) c_n² (2n+1)/(2n+2)` with `c_n = (2n−1)!!/(2n)!!`;
+/// computed at compile time from the recurrence `c_{n+1} = c_n (2n+1)/(2n+2)`.
+const SERIES_D1: [f64; SERIES_TERMS] = {
     let mut d1 = [0.0; SERIES_TERMS];
-    let mut d2 = [0.0; SERIES_TERMS];
     let mut c = 1.0f64;
     let mut n = 0;
     while n < SERIES_TERMS {
-        let c2 = c * c;
         let nn = n as f64;
-        d1[n] = core::f64::consts::FRAC_PI_2 * c2 * (2.0 * nn + 1.0) / (2.0 * nn + 2.0);
-        d2[n] = -core::f64::consts::FRAC_PI_2 * c2 / (2.0 * nn + 2.0);
+        d1[n] = core::f64::consts::FRAC_PI_2 * c * c * (2.0 * nn + 1.0) / (2.0 * nn + 2.0);
         c = c * (2.0 * nn + 1.0) / (2.0 * nn + 2.0);
         n += 1;
     }
-    (d1, d2)
+    d1
 };
-
-#[inline(always)]
-fn horner(c: &[f64; SERIES_TERMS], x: f64) -> f64 {
-    let mut s = 0.0;
-    let mut i = SERIES_TERMS;
-    while i > 0 {
-        i -= 1;
-        s = s * x + c[i];
-    }
-    s
-}
 
 /// The paper's `K, E` (A&S 17.3.34/36) from `m1 = 1 − m` (no checks: `0 < m1 ≤ 1`), and
 /// `D1`, `D2` as described in the module documentation.
@@ -163,17 +149,17 @@ pub fn elliptic_paper(m1: f64) -> EllipticKE {
 }
 
 /// [`elliptic_paper`] with `ln(1/m1)` supplied by the caller (the ellipse-ratio fit has it).
+///
+/// `D2 = D1 − K` in both branches (algebraically the printed `((1 − m)K − E)/m`; no
+/// cancellation, `D1 ≈ π/4` against `K ≥ π/2`), so only one series, or one division by `m`,
+/// is needed; the reciprocal `1/m` does not wait for `K` and `E`.
 #[inline]
 pub fn elliptic_paper_log(m1: f64, l: f64) -> EllipticKE {
     let k = AS_K[0] + m1 * (AS_K[1] + m1 * AS_K[2]) + (AS_K[3] + m1 * (AS_K[4] + m1 * AS_K[5])) * l;
     let e = AS_E[0] + m1 * (AS_E[1] + m1 * AS_E[2]) + m1 * (AS_E[3] + m1 * AS_E[4]) * l;
     let m = 1.0 - m1;
-    let (d1, d2) = if m < PAPER_SERIES_BELOW {
-        (horner(&SERIES.0, m), horner(&SERIES.1, m))
-    } else {
-        ((k - e) / m, (m1 * k - e) / m)
-    };
-    EllipticKE { k, e, d1, d2 }
+    let d1 = if m < PAPER_SERIES_BELOW { estrin(&SERIES_D1, m) } else { (k - e) * (1.0 / m) };
+    EllipticKE { k, e, d1, d2: d1 - k }
 }
 
 /// `D1`, `D2` by the naive differences of `K` and `E` (accurate values): kept only to show,

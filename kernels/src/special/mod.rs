@@ -5,3 +5,4 @@ pub mod elliptic;
 
 pub use ellipse_ratio::{ellipse_ratio, EllipseRatio};
 pub use elliptic::{elliptic_ke, EllipticKE};
+pub mod poly;
