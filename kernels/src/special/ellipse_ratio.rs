@@ -26,7 +26,7 @@
 use crate::error::Error;
 use crate::math;
 use crate::special::poly::estrin;
-use crate::special::elliptic::{elliptic_agm, elliptic_paper_log, EllipticKE};
+use crate::special::elliptic::{elliptic_agm, elliptic_paper_log, elliptic_small_m, EllipticKE};
 use crate::Method;
 
 /// Largest `β` accepted by both methods (the paper fit's validated range, and the range over
@@ -155,17 +155,30 @@ const NEWTON_MAX_ITER: u32 = 12;
 /// Largest Newton step in `v = ln α²` (the safeguard; `v` spans only 0 … −21 over the range).
 const NEWTON_DV_MAX: f64 = 2.0;
 
+/// Below this `β − 1` the accurate method takes `m` from the series reversion of eq. 18 about
+/// the circle, `m = Σ aₖ (β − 1)ᵏ` (six terms, [`NEAR_CIRCLE_M`]): the first omitted term leaves
+/// 1.6e-18 relative at `β − 1 = 1e-3` (reference/generate/near_circular_series.py, checked there
+/// against mpmath findroot at 40 digits). About a quarter of the cost of the Newton route.
+pub const NEAR_CIRCLE_EPS: f64 = 1e-3;
+/// `a₁ … a₆` of `m(β − 1)`: 4/3, −14/9, 31/18, −601/324, 7639/3888, −48013/23328 (exact
+/// rationals from reference/generate/near_circular_series.py).
+const NEAR_CIRCLE_M: [f64; 6] = [
+    4.0 / 3.0, -14.0 / 9.0, 31.0 / 18.0, -601.0 / 324.0, 7639.0 / 3888.0, -48013.0 / 23328.0,
+];
+
 /// Accurate method without the range check (needs `1 ≤ β ≤ 1e8`).
 #[inline]
 pub fn ellipse_ratio_accurate(beta: f64) -> Result<EllipseRatio, Error> {
     if !(beta >= 1.0) {
         return Err(Error::invalid("beta", beta, "1 <= beta"));
     }
-    if beta == 1.0 {
-        let ke = elliptic_agm(0.0, 1.0).ke;
-        return Ok(EllipseRatio { alpha: 1.0, m: 0.0, m1: 1.0, ke });
-    }
     let bt1 = beta - 1.0; // exact (Sterbenz) for β ≤ 2, and then relative to β anyway
+    if bt1 <= NEAR_CIRCLE_EPS {
+        // Near-circular (β = 1 gives m = 0, α = 1, K = E = π/2 exactly): m(β − 1) by the reverted series of eq. 18, K, E by Maclaurin series.
+        let m = bt1 * estrin(&NEAR_CIRCLE_M, bt1);
+        let m1 = 1.0 - m;
+        return Ok(EllipseRatio { alpha: math::sqrt(m1), m, m1, ke: elliptic_small_m(m) });
+    }
     let inv_beta = 1.0 / beta; // off the dependency chain: β is known before everything else
     // ln β (not log1p(β − 1)): β is the exact input, so ln is as accurate, and cheaper.
     let lbt = math::ln(beta);

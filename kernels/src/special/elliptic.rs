@@ -162,6 +162,42 @@ pub fn elliptic_paper_log(m1: f64, l: f64) -> EllipticKE {
     EllipticKE { k, e, d1, d2: d1 - k }
 }
 
+/// Terms of the near-circle series of [`elliptic_small_m`]: for `m ≤` [`SMALL_M_MAX`] the first
+/// omitted terms are `(π/2) c_7² m⁷ < 5e-22`, i.e. below 1e-21 relative.
+const SMALL_M_TERMS: usize = 7;
+/// Largest `m` for which [`elliptic_small_m`] is used (the ellipse ratio at `β − 1 ≤ 1e-3`
+/// gives `m ≤ 1.34e-3`).
+pub const SMALL_M_MAX: f64 = 1.5e-3;
+/// Maclaurin coefficients of `K`, `(π/2) c_n²`.
+const SMALL_K: [f64; SMALL_M_TERMS] = {
+    let mut k = [0.0; SMALL_M_TERMS];
+    let mut c = 1.0f64;
+    let mut n = 0;
+    while n < SMALL_M_TERMS {
+        let nn = n as f64;
+        k[n] = core::f64::consts::FRAC_PI_2 * c * c;
+        c = c * (2.0 * nn + 1.0) / (2.0 * nn + 2.0);
+        n += 1;
+    }
+    k
+};
+const SMALL_D1: [f64; SMALL_M_TERMS] = {
+    let mut d = [0.0; SMALL_M_TERMS];
+    let mut n = 0;
+    while n < SMALL_M_TERMS { d[n] = SERIES_D1[n]; n += 1; }
+    d
+};
+
+/// Accurate `K, E, D1, D2` for `0 ≤ m ≤` [`SMALL_M_MAX`] by their Maclaurin series (7 terms,
+/// Estrin's form; `D2 = D1 − K`, `E = K − m D1`, neither cancels): the near-circular contacts
+/// without an AGM. Agrees with [`elliptic_agm`] to 2 ulps (`kernels/tests/special_elliptic.rs`).
+#[inline]
+pub fn elliptic_small_m(m: f64) -> EllipticKE {
+    let k = estrin(&SMALL_K, m);
+    let d1 = estrin(&SMALL_D1, m);
+    EllipticKE { k, e: k - m * d1, d1, d2: d1 - k }
+}
+
 /// `D1`, `D2` by the naive differences of `K` and `E` (accurate values): kept only to show,
 /// in tests and the speed–accuracy table, how they fail as `m → 0` (relative error ≈ 1e-16/m).
 pub fn elliptic_d_naive(m: f64) -> Result<(f64, f64), Error> {
