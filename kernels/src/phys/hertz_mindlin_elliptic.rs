@@ -208,8 +208,20 @@ fn check_material(name: &'static str, m: &ElasticMaterial) -> Result<(), Error> 
 /// Accuracy measured against the quadrature reference (`kernels/tests/hm_elliptic.rs`):
 /// accurate method ≤ 2.3e-15 relative on every output over 18 cases (β from 1 to 1e8, two
 /// materials, ν from 0 to 0.5); sphere limit within 1e-12 (property test); paper method
-/// ≤ 1.6e-5 relative on every output. Cost: see reference/charts/special_speed_accuracy.csv
-/// (accurate ≈ 1.9× paper).
+/// ≤ 1.6e-5 relative on every output.
+///
+/// Cost (reference/charts/special_speed_accuracy.csv; ratios to the sphere formula
+/// [`crate::phys::hertz_mindlin_sphere`] in the same run, and callgrind instruction counts from
+/// `examples/icount_special.rs`, which the machine's load does not affect): paper 20× the
+/// sphere (448 instructions against 20), accurate 34× (620 instructions), accurate/paper 1.7.
+/// The time is latency, not instruction count: every output waits on one chain
+/// `ω → sin/cos → √ → A → β → ln β → α → K, E → b → k`, and the library calls on it are the
+/// expensive links. Measured alone, as ratios to the sphere: the platform `sin_cos` 3.3×
+/// (replaced here by a reduction mod π/2 and Estrin-form Taylor series: the whole of
+/// [`relative_curvatures_unchecked`] is now 4.8×), `ln` then `exp` 2.8×, the paper ellipse
+/// ratio 8.8×, the accurate one 21× on these contacts (its AGM 5.7× of that). What is left
+/// after the ratio (materials with one division, `b` by one division and one `√`, the three
+/// stiffness denominators by one shared reciprocal) is off the chain except its last multiply.
 ///
 /// Errors: see [`relative_curvatures`]; `delta` outside `[0, inf)`; `G_i`, `G_j`, `nu_i`,
 /// `nu_j` outside `G > 0`, `0 ≤ ν ≤ 0.5`; [`Error::NotConverged`] never seen in tests.

@@ -6,22 +6,36 @@
 //! tail: this removes the 0/0 of eq. 18 at `β → 1` (near-circular contacts). As `m → 0`,
 //! `β ≈ 1 + 3m/4`, `α ≈ 1 − (2/3)(β − 1)`.
 //!
-//! * [`Method::Accurate`]: Newton iteration on `g(v) = ln β(v) − ln β_target` in `v = ln α²`
+//! * [`Method::Accurate`]: for `β − 1 ≤ 1e-3` ([`NEAR_CIRCLE_EPS`]) the series reversion of
+//!   eq. 18 about the circle, `m = (4/3)ε − (14/9)ε² + …` (six terms, `ε = β − 1`), and `K, E`
+//!   by their Maclaurin series; `β = 1` gives `α = 1` exactly. Above, Newton iteration on
+//!   `g(v) = ln β(v) − ln β_target` in `v = ln α²`
 //!   (nearly linear in `v` at both ends: `ln β ≈ −3v/4` for `β → 1`, `≈ −v − ln(ln(4/α) − 1)`
-//!   for `β → ∞`), started from a piecewise polynomial fit of the exact root (error 3.2e-10 in
-//!   `v`), with the derivative in closed form from the same AGM evaluation, so that one AGM
-//!   evaluation and one Newton step suffice over `1 ≤ β ≤ 1e8`; both `m` and `m1 = α²` are updated separately so that each keeps full
+//!   for `β → ∞`), started from a piecewise polynomial fit of the exact root in `log10 β`
+//!   (error 3.2e-10 in `v`), with the derivative in closed form from the same AGM evaluation,
+//!   so that one AGM evaluation and one Newton step suffice over `1 ≤ β ≤ 1e8`, and the
+//!   returned `K, E` are that AGM's, moved to the root to first order (the error left is
+//!   `Δv² ~ 1e-19`). Both `m` and `m1 = α²` are updated separately so that each keeps full
 //!   relative accuracy. Safeguard: the step is limited to `|Δv| ≤ 2`, and failure to converge
-//!   in 12 steps returns [`Error::NotConverged`]. `β = 1` gives `α = 1` exactly.
+//!   in 12 steps returns [`Error::NotConverged`].
+//!
+//!   Cost, as ratios to the sphere Hertz–Mindlin formula in the same run
+//!   (reference/charts/special_speed_accuracy.csv; callgrind instructions in brackets, from
+//!   `examples/icount_special.rs`): 24× (422 instructions) over the 58 reference values of β,
+//!   2.7× the paper fit (8.8×, 189). Where it goes, one chain: `ln β` (1.2×), the start
+//!   polynomial (Estrin's form, 4 levels), `exp` (1.3×), the AGM (≈ 6×: 4–7 dependent square
+//!   roots), one Newton step (one shared reciprocal for `1/(m1 D1)`, `1/D1`, `1/D2`, one
+//!   division for the step), a final `√`. The near-circle branch skips all but the `√`.
 //!   Valid `1 ≤ β ≤ 1e8`. Measured against `reference/vectors/ellipse_ratio.csv` (mpmath
 //!   findroot on eq. 18 at 60 digits, 58 values of β from 1 + 2⁻⁵² to 1e8): max relative error
-//!   1.6e-15 in α and 3.0e-16 in 1 − α (`kernels/tests/special_ellipse_ratio.rs`).
+//!   1.8e-15 in α and 2.2e-16 in 1 − α (`kernels/tests/special_ellipse_ratio.rs`).
 //! * [`Method::Paper`]: the fit of Antoine et al. (2006), paper eq. 28–29 and Table 4,
 //!   `α = β^γ(x)`, with `x = (log10 β)²` — not `log10 β` as printed (reference/ERRATA.md
 //!   item 4: with the printed `x` the fit is off by up to 3.3e-3 absolute, 59 % relative).
 //!   The paper states an absolute error ≤ 5.86e-6 "for 1e-8 ≤ α ≤ 1e8", which cannot be
 //!   meant literally (α ≤ 1); measured against the exact root it holds for `1 ≤ β ≤ 1e8`
-//!   (max 1.7e-6 absolute, 5.8e-6 relative; see [`PAPER_BETA_MAX`]).
+//!   (max 1.7e-6 absolute, 5.8e-6 relative; see [`PAPER_BETA_MAX`]). One `ln`, one `exp`
+//!   (`α = e^{γ ln β}`, `m1 = α²`), the A&S polynomials at the same `ln m1`.
 
 use crate::error::Error;
 use crate::math;
