@@ -97,13 +97,14 @@ pub fn relative_curvatures_unchecked(c: &ContactCurvatures) -> (f64, f64) {
 /// leads through `ln β` to every output); `β ≥ 1` is enforced as `B ≤ A` is.
 #[inline(always)]
 fn relative_curvatures_beta(c: &ContactCurvatures) -> (f64, f64, f64) {
-    let (s2, c2, sin2w, cos2w) = doubled_angle(c.omega);
+    let (s2, c2) = sin2_cos2(c.omega);
     let di = c.rho1_i - c.rho2_i;
     let dj = c.rho1_j - c.rho2_j;
     let rho_s = c.rho1_i + c.rho2_i + c.rho1_j + c.rho2_j;
-    // (ρs Fρ)² = di² + dj² + 2 di dj cos 2ω, written as (di + dj cos2ω)² + (dj sin2ω)².
-    let (gx, gy) = (di + dj * cos2w, dj * sin2w);
-    let gap = math::sqrt(gx * gx + gy * gy); // curvatures ≤ 1e150: no overflow
+    // (ρs Fρ)² = di² + dj² + 2 di dj cos 2ω, written as (di + dj cos2ω)² + (dj sin2ω)²,
+    // with cos 2ω = c² − s² and sin² 2ω = 4 s² c².
+    let gx = di + dj * (c2 - s2);
+    let gap = math::sqrt(gx * gx + (dj * dj) * (4.0 * s2 * c2)); // curvatures ≤ 1e150: no overflow
     let a = 0.25 * (rho_s + gap);
     let det = c.rho1_i * c.rho2_i
         + c.rho1_j * c.rho2_j
@@ -115,51 +116,47 @@ fn relative_curvatures_beta(c: &ContactCurvatures) -> (f64, f64, f64) {
     (a, if b > a { a } else { b }, if beta < 1.0 { 1.0 } else { beta })
 }
 
-/// `|ω|` up to which [`doubled_angle`] reduces by itself; beyond, it calls [`math::sin_cos`].
+/// `|ω|` up to which [`sin2_cos2`] reduces by itself; beyond, it calls [`math::sin_cos`].
 /// The two-part `π/2` below leaves an absolute error ≤ 637 × (3.5e-27 + 2⁻⁵³ × 6.1e-11)
 /// < 1e-23 in the reduced angle, far below the rounding of `ω` itself.
 const OMEGA_FAST_MAX: f64 = 1e3;
 /// `π/2` to 33 bits (so `k · PIO2_HI` is exact for `|k| < 2²⁰`) and the rest, to 53 bits.
 const PIO2_HI: f64 = 1.5707963267341256;
 const PIO2_LO: f64 = 6.077100506506192e-11;
-/// Taylor coefficients `(−1)ⁿ/(2n+1)!` and `(−1)ⁿ/(2n)!`: on `|r| ≤ π/4` the first omitted
-/// terms are `(π/4)¹⁹/19! < 1e-19` and `(π/4)²⁰/20! < 4e-21`, below half an ulp.
-const SIN_TAYLOR: [f64; 9] = taylor(1);
-const COS_TAYLOR: [f64; 10] = taylor(0);
-const fn taylor<const N: usize>(first: u32) -> [f64; N] {
-    let mut c = [0.0; N];
-    let mut f = 1.0f64; // 1/n!
-    let mut n = 1u32;
-    while n <= first { f /= n as f64; n += 1; }
+/// Taylor coefficients `(−1)ⁿ/(2n+1)!` of `sin r / r`: on `|r| ≤ π/4` the first omitted term
+/// is `(π/4)¹⁹/19! < 1e-19`, below half an ulp.
+const SIN_TAYLOR: [f64; 9] = {
+    let mut c = [0.0; 9];
+    let mut f = 1.0f64; // 1/(2i+1)!
     let mut i = 0;
-    while i < N {
+    while i < 9 {
         c[i] = if i % 2 == 0 { f } else { -f };
-        f /= (n * (n + 1)) as f64;
-        n += 2;
+        f /= ((2 * i + 2) * (2 * i + 3)) as f64;
         i += 1;
     }
     c
-}
+};
 
-/// `(sin²ω, cos²ω, sin 2ω, cos 2ω)`, all the curvature sum needs. The tensor of body j is
-/// `π`-periodic in `ω`, so `ω = r + kπ/2`, `|r| ≤ π/4`, and for odd `k` the squares swap and
-/// `sin 2ω` changes sign; `sin r`, `cos r` by their Taylor series (1 ulp), in Estrin's form. This avoids the
-/// platform `sin_cos`, which costs about three times the whole sphere formula
-/// (measured with `examples/speed_accuracy_special.rs`' timer: 18.6 ns against 5.7 ns).
+/// `(sin²ω, cos²ω)`, all the curvature sum needs (`cos 2ω = c² − s²`, `sin² 2ω = 4s²c²`).
+/// The tensor of body j is `π`-periodic in `ω`, so `ω = r + kπ/2`, `|r| ≤ π/4`, and for odd
+/// `k` the two swap. `sin² r ≤ 1/2` by its Taylor series in Estrin's
+/// form (1 ulp) and `cos² r = 1 − sin² r ≥ 1/2`, so the smaller one is never a difference and
+/// both keep full relative accuracy. This replaces the platform `sin_cos`, which alone costs
+/// 3.3× the whole sphere formula (`examples/speed_accuracy_special.rs`' timer).
 #[inline(always)]
-fn doubled_angle(omega: f64) -> (f64, f64, f64, f64) {
+fn sin2_cos2(omega: f64) -> (f64, f64) {
     if !(math::abs(omega) <= OMEGA_FAST_MAX) {
         let (s, c) = math::sin_cos(omega);
-        return (s * s, c * c, 2.0 * s * c, c * c - s * s);
+        return (s * s, c * c);
     }
     let kf = omega * core::f64::consts::FRAC_2_PI;
     let k = (if kf >= 0.0 { kf + 0.5 } else { kf - 0.5 }) as i32; // nearest integer
     let kf = k as f64;
     let r = (omega - kf * PIO2_HI) - kf * PIO2_LO;
-    let z = r * r;
-    let (sr, cr) = (r * estrin(&SIN_TAYLOR, z), estrin(&COS_TAYLOR, z));
-    let (s2r, c2r, scr) = (sr * sr, cr * cr, 2.0 * sr * cr);
-    if k & 1 == 0 { (s2r, c2r, scr, c2r - s2r) } else { (c2r, s2r, -scr, s2r - c2r) }
+    let sr = r * estrin(&SIN_TAYLOR, r * r);
+    let s2r = sr * sr;
+    let c2r = 1.0 - s2r;
+    if k & 1 == 0 { (s2r, c2r) } else { (c2r, s2r) }
 }
 
 fn check_curvatures(c: &ContactCurvatures) -> Result<(), Error> {
@@ -213,11 +210,11 @@ fn check_material(name: &'static str, m: &ElasticMaterial) -> Result<(), Error> 
 /// Cost (reference/charts/special_speed_accuracy.csv; ratios to the sphere formula
 /// [`crate::phys::hertz_mindlin_sphere`] in the same run, and callgrind instruction counts from
 /// `examples/icount_special.rs`, which the machine's load does not affect): paper 20× the
-/// sphere (448 instructions against 20), accurate 34× (620 instructions), accurate/paper 1.7.
+/// sphere (422 instructions against 20), accurate 34× (594 instructions), accurate/paper 1.7.
 /// The time is latency, not instruction count: every output waits on one chain
 /// `ω → sin/cos → √ → A → β → ln β → α → K, E → b → k`, and the library calls on it are the
 /// expensive links. Measured alone, as ratios to the sphere: the platform `sin_cos` 3.3×
-/// (replaced here by a reduction mod π/2 and Estrin-form Taylor series: the whole of
+/// (replaced here by a reduction mod π/2 and an Estrin-form Taylor series: the whole of
 /// [`relative_curvatures_unchecked`] is now 4.8×), `ln` then `exp` 2.8×, the paper ellipse
 /// ratio 8.8×, the accurate one 21× on these contacts (its AGM 5.7× of that). What is left
 /// after the ratio (materials with one division, `b` by one division and one `√`, the three
