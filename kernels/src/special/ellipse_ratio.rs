@@ -6,26 +6,41 @@
 //! tail: this removes the 0/0 of eq. 18 at `β → 1` (near-circular contacts). As `m → 0`,
 //! `β ≈ 1 + 3m/4`, `α ≈ 1 − (2/3)(β − 1)`.
 //!
-//! * [`Method::Accurate`]: Newton iteration on `g(v) = ln β(v) − ln β_target` in `v = ln α²`
+//! * [`Method::Accurate`]: for `β − 1 ≤ 1e-3` ([`NEAR_CIRCLE_EPS`]) the series reversion of
+//!   eq. 18 about the circle, `m = (4/3)ε − (14/9)ε² + …` (six terms, `ε = β − 1`), and `K, E`
+//!   by their Maclaurin series; `β = 1` gives `α = 1` exactly. Above, Newton iteration on
+//!   `g(v) = ln β(v) − ln β_target` in `v = ln α²`
 //!   (nearly linear in `v` at both ends: `ln β ≈ −3v/4` for `β → 1`, `≈ −v − ln(ln(4/α) − 1)`
-//!   for `β → ∞`), started from a piecewise polynomial fit of the exact root (error 3.2e-10 in
-//!   `v`), with the derivative in closed form from the same AGM evaluation, so that one AGM
-//!   evaluation and one Newton step suffice over `1 ≤ β ≤ 1e8`; both `m` and `m1 = α²` are updated separately so that each keeps full
+//!   for `β → ∞`), started from a piecewise polynomial fit of the exact root in `log10 β`
+//!   (error 3.2e-10 in `v`), with the derivative in closed form from the same AGM evaluation,
+//!   so that one AGM evaluation and one Newton step suffice over `1 ≤ β ≤ 1e8`, and the
+//!   returned `K, E` are that AGM's, moved to the root to first order (the error left is
+//!   `Δv² ~ 1e-19`). Both `m` and `m1 = α²` are updated separately so that each keeps full
 //!   relative accuracy. Safeguard: the step is limited to `|Δv| ≤ 2`, and failure to converge
-//!   in 12 steps returns [`Error::NotConverged`]. `β = 1` gives `α = 1` exactly.
+//!   in 12 steps returns [`Error::NotConverged`].
+//!
+//!   Cost, as ratios to the sphere Hertz–Mindlin formula in the same run
+//!   (reference/charts/special_speed_accuracy.csv; callgrind instructions in brackets, from
+//!   `examples/icount_special.rs`): 24× (422 instructions) over the 58 reference values of β,
+//!   2.7× the paper fit (8.8×, 189). Where it goes, one chain: `ln β` (1.2×), the start
+//!   polynomial (Estrin's form, 4 levels), `exp` (1.3×), the AGM (≈ 6×: 4–7 dependent square
+//!   roots), one Newton step (one shared reciprocal for `1/(m1 D1)`, `1/D1`, `1/D2`, one
+//!   division for the step), a final `√`. The near-circle branch skips all but the `√`.
 //!   Valid `1 ≤ β ≤ 1e8`. Measured against `reference/vectors/ellipse_ratio.csv` (mpmath
 //!   findroot on eq. 18 at 60 digits, 58 values of β from 1 + 2⁻⁵² to 1e8): max relative error
-//!   1.6e-15 in α and 3.0e-16 in 1 − α (`kernels/tests/special_ellipse_ratio.rs`).
+//!   1.8e-15 in α and 2.2e-16 in 1 − α (`kernels/tests/special_ellipse_ratio.rs`).
 //! * [`Method::Paper`]: the fit of Antoine et al. (2006), paper eq. 28–29 and Table 4,
 //!   `α = β^γ(x)`, with `x = (log10 β)²` — not `log10 β` as printed (reference/ERRATA.md
 //!   item 4: with the printed `x` the fit is off by up to 3.3e-3 absolute, 59 % relative).
 //!   The paper states an absolute error ≤ 5.86e-6 "for 1e-8 ≤ α ≤ 1e8", which cannot be
 //!   meant literally (α ≤ 1); measured against the exact root it holds for `1 ≤ β ≤ 1e8`
-//!   (max 1.7e-6 absolute, 5.8e-6 relative; see [`PAPER_BETA_MAX`]).
+//!   (max 1.7e-6 absolute, 5.8e-6 relative; see [`PAPER_BETA_MAX`]). One `ln`, one `exp`
+//!   (`α = e^{γ ln β}`, `m1 = α²`), the A&S polynomials at the same `ln m1`.
 
 use crate::error::Error;
 use crate::math;
-use crate::special::elliptic::{elliptic_agm, elliptic_paper_log, EllipticKE};
+use crate::special::poly::estrin;
+use crate::special::elliptic::{elliptic_agm, elliptic_paper_log, elliptic_small_m, EllipticKE};
 use crate::Method;
 
 /// Largest `β` accepted by both methods (the paper fit's validated range, and the range over
@@ -74,8 +89,8 @@ fn gamma_fit(ln_beta: f64) -> f64 {
     let l10 = ln_beta * core::f64::consts::LOG10_E;
     let x = l10 * l10;
     let g = &GAMMA;
-    let num = 1.0 + x * (g[0] + x * (g[1] + x * (g[2] + x * g[3])));
-    let den = 1.0 + x * (g[4] + x * (g[5] + x * (g[6] + x * g[7])));
+    let num = estrin(&[1.0, g[0], g[1], g[2], g[3]], x);
+    let den = estrin(&[1.0, g[4], g[5], g[6], g[7]], x);
     -2.0 * num / (3.0 * den)
 }
 
@@ -83,10 +98,11 @@ fn gamma_fit(ln_beta: f64) -> f64 {
 #[inline]
 pub fn ellipse_ratio_paper(beta: f64) -> EllipseRatio {
     let lb = math::ln(beta);
-    let v = 2.0 * gamma_fit(lb) * lb; // ln α²
-    let m1 = math::exp(v);
+    let ln_alpha = gamma_fit(lb) * lb;
+    let v = 2.0 * ln_alpha; // ln α²
+    let alpha = math::exp(ln_alpha); // α = β^γ: one exp, and m1 = α² without a sqrt
+    let m1 = alpha * alpha;
     let m = if v > -1e-3 { neg_expm1(v) } else { 1.0 - m1 };
-    let alpha = math::sqrt(m1);
     EllipseRatio { alpha, m, m1, ke: elliptic_paper_log(m1, -v) }
 }
 
@@ -137,16 +153,9 @@ fn start_guess(ln_beta: f64) -> f64 {
     if !(t <= 8.0) {
         return 2.0 * gamma_fit(ln_beta) * ln_beta;
     }
-    let k = if t < 7.0 { t as usize } else { 7 }; // t ≥ 0: floor, t = 8 in the last piece
+    let k = if t < 7.0 { t as i32 as usize } else { 7 }; // t ≥ 0: floor, t = 8 in the last piece
     let u = 2.0 * (t - k as f64) - 1.0;
-    let p = &START_POLY[k];
-    let mut acc = p[9];
-    let mut i = 9;
-    while i > 0 {
-        i -= 1;
-        acc = acc * u + p[i];
-    }
-    t * acc
+    t * estrin(&START_POLY[k], u)
 }
 
 /// Newton steps below this `|Δv|` end the iteration: the error left after the step is
@@ -160,18 +169,33 @@ const NEWTON_MAX_ITER: u32 = 12;
 /// Largest Newton step in `v = ln α²` (the safeguard; `v` spans only 0 … −21 over the range).
 const NEWTON_DV_MAX: f64 = 2.0;
 
+/// Below this `β − 1` the accurate method takes `m` from the series reversion of eq. 18 about
+/// the circle, `m = Σ aₖ (β − 1)ᵏ` (six terms, [`NEAR_CIRCLE_M`]): the first omitted term leaves
+/// 1.6e-18 relative at `β − 1 = 1e-3` (reference/generate/near_circular_series.py, checked there
+/// against mpmath findroot at 40 digits). About a quarter of the cost of the Newton route.
+pub const NEAR_CIRCLE_EPS: f64 = 1e-3;
+/// `a₁ … a₆` of `m(β − 1)`: 4/3, −14/9, 31/18, −601/324, 7639/3888, −48013/23328 (exact
+/// rationals from reference/generate/near_circular_series.py).
+const NEAR_CIRCLE_M: [f64; 6] = [
+    4.0 / 3.0, -14.0 / 9.0, 31.0 / 18.0, -601.0 / 324.0, 7639.0 / 3888.0, -48013.0 / 23328.0,
+];
+
 /// Accurate method without the range check (needs `1 ≤ β ≤ 1e8`).
 #[inline]
 pub fn ellipse_ratio_accurate(beta: f64) -> Result<EllipseRatio, Error> {
     if !(beta >= 1.0) {
         return Err(Error::invalid("beta", beta, "1 <= beta"));
     }
-    if beta == 1.0 {
-        let ke = elliptic_agm(0.0, 1.0).ke;
-        return Ok(EllipseRatio { alpha: 1.0, m: 0.0, m1: 1.0, ke });
-    }
     let bt1 = beta - 1.0; // exact (Sterbenz) for β ≤ 2, and then relative to β anyway
-    let lbt = math::log1p(bt1);
+    if bt1 <= NEAR_CIRCLE_EPS {
+        // Near-circular (β = 1 gives m = 0, α = 1, K = E = π/2 exactly): m(β − 1) by the reverted series of eq. 18, K, E by Maclaurin series.
+        let m = bt1 * estrin(&NEAR_CIRCLE_M, bt1);
+        let m1 = 1.0 - m;
+        return Ok(EllipseRatio { alpha: math::sqrt(m1), m, m1, ke: elliptic_small_m(m) });
+    }
+    let inv_beta = 1.0 / beta; // off the dependency chain: β is known before everything else
+    // ln β (not log1p(β − 1)): β is the exact input, so ln is as accurate, and cheaper.
+    let lbt = math::ln(beta);
     let v0 = start_guess(lbt);
     let mut m1 = math::exp(v0);
     let mut m = if v0 > -1e-3 { neg_expm1(v0) } else { 1.0 - m1 };
@@ -180,24 +204,28 @@ pub fn ellipse_ratio_accurate(beta: f64) -> Result<EllipseRatio, Error> {
         let agm = elliptic_agm(m, m1);
         let EllipticKE { k, e: _, d1, d2 } = agm.ke;
         let v = agm.v;
-        let bm1 = k * m * (0.5 - (2.0 - m) * v) / (m1 * d1); // β − 1
+        // One reciprocal for 1/(m1 D1), 1/D1 and 1/D2 (all O(1) but m1 ≥ 1e-9: no overflow).
+        let q = 1.0 / (m1 * d1 * d2);
+        let inv_m1d1 = d2 * q;
+        let kv = k * v;
+        let bm1 = k * m * (0.5 - (2.0 - m) * v) * inv_m1d1; // β − 1
         // g = ln(β(m)/β_t) = ln(1 + x), x = (β(m) − β_t)/β_t; near the root |x| ≤ 1e-7 and
         // three series terms are exact to 1e-28.
-        let x = (bm1 - bt1) / beta;
+        let x = (bm1 - bt1) * inv_beta;
         let g = if math::abs(x) < 1e-4 { x * (1.0 - x * (0.5 - x * (1.0 / 3.0 - 0.25 * x))) } else { math::log1p(x) };
-        // dg/dv = −m1 d ln β/dm
-        let dg = -m1 * k * v / (-d2) + (d1 - 2.0 * k * v) / (2.0 * d1) - 1.0;
+        // dg/dv = −m1 d ln β/dm = m1 K V/D2 + (D1 − 2KV)/(2 D1) − 1
+        let dg = kv * (m1 * m1 * d1 * q) - kv * (m1 * inv_m1d1) - 0.5;
         let mut dv = -g / dg;
         if dv > NEWTON_DV_MAX { dv = NEWTON_DV_MAX; }
         if dv < -NEWTON_DV_MAX { dv = -NEWTON_DV_MAX; }
-        let dm = -m1 * expm1(dv); // change of m
+        let em1 = expm1(dv); // m1_new/m1 − 1
         if math::abs(dv) < NEWTON_DV_STOP {
-            // First-order update of the integrals to the final point:
-            // dK/dm = −D2/(2 m1), dE/dm = −D1/2, dD1/dm = (D1 − 2KV)/(2 m1), dD2 = dD1 − dK.
-            let dk = -d2 / (2.0 * m1) * dm;
-            let dd1 = (d1 - 2.0 * k * v) / (2.0 * m1) * dm;
-            let m_new = m + dm;
-            let m1_new = m1 + m1 * expm1(dv);
+            // First-order update of the integrals to the final point, dm = −m1 (e^{Δv} − 1):
+            // dK = −D2/(2 m1) dm = (D2/2)(e^{Δv} − 1), dD1 = (D1 − 2KV)/(2 m1) dm, dD2 = dD1 − dK.
+            let dk = 0.5 * d2 * em1;
+            let dd1 = -(0.5 * d1 - kv) * em1;
+            let m_new = m - m1 * em1;
+            let m1_new = m1 + m1 * em1;
             let k_new = k + dk;
             let d1_new = d1 + dd1;
             let d2_new = d2 + dd1 - dk;
@@ -209,6 +237,7 @@ pub fn ellipse_ratio_accurate(beta: f64) -> Result<EllipseRatio, Error> {
                 ke: EllipticKE { k: k_new, e: e_new, d1: d1_new, d2: d2_new },
             });
         }
+        let dm = -m1 * em1; // change of m
         dv_last = dv;
         m += dm;
         m1 *= math::exp(dv);
