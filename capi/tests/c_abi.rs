@@ -12,10 +12,28 @@ use curvdem_kernels::phys::{hertz_mindlin_sphere, ElasticMaterial, LinearSpring}
 use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
 use curvdem_kernels::{Method, Quat, Vec3};
 
-/// The directory holding `libcurvdem_c.a`: the profile directory above `deps/`.
-fn profile_dir() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    exe.parent().unwrap().parent().unwrap().to_path_buf()
+/// Builds the static library (`cargo build --release -p curvdem-capi --lib`) into a target
+/// directory of its own — `cargo test` links tests against the rlib and need not produce the
+/// `staticlib` artefact, and a separate directory avoids waiting on the running build's lock —
+/// and returns the path of `libcurvdem_c.a`.
+fn static_library() -> PathBuf {
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let exe = std::env::current_exe().unwrap();
+            // target/<profile>/deps/c_abi-… → target/
+            let target = exe.parent().unwrap().parent().unwrap().parent().unwrap().join("capi-staticlib");
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+            let status = Command::new(cargo)
+                .args(["build", "--release", "--quiet", "-p", "curvdem-capi", "--lib", "--target-dir"])
+                .arg(&target)
+                .current_dir(env!("CARGO_MANIFEST_DIR"))
+                .status()
+                .expect("cargo not runnable");
+            assert!(status.success(), "building the static library failed");
+            target.join("release").join("libcurvdem_c.a")
+        })
+        .clone()
 }
 
 fn compile_and_run(source: &str, compiler: &str, out_name: &str) -> String {
@@ -24,7 +42,7 @@ fn compile_and_run(source: &str, compiler: &str, out_name: &str) -> String {
 
 fn compile_and_run_with(source: &str, compiler: &str, out_name: &str, include_dirs: &[&str]) -> String {
     let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let lib = profile_dir().join("libcurvdem_c.a");
+    let lib = static_library();
     assert!(lib.exists(), "static library not built at {}", lib.display());
     let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(out_name);
     let status = Command::new(compiler)
