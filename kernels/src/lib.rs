@@ -21,6 +21,27 @@
 //!
 //! Kernels do no I/O and keep no global state. Invalid input returns [`Error`] naming the
 //! offending field and its valid range.
+//!
+//! ## Embedding
+//!
+//! Without the default `std` feature the crate is `#![no_std]` (with `alloc`); every result is
+//! the same bit for bit, except that `std` uses the platform's libm for the elementary
+//! functions and `no_std` the pure-Rust `libm` crate. A solver's pair loop needs four calls:
+//! [`geom::contact`] (with a per-pair [`geom::WarmStart`]), [`geom::contact_curvatures`] (HM
+//! between non-spherical bodies only), a stiffness from [`phys`]
+//! ([`phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked`], [`phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic_unchecked`]
+//! or [`phys::LinearSpring`]), and [`law::tangential::tangential_update`] with a per-pair
+//! [`law::tangential::ContactHistory`]. The same calls are exported to C by the `curvdem-capi`
+//! crate (`capi/include/curvdem.h`), with a LIGGGHTS-style C++ model in
+//! `capi/examples/liggghts_style/`.
+//!
+//! ## Stability
+//!
+//! The crate follows semantic versioning from 1.0; until then a minor version may change the
+//! API, and such changes are called out in the changelog. Plain-data types (`Vec3`, `Quat`,
+//! `CurvatureFrame`, `ContactHistory`, the stiffness results) are `#[repr(C)]` and keep their
+//! field order; the checked functions (which validate and return [`Error`]) are the
+//! stable surface, the `_unchecked` variants are the hot paths behind them.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
