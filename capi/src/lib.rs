@@ -20,7 +20,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use curvdem_kernels::geom::{self, ContactStatus, Pose, WarmStart};
 use curvdem_kernels::law::tangential::{tangential_update, ContactHistory, TangentialHistory};
-use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic, ContactCurvatures};
+use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic, ContactCurvatures, HmElliptic};
 use curvdem_kernels::phys::{self, ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
 use curvdem_kernels::{Error, Method, Quat, Vec3};
@@ -96,35 +96,16 @@ unsafe fn write<T>(p: *mut T, field: &str, v: T) -> Result<(), CurvdemStatus> {
     if p.is_null() { Err(CurvdemStatus::null(field)) } else { p.write(v); Ok(()) }
 }
 
-/// An elastic material: shear modulus (Pa) and Poisson ratio.
-#[repr(C)]
-#[derive(Clone, Copy, Debug)]
-pub struct CurvdemMaterial {
-    /// Shear modulus G, Pa, in (0, inf).
-    pub shear_modulus: f64,
-    /// Poisson ratio ν, in [0, 0.5].
-    pub poisson: f64,
+/// An elastic material (`curvdem_material`): the kernel's `#[repr(C)]` type itself.
+pub type CurvdemMaterial = ElasticMaterial;
+
+fn validated(m: CurvdemMaterial) -> Result<ElasticMaterial, CurvdemStatus> {
+    ElasticMaterial::new(m.shear_modulus, m.poisson).map_err(CurvdemStatus::from)
 }
 
-impl CurvdemMaterial {
-    fn validated(self) -> Result<ElasticMaterial, CurvdemStatus> {
-        ElasticMaterial::new(self.shear_modulus, self.poisson).map_err(CurvdemStatus::from)
-    }
-}
-
-/// Sphere–sphere Hertz–Mindlin stiffness (see `curvdem_kernels::phys::hertz_mindlin_sphere`).
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default)]
-pub struct CurvdemHmSphere {
-    /// Normal force, N.
-    pub fn_: f64,
-    /// Normal secant stiffness Fn/δ, N/m.
-    pub kn_secant: f64,
-    /// Normal tangent stiffness dFn/dδ, N/m.
-    pub kn: f64,
-    /// Tangential no-slip stiffness, N/m.
-    pub ks: f64,
-}
+/// Sphere–sphere Hertz–Mindlin stiffness (`curvdem_hm_sphere_result`): the kernel's
+/// `#[repr(C)]` result type.
+pub type CurvdemHmSphere = phys::HmSphere;
 
 /// Hertz–Mindlin stiffness of two spheres of radii `r_i`, `r_j` at overlap `delta`.
 #[no_mangle]
@@ -137,10 +118,9 @@ pub unsafe extern "C" fn curvdem_hm_sphere(
     out: *mut CurvdemHmSphere,
 ) -> CurvdemStatus {
     guarded(|| {
-        let mi = read(mat_i, "mat_i")?.validated()?;
-        let mj = read(mat_j, "mat_j")?.validated()?;
-        let r = phys::hertz_mindlin_sphere(r_i, r_j, delta, &mi, &mj)?;
-        write(out, "out", CurvdemHmSphere { fn_: r.fn_, kn_secant: r.kn_secant, kn: r.kn, ks: r.ks })
+        let mi = validated(read(mat_i, "mat_i")?)?;
+        let mj = validated(read(mat_j, "mat_j")?)?;
+        write(out, "out", phys::hertz_mindlin_sphere(r_i, r_j, delta, &mi, &mj)?)
     })
 }
 
@@ -167,46 +147,13 @@ fn method(m: i32) -> Result<Method, CurvdemStatus> {
 }
 
 /// Principal curvatures of both bodies at a contact and the angle between their ρI
-/// directions: the input of the elliptical Hertz–Mindlin stiffness. Same layout as
-/// `curvdem_kernels::phys::hertz_mindlin_elliptic::ContactCurvatures`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default)]
-pub struct CurvdemContactCurvatures {
-    /// ρI of body i, 1/m.
-    pub rho1_i: f64,
-    /// ρII of body i, 1/m.
-    pub rho2_i: f64,
-    /// ρI of body j, 1/m.
-    pub rho1_j: f64,
-    /// ρII of body j, 1/m.
-    pub rho2_j: f64,
-    /// Angle between the ρI directions, rad.
-    pub omega: f64,
-}
+/// directions (`curvdem_curvature_pair`): the kernel's `#[repr(C)]` input type of the
+/// elliptical Hertz–Mindlin stiffness.
+pub type CurvdemContactCurvatures = ContactCurvatures;
 
-/// Elliptical Hertz–Mindlin result (see `curvdem_kernels::phys::hertz_mindlin_elliptic`).
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default)]
-pub struct CurvdemHmElliptic {
-    /// Semi-axis ratio a/b ≤ 1.
-    pub alpha: f64,
-    /// Minor semi-axis, m.
-    pub a: f64,
-    /// Major semi-axis, m.
-    pub b: f64,
-    /// Normal force, N.
-    pub fn_: f64,
-    /// Normal secant stiffness, N/m.
-    pub kn_secant: f64,
-    /// Normal tangent stiffness, N/m.
-    pub kn: f64,
-    /// Tangential stiffness along the minor axis, N/m.
-    pub kx: f64,
-    /// Tangential stiffness along the major axis, N/m.
-    pub ky: f64,
-    /// (kx + ky)/2, N/m.
-    pub ks: f64,
-}
+/// Elliptical Hertz–Mindlin result (`curvdem_hm_elliptic_result`): the kernel's `#[repr(C)]`
+/// result type.
+pub type CurvdemHmElliptic = HmElliptic;
 
 /// Elliptical Hertz–Mindlin stiffness from the contact curvatures at overlap `delta`.
 #[no_mangle]
@@ -220,11 +167,9 @@ pub unsafe extern "C" fn curvdem_hm_elliptic(
 ) -> CurvdemStatus {
     guarded(|| {
         let c = read(curvatures, "curvatures")?;
-        let mi = read(mat_i, "mat_i")?.validated()?;
-        let mj = read(mat_j, "mat_j")?.validated()?;
-        let cc = ContactCurvatures { rho1_i: c.rho1_i, rho2_i: c.rho2_i, rho1_j: c.rho1_j, rho2_j: c.rho2_j, omega: c.omega };
-        let r = hertz_mindlin_elliptic(&cc, delta, &mi, &mj, method(method_code)?)?;
-        write(out, "out", CurvdemHmElliptic { alpha: r.alpha, a: r.a, b: r.b, fn_: r.fn_, kn_secant: r.kn_secant, kn: r.kn, kx: r.kx, ky: r.ky, ks: r.ks })
+        let mi = validated(read(mat_i, "mat_i")?)?;
+        let mj = validated(read(mat_j, "mat_j")?)?;
+        write(out, "out", hertz_mindlin_elliptic(&c, delta, &mi, &mj, method(method_code)?)?)
     })
 }
 
