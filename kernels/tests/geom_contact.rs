@@ -277,3 +277,46 @@ fn warm_start_survives_a_rigid_rotation_of_the_pair() {
     assert!((a.delta - b.delta).abs() <= LENGTH_REL);
     assert_eq!(b.iterations, 0, "warm start in body i's frame should already be converged");
 }
+
+/// Directions of the dense brute-force check of the G3 regression: spacing ≈ 8e-3 rad.
+const BRUTE_DIRECTIONS_DENSE: u32 = 200_000;
+
+/// Regression: a pair of the paper's G3 specimen (ε ≈ 0.64, η ≈ 1.45) during gas compression
+/// (`curvdem triaxial --group G3 --particles 200`, step 28448, particles 118 and 175). The
+/// common normal lies next to a symmetry plane of a body, where the support point moves as
+/// `|n_⊥|^(ε/(2−ε))`: plain Newton overshot across the plane by the factor (2 − 2ε)/ε > 1
+/// and bounced until the budget and the fallback ran out ("did not converge, residual 5e-4").
+/// Warm and cold starts must both converge to the same δ, never above a dense brute force.
+#[test]
+fn regression_g3_pair_near_a_symmetry_plane_eps_0_64() {
+    let si = Superellipsoid::new(0.0002700216460648624, 0.0002700216460648624, 0.00040263052479481347, 0.6439152606337833, 0.6439152606337833).unwrap();
+    let pi = pose(
+        Vec3::new(0.004297630982689355, 0.004800937132936962, 0.004935507724484607),
+        Quat::new(-0.5492439748627548, -0.46129957868815563, -0.5415588035345154, 0.4384607360908798),
+    );
+    let sj = Superellipsoid::new(0.00032616210653639376, 0.00032616210653639376, 0.0004661667365003409, 0.648215633001769, 0.648215633001769).unwrap();
+    let pj = pose(
+        Vec3::new(0.00451102044839009, 0.004736542492167616, 0.004321749838963478),
+        Quat::new(-0.6842465738098576, 0.6143257430030585, -0.3085617315662936, -0.24331084136557055),
+    );
+    let warm_in = WarmStart { normal_body_i: Vec3::new(0.9660378877910808, 0.25363588734708925, 0.049392671539430055), valid: true };
+    let scale = si.rx.min(sj.rx);
+    let brute = (0..BRUTE_DIRECTIONS_DENSE)
+        .map(|k| {
+            let n = fibonacci_direction(k, BRUTE_DIRECTIONS_DENSE);
+            n.dot(support(&si, &pi, n) - support(&sj, &pj, -n))
+        })
+        .fold(f64::INFINITY, f64::min);
+    let warm = contact(&se(si), &pi, &se(sj), &pj, &mut warm_in.clone()).unwrap().unwrap();
+    let cold = contact(&se(si), &pi, &se(sj), &pj, &mut WarmStart::default()).unwrap().unwrap();
+    for c in [warm, cold] {
+        assert_eq!(c.status, ContactStatus::Converged);
+        assert!(c.delta > 0.0 && c.delta <= brute + BRUTE_REL * scale, "δ {} brute {}", c.delta, brute);
+        // The common-normal condition: p_i − p_j ∥ n, and both points are the support points.
+        let w = c.point_i - c.point_j;
+        assert!((w - c.normal * w.dot(c.normal)).norm() <= LENGTH_REL * scale, "p_i − p_j not along n");
+        assert!((support(&si, &pi, c.normal) - c.point_i).norm() <= LENGTH_REL * scale);
+    }
+    assert!((warm.delta - cold.delta).abs() <= LENGTH_REL * scale, "warm δ {} cold δ {}", warm.delta, cold.delta);
+    assert!(warm.iterations <= 6, "warm-started solve took {} iterations", warm.iterations);
+}

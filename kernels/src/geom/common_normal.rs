@@ -43,6 +43,13 @@ const FALLBACK_MAX_STEP: f64 = 0.1;
 const ARMIJO: f64 = 1e-4;
 /// Line-search halvings before a run is declared stalled.
 const MAX_HALVINGS: u32 = 40;
+/// A Newton step whose end slope `φ'(1)` exceeds this fraction of `|φ'(0)|` (strong Wolfe
+/// curvature test) overshot the 1-D minimum and is refined by an exact line search.
+const OVERSHOOT: f64 = 0.5;
+/// The exact line search stops when `|φ'| ≤ LINE_SLOPE_REL |φ'(0)|`.
+const LINE_SLOPE_REL: f64 = 1e-3;
+/// Evaluations of the exact line search.
+const LINE_EVALUATIONS: u32 = 30;
 
 /// The result of a solve.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -155,7 +162,15 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
                 }
                 let slope = cur.g1 * s1 + cur.g2 * s2;
                 if e.delta <= cur.delta + ARMIJO * slope + round {
-                    cur = e;
+                    let v = cur.t1 * s1 + cur.t2 * s2;
+                    cur = if directional_slope(&e, v, 1.0) > OVERSHOOT * -slope {
+                        match line_minimum(a, b, cur.n, v, slope, e) {
+                            Ok(m) => m,
+                            Err(sep) => return Run::Done(Outcome::Separated { normal: sep, iterations: it + 1 }),
+                        }
+                    } else {
+                        e
+                    };
                     accepted = true;
                     break;
                 }
@@ -168,6 +183,60 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
         }
     }
     Run::Stalled { iterations: max_iter, residual }
+}
+
+/// `φ'(t)` for `φ(t) = g(normalize(n + t v))` (`v ⊥ n`) at the evaluation `e` of
+/// `normalize(n + t v)`: the tangential gradient `p_a − p_b` projected on the path's tangent,
+/// `dn/dt = (v − (n_t·v) n_t) / |n + t v|`.
+#[inline]
+fn directional_slope(e: &Eval, v: Vec3, t: f64) -> f64 {
+    (e.g1 * e.t1.dot(v) + e.g2 * e.t2.dot(v)) / math::sqrt(1.0 + t * t * v.dot(v))
+}
+
+/// Exact line search along `normalize(n + t v)`, `t ∈ [0, 1]`, for a Newton step that
+/// overshot (`φ'(0) = slope0 < 0 < φ'(1)`): Illinois regula falsi on `φ'`, stopping when
+/// `|φ'| ≤ LINE_SLOPE_REL |φ'(0)|` or after [`LINE_EVALUATIONS`] evaluations; returns the
+/// evaluation with the smallest overlap among `end` (the Armijo-accepted step) and the
+/// search points, or `Err(n)` with a separating direction.
+///
+/// Why: near the symmetry planes of a body with ε < 1 its support point moves as
+/// `|n_⊥|^(ε/(2−ε))`, so `g` grows like `|s|^(1 + ε/(2−ε))` across them and its Hessian is
+/// unbounded there. For that power Newton's step overshoots by the factor `(2 − 2ε)/ε`, which
+/// exceeds 1 for ε < 2/3: the plain iteration bounces across the plane without converging
+/// (the G3 specimens, ε ≈ 0.64). The 1-D minimum along the Newton direction removes the
+/// overshoot; a smooth minimum (where `φ'(1) ≈ 0`) never triggers the search.
+fn line_minimum<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3, v: Vec3, slope0: f64, end: Eval) -> Result<Eval, Vec3> {
+    let (mut lo, mut flo) = (0.0, slope0);
+    let (mut hi, mut fhi) = (1.0, directional_slope(&end, v, 1.0));
+    let mut best = end;
+    let mut side = 0i8;
+    for _ in 0..LINE_EVALUATIONS {
+        let t = (lo * fhi - hi * flo) / (fhi - flo);
+        let t = if t > lo && t < hi { t } else { 0.5 * (lo + hi) };
+        let Some(e) = (n + v * t).try_normalize().and_then(|m| evaluate(a, b, m)) else { break };
+        if e.delta < 0.0 {
+            return Err(e.n);
+        }
+        if e.delta < best.delta {
+            best = e;
+        }
+        let f = directional_slope(&e, v, t);
+        if math::abs(f) <= LINE_SLOPE_REL * -slope0 {
+            break;
+        }
+        if f < 0.0 {
+            lo = t;
+            flo = f;
+            if side == -1 { fhi *= 0.5; }
+            side = -1;
+        } else {
+            hi = t;
+            fhi = f;
+            if side == 1 { flo *= 0.5; }
+            side = 1;
+        }
+    }
+    Ok(best)
 }
 
 /// The `k`-th of `count` directions of a Fibonacci sphere (nearly uniform).
