@@ -125,15 +125,23 @@ impl SupportMap for SuperellipsoidSupport<'_> {
     #[inline]
     fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint> {
         let nb = self.q.inverse_rotate(n);
-        let pb = self.shape.point_with_normal(nb);
+        let (u, v) = (self.q.inverse_rotate(t1), self.q.inverse_rotate(t2));
+        // ε1 = ε2: point and (diagonal) Hessian share their powers; otherwise the general
+        // closed-form support point and the implicit Hessian at it.
+        let (pb, tu) = if let Some((pb, d)) = self.shape.support_hessian_equal_eps(nb) {
+            let hu = Vec3::new(d.x * u.x, d.y * u.y, d.z * u.z);
+            (pb, Sym2 { a: u.dot(hu), b: v.dot(hu), c: v.dot(Vec3::new(d.x * v.x, d.y * v.y, d.z * v.z)) })
+        } else {
+            let pb = self.shape.point_with_normal(nb);
+            let h = self.shape.implicit_hessian(pb);
+            let (hu, hv) = (h.mul_vec(u), h.mul_vec(v));
+            (pb, Sym2 { a: u.dot(hu), b: 0.5 * (u.dot(hv) + v.dot(hu)), c: v.dot(hv) })
+        };
         // |∇f| by Euler's relation: f is homogeneous of degree 2/ε2 (both of its terms are), so
         // x·∇f = 2/ε2 on the surface, and ∇f = |∇f| nb there: |∇f| = 2 / (ε2 nb·x). Saves the
         // six `powf` of the gradient; nb·x > 0 is the support value (the centre is inside).
         let g = 2.0 / (self.shape.eps2 * nb.dot(pb));
-        let h = self.shape.implicit_hessian(pb);
-        let (u, v) = (self.q.inverse_rotate(t1), self.q.inverse_rotate(t2));
-        let (hu, hv) = (h.mul_vec(u), h.mul_vec(v));
-        let m = Sym2 { a: u.dot(hu) / g, b: 0.5 * (u.dot(hv) + v.dot(hu)) / g, c: v.dot(hv) / g };
+        let m = Sym2 { a: tu.a / g, b: tu.b / g, c: tu.c / g };
         // Floor the Weingarten eigenvalues, then invert the 2×2.
         let (_, kmin) = m.eigenvalues();
         let shift = if kmin < self.min_curvature { self.min_curvature - kmin } else { 0.0 };

@@ -9,6 +9,7 @@
 use crate::linalg::{Quat, Vec3};
 use crate::math::{self, signed_pow};
 use crate::shape::superellipsoid::Superellipsoid;
+use crate::shape::superellipsoid_surface::SINGULAR_FLOOR;
 
 /// `max_{t ∈ [0,1]} A t^ε + B (1 − t)^ε` for `A, B >= 0`: `max(A, B)` for ε >= 1 (convex in
 /// t), `(A^k + B^k)^(1/k)` with `k = 1/(1 − ε)` for ε < 1 (stationary point; Hölder).
@@ -46,18 +47,67 @@ impl Superellipsoid {
             let s = m.norm();
             return Vec3::new(self.rx * m.x / s, self.ry * m.y / s, self.rz * m.z / s);
         }
+        if self.eps1 == self.eps2 {
+            return self.support_equal_eps(m).0;
+        }
         let k1 = 1.0 / (2.0 - self.eps1);
         let k2 = 1.0 / (2.0 - self.eps2);
         let (g, h) = (signed_pow(m.x, k1), signed_pow(m.y, k1));
-        let lam = math::hypot(g, h);
+        // g, h ∈ [0, 1]: no overflow, so sqrt instead of the slower hypot.
+        let lam = math::sqrt(g * g + h * h);
         let (ct, st) = if lam > 0.0 { (g / lam, h / lam) } else { (1.0, 0.0) };
         // λ |cos φ|^(2−ε2) = Λ^(2−ε1) and mz = λ s(sin φ, 2−ε2).
         let a = if lam > 0.0 { math::powf(lam, (2.0 - self.eps1) * k2) } else { 0.0 };
         let b = signed_pow(m.z, k2);
-        let r = math::hypot(a, b);
+        let r = math::sqrt(a * a + b * b);
         let (cp, sp) = (a / r, b / r);
         let cf = signed_pow(cp, self.eps2);
         Vec3::new(self.rx * signed_pow(ct, self.eps1) * cf, self.ry * signed_pow(st, self.eps1) * cf, self.rz * signed_pow(sp, self.eps2))
+    }
+
+    /// The support point for ε1 = ε2 = ε (the paper's shapes) from `m = (rx dx, ry dy, rz dz)`
+    /// scaled to max-norm one, with the scaled coordinates `X_i = x_i / r_i` that the
+    /// implicit function needs: returns `(x, (|X|^(2/ε))_i, (|X|)_i)`.
+    ///
+    /// With ε1 = ε2 the general closed form collapses (`Λ^((2−ε1)/(2−ε2)) = Λ`): with
+    /// `g_i = |m_i|^(1/(2−ε))` and `ρ = |g|`, `X_i = s(m_i) (g_i/ρ)^ε`, hence
+    /// `|X_i|^(2/ε) = (g_i/ρ)²` without a further power. Six `powf` and one `sqrt` instead of
+    /// eight `powf` and two `hypot`; `f = Σ|X_i|^(2/ε)` is then separable, so its Hessian is
+    /// diagonal (used by the contact support map).
+    #[inline]
+    pub(crate) fn support_equal_eps(&self, m: Vec3) -> (Vec3, Vec3, Vec3) {
+        let k = 1.0 / (2.0 - self.eps1);
+        let g = Vec3::new(math::powf(math::abs(m.x), k), math::powf(math::abs(m.y), k), math::powf(math::abs(m.z), k));
+        // max g_i = 1 (m has max-norm one), so ρ ∈ [1, √3]: no overflow or underflow.
+        let rho = math::sqrt(g.dot(g));
+        let t = g / rho;
+        let e = self.eps1;
+        let q = Vec3::new(math::powf(t.x, e), math::powf(t.y, e), math::powf(t.z, e));
+        let sg = |v: f64, m: f64| if m < 0.0 { -v } else { v };
+        let x = Vec3::new(self.rx * sg(q.x, m.x), self.ry * sg(q.y, m.y), self.rz * sg(q.z, m.z));
+        (x, Vec3::new(t.x * t.x, t.y * t.y, t.z * t.z), q)
+    }
+
+    /// The support point with normal `n` (body frame, unit) and the diagonal of the implicit
+    /// Hessian `∇∇f` there (1/m²), for ε1 = ε2 (`None` otherwise, and for ellipsoids):
+    /// `f_ii = p(p − 1) |X_i|^(p−2) / r_i²`, `p = 2/ε`, with `|X_i|^(p−2) = |X_i|^p / |X_i|²`
+    /// (no power) and `|X_i|` floored at [`SINGULAR_FLOOR`] as in [`Self::implicit_hessian`].
+    #[inline]
+    pub(crate) fn support_hessian_equal_eps(&self, n: Vec3) -> Option<(Vec3, Vec3)> {
+        if self.eps1 != self.eps2 || self.is_ellipsoid() {
+            return None;
+        }
+        let m = Vec3::new(self.rx * n.x, self.ry * n.y, self.rz * n.z);
+        let mm = m.abs().max_elem();
+        if !(mm > 0.0 && mm.is_finite()) { return None; }
+        let (x, qp, q) = self.support_equal_eps(m / mm);
+        let p = 2.0 / self.eps1;
+        let c = p * (p - 1.0);
+        let h = |qp: f64, q: f64, r: f64| {
+            let f = if q > SINGULAR_FLOOR { qp / (q * q) } else { math::powf(SINGULAR_FLOOR, p - 2.0) };
+            c * f / (r * r)
+        };
+        Some((x, Vec3::new(h(qp.x, q.x, self.rx), h(qp.y, q.y, self.ry), h(qp.z, q.z, self.rz))))
     }
 
     /// The support function `h(d) = max_x d·x` over the body.
