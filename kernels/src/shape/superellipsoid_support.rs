@@ -71,35 +71,46 @@ impl Superellipsoid {
     ///
     /// With ε1 = ε2 the general closed form collapses (`Λ^((2−ε1)/(2−ε2)) = Λ`): with
     /// `g_i = |m_i|^(1/(2−ε))` and `ρ = |g|`, `X_i = s(m_i) (g_i/ρ)^ε`, hence
-    /// `|X_i|^(2/ε) = (g_i/ρ)²` without a further power. Six `powf` and one `sqrt` instead of
-    /// eight `powf` and two `hypot`; `f = Σ|X_i|^(2/ε)` is then separable, so its Hessian is
+    /// `|X_i|^(2/ε) = (g_i/ρ)²` without a further power. Four `ln`, six `exp` and one `sqrt`
+    /// instead of eight `powf` and two `hypot`; `f = Σ|X_i|^(2/ε)` is then separable, so its Hessian is
     /// diagonal (used by the contact support map).
     #[inline]
     pub(crate) fn support_equal_eps(&self, m: Vec3) -> (Vec3, Vec3, Vec3) {
         let k = 1.0 / (2.0 - self.eps1);
-        let g = Vec3::new(math::powf(math::abs(m.x), k), math::powf(math::abs(m.y), k), math::powf(math::abs(m.z), k));
-        // max g_i = 1 (m has max-norm one), so ρ ∈ [1, √3]: no overflow or underflow.
-        let rho = math::sqrt(g.dot(g));
-        let t = g / rho;
         let e = self.eps1;
-        let q = Vec3::new(math::powf(t.x, e), math::powf(t.y, e), math::powf(t.z, e));
+        // One logarithm per coordinate feeds both powers: g_i = exp(k l_i) and
+        // X_i = exp(ε (k l_i − ln ρ)); l_i = −∞ at m_i = 0 gives exact zeros.
+        let l = Vec3::new(math::ln(math::abs(m.x)) * k, math::ln(math::abs(m.y)) * k, math::ln(math::abs(m.z)) * k);
+        let g = Vec3::new(math::exp(l.x), math::exp(l.y), math::exp(l.z));
+        // max g_i = 1 (m has max-norm one), so ρ ∈ [1, √3]: no overflow or underflow.
+        let r2 = g.dot(g);
+        let t = g / math::sqrt(r2);
+        let lr = 0.5 * math::ln(r2);
+        let q = Vec3::new(math::exp(e * (l.x - lr)), math::exp(e * (l.y - lr)), math::exp(e * (l.z - lr)));
         let sg = |v: f64, m: f64| if m < 0.0 { -v } else { v };
         let x = Vec3::new(self.rx * sg(q.x, m.x), self.ry * sg(q.y, m.y), self.rz * sg(q.z, m.z));
         (x, Vec3::new(t.x * t.x, t.y * t.y, t.z * t.z), q)
     }
 
     /// The support point with normal `n` (body frame, unit) and the diagonal of the implicit
-    /// Hessian `∇∇f` there (1/m²), for ε1 = ε2 (`None` otherwise, and for ellipsoids):
+    /// Hessian `∇∇f` there (1/m²), for ε1 = ε2 (`None` otherwise; ellipsoids: `2/r_i²`):
     /// `f_ii = p(p − 1) |X_i|^(p−2) / r_i²`, `p = 2/ε`, with `|X_i|^(p−2) = |X_i|^p / |X_i|²`
     /// (no power) and `|X_i|` floored at [`SINGULAR_FLOOR`] as in [`Self::implicit_hessian`].
     #[inline]
     pub(crate) fn support_hessian_equal_eps(&self, n: Vec3) -> Option<(Vec3, Vec3)> {
-        if self.eps1 != self.eps2 || self.is_ellipsoid() {
+        if self.eps1 != self.eps2 {
             return None;
         }
         let m = Vec3::new(self.rx * n.x, self.ry * n.y, self.rz * n.z);
         let mm = m.abs().max_elem();
         if !(mm > 0.0 && mm.is_finite()) { return None; }
+        if self.is_ellipsoid() {
+            // x = D²n/|Dn|, ∇∇f = 2 D⁻².
+            let m = m / mm;
+            let s = m.norm();
+            let x = Vec3::new(self.rx * m.x / s, self.ry * m.y / s, self.rz * m.z / s);
+            return Some((x, Vec3::new(2.0 / (self.rx * self.rx), 2.0 / (self.ry * self.ry), 2.0 / (self.rz * self.rz))));
+        }
         let (x, qp, q) = self.support_equal_eps(m / mm);
         let p = 2.0 / self.eps1;
         let c = p * (p - 1.0);
