@@ -18,7 +18,10 @@
 //! Hessian is `R_a + R_b − δ I`, with `R` the radius-of-curvature tensors (`dp/dn`). Newton's
 //! method on the two tangent coordinates of `n`, with the Hessian eigenvalues floored
 //! ([`tol::CONTACT_MIN_RADIUS_REL`]), a step cap and an Armijo backtracking line search, is
-//! monotone in `g`; any trial direction with `g < 0` is a certificate of separation.
+//! monotone in `g`; any trial direction with `g < 0` is a certificate of separation. A step
+//! that overshoots the 1-D minimum along its direction (strong-Wolfe test, `OVERSHOOT`) is
+//! refined by an exact line search: near the symmetry planes of a body with ε < 2/3 the
+//! Hessian of `g` is unbounded and plain Newton bounces across the plane (see `line_minimum`).
 //!
 //! A Newton run that stalls or exceeds its budget is followed by a fallback: `g` is sampled
 //! on a Fibonacci sphere of [`FALLBACK_DIRECTIONS`] directions, and a strongly damped Newton

@@ -15,8 +15,9 @@ use crate::shape::Superellipsoid;
 /// `point` their midpoint. No broad phase here (the dispatcher does it).
 ///
 /// Measured accuracy (`kernels/tests/geom_reference.rs`, 67 pairs against 40-digit
-/// references from `reference/generate/contact_reference.py`): δ within 1.7e-15 of the
-/// smaller semi-axis, normal within 9.2e-10 rad, surface points within 3.6e-9 semi-axes.
+/// references from `reference/generate/contact_reference.py`): δ within 2.0e-15 of the
+/// smaller semi-axis, normal within 9.2e-10 rad, surface points within 1.5e-8 semi-axes
+/// (the 1e-9 rad stopping angle times radii of curvature up to ~1e1 semi-axes).
 ///
 /// Valid region (`reference/charts/contact_convergence.csv`, 15 360 constructed cases over
 /// ε ∈ [0.3, 1.9], η ∈ [1, 3], δ/r ∈ [1e-8, 0.1], random orientations, cold start, checked
