@@ -105,6 +105,11 @@ pub struct SuperellipsoidSupport<'a> {
     pub q: Quat,
     /// Smallest curvature the Newton model uses, 1/m.
     pub min_curvature: f64,
+    /// `q` as a rotation matrix (body → world), built once per pair: a matrix–vector product
+    /// is cheaper than a quaternion rotation, and each support evaluation does four.
+    pub rot: crate::linalg::Mat3,
+    /// Its transpose (world → body).
+    pub rot_t: crate::linalg::Mat3,
 }
 
 impl<'a> SuperellipsoidSupport<'a> {
@@ -112,20 +117,21 @@ impl<'a> SuperellipsoidSupport<'a> {
     /// length scale.
     #[inline]
     pub fn new(shape: &'a Superellipsoid, c: Vec3, q: Quat, scale: f64) -> Self {
-        SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale) }
+        let rot = q.to_mat3();
+        SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale), rot, rot_t: rot.transpose() }
     }
 }
 
 impl SupportMap for SuperellipsoidSupport<'_> {
     #[inline]
     fn support(&self, n: Vec3) -> Option<Vec3> {
-        let p = self.c + self.q.rotate(self.shape.point_with_normal(self.q.inverse_rotate(n)));
+        let p = self.c + self.rot.mul_vec(self.shape.point_with_normal(self.rot_t.mul_vec(n)));
         if p.is_finite() { Some(p) } else { None }
     }
     #[inline]
     fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint> {
-        let nb = self.q.inverse_rotate(n);
-        let (u, v) = (self.q.inverse_rotate(t1), self.q.inverse_rotate(t2));
+        let nb = self.rot_t.mul_vec(n);
+        let (u, v) = (self.rot_t.mul_vec(t1), self.rot_t.mul_vec(t2));
         // ε1 = ε2: point and (diagonal) Hessian share their powers; otherwise the general
         // closed-form support point and the implicit Hessian at it.
         let (pb, tu) = if let Some((pb, d)) = self.shape.support_hessian_equal_eps(nb) {
@@ -148,7 +154,7 @@ impl SupportMap for SuperellipsoidSupport<'_> {
         let (a, b, c) = (m.a + shift, m.b, m.c + shift);
         let det = a * c - b * b;
         let radii = Sym2 { a: c / det, b: -b / det, c: a / det };
-        let point = self.c + self.q.rotate(pb);
+        let point = self.c + self.rot.mul_vec(pb);
         if point.is_finite() && radii.a.is_finite() && radii.b.is_finite() && radii.c.is_finite() {
             Some(SupportPoint { point, radii })
         } else {
