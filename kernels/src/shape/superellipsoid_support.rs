@@ -36,7 +36,7 @@ impl Superellipsoid {
     /// normalisation, `cos φ ∝ Λ^((2 − ε1)/(2 − ε2))`, `sin φ ∝ s(mz, 1/(2 − ε2))`, then
     /// `R(θ, φ)`. Ellipsoids: `x = D²d/|Dd|` with `D = diag(r)`. Zero or non-finite `d`
     /// returns the pole `(0, 0, rz)`. Accuracy (measured, `shape_surface::support_point_accuracy_measured`,
-    /// 800 directions on five shapes with ε ∈ [0.3, 1.9]): `|F(x)| ≤ 1.8e-15` and the normal at
+    /// 800 directions on five shapes with ε ∈ [0.3, 1.9]): `|F(x)| ≤ 2.3e-15` and the normal at
     /// `x` is within 1.2e-15 rad of `d`.
     pub fn support_point(&self, d: Vec3) -> Vec3 {
         let m = Vec3::new(self.rx * d.x, self.ry * d.y, self.rz * d.z);
