@@ -9,6 +9,7 @@
 use crate::linalg::{Quat, Vec3};
 use crate::math::{self, signed_pow};
 use crate::shape::superellipsoid::Superellipsoid;
+use crate::shape::superellipsoid_surface::SINGULAR_FLOOR;
 
 /// `max_{t ∈ [0,1]} A t^ε + B (1 − t)^ε` for `A, B >= 0`: `max(A, B)` for ε >= 1 (convex in
 /// t), `(A^k + B^k)^(1/k)` with `k = 1/(1 − ε)` for ε < 1 (stationary point; Hölder).
@@ -35,7 +36,7 @@ impl Superellipsoid {
     /// normalisation, `cos φ ∝ Λ^((2 − ε1)/(2 − ε2))`, `sin φ ∝ s(mz, 1/(2 − ε2))`, then
     /// `R(θ, φ)`. Ellipsoids: `x = D²d/|Dd|` with `D = diag(r)`. Zero or non-finite `d`
     /// returns the pole `(0, 0, rz)`. Accuracy (measured, `shape_surface::support_point_accuracy_measured`,
-    /// 800 directions on five shapes with ε ∈ [0.3, 1.9]): `|F(x)| ≤ 1.8e-15` and the normal at
+    /// 800 directions on five shapes with ε ∈ [0.3, 1.9]): `|F(x)| ≤ 2.3e-15` and the normal at
     /// `x` is within 1.2e-15 rad of `d`.
     pub fn support_point(&self, d: Vec3) -> Vec3 {
         let m = Vec3::new(self.rx * d.x, self.ry * d.y, self.rz * d.z);
@@ -46,18 +47,78 @@ impl Superellipsoid {
             let s = m.norm();
             return Vec3::new(self.rx * m.x / s, self.ry * m.y / s, self.rz * m.z / s);
         }
+        if self.eps1 == self.eps2 {
+            return self.support_equal_eps(m).0;
+        }
         let k1 = 1.0 / (2.0 - self.eps1);
         let k2 = 1.0 / (2.0 - self.eps2);
         let (g, h) = (signed_pow(m.x, k1), signed_pow(m.y, k1));
-        let lam = math::hypot(g, h);
+        // g, h ∈ [0, 1]: no overflow, so sqrt instead of the slower hypot.
+        let lam = math::sqrt(g * g + h * h);
         let (ct, st) = if lam > 0.0 { (g / lam, h / lam) } else { (1.0, 0.0) };
         // λ |cos φ|^(2−ε2) = Λ^(2−ε1) and mz = λ s(sin φ, 2−ε2).
         let a = if lam > 0.0 { math::powf(lam, (2.0 - self.eps1) * k2) } else { 0.0 };
         let b = signed_pow(m.z, k2);
-        let r = math::hypot(a, b);
+        let r = math::sqrt(a * a + b * b);
         let (cp, sp) = (a / r, b / r);
         let cf = signed_pow(cp, self.eps2);
         Vec3::new(self.rx * signed_pow(ct, self.eps1) * cf, self.ry * signed_pow(st, self.eps1) * cf, self.rz * signed_pow(sp, self.eps2))
+    }
+
+    /// The support point for ε1 = ε2 = ε (the paper's shapes) from `m = (rx dx, ry dy, rz dz)`
+    /// scaled to max-norm one, with the scaled coordinates `X_i = x_i / r_i` that the
+    /// implicit function needs: returns `(x, (|X|^(2/ε))_i, (|X|)_i)`.
+    ///
+    /// With ε1 = ε2 the general closed form collapses (`Λ^((2−ε1)/(2−ε2)) = Λ`): with
+    /// `g_i = |m_i|^(1/(2−ε))` and `ρ = |g|`, `X_i = s(m_i) (g_i/ρ)^ε`, hence
+    /// `|X_i|^(2/ε) = (g_i/ρ)²` without a further power. Four `ln`, six `exp` and one `sqrt`
+    /// instead of eight `powf` and two `hypot`; `f = Σ|X_i|^(2/ε)` is then separable, so its Hessian is
+    /// diagonal (used by the contact support map).
+    #[inline]
+    pub(crate) fn support_equal_eps(&self, m: Vec3) -> (Vec3, Vec3, Vec3) {
+        let k = 1.0 / (2.0 - self.eps1);
+        let e = self.eps1;
+        // One logarithm per coordinate feeds both powers: g_i = exp(k l_i) and
+        // X_i = exp(ε (k l_i − ln ρ)); l_i = −∞ at m_i = 0 gives exact zeros.
+        let l = Vec3::new(math::ln(math::abs(m.x)) * k, math::ln(math::abs(m.y)) * k, math::ln(math::abs(m.z)) * k);
+        let g = Vec3::new(math::exp(l.x), math::exp(l.y), math::exp(l.z));
+        // max g_i = 1 (m has max-norm one), so ρ ∈ [1, √3]: no overflow or underflow.
+        let r2 = g.dot(g);
+        let t = g / math::sqrt(r2);
+        let lr = 0.5 * math::ln(r2);
+        let q = Vec3::new(math::exp(e * (l.x - lr)), math::exp(e * (l.y - lr)), math::exp(e * (l.z - lr)));
+        let sg = |v: f64, m: f64| if m < 0.0 { -v } else { v };
+        let x = Vec3::new(self.rx * sg(q.x, m.x), self.ry * sg(q.y, m.y), self.rz * sg(q.z, m.z));
+        (x, Vec3::new(t.x * t.x, t.y * t.y, t.z * t.z), q)
+    }
+
+    /// The support point with normal `n` (body frame, unit) and the diagonal of the implicit
+    /// Hessian `∇∇f` there (1/m²), for ε1 = ε2 (`None` otherwise; ellipsoids: `2/r_i²`):
+    /// `f_ii = p(p − 1) |X_i|^(p−2) / r_i²`, `p = 2/ε`, with `|X_i|^(p−2) = |X_i|^p / |X_i|²`
+    /// (no power) and `|X_i|` floored at [`SINGULAR_FLOOR`] as in [`Self::implicit_hessian`].
+    #[inline]
+    pub(crate) fn support_hessian_equal_eps(&self, n: Vec3) -> Option<(Vec3, Vec3)> {
+        if self.eps1 != self.eps2 {
+            return None;
+        }
+        let m = Vec3::new(self.rx * n.x, self.ry * n.y, self.rz * n.z);
+        let mm = m.abs().max_elem();
+        if !(mm > 0.0 && mm.is_finite()) { return None; }
+        if self.is_ellipsoid() {
+            // x = D²n/|Dn|, ∇∇f = 2 D⁻².
+            let m = m / mm;
+            let s = m.norm();
+            let x = Vec3::new(self.rx * m.x / s, self.ry * m.y / s, self.rz * m.z / s);
+            return Some((x, Vec3::new(2.0 / (self.rx * self.rx), 2.0 / (self.ry * self.ry), 2.0 / (self.rz * self.rz))));
+        }
+        let (x, qp, q) = self.support_equal_eps(m / mm);
+        let p = 2.0 / self.eps1;
+        let c = p * (p - 1.0);
+        let h = |qp: f64, q: f64, r: f64| {
+            let f = if q > SINGULAR_FLOOR { qp / (q * q) } else { math::powf(SINGULAR_FLOOR, p - 2.0) };
+            c * f / (r * r)
+        };
+        Some((x, Vec3::new(h(qp.x, q.x, self.rx), h(qp.y, q.y, self.ry), h(qp.z, q.z, self.rz))))
     }
 
     /// The support function `h(d) = max_x d·x` over the body.
