@@ -141,3 +141,32 @@ proptest! {
         prop_assert_eq!(found, brute);
     }
 }
+
+/// A failed contact solve must be reproducible outside the run: the error carries both shapes,
+/// poses and the warm start, and prints them at round-trip precision.
+#[test]
+fn failed_contact_error_carries_the_pair_at_full_precision() {
+    use curvdem_kernels::dem::{FailedPair, StepError};
+    use curvdem_kernels::geom::{Pose, WarmStart};
+    use curvdem_kernels::shape::{Shape, Superellipsoid};
+    use curvdem_kernels::{Error, Quat, Vec3};
+    let s = Shape::Superellipsoid(Superellipsoid::new(3.1e-4, 3.1e-4, 4.3e-4, 0.64, 0.64).unwrap());
+    let x = 1.234_567_890_123_456_7e-3;
+    let pair = FailedPair {
+        shape_i: s,
+        pose_i: Pose { position: Vec3::new(x, 0.0, 0.0), orientation: Quat::IDENTITY },
+        shape_j: s,
+        pose_j: Pose { position: Vec3::new(0.0, 5e-4, 0.0), orientation: Quat::IDENTITY },
+        warm: WarmStart::default(),
+    };
+    let e = StepError::Kernel {
+        step: 7,
+        particle: 1,
+        other: None,
+        error: Error::NotConverged { what: "contact common normal", iterations: 496, residual: 5e-4 },
+        pair: Some(Box::new(pair)),
+    };
+    let text = e.to_string();
+    assert!(text.contains(&format!("{x:?}")), "{text}");
+    assert!(text.contains("eps1: 0.64") && text.contains("did not converge"), "{text}");
+}

@@ -314,7 +314,25 @@ pub enum StepError {
         other: Option<Other>,
         /// The kernel's error.
         error: Error,
+        /// For a failed particle–particle contact solve: both shapes and poses and the warm
+        /// start, so that the pair can be replayed outside the run (printed at full precision).
+        pair: Option<alloc::boxed::Box<FailedPair>>,
     },
+}
+
+/// The inputs of a contact solve that failed inside a step (see [`StepError::Kernel`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FailedPair {
+    /// Shape of particle `i`.
+    pub shape_i: crate::shape::Shape,
+    /// Pose of particle `i` at the failing step.
+    pub pose_i: crate::geom::Pose,
+    /// Shape of particle `j`.
+    pub shape_j: crate::shape::Shape,
+    /// Pose of particle `j` at the failing step.
+    pub pose_j: crate::geom::Pose,
+    /// The warm start the solve began from.
+    pub warm: crate::geom::WarmStart,
 }
 
 impl fmt::Display for StepError {
@@ -333,14 +351,18 @@ impl fmt::Display for StepError {
                     Trip::Overlap { delta, fraction } => write!(f, ": overlap {delta:e} m = {fraction:.4} of the particle size"),
                 }
             }
-            StepError::Kernel { step, particle, other, error } => {
+            StepError::Kernel { step, particle, other, error, pair } => {
                 write!(f, "step {step}, particle {particle}")?;
                 match other {
                     Some(Other::Particle { j, pair }) => write!(f, ", contact with particle {j} (pair {pair})")?,
                     Some(Other::Wall(k)) => write!(f, ", contact with wall {k}")?,
                     None => {}
                 }
-                write!(f, ": {error}")
+                write!(f, ": {error}")?;
+                if let Some(p) = pair {
+                    write!(f, "; replay with geom::contact on {p:?}")?;
+                }
+                Ok(())
             }
         }
     }
@@ -765,7 +787,7 @@ impl World {
     /// is kept). Returns the cost counters.
     pub fn step(&mut self, n: u64) -> Result<StepStats, StepError> {
         if !(self.dt > 0.0) {
-            return Err(StepError::Kernel { step: self.steps, particle: 0, other: None, error: Error::invalid("dt", self.dt, "set a time step first: 0 < dt") });
+            return Err(StepError::Kernel { step: self.steps, particle: 0, other: None, error: Error::invalid("dt", self.dt, "set a time step first: 0 < dt"), pair: None });
         }
         let mut st = StepStats::default();
         for _ in 0..n {

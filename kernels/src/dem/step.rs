@@ -57,19 +57,23 @@ impl World {
                 }
                 let pi = Pose { position: pos[i], orientation: orient[i] };
                 let pj = Pose { position: pos[j], orientation: orient[j] };
+                let warm_before = ps.warm;
                 let c = match crate::geom::contact(&shape[i], &pi, &shape[j], &pj, &mut ps.warm) {
                     Ok(Some(c)) => c,
                     Ok(None) => {
                         s.hist[k] = PairState { hist: ContactHistory::default(), warm: ps.warm };
                         continue;
                     }
-                    Err(error) => return Err(StepError::Kernel { step, particle: i as u32, other, error }),
+                    Err(error) => {
+                        let pair = crate::dem::FailedPair { shape_i: shape[i], pose_i: pi, shape_j: shape[j], pose_j: pj, warm: warm_before };
+                        return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: Some(alloc::boxed::Box::new(pair)) });
+                    }
                 };
                 let (kn_sec, kn_tan, ks) = match &p.model {
                     ContactModel::LinearSpring(ls) => (ls.kn, ls.kn, ls.ks),
                     ContactModel::HertzMindlin(mat) => {
                         let cc = crate::geom::contact_curvatures(&shape[i], &pi, &shape[j], &pj, &c)
-                            .map_err(|error| StepError::Kernel { step, particle: i as u32, other, error })?;
+                            .map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?;
                         let (fi, fj) = (regularised(&shape[i], cc.i), regularised(&shape[j], cc.j));
                         let curv = crate::phys::hertz_mindlin_elliptic::ContactCurvatures { rho1_i: fi.rho1, rho2_i: fi.rho2, rho1_j: fj.rho1, rho2_j: fj.rho2, omega: cc.omega };
                         let hm = crate::phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic_unchecked(&curv, c.delta, mat, mat, crate::Method::Accurate);
@@ -130,7 +134,7 @@ impl World {
                 } else {
                     let pose = Pose { position: pos[i], orientation: orient[i] };
                     crate::geom::contact_plane(&shape[i], &pose, &w.plane)
-                        .map_err(|error| StepError::Kernel { step, particle: i as u32, other: Some(Other::Wall(wk as u8)), error })?
+                        .map_err(|error| StepError::Kernel { step, particle: i as u32, other: Some(Other::Wall(wk as u8)), error, pair: None })?
                 };
                 let Some(c) = c else { continue };
                 let frac = c.delta / size[i];
