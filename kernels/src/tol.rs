@@ -6,9 +6,11 @@
 pub const ACCURATE_SPECIAL_REL: f64 = 1e-14;
 
 /// DEM watchdog: default largest overlap as a fraction of the smaller particle size. The
-/// paper's specimens at 100 kPa have δ/r ≈ 1e-3 (HM) to 1e-2 (LS2); 5 % is far beyond any
-/// quasi-static state and well below where the contact laws lose meaning.
-pub const DEM_MAX_OVERLAP_FRACTION: f64 = 0.05;
+/// paper's specimens at 100 kPa have mean δ/r ≈ 1e-3 (HM) to 1e-2 (LS2), but the strongest
+/// force chains carry ~10 ⟨fn⟩: a 2000-sphere G1-LS2 specimen reached δ/r = 0.05 in shear
+/// (`scripts/reproduce.sh`, reference/REPRODUCTION.md), which an earlier 5 % limit stopped.
+/// 10 % leaves that margin and is still well below where the contact laws lose meaning.
+pub const DEM_MAX_OVERLAP_FRACTION: f64 = 0.1;
 
 /// DEM watchdog: default factor by which the mechanical energy may exceed the energy budget
 /// (initial energy + work of walls and gravity) before the run is called a blow-up. Leapfrog's
