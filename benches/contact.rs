@@ -9,25 +9,8 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughpu
 use curvdem_kernels::geom::{contact, Pose, WarmStart};
 use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
+use curvdem::lab::rng::SplitMix;
 
-/// A small seeded generator (SplitMix64) so the bench needs no RNG crate.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn unit(&mut self) -> Vec3 {
-        loop {
-            let v = Vec3::new(2.0 * self.next() - 1.0, 2.0 * self.next() - 1.0, 2.0 * self.next() - 1.0);
-            if v.norm() > 0.1 && v.norm() < 1.0 { return v.try_normalize().unwrap(); }
-        }
-    }
-    fn quat(&mut self) -> Quat { Quat::from_axis_angle(self.unit(), std::f64::consts::TAU * self.next()) }
-}
 
 fn support(s: &Shape, p: &Pose, n: Vec3) -> Vec3 {
     match s {
@@ -39,7 +22,7 @@ fn support(s: &Shape, p: &Pose, n: Vec3) -> Vec3 {
 type Case = (Shape, Pose, Shape, Pose, WarmStart);
 
 fn cases(shape: Shape, seed: u64) -> Vec<Case> {
-    let mut rng = Rng(seed);
+    let mut rng = SplitMix(seed);
     (0..64)
         .map(|_| {
             let pi = Pose { position: Vec3::ZERO, orientation: rng.quat() };

@@ -19,6 +19,7 @@ use curvdem_kernels::geom::{contact, ContactStatus, Pose, WarmStart};
 use curvdem_kernels::shape::{Shape, Superellipsoid};
 use curvdem_kernels::{Error, Quat, Vec3};
 use std::fmt::Write as _;
+use curvdem::lab::rng::SplitMix;
 
 /// Cases per (ε, η, δ decade) cell.
 const CASES: usize = 40;
@@ -28,23 +29,6 @@ const BRUTE: u32 = 2000;
 /// as a wrong (non-global) contact.
 const BRUTE_SLACK: f64 = 1e-12;
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn unit(&mut self) -> Vec3 {
-        loop {
-            let v = Vec3::new(2.0 * self.next() - 1.0, 2.0 * self.next() - 1.0, 2.0 * self.next() - 1.0);
-            if v.norm() > 0.1 && v.norm() < 1.0 { return v.try_normalize().unwrap(); }
-        }
-    }
-    fn quat(&mut self) -> Quat { Quat::from_axis_angle(self.unit(), std::f64::consts::TAU * self.next()) }
-}
 
 fn support(s: &Superellipsoid, p: &Pose, n: Vec3) -> Vec3 {
     p.position + p.orientation.rotate(s.support_point(p.orientation.inverse_rotate(n)))
@@ -75,7 +59,7 @@ fn main() {
     let out_dir = std::env::args().nth(1).unwrap_or_else(|| "reference/charts".into());
     let epss = [0.3, 0.4, 0.5, 0.7, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8, 1.9];
     let etas = [1.0, 1.5, 2.0, 3.0];
-    let mut rng = Rng(0x000c_047a_c7a9);
+    let mut rng = SplitMix(0x000c_047a_c7a9);
     let mut cells = Vec::new();
     for &eps in &epss {
         for &eta in &etas {

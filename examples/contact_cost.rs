@@ -9,24 +9,8 @@ use curvdem_kernels::geom::{contact, Pose, WarmStart};
 use curvdem_kernels::shape::{Shape, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
 use std::hint::black_box;
+use curvdem::lab::rng::SplitMix;
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn unit(&mut self) -> Vec3 {
-        loop {
-            let v = Vec3::new(2.0 * self.next() - 1.0, 2.0 * self.next() - 1.0, 2.0 * self.next() - 1.0);
-            if v.norm() > 0.1 && v.norm() <= 1.0 { return v.try_normalize().unwrap(); }
-        }
-    }
-    fn quat(&mut self) -> Quat { Quat::from_axis_angle(self.unit(), std::f64::consts::TAU * self.next()) }
-}
 
 fn support(s: &Superellipsoid, p: &Pose, n: Vec3) -> Vec3 { p.position + p.orientation.rotate(s.support_point(p.orientation.inverse_rotate(n))) }
 
@@ -37,7 +21,7 @@ fn main() {
     let warm_start = args.get(3).map_or(true, |a| a != "cold");
     let s = Superellipsoid::paper_family(1.0, 1.5, eps).unwrap();
     let shape = Shape::Superellipsoid(s);
-    let mut rng = Rng(0xbe_4c4);
+    let mut rng = SplitMix(0xbe_4c4);
     let cases: Vec<(Pose, Pose, WarmStart)> = (0..64)
         .map(|_| {
             let pi = Pose { position: Vec3::ZERO, orientation: rng.quat() };

@@ -107,3 +107,27 @@ mod tests {
         assert!(m.x.abs() < tol && m.y.abs() < tol && m.z.abs() < tol, "{m:?}");
     }
 }
+
+/// SplitMix64 used directly as a stream (Steele, Lea & Flood 2014), with the samplers the
+/// contact benchmarks and the convergence map draw their configurations from. Kept apart from
+/// [`Rng`] so that those programs' committed samples stay reproducible.
+#[derive(Clone, Debug)]
+pub struct SplitMix(pub u64);
+
+impl SplitMix {
+    /// Uniform in [0, 1) with 53 random bits.
+    pub fn next(&mut self) -> f64 { (splitmix64(&mut self.0) >> 11) as f64 / (1u64 << 53) as f64 }
+
+    /// A unit vector, uniform on the sphere (rejection from the cube, shell 0.1 < |v| < 1).
+    pub fn unit(&mut self) -> Vec3 {
+        loop {
+            let v = Vec3::new(2.0 * self.next() - 1.0, 2.0 * self.next() - 1.0, 2.0 * self.next() - 1.0);
+            if v.norm() > 0.1 && v.norm() < 1.0 {
+                return v / v.norm();
+            }
+        }
+    }
+
+    /// A rotation about a uniform axis by a uniform angle in [0, 2π).
+    pub fn quat(&mut self) -> Quat { Quat::from_axis_angle(self.unit(), std::f64::consts::TAU * self.next()) }
+}
