@@ -23,7 +23,9 @@
 //! normal = 0.0
 //!
 //! [walls]
-//! kn = 1e6
+//! kn = 1e6                   # law = "linear" (default): linear, frictionless
+//! # or: law = "hm", shear_modulus = 29e9, poisson = 0.31, friction = 0.0 (Hertz–Mindlin
+//! # walls, an elastic half-space; needs model.kind = "hm")
 //! control = ["stress:1e5", "stress:1e5", "stress:1e5", "stress:1e5", "velocity:0.01", "fixed"]
 //! servo_alpha = 0.5
 //! servo_max_velocity = 0.01
@@ -42,7 +44,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, WallControl, World};
+use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, WallControl, WallLaw, World};
 use curvdem_kernels::law::TangentialHistory;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
@@ -147,8 +149,16 @@ impl Default for DampingSpec {
 #[derive(Debug, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct WallsSpec {
-    /// Wall normal stiffness, N/m.
+    /// Wall normal stiffness, N/m (`law = "linear"`).
     pub kn: Option<f64>,
+    /// "linear" (default) or "hm".
+    pub law: Option<String>,
+    /// HM wall shear modulus, Pa (`law = "hm"`; default the particles').
+    pub shear_modulus: Option<f64>,
+    /// HM wall Poisson ratio (`law = "hm"`; default the particles').
+    pub poisson: Option<f64>,
+    /// Particle–wall friction coefficient (`law = "hm"`; default 0).
+    pub friction: Option<f64>,
     /// Six entries: "fixed", "velocity:V" (m/s inward), "stress:S" (Pa).
     pub control: Option<Vec<String>>,
     /// Servo relaxation factor.
@@ -227,13 +237,36 @@ impl Scene {
             Some(h) => return Err(format!("model.history: `{h}` is not `force` or `displacement`")),
         };
         let d = Params::default();
+        let wall = match self.walls.law.as_deref() {
+            None | Some("linear") => {
+                if self.walls.shear_modulus.is_some() || self.walls.poisson.is_some() || self.walls.friction.is_some() {
+                    return Err("walls: shear_modulus, poisson and friction need law = \"hm\"".into());
+                }
+                let WallLaw::LinearSpring { kn: kn0 } = d.wall else { unreachable!("the default wall is linear") };
+                WallLaw::LinearSpring { kn: self.walls.kn.unwrap_or(kn0) }
+            }
+            Some("hm") => {
+                if self.walls.kn.is_some() {
+                    return Err("walls.kn: only for law = \"linear\" (HM walls take shear_modulus, poisson)".into());
+                }
+                let pm = match model {
+                    ContactModel::HertzMindlin(m) => m,
+                    ContactModel::LinearSpring(_) => return Err("walls.law: \"hm\" needs model.kind = \"hm\"".into()),
+                };
+                WallLaw::HertzMindlin {
+                    wall: ElasticMaterial { shear_modulus: self.walls.shear_modulus.unwrap_or(pm.shear_modulus), poisson: self.walls.poisson.unwrap_or(pm.poisson) },
+                    friction: self.walls.friction.unwrap_or(0.0),
+                }
+            }
+            Some(l) => return Err(format!("walls.law: `{l}` is not `linear` or `hm`")),
+        };
         let p = Params {
             model,
             friction: m.friction,
             history,
             local_damping: self.damping.local,
             normal_damping: self.damping.normal,
-            wall_kn: self.walls.kn.unwrap_or(d.wall_kn),
+            wall,
             servo: ServoParams {
                 alpha: self.walls.servo_alpha.unwrap_or(d.servo.alpha),
                 max_velocity: self.walls.servo_max_velocity.unwrap_or(d.servo.max_velocity),

@@ -20,6 +20,14 @@ const LATTICE_REL: f64 = 1e-6;
 /// to the equilibrium tolerance, so this holds to a few `SERVO_REL`.
 const EQ6_REL: f64 = 1e-5;
 
+/// The linear wall's stiffness of the parameters (the lattice uses linear walls).
+fn wall_kn(p: &Params) -> f64 {
+    match p.wall {
+        curvdem_kernels::dem::WallLaw::LinearSpring { kn } => kn,
+        w => panic!("lattice test expects linear walls, got {w:?}"),
+    }
+}
+
 const R: f64 = 3e-4;
 const N: usize = 4;
 
@@ -68,7 +76,7 @@ fn check(model: ContactModel, sigmas: &[f64]) {
         let dims = measure::box_dimensions(&w);
         for a in 0..3 {
             let f = (w.walls()[2 * a].force + w.walls()[2 * a + 1].force) / 2.0 / (N * N) as f64;
-            let pred = (N as f64 - 1.0) * (2.0 * R - delta_of(&model, f)) + 2.0 * R - 2.0 * f / w.params().wall_kn;
+            let pred = (N as f64 - 1.0) * (2.0 * R - delta_of(&model, f)) + 2.0 * R - 2.0 * f / wall_kn(w.params());
             let rel = (dims[a] - pred) / (l0 - pred);
             eprintln!("{model:?} σ={sigma}: axis {a} L={} pred={pred} rel={rel:e} steps={}", dims[a], w.steps());
             assert!(rel.abs() < LATTICE_REL, "axis {a}: L = {} vs {pred} (rel {rel:e})", dims[a]);

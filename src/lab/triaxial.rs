@@ -191,7 +191,7 @@ impl Scene {
             model: kernel_model(self.material.model(m)),
             friction: self.material.friction,
             local_damping: self.material.local_damping,
-            wall_kn: self.material.wall_kn,
+            wall: curvdem_kernels::dem::WallLaw::LinearSpring { kn: self.material.wall_kn },
             ..Params::default()
         }
     }

@@ -105,7 +105,7 @@ impl Rig for DemRig {
             .map(|c| ContactState { i: c.i as usize, j: c.j as usize, point: c.point, normal: c.normal, delta: c.delta, fn_: c.fn_, ft: c.fs, kn: c.kn_secant, ks: c.ks, sliding: c.sliding })
             .collect();
         let (lo, hi) = w.box_extent();
-        let kw = w.params().wall_kn;
+        let wall_law = w.params().wall;
         let mut wall_contacts = Vec::new();
         for i in 0..w.len() {
             let (x, q) = (w.positions()[i], w.orientations()[i]);
@@ -118,10 +118,29 @@ impl Rig for DemRig {
                 };
                 let delta = wall.plane.offset - n.dot(deepest);
                 if delta > 0.0 {
-                    wall_contacts.push(WallContactState { particle: i, wall: k, point: deepest + n * (0.5 * delta), force: n * (kw * delta) });
+                    wall_contacts.push(WallContactState { particle: i, wall: k, point: deepest + n * (0.5 * delta), force: n * wall_normal_force(&wall_law, &w.params().model, &w.shapes()[i], delta) });
                 }
             }
         }
         Snapshot { time: w.time(), particles, contacts, wall_contacts, lo, hi, wall_forces: self.wall_forces() }
+    }
+}
+
+/// The elastic normal force of a particle–wall contact at overlap `delta`: linear `kn δ`;
+/// Hertz–Mindlin `4/3 E* √R* δ^{3/2}` with `R*` the sphere radius (for a superellipsoid,
+/// its smallest semi-axis: an estimate, the loop uses its curvatures at the contact).
+fn wall_normal_force(law: &curvdem_kernels::dem::WallLaw, model: &curvdem_kernels::dem::ContactModel, shape: &Shape, delta: f64) -> f64 {
+    use curvdem_kernels::dem::{ContactModel, WallLaw};
+    match (law, model) {
+        (WallLaw::LinearSpring { kn }, _) => kn * delta,
+        (WallLaw::HertzMindlin { wall, .. }, ContactModel::HertzMindlin(m)) => {
+            let r = match shape {
+                Shape::Sphere(s) => s.radius,
+                Shape::Superellipsoid(e) => e.rx.min(e.ry).min(e.rz),
+            };
+            curvdem_kernels::phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked(r, delta, m, wall).fn_
+        }
+        // refused by Params::validate
+        (WallLaw::HertzMindlin { .. }, ContactModel::LinearSpring(_)) => 0.0,
     }
 }

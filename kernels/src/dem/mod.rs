@@ -7,8 +7,9 @@
 //! 2. for each listed pair in `(i, j)` order: geometry ([`crate::geom`]) → stiffness
 //!    ([`crate::phys`]) → law ([`crate::law`]): `Fn = Kn δ` (+ optional viscous normal
 //!    damping), tangential force with history and Coulomb slip, forces applied at the contact
-//!    point (torques); then each particle against the six walls (linear spring `Kn_wall`,
-//!    frictionless);
+//!    point (torques); then each particle against the six walls ([`WallLaw`]: the paper's
+//!    linear frictionless spring `Kn_wall`, or Hertz–Mindlin with Coulomb friction, the wall
+//!    an elastic half-space);
 //! 3. the watchdog (overlap limit, non-finite force);
 //! 4. Cundall local damping per degree of freedom, then leapfrog (second order):
 //!    `v(t+h/2) = v(t−h/2) + h F/m`, `x(t+h) = x(t) + h v(t+h/2)`; spheres: `ω += h T/I`;
@@ -76,6 +77,75 @@ pub enum ContactModel {
     HertzMindlin(ElasticMaterial),
 }
 
+/// The particle–wall contact law of the six box walls.
+///
+/// * [`WallLaw::LinearSpring`]: `Fn = kn δ`, frictionless (the paper's walls).
+/// * [`WallLaw::HertzMindlin`]: the wall is an elastic half-space (a plane, curvature 0) of
+///   material `wall`; with the particle material of [`ContactModel::HertzMindlin`],
+///   `E* = 2/(μ1 − μ2)` (eq. 25, `1/E* = (1−ν_p²)/E_p + (1−ν_w²)/E_w`) and, for a sphere of
+///   radius `R`, `R* = R`: `Fn = 4/3 E* √R* δ^{3/2}`, tangent `kn = 2 E* √(R* δ)` (the servo's
+///   `k_w` sum), Mindlin's `ks = 8 √(R* δ)/(2μ1 − μ2)`, elastic energy
+///   `8/15 E* √R* δ^{5/2} = ⅖ Fn δ`, viscous damping `normal_damping` as for particle pairs
+///   (reduced mass = the particle's mass). A superellipsoid uses its principal curvatures at
+///   the deepest point (with the shape's curvature bounds) in the elliptical HM kernel, the
+///   wall's curvatures being 0. The tangential force follows the same
+///   [`crate::law::tangential_update`] as particle pairs (history per particle and wall,
+///   kept only when `friction > 0`), with Coulomb friction `friction` and the force applied at
+///   the contact point on the plane (arm `R − δ` for a sphere).
+///
+/// A Hertz–Mindlin wall needs a particle material, so it is refused (error naming `wall`)
+/// with a [`ContactModel::LinearSpring`] particle model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum WallLaw {
+    /// The paper's linear frictionless wall (default, kn = `LinearSpring::WALL.kn` = 1e6 N/m).
+    LinearSpring {
+        /// Normal stiffness, N/m, in (0, inf).
+        kn: f64,
+    },
+    /// Hertz normal + Mindlin no-slip tangential with Coulomb friction, the wall an elastic
+    /// half-space (plane, curvature 0): E* from both materials, R* = the sphere's radius.
+    HertzMindlin {
+        /// The wall's material.
+        wall: ElasticMaterial,
+        /// Particle–wall friction coefficient, in [0, inf) (0: frictionless).
+        friction: f64,
+    },
+}
+
+impl Default for WallLaw {
+    fn default() -> Self { WallLaw::LinearSpring { kn: LinearSpring::WALL.kn } }
+}
+
+impl WallLaw {
+    /// Checks the law against the particle model; errors name `wall.kn`, `wall.friction`,
+    /// `wall.G`, `wall.nu` or `wall` (a Hertz–Mindlin wall with linear-spring particles).
+    pub fn validate(&self, model: &ContactModel) -> Result<(), Error> {
+        match *self {
+            WallLaw::LinearSpring { kn } => check_positive("wall.kn", kn).map(|_| ()),
+            WallLaw::HertzMindlin { wall, friction } => {
+                if !(friction >= 0.0 && friction.is_finite()) {
+                    return Err(Error::invalid("wall.friction", friction, "0 <= wall.friction < inf"));
+                }
+                check_positive("wall.G", wall.shear_modulus)?;
+                check_closed("wall.nu", wall.poisson, 0.0, 0.5, "0 <= wall.nu <= 0.5")?;
+                if let ContactModel::LinearSpring(_) = model {
+                    return Err(Error::invalid("wall", f64::NAN, "a HertzMindlin wall needs the HertzMindlin particle model (particle material)"));
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// The wall's Coulomb friction coefficient (0 for the linear wall).
+    pub fn friction(&self) -> f64 {
+        match *self {
+            WallLaw::LinearSpring { .. } => 0.0,
+            WallLaw::HertzMindlin { friction, .. } => friction,
+        }
+    }
+}
+
 /// Parameters of the loop. Defaults are the paper's (§"DEM simulations", Table 2) where it
 /// gives them.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -91,8 +161,8 @@ pub struct Params {
     pub normal_damping: f64,
     /// What the tangential history stores.
     pub history: TangentialHistory,
-    /// Wall–particle normal stiffness, N/m (paper: 1e6), linear, frictionless.
-    pub wall_kn: f64,
+    /// The particle–wall contact law (paper: linear, frictionless, `kn = 1e6` N/m).
+    pub wall: WallLaw,
     /// Body acceleration (gravity), m/s².
     pub gravity: Vec3,
     /// Verlet skin, as a fraction of the largest bounding radius, in (0, inf).
@@ -117,7 +187,7 @@ impl Default for Params {
             local_damping: 0.3,
             normal_damping: 0.0,
             history: TangentialHistory::Force,
-            wall_kn: LinearSpring::WALL.kn,
+            wall: WallLaw::default(),
             gravity: Vec3::ZERO,
             skin_fraction: 0.2,
             max_overlap_fraction: crate::tol::DEM_MAX_OVERLAP_FRACTION,
@@ -148,7 +218,7 @@ impl Params {
         if !(self.normal_damping >= 0.0 && self.normal_damping < 1.0) {
             return Err(Error::invalid("normal_damping", self.normal_damping, "0 <= normal_damping < 1"));
         }
-        check_positive("wall_kn", self.wall_kn)?;
+        self.wall.validate(&self.model)?;
         if !self.gravity.is_finite() {
             return Err(Error::invalid("gravity", f64::NAN, "finite components"));
         }
@@ -403,6 +473,31 @@ impl Stiff {
     }
 }
 
+/// Wall stiffness constants precomputed from the wall law.
+#[derive(Clone, Copy, Debug)]
+enum WallStiff {
+    Ls { kn: f64 },
+    /// Sphere: `kn = cn a`, `ks = cs a`, `a = sqrt(R δ)` (the HM-sphere kernel with `R* = R`,
+    /// particle and wall materials); `mats` for the elliptical kernel (non-spheres).
+    Hm { cn: f64, cs: f64, particle: ElasticMaterial, wall: ElasticMaterial },
+}
+
+impl WallStiff {
+    /// From validated parameters (a Hertz–Mindlin wall implies Hertz–Mindlin particles).
+    fn from_params(p: &Params) -> Self {
+        match (p.wall, p.model) {
+            (WallLaw::HertzMindlin { wall, .. }, ContactModel::HertzMindlin(particle)) => {
+                // linear in a = sqrt(R* δ): evaluate at a = 1
+                let h = hertz_mindlin_sphere_unchecked(1.0, 1.0, &particle, &wall);
+                WallStiff::Hm { cn: h.kn, cs: h.ks, particle, wall }
+            }
+            (WallLaw::LinearSpring { kn }, _) => WallStiff::Ls { kn },
+            // refused by `WallLaw::validate`; fall back to the default linear wall
+            (WallLaw::HertzMindlin { .. }, ContactModel::LinearSpring(_)) => WallStiff::Ls { kn: LinearSpring::WALL.kn },
+        }
+    }
+}
+
 /// The simulated system.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -426,6 +521,14 @@ pub struct World {
     walls: [Wall; 6],
     nl: NeighbourList,
     hist: Vec<PairState>,
+    /// Tangential history of particle `i` against wall `k` at `6 i + k` (frictional
+    /// Hertz–Mindlin walls only; empty otherwise).
+    #[cfg_attr(feature = "serde", serde(default))]
+    wall_hist: Vec<ContactHistory>,
+    /// Largest tangent stiffness (normal or tangential) of the last step's Hertz–Mindlin
+    /// wall contacts, N/m (0 for linear walls), for the critical step.
+    #[cfg_attr(feature = "serde", serde(default))]
+    wall_kmax: f64,
     contacts: Vec<ContactRecord>,
     energy_budget: f64,
     budget_stale: bool,
@@ -441,6 +544,7 @@ struct Scratch {
     torque: Vec<Vec3>,
     hist: Vec<PairState>,
     hist_swap: Vec<PairState>,
+    wall_hist: Vec<ContactHistory>,
     contacts: Vec<ContactRecord>,
     pos: Vec<Vec3>,
     vel: Vec<Vec3>,
@@ -492,6 +596,8 @@ impl World {
             walls: wall::box_walls(lo, hi),
             nl: NeighbourList::new(0.0),
             hist: Vec::new(),
+            wall_hist: Vec::new(),
+            wall_kmax: 0.0,
             contacts: Vec::new(),
             energy_budget: 0.0,
             budget_stale: true,
@@ -574,9 +680,21 @@ impl World {
     /// `k_max` the largest tangent stiffness: LS `max(kn, ks, Kn_wall)`; HM the largest `kn`,
     /// `ks` of the current contacts and of a contact between the largest and smallest particle
     /// at an overlap of `DEM_HM_REFERENCE_OVERLAP` times the smaller size, and `Kn_wall`.
-    /// `inf` for an empty world.
+    /// A Hertz–Mindlin wall adds its `kn`, `ks` against each particle (`R*` = its bounding
+    /// radius) at an overlap of `DEM_HM_REFERENCE_OVERLAP` times its size, and the largest
+    /// stiffness of the current wall contacts. `inf` for an empty world.
     pub fn critical_timestep(&self) -> f64 {
-        let mut kmax = self.params.wall_kn;
+        let mut kmax = match WallStiff::from_params(&self.params) {
+            WallStiff::Ls { kn } => kn,
+            WallStiff::Hm { cn, cs, .. } => {
+                let mut k = self.wall_kmax;
+                for i in 0..self.len() {
+                    let a = math::sqrt(self.radius[i] * crate::tol::DEM_HM_REFERENCE_OVERLAP * self.size[i]);
+                    k = k.max(cn.max(cs) * a);
+                }
+                k
+            }
+        };
         match Stiff::from_model(&self.params.model) {
             Stiff::Ls { kn, ks } => kmax = kmax.max(kn).max(ks),
             Stiff::Hm { cn, cs } => {
@@ -715,6 +833,9 @@ impl World {
     /// Active particle–particle contacts of the last step, in `(i, j)` order (empty unless
     /// `record_contacts`).
     pub fn contacts(&self) -> &[ContactRecord] { &self.contacts }
+    /// Tangential histories of the particle–wall contacts, particle `i` against wall `k` at
+    /// `6 i + k` (sliding flag included); empty unless the wall law has friction > 0.
+    pub fn wall_histories(&self) -> &[ContactHistory] { &self.wall_hist }
     /// Elastic energy stored in the contacts at the last step, J.
     pub fn elastic_energy(&self) -> f64 { self.elastic_energy }
     /// The neighbour list.

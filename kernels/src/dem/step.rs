@@ -15,7 +15,7 @@ impl World {
         if self.nl.needs_rebuild(&self.pos) {
             self.nl.build(&self.pos, &self.radius, &mut self.hist, &mut self.scratch.hist_swap);
         }
-        let World { params, pos, vel, omega, orient, angmom, shape, is_sphere, radius, size, mass, inertia, walls, nl, hist, scratch: s, .. } = self;
+        let World { params, pos, vel, omega, orient, angmom, shape, is_sphere, radius, size, mass, inertia, walls, nl, hist, wall_hist, scratch: s, .. } = self;
         let p = *params;
         let stiff = Stiff::from_model(&p.model);
         let maxfrac = p.max_overlap_fraction;
@@ -116,47 +116,107 @@ impl World {
             }
         }
 
-        // particle–wall contacts (linear, frictionless)
+        // particle–wall contacts
         let mut nw = *walls;
         for w in nw.iter_mut() {
             w.force = 0.0;
             w.stiffness = 0.0;
             w.contacts = 0;
         }
-        let kw = p.wall_kn;
+        let wstiff = WallStiff::from_params(&p);
+        let wall_friction = p.wall.friction();
+        let wall_fric = wall_friction > 0.0;
+        if wall_fric {
+            s.wall_hist.clear();
+            s.wall_hist.extend_from_slice(wall_hist);
+            s.wall_hist.resize(6 * n, ContactHistory::default());
+        }
+        let mut wall_kmax = 0.0f64;
         for i in 0..n {
             for (wk, w) in nw.iter_mut().enumerate() {
+                let pose = Pose { position: pos[i], orientation: orient[i] };
                 let c = if is_sphere[i] {
                     contact_sphere_plane(pos[i], radius[i], &w.plane)
                 } else if w.plane.normal.dot(pos[i]) - w.plane.offset >= radius[i] {
                     // bounding sphere clear of the wall
                     None
                 } else {
-                    let pose = Pose { position: pos[i], orientation: orient[i] };
                     crate::geom::contact_plane(&shape[i], &pose, &w.plane)
                         .map_err(|error| StepError::Kernel { step, particle: i as u32, other: Some(Other::Wall(wk as u8)), error, pair: None })?
                 };
-                let Some(c) = c else { continue };
+                let Some(c) = c else {
+                    if wall_fric {
+                        s.wall_hist[6 * i + wk] = ContactHistory::default();
+                    }
+                    continue;
+                };
                 let frac = c.delta / size[i];
                 if frac > maxfrac {
                     return Err(StepError::Watchdog { step, trip: Trip::Overlap { delta: c.delta, fraction: frac }, particle: i as u32, other: Some(Other::Wall(wk as u8)) });
                 }
-                let mut fmag = kw * c.delta;
-                if p.normal_damping > 0.0 {
-                    let arm = c.point - pos[i];
-                    let vp = vel[i] + omega[i].cross(arm);
-                    let rate = w.velocity - vp.dot(w.plane.normal);
-                    fmag += viscous_normal_coefficient(p.normal_damping, mass[i], kw) * rate;
+                match wstiff {
+                    WallStiff::Ls { kn: kw } => {
+                        let mut fmag = kw * c.delta;
+                        if p.normal_damping > 0.0 {
+                            let arm = c.point - pos[i];
+                            let vp = vel[i] + omega[i].cross(arm);
+                            let rate = w.velocity - vp.dot(w.plane.normal);
+                            fmag += viscous_normal_coefficient(p.normal_damping, mass[i], kw) * rate;
+                        }
+                        let f = w.plane.normal * fmag;
+                        s.force[i] += f;
+                        if !is_sphere[i] {
+                            s.torque[i] += (c.point - pos[i]).cross(f);
+                        }
+                        w.force += fmag;
+                        w.stiffness += kw;
+                        w.contacts += 1;
+                        eel += 0.5 * kw * c.delta * c.delta;
+                    }
+                    WallStiff::Hm { cn, cs, particle, wall, .. } => {
+                        let (kn_sec, kn_tan, ks) = if is_sphere[i] {
+                            let a = math::sqrt(radius[i] * c.delta);
+                            (2.0 / 3.0 * cn * a, cn * a, cs * a)
+                        } else {
+                            let fr = match &shape[i] {
+                                Shape::Superellipsoid(se) => crate::geom::superellipsoid_curvature_frame(se, &pose, c.point_i),
+                                #[allow(unreachable_patterns)]
+                                _ => Err(Error::Unsupported("no curvature routine for this shape")),
+                            }
+                            .map_err(|error| StepError::Kernel { step, particle: i as u32, other: Some(Other::Wall(wk as u8)), error, pair: None })?;
+                            let fr = regularised(&shape[i], fr);
+                            let curv = crate::phys::hertz_mindlin_elliptic::ContactCurvatures { rho1_i: fr.rho1, rho2_i: fr.rho2, rho1_j: 0.0, rho2_j: 0.0, omega: 0.0 };
+                            let hm = crate::phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic_unchecked(&curv, c.delta, &particle, &wall, crate::Method::Accurate);
+                            (hm.kn_secant, hm.kn, hm.ks)
+                        };
+                        let nrm = w.plane.normal;
+                        let fn_el = kn_sec * c.delta;
+                        // the force acts at the contact point on the plane
+                        let arm = c.point_j - pos[i];
+                        let vrel = vel[i] + omega[i].cross(arm) - nrm * w.velocity;
+                        let vn = nrm.dot(vrel);
+                        let mut fmag = fn_el;
+                        if p.normal_damping > 0.0 {
+                            fmag -= viscous_normal_coefficient(p.normal_damping, mass[i], kn_tan) * vn;
+                        }
+                        let mut f = nrm * fmag;
+                        if wall_fric {
+                            let vt = vrel - nrm * vn;
+                            let fs = tangential_update(p.history, &mut s.wall_hist[6 * i + wk], nrm, vt * h, ks, fn_el, wall_friction);
+                            if ks > 0.0 {
+                                eel += 0.5 * fs.norm2() / ks;
+                            }
+                            f += fs;
+                        }
+                        s.force[i] += f;
+                        s.torque[i] += arm.cross(f);
+                        w.force += fmag;
+                        w.stiffness += kn_tan;
+                        w.contacts += 1;
+                        eel += 0.4 * fn_el * c.delta;
+                        wall_kmax = wall_kmax.max(kn_tan).max(ks);
+                    }
                 }
-                let f = w.plane.normal * fmag;
-                s.force[i] += f;
-                if !is_sphere[i] {
-                    s.torque[i] += (c.point - pos[i]).cross(f);
-                }
-                w.force += fmag;
-                w.stiffness += kw;
-                w.contacts += 1;
-                eel += 0.5 * kw * c.delta * c.delta;
             }
         }
 
@@ -253,12 +313,18 @@ impl World {
         core::mem::swap(orient, &mut s.orient);
         core::mem::swap(angmom, &mut s.angmom);
         core::mem::swap(hist, &mut s.hist);
+        if wall_fric {
+            core::mem::swap(wall_hist, &mut s.wall_hist);
+        } else {
+            wall_hist.clear();
+        }
         *walls = nw;
         if p.record_contacts {
             core::mem::swap(&mut self.contacts, &mut s.contacts);
         } else {
             self.contacts.clear();
         }
+        self.wall_kmax = wall_kmax;
         self.energy_budget = budget;
         self.budget_stale = false;
         self.elastic_energy = eel;
