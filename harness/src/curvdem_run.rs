@@ -8,7 +8,7 @@
 
 use crate::case::{ContactModel, PathCase, SweepCase};
 use crate::trace::{PairSample, Trace};
-use curvdem_kernels::dem::{ContactModel as DemModel, Params, ParticleSpec, World};
+use curvdem_kernels::dem::{ContactModel as DemModel, Params, ParticleSpec, WallLaw, World};
 use curvdem_kernels::law::tangential::TangentialHistory;
 use curvdem_kernels::linalg::Vec3;
 use std::time::Instant;
@@ -84,12 +84,19 @@ pub fn run_path(c: &PathCase, history: TangentialHistory) -> Result<Trace, Strin
     Ok(Trace { samples, wall_seconds: t0.elapsed().as_secs_f64() })
 }
 
-/// A sphere–sphere elastic impact (Chung & Ooi test 1) in the curvdem loop: Hertz–Mindlin with
-/// `G = E/(2(1 + ν))`, no damping, frictionless. Returns the wall time and the per-step
-/// samples (positions and velocities after the step, force of the step on sphere 0).
+/// An impact of case 2 in the curvdem loop: Hertz–Mindlin with `G = E/(2(1 + ν))`, local
+/// damping off, viscous normal damping `normal_damping = impact::damping_ratio(e)` (the
+/// documented `c_n = 2 β √(m* kn)` with the tangent `kn`, as YADE's `betan`; the total force
+/// is not clipped). Sphere–sphere (test 1): two spheres at ±v0/2, frictionless. Sphere–wall
+/// (tests 2–4): the box wall x-max at x = 0 as a [`WallLaw::HertzMindlin`] wall of Young's
+/// modulus `wall_young` (R* = r, the wall a half-space) with friction `mu`, the sphere
+/// arriving along +x with the tangential speed along +y; the tangential force acts at the
+/// contact point on the wall plane (lever arm `r − δ`, `impact::wall_arm_k("curvdem") = 1`).
+/// Returns the wall time and the per-step samples (positions and velocities after the step,
+/// the normal force of the step on sphere 0).
 pub(crate) fn run_impact(c: &crate::impact::ImpactCase, dt: f64) -> Result<(f64, Vec<crate::impact::ImpactSample>), String> {
-    if c.kind != crate::impact::Kind::SphereSphere {
-        return Err("curvdem runs only sphere–sphere impacts (its walls are linear springs)".into());
+    if c.kind == crate::impact::Kind::SphereWall {
+        return run_wall_impact(c, dt);
     }
     let t0 = Instant::now();
     let g = c.young / (2.0 * (1.0 + c.poisson));
@@ -109,6 +116,39 @@ pub(crate) fn run_impact(c: &crate::impact::ImpactCase, dt: f64) -> Result<(f64,
         let f0 = w.contacts().first().map_or(0.0, |k| -k.force().x);
         let (p, v, om) = (w.positions(), w.velocities(), w.angular_velocities());
         out.push(crate::impact::ImpactSample { x0: p[a].x, x1: p[b].x, v0: v[a].x, v1: v[b].x, f0, vy0: v[a].y, wz0: om[a].z });
+    }
+    Ok((t0.elapsed().as_secs_f64(), out))
+}
+
+/// The sphere–wall impacts (see [`run_impact`]).
+fn run_wall_impact(c: &crate::impact::ImpactCase, dt: f64) -> Result<(f64, Vec<crate::impact::ImpactSample>), String> {
+    let t0 = Instant::now();
+    let e = |e: curvdem_kernels::Error| e.to_string();
+    let mat = |young: f64| curvdem_kernels::phys::ElasticMaterial::new(young / (2.0 * (1.0 + c.poisson)), c.poisson).map_err(e);
+    let p = Params {
+        model: DemModel::HertzMindlin(mat(c.young)?),
+        wall: WallLaw::HertzMindlin { wall: mat(c.wall_young)?, friction: c.mu },
+        friction: 0.0,
+        local_damping: 0.0,
+        normal_damping: crate::impact::damping_ratio(c.restitution),
+        record_contacts: false,
+        ..Params::default()
+    };
+    let l = 4.0 * c.radius;
+    let mut w = World::new(p, Vec3::new(-l, -l, -l), Vec3::new(0.0, l, l)).map_err(e)?;
+    let (vn, vt) = (c.v0 * c.incidence.cos(), c.v0 * c.incidence.sin());
+    let gap = 4.0 * vn * dt;
+    let a = w.add_particle(ParticleSpec::sphere(c.radius, Vec3::new(-c.radius - gap, 0.0, 0.0), c.density).map_err(e)?).map_err(e)?;
+    w.set_velocity(a, Vec3::new(vn, vt, 0.0), Vec3::ZERO).map_err(e)?;
+    w.set_dt(dt, false).map_err(e)?;
+    let n = (1.5 * c.theory(false).t_c.max(c.theory(true).t_c) / dt) as usize + 12;
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..n {
+        w.step(1).map_err(|e| e.to_string())?;
+        // wall 1 (x-max): its normal is −x, the force on the sphere −force along x
+        let f0 = -w.walls()[1].force;
+        let (p, v, om) = (w.positions(), w.velocities(), w.angular_velocities());
+        out.push(crate::impact::ImpactSample { x0: p[a].x, x1: 0.0, v0: v[a].x, v1: 0.0, f0, vy0: v[a].y, wz0: om[a].z });
     }
     Ok((t0.elapsed().as_secs_f64(), out))
 }

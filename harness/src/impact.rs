@@ -1,5 +1,6 @@
 //! Case 2: normal impacts (Chung & Ooi 2011, tests 1 and 2): elastic sphere–sphere and
-//! sphere–wall impacts in YADE and LIGGGHTS against Hertz theory — maximum force, maximum
+//! sphere–wall impacts in YADE, LIGGGHTS and curvdem (its Hertz–Mindlin walls for the
+//! sphere–wall impacts) against Hertz theory — maximum force, maximum
 //! overlap, contact duration and restitution.
 //!
 //! Hertz theory with `m*`, `R*`, `E*` and the approach speed `v0`:
@@ -136,8 +137,14 @@ pub fn force_weighted_overlap(h: f64) -> f64 {
 /// The lever arm of a wall contact's tangential force, `r − k δ`: YADE's
 /// `Ig2_Wall_Sphere_ScGeom(hertzian=True)` puts the contact point on the wall plane (`k = 1`),
 /// LIGGGHTS on the mid-plane of the overlap (`k = 1/2`); measured by the oblique impacts.
+/// curvdem applies a Hertz–Mindlin wall's force at the contact point on the plane
+/// (`Contact::point_j` of `geom::contact_sphere_plane`, `k = 1`; the `WallLaw` documentation).
 pub fn wall_arm_k(code: &str) -> f64 {
-    if code == "liggghts" { 0.5 } else { 1.0 }
+    match code {
+        "liggghts" => 0.5,
+        "curvdem" => 1.0,
+        _ => 1.0,
+    }
 }
 
 /// Model error of the first-order lever-arm correction: terms of order `(δmax/r)²`.
@@ -459,11 +466,9 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
         let mut codes = vec!["yade", "liggghts"];
         if c.kind == Kind::SphereWall {
             codes.push("yade-default");
-        } else {
-            // curvdem's walls are the paper's linear, frictionless walls: only the
-            // sphere–sphere impacts are run in curvdem.
-            codes.push("curvdem");
         }
+        // sphere–wall impacts use curvdem's Hertz–Mindlin walls (R* = r)
+        codes.push("curvdem");
         for code in codes {
             let half_r = code == "yade-default";
             let th = c.theory(half_r);
@@ -528,23 +533,23 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
 
 const SLIDE_REASON: &str = "gross-sliding limit (closed form, measured e; spin with the code's lever arm r − kδ to first order, (δ/r)² model term): error at dt/2 within 2× the halving change, plus 1e-11";
 
-/// Chung & Ooi test 4: oblique impacts. Above the gross-sliding angle (tan θ ≥ 7μ) both codes
+/// Chung & Ooi test 4: oblique impacts. Above the gross-sliding angle (tan θ ≥ 7μ) the codes
 /// are checked against [`gross_sliding`]; below it the result depends on the tangential model
 /// and the codes are compared with each other.
 fn oblique(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
     let angles: &[f64] = if quick { &[10.0, 45.0, 70.0] } else { &[2.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 45.0, 60.0, 70.0, 80.0] };
     let _ = writeln!(res.markdown, "### Oblique impacts (Chung & Ooi test 4)\n");
-    let _ = writeln!(res.markdown, "Gross sliding for tan θ ≥ 7μ (θ ≥ {:.1}°): et = 1 − μ(1 + e)/tan θ, ω r = (5/2) μ (1 + e) vn (1 − k c δmax/r) with the code's lever arm r − kδ (YADE k = 1, LIGGGHTS k = 1/2) and c = 0.8176 (`impact::force_weighted_overlap`).\n", (7.0f64 * 0.092).atan().to_degrees());
+    let _ = writeln!(res.markdown, "Gross sliding for tan θ ≥ 7μ (θ ≥ {:.1}°): et = 1 − μ(1 + e)/tan θ, ω r = (5/2) μ (1 + e) vn (1 − k c δmax/r) with the code's lever arm r − kδ (YADE k = 1, LIGGGHTS k = 1/2, curvdem k = 1) and c = 0.8176 (`impact::force_weighted_overlap`).\n", (7.0f64 * 0.092).atan().to_degrees());
     let _ = writeln!(res.markdown, "| case | code | et (dt/2) | et theory | ω r (dt/2), m/s | ω r theory | err et | err ω | tol et | tol ω | pass |\n|---|---|---|---|---|---|---|---|---|---|---|");
     let cw = force_weighted_overlap(1e-5);
-    let mut svg_pts: Vec<(String, Vec<(f64, f64)>)> = vec![("yade".into(), vec![]), ("liggghts".into(), vec![]), ("gross sliding".into(), vec![])];
+    let mut svg_pts: Vec<(String, Vec<(f64, f64)>)> = vec![("yade".into(), vec![]), ("liggghts".into(), vec![]), ("curvdem".into(), vec![]), ("gross sliding".into(), vec![])];
     for c in chung_ooi_test4(angles) {
         let vn = c.v0 * c.incidence.cos();
         let vt = c.v0 * c.incidence.sin();
         let dt = c.theory(false).t_c / per_contact;
         let sliding = vt / vn >= 3.5 * c.mu * 2.0;
         let mut ets = Vec::new();
-        for (ci, code) in ["yade", "liggghts"].into_iter().enumerate() {
+        for (ci, code) in ["yade", "liggghts", "curvdem"].into_iter().enumerate() {
             let (m1, m2) = match (run_code(dir, &c, code, dt, "dt"), run_code(dir, &c, code, dt / 2.0, "dt2")) {
                 (Ok(a), Ok(b)) => {
                     res.wall.push((format!("{} {code} dt", c.name), a.1));
@@ -578,14 +583,17 @@ fn oblique(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
                 res.checks.push(a);
                 res.checks.push(b);
                 if ci == 0 {
-                    svg_pts[2].1.push((c.incidence.to_degrees(), et_th));
+                    svg_pts[3].1.push((c.incidence.to_degrees(), et_th));
                 }
             } else {
                 let _ = writeln!(res.markdown, "| {} | {code} | {et:.8} | (sticking) | {wr:.8} | - | - | - | - | - | - |", c.name);
             }
         }
-        if ets.len() == 2 {
+        if ets.len() >= 2 {
             res.differences.push(Difference { case: c.name.into(), code: "yade vs liggghts".into(), definition: "tangential restitution et".into(), max_rel: (ets[0] - ets[1]).abs() / ets[1].abs() });
+        }
+        if ets.len() == 3 {
+            res.differences.push(Difference { case: c.name.into(), code: "curvdem vs yade".into(), definition: "tangential restitution et".into(), max_rel: (ets[2] - ets[0]).abs() / ets[0].abs() });
         }
     }
     let _ = writeln!(res.markdown, "\n![oblique](oblique_et.svg)\n");
@@ -603,7 +611,7 @@ pub const SEPARATION_SAMPLING_K: f64 = 0.1;
 const E_REASON: &str = "error at dt/2 within 2× the change from halving dt, plus the reference's step error, plus 0.1·(dt/2)/tc for the separation inside a step (impact::SEPARATION_SAMPLING_K)";
 
 /// Chung & Ooi test 3: restitution with damping, each code against the damped-Hertz reference
-/// for its documented damping force (the same force in both codes, see `damping_ratio`).
+/// for its documented damping force (the same force in all three codes, see `damping_ratio`).
 fn restitution(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
     let es: &[f64] = if quick { &[0.5, 0.9] } else { &[0.1, 0.3, 0.5, 0.7, 0.9] };
     let _ = writeln!(res.markdown, "### Restitution with damping (Chung & Ooi test 3)\n");
@@ -616,7 +624,7 @@ fn restitution(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
         let rc1 = restitution_reference(b, true, RESTITUTION_REF_STEP);
         let rc = restitution_reference(b, true, RESTITUTION_REF_STEP / 2.0);
         let dt = c.theory(false).t_c / per_contact;
-        for code in ["yade", "liggghts"] {
+        for code in ["yade", "liggghts", "curvdem"] {
             let (m1, m2) = match (run_code(dir, &c, code, dt, "dt"), run_code(dir, &c, code, dt / 2.0, "dt2")) {
                 (Ok(a), Ok(b)) => {
                     res.wall.push((format!("{} {code} dt", c.name), a.1));
@@ -629,7 +637,8 @@ fn restitution(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
                 }
             };
             // YADE's Mindlin law never lets the normal force become attractive (measured: it
-            // matches the clamped reference); LIGGGHTS' `model hertz` does (no `limitForce`).
+            // matches the clamped reference); LIGGGHTS' `model hertz` does (no `limitForce`),
+            // and so does curvdem (the total normal force is not clipped, `law::damping`).
             let (rf, ref_err, label) = if code == "yade" { (rc, (rc1 - rc).abs(), "clamped") } else { (r2, (r1 - r2).abs(), "unclamped") };
             let err = (m2.e - rf).abs();
             let tol = HALVING_FACTOR * (m1.e - m2.e).abs() + ref_err + SEPARATION_SAMPLING_K * dt / 2.0 / c.theory(false).t_c + IMPACT_FLOOR_REL;
