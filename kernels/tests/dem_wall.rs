@@ -63,8 +63,8 @@ const STICK_TIME_STEPS: f64 = 2.0;
 const ARM_INVARIANT_REL: f64 = 1e-11;
 /// A superellipsoid with equal axes and ε = 1 against the sphere path on a Hertz–Mindlin
 /// wall: the elliptical kernel's sphere limit (1e-12) and the closed-form mass (a few ulps)
-/// propagate through ~300 steps; positions and velocities within 1e-9 relative.
-const SPHERE_PATH_REL: f64 = 1e-9;
+/// propagate through ~300 steps (measured 3.6e-14); positions and velocities within 1e-11.
+const SPHERE_PATH_REL: f64 = 1e-11;
 
 /// Chung & Ooi (2011) test 3/4 aluminium oxide sphere: E = 380 GPa, ν = 0.23, ρ = 4000 kg/m³,
 /// r = 2.5 mm, 3.9 m/s, on a wall 1000 times stiffer with the same ν.
@@ -318,18 +318,20 @@ fn unit_superellipsoid_on_hm_wall_follows_the_sphere_path() {
     we2.set_dt(dt, false).unwrap();
     we = we2;
     let n = (1.5 * c.theory(vn).2 / dt) as usize + 12;
-    let mut touched = 0;
+    let (mut touched, mut worst) = (0, 0.0f64);
     for _ in 0..n {
         ws.step(1).unwrap();
         we.step(1).unwrap();
         touched += we.walls()[4].contacts;
         let (ps, pe) = (ws.positions()[0], we.positions()[0]);
+        worst = worst.max((ps - pe).norm() / c.radius).max((ws.velocities()[0] - we.velocities()[0]).norm() / c.v0).max((ws.angular_velocities()[0] - we.angular_velocities()[0]).norm() * c.radius / c.v0);
         assert!((ps - pe).norm() <= SPHERE_PATH_REL * c.radius, "position {ps:?} vs {pe:?}");
         let (vs, ve) = (ws.velocities()[0], we.velocities()[0]);
         assert!((vs - ve).norm() <= SPHERE_PATH_REL * c.v0, "velocity {vs:?} vs {ve:?}");
         let (os, oe) = (ws.angular_velocities()[0], we.angular_velocities()[0]);
         assert!((os - oe).norm() * c.radius <= SPHERE_PATH_REL * c.v0, "spin {os:?} vs {oe:?}");
     }
+    eprintln!("unit superellipsoid vs sphere on the HM wall: worst relative deviation {worst:.2e} over {touched} contact steps");
     assert!(touched > 100, "{touched} contact steps");
     assert!(we.angular_velocities()[0].x < 0.0, "the friction spun the body");
 }
@@ -349,4 +351,53 @@ fn frictional_wall_runs_are_deterministic() {
         assert_eq!(a.wall_histories(), b.wall_histories());
     }
     assert_eq!(a.wall_histories().len(), 6, "one history per particle and wall");
+}
+
+/// Frame invariance: the same impact against each of the six box walls (normal speed `vn`,
+/// tangential `vt` along the next axis, damping β, wall friction μ) gives the same rebound
+/// (normal and tangential speed, spin about `n × t`, peak force) as against the floor, to
+/// rounding: ~1e2 steps of a few ulps each.
+const WALL_SYMMETRY_REL: f64 = 1e-12;
+
+fn impact_on_wall(k: usize, vn: f64, vt: f64, beta: f64, mu: f64) -> (f64, f64, f64, f64) {
+    let c = AL_OXIDE;
+    let p = Params {
+        model: ContactModel::HertzMindlin(mat(c.young, c.poisson)),
+        wall: WallLaw::HertzMindlin { wall: mat(c.wall_young, c.poisson), friction: mu },
+        local_damping: 0.0,
+        normal_damping: beta,
+        ..Params::default()
+    };
+    let l = 4.0 * c.radius;
+    let mut w = World::new(p, Vec3::splat(-l), Vec3::splat(l)).unwrap();
+    let e = [Vec3::X, Vec3::Y, Vec3::Z];
+    let a = k / 2;
+    let n = if k % 2 == 0 { e[a] } else { -e[a] };
+    let t = e[(a + 1) % 3];
+    let dt = c.theory(vn).2 / 100.0;
+    let mut s = ParticleSpec::sphere(c.radius, -n * (l - c.radius - 4.0 * vn * dt), c.density).unwrap();
+    s.velocity = -n * vn + t * vt;
+    w.add_particle(s).unwrap();
+    w.set_dt(dt, false).unwrap();
+    let mut fmax = 0.0f64;
+    for _ in 0..(1.5 * c.theory(vn).2 / dt) as usize + 12 {
+        w.step(1).unwrap();
+        fmax = fmax.max(w.walls()[k].force);
+    }
+    let (v, om) = (w.velocities()[0], w.angular_velocities()[0]);
+    (v.dot(n), v.dot(t), om.dot(n.cross(t)), fmax)
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::test_runner::Config { cases: 12, rng_seed: proptest::test_runner::RngSeed::Fixed(7), ..Default::default() })]
+    #[test]
+    fn impacts_on_the_six_walls_agree(k in 0usize..6, vn in 0.5..4.0f64, vt in 0.0..4.0f64, beta in 0.0..0.3f64, mu in 0.0..0.5f64) {
+        let r = impact_on_wall(4, vn, vt, beta, mu);
+        let q = impact_on_wall(k, vn, vt, beta, mu);
+        let scale = [vn, vn + vt, (vn + vt) / AL_OXIDE.radius, r.3];
+        for (i, (x, y)) in [(r.0, q.0), (r.1, q.1), (r.2, q.2), (r.3, q.3)].into_iter().enumerate() {
+            proptest::prop_assert!((x - y).abs() <= WALL_SYMMETRY_REL * scale[i], "wall {}: quantity {}: {} vs {}", k, i, x, y);
+        }
+        proptest::prop_assert!(r.0 > 0.0 && r.3 > 0.0, "rebound and contact");
+    }
 }

@@ -42,6 +42,11 @@
 //! | tumbling superellipsoids, LS / HM | LS conserves energy; HM is not conservative | 4.3e-6 / +5.06e-3 (step-independent) |
 //! | neighbour list | brute force | identical contact sets (proptest) |
 //! | checkpoint, killed process | uninterrupted run | bit-identical output |
+//! | HM sphere–wall impact, tc/200 → tc/400 (`dem_wall.rs`) | Hertz theory, R* = r | Fmax 4.4e-6, δmax 2.9e-6, tc 3.2e-6, e 2.3e-9 (second order) |
+//! | damped HM sphere–wall impact, β = 0.05 / 0.2 / 0.5 | RK4 of the damped Hertz impact | e within 2.7e-5 / 3.9e-5 / 4.0e-4 at tc/400 |
+//! | oblique impact on a frictional HM wall, 70°, μ = 0.092 | gross-sliding impulse solution | et 1.3e-16, ω r 7.1e-11 relative |
+//! | sphere sliding on a frictional HM wall | `|Fs| = μ Fn`; `m (r−δ) v − I ω` conserved; stick time | 1e-14; 1.5e-13; within 0.6 step |
+//! | unit superellipsoid on a frictional HM wall | sphere path | 3.6e-14 (elliptical kernel, curvatures) |
 
 pub mod neighbour;
 pub mod rotation;
@@ -95,6 +100,14 @@ pub enum ContactModel {
 ///
 /// A Hertz–Mindlin wall needs a particle material, so it is refused (error naming `wall`)
 /// with a [`ContactModel::LinearSpring`] particle model.
+///
+/// Measured (`kernels/tests/dem_wall.rs`): a sphere–wall impact against Hertz theory with
+/// `R* = r` converges at second order (Fmax 4.4e-6, δmax 2.9e-6, tc 3.2e-6 relative at
+/// tc/400); restitution with `normal_damping` against the RK4 damped-Hertz reference within
+/// 4e-4 (β ≤ 0.5, tc/400); a gross-sliding oblique impact against the rigid-body impulse
+/// solution within 1e-10; `|Fs| = μ Fn` to 1e-14 while sliding. The critical-step estimate
+/// uses `R*` = the bounding radius for non-spheres (a superellipsoid's flat face can be
+/// stiffer; the current wall contacts' stiffness is included).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum WallLaw {
