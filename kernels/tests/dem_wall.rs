@@ -401,3 +401,51 @@ proptest::proptest! {
         proptest::prop_assert!(r.0 > 0.0 && r.3 > 0.0, "rebound and contact");
     }
 }
+
+// ---------------------------------------------------------------- non-spherical particles
+
+/// Spot value through the loop's wall path: an ellipsoid (semi-axes 0.5, 1, 1 mm) with its
+/// tip on a quartz Hertz–Mindlin floor, principal curvatures 4000 and 1000 1/m there, at
+/// δ = 1 µm: `Fn`, tangent `kn` and `ks` against `reference/vectors/hm_elliptic.csv` (row
+/// ρ = 4000, 1000 against a plane; Boussinesq/Cerruti quadrature, 34 digits). Allowed: the
+/// kernel's 1e-11 (`ACCURATE_STIFFNESS_REL`), the shape curvature's and the overlap's
+/// rounding (`δ = offset − n·p` from a centre at 1 mm: 1e-13 relative), and for `ks` the
+/// tangential displacement `vt Δt` recovered from the stored force (a few ulps).
+const ELLIPSOID_WALL_REL: f64 = 1e-10;
+
+#[test]
+fn ellipsoid_on_hm_wall_matches_the_elliptical_hertz_reference() {
+    use curvdem_kernels::shape::Superellipsoid;
+    use curvdem_kernels::Quat;
+    let (fn_ref, kn_ref, ks_ref) = (1.302939174991841522459, 1954408.762487762372129, 1598505.780393008760643);
+    let q = ElasticMaterial::QUARTZ;
+    let p = Params {
+        model: ContactModel::HertzMindlin(q),
+        wall: WallLaw::HertzMindlin { wall: q, friction: 1e6 },
+        local_damping: 0.0,
+        ..Params::default()
+    };
+    // identity, and turned about the wall normal (the same contact, other body axes)
+    for orientation in [Quat::IDENTITY, Quat::from_axis_angle(Vec3::Z, 0.7)] {
+        let mut w = World::new(p, Vec3::splat(-0.01), Vec3::new(0.01, 0.01, 0.01)).unwrap();
+        let se = Superellipsoid::new(5e-4, 1e-3, 1e-3, 1.0, 1.0).unwrap();
+        // the wall sits at z = −0.01: the tip at z = −0.01 − δ
+        let delta = 1e-6;
+        let mut s = ParticleSpec::superellipsoid(se, Vec3::new(0.0, 0.0, -0.01 + 1e-3 - delta), orientation, 2650.0).unwrap();
+        let vt = 1e-3;
+        s.velocity = Vec3::new(vt, 0.0, 0.0);
+        w.add_particle(s).unwrap();
+        w.set_dt_fraction(0.1).unwrap();
+        w.step(1).unwrap();
+        let wall = w.walls()[4];
+        let h = w.wall_histories()[4];
+        let ks = h.h.norm() / (vt * w.dt());
+        let rel = |x: f64, r: f64| ((x - r) / r).abs();
+        eprintln!("ellipsoid on HM wall: Fn {:.2e}, kn {:.2e}, ks {:.2e} relative", rel(wall.force, fn_ref), rel(wall.stiffness, kn_ref), rel(ks, ks_ref));
+        assert_eq!(wall.contacts, 1);
+        assert!(!h.sliding);
+        assert!(rel(wall.force, fn_ref) <= ELLIPSOID_WALL_REL, "Fn {}", wall.force);
+        assert!(rel(wall.stiffness, kn_ref) <= ELLIPSOID_WALL_REL, "kn {}", wall.stiffness);
+        assert!(rel(ks, ks_ref) <= ELLIPSOID_WALL_REL, "ks {ks}");
+    }
+}

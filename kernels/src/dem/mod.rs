@@ -47,6 +47,7 @@
 //! | oblique impact on a frictional HM wall, 70°, μ = 0.092 | gross-sliding impulse solution | et 1.3e-16, ω r 7.1e-11 relative |
 //! | sphere sliding on a frictional HM wall | `|Fs| = μ Fn`; `m (r−δ) v − I ω` conserved; stick time | 1e-14; 1.5e-13; within 0.6 step |
 //! | unit superellipsoid on a frictional HM wall | sphere path | 3.6e-14 (elliptical kernel, curvatures) |
+//! | ellipsoid tip (ρ = 4000, 1000 /m) on an HM wall, δ = 1 µm | `hm_elliptic.csv` (quadrature) | Fn 1.1e-12, kn 3.7e-13, ks 3.7e-13 |
 
 pub mod neighbour;
 pub mod rotation;
@@ -105,7 +106,8 @@ pub enum ContactModel {
 /// `R* = r` converges at second order (Fmax 4.4e-6, δmax 2.9e-6, tc 3.2e-6 relative at
 /// tc/400); restitution with `normal_damping` against the RK4 damped-Hertz reference within
 /// 4e-4 (β ≤ 0.5, tc/400); a gross-sliding oblique impact against the rigid-body impulse
-/// solution within 1e-10; `|Fs| = μ Fn` to 1e-14 while sliding. The critical-step estimate
+/// solution within 1e-10; `|Fs| = μ Fn` to 1e-14 while sliding; an ellipsoid's tip on the wall
+/// against the elliptical Hertz–Mindlin quadrature reference: Fn 1.1e-12, kn and ks 3.7e-13. The critical-step estimate
 /// uses `R*` = the bounding radius for non-spheres (a superellipsoid's flat face can be
 /// stiffer; the current wall contacts' stiffness is included).
 #[derive(Clone, Copy, Debug, PartialEq)]
