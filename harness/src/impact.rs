@@ -705,3 +705,48 @@ mod reference_tests {
         assert!((3.0 - vt - 0.4).abs() < crate::tol::CLOSED_FORM_REL && (wr - 1.0).abs() < crate::tol::CLOSED_FORM_REL);
     }
 }
+
+#[cfg(test)]
+mod curvdem_wall_tests {
+    use super::*;
+
+    fn measured(c: &ImpactCase, dt: f64) -> Measured {
+        let (_, s) = crate::curvdem_run::run_impact(c, dt).unwrap();
+        measure(c, dt, &s).unwrap()
+    }
+
+    /// curvdem's Hertz–Mindlin wall (R* = r) on Chung & Ooi test 2 against Hertz theory, with
+    /// the suite's dt-halving rule; YADE's default wall geometry (R* = r/2) is far outside it.
+    #[test]
+    fn curvdem_wall_impact_matches_plane_hertz_theory() {
+        let c = &chung_ooi_cases()[2];
+        let th = c.theory(false);
+        let dt = th.t_c / 100.0;
+        let (m1, m2) = (measured(c, dt), measured(c, dt / 2.0));
+        for (t, a, b, half) in [(th.f_max, m1.f_max, m2.f_max, c.theory(true).f_max), (th.delta_max, m1.delta_max, m2.delta_max, c.theory(true).delta_max)] {
+            let tol = HALVING_FACTOR * ((a - b) / t).abs() + IMPACT_FLOOR_REL;
+            assert!(((b - t) / t).abs() <= tol, "{b} vs {t}");
+            assert!(((b - half) / half).abs() > 100.0 * tol, "R* = r/2 theory not distinguished");
+        }
+    }
+
+    /// The documented lever arm `r − δ` (`wall_arm_k("curvdem") = 1`) gives the gross-sliding
+    /// spin; the mid-plane arm (k = 1/2) would be off by ~1e-3, far outside the tolerance.
+    #[test]
+    fn curvdem_oblique_impact_uses_the_documented_wall_arm() {
+        let c = &chung_ooi_test4(&[70.0])[0];
+        let (vn, vt) = (c.v0 * c.incidence.cos(), c.v0 * c.incidence.sin());
+        let dt = c.theory(false).t_c / 100.0;
+        let (m1, m2) = (measured(c, dt), measured(c, dt / 2.0));
+        let cw = force_weighted_overlap(RESTITUTION_REF_STEP);
+        let wr = |m: &Measured, k: f64| gross_sliding(vn, vt, c.mu, m.e).1 * (1.0 - k * cw * c.theory(false).delta_max / c.radius);
+        let k = wall_arm_k("curvdem");
+        let (e1, e2) = (m1.w_out.abs() * c.radius - wr(&m1, k), m2.w_out.abs() * c.radius - wr(&m2, k));
+        let tol = HALVING_FACTOR * (e1 - e2).abs() / wr(&m2, k) + arm_model_tol(c) + IMPACT_FLOOR_REL;
+        assert!(e2.abs() / wr(&m2, k) <= tol, "spin err {:e} > {tol:e}", e2.abs() / wr(&m2, k));
+        let e_half = (m2.w_out.abs() * c.radius - wr(&m2, 0.5)).abs() / wr(&m2, 0.5);
+        assert!(e_half > 10.0 * tol, "arm r − δ/2 not distinguished: {e_half:e}");
+        let et = (m2.vt_out - gross_sliding(vn, vt, c.mu, m2.e).0).abs() / m2.vt_out;
+        assert!(et <= HALVING_FACTOR * (m1.vt_out - m2.vt_out).abs() / m2.vt_out + IMPACT_FLOOR_REL, "et err {et:e}");
+    }
+}
