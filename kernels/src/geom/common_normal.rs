@@ -127,6 +127,8 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
         None => return Run::Stalled { iterations: 0, residual: f64::INFINITY },
     };
     let mut residual = f64::INFINITY;
+    // Length of the last accepted step if it was a full Newton step, else ∞.
+    let mut prev_len = f64::INFINITY;
     for it in 0..max_iter {
         if cur.delta < 0.0 {
             return Run::Done(Outcome::Separated { normal: cur.n, iterations: it + 1 });
@@ -152,12 +154,20 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
                 normal: cur.n, point_a: cur.pa, point_b: cur.pb, delta: cur.delta, iterations: it, fallback,
             });
         }
+        // Quadratic convergence observed: the step after this one would be about
+        // `len³/prev_len²`. When that is below the stopping angle (with a margin) and this step
+        // is small, take it without evaluating the supports at its end (see `predicted_end`).
+        if shift == 0.0 && len <= PREDICT_MAX_STEP && len * len * len <= PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE * prev_len * prev_len {
+            if let Some(o) = predicted_end(&cur, s1, s2, it + 1, fallback) {
+                return Run::Done(o);
+            }
+        }
         if len > max_step {
             s1 *= max_step / len;
             s2 *= max_step / len;
         }
         let mut accepted = false;
-        for _ in 0..MAX_HALVINGS {
+        for halvings in 0..MAX_HALVINGS {
             let trial = (cur.n + cur.t1 * s1 + cur.t2 * s2).try_normalize().and_then(|n| evaluate(a, b, n));
             if let Some(e) = trial {
                 if e.delta < 0.0 {
@@ -166,7 +176,8 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
                 let slope = cur.g1 * s1 + cur.g2 * s2;
                 if e.delta <= cur.delta + ARMIJO * slope + round {
                     let v = cur.t1 * s1 + cur.t2 * s2;
-                    cur = if directional_slope(&e, v, 1.0) > OVERSHOOT * -slope {
+                    let refined = directional_slope(&e, v, 1.0) > OVERSHOOT * -slope;
+                    cur = if refined {
                         match line_minimum(a, b, cur.n, v, slope, e) {
                             Ok(m) => m,
                             Err(sep) => return Run::Done(Outcome::Separated { normal: sep, iterations: it + 1 }),
@@ -174,6 +185,8 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
                     } else {
                         e
                     };
+                    // Only a full, unrefined Newton step counts for the convergence-rate test.
+                    prev_len = if refined || len > max_step || halvings > 0 { f64::INFINITY } else { len };
                     accepted = true;
                     break;
                 }
@@ -186,6 +199,31 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
         }
     }
     Run::Stalled { iterations: max_iter, residual }
+}
+
+/// Largest Newton step (rad) that may end a run without an evaluation at its end: the
+/// first-order update of the support points leaves `~|dR/dn| |s|²` ≤ 1e-10 body sizes for
+/// radius derivatives up to 1e2 sizes, inside the surface-point budget, and the normal is
+/// already converged to `~len³/prev_len²`.
+const PREDICT_MAX_STEP: f64 = 1e-6;
+/// Safety factor on the predicted next step `len³/prev_len²` against
+/// [`tol::CONTACT_NORMAL_ANGLE`]: the quadratic-convergence constant may grow between steps.
+const PREDICT_MARGIN: f64 = 1e-2;
+
+/// The end of the Newton step `s = (s1, s2)` from `e` without new support evaluations: the
+/// normal `normalize(n + s)` (a second-order retraction), the support points moved to first
+/// order, `p_a + R_a s` and `p_b − R_b s` (`dp/dn` is the radius-of-curvature tensor), and
+/// the overlap from the quadratic model, `δ + g·s + sᵀKs/2 = δ + g·s/2` (since `Ks = −g`),
+/// exact to `O(|s|³)`. `None` when the result would not be a plain overlap.
+#[inline]
+fn predicted_end(e: &Eval, s1: f64, s2: f64, iterations: u32, fallback: bool) -> Option<Outcome> {
+    let n = (e.n + e.t1 * s1 + e.t2 * s2).try_normalize()?;
+    let mv = |r: &Sym2| e.t1 * (r.a * s1 + r.b * s2) + e.t2 * (r.b * s1 + r.c * s2);
+    let delta = e.delta + 0.5 * (e.g1 * s1 + e.g2 * s2);
+    if !(delta >= 0.0) {
+        return None;
+    }
+    Some(Outcome::Overlap { normal: n, point_a: e.pa + mv(&e.ra), point_b: e.pb - mv(&e.rb), delta, iterations, fallback })
 }
 
 /// `φ'(t)` for `φ(t) = g(normalize(n + t v))` (`v ⊥ n`) at the evaluation `e` of
