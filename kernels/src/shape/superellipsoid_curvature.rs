@@ -102,28 +102,57 @@ impl CurvatureLimits {
 
 /// Principal curvatures from a gradient `g` and Hessian `h` of an implicit function at a point
 /// of its level set (curvature positive where the sublevel set is convex).
+///
+/// The shape operator `P H P / |g|` on the tangent basis `t1 = u/|u|`, `t2 = n × t1`, with
+/// `u = ĝ × e_h` (`ĝ = g` scaled by a power of two to max-norm in [1, 2), exactly; `e_h` the
+/// coordinate axis least aligned with `g`, so `|u|² = |ĝ|² − ĝ_h² ≥ 2|ĝ|²/3`) and
+/// `w = ĝ × u` (`|w| = |ĝ||u|`), is `[[uᵀHu, r uᵀHw], [r uᵀHw, r² wᵀHw]] / (|u|² |g|)`,
+/// `r = 1/|ĝ|`. Nothing is normalised before the eigen-solve: the common factor
+/// `1/(|u|²|g|)` scales the eigenvalues and the eigenvector `u v1 + r w v2` is normalised
+/// once, so the serial chain holds two square roots and two divisions fewer than the
+/// normalise-first form (same basis, same signs).
 #[inline]
 pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame {
     let s = g.abs().max_elem();
     if !(s > 0.0 && s.is_finite() && g.is_finite()) {
         return CurvatureFrame { rho1: 0.0, rho2: 0.0, dir1: Vec3::X };
     }
-    // Reciprocals instead of component-wise divisions (hot path).
-    let gs = g * (1.0 / s);
-    let inv = 1.0 / gs.norm();
-    let n = gs * inv;
-    let ginv = inv / s; // 1/|g|
-    // Tangent t1 ⟂ n from the coordinate axis least aligned with n (deterministic).
-    let an = n.abs();
-    let helper = if an.x <= an.y && an.x <= an.z { Vec3::X } else if an.y <= an.z { Vec3::Y } else { Vec3::Z };
-    let t = n.cross(helper);
-    let t1 = t * (1.0 / t.norm());
-    let t2 = n.cross(t1);
-    let (h1, h2) = (h.mul_vec(t1), h.mul_vec(t2));
-    let a = t1.dot(h1) * ginv;
-    let b = 0.5 * (t1.dot(h2) + t2.dot(h1)) * ginv;
-    let c = t2.dot(h2) * ginv;
-    frame_from_2x2(a, b, c, t1, t2)
+    // 2^(−⌊log2 s⌋) from the exponent bits (exact scaling); 1/s for subnormal or huge s.
+    let eb = (s.to_bits() >> 52) as i64;
+    let sc = if (1..=2045).contains(&eb) { f64::from_bits(((2046 - eb) as u64) << 52) } else { 1.0 / s };
+    let gs = g * sc;
+    let an = gs.abs();
+    let g2 = gs.norm2();
+    // u = ĝ × e_h (the same tangent as the normalised n × e_h, up to a positive factor).
+    let (u, u2) = if an.x <= an.y && an.x <= an.z {
+        (Vec3::new(0.0, gs.z, -gs.y), gs.y * gs.y + gs.z * gs.z)
+    } else if an.y <= an.z {
+        (Vec3::new(-gs.z, 0.0, gs.x), gs.x * gs.x + gs.z * gs.z)
+    } else {
+        (Vec3::new(gs.y, -gs.x, 0.0), gs.x * gs.x + gs.y * gs.y)
+    };
+    let w = gs.cross(u);
+    let (hu, hw) = (h.mul_vec(u), h.mul_vec(w));
+    let (pa, pb, pc) = (u.dot(hu), 0.5 * (u.dot(hw) + w.dot(hu)), w.dot(hw));
+    let r = 1.0 / math::sqrt(g2); // 1/|ĝ|
+    let f = r * (sc / u2); // 1/(|u|² |g|); sc/u2 runs beside the square root
+    let (a, b, c) = (pa, pb * r, pc * (r * r));
+    let mean = 0.5 * (a + c);
+    let half = 0.5 * (a - c);
+    // sqrt of the sum of squares rather than hypot: |u|, |w|/|ĝ| ≤ 2 and the Hessian entries
+    // are at most ~1e24 (floors), far from overflow.
+    let dlt = math::sqrt(half * half + b * b);
+    let top = mean + dlt;
+    let rho1 = f * top;
+    // ρII = det/ρI avoids the cancellation of mean − dlt when ρII ≪ ρI.
+    let rho2 = if top > 0.0 && mean > 0.0 { f * ((a * c - b * b) / top) } else { f * (mean - dlt) };
+    // Eigenvector of ρI: (b, ρI − a) or (ρI − c, b) on (t1, t2), whichever is better
+    // conditioned; on (u, w) the second component carries the factor r.
+    let (v1, v2) = if a >= c { (dlt + half, b) } else { (b, dlt - half) };
+    let v = u * v1 + w * (r * v2);
+    let vn2 = v.norm2();
+    let dir1 = if vn2 > 0.0 && vn2.is_finite() { v * (1.0 / math::sqrt(vn2)) } else { u * (1.0 / math::sqrt(u2)) };
+    sanitize(CurvatureFrame { rho1, rho2, dir1 })
 }
 
 /// Eigen-decomposition of the symmetric 2×2 shape operator `[[a, b], [b, c]]` on the tangent
@@ -143,17 +172,18 @@ fn frame_from_2x2(a: f64, b: f64, c: f64, t1: Vec3, t2: Vec3) -> CurvatureFrame 
     let v = t1 * v1 + t2 * v2;
     let vn = v.norm();
     let dir1 = if vn > 0.0 && vn.is_finite() { v * (1.0 / vn) } else { t1 };
-    sanitize(CurvatureFrame { rho1, rho2, dir1 }, t1)
+    let t1 = if t1.is_finite() { t1 } else { Vec3::X };
+    sanitize(CurvatureFrame { rho1, rho2, dir1: if dir1.is_finite() { dir1 } else { t1 } })
 }
 
-/// Last line of defence against overflow at extreme exponents: never NaN, never infinite.
+/// Last line of defence against overflow at extreme exponents: never NaN, never infinite
+/// (a non-finite direction becomes `+x`).
 #[inline(always)]
-fn sanitize(c: CurvatureFrame, t1: Vec3) -> CurvatureFrame {
+fn sanitize(c: CurvatureFrame) -> CurvatureFrame {
     let fin = |r: f64| if r.is_nan() { 0.0 } else { r.clamp(-f64::MAX, f64::MAX) };
     let (r1, r2) = (fin(c.rho1), fin(c.rho2));
     let (rho1, rho2) = if r2 > r1 { (r2, r1) } else { (r1, r2) };
-    let t1 = if t1.is_finite() { t1 } else { Vec3::X };
-    CurvatureFrame { rho1, rho2, dir1: if c.dir1.is_finite() { c.dir1 } else { t1 } }
+    CurvatureFrame { rho1, rho2, dir1: if c.dir1.is_finite() { c.dir1 } else { Vec3::X } }
 }
 
 impl Sphere {
