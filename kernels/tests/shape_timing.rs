@@ -28,14 +28,19 @@ fn min_ns(f: &mut dyn FnMut() -> f64) -> f64 {
 #[ignore]
 fn timing_min_of_runs() {
     let s = Superellipsoid::paper_family(1.0, 1.25, 0.8).unwrap();
+    // ε = 0.8 has the exponent 2/ε − 2 = 1/2 (a square root, see `pow_shape_exponent`);
+    // ε = 0.7 needs `powf`.
+    let s7 = Superellipsoid::paper_family(1.0, 1.25, 0.7).unwrap();
     let gen = Superellipsoid::new(1.0, 1.3, 0.8, 0.6, 1.3).unwrap();
     let ell = Superellipsoid::new(1.0, 1.3, 0.8, 1.0, 1.0).unwrap();
     let sph = Superellipsoid::new(1.0, 1.0, 1.0, 1.0, 1.0).unwrap();
     let (t, p) = (0.7, 0.4);
     let (x, xg, xe, xs) = (s.point(t, p), gen.point(t, p), ell.point(t, p), sph.point(t, p));
+    let x7 = s7.point(t, p);
     let mut cases: Vec<Case> = vec![
         ("one powf (baseline)", Box::new(|| curvdem_kernels::math::powf(black_box(0.37), black_box(2.5)))),
-        ("curvature, implicit, paper shape (eps1 = eps2)", Box::new(|| s.curvature(black_box(x)).rho1)),
+        ("curvature, implicit, paper shape eps = 0.8 (sqrt)", Box::new(|| s.curvature(black_box(x)).rho1)),
+        ("curvature, implicit, paper shape, eps = 0.7 (powf)", Box::new(|| s7.curvature(black_box(x7)).rho1)),
         ("curvature, implicit, general shape", Box::new(|| gen.curvature(black_box(xg)).rho1)),
         ("curvature, parametric route at (theta, phi)", Box::new(|| s.curvature_parametric(black_box(t), black_box(p)).rho1)),
         ("curvature at (theta, phi) incl. point()", Box::new(|| s.curvature_at(black_box(t), black_box(p)).rho1)),

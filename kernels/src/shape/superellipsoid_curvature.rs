@@ -112,7 +112,17 @@ impl CurvatureLimits {
 /// once, so the serial chain holds two square roots and two divisions fewer than the
 /// normalise-first form (same basis, same signs).
 #[inline]
-pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame {
+pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame { curvature_from_gradient_hv(g, |v| h.mul_vec(v)) }
+
+/// [`curvature_from_gradient_hessian`] for a diagonal Hessian `diag(d)` (ellipsoids, and
+/// superellipsoids with ε1 = ε2, whose `f = Σ |X_i|^(2/ε)` is separable).
+#[inline]
+pub(crate) fn curvature_from_gradient_diag_hessian(g: Vec3, d: Vec3) -> CurvatureFrame { curvature_from_gradient_hv(g, |v| v.mul_elem(d)) }
+
+/// The body of [`curvature_from_gradient_hessian`], with the Hessian given by its product
+/// with a vector.
+#[inline(always)]
+fn curvature_from_gradient_hv<F: Fn(Vec3) -> Vec3>(g: Vec3, hv: F) -> CurvatureFrame {
     let s = g.abs().max_elem();
     if !(s > 0.0 && s.is_finite() && g.is_finite()) {
         return CurvatureFrame { rho1: 0.0, rho2: 0.0, dir1: Vec3::X };
@@ -132,7 +142,7 @@ pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame {
         (Vec3::new(gs.y, -gs.x, 0.0), gs.x * gs.x + gs.y * gs.y)
     };
     let w = gs.cross(u);
-    let (hu, hw) = (h.mul_vec(u), h.mul_vec(w));
+    let (hu, hw) = (hv(u), hv(w));
     let (pa, pb, pc) = (u.dot(hu), 0.5 * (u.dot(hw) + w.dot(hu)), w.dot(hw));
     let r = 1.0 / math::sqrt(g2); // 1/|ĝ|
     let f = r * (sc / u2); // 1/(|u|² |g|); sc/u2 runs beside the square root
@@ -207,7 +217,7 @@ impl Superellipsoid {
         if self.is_ellipsoid() {
             // f/2 = |p/r|²/2: gradient p/r², Hessian diag(1/r²).
             let d = Vec3::new(1.0 / (self.rx * self.rx), 1.0 / (self.ry * self.ry), 1.0 / (self.rz * self.rz));
-            return curvature_from_gradient_hessian(p.mul_elem(d), &Mat3::diag(d));
+            return curvature_from_gradient_diag_hessian(p.mul_elem(d), d);
         }
         self.curvature_implicit(p)
     }
@@ -220,6 +230,9 @@ impl Superellipsoid {
     pub fn curvature_implicit(&self, p: Vec3) -> CurvatureFrame {
         let inv = Vec3::new(1.0 / self.rx, 1.0 / self.ry, 1.0 / self.rz);
         let q = p.mul_elem(inv);
+        if let Some((gq, dq)) = self.grad_hess_separable(q) {
+            return curvature_from_gradient_diag_hessian(gq.mul_elem(inv), dq.mul_elem(inv.mul_elem(inv)));
+        }
         let (gq, hq) = self.grad_hess_scaled(q);
         let g = gq.mul_elem(inv);
         let mut h = hq;

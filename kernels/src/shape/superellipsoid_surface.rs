@@ -40,6 +40,31 @@ fn pabs(t: f64, k: f64) -> f64 {
     if k < 0.0 { math::powf(if a > SINGULAR_FLOOR { a } else { SINGULAR_FLOOR }, k) } else if k == 0.0 { 1.0 } else { math::powf(a, k) }
 }
 
+/// `a^k` for `a > 0`: by products and `sqrt` for the exponents `k ∈ {0, ±1/2, 1, 3/2, 2, 3}`
+/// (`ε = 2/(k + 2)`: 1, 4/5 and 4/3, 2/3, 4/7, 1/2, 2/5), `powf` otherwise. Each branch is within
+/// 1.5 ulp like `powf` (at most two roundings); the exponent is fixed per shape, so the
+/// branch is predicted.
+#[inline(always)]
+pub(crate) fn pow_shape_exponent(a: f64, k: f64) -> f64 {
+    if k == 2.0 {
+        a * a
+    } else if k == 1.0 {
+        a
+    } else if k == 0.5 {
+        math::sqrt(a)
+    } else if k == -0.5 {
+        1.0 / math::sqrt(a)
+    } else if k == 0.0 {
+        1.0
+    } else if k == 3.0 {
+        a * (a * a)
+    } else if k == 1.5 {
+        a * math::sqrt(a)
+    } else {
+        math::powf(a, k)
+    }
+}
+
 /// `sign(t)|t|^k` with the same floor (zero at `t = 0`).
 #[inline(always)]
 fn spow_floor(t: f64, k: f64) -> f64 {
@@ -172,7 +197,7 @@ impl Superellipsoid {
         // X = 1e-12) and keeps u > 0 on the z axis.
         let (a, b) = (fl(q.x), fl(q.y));
         // One powf per coordinate: a^(p1−2), then a^(p1−1) and a^p1 by multiplication.
-        let (a2, b2) = (math::powf(a, p1 - 2.0), math::powf(b, p1 - 2.0));
+        let (a2, b2) = (pow_shape_exponent(a, p1 - 2.0), pow_shape_exponent(b, p1 - 2.0));
         let (a1, b1) = (a2 * a, b2 * b);
         let r = (a2, b2, a1, b1, a1 * a + b1 * b);
         let (a2, b2, a1, b1, u) = r;
@@ -191,10 +216,33 @@ impl Superellipsoid {
         let hyy = ew * ((e - 1.0) * gbu * gbu + p1 * (p1 - 1.0) * b2);
         let hxy = ew * (e - 1.0) * gau * gbu * sx * sy;
         let c = fl(q.z);
-        let c2 = math::powf(c, p2 - 2.0);
+        let c2 = pow_shape_exponent(c, p2 - 2.0);
         let hzz = p2 * (p2 - 1.0) * c2;
         let g = Vec3::new(ew * gau * sx * if q.x == 0.0 { 0.0 } else { 1.0 }, ew * gbu * sy * if q.y == 0.0 { 0.0 } else { 1.0 }, p2 * c2 * abs(q.z) * sz);
         (g, Mat3 { m: [[hxx, hxy, 0.0], [hxy, hyy, 0.0], [0.0, 0.0, hzz]] })
+    }
+
+    /// For ε1 = ε2 = ε (`None` otherwise): the gradient and the diagonal of the Hessian of the
+    /// separable `f = Σ |X_i|^p`, `p = 2/ε`, with respect to `(X, Y, Z)`:
+    /// `f_i = p |X_i|^(p−1) sgn X_i`, `f_ii = p(p − 1) |X_i|^(p−2)`, one `powf` per
+    /// coordinate and no division (the same floors as [`Self::grad_hess_scaled`], which
+    /// gives the same values through `u = |X|^p + |Y|^p` and `1/u`).
+    #[inline(always)]
+    pub(crate) fn grad_hess_separable(&self, q: Vec3) -> Option<(Vec3, Vec3)> {
+        if self.eps1 != self.eps2 {
+            return None;
+        }
+        let p = 2.0 / self.eps1;
+        let c = p * (p - 1.0);
+        let one = |t: f64| {
+            let a = abs(t);
+            let a2 = pow_shape_exponent(if a > SINGULAR_FLOOR { a } else { SINGULAR_FLOOR }, p - 2.0);
+            // |t|^(p−1) = |t| a2 is exact zero at t = 0 (the floor only guards a2).
+            let g = p * (a2 * a);
+            (if t < 0.0 { -g } else { g }, c * a2)
+        };
+        let ((gx, hx), (gy, hy), (gz, hz)) = (one(q.x), one(q.y), one(q.z));
+        Some((Vec3::new(gx, gy, gz), Vec3::new(hx, hy, hz)))
     }
 
     /// The outward unit normal at `p` (body frame): `∇f/|∇f|`, continuous on the whole surface
