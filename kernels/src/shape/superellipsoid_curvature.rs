@@ -107,10 +107,12 @@ impl CurvatureLimits {
 /// `u = ĝ × e_h` (`ĝ = g` scaled by a power of two to max-norm in [1, 2), exactly; `e_h` the
 /// coordinate axis least aligned with `g`, so `|u|² = |ĝ|² − ĝ_h² ≥ 2|ĝ|²/3`) and
 /// `w = ĝ × u` (`|w| = |ĝ||u|`), is `[[uᵀHu, r uᵀHw], [r uᵀHw, r² wᵀHw]] / (|u|² |g|)`,
-/// `r = 1/|ĝ|`. Nothing is normalised before the eigen-solve: the common factor
-/// `1/(|u|²|g|)` scales the eigenvalues and the eigenvector `u v1 + r w v2` is normalised
-/// once, so the serial chain holds two square roots and two divisions fewer than the
-/// normalise-first form (same basis, same signs).
+/// `r = 1/|ĝ|`. Nothing is normalised before the eigen-solve, which runs on that matrix times
+/// `|ĝ|² |u|² |g|` (entries `|ĝ|² uᵀHu`, `|ĝ| uᵀHw`, `wᵀHw`: only `|ĝ|` precedes it); the
+/// eigenvalues are scaled back by one factor computed beside it and the eigenvector is
+/// normalised once: three square roots and three divisions in all (plus `1/s` only for a
+/// subnormal or huge gradient) against four and six in the normalise-first form (same basis,
+/// same signs).
 #[inline]
 pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame { curvature_from_gradient_hv(g, |v| h.mul_vec(v)) }
 
@@ -144,9 +146,11 @@ fn curvature_from_gradient_hv<F: Fn(Vec3) -> Vec3>(g: Vec3, hv: F) -> CurvatureF
     let w = gs.cross(u);
     let (hu, hw) = (hv(u), hv(w));
     let (pa, pb, pc) = (u.dot(hu), 0.5 * (u.dot(hw) + w.dot(hu)), w.dot(hw));
-    let r = 1.0 / math::sqrt(g2); // 1/|ĝ|
-    let f = r * (sc / u2); // 1/(|u|² |g|); sc/u2 runs beside the square root
-    let (a, b, c) = (pa, pb * r, pc * (r * r));
+    // The 2×2 times |ĝ|² = g2, so that only √g2 (no reciprocal) precedes the eigen-solve;
+    // f = 1/(|u|² |g| g2) undoes both factors beside it.
+    let sq = math::sqrt(g2); // |ĝ|
+    let f = sc / (u2 * g2 * sq);
+    let (a, b, c) = (pa * g2, pb * sq, pc);
     let mean = 0.5 * (a + c);
     let half = 0.5 * (a - c);
     // sqrt of the sum of squares rather than hypot: |u|, |w|/|ĝ| ≤ 2 and the Hessian entries
@@ -157,9 +161,9 @@ fn curvature_from_gradient_hv<F: Fn(Vec3) -> Vec3>(g: Vec3, hv: F) -> CurvatureF
     // ρII = det/ρI avoids the cancellation of mean − dlt when ρII ≪ ρI.
     let rho2 = if top > 0.0 && mean > 0.0 { f * ((a * c - b * b) / top) } else { f * (mean - dlt) };
     // Eigenvector of ρI: (b, ρI − a) or (ρI − c, b) on (t1, t2), whichever is better
-    // conditioned; on (u, w) the second component carries the factor r.
+    // conditioned; t1 ∝ u and t2 ∝ w/|ĝ|, so on (u, w) it is (|ĝ| v1, v2) up to a factor.
     let (v1, v2) = if a >= c { (dlt + half, b) } else { (b, dlt - half) };
-    let v = u * v1 + w * (r * v2);
+    let v = u * (sq * v1) + w * v2;
     let vn2 = v.norm2();
     let dir1 = if vn2 > 0.0 && vn2.is_finite() { v * (1.0 / math::sqrt(vn2)) } else { u * (1.0 / math::sqrt(u2)) };
     sanitize(CurvatureFrame { rho1, rho2, dir1 })
