@@ -320,3 +320,37 @@ fn regression_g3_pair_near_a_symmetry_plane_eps_0_64() {
     assert!((warm.delta - cold.delta).abs() <= LENGTH_REL * scale, "warm δ {} cold δ {}", warm.delta, cold.delta);
     assert!(warm.iterations <= 6, "warm-started solve took {} iterations", warm.iterations);
 }
+
+/// Surface points of the predicted last Newton step (moved to first order by the radius of
+/// curvature, not evaluated): against the support points evaluated at the returned normal.
+/// The step is ≤ 1e-6 rad, so the first-order update leaves ≲ |dR/dn| 1e-12 body sizes.
+const PREDICTED_POINT_REL: f64 = 1e-9;
+
+/// Regression for the Newton run that ends on a predicted step (no support evaluation at its
+/// end): along a warm-started trajectory, the returned points and δ must be those of the
+/// support map at the returned normal.
+#[test]
+fn warm_started_contacts_are_consistent_with_the_support_map_at_their_normal() {
+    let world = |s: &Superellipsoid, p: &Pose, n: Vec3| p.position + p.orientation.rotate(s.support_point(p.orientation.inverse_rotate(n)));
+    for (eps_i, eps_j) in [(0.5, 1.4), (0.5, 0.5), (1.4, 1.4), (1.2, 0.8)] {
+        let si = Superellipsoid::paper_family(1.0, 1.5, eps_i).unwrap();
+        let sj = Superellipsoid::paper_family(0.8, 1.2, eps_j).unwrap();
+        let pi = pose(Vec3::ZERO, Quat::from_axis_angle(Vec3::new(0.0, 0.6, 0.8), 0.3));
+        let n0 = Vec3::new(0.5, 0.5, 0.70710678118654757);
+        let pj0 = construct(&si, &pi, &sj, Quat::IDENTITY, n0, 0.02);
+        let mut warm = WarmStart::default();
+        let mut checked = 0;
+        for k in 0..=200 {
+            let s = k as f64 / 200.0;
+            let pj = pose(pj0.position + Vec3::new(0.01 * (6.0 * s).sin(), 0.005 * s, -0.002 * s), Quat::from_axis_angle(Vec3::new(1.0, 0.0, 0.0), 0.05 * s));
+            let Some(c) = contact(&se(si), &pi, &se(sj), &pj, &mut warm).unwrap() else { continue };
+            let (qa, qb) = (world(&si, &pi, c.normal), world(&sj, &pj, -c.normal));
+            let ep = (c.point_i - qa).norm().max((c.point_j - qb).norm()) / 0.8;
+            assert!(ep <= PREDICTED_POINT_REL, "ε=({eps_i},{eps_j}) step {k}: points off the support map by {ep:e}");
+            let d = c.normal.dot(qa - qb);
+            assert!((c.delta - d).abs() <= PREDICTED_POINT_REL * 0.8, "ε=({eps_i},{eps_j}) step {k}: δ {} vs {d}", c.delta);
+            checked += 1;
+        }
+        assert!(checked > 100, "ε=({eps_i},{eps_j}): only {checked} contacts");
+    }
+}
