@@ -22,6 +22,13 @@
 //! that overshoots the 1-D minimum along its direction (strong-Wolfe test, `OVERSHOOT`) is
 //! refined by an exact line search: near the symmetry planes of a body with ε < 2/3 the
 //! Hessian of `g` is unbounded and plain Newton bounces across the plane (see `line_minimum`).
+//! Once two successive full Newton steps show quadratic convergence (the next step, estimated
+//! as `len³/prev_len²`, is below 1 % of the stopping angle) and the current step is at most
+//! 1e-6 rad, the run ends on that step without evaluating the supports at its end: the points
+//! move by the radius-of-curvature tensors and δ follows from the quadratic model
+//! (`predicted_end`). A warm-started contact then costs two support-pair evaluations instead
+//! of three: 5 880 callgrind instructions instead of 7 790 (ε = 0.5, `examples/contact_cost.rs`),
+//! with the reference accuracy unchanged (`kernels/tests/geom_reference.rs`).
 //!
 //! A Newton run that stalls or exceeds its budget is followed by a fallback: `g` is sampled
 //! on a Fibonacci sphere of [`FALLBACK_DIRECTIONS`] directions, and a strongly damped Newton

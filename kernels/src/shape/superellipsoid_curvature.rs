@@ -24,10 +24,14 @@
 //! direction `1 − |cos| ≤ 3.3e-16`, normal 5e-16; the routes agree to 1.2e-14 on a 60×30
 //! grid of six shapes (spec: ≤ 1e-10).
 //!
-//! Cost (`kernels/tests/shape_timing.rs`, min of interleaved runs, in units of one `powf`
-//! call ≈ 20 ns on the development machine): implicit route 10.6 (paper family, ε1 = ε2, three
-//! `powf`) and 12.0 (general, four `powf`); parametric route 21.4; ellipsoid fast path 6.2;
-//! sphere 2.2. The 2×2 eigen-solve and tangent frame cost about as much as the powers.
+//! Cost (`cargo test --release -p curvdem-kernels --test shape_timing -- --ignored
+//! --nocapture`, min of interleaved runs, in units of one `powf` call ≈ 20 ns on the
+//! development machine): implicit route, paper family (ε1 = ε2: separable `f`, diagonal
+//! Hessian, no division by `u`) 8.1 with three `powf` (ε = 0.7) and 4.1 when `2/ε − 2` is one
+//! of the exponents done by products and `sqrt` (ε = 0.8; see `pow_shape_exponent`); general
+//! shape (four `powf`) 9.8; parametric route 21.6; ellipsoid fast path 3.8; sphere 2.2. Before
+//! the eigen-solve on the unnormalised tangent basis and the separable path these were 10.6,
+//! 12.0 and 6.2 (ellipsoid).
 //!
 //! Singular points: for ε < 1 the curvature vanishes at face centres (e.g. ρ ∝ |x/rx|^(2/ε1−2)
 //! across x = 0) and is large but finite along the rounded edges; for ε > 1 it diverges on
