@@ -21,15 +21,15 @@
 //! Accuracy (measured, `kernels/tests/shape_curvature.rs`, against
 //! `reference/vectors/shape_curvature.csv`, 184 points on 23 shapes from 60-digit numerical
 //! differentiation): worst relative error of (ρI, ρII) 1.4e-14 for both routes, principal
-//! direction `1 − |cos| ≤ 3.3e-16`, normal 5e-16; the routes agree to 1.2e-14 on a 60×30
+//! direction `1 − |cos| ≤ 3.3e-16`, normal 5e-16; the routes agree to 1.3e-14 on a 60×30
 //! grid of six shapes (spec: ≤ 1e-10).
 //!
 //! Cost (`cargo test --release -p curvdem-kernels --test shape_timing -- --ignored
 //! --nocapture`, min of interleaved runs, in units of one `powf` call ≈ 20 ns on the
 //! development machine): implicit route, paper family (ε1 = ε2: separable `f`, diagonal
-//! Hessian, no division by `u`) 8.1 with three `powf` (ε = 0.7) and 4.1 when `2/ε − 2` is one
-//! of the exponents done by products and `sqrt` (ε = 0.8; see `pow_shape_exponent`); general
-//! shape (four `powf`) 9.8; parametric route 21.6; ellipsoid fast path 3.8; sphere 2.2. Before
+//! Hessian, no division by `u`) 7.4 with three powers by `ln` and `exp` (ε = 0.7) and 4.2 when
+//! `2/ε − 2` is one of the exponents done by products and `sqrt` (ε = 0.8; see
+//! `pow_shape_exponent`); general shape (four powers) 9.4; parametric route 21.6; ellipsoid fast path 3.8; sphere 2.2. Before
 //! the eigen-solve on the unnormalised tangent basis and the separable path these were 10.6,
 //! 12.0 and 6.2 (ellipsoid).
 //!
