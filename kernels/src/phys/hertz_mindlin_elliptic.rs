@@ -124,12 +124,14 @@ const OMEGA_FAST_MAX: f64 = 1e3;
 const PIO2_HI: f64 = 1.5707963267341256;
 const PIO2_LO: f64 = 6.077100506506192e-11;
 /// Taylor coefficients `(−1)ⁿ/(2n+1)!` of `sin r / r`: on `|r| ≤ π/4` the first omitted term
-/// is `(π/4)¹⁹/19! < 1e-19`, below half an ulp.
-const SIN_TAYLOR: [f64; 9] = {
-    let mut c = [0.0; 9];
+/// is `(π/4)¹⁶/17! < 6e-17`, at most half an ulp of `sin r / r ≥ 0.9` (at `|r| = π/4`); eight
+/// terms are three Estrin levels (nine would be four). Measured: `A`, `B` unchanged at 4.2e-16
+/// (`kernels/tests/hm_elliptic.rs`), 9 instructions fewer per stiffness.
+const SIN_TAYLOR: [f64; 8] = {
+    let mut c = [0.0; 8];
     let mut f = 1.0f64; // 1/(2i+1)!
     let mut i = 0;
-    while i < 9 {
+    while i < 8 {
         c[i] = if i % 2 == 0 { f } else { -f };
         f /= ((2 * i + 2) * (2 * i + 3)) as f64;
         i += 1;
@@ -210,7 +212,7 @@ fn check_material(name: &'static str, m: &ElasticMaterial) -> Result<(), Error> 
 /// Cost (reference/charts/special_speed_accuracy.csv; ratios to the sphere formula
 /// [`crate::phys::hertz_mindlin_sphere`] in the same run, and callgrind instruction counts from
 /// `examples/icount_special.rs`, which the machine's load does not affect): paper 20× the
-/// sphere (422 instructions against 20), accurate 34× (594 instructions), accurate/paper 1.7.
+/// sphere (414 instructions against 20; 422 with a nine-term sine), accurate 34× (585 instructions), accurate/paper 1.7.
 /// The time is latency, not instruction count: every output waits on one chain
 /// `ω → sin/cos → √ → A → β → ln β → α → K, E → b → k`, and the library calls on it are the
 /// expensive links. Measured alone, as ratios to the sphere: the platform `sin_cos` 3.3×
