@@ -42,9 +42,11 @@ fn pabs(t: f64, k: f64) -> f64 {
 
 /// `a^k` for `a > 0`: by products and `sqrt` for the exponents `k ∈ {0, ±1/2, 1, 3/2, 2, 3}`
 /// (`ε = 2/(k + 2)`: 1, 4/5 and 4/3, 2/3, 4/7, 1/2, 2/5), each within 1.5 ulp (at most two
-/// roundings); otherwise `e^(k ln a)`, whose relative error is about `(|k ln a| + 1)` ulp
-/// (1–2 ulp for `a ≥ 0.1`, `|k| ≤ 5`; up to ~140 ulp only next to [`SINGULAR_FLOOR`], where
-/// the value is a stand-in for a diverging or vanishing factor anyway). Measured
+/// roundings); otherwise `e^(k ln a)`, whose error is at most `2|k ln a| + 2` ulp (the
+/// rounding of `ln a` and of the product, amplified by the exponential: 3 ulp at `a = 0.5`,
+/// `k = 0.86`; 2e-14 relative at `a = 1e-4`, `k = 4.7`; ≈ 6e-14 next to [`SINGULAR_FLOOR`], where
+/// the value is a stand-in for a diverging or vanishing factor anyway; tested in this
+/// module against `powf`). Measured
 /// (`kernels/tests/shape_timing.rs`, same run length): the ε = 0.7 curvature takes 148 ns with
 /// it against 160 ns with the platform `powf` (0.92×), the general shape 188 against 192 ns,
 /// and the curvature reference errors are unchanged (1.40e-14). The exponent is fixed per
@@ -303,5 +305,64 @@ impl Superellipsoid {
         let w = math::powf(math::powf(abs(q.x), 2.0 * i1) + math::powf(abs(q.y), 2.0 * i1), 0.5 * self.eps1);
         let phi = math::atan2(signed_pow(q.z, i2), math::powf(w, i2));
         (theta, phi)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Distance in ulps of two positive finite doubles.
+    fn ulps(a: f64, b: f64) -> f64 { (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs() as f64 }
+
+    /// Each closed-form exponent of `pow_shape_exponent` against the platform `powf` (both
+    /// within about one ulp of exact); the `e^(k ln a)` branch within `2|k ln a| + 3` ulp (its
+    /// bound plus the platform's ulp).
+    #[test]
+    fn pow_shape_exponent_matches_powf() {
+        /// Two roundings in the closed forms plus the platform's own ≤ 1 ulp.
+        const CLOSED_FORM_ULP: f64 = 3.0;
+        let mut state = 0x1234_5678_9abc_def0u64;
+        for _ in 0..20_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let a = SINGULAR_FLOOR.powf((state >> 11) as f64 / (1u64 << 53) as f64); // log-uniform on [1e-12, 1]
+            for k in [0.0, 0.5, -0.5, 1.0, 1.5, 2.0, 3.0] {
+                let (got, want) = (pow_shape_exponent(a, k), a.powf(k));
+                assert!(ulps(got, want) <= CLOSED_FORM_ULP, "a = {a}, k = {k}: {got} vs {want}");
+            }
+            for k in [0.857142857142857, -0.6, 4.666666666666667, 0.25] {
+                let (got, want) = (pow_shape_exponent(a, k), a.powf(k));
+                let bound = 2.0 * (k * a.ln()).abs() + 3.0;
+                assert!(ulps(got, want) <= bound, "a = {a}, k = {k}: {got} vs {want} ({} ulp)", ulps(got, want));
+            }
+        }
+    }
+
+    /// The separable gradient and diagonal Hessian (ε1 = ε2) against the general route through
+    /// `u` and `1/u`, on points of the surface and off it.
+    #[test]
+    fn separable_gradient_and_hessian_match_the_general_route() {
+        /// Both routes are a few ulps from exact; the general one divides by `u` and multiplies
+        /// back, and its x–y cross term is `(e − 1)(…) = 0` exactly.
+        const ROUTES_REL: f64 = 1e-14;
+        for eps in [0.3, 0.5, 0.7, 0.8, 1.4, 1.9] {
+            let s = Superellipsoid::paper_family(1.0, 1.3, eps).unwrap();
+            // Not inside the floor band |X| < 1e-12, where the general route returns the floored
+            // gradient and the separable one the exact (vanishing) value.
+            for (t, p) in [(0.3, 0.2), (1.2, -0.7), (-2.5, 1.1), (0.0, 0.0), (1.5707, 0.4)] {
+                let q = s.point(t, p).mul_elem(Vec3::new(1.0 / s.rx, 1.0 / s.ry, 1.0 / s.rz)) * 1.01;
+                let (gs, hs) = s.grad_hess_separable(q).unwrap();
+                let (g, h) = s.grad_hess_scaled(q);
+                let scale = |v: f64| v.abs().max(1e-300);
+                for i in 0..3 {
+                    assert!((gs[i] - g[i]).abs() <= ROUTES_REL * scale(g[i]).max(g.abs().max_elem()), "eps {eps} ({t}, {p}): g[{i}] {} vs {}", gs[i], g[i]);
+                    assert!((hs[i] - h.m[i][i]).abs() <= ROUTES_REL * scale(h.m[i][i]), "eps {eps} ({t}, {p}): h[{i}] {} vs {}", hs[i], h.m[i][i]);
+                }
+                assert_eq!(h.m[0][1], 0.0);
+            }
+        }
+        assert!(Superellipsoid::new(1.0, 1.0, 1.0, 0.5, 0.7).unwrap().grad_hess_separable(Vec3::X).is_none());
     }
 }
