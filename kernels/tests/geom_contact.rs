@@ -336,7 +336,7 @@ fn warm_started_contacts_are_consistent_with_the_support_map_at_their_normal() {
         let si = Superellipsoid::paper_family(1.0, 1.5, eps_i).unwrap();
         let sj = Superellipsoid::paper_family(0.8, 1.2, eps_j).unwrap();
         let pi = pose(Vec3::ZERO, Quat::from_axis_angle(Vec3::new(0.0, 0.6, 0.8), 0.3));
-        let n0 = Vec3::new(0.5, 0.5, 0.70710678118654757);
+        let n0 = Vec3::new(0.5, 0.5, std::f64::consts::FRAC_1_SQRT_2);
         let pj0 = construct(&si, &pi, &sj, Quat::IDENTITY, n0, 0.02);
         let mut warm = WarmStart::default();
         let mut checked = 0;
