@@ -21,13 +21,17 @@
 //! Accuracy (measured, `kernels/tests/shape_curvature.rs`, against
 //! `reference/vectors/shape_curvature.csv`, 184 points on 23 shapes from 60-digit numerical
 //! differentiation): worst relative error of (ρI, ρII) 1.4e-14 for both routes, principal
-//! direction `1 − |cos| ≤ 3.3e-16`, normal 5e-16; the routes agree to 1.2e-14 on a 60×30
+//! direction `1 − |cos| ≤ 3.3e-16`, normal 5e-16; the routes agree to 1.3e-14 on a 60×30
 //! grid of six shapes (spec: ≤ 1e-10).
 //!
-//! Cost (`kernels/tests/shape_timing.rs`, min of interleaved runs, in units of one `powf`
-//! call ≈ 20 ns on the development machine): implicit route 10.6 (paper family, ε1 = ε2, three
-//! `powf`) and 12.0 (general, four `powf`); parametric route 21.4; ellipsoid fast path 6.2;
-//! sphere 2.2. The 2×2 eigen-solve and tangent frame cost about as much as the powers.
+//! Cost (`cargo test --release -p curvdem-kernels --test shape_timing -- --ignored
+//! --nocapture`, min of interleaved runs, in units of one `powf` call ≈ 20 ns on the
+//! development machine): implicit route, paper family (ε1 = ε2: separable `f`, diagonal
+//! Hessian, no division by `u`) 7.4 with three powers by `ln` and `exp` (ε = 0.7) and 4.2 when
+//! `2/ε − 2` is one of the exponents done by products and `sqrt` (ε = 0.8; see
+//! `pow_shape_exponent`); general shape (four powers) 9.4; parametric route 21.6; ellipsoid fast path 3.8; sphere 2.2. Before
+//! the eigen-solve on the unnormalised tangent basis and the separable path these were 10.6,
+//! 12.0 and 6.2 (ellipsoid).
 //!
 //! Singular points: for ε < 1 the curvature vanishes at face centres (e.g. ρ ∝ |x/rx|^(2/ε1−2)
 //! across x = 0) and is large but finite along the rounded edges; for ε > 1 it diverges on
@@ -102,28 +106,71 @@ impl CurvatureLimits {
 
 /// Principal curvatures from a gradient `g` and Hessian `h` of an implicit function at a point
 /// of its level set (curvature positive where the sublevel set is convex).
+///
+/// The shape operator `P H P / |g|` on the tangent basis `t1 = u/|u|`, `t2 = n × t1`, with
+/// `u = ĝ × e_h` (`ĝ = g` scaled by a power of two to max-norm in [1, 2), exactly; `e_h` the
+/// coordinate axis least aligned with `g`, so `|u|² = |ĝ|² − ĝ_h² ≥ 2|ĝ|²/3`) and
+/// `w = ĝ × u` (`|w| = |ĝ||u|`), is `[[uᵀHu, r uᵀHw], [r uᵀHw, r² wᵀHw]] / (|u|² |g|)`,
+/// `r = 1/|ĝ|`. Nothing is normalised before the eigen-solve, which runs on that matrix times
+/// `|ĝ|² |u|² |g|` (entries `|ĝ|² uᵀHu`, `|ĝ| uᵀHw`, `wᵀHw`: only `|ĝ|` precedes it); the
+/// eigenvalues are scaled back by one factor computed beside it and the eigenvector is
+/// normalised once: three square roots and three divisions in all (plus `1/s` only for a
+/// subnormal or huge gradient) against four and six in the normalise-first form (same basis,
+/// same signs).
 #[inline]
-pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame {
+pub fn curvature_from_gradient_hessian(g: Vec3, h: &Mat3) -> CurvatureFrame { curvature_from_gradient_hv(g, |v| h.mul_vec(v)) }
+
+/// [`curvature_from_gradient_hessian`] for a diagonal Hessian `diag(d)` (ellipsoids, and
+/// superellipsoids with ε1 = ε2, whose `f = Σ |X_i|^(2/ε)` is separable).
+#[inline]
+pub(crate) fn curvature_from_gradient_diag_hessian(g: Vec3, d: Vec3) -> CurvatureFrame { curvature_from_gradient_hv(g, |v| v.mul_elem(d)) }
+
+/// The body of [`curvature_from_gradient_hessian`], with the Hessian given by its product
+/// with a vector.
+#[inline(always)]
+fn curvature_from_gradient_hv<F: Fn(Vec3) -> Vec3>(g: Vec3, hv: F) -> CurvatureFrame {
     let s = g.abs().max_elem();
     if !(s > 0.0 && s.is_finite() && g.is_finite()) {
         return CurvatureFrame { rho1: 0.0, rho2: 0.0, dir1: Vec3::X };
     }
-    // Reciprocals instead of component-wise divisions (hot path).
-    let gs = g * (1.0 / s);
-    let inv = 1.0 / gs.norm();
-    let n = gs * inv;
-    let ginv = inv / s; // 1/|g|
-    // Tangent t1 ⟂ n from the coordinate axis least aligned with n (deterministic).
-    let an = n.abs();
-    let helper = if an.x <= an.y && an.x <= an.z { Vec3::X } else if an.y <= an.z { Vec3::Y } else { Vec3::Z };
-    let t = n.cross(helper);
-    let t1 = t * (1.0 / t.norm());
-    let t2 = n.cross(t1);
-    let (h1, h2) = (h.mul_vec(t1), h.mul_vec(t2));
-    let a = t1.dot(h1) * ginv;
-    let b = 0.5 * (t1.dot(h2) + t2.dot(h1)) * ginv;
-    let c = t2.dot(h2) * ginv;
-    frame_from_2x2(a, b, c, t1, t2)
+    // 2^(−⌊log2 s⌋) from the exponent bits (exact scaling); 1/s for subnormal or huge s.
+    let eb = (s.to_bits() >> 52) as i64;
+    let sc = if (1..=2045).contains(&eb) { f64::from_bits(((2046 - eb) as u64) << 52) } else { 1.0 / s };
+    let gs = g * sc;
+    let an = gs.abs();
+    let g2 = gs.norm2();
+    // u = ĝ × e_h (the same tangent as the normalised n × e_h, up to a positive factor).
+    let (u, u2) = if an.x <= an.y && an.x <= an.z {
+        (Vec3::new(0.0, gs.z, -gs.y), gs.y * gs.y + gs.z * gs.z)
+    } else if an.y <= an.z {
+        (Vec3::new(-gs.z, 0.0, gs.x), gs.x * gs.x + gs.z * gs.z)
+    } else {
+        (Vec3::new(gs.y, -gs.x, 0.0), gs.x * gs.x + gs.y * gs.y)
+    };
+    let w = gs.cross(u);
+    let (hu, hw) = (hv(u), hv(w));
+    let (pa, pb, pc) = (u.dot(hu), 0.5 * (u.dot(hw) + w.dot(hu)), w.dot(hw));
+    // The 2×2 times |ĝ|² = g2, so that only √g2 (no reciprocal) precedes the eigen-solve;
+    // f = 1/(|u|² |g| g2) undoes both factors beside it.
+    let sq = math::sqrt(g2); // |ĝ|
+    let f = sc / (u2 * g2 * sq);
+    let (a, b, c) = (pa * g2, pb * sq, pc);
+    let mean = 0.5 * (a + c);
+    let half = 0.5 * (a - c);
+    // sqrt of the sum of squares rather than hypot: |u|, |w|/|ĝ| ≤ 2 and the Hessian entries
+    // are at most ~1e24 (floors), far from overflow.
+    let dlt = math::sqrt(half * half + b * b);
+    let top = mean + dlt;
+    let rho1 = f * top;
+    // ρII = det/ρI avoids the cancellation of mean − dlt when ρII ≪ ρI.
+    let rho2 = if top > 0.0 && mean > 0.0 { f * ((a * c - b * b) / top) } else { f * (mean - dlt) };
+    // Eigenvector of ρI: (b, ρI − a) or (ρI − c, b) on (t1, t2), whichever is better
+    // conditioned; t1 ∝ u and t2 ∝ w/|ĝ|, so on (u, w) it is (|ĝ| v1, v2) up to a factor.
+    let (v1, v2) = if a >= c { (dlt + half, b) } else { (b, dlt - half) };
+    let v = u * (sq * v1) + w * v2;
+    let vn2 = v.norm2();
+    let dir1 = if vn2 > 0.0 && vn2.is_finite() { v * (1.0 / math::sqrt(vn2)) } else { u * (1.0 / math::sqrt(u2)) };
+    sanitize(CurvatureFrame { rho1, rho2, dir1 })
 }
 
 /// Eigen-decomposition of the symmetric 2×2 shape operator `[[a, b], [b, c]]` on the tangent
@@ -143,17 +190,18 @@ fn frame_from_2x2(a: f64, b: f64, c: f64, t1: Vec3, t2: Vec3) -> CurvatureFrame 
     let v = t1 * v1 + t2 * v2;
     let vn = v.norm();
     let dir1 = if vn > 0.0 && vn.is_finite() { v * (1.0 / vn) } else { t1 };
-    sanitize(CurvatureFrame { rho1, rho2, dir1 }, t1)
+    let t1 = if t1.is_finite() { t1 } else { Vec3::X };
+    sanitize(CurvatureFrame { rho1, rho2, dir1: if dir1.is_finite() { dir1 } else { t1 } })
 }
 
-/// Last line of defence against overflow at extreme exponents: never NaN, never infinite.
+/// Last line of defence against overflow at extreme exponents: never NaN, never infinite
+/// (a non-finite direction becomes `+x`).
 #[inline(always)]
-fn sanitize(c: CurvatureFrame, t1: Vec3) -> CurvatureFrame {
+fn sanitize(c: CurvatureFrame) -> CurvatureFrame {
     let fin = |r: f64| if r.is_nan() { 0.0 } else { r.clamp(-f64::MAX, f64::MAX) };
     let (r1, r2) = (fin(c.rho1), fin(c.rho2));
     let (rho1, rho2) = if r2 > r1 { (r2, r1) } else { (r1, r2) };
-    let t1 = if t1.is_finite() { t1 } else { Vec3::X };
-    CurvatureFrame { rho1, rho2, dir1: if c.dir1.is_finite() { c.dir1 } else { t1 } }
+    CurvatureFrame { rho1, rho2, dir1: if c.dir1.is_finite() { c.dir1 } else { Vec3::X } }
 }
 
 impl Sphere {
@@ -177,7 +225,7 @@ impl Superellipsoid {
         if self.is_ellipsoid() {
             // f/2 = |p/r|²/2: gradient p/r², Hessian diag(1/r²).
             let d = Vec3::new(1.0 / (self.rx * self.rx), 1.0 / (self.ry * self.ry), 1.0 / (self.rz * self.rz));
-            return curvature_from_gradient_hessian(p.mul_elem(d), &Mat3::diag(d));
+            return curvature_from_gradient_diag_hessian(p.mul_elem(d), d);
         }
         self.curvature_implicit(p)
     }
@@ -190,6 +238,9 @@ impl Superellipsoid {
     pub fn curvature_implicit(&self, p: Vec3) -> CurvatureFrame {
         let inv = Vec3::new(1.0 / self.rx, 1.0 / self.ry, 1.0 / self.rz);
         let q = p.mul_elem(inv);
+        if let Some((gq, dq)) = self.grad_hess_separable(q) {
+            return curvature_from_gradient_diag_hessian(gq.mul_elem(inv), dq.mul_elem(inv.mul_elem(inv)));
+        }
         let (gq, hq) = self.grad_hess_scaled(q);
         let g = gq.mul_elem(inv);
         let mut h = hq;
