@@ -2,9 +2,11 @@
 //! nearest-neighbour pair overlapping by 5e-3 d (Hertz–Mindlin, μ = 0.5, no damping), held by
 //! six plane walls that overlap the outer spheres by half that (without them the lattice
 //! springs apart within a few tens of steps and the contacts are lost) — stepped a fixed
-//! number of steps in the three codes, one core each, one after the other in one run. The wall
-//! laws differ (curvdem: the paper's linear frictionless wall; YADE, LIGGGHTS: Hertz walls):
-//! they only hold the packing, and the contact count is checked at the end.
+//! number of steps in the three codes, one core each, one after the other in one run. The walls
+//! are the same in all three: Hertz–Mindlin half-spaces of the spheres' material with μ = 0.5
+//! (curvdem `WallLaw::HertzMindlin`, YADE `Ig2_Wall_Sphere_ScGeom(hertzian=True)`, LIGGGHTS
+//! `wall/gran model hertz`); they only hold the packing, and the contact count is checked at
+//! the end.
 //! Reported: ns per particle-step and per contact-step, and the ratios to curvdem.
 //!
 //! Timing excludes start-up: YADE is timed inside its script around `O.run(N, True)` after
@@ -14,7 +16,7 @@
 
 use crate::compare::Check;
 use crate::run::run_logged;
-use curvdem_kernels::dem::{ContactModel as DemModel, Params, ParticleSpec, World};
+use curvdem_kernels::dem::{ContactModel as DemModel, Params, ParticleSpec, WallLaw, World};
 use curvdem_kernels::linalg::Vec3;
 use curvdem_kernels::phys::ElasticMaterial;
 use std::fmt::Write as _;
@@ -108,7 +110,7 @@ fn young() -> f64 {
 }
 
 fn curvdem(p: &[[f64; 3]], dt: f64, steps: usize) -> Result<Cost, String> {
-    let params = Params { model: DemModel::HertzMindlin(material()), friction: 0.5, local_damping: 0.0, ..Params::default() };
+    let params = Params { model: DemModel::HertzMindlin(material()), friction: 0.5, local_damping: 0.0, wall: WallLaw::HertzMindlin { wall: material(), friction: 0.5 }, ..Params::default() };
     let (lo, hi) = walls(p);
     let mut w = World::new(params, Vec3::new(lo[0], lo[1], lo[2]), Vec3::new(hi[0], hi[1], hi[2])).map_err(|e| e.to_string())?;
     for x in p {
