@@ -116,3 +116,115 @@ fn no_contacts_gives_zeros_not_nan() {
     assert_eq!(m.z, 0.0);
     assert!(m.mean_fn == 0.0 && m.a_c == 0.0);
 }
+
+// ---- Interior void ratio (sub-box solid volume) against constructed packings ----
+
+use curvdem::lab::measures::{interior_void_ratio, mass_median_diameter, solid_volume_in_box};
+use curvdem_kernels::shape::Superellipsoid;
+
+/// Relative error allowed on the solid volume of one grain cut by the sub-box: the midpoint
+/// lattice of 16 points per diameter resolves a cut grain's fraction to a few 1e-3
+/// (measured worst case over the cases below 5.1e-3, a sphere cut 0.2 r off its centre; see
+/// `interior_cut_fractions_of_single_grains`).
+const LATTICE_REL_TOL: f64 = 1e-2;
+
+fn grain(shape: Shape, position: Vec3, orientation: Quat) -> ParticleState {
+    let volume = curvdem::lab::shapes::volume(&shape);
+    ParticleState { shape, position, orientation, velocity: Vec3::ZERO, volume }
+}
+
+fn packing(particles: Vec<ParticleState>) -> Snapshot {
+    Snapshot { time: 0.0, particles, contacts: vec![], wall_contacts: vec![], lo: Vec3::ZERO, hi: Vec3::splat(10.0), wall_forces: [0.0; 6] }
+}
+
+/// Volume of the spherical cap of height `h` (textbook: π h² (3r − h) / 3).
+fn cap(r: f64, h: f64) -> f64 { std::f64::consts::PI * h * h * (3.0 * r - h) / 3.0 }
+
+/// The constructed cases: (grain, exact volume inside the sub-box [1, 9]³, name).
+fn cases() -> Vec<(ParticleState, f64, &'static str)> {
+    let r = 0.5;
+    let sph = Shape::Sphere(Sphere { radius: r });
+    let v = 4.0 / 3.0 * std::f64::consts::PI * r * r * r;
+    let mut rng = Rng::new(17);
+    let ell = Shape::Superellipsoid(Superellipsoid::new(0.6, 0.45, 0.4, 1.0, 1.0).unwrap());
+    let box_ish = Shape::Superellipsoid(Superellipsoid::new(0.5, 0.5, 0.7, 0.6, 0.6).unwrap());
+    let round = Shape::Superellipsoid(Superellipsoid::new(0.5, 0.5, 0.6, 1.3, 1.3).unwrap());
+    let ve = curvdem::lab::shapes::volume(&ell);
+    let vb = curvdem::lab::shapes::volume(&box_ish);
+    let vr = curvdem::lab::shapes::volume(&round);
+    vec![
+        (grain(sph, Vec3::splat(5.0), Quat::IDENTITY), v, "sphere inside"),
+        (grain(sph, Vec3::new(0.5, 5.0, 5.0), Quat::IDENTITY), 0.0, "sphere outside (touching the face)"),
+        (grain(sph, Vec3::new(1.0, 5.0, 5.0), Quat::IDENTITY), 0.5 * v, "sphere on a face"),
+        (grain(sph, Vec3::new(1.0, 1.0, 5.0), Quat::IDENTITY), 0.25 * v, "sphere on an edge"),
+        (grain(sph, Vec3::splat(9.0), Quat::IDENTITY), 0.125 * v, "sphere on a corner"),
+        // Centre 0.2 inside the face x = 1: the cap of height r − 0.2 lies outside.
+        (grain(sph, Vec3::new(1.2, 5.0, 5.0), Quat::IDENTITY), v - cap(r, r - 0.2), "sphere cut off-centre"),
+        (grain(sph, Vec3::new(5.0, 8.7, 5.0), Quat::IDENTITY), v - cap(r, r - 0.3), "sphere cut off-centre (y_hi)"),
+        // A plane through the centre halves a centrally symmetric body, whatever its orientation.
+        (grain(ell, Vec3::new(5.0, 5.0, 9.0), rng.rotation()), 0.5 * ve, "ellipsoid on a face, rotated"),
+        (grain(box_ish, Vec3::new(1.0, 5.0, 5.0), rng.rotation()), 0.5 * vb, "superellipsoid eps 0.6 on a face, rotated"),
+        (grain(round, Vec3::new(5.0, 1.0, 5.0), rng.rotation()), 0.5 * vr, "superellipsoid eps 1.3 on a face, rotated"),
+        (grain(box_ish, Vec3::new(4.0, 4.0, 4.0), rng.rotation()), vb, "superellipsoid inside"),
+    ]
+}
+
+#[test]
+fn interior_cut_fractions_of_single_grains() {
+    let (lo, hi) = (Vec3::splat(1.0), Vec3::splat(9.0));
+    for (p, exact, name) in cases() {
+        let got = solid_volume_in_box(&packing(vec![p]), lo, hi);
+        eprintln!("{name}: relative error {:.2e}", (got - exact) / p.volume);
+        assert!((got - exact).abs() <= LATTICE_REL_TOL * p.volume, "{name}: {got} vs exact {exact} (grain volume {})", p.volume);
+    }
+}
+
+#[test]
+fn interior_void_ratio_of_a_constructed_packing() {
+    let cs = cases();
+    let exact_solid: f64 = cs.iter().map(|c| c.1).sum();
+    let total: f64 = cs.iter().map(|c| c.0.volume).sum();
+    let s = packing(cs.into_iter().map(|c| c.0).collect());
+    // Margin 1 in a box of side 10: the sub-box [1, 9]³.
+    let e = interior_void_ratio(&s, 1.0).unwrap();
+    let exact = 512.0 / exact_solid - 1.0;
+    assert!((e / exact - 1.0).abs() <= LATTICE_REL_TOL * total / exact_solid, "e_interior {e} vs exact {exact}");
+    // The whole box (margin 0) holds every grain: the paper's box void ratio exactly.
+    let e_box = interior_void_ratio(&s, 0.0).unwrap();
+    assert!((e_box - (1000.0 / total - 1.0)).abs() <= TOL * (1000.0 / total), "{e_box}");
+    // A margin past the centre leaves no sub-box.
+    assert_eq!(interior_void_ratio(&s, 5.0), None);
+}
+
+#[test]
+fn interior_volumes_of_complementary_boxes_add_up() {
+    // Random spheres and superellipsoids; the box [0, 10]³ split by the plane x = c into two:
+    // the two solid volumes add up to the total (each straddling grain is split by one plane).
+    let mut rng = Rng::new(23);
+    let mut ps = Vec::new();
+    for k in 0..60 {
+        let shape = if k % 2 == 0 {
+            Shape::Sphere(Sphere { radius: rng.range(0.3, 0.6) })
+        } else {
+            Shape::Superellipsoid(Superellipsoid::new(rng.range(0.3, 0.6), rng.range(0.3, 0.6), rng.range(0.3, 0.8), rng.range(0.5, 1.4), rng.range(0.5, 1.4)).unwrap())
+        };
+        ps.push(grain(shape, rng.in_box(Vec3::splat(1.0), Vec3::splat(9.0)), rng.rotation()));
+    }
+    let s = packing(ps);
+    let total = s.solid_volume();
+    for c in [3.1, 5.0, 6.77] {
+        let a = solid_volume_in_box(&s, Vec3::ZERO, Vec3::new(c, 10.0, 10.0));
+        let b = solid_volume_in_box(&s, Vec3::new(c, 0.0, 0.0), Vec3::splat(10.0));
+        assert!(((a + b) / total - 1.0).abs() < LATTICE_REL_TOL, "split at {c}: {a} + {b} vs {total}");
+    }
+}
+
+#[test]
+fn mass_median_diameter_weights_by_volume() {
+    // One sphere of diameter 2 outweighs seven of diameter 1 (volume 8 against 7).
+    let mut ps = vec![grain(Shape::Sphere(Sphere { radius: 1.0 }), Vec3::splat(5.0), Quat::IDENTITY)];
+    for k in 0..7 {
+        ps.push(grain(Shape::Sphere(Sphere { radius: 0.5 }), Vec3::new(1.0 + k as f64, 1.0, 1.0), Quat::IDENTITY));
+    }
+    assert!((mass_median_diameter(&packing(ps)) - 2.0).abs() < TOL);
+}

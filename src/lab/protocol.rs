@@ -88,6 +88,12 @@ pub struct ProtocolConfig {
     pub cycle_steps: u64,
     /// Steps between velocity zeroings (ours).
     pub zero_interval: u64,
+    /// Interparticle friction from the cycling of step (a) through the consolidations (b)–(d);
+    /// absent (the default) = the material friction, as the paper states no other. Shear
+    /// always uses the material friction. A study switch: `prep_friction = 0.0` gives the
+    /// densest (frictionless) consolidation the protocol can reach.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub prep_friction: Option<f64>,
     /// Servo relaxation factor α in (0, 1] (ours).
     pub servo_alpha: f64,
     /// Largest wall displacement per step under the servo, units of d50 (ours).
@@ -129,6 +135,7 @@ impl Default for ProtocolConfig {
             gas_stress_cap: 1e6,
             cycle_steps: 4000,
             zero_interval: 200,
+            prep_friction: None,
             servo_alpha: 0.5,
             max_wall_step: 1e-4,
             control_interval: 1,
@@ -157,6 +164,11 @@ impl ProtocolConfig {
         pos("gas_stress_cap", self.gas_stress_cap)?;
         if !(self.gas_friction >= 0.0 && self.gas_friction.is_finite()) {
             return Err(format!("gas_friction = {}: valid range is 0 <= gas_friction < inf", self.gas_friction));
+        }
+        if let Some(f) = self.prep_friction {
+            if !(f >= 0.0 && f.is_finite()) {
+                return Err(format!("prep_friction = {f}: valid range is 0 <= prep_friction < inf"));
+            }
         }
         pos("max_wall_step", self.max_wall_step)?;
         pos("strain_rate", self.strain_rate)?;

@@ -66,6 +66,10 @@ pub struct Record {
     pub inertial: f64,
     /// Translational kinetic energy, J.
     pub kinetic: f64,
+    /// Void ratio of the interior sub-box one d50 in from every wall
+    /// ([`measures::interior_void_ratio_d50`]); empty in records written before it existed.
+    #[serde(default)]
+    pub e_interior: Option<f64>,
 }
 
 /// Reference state for strains: height and volume at the start of shear.
@@ -117,6 +121,7 @@ pub fn make_record(phase: &str, step: u64, s: &Snapshot, strain: Option<StrainRe
         contacts: m.contacts,
         inertial,
         kinetic,
+        e_interior: measures::interior_void_ratio_d50(s),
     }
 }
 

@@ -206,6 +206,10 @@ pub struct SummaryRow {
     pub loading: String,
     /// Void ratio after consolidation.
     pub e0: f64,
+    /// Interior void ratio after consolidation (sub-box one d50 in from every wall,
+    /// [`crate::lab::measures::interior_void_ratio_d50`]).
+    #[serde(default)]
+    pub e0_interior: Option<f64>,
     /// Coordination number after consolidation.
     pub z0: f64,
     /// Mean normal contact force after consolidation, N.
@@ -248,6 +252,7 @@ pub fn summarise(specimen: &str, loading: Loading, confining: f64, recs: &[Recor
         specimen: specimen.to_string(),
         loading: loading.name().to_string(),
         e0: first.e,
+        e0_interior: first.e_interior,
         z0: first.z,
         fn0: first.mean_fn,
         peak_qp: peak.qp,
@@ -265,12 +270,12 @@ pub fn summarise(specimen: &str, loading: Loading, confining: f64, recs: &[Recor
 /// The summary as a fixed-width text table.
 pub fn summary_table(rows: &[SummaryRow]) -> String {
     let mut o = String::new();
-    let _ = writeln!(o, "{:<8} {:<11} {:>6} {:>6} {:>9} {:>7} {:>7} {:>7} {:>8} {:>9} {:>9} {:>8}", "specimen", "loading", "e0", "Z0", "<fn>0 N", "peakq/p", "at ez", "q/p end", "ev end", "Kn0 N/m", "ks0 N/m", "I max");
+    let _ = writeln!(o, "{:<8} {:<11} {:>6} {:>6} {:>6} {:>9} {:>7} {:>7} {:>7} {:>8} {:>9} {:>9} {:>8}", "specimen", "loading", "e0", "e0_int", "Z0", "<fn>0 N", "peakq/p", "at ez", "q/p end", "ev end", "Kn0 N/m", "ks0 N/m", "I max");
     for r in rows {
         let _ = writeln!(
             o,
-            "{:<8} {:<11} {:>6.3} {:>6.3} {:>9.4} {:>7.3} {:>7.4} {:>7.3} {:>8.4} {:>9.3e} {:>9.3e} {:>8.1e}",
-            r.specimen, r.loading, r.e0, r.z0, r.fn0, r.peak_qp, r.ez_at_peak, r.qp_end, r.ev_end, r.kn0, r.ks0, r.inertial_max
+            "{:<8} {:<11} {:>6.3} {:>6} {:>6.3} {:>9.4} {:>7.3} {:>7.4} {:>7.3} {:>8.4} {:>9.3e} {:>9.3e} {:>8.1e}",
+            r.specimen, r.loading, r.e0, r.e0_interior.map_or("-".to_string(), |x| format!("{x:.3}")), r.z0, r.fn0, r.peak_qp, r.ez_at_peak, r.qp_end, r.ev_end, r.kn0, r.ks0, r.inertial_max
         );
     }
     o
@@ -318,7 +323,8 @@ pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
         let mut rig = DemRig::new(&sp, scene.params(scene.material.prep_model), scene.material.density, scene.dt_fraction)?;
         let label = format!("{g}-prep");
         let mut pr = |p: &protocol::Progress| bar.report(&label, p);
-        let r = protocol::compress_gas(&mut rig, cfg, scene.material.friction, d50, &mut pr)?;
+        let prep_friction = cfg.prep_friction.unwrap_or(scene.material.friction);
+        let r = protocol::compress_gas(&mut rig, cfg, prep_friction, d50, &mut pr)?;
         prep.write(&r.last).map_err(|e| e.to_string())?;
         let r = protocol::cycle(&mut rig, cfg, &mut pr)?;
         prep.write(&r.last).map_err(|e| e.to_string())?;
@@ -372,7 +378,10 @@ pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
                     bar.message(&format!("{run}: resuming at step {}", st.steps));
                     (rig, st)
                 } else {
-                    let rig = consolidated.clone();
+                    let mut rig = consolidated.clone();
+                    // Shear always uses the paper's friction (preparation may have used
+                    // `protocol.prep_friction`).
+                    rig.set_friction(scene.material.friction);
                     let st = ShearState::start(&rig, loading);
                     let _ = std::fs::remove_file(&csv);
                     vtk::write_snapshot(out, &format!("{run}_start"), &rig.snapshot()).map_err(|e| e.to_string())?;
