@@ -16,6 +16,7 @@
 pub mod gsd;
 pub mod rng;
 pub mod shapes;
+pub mod curvature_error;
 pub mod specimen;
 pub mod measures;
 pub mod record;

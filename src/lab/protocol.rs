@@ -65,6 +65,9 @@ pub trait Rig: Clone {
     fn set_friction(&mut self, mu: f64);
     /// The current picture of the system.
     fn snapshot(&self) -> Snapshot;
+    /// Sets the overlap watchdog limit (fraction of the particle size); rigs without a
+    /// watchdog ignore it.
+    fn set_overlap_limit(&mut self, _fraction: f64) {}
 }
 
 /// Parameters of the protocols. Defaults: the paper's values where it gives them, otherwise
@@ -94,6 +97,12 @@ pub struct ProtocolConfig {
     /// densest (frictionless) consolidation the protocol can reach.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub prep_friction: Option<f64>,
+    /// Overlap watchdog limit (fraction of the particle size) from the gas compression through
+    /// step (b); absent (the default) = the DEM default throughout. A study switch: with
+    /// `gas_stress_cap` out of reach it lets step (a) end at `initial_void_ratio` whatever the
+    /// overlaps, the paper's "induced particle overlap is not considered".
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub prep_overlap_limit: Option<f64>,
     /// Servo relaxation factor α in (0, 1] (ours).
     pub servo_alpha: f64,
     /// Largest wall displacement per step under the servo, units of d50 (ours).
@@ -136,6 +145,7 @@ impl Default for ProtocolConfig {
             cycle_steps: 4000,
             zero_interval: 200,
             prep_friction: None,
+            prep_overlap_limit: None,
             servo_alpha: 0.5,
             max_wall_step: 1e-4,
             control_interval: 1,
@@ -168,6 +178,11 @@ impl ProtocolConfig {
         if let Some(f) = self.prep_friction {
             if !(f >= 0.0 && f.is_finite()) {
                 return Err(format!("prep_friction = {f}: valid range is 0 <= prep_friction < inf"));
+            }
+        }
+        if let Some(f) = self.prep_overlap_limit {
+            if !(f > 0.0 && f <= 1.0) {
+                return Err(format!("prep_overlap_limit = {f}: valid range is 0 < prep_overlap_limit <= 1"));
             }
         }
         pos("max_wall_step", self.max_wall_step)?;

@@ -324,6 +324,7 @@ pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
         let label = format!("{g}-prep");
         let mut pr = |p: &protocol::Progress| bar.report(&label, p);
         let prep_friction = cfg.prep_friction.unwrap_or(scene.material.friction);
+        if let Some(f) = cfg.prep_overlap_limit { rig.set_overlap_limit(f); }
         let r = protocol::compress_gas(&mut rig, cfg, prep_friction, d50, &mut pr)?;
         prep.write(&r.last).map_err(|e| e.to_string())?;
         let r = protocol::cycle(&mut rig, cfg, &mut pr)?;
@@ -331,6 +332,7 @@ pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
         let prep_name = format!("iso-{}", scene.material.prep_model.name());
         let r = protocol::consolidate(&mut rig, scene.material.model(scene.material.prep_model), &prep_name, cfg, d50, &mut pr)?;
         prep.write(&r.last).map_err(|e| e.to_string())?;
+        if cfg.prep_overlap_limit.is_some() { rig.set_overlap_limit(Params::default().max_overlap_fraction); }
         let r = protocol::consolidate(&mut rig, scene.material.model(ModelName::HM), "iso-HM", cfg, d50, &mut pr)?;
         prep.write(&r.last).map_err(|e| e.to_string())?;
         bar.message(&format!("{g}-HM consolidated: e = {:.4}, Z = {:.3}, p = {:.1} kPa", r.last.e, r.last.z, r.last.p / 1e3));

@@ -94,6 +94,12 @@ impl Rig for DemRig {
         // Valid by construction (validated with the scene).
         let _ = self.world.set_params(p);
     }
+    fn set_overlap_limit(&mut self, fraction: f64) {
+        let mut p = *self.world.params();
+        p.max_overlap_fraction = fraction;
+        // Validated with the scene (0 < fraction <= 1).
+        let _ = self.world.set_params(p);
+    }
     fn snapshot(&self) -> Snapshot {
         let w = &self.world;
         let particles = (0..w.len())
