@@ -51,3 +51,25 @@ fn flags_override_the_scene_file() {
     let bad = TriaxialArgs { model: vec!["LS3".into()], ..TriaxialArgs::default() };
     assert!(scene_from_args(&bad).unwrap_err().contains("LS3"));
 }
+
+#[test]
+fn preparation_study_scenes_differ_from_the_paper_scene_only_in_their_switches() {
+    let k = Scene::from_toml(&std::fs::read_to_string(reference("prep-overlap.toml")).unwrap()).unwrap();
+    assert_eq!((k.protocol.prep_friction, k.protocol.prep_overlap_limit), (Some(0.0), Some(0.5)));
+    let mut back = k.clone();
+    back.protocol.prep_friction = None;
+    back.protocol.prep_overlap_limit = None;
+    back.protocol.gas_stress_cap = Scene::default().protocol.gas_stress_cap;
+    assert_eq!(back, Scene::default());
+    let f = Scene::from_toml(&std::fs::read_to_string(reference("prep-frictionless.toml")).unwrap()).unwrap();
+    let mut back = f.clone();
+    assert_eq!(f.protocol.prep_friction, Some(0.0));
+    back.protocol.prep_friction = None;
+    assert_eq!(back, Scene::default());
+    // Round trip keeps the switches.
+    assert_eq!(Scene::from_toml(&k.to_toml()).unwrap(), k);
+    let e = Scene::from_toml("[protocol]\nprep_overlap_limit = 1.5").unwrap_err();
+    assert!(e.contains("prep_overlap_limit") && e.contains("<= 1"), "{e}");
+    let e = Scene::from_toml("[protocol]\nprep_friction = -0.1").unwrap_err();
+    assert!(e.contains("prep_friction"), "{e}");
+}
