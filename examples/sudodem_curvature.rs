@@ -36,10 +36,13 @@ fn main() -> Result<(), String> {
     let nearer_ls1 = r.iter().filter(|x| (kls / x.kn_contact - 1.0).abs() < (x.kn_sudodem / x.kn_contact - 1.0).abs()).count() as f64 / n;
     let off20 = ratio.iter().filter(|x| (*x - 1.0).abs() > 0.2).count() as f64 / n;
     let angle = mean(&|x| x.angle.to_degrees());
-    println!("file,contacts,kn_stored,kn_contact,kn_sudodem,ks_contact,ks_sudodem,ratio_p05,ratio_p25,ratio_p50,ratio_p75,ratio_p95,ratio_min,ratio_max,frac_off_20pc,mean_abs_err_sudodem,mean_abs_err_ls1,frac_ls1_nearer,mean_angle_deg,max_rel_dev_recomputed_vs_stored");
+    // At a fixed contact force (Fn = c δ^(3/2), Kn = c^(2/3) Fn^(1/3)) the stiffness ratio is
+    // the fixed-overlap ratio to the power 2/3.
+    let ratio_fixed_force = mean(&|x| (x.kn_sudodem / x.kn_contact).powf(2.0 / 3.0));
+    println!("file,contacts,kn_stored,kn_contact,kn_sudodem,ks_contact,ks_sudodem,ratio_p05,ratio_p25,ratio_p50,ratio_p75,ratio_p95,ratio_min,ratio_max,frac_off_20pc,mean_abs_err_sudodem,mean_abs_err_ls1,frac_ls1_nearer,mean_angle_deg,mean_ratio_fixed_force,max_rel_dev_recomputed_vs_stored");
     let (p05, p25, p50, p75, p95) = (quantile(&mut ratio, 0.05), quantile(&mut ratio, 0.25), quantile(&mut ratio, 0.5), quantile(&mut ratio, 0.75), quantile(&mut ratio, 0.95));
     println!(
-        "{path},{},{:.4e},{:.4e},{:.4e},{:.4e},{:.4e},{p05:.3},{p25:.3},{p50:.3},{p75:.3},{p95:.3},{:.3},{:.3},{off20:.3},{err_sudo:.3},{err_ls1:.3},{nearer_ls1:.3},{angle:.1},{stored_dev:.2e}",
+        "{path},{},{:.4e},{:.4e},{:.4e},{:.4e},{:.4e},{p05:.3},{p25:.3},{p50:.3},{p75:.3},{p95:.3},{:.3},{:.3},{off20:.3},{err_sudo:.3},{err_ls1:.3},{nearer_ls1:.3},{angle:.1},{ratio_fixed_force:.4},{stored_dev:.2e}",
         r.len(),
         mean(&|x| x.kn_stored),
         mean(&|x| x.kn_contact),
