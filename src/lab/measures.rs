@@ -153,8 +153,10 @@ pub const INTERIOR_MARGIN_D50: f64 = 1.0;
 
 /// Lattice points per volume-equivalent diameter used to integrate the part of a grain that
 /// straddles the sub-box boundary (midpoint rule on a cubic lattice). At 16 per diameter a
-/// sphere cut by one to three planes is integrated within 0.5 % of its volume
-/// (tests/lab_measures.rs, `interior_*`); grains wholly inside or outside are exact.
+/// grain cut by one to three planes is integrated within 0.51 % of its volume (worst measured
+/// case: a sphere cut 0.2 r off its centre; tests/lab_measures.rs, `interior_*`); grains
+/// wholly inside or outside are exact, and the errors of the straddling grains largely
+/// cancel in a packing (see [`interior_void_ratio`]).
 pub const INTERIOR_LATTICE_PER_DIAMETER: f64 = 16.0;
 
 /// Mass-median (d50 by solid volume) volume-equivalent diameter of the packing, m; 0 when empty.
@@ -231,7 +233,9 @@ pub fn solid_volume_in_box(s: &Snapshot, lo: Vec3, hi: Vec3) -> f64 {
 /// Void ratio of the interior sub-box `margin` in from every wall: `V_sub / V_s,sub − 1`, with
 /// `V_s,sub` from [`solid_volume_in_box`]. `None` when the sub-box is empty or holds no solid.
 /// The paper's void ratio is the whole-box one (`Record::e`); this one leaves out the
-/// loosely packed layer next to the walls.
+/// loosely packed layer next to the walls. Measured accuracy: within 5e-4 in e of an
+/// independent Gauss–Legendre quadrature of the sphere–box intersections
+/// (`reference/lab/void-ratio/check_interior.py`) on 1000- and 5000-sphere packings.
 pub fn interior_void_ratio(s: &Snapshot, margin: f64) -> Option<f64> {
     let lo = s.lo + Vec3::splat(margin);
     let hi = s.hi - Vec3::splat(margin);
