@@ -4,17 +4,54 @@
 //!
 //! ```text
 //! cargo run --release --example sudodem_curvature -- DIR/G2-HM.world.json [G_Pa nu kn_LS1]
+//! cargo run --release --example sudodem_curvature -- DIR/G2-HM-compression_end_contacts.csv
 //! ```
+//! A `*_contacts.csv` snapshot is read with its sibling `*_particles.csv` (the files
+//! `curvdem triaxial` writes at the start and end of each shear).
 //! Prints one summary line per file (CSV, header first).
 
 use curvdem::lab::curvature_error::recheck_snapshot;
 use curvdem::lab::protocol::Rig;
 use curvdem::lab::world_rig::DemRig;
+use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot};
 use curvdem_kernels::phys::ElasticMaterial;
+use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
+use curvdem_kernels::{Quat, Vec3};
 
 fn quantile(v: &mut [f64], q: f64) -> f64 {
     v.sort_by(|a, b| a.total_cmp(b));
     v[((v.len() - 1) as f64 * q).round() as usize]
+}
+
+/// A snapshot (particles and contacts, no walls) from the CSV pair written by the lab.
+fn snapshot_from_csv(contacts: &str) -> Result<Snapshot, String> {
+    let particles = contacts.replace("_contacts.csv", "_particles.csv");
+    let rows = |p: &str| -> Result<Vec<std::collections::HashMap<String, String>>, String> {
+        let mut r = csv::Reader::from_path(p).map_err(|e| format!("{p}: {e}"))?;
+        r.deserialize().map(|x| x.map_err(|e| format!("{p}: {e}"))).collect()
+    };
+    let f = |m: &std::collections::HashMap<String, String>, k: &str| -> Result<f64, String> { m.get(k).ok_or(format!("column {k} missing"))?.parse::<f64>().map_err(|e| format!("{k}: {e}")) };
+    let mut s = Snapshot::default();
+    for m in rows(&particles)? {
+        let (rx, ry, rz, e1, e2) = (f(&m, "rx")?, f(&m, "ry")?, f(&m, "rz")?, f(&m, "eps1")?, f(&m, "eps2")?);
+        let shape = if rx == ry && ry == rz && e1 == 1.0 && e2 == 1.0 { Shape::Sphere(Sphere::new(rx).map_err(|e| e.to_string())?) } else { Shape::Superellipsoid(Superellipsoid::new(rx, ry, rz, e1, e2).map_err(|e| e.to_string())?) };
+        s.particles.push(ParticleState { shape, position: Vec3::new(f(&m, "x")?, f(&m, "y")?, f(&m, "z")?), orientation: Quat::new(f(&m, "qw")?, f(&m, "qx")?, f(&m, "qy")?, f(&m, "qz")?), velocity: Vec3::ZERO, volume: f(&m, "volume")? });
+    }
+    for m in rows(contacts)? {
+        s.contacts.push(ContactState {
+            i: f(&m, "i")? as usize,
+            j: f(&m, "j")? as usize,
+            point: Vec3::new(f(&m, "px")?, f(&m, "py")?, f(&m, "pz")?),
+            normal: Vec3::new(f(&m, "nx")?, f(&m, "ny")?, f(&m, "nz")?),
+            delta: f(&m, "delta")?,
+            fn_: f(&m, "fn")?,
+            ft: Vec3::new(f(&m, "ftx")?, f(&m, "fty")?, f(&m, "ftz")?),
+            kn: f(&m, "kn")?,
+            ks: f(&m, "ks")?,
+            sliding: f(&m, "sliding")? != 0.0,
+        });
+    }
+    Ok(s)
 }
 
 fn main() -> Result<(), String> {
@@ -23,8 +60,7 @@ fn main() -> Result<(), String> {
     let num = |i: usize, d: f64| args.get(i).map(|s| s.parse::<f64>().map_err(|e| format!("{s}: {e}"))).unwrap_or(Ok(d));
     let mat = ElasticMaterial { shear_modulus: num(1, 29e9)?, poisson: num(2, 0.31)? };
     let kls = num(3, 3e5)?;
-    let rig = DemRig::from_world(curvdem::checkpoint::load(std::path::Path::new(path))?, 0.2);
-    let s = rig.snapshot();
+    let s = if path.ends_with("_contacts.csv") { snapshot_from_csv(path)? } else { DemRig::from_world(curvdem::checkpoint::load(std::path::Path::new(path))?, 0.2).snapshot() };
     let r = recheck_snapshot(&s, &mat)?;
     if r.is_empty() { return Err("no non-spherical contacts".into()); }
     let n = r.len() as f64;
