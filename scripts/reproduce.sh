@@ -5,6 +5,8 @@
 #   scripts/reproduce.sh            # all runs, one after the other
 #   scripts/reproduce.sh G1         # one group
 #   RESUME=1 scripts/reproduce.sh   # continue interrupted runs from their checkpoints
+#   SCENE=reference/lab/prep-overlap.toml scripts/reproduce.sh G1   # the paper's step (a) taken
+#                                   # literally (matches its G1 void ratios at 5000 spheres)
 #
 # Runs: G1, G2, G3 x (HM, LS1, LS2) in axisymmetric compression to 40 % axial strain
 # (Figs 4-12, Table 3); G3 x (HM, LS1, LS2) in axisymmetric extension and constant-b (b = 0.5)
@@ -13,6 +15,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${OUT:-repro}
 N=${PARTICLES:-5000}
+SCENE=${SCENE:-reference/lab/paper.toml}
 groups=("${@:-G1 G2 G3}")
 resume=()
 [ "${RESUME:-0}" = 1 ] && resume=(--resume)
@@ -23,7 +26,7 @@ bin=target/release/curvdem
 for g in ${groups[*]}; do
   loadings=compression
   [ "$g" = G3 ] && loadings=compression,extension,constant-b
-  /usr/bin/time -v "$bin" triaxial --scene reference/lab/paper.toml --group "$g" --particles "$N" \
+  /usr/bin/time -v "$bin" triaxial --scene "$SCENE" --group "$g" --particles "$N" \
     --model HM,LS1,LS2 --loading "$loadings" --out "$OUT/$g" "${resume[@]}" 2> >(tee "$OUT-$g.stderr.log" >&2)
 done
 
