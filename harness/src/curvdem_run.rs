@@ -8,7 +8,7 @@
 
 use crate::case::{ContactModel, PathCase, SweepCase};
 use crate::trace::{PairSample, Trace};
-use curvdem_kernels::dem::{ContactModel as DemModel, Params, ParticleSpec, World};
+use curvdem_kernels::dem::{ContactModel as DemModel, Params, ParticleSpec, WallControl, World};
 use curvdem_kernels::law::tangential::TangentialHistory;
 use curvdem_kernels::linalg::Vec3;
 use std::time::Instant;
@@ -111,4 +111,99 @@ pub(crate) fn run_impact(c: &crate::impact::ImpactCase, dt: f64) -> Result<(f64,
         out.push(crate::impact::ImpactSample { x0: p[a].x, x1: p[b].x, v0: v[a].x, v1: v[b].x, f0, vy0: v[a].y, wz0: om[a].z });
     }
     Ok((t0.elapsed().as_secs_f64(), out))
+}
+
+/// The curvdem wall law of case 3. LS1: linear frictionless walls `kn_wall = 2 kn`, as in YADE
+/// and LIGGGHTS. HM: the loop's walls are linear (the paper's), so the wall gets the secant
+/// stiffness of a frictionless Hertz wall contact of the same material (R* = r̄) at the force
+/// σ0 d̄² it carries at the confining stress; YADE and LIGGGHTS use Hertz walls. The wall law
+/// enters the compared curves only through the wall overlaps (~1e-7 m against a box of
+/// ~5 mm, i.e. εz ~ 2e-5 at the most), far below the specimen spread.
+pub fn packing_wall_law(model: &crate::packing::Model, d_mean: f64) -> f64 {
+    match model {
+        crate::packing::Model::Ls(ls) => crate::packing::Model::ls_wall_kn(ls),
+        crate::packing::Model::Hm(m) => {
+            let f = crate::packing::CONFINING * d_mean * d_mean;
+            let e = 2.0 * m.shear_modulus * (1.0 + m.poisson);
+            let es = e / (2.0 * (1.0 - m.poisson * m.poisson));
+            let r = 0.5 * d_mean;
+            let delta = (f / (4.0 / 3.0 * es * r.sqrt())).powf(2.0 / 3.0);
+            f / delta
+        }
+    }
+}
+
+/// The packing world of case 3 (walls on the packing's box, friction, local damping, servo).
+fn packing_world(p: &crate::packing::Packing, model: &crate::packing::Model) -> Result<World, String> {
+    use crate::packing::{Model, DENSITY, FRICTION, LOCAL_DAMPING, SERVO_ALPHA};
+    let params = Params {
+        model: match model {
+            Model::Hm(m) => DemModel::HertzMindlin(*m),
+            Model::Ls(ls) => DemModel::LinearSpring(*ls),
+        },
+        friction: FRICTION,
+        local_damping: LOCAL_DAMPING,
+        normal_damping: 0.0,
+        history: TangentialHistory::Force,
+        wall_kn: packing_wall_law(model, p.mean_diameter()),
+        servo: curvdem_kernels::dem::ServoParams { alpha: SERVO_ALPHA, max_velocity: crate::packing::SERVO_MAX_VELOCITY },
+        record_contacts: true,
+        ..Params::default()
+    };
+    let mut w = World::new(params, Vec3::from_array(p.lo), Vec3::from_array(p.hi)).map_err(|e| e.to_string())?;
+    for (c, &r) in p.centres.iter().zip(&p.radii) {
+        w.add_particle(ParticleSpec::sphere(r, Vec3::from_array(*c), DENSITY).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+    }
+    Ok(w)
+}
+
+/// The time step of case 3 for all codes: [`crate::packing::DT_FRACTION`] of curvdem's
+/// critical step of the packing with this model.
+pub fn packing_dt(p: &crate::packing::Packing, model: &crate::packing::Model) -> Result<f64, String> {
+    let w = packing_world(p, model)?;
+    Ok(crate::packing::DT_FRACTION * w.critical_timestep())
+}
+
+fn packing_row(w: &World, phase: crate::packing::Phase, step: u64) -> crate::packing::Row {
+    let (lo, hi) = w.box_extent();
+    let walls = [lo.x, hi.x, lo.y, hi.y, lo.z, hi.z];
+    let forces = core::array::from_fn(|k| w.walls()[k].force);
+    let c = w.contacts();
+    crate::packing::Row { phase, step, walls, forces, contacts: c.len() as u64, sum_fn: c.iter().map(|k| k.fn_).sum() }
+}
+
+/// Steps between updates of the axial wall speed `0.5 ε̇ H` (true strain rate): the height
+/// changes by ε̇ Δt ≈ 1e-6 of itself per update.
+const AXIAL_UPDATE_STEPS: u64 = 10;
+
+/// Case 3 in the curvdem loop: isotropic kernel servo on all six walls, then the top and
+/// bottom walls at the true strain rate and the lateral walls on the servo.
+pub fn run_packing(p: &crate::packing::Packing, spec: &crate::packing::RunSpec) -> Result<Vec<crate::packing::Row>, String> {
+    use crate::packing::{Phase, CONFINING};
+    let mut w = packing_world(p, &spec.model)?;
+    w.set_dt(spec.dt, false).map_err(|e| e.to_string())?;
+    w.set_isotropic_stress(CONFINING).map_err(|e| e.to_string())?;
+    let mut rows = Vec::new();
+    let mut s = 0;
+    while s < spec.iso_steps {
+        let n = spec.record_every.min(spec.iso_steps - s);
+        w.step(n).map_err(|e| e.to_string())?;
+        s += n;
+        rows.push(packing_row(&w, Phase::Iso, s));
+    }
+    let mut s = 0;
+    rows.push(packing_row(&w, Phase::Axial, 0));
+    while s < spec.axial_steps {
+        let (lo, hi) = w.box_extent();
+        let v = 0.5 * spec.strain_rate * (hi.z - lo.z);
+        w.set_wall_control(4, WallControl::Velocity(v)).map_err(|e| e.to_string())?;
+        w.set_wall_control(5, WallControl::Velocity(v)).map_err(|e| e.to_string())?;
+        let n = AXIAL_UPDATE_STEPS.min(spec.axial_steps - s);
+        w.step(n).map_err(|e| e.to_string())?;
+        s += n;
+        if s % spec.record_every < n || s == spec.axial_steps {
+            rows.push(packing_row(&w, Phase::Axial, s));
+        }
+    }
+    Ok(rows)
 }

@@ -11,6 +11,7 @@ pub mod cost;
 pub mod curvdem_run;
 pub mod impact;
 pub mod liggghts;
+pub mod packing;
 pub mod reference;
 pub mod report;
 pub mod run;

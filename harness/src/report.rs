@@ -21,10 +21,16 @@ pub fn run_all(out: &Path, quick: bool) -> Result<Outcome, String> {
 }
 
 /// The case groups, by the name `--case` takes.
-pub const CASES: [&str; 3] = ["two-sphere", "impact", "cost"];
+pub const CASES: [&str; 4] = ["two-sphere", "impact", "cost", "packing"];
 
 /// Runs the case groups named in `only` (all when empty) into `out` and writes the report.
 pub fn run_selected(out: &Path, quick: bool, only: &[String]) -> Result<Outcome, String> {
+    run_selected_with(out, quick, only, None)
+}
+
+/// As [`run_selected`], with the generator of case 3's initial states (curvdem's lab, which
+/// only the `curvdem` binary can supply); without it case 3 reports an error.
+pub fn run_selected_with(out: &Path, quick: bool, only: &[String], generator: Option<crate::packing::Generator>) -> Result<Outcome, String> {
     for o in only {
         if !CASES.contains(&o.as_str()) {
             return Err(format!("unknown case `{o}`; known: {}", CASES.join(", ")));
@@ -45,10 +51,12 @@ pub fn run_selected(out: &Path, quick: bool, only: &[String]) -> Result<Outcome,
     errors.extend(c2.errors.iter().cloned());
     let c4 = if want("cost") { crate::cost::run(out, quick) } else { Default::default() };
     errors.extend(c4.errors.iter().cloned());
-    let checks: Vec<Check> = c1.checks.iter().chain(&c2.checks).chain(&c4.checks).cloned().collect();
+    let c3 = if want("packing") { crate::packing::run(out, quick, generator) } else { Default::default() };
+    errors.extend(c3.errors.iter().cloned());
+    let checks: Vec<Check> = c1.checks.iter().chain(&c2.checks).chain(&c3.checks).chain(&c4.checks).cloned().collect();
     let diffs: Vec<Difference> = c1.differences.iter().chain(&c2.differences).cloned().collect();
-    let wall: Vec<(String, f64)> = c1.wall.iter().chain(&c2.wall).cloned().collect();
-    let body = format!("{}{}{}", c1.markdown, c2.markdown, c4.markdown);
+    let wall: Vec<(String, f64)> = c1.wall.iter().chain(&c2.wall).chain(&c3.wall).cloned().collect();
+    let body = format!("{}{}{}{}", c1.markdown, c2.markdown, c3.markdown, c4.markdown);
     write(out, quick, &checks, &diffs, &errors, &body, &wall)?;
     let mut failures = errors;
     failures.extend(checks.iter().filter(|c| !c.pass()).map(Check::failure_line));

@@ -24,3 +24,20 @@ pub const REPLAY_SUM_ABS: f64 = 1e-15;
 /// h = 2e-5 against the exact values (e = input for the unclamped LIGGGHTS damping; the Beta
 /// function for the force-weighted overlap). 1e-7 bounds both.
 pub const RK4_REFERENCE_ABS: f64 = 1e-7;
+
+/// Case 3 (packing): the cross-code difference of a loading curve (mean |Δ| over the εz grid,
+/// same initial state in both codes) may reach this multiple of the spread between
+/// statistically identical specimens (different seeds, measured in curvdem on the same case).
+/// Reason: two codes started from the same state decorrelate within a few per cent of strain
+/// (the packing is chaotic and the codes round differently, use different servos and, in
+/// LIGGGHTS, viscous instead of local damping), so a code that agrees in distribution differs
+/// from curvdem by about the specimen spread itself; the spread is estimated from three pairs
+/// of specimens, whose mean scatters by tens of per cent, and the factor 2 covers that scatter.
+/// A systematic difference (stiffness, friction, wall law or strain definition wrong) larger
+/// than twice the natural scatter fails.
+pub const PACKING_SPREAD_MULTIPLE: f64 = 2.0;
+
+/// Case 3: every wall stress at the end of the isotropic servo phase within this fraction of
+/// σ0. Each code's own servo keeps the stress of a quasi-static packing within ~1 % (wall-force
+/// fluctuations of a few hundred particles); 2 % leaves room for the coarser quick case.
+pub const PACKING_ISO_STRESS_REL: f64 = 0.02;

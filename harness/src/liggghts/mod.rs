@@ -213,3 +213,4 @@ mod tests {
         assert_eq!(f[&1][&2].f[1], 6.3800566760921945e-05);
     }
 }
+pub mod packing;

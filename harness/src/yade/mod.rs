@@ -150,3 +150,4 @@ mod tests {
         assert!(parse_rows("h\n0,1,2\n").unwrap_err().contains("expected 6 columns"));
     }
 }
+pub mod packing;
