@@ -23,25 +23,25 @@ pub fn run(out: &Path, quick: bool, only: &[String]) -> Result<(), String> {
     }
 }
 
-/// Largest wall stress of the generated state, Pa: the frictionless compression stops when a
-/// wall stress passes it (a tenth of case 3's σ0, so that every code's servo starts from a
-/// jammed but loose state).
+/// Confining stress of the generated state, Pa: a tenth of case 3's σ0, so that every code's
+/// servo starts from a jammed but lightly stressed state.
 pub const PACKING_START_STRESS: f64 = 10e3;
 
 /// The initial state of case 3 (cross-check `--case packing`): the lab's specimen generator
-/// (random sequential addition of spheres from the 0.60–0.85 mm grading, seeded), then its
-/// gas compression with frictionless LS1 contacts and local damping 0.3 until a wall stress
-/// passes [`PACKING_START_STRESS`], then its cycling with periodic velocity zeroing.
+/// (random sequential addition of spheres from the 0.60–0.85 mm grading, seeded), then, with
+/// frictionless LS1 contacts and local damping 0.3, the lab's gas compression to the void
+/// ratio 0.6 and its servo consolidation to [`PACKING_START_STRESS`] (all wall stresses within
+/// 5 %, contact and wall stress agreeing within 5 %).
 pub fn packing_state(spec: &GenSpec) -> Result<Packing, String> {
     let gsd = Gsd::ottawa_20_30();
     let d50 = gsd.diameter_at(0.5);
     let sp = specimen::generate(&SpecimenConfig { seed: spec.seed, ..SpecimenConfig::paper(Group::G1, spec.particles) })?;
     let params = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), friction: 0.0, local_damping: 0.3, ..Params::default() };
     let mut rig = DemRig::new(&sp, params, curvdem_kernels::dem::PAPER_DENSITY, 0.2)?;
-    // initial_void_ratio below any random packing of spheres: the stress cap ends the compression
-    let cfg = ProtocolConfig { initial_void_ratio: 0.3, gas_stress_cap: PACKING_START_STRESS, gas_wall_step: 1e-4, ..ProtocolConfig::default() };
+    let cfg = ProtocolConfig { confining: PACKING_START_STRESS, iso_tolerance: 0.05, iso_stress_agreement: 0.05, ..ProtocolConfig::default() };
     protocol::compress_gas(&mut rig, &cfg, 0.0, d50, &mut |_| {})?;
-    protocol::cycle(&mut rig, &cfg, &mut |_| {})?;
+    let ls = LinearSpring::LS1;
+    protocol::consolidate(&mut rig, protocol::ContactModel::Ls { kn: ls.kn, ks: ls.ks }, "generate", &cfg, d50, &mut |_| {})?;
     let s = rig.snapshot_wall_stress();
     if s.iter().any(|x| !(x.is_finite())) {
         return Err("packing generation: non-finite wall stress".into());
