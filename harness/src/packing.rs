@@ -55,11 +55,12 @@ pub fn liggghts_restitution(alpha: f64) -> f64 {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Model {
     /// Hertz–Mindlin particles; frictionless Hertz walls of the same material, R* = r (YADE
-    /// `Ig2_Wall_Sphere_ScGeom(hertzian=True)`, LIGGGHTS mesh walls). curvdem: see
-    /// [`crate::curvdem_run::packing_wall_law`].
+    /// `Ig2_Wall_Sphere_ScGeom(hertzian=True)`, LIGGGHTS mesh walls, curvdem
+    /// `WallLaw::HertzMindlin` with friction 0, [`crate::curvdem_run::packing_wall_law`]).
     Hm(ElasticMaterial),
     /// Linear spring particles; frictionless linear walls of `kn_wall` = 2 kn (YADE FrictPhys
-    /// with a wall ~1e20 times stiffer than `kn/r`: `kn_wall = 2 kn (1 − kn/(E_w r))`).
+    /// with a wall ~1e20 times stiffer than `kn/r`: `kn_wall = 2 kn (1 − kn/(E_w r))`; LIGGGHTS
+    /// `hooke/stiffness` walls; curvdem `WallLaw::LinearSpring`).
     Ls(LinearSpring),
 }
 
