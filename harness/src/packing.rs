@@ -14,7 +14,7 @@
 //! harness turns them into εz = ln(H0/H), εv = −ln(V/V0), p, q (from the wall stresses,
 //! axisymmetric: q = σz − (σx + σy)/2), Z = 2 Nc/Np and ⟨fn⟩.
 //!
-//! Tolerance: the cross-code difference of each compared curve (mean |Δ| over an εz grid,
+//! Tolerance: the cross-code difference of each compared curve (mean |Δ| of its εz-bin means,
 //! same specimen in both codes) must be within [`crate::tol::PACKING_SPREAD_MULTIPLE`] times
 //! the spread between statistically identical specimens (different seeds of the same
 //! generator) measured by the suite on the same case ([`spread`], [`cross_difference`]).
@@ -194,10 +194,11 @@ pub struct PackingCase {
 }
 
 impl PackingCase {
-    /// Quick (CI): 200 spheres, 5 %/s (inertial number ≈ 6e-3), to 10 %, three curvdem
-    /// specimens, two in YADE and LIGGGHTS.
+    /// Quick (CI): 500 spheres, 5 %/s (inertial number ≈ 6e-3), to 10 %, three curvdem
+    /// specimens, two in YADE and LIGGGHTS. With 200 spheres the specimen spread of q/p
+    /// (0.13) was so large that doubling YADE's friction moved q/p by only 1.5–1.8 spreads.
     pub fn quick() -> Self {
-        PackingCase { particles: 200, seeds_curvdem: vec![1, 2, 3], seeds_other: vec![1, 2], strain_rate: 0.05, final_strain: 0.10, iso_steps: 6000, records: 50 }
+        PackingCase { particles: 500, seeds_curvdem: vec![1, 2, 3], seeds_other: vec![1, 2], strain_rate: 0.05, final_strain: 0.10, iso_steps: 6000, records: 50 }
     }
     /// Full: 1000 spheres, the paper's 1 %/s (inertial number ≈ 1e-3), to 10 %.
     pub fn full() -> Self {
@@ -391,19 +392,36 @@ pub fn interp(c: &[Point], k: usize, ez: f64) -> f64 {
     f64::NAN
 }
 
-/// The εz grid of the comparison: `n` points from 0 to `ez_max`.
-pub fn grid(ez_max: f64, n: usize) -> Vec<f64> {
-    (0..n).map(|i| ez_max * i as f64 / (n - 1) as f64).collect()
+/// The εz bins of the comparison: `n` equal bins from 0 to `ez_max`, as (lower, upper).
+pub fn bins(ez_max: f64, n: usize) -> Vec<(f64, f64)> {
+    (0..n).map(|i| (ez_max * i as f64 / n as f64, ez_max * (i + 1) as f64 / n as f64)).collect()
 }
 
-/// Mean |a − b| of quantity `k` over the grid (NaN if any point is missing).
-pub fn mean_abs_diff(a: &[Point], b: &[Point], k: usize, g: &[f64]) -> f64 {
-    g.iter().map(|&e| (interp(a, k, e) - interp(b, k, e)).abs()).sum::<f64>() / g.len() as f64
+/// Points per bin of the bin average (trapezoid rule on the interpolated curve).
+pub const BIN_SAMPLES: usize = 21;
+
+/// The mean of quantity `k` over a bin (trapezoid rule on [`BIN_SAMPLES`] interpolated
+/// points): averaging over a bin removes the record-to-record fluctuations of a small
+/// packing (stick–slip events) and keeps the trend that the codes must share.
+pub fn bin_mean(c: &[Point], k: usize, (a, b): (f64, f64)) -> f64 {
+    let n = BIN_SAMPLES - 1;
+    let mut s = 0.0;
+    for i in 0..=n {
+        let w = if i == 0 || i == n { 0.5 } else { 1.0 };
+        s += w * interp(c, k, a + (b - a) * i as f64 / n as f64);
+    }
+    s / n as f64
+}
+
+/// Mean over the bins of |bin mean of a − bin mean of b| for quantity `k` (NaN if a curve
+/// does not cover the bins).
+pub fn mean_abs_diff(a: &[Point], b: &[Point], k: usize, g: &[(f64, f64)]) -> f64 {
+    g.iter().map(|&bin| (bin_mean(a, k, bin) - bin_mean(b, k, bin)).abs()).sum::<f64>() / g.len() as f64
 }
 
 /// The specimen-to-specimen spread of quantity `k`: the mean of [`mean_abs_diff`] over all
 /// pairs of `curves` (one per specimen seed, same code). NaN with fewer than two.
-pub fn spread(curves: &[&[Point]], k: usize, g: &[f64]) -> f64 {
+pub fn spread(curves: &[&[Point]], k: usize, g: &[(f64, f64)]) -> f64 {
     let mut s = Vec::new();
     for i in 0..curves.len() {
         for j in i + 1..curves.len() {
@@ -415,15 +433,15 @@ pub fn spread(curves: &[&[Point]], k: usize, g: &[f64]) -> f64 {
 
 /// The cross-code difference of quantity `k`: the mean of [`mean_abs_diff`] over the seeds
 /// run in both codes (same initial state), pairs `(code curve, reference curve)`.
-pub fn cross_difference(pairs: &[(&[Point], &[Point])], k: usize, g: &[f64]) -> f64 {
+pub fn cross_difference(pairs: &[(&[Point], &[Point])], k: usize, g: &[(f64, f64)]) -> f64 {
     if pairs.is_empty() {
         return f64::NAN;
     }
     pairs.iter().map(|(a, b)| mean_abs_diff(a, b, k, g)).sum::<f64>() / pairs.len() as f64
 }
 
-/// Number of grid points of the comparison.
-pub const GRID_POINTS: usize = 41;
+/// Number of εz bins of the comparison (1 % of strain each at εz = 10 %).
+pub const BINS: usize = 10;
 
 /// The LIGGGHTS servo gain `kp` that gives the relaxation `alpha` of the curvdem and YADE
 /// servos, `v = α (F0 − F)/(k_w Δt)`: LIGGGHTS moves a wall at `v = v_max kp (F0 − F)/F0`, so
@@ -460,7 +478,7 @@ pub struct Case3 {
 }
 
 /// Reason of the curve checks.
-pub const CURVE_REASON: &str = "mean |Δ| over the εz grid (same specimen) within tol::PACKING_SPREAD_MULTIPLE × the specimen-to-specimen spread measured in curvdem";
+pub const CURVE_REASON: &str = "mean |Δ| of εz-bin means (same specimen) within tol::PACKING_SPREAD_MULTIPLE × the specimen-to-specimen spread measured in curvdem";
 /// Reason of the isotropic-state check.
 pub const ISO_REASON: &str = "every wall stress at the end of the isotropic phase within tol::PACKING_ISO_STRESS_REL of σ0";
 
@@ -480,7 +498,7 @@ pub fn compare_model(tag: &str, curvdem: &[(u64, Vec<Point>)], others: &[(&str, 
             ez_max = ez_max.min(c.last().map_or(0.0, |p| p.ez));
         }
     }
-    let g = grid(ez_max, GRID_POINTS);
+    let g = bins(ez_max, BINS);
     let cd: Vec<&[Point]> = curvdem.iter().map(|(_, c)| c.as_slice()).collect();
     let _ = writeln!(md, "| model | quantity | spread curvdem | spread yade | spread liggghts | Δ yade | Δ liggghts | tol | pass |\n|---|---|---|---|---|---|---|---|---|");
     for (k, q) in QUANTITIES.iter().enumerate() {
@@ -500,14 +518,14 @@ pub fn compare_model(tag: &str, curvdem: &[(u64, Vec<Point>)], others: &[(&str, 
             spreads.push(if so.is_nan() { "-".into() } else { format!("{so:.3e}") });
             let pairs: Vec<(&[Point], &[Point])> = runs.iter().filter_map(|(seed, c)| curvdem.iter().find(|(s2, _)| s2 == seed).map(|(_, r)| (c.as_slice(), r.as_slice()))).collect();
             let d = cross_difference(&pairs, k, &g);
-            let chk = Check { case: format!("packing_{tag}"), code: code.into(), quantity: format!("{q}(εz) mean |Δ| vs curvdem"), value: d, tol, reason: CURVE_REASON };
+            let chk = Check { case: format!("packing_{tag}"), code: code.into(), quantity: format!("{q}(εz) bin-mean |Δ| vs curvdem"), value: d, tol, reason: CURVE_REASON };
             pass &= chk.pass();
             cells.push(format!("{d:.3e}"));
             checks.push(chk);
         }
         let _ = writeln!(md, "| {tag} | {q} | {s:.3e} | {} | {} | {} | {} | {tol:.3e} | {} |", spreads[0], spreads[1], cells[0], cells[1], if pass { "yes" } else { "**NO**" });
     }
-    let _ = writeln!(md, "\nGrid: {GRID_POINTS} points, εz = 0 … {ez_max:.4}.\n");
+    let _ = writeln!(md, "\nBins: {BINS} of εz = 0 … {ez_max:.4}; values are bin means, Δ and spreads mean |Δ| over the bins.\n");
     (checks, md)
 }
 
