@@ -3,7 +3,8 @@
 //!
 //! Layout: [`case`] (descriptions shared by all codes), [`yade`] and [`liggghts`] (deck, run,
 //! parse), [`reference`] (closed form and documented history rules), [`compare`] (checks),
-//! [`report`] (markdown, CSV, SVG), one module per case ([`two_sphere`]).
+//! [`report`] (markdown, CSV, SVG), one module per case ([`two_sphere`], [`impact`],
+//! [`packing`], [`cost`]).
 
 pub mod case;
 pub mod compare;
