@@ -616,7 +616,7 @@ pub fn run(dir: &Path, quick: bool, generator: Option<Generator>) -> Case3 {
                 }
                 let _ = std::fs::write(dir.join(format!("{stem}.rows.csv")), text);
                 res.wall.push((stem.clone(), secs));
-                let iso = rows.iter().filter(|r| r.phase == Phase::Iso).last().copied();
+                let iso = rows.iter().rfind(|r| r.phase == Phase::Iso).copied();
                 let c = match curve(&rows, p.len()) {
                     Ok(c) => c,
                     Err(e) => {
