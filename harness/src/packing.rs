@@ -576,6 +576,7 @@ pub fn run(dir: &Path, quick: bool, generator: Option<Generator>) -> Case3 {
     );
     let models = [Model::Hm(ElasticMaterial::QUARTZ), Model::Ls(LinearSpring::LS1)];
     let mut table = String::new();
+    let mut curves_csv = String::from("model,code,seed,ez,ev,p,q,qp,z,fn_mean\n");
     let mut iso_table = String::from("| model | code | seed | steps | dt (s) | max wall-stress error (iso) | e (iso) | Z (iso) | inertial number | s |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for model in models {
         let dt = match crate::curvdem_run::packing_dt(&states[0].1, &model) {
@@ -631,6 +632,9 @@ pub fn run(dir: &Path, quick: bool, generator: Option<Generator>) -> Case3 {
                     let _ = writeln!(iso_table, "| {} | {code} | {seed} | {} + {} | {dt:.3e} | {err:.2e} | {e_iso:.4} | {:.3} | {inertial:.1e} | {secs:.1} |", model.tag(), spec.iso_steps, spec.axial_steps, 2.0 * iso.contacts as f64 / p.len() as f64);
                     res.checks.push(Check { case: format!("packing_{}", model.tag()), code: format!("{code} s{seed}"), quantity: "isotropic wall stress max rel err".into(), value: err, tol: crate::tol::PACKING_ISO_STRESS_REL, reason: ISO_REASON });
                 }
+                for q in &c {
+                    let _ = writeln!(curves_csv, "{},{code},{seed},{:e},{:e},{:e},{:e},{:e},{:e},{:e}", model.tag(), q.ez, q.ev, q.p, q.q, q.q / q.p, q.z, q.fn_mean);
+                }
                 cr.curves.push((*seed, c));
             }
             runs.push(cr);
@@ -645,7 +649,10 @@ pub fn run(dir: &Path, quick: bool, generator: Option<Generator>) -> Case3 {
         res.checks.extend(checks);
         table.push_str(&md);
         write_svgs(&dir, model.tag(), &runs);
-        let _ = writeln!(table, "![q/p](packing/packing_{0}_qp.svg) ![εv](packing/packing_{0}_ev.svg) ![Z](packing/packing_{0}_z.svg) ![fn](packing/packing_{0}_fn.svg)\n", model.tag());
+        let _ = writeln!(table, "Curves of every run: `packing/packing_curves.csv` (εz, εv, p, q, q/p, Z, ⟨fn⟩ per record).\n\n![q/p](packing/packing_{0}_qp.svg) ![εv](packing/packing_{0}_ev.svg) ![Z](packing/packing_{0}_z.svg) ![fn](packing/packing_{0}_fn.svg)\n", model.tag());
+    }
+    if let Err(e) = std::fs::write(dir.join("packing_curves.csv"), curves_csv) {
+        res.errors.push(format!("packing_curves.csv: {e}"));
     }
     res.markdown.push_str(&iso_table);
     res.markdown.push('\n');
