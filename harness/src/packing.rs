@@ -37,7 +37,8 @@ pub const CONFINING: f64 = 100e3;
 /// all three codes (the paper scene's `dt_fraction`).
 pub const DT_FRACTION: f64 = 0.2;
 /// Servo relaxation factor of all three codes (curvdem `ServoParams.alpha`, YADE
-/// `TriaxialStressController.wallDamping`, LIGGGHTS through its gain, [`liggghts_gain`]).
+/// `TriaxialStressController.stressDamping = 1 − 0.2 α`, whose steady gain is α; LIGGGHTS through
+/// its gain, [`liggghts_gain`]).
 pub const SERVO_ALPHA: f64 = 0.25;
 /// Largest wall speed of every servo, m/s (curvdem `ServoParams.max_velocity`, YADE
 /// `max_vel`, LIGGGHTS `vel_max`): the curvdem default, ≈ 1e-6 m per step at Δt ≈ 1e-4 s.
