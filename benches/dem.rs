@@ -21,6 +21,9 @@
 //! Superellipsoids (η = 1.25, ε = 0.8, N = 1000, Z ≈ 3.1–3.4, same load): HM 15.5 µs and LS
 //! 12.5 µs per contact-step (HM/LS = 1.24); about 60 % of it is `powf` inside the
 //! superellipsoid support maps of the contact detection. N = 5000 and 27 000 not run.
+//! After the contact-kernel speed-up (2026-12-17, load ≈ 3, `DEM_BENCH_SIZES=1000
+//! DEM_BENCH_SHAPES=superellipsoid`): HM 2.80 µs and LS 2.28 µs per contact-step
+//! (HM/LS = 1.23; absolute times not comparable with the line above, the load differed).
 //! Neighbour-list build alone (loose jittered grid): 568, 577, 595 ns per particle at
 //! N = 512, 4913, 50 653: flat, i.e. O(N); a build happens every few hundred steps.
 
@@ -170,6 +173,8 @@ fn bench_loop(c: &mut Criterion) {
                     })
                 });
                 g.finish();
+                // Benchmarks left out by a filter ran no iterations: print nothing for them.
+                if stats.0 == 0 { continue; }
                 eprintln!(
                     "RESULT {kind} {name} N={np}: {:.1} ns/particle-step, {:.1} ns/contact-step, Z = {:.2}",
                     stats.2 as f64 / stats.0 as f64,
@@ -209,6 +214,7 @@ fn bench_ideal(c: &mut Criterion) {
             })
         });
         g.finish();
+        if tot.0 == 0 { continue; }
         eprintln!(
             "RESULT ideal sphere HM N={np}: {:.1} ns/particle-step, {:.1} ns/contact-step ({nc} contacts)",
             tot.1 as f64 / (tot.0 as f64 * np as f64),
@@ -244,6 +250,7 @@ fn bench_neighbour(c: &mut Criterion) {
                 e
             })
         });
+        if tot.0 == 0 { continue; }
         eprintln!("RESULT neighbour build N={}: {:.1} ns/particle, {} pairs", pos.len(), tot.1 as f64 / (tot.0 as f64 * pos.len() as f64), nl.pairs.len());
     }
     g.finish();
