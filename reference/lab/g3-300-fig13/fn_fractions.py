@@ -2,7 +2,7 @@
 
     python3 fn_fractions.py DIR > fn_fractions.csv
 
-Per snapshot DIR/G3-<model>-<loading>_{start,end}_contacts.csv: the number of contacts carrying
+Per snapshot DIR/G<i>-<model>-<loading>_{start,end}_contacts.csv: the number of contacts carrying
 a normal force, the mean normal force <fn>, the fractions of weak (fn < 0.1 <fn>) and strong
 (fn > 2 <fn>) contacts, and max fn / <fn>. The paper's Fig. 8 reading: LS1 follows HM except
 for fn < 0.1 <fn> at the start of shear.
@@ -12,7 +12,7 @@ import csv, glob, os, statistics, sys
 def main(d):
     w = csv.writer(sys.stdout)
     w.writerow(['snapshot', 'contacts', 'mean_fn_N', 'weak_fraction', 'strong_fraction', 'max_over_mean'])
-    for f in sorted(glob.glob(os.path.join(d, 'G3-*_contacts.csv'))):
+    for f in sorted(glob.glob(os.path.join(d, 'G[123]-*_contacts.csv'))):
         fn = [float(r['fn']) for r in csv.DictReader(open(f)) if float(r['fn']) > 0.0]
         if not fn:
             continue
