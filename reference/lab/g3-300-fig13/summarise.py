@@ -13,15 +13,11 @@ b_wall = (s_x - s_y)/(s_z - s_y) for constant-b (x walls are the servo-controlle
 """
 import csv, glob, os, statistics, sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'nonspherical'))
+from compare import interp  # noqa: E402
+
 LEVELS = (0.0002, 0.0005, 0.001, 0.005)
 B_FROM = 0.001  # |eps_z| from which b is summarised (the servo needs a few records to settle)
-
-def interp(rows, x):
-    for a, b in zip(rows, rows[1:]):
-        if a['aez'] <= x <= b['aez']:
-            t = 0.0 if b['aez'] == a['aez'] else (x - a['aez']) / (b['aez'] - a['aez'])
-            return a['qp'] + t * (b['qp'] - a['qp'])
-    return float('nan')
 
 def b_wall(r, loading):
     if loading == 'constant-b':
@@ -57,7 +53,7 @@ def main(dirs):
         tail = [r for r in rows if r['aez'] >= 0.8 * ezf]
         peak = max(rows, key=lambda r: r['qp'])
         late = [r for r in rows if r['aez'] >= B_FROM]
-        w.writerow([spec, loading, f"{rows[0]['e']:.4f}"] + [f"{interp(rows, x):.3f}" for x in LEVELS] +
+        w.writerow([spec, loading, f"{rows[0]['e']:.4f}"] + [f"{interp(rows, x, 'aez'):.3f}" for x in LEVELS] +
                    [f"{peak['qp']:.3f}", f"{peak['aez']:.4f}", f"{statistics.fmean(r['qp'] for r in tail):.3f}",
                     f"{statistics.fmean(r['ev'] for r in tail):.4f}", f"{min(r['ev'] for r in rows):.4f}", f"{rows[-1]['ev']:.4f}", f"{ezf:.4f}"] +
                    stats([r['b'] for r in late]) + stats([b_wall(r, loading) for r in late]) + [len(rows)])

@@ -9,10 +9,11 @@ minimum eps_v (largest contraction); the final eps_z.
 """
 import csv, glob, os, sys
 
-def interp(rows, x):
+def interp(rows, x, key='ez'):
+    """q/p at rows[i][key] = x, linear between records; NaN outside the records."""
     for a, b in zip(rows, rows[1:]):
-        if a['ez'] <= x <= b['ez']:
-            t = 0.0 if b['ez'] == a['ez'] else (x - a['ez']) / (b['ez'] - a['ez'])
+        if a[key] <= x <= b[key]:
+            t = 0.0 if b[key] == a[key] else (x - a[key]) / (b[key] - a[key])
             return a['qp'] + t * (b['qp'] - a['qp'])
     return float('nan')
 
