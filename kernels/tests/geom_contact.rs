@@ -354,3 +354,35 @@ fn warm_started_contacts_are_consistent_with_the_support_map_at_their_normal() {
         assert!(checked > 100, "ε=({eps_i},{eps_j}): only {checked} contacts");
     }
 }
+
+/// Regression found by the contact-geometry fuzz target (`fuzz/corpus/contact_geometry/`,
+/// `flat-face-sharp-edge`): a boxy body (ε = 0.30) against one that is boxy in z and sharp in
+/// its xy section (ε = (0.30, 1.88)), touching at the nearly straight edge of the sharp body.
+/// From j's side the Newton steps shrank 400× in one step because the radius of curvature
+/// jumped 20× (not quadratic convergence), the run ended on a predicted step with the support
+/// points still 0.5 apart tangentially, and δ came out 6.6e-6 (9e-5 relative) too large.
+/// Both orders must now give the same δ and the common-normal condition.
+#[test]
+fn shortcut_not_taken_where_curvature_jumps() {
+    let si = Superellipsoid::new(4.775085173552345, 5.965126201812646, 1.4325255520657034, 0.3000004768371866, 0.3000004768371866).unwrap();
+    let sj = Superellipsoid::new(3.004078594093239, 1.4403405714343795, 0.9012235782279716, 0.3000080108647353, 1.8812256801858949).unwrap();
+    let pi = pose(Vec3::ZERO, Quat::new(-0.39230145019743895, -0.5310697866856843, -0.5310697866856843, -0.5310643421584902));
+    let pj = pose(
+        Vec3::new(-2.6566640926472305, -3.976694182164033, -3.994751006774884),
+        Quat::new(-0.48983627875540775, -0.4298729769001647, 0.47236784458830966, -0.5934123887694286),
+    );
+    let scale = sj.rz;
+    let a = contact(&se(si), &pi, &se(sj), &pj, &mut WarmStart::default()).unwrap().unwrap();
+    let b = contact(&se(sj), &pj, &se(si), &pi, &mut WarmStart::default()).unwrap().unwrap();
+    for (c, (s, p)) in [(a, (&si, &pi)), (b, (&sj, &pj))] {
+        assert_eq!(c.status, ContactStatus::Converged);
+        let w = c.point_i - c.point_j;
+        // Tangential gap of a converged common normal: at most the stopping angle (1e-9 rad)
+        // times the summed radius of curvature at this contact (≈ 1.6e3 m, from the Newton
+        // model), 1.8e-6 sizes; measured 8e-8 and 4e-16. The shortcut left 0.5 m.
+        let gap = (w - c.normal * w.dot(c.normal)).norm();
+        assert!(gap <= 2e-6 * scale, "tangential gap {gap:e}");
+        assert!((support(s, p, c.normal) - c.point_i).norm() <= PREDICTED_POINT_REL * scale, "point_i is not the support point");
+    }
+    assert!((a.delta - b.delta).abs() <= LENGTH_REL * scale, "δ {} from i, {} from j", a.delta, b.delta);
+}

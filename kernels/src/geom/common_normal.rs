@@ -22,12 +22,14 @@
 //! that overshoots the 1-D minimum along its direction (strong-Wolfe test, `OVERSHOOT`) is
 //! refined by an exact line search: near the symmetry planes of a body with ε < 2/3 the
 //! Hessian of `g` is unbounded and plain Newton bounces across the plane (see `line_minimum`).
-//! Once two successive full Newton steps show quadratic convergence (the next step, estimated
-//! as `len³/prev_len²`, is below 1 % of the stopping angle) and the current step is at most
-//! 1e-6 rad, the run ends on that step without evaluating the supports at its end: the points
+//! When the current step is at most 1e-6 rad, moves neither support point by more than 1e-5
+//! body sizes (`PREDICT_MAX_MOVE`), and — unless it is the first step of the run — follows a
+//! full Newton step with quadratic convergence (the next step, estimated as
+//! `len³/prev_len²`, is below 1 % of the stopping angle), the run ends on that step without
+//! evaluating the supports at its end: the points
 //! move by the radius-of-curvature tensors and δ follows from the quadratic model
 //! (`predicted_end`). A warm-started contact then costs two support-pair evaluations instead
-//! of three: 5 880 callgrind instructions instead of 7 790 (ε = 0.5, `examples/contact_cost.rs`),
+//! of three: 5 970 callgrind instructions instead of 7 790 (ε = 0.5, `examples/contact_cost.rs`),
 //! with the reference accuracy unchanged (`kernels/tests/geom_reference.rs`).
 //!
 //! A Newton run that stalls or exceeds its budget is followed by a fallback: `g` is sampled
@@ -165,7 +167,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
         // `len³/prev_len²`. When that is below the stopping angle (with a margin) and this step
         // is small, take it without evaluating the supports at its end (see `predicted_end`).
         if shift == 0.0 && len <= PREDICT_MAX_STEP && len * len * len <= PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE * prev_len * prev_len {
-            if let Some(o) = predicted_end(&cur, s1, s2, it + 1, fallback) {
+            if let Some(o) = predicted_end(&cur, s1, s2, PREDICT_MAX_MOVE * scale, it + 1, fallback) {
                 return Run::Done(o);
             }
         }
@@ -213,6 +215,18 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
 /// radius derivatives up to 1e2 sizes, inside the surface-point budget, and the normal is
 /// already converged to `~len³/prev_len²`.
 const PREDICT_MAX_STEP: f64 = 1e-6;
+/// Largest support-point move (relative to the pair's length scale) that `predicted_end` may
+/// take to first order. The neglected term is `~|dR/dn| |s|²/2 = |R s| |s| / (2θ)`, with θ the
+/// angle over which the radius-of-curvature tensor changes by itself; a move of 1e-5 sizes at
+/// `|s| ≤` [`PREDICT_MAX_STEP`] keeps it below 1e-8 sizes (the surface-point budget) for θ down
+/// to 5e-4 rad. The step-length tests alone do not bound the move: where `R` grows by orders
+/// of magnitude within one step — the contact point of a sharp body (ε → 2) sliding along
+/// its nearly straight edge against the flat face of a boxy one (ε → 0) — the Newton steps
+/// shrink as fast as under quadratic convergence while the support points are still a tenth
+/// of a size apart tangentially. Found by the contact-geometry fuzz target (ε = 0.30 against
+/// ε = (0.30, 1.88): δ came out 9e-5 too large from one side; regression test
+/// `kernels/tests/geom_contact.rs`, `shortcut_not_taken_where_curvature_jumps`).
+const PREDICT_MAX_MOVE: f64 = 1e-5;
 /// Safety factor on the predicted next step `len³/prev_len²` against
 /// [`tol::CONTACT_NORMAL_ANGLE`]: the quadratic-convergence constant may grow between steps.
 const PREDICT_MARGIN: f64 = 1e-2;
@@ -221,16 +235,21 @@ const PREDICT_MARGIN: f64 = 1e-2;
 /// normal `normalize(n + s)` (a second-order retraction), the support points moved to first
 /// order, `p_a + R_a s` and `p_b − R_b s` (`dp/dn` is the radius-of-curvature tensor), and
 /// the overlap from the quadratic model, `δ + g·s + sᵀKs/2 = δ + g·s/2` (since `Ks = −g`),
-/// exact to `O(|s|³)`. `None` when the result would not be a plain overlap.
+/// exact to `O(|s|³)`. `None` when the result would not be a plain overlap, or when either
+/// support point would move by more than `max_move` (see [`PREDICT_MAX_MOVE`]).
 #[inline]
-fn predicted_end(e: &Eval, s1: f64, s2: f64, iterations: u32, fallback: bool) -> Option<Outcome> {
+fn predicted_end(e: &Eval, s1: f64, s2: f64, max_move: f64, iterations: u32, fallback: bool) -> Option<Outcome> {
     let n = (e.n + e.t1 * s1 + e.t2 * s2).try_normalize()?;
     let mv = |r: &Sym2| e.t1 * (r.a * s1 + r.b * s2) + e.t2 * (r.b * s1 + r.c * s2);
+    let (move_a, move_b) = (mv(&e.ra), mv(&e.rb));
+    if !(move_a.norm2() <= max_move * max_move && move_b.norm2() <= max_move * max_move) {
+        return None;
+    }
     let delta = e.delta + 0.5 * (e.g1 * s1 + e.g2 * s2);
     if !(delta >= 0.0) {
         return None;
     }
-    Some(Outcome::Overlap { normal: n, point_a: e.pa + mv(&e.ra), point_b: e.pb - mv(&e.rb), delta, iterations, fallback })
+    Some(Outcome::Overlap { normal: n, point_a: e.pa + move_a, point_b: e.pb - move_b, delta, iterations, fallback })
 }
 
 /// `φ'(t)` for `φ(t) = g(normalize(n + t v))` (`v ⊥ n`) at the evaluation `e` of
