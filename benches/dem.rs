@@ -34,12 +34,13 @@ mod ideal_loop;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use curvdem::checkpoint;
+use curvdem::lab::rng::SplitMix;
 use curvdem::scene::{jittered_grid, GridSpec};
 use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
 use curvdem_kernels::measure;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
-use curvdem_kernels::{Quat, Vec3};
+use curvdem_kernels::Vec3;
 
 const R0: f64 = 3e-4;
 const SIGMA0: f64 = 1e5;
@@ -50,15 +51,6 @@ fn cache_path(kind: &str, n: usize) -> PathBuf {
     let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/bench_packings");
     std::fs::create_dir_all(&d).unwrap();
     d.join(format!("{kind}_{n}.json"))
-}
-
-/// splitmix64 for the orientations.
-fn rng(s: &mut u64) -> f64 {
-    *s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *s;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_14EB);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
 }
 
 /// A dense packing of `m³` particles at ~100 kPa (cached).
@@ -73,7 +65,7 @@ fn packing(kind: &str, m: usize) -> World {
     let l = 2.2 * R0 * m as f64;
     let mut w = World::new(params, Vec3::ZERO, Vec3::splat(l)).unwrap();
     let g = jittered_grid(GridSpec { n: [m, m, m], r0: R0, seed: 2018 }, Vec3::ZERO, PAPER_DENSITY).unwrap();
-    let mut s = 77u64;
+    let mut rng = SplitMix(77);
     for sp in g {
         let spec = if kind == "sphere" {
             sp
@@ -83,7 +75,7 @@ fn packing(kind: &str, m: usize) -> World {
             let se0 = Superellipsoid::paper_family(1.0, 1.25, 0.8).unwrap();
             let k = r / se0.bounding_radius();
             let se = Superellipsoid::paper_family(k, 1.25, 0.8).unwrap();
-            let q = Quat::new(rng(&mut s) - 0.5, rng(&mut s) - 0.5, rng(&mut s) - 0.5, rng(&mut s) - 0.5).try_normalize().unwrap();
+            let q = rng.quat();
             ParticleSpec::superellipsoid(se, sp.position, q, PAPER_DENSITY).unwrap()
         };
         w.add_particle(spec).unwrap();

@@ -50,6 +50,8 @@ use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Quat, Vec3};
 
+use crate::lab::rng::SplitMix;
+
 /// The scene file.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -188,7 +190,34 @@ pub struct RunSpec {
     pub checkpoint_every: Option<u64>,
 }
 
-fn field(section: &str, e: curvdem_kernels::Error) -> String { format!("{section}.{e}") }
+/// The scene key (within its section) of a kernel parameter name.
+fn scene_key(name: &str) -> &str {
+    match name {
+        "G" | "wall.G" => "shear_modulus",
+        "nu" | "wall.nu" => "poisson",
+        "local_damping" => "local",
+        "normal_damping" => "normal",
+        "wall.kn" => "kn",
+        "wall.friction" => "friction",
+        "servo.alpha" => "servo_alpha",
+        "servo.max_velocity" => "servo_max_velocity",
+        "box" => "lo/hi",
+        other => other,
+    }
+}
+
+/// A kernel error in the scene's terms: `section.key = value: valid range is …` with the
+/// kernel's parameter name replaced by the scene key (`model.poisson`, not `nu`).
+fn field(section: &str, e: curvdem_kernels::Error) -> String {
+    match e {
+        curvdem_kernels::Error::InvalidParameter { name, value, range } => {
+            let key = scene_key(name);
+            let range = if key != name { range.replace(name, key) } else { range.to_string() };
+            format!("{section}.{key} = {value}: valid range is {range}")
+        }
+        other => format!("{section}: {other}"),
+    }
+}
 
 /// Parses a wall control word.
 pub fn parse_control(s: &str) -> Result<WallControl, String> {
@@ -372,17 +401,8 @@ pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>
     Ok(out)
 }
 
-/// splitmix64, the generator's seeded RNG.
-struct SplitMix(u64);
-impl SplitMix {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_14EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+/// Largest jittered grid (particles); a larger `n` is refused before anything is allocated.
+pub const MAX_GRID_PARTICLES: usize = 10_000_000;
 
 /// A jittered grid of non-overlapping spheres starting at `lo`: radii uniform in
 /// [0.8, 1] r0, pitch 2.2 r0, centres jittered inside their cells; seeded, deterministic.
@@ -390,12 +410,13 @@ pub fn jittered_grid(g: GridSpec, lo: Vec3, density: f64) -> Result<Vec<Particle
     if !(g.r0 > 0.0 && g.r0.is_finite()) {
         return Err(format!("particles.grid.r0 = {}: valid range is 0 < r0 < inf", g.r0));
     }
-    if g.n.iter().any(|&n| n == 0) || g.n.iter().product::<usize>() > 10_000_000 {
-        return Err("particles.grid.n: each entry >= 1, product <= 1e7".into());
-    }
+    let count = g.n.iter().try_fold(1usize, |acc, &n| acc.checked_mul(n)).filter(|&c| c >= 1 && c <= MAX_GRID_PARTICLES);
+    let Some(count) = count else {
+        return Err(format!("particles.grid.n = {:?}: each entry >= 1, product <= {MAX_GRID_PARTICLES}", g.n));
+    };
     let mut rng = SplitMix(g.seed);
     let pitch = 2.2 * g.r0;
-    let mut out = Vec::with_capacity(g.n.iter().product());
+    let mut out = Vec::with_capacity(count);
     for i in 0..g.n[0] {
         for j in 0..g.n[1] {
             for k in 0..g.n[2] {

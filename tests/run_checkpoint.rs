@@ -92,9 +92,9 @@ fn killed_run_resumes_bit_identically() {
 fn bad_scene_names_the_field_and_range() {
     let d = dir("bad_scene");
     let cases = [
-        ("poisson = 0.31", "poisson = 0.7", "model.invalid nu = 0.7: valid range is 0 <= nu <= 0.5"),
-        ("friction = 0.5", "friction = -1.0", "model.invalid friction = -1"),
-        ("dt_fraction = 0.4", "dt_fraction = 1.5", "run.invalid dt_fraction = 1.5"),
+        ("poisson = 0.31", "poisson = 0.7", "model.poisson = 0.7: valid range is 0 <= poisson <= 0.5"),
+        ("friction = 0.5", "friction = -1.0", "model.friction = -1: valid range is 0 <= friction < inf"),
+        ("dt_fraction = 0.4", "dt_fraction = 1.5", "run.dt_fraction = 1.5: valid range is 0 < dt_fraction <= 1"),
         ("kind = \"hm\"", "kind = \"xx\"", "model.kind"),
         ("density = 2650e6", "density = -1.0", "particles.density"),
         ("\"stress:2e5\", \"stress:2e5\"", "\"stress:2e5\"", "walls.control: 5 entries"),
@@ -109,5 +109,5 @@ fn bad_scene_names_the_field_and_range() {
     let p = d.join("s.toml");
     std::fs::write(&p, scene_text(10, false).replace("dt_fraction = 0.4", "dt = 1.0")).unwrap();
     let e = scene::run(&p, false).err().unwrap();
-    assert!(e.contains("run.invalid dt = 1"), "{e}");
+    assert!(e.contains("run.dt = 1: valid range is 0 < dt <= critical time step"), "{e}");
 }

@@ -35,7 +35,7 @@ fn walls_law_errors_name_the_field() {
     assert!(err(HM, "law = \"hm\"\nkn = 1e6").starts_with("walls.kn"));
     assert!(err(HM, "friction = 0.2").starts_with("walls"));
     let e = err(HM, "law = \"hm\"\nfriction = -1");
-    assert!(e.contains("wall.friction"), "{e}");
+    assert!(e.starts_with("walls.friction = -1: valid range is 0 <= friction < inf"), "{e}");
     let e = err(HM, "law = \"hm\"\npoisson = 0.7");
-    assert!(e.contains("wall.nu"), "{e}");
+    assert!(e.starts_with("walls.poisson = 0.7: valid range is 0 <= poisson <= 0.5"), "{e}");
 }

@@ -2,10 +2,10 @@
 //!
 //! Bytes → two shapes (sphere or superellipsoid, semi-axes in [0.05, 5], exponents in
 //! [0.3, 1.9]) and two poses (positions within a few sizes, any rotation). Checks: no panic;
-//! every result is either `Ok(None)`, a finite contact with δ > 0 and a unit normal, or a
-//! named error; swapping the bodies gives the same δ whenever both solves converge without the
-//! fallback and the overlap is within the validated depth (δ ≤ 0.1 of the smaller size); a
-//! plane contact is finite.
+//! every result is either `Ok(None)`, a finite contact with δ > 0, a unit normal and δ equal
+//! to the overlap along that normal, or a named error; swapping the bodies gives the same δ
+//! whenever both solves converge without the fallback and the overlap is within the validated
+//! depth (δ ≤ 0.1 of the smaller size); a plane contact is finite.
 
 #![no_main]
 
@@ -27,6 +27,19 @@ const SWAP_MAX_DEPTH: f64 = 0.1;
 /// Swap agreement of the normal (rad); flat face-to-face contacts have an ill-determined
 /// normal (δ is stationary), so only δ is compared when K is huge; see the check below.
 const SWAP_NORMAL: f64 = 1e-3;
+
+/// Agreement of the reported δ with the overlap evaluated at the reported normal, relative to
+/// the smaller body size. The support function is well conditioned (its gradient is the
+/// support point), so the evaluation carries ~1e-16 × (position / size) ≲ 1e-13; a predicted
+/// last Newton step adds `O(|dR/dn| |s|³)`, negligible at `|s| ≤ 1e-6`. A run that stopped on a
+/// wrong model (found: 7e-8) is caught.
+const DELTA_AT_NORMAL: f64 = 1e-9;
+
+/// `g(n) = h_i(n) + h_j(−n)` for `n` from `i` to `j` (world frame).
+fn overlap_along(si: &Shape, pi: &Pose, sj: &Shape, pj: &Pose, n: Vec3) -> f64 {
+    let world = |s: &Shape, p: &Pose, d: Vec3| p.position + p.orientation.rotate(s.support_point(p.orientation.inverse_rotate(d)));
+    n.dot(world(si, pi, n) - world(sj, pj, -n))
+}
 
 struct Bytes<'a>(&'a [u8], usize);
 impl Bytes<'_> {
@@ -75,11 +88,15 @@ fuzz_target!(|data: &[u8]| {
     let a = contact(&si, &pi, &sj, &pj, &mut WarmStart::default());
     let r = contact(&sj, &pj, &si, &pi, &mut WarmStart::default());
     let scale = size(&si).min(size(&sj));
-    for c in [&a, &r] {
+    for (c, (s1, p1, s2, p2)) in [(&a, (&si, &pi, &sj, &pj)), (&r, (&sj, &pj, &si, &pi))] {
         if let Ok(Some(c)) = c {
             assert!(c.delta > 0.0 && c.delta.is_finite(), "δ = {}", c.delta);
             assert!((c.normal.norm() - 1.0).abs() < 1e-12, "normal {:?}", c.normal);
             assert!(c.point.is_finite() && c.point_i.is_finite() && c.point_j.is_finite());
+            // δ is the overlap g(n) = h_i(n) + h_j(−n) at the returned normal, whichever way the
+            // run ended (a predicted last step reports the quadratic model's value).
+            let g = overlap_along(s1, p1, s2, p2, c.normal);
+            assert!((g - c.delta).abs() <= DELTA_AT_NORMAL * scale.max(c.delta), "δ {} but g(n) {}", c.delta, g);
         }
     }
     if let (Ok(Some(x)), Ok(Some(y))) = (&a, &r) {

@@ -17,7 +17,9 @@ const MAX_OVERSHOOT: f64 = 0.05;
 /// Every wall within this band of σ0 at the end of the hold.
 const HOLD_REL: f64 = 0.02;
 
-/// splitmix64, seeded: the test's only source of randomness.
+/// A splitmix64-style mixer, seeded: the test's only source of randomness.
+/// Its third multiplier (0x94D0_49BB_1331_14EB) differs from the published one (…11EB);
+/// kept so that the configurations stay those the numbers in this file were measured on.
 struct Rng(u64);
 impl Rng {
     fn next(&mut self) -> f64 {

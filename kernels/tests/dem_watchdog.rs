@@ -75,7 +75,9 @@ fn non_finite_input_is_refused_with_the_field_named() {
     assert!(matches!(w.set_wall_control(6, curvdem_kernels::dem::WallControl::Fixed), Err(Error::InvalidParameter { name: "wall", .. })));
 }
 
-/// splitmix64, seeded.
+/// A splitmix64-style mixer, seeded.
+/// Its third multiplier (0x94D0_49BB_1331_14EB) differs from the published one (…11EB);
+/// kept so that the configurations stay those the numbers in this file were measured on.
 fn rng(seed: &mut u64) -> f64 {
     *seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
     let mut z = *seed;
