@@ -26,9 +26,8 @@
 //! body sizes (`PREDICT_MAX_MOVE`), and — unless it is the first step of the run — follows a
 //! full Newton step with quadratic convergence (the next step, estimated as
 //! `len³/prev_len²`, is below 1 % of the stopping angle), the run ends on that step without
-//! evaluating the supports at its end: the points
-//! move by the radius-of-curvature tensors and δ follows from the quadratic model
-//! (`predicted_end`). A warm-started contact then costs two support-pair evaluations instead
+//! evaluating the supports at its end: the points move by the radius-of-curvature tensors
+//! and δ follows from the quadratic model (`predicted_end`). A warm-started contact then costs two support-pair evaluations instead
 //! of three: 5 970 callgrind instructions instead of 7 790 (ε = 0.5, `examples/contact_cost.rs`),
 //! with the reference accuracy unchanged (`kernels/tests/geom_reference.rs`).
 //!
