@@ -5,7 +5,8 @@
 #                                      so the same checkout always runs the same inputs;
 #   scripts/fuzz_short.sh --time S     exploration: S seconds from a random seed. Keep what it
 #                                      finds: the crash input goes to fuzz/corpus/contact_geometry
-#                                      and its decoded case becomes a test in kernels/tests.
+#                                      and its decoded case (fuzz/src/bin/decode_case.rs) becomes
+#                                      a test in kernels/tests.
 # Skips with a message when cargo-fuzz or the nightly toolchain is absent.
 set -euo pipefail
 cd "$(dirname "$0")/../fuzz"
