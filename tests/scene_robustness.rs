@@ -16,7 +16,8 @@ fn real(valid: &'static [&'static str]) -> impl Strategy<Value = String> {
 }
 
 /// One of `valid` nine times in ten, else any of `all`: with ~20 fields, about one scene in
-/// eight is entirely valid (and runs), a quarter have exactly one hostile field.
+/// six runs to the end (42–44 of 256 when measured); the others are refused at their first
+/// hostile field.
 fn choose(valid: &[&str], all: Vec<String>) -> impl Strategy<Value = String> {
     prop_oneof![9 => proptest::sample::select(valid.iter().map(|s| s.to_string()).collect::<Vec<_>>()), 1 => proptest::sample::select(all)]
 }
