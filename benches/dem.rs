@@ -24,6 +24,10 @@
 //! After the contact-kernel speed-up (2026-12-17, load ≈ 3, `DEM_BENCH_SIZES=1000
 //! DEM_BENCH_SHAPES=superellipsoid`): HM 2.80 µs and LS 2.28 µs per contact-step
 //! (HM/LS = 1.23; absolute times not comparable with the line above, the load differed).
+//! With the orientations drawn from the laboratory's SplitMix64 (a different packing: HM
+//! Z = 3.38, LS Z = 3.55) and the contact-shortcut guard, two runs on an idle machine gave
+//! HM 2.58 / 2.75 µs and LS 1.64 / 2.05 µs per contact-step (HM/LS = 1.58 / 1.34): the
+//! ratio moves by more than the kernel change between runs.
 //! Neighbour-list build alone (loose jittered grid): 568, 577, 595 ns per particle at
 //! N = 512, 4913, 50 653: flat, i.e. O(N); a build happens every few hundred steps.
 
