@@ -65,7 +65,7 @@ fn packing(kind: &str, m: usize) -> World {
         return w;
     }
     let t0 = Instant::now();
-    let params = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), friction: 0.5, servo: ServoParams { alpha: 0.5, max_velocity: 0.02 }, ..Params::default() };
+    let params = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), friction: 0.5, servo: ServoParams { alpha: 0.5, max_velocity: 0.02, integral: 0.0 }, ..Params::default() };
     let l = 2.2 * R0 * m as f64;
     let mut w = World::new(params, Vec3::ZERO, Vec3::splat(l)).unwrap();
     let g = jittered_grid(GridSpec { n: [m, m, m], r0: R0, seed: 2018 }, Vec3::ZERO, PAPER_DENSITY).unwrap();

@@ -29,6 +29,8 @@
 //! control = ["stress:1e5", "stress:1e5", "stress:1e5", "stress:1e5", "velocity:0.01", "fixed"]
 //! servo_alpha = 0.5
 //! servo_max_velocity = 0.01
+//! servo_integral = 0.0       # integral gain per step (0: proportional servo)
+//! # damping = 0.0            # viscous damping of wall contacts (default: damping.normal)
 //!
 //! [run]
 //! steps = 10000
@@ -167,6 +169,10 @@ pub struct WallsSpec {
     pub servo_alpha: Option<f64>,
     /// Servo speed limit, m/s.
     pub servo_max_velocity: Option<f64>,
+    /// Servo integral gain per step, in [0, 1] (default 0: proportional).
+    pub servo_integral: Option<f64>,
+    /// Viscous normal damping ratio of the wall contacts, in [0, 1) (default: `damping.normal`).
+    pub damping: Option<f64>,
 }
 
 /// `[run]`.
@@ -201,6 +207,8 @@ fn scene_key(name: &str) -> &str {
         "wall.friction" => "friction",
         "servo.alpha" => "servo_alpha",
         "servo.max_velocity" => "servo_max_velocity",
+        "servo.integral" => "servo_integral",
+        "wall_normal_damping" => "damping",
         "box" => "lo/hi",
         other => other,
     }
@@ -295,16 +303,18 @@ impl Scene {
             history,
             local_damping: self.damping.local,
             normal_damping: self.damping.normal,
+            wall_normal_damping: self.walls.damping,
             wall,
             servo: ServoParams {
                 alpha: self.walls.servo_alpha.unwrap_or(d.servo.alpha),
                 max_velocity: self.walls.servo_max_velocity.unwrap_or(d.servo.max_velocity),
+                integral: self.walls.servo_integral.unwrap_or(d.servo.integral),
             },
             ..d
         };
         p.validate().map_err(|e| {
             let sec = match &e {
-                curvdem_kernels::Error::InvalidParameter { name, .. } if name.contains("damping") => "damping",
+                curvdem_kernels::Error::InvalidParameter { name, .. } if name.contains("damping") && !name.starts_with("wall") => "damping",
                 curvdem_kernels::Error::InvalidParameter { name, .. } if name.starts_with("servo") || name.starts_with("wall") => "walls",
                 _ => "model",
             };

@@ -83,8 +83,8 @@ fn full_stress_equals_wall_stress_in_equilibrium() {
     s.particles[0].position.x = 1.0;
     s.particles[1].position.x = 3.0;
     s.wall_contacts = vec![
-        WallContactState { particle: 0, wall: 0, point: Vec3::new(0.0, 1.0, 1.0), force: Vec3::X * f },
-        WallContactState { particle: 1, wall: 1, point: Vec3::new(4.0, 1.0, 1.0), force: -Vec3::X * f },
+        WallContactState { particle: 0, wall: 0, point: Vec3::new(0.0, 1.0, 1.0), delta: 0.0, force: Vec3::X * f, kn: 0.0, ks: 0.0 },
+        WallContactState { particle: 1, wall: 1, point: Vec3::new(4.0, 1.0, 1.0), delta: 0.0, force: -Vec3::X * f, kn: 0.0, ks: 0.0 },
     ];
     s.wall_forces = [f, f, 0.0, 0.0, 0.0, 0.0];
     let full = full_stress(&s);

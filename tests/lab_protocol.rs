@@ -1,9 +1,12 @@
 //! The protocol state machines against a mock rig: an elastic box whose wall stress on each
 //! axis is `E ln(L_ref / L)` (zero in tension), with three fabricated contacts that carry the
-//! same stress, so that contact and wall stresses agree by construction.
+//! same stress, so that contact and wall stresses agree by construction. The mock evaluates the
+//! kernel's wall controls with the kernel's own functions (`dem::wall::servo_velocity`,
+//! `strain_rate_velocity`) every step, as `World::step` does.
 
 use curvdem::lab::protocol::{self, ContactModel, Loading, ProtocolConfig, Rig, ShearState};
 use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot};
+use curvdem_kernels::dem::{wall, ServoParams, WallControl};
 use curvdem_kernels::shape::{Shape, Sphere};
 use curvdem_kernels::{Quat, Vec3};
 
@@ -17,15 +20,23 @@ struct MockRig {
     lo: Vec3,
     hi: Vec3,
     l_ref: f64,
-    v: [f64; 6],
+    controls: [WallControl; 6],
+    servo: ServoParams,
+    integral: [f64; 6],
     model: Option<ContactModel>,
     friction: f64,
     steps: u64,
 }
 
 impl MockRig {
+    /// The mock's wall stiffness `E A / L` (what the world's contacts sum to).
+    fn wall_stiffness(&self) -> [f64; 6] {
+        let e = self.hi - self.lo;
+        let a = [e.y * e.z, e.x * e.z, e.x * e.y];
+        [0, 0, 1, 1, 2, 2].map(|k| E * a[k] / e[k])
+    }
     fn new(l: f64, l_ref: f64) -> Self {
-        MockRig { lo: Vec3::ZERO, hi: Vec3::splat(l), l_ref, v: [0.0; 6], model: None, friction: -1.0, steps: 0 }
+        MockRig { lo: Vec3::ZERO, hi: Vec3::splat(l), l_ref, controls: [WallControl::Fixed; 6], servo: ServoParams::default(), integral: [0.0; 6], model: None, friction: -1.0, steps: 0 }
     }
     fn stress(&self) -> [f64; 3] {
         let e = self.hi - self.lo;
@@ -37,28 +48,38 @@ impl Rig for MockRig {
     fn dt(&self) -> f64 { DT }
     fn step(&mut self, n: u64) -> Result<(), String> {
         for _ in 0..n {
-            self.lo.x += self.v[0] * DT;
-            self.hi.x += self.v[1] * DT;
-            self.lo.y += self.v[2] * DT;
-            self.hi.y += self.v[3] * DT;
-            self.lo.z += self.v[4] * DT;
-            self.hi.z += self.v[5] * DT;
+            let e = self.hi - self.lo;
+            let area = [e.y * e.z, e.x * e.z, e.x * e.y];
+            let f = self.wall_forces();
+            let k = self.wall_stiffness();
+            let mut v = [0.0; 6];
+            for w in 0..6 {
+                // inward speed, as the kernel's step computes it
+                v[w] = match self.controls[w] {
+                    WallControl::Fixed => 0.0,
+                    WallControl::Velocity(v) => v,
+                    WallControl::StrainRate(rate) => wall::strain_rate_velocity(rate, e[w / 2]),
+                    WallControl::Stress(target) => wall::servo_velocity(&self.servo, target, f[w] / area[w / 2], area[w / 2], k[w], DT, &mut self.integral[w]),
+                };
+            }
+            self.lo.x += v[0] * DT;
+            self.hi.x -= v[1] * DT;
+            self.lo.y += v[2] * DT;
+            self.hi.y -= v[3] * DT;
+            self.lo.z += v[4] * DT;
+            self.hi.z -= v[5] * DT;
         }
         self.steps += n;
         Ok(())
     }
-    fn set_wall_velocities(&mut self, v: [f64; 6]) { self.v = v; }
+    fn set_wall_controls(&mut self, c: [WallControl; 6]) { self.controls = c; }
+    fn set_servo(&mut self, servo: ServoParams) { self.servo = servo; }
     fn walls(&self) -> (Vec3, Vec3) { (self.lo, self.hi) }
     fn wall_forces(&self) -> [f64; 6] {
         let e = self.hi - self.lo;
         let a = [e.y * e.z, e.x * e.z, e.x * e.y];
         let s = self.stress();
         [s[0] * a[0], s[0] * a[0], s[1] * a[1], s[1] * a[1], s[2] * a[2], s[2] * a[2]]
-    }
-    fn wall_stiffness(&self) -> [f64; 6] {
-        let e = self.hi - self.lo;
-        let a = [e.y * e.z, e.x * e.z, e.x * e.y];
-        [0, 0, 1, 1, 2, 2].map(|k| E * a[k] / e[k])
     }
     fn kinetic_energy(&self) -> f64 { 0.0 }
     fn zero_velocities(&mut self) {}

@@ -15,12 +15,12 @@ const N: usize = 300;
 const FINAL_STRAIN: f64 = 0.08;
 /// Strain rate of the reduced run, 1/s: twice the paper's, inertial number still ~2e-3.
 const STRAIN_RATE: f64 = 0.02;
-/// Lateral servo: the mean of |σ_lateral/σ0 − 1| over the shear records must stay below 5 %
-/// (measured 2.7 %: the servo lags the dilating specimen by a few percent, a bias, since the
-/// gain uses the stiff wall contacts and not the softer packing behind them), and no record may
-/// deviate by more than 15 % (instantaneous wall loads of ~40 grains per wall fluctuate).
-const SERVO_MEAN_TOL: f64 = 0.05;
-const SERVO_MAX_TOL: f64 = 0.15;
+/// Lateral servo (the kernel's, with its integral term): the mean of |σ_lateral/σ0 − 1| over the
+/// shear records must stay below 2 % (measured 0.49 %; the proportional servo alone measured
+/// 2.7 %, a bias from following the dilating specimen), and no record may deviate by more than
+/// 8 % (measured 2.4 %: instantaneous loads of ~40 grains per wall fluctuate).
+const SERVO_MEAN_TOL: f64 = 0.02;
+const SERVO_MAX_TOL: f64 = 0.08;
 /// Mean stress from contacts (particle–particle and particle–wall, Love–Weber) against the
 /// wall stress: they differ only by the out-of-balance forces of a quasi-static run.
 const STRESS_AGREEMENT_TOL: f64 = 0.02;
@@ -82,6 +82,15 @@ fn reduced_g1_run_physics_checks() {
     let last = recs.last().unwrap();
     let (p, q) = measures::p_q(&measures::full_stress(&rig.snapshot()));
     assert!(q / p > 0.0 && (q / p - last.q_wall / last.p_wall).abs() < 0.1 * last.q_wall / last.p_wall);
+    // The snapshot's wall contacts are the step's: per wall, their normal forces summed in
+    // record order give the wall force the servo used, bit for bit (a recomputation with
+    // another R* or without the viscous part would not).
+    let snap = rig.snapshot();
+    for k in 0..6 {
+        let axis = k / 2;
+        let sum = snap.wall_contacts.iter().filter(|c| c.wall == k).fold(0.0, |acc, c| acc + c.force[axis].abs());
+        assert_eq!(sum.to_bits(), snap.wall_forces[k].to_bits(), "wall {k}: {sum} vs {}", snap.wall_forces[k]);
+    }
 }
 
 #[test]

@@ -175,7 +175,7 @@ fn packing_world(p: &crate::packing::Packing, model: &crate::packing::Model) -> 
         normal_damping: 0.0,
         history: TangentialHistory::Force,
         wall: packing_wall_law(model),
-        servo: curvdem_kernels::dem::ServoParams { alpha: SERVO_ALPHA, max_velocity: crate::packing::SERVO_MAX_VELOCITY },
+        servo: curvdem_kernels::dem::ServoParams { alpha: SERVO_ALPHA, max_velocity: crate::packing::SERVO_MAX_VELOCITY, integral: 0.0 },
         record_contacts: true,
         ..Params::default()
     };
@@ -201,12 +201,10 @@ fn packing_row(w: &World, phase: crate::packing::Phase, step: u64) -> crate::pac
     crate::packing::Row { phase, step, walls, forces, contacts: c.len() as u64, sum_fn: c.iter().map(|k| k.fn_).sum() }
 }
 
-/// Steps between updates of the axial wall speed `0.5 ε̇ H` (true strain rate): the height
-/// changes by ε̇ Δt ≈ 1e-6 of itself per update.
-const AXIAL_UPDATE_STEPS: u64 = 10;
-
-/// Case 3 in the curvdem loop: isotropic kernel servo on all six walls, then the top and
-/// bottom walls at the true strain rate and the lateral walls on the servo.
+/// Case 3 in the curvdem loop: the kernel's stress servo on all six walls (proportional, γ = 0,
+/// as the servos of YADE and LIGGGHTS are set up here), then the top and bottom walls at the
+/// true strain rate (`WallControl::StrainRate`, the laboratory's strain control) and the
+/// lateral walls on the servo.
 pub fn run_packing(p: &crate::packing::Packing, spec: &crate::packing::RunSpec) -> Result<Vec<crate::packing::Row>, String> {
     use crate::packing::{Phase, CONFINING};
     let mut w = packing_world(p, &spec.model)?;
@@ -222,17 +220,13 @@ pub fn run_packing(p: &crate::packing::Packing, spec: &crate::packing::RunSpec) 
     }
     let mut s = 0;
     rows.push(packing_row(&w, Phase::Axial, 0));
+    w.set_wall_control(4, WallControl::StrainRate(spec.strain_rate)).map_err(|e| e.to_string())?;
+    w.set_wall_control(5, WallControl::StrainRate(spec.strain_rate)).map_err(|e| e.to_string())?;
     while s < spec.axial_steps {
-        let (lo, hi) = w.box_extent();
-        let v = 0.5 * spec.strain_rate * (hi.z - lo.z);
-        w.set_wall_control(4, WallControl::Velocity(v)).map_err(|e| e.to_string())?;
-        w.set_wall_control(5, WallControl::Velocity(v)).map_err(|e| e.to_string())?;
-        let n = AXIAL_UPDATE_STEPS.min(spec.axial_steps - s);
+        let n = spec.record_every.min(spec.axial_steps - s);
         w.step(n).map_err(|e| e.to_string())?;
         s += n;
-        if s % spec.record_every < n || s == spec.axial_steps {
-            rows.push(packing_row(&w, Phase::Axial, s));
-        }
+        rows.push(packing_row(&w, Phase::Axial, s));
     }
     Ok(rows)
 }

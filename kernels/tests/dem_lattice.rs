@@ -32,7 +32,7 @@ const R: f64 = 3e-4;
 const N: usize = 4;
 
 fn lattice(model: ContactModel) -> World {
-    let p = Params { model, friction: 0.5, local_damping: 0.3, servo: ServoParams { alpha: 0.5, max_velocity: 1e-3 }, ..Params::default() };
+    let p = Params { model, friction: 0.5, local_damping: 0.3, servo: ServoParams { alpha: 0.5, max_velocity: 1e-3, integral: 0.0 }, ..Params::default() };
     let l = 2.0 * R * N as f64;
     let mut w = World::new(p, Vec3::ZERO, Vec3::splat(l)).unwrap();
     for i in 0..N {

@@ -53,7 +53,7 @@ pub fn jittered_packing(m: usize, r0: f64, seed: u64, params: Params) -> World {
 
 #[test]
 fn servo_holds_100_kpa_on_a_random_packing() {
-    let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), servo: ServoParams { alpha: 0.5, max_velocity: 0.01 }, ..Params::default() };
+    let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), servo: ServoParams { alpha: 0.5, max_velocity: 0.01, integral: 0.0 }, ..Params::default() };
     let mut w = jittered_packing(6, 3e-4, 42, p);
     w.set_dt_fraction(0.5).unwrap();
     w.set_isotropic_stress(SIGMA0).unwrap();

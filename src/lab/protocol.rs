@@ -5,20 +5,26 @@
 //! The protocols only move walls and read forces; the DEM system (particles, contacts, time
 //! integration, damping) is behind the [`Rig`] trait.
 //!
-//! **Stress servo** (after Zhao et al. 2015 and the usual PFC servo): every `control_interval`
-//! steps each stress-controlled wall gets the inward velocity
-//! `v = α (σ_target − σ_wall) A / (k_wall Δt)`, where `σ_wall` is that wall's own stress
-//! (force over current face area), `A` the face area, `k_wall` the summed normal stiffness of
-//! its contacts (at least one wall contact's stiffness, so an empty wall approaches) and `α` the
-//! relaxation factor; `|v|` is capped at `max_wall_step · d50 / Δt`. Each of the six walls moves
-//! individually, as in the paper.
+//! Walls are driven only through the kernel's wall controls
+//! (`curvdem_kernels::dem::WallControl`), evaluated by the step itself at every step — the same
+//! servo and strain control that the cross-code suite compares with YADE and LIGGGHTS:
 //!
-//! **Strain control**: a strain-controlled axis keeps a constant true strain rate,
-//! `dH/dt = −ε̇ H` (compression) with the two walls moving symmetrically.
+//! * **stress servo** (`WallControl::Stress`, after Zhao et al. 2015): each of the six walls
+//!   individually, `v = α (σ₀ − σ_wall) A / (k_wall Δt) + v_I` with the integral term `v_I`
+//!   (gain `servo_integral`) that removes the steady error a proportional servo keeps while a
+//!   lateral wall follows the specimen; `|v|` capped at `max_wall_step · d50 / Δt`
+//!   (`curvdem_kernels::dem::wall` documents and derives it);
+//! * **strain control** (`WallControl::StrainRate`): constant true strain rate,
+//!   `dH/dt = −ε̇ H` (compression), both walls of the axis moving symmetrically;
+//! * **velocity** (`WallControl::Velocity`): the gas compression of step (a).
+//!
+//! The protocols choose the controls (and, for constant b, update the x walls' target every
+//! `control_interval` steps) and read the walls and the step's recorded contacts.
 
 use crate::lab::measures;
 use crate::lab::record::{make_record, Record, StrainRef};
 use crate::lab::snapshot::Snapshot;
+use curvdem_kernels::dem::{ServoParams, WallControl};
 use curvdem_kernels::Vec3;
 
 /// The contact law between particles.
@@ -45,16 +51,16 @@ pub enum ContactModel {
 pub trait Rig: Clone {
     /// Time step, s.
     fn dt(&self) -> f64;
-    /// Advances `n` time steps with the current wall velocities.
+    /// Advances `n` time steps with the current wall controls.
     fn step(&mut self, n: u64) -> Result<(), String>;
-    /// Sets each wall's velocity along its axis (positive = towards +axis), m/s.
-    fn set_wall_velocities(&mut self, v: [f64; 6]);
+    /// Sets how each wall is driven (the kernel's controls; speeds inward positive).
+    fn set_wall_controls(&mut self, c: [WallControl; 6]);
+    /// Sets the stress servo's constants.
+    fn set_servo(&mut self, servo: ServoParams);
     /// Inner faces of the walls: (smallest, largest) coordinates, m.
     fn walls(&self) -> (Vec3, Vec3);
     /// Normal force of each wall on the particles, compressive positive, N.
     fn wall_forces(&self) -> [f64; 6];
-    /// Summed normal stiffness of each wall's contacts, N/m.
-    fn wall_stiffness(&self) -> [f64; 6];
     /// Translational kinetic energy of the particles, J.
     fn kinetic_energy(&self) -> f64;
     /// Sets every particle velocity (and angular velocity) to zero.
@@ -105,6 +111,9 @@ pub struct ProtocolConfig {
     pub prep_overlap_limit: Option<f64>,
     /// Servo relaxation factor α in (0, 1] (ours).
     pub servo_alpha: f64,
+    /// Servo integral gain γ per step in [0, 1] (ours: 0.002, see
+    /// `curvdem_kernels::dem::wall`; 0 = the proportional servo).
+    pub servo_integral: f64,
     /// Largest wall displacement per step under the servo, units of d50 (ours).
     pub max_wall_step: f64,
     /// Steps between servo updates.
@@ -147,6 +156,7 @@ impl Default for ProtocolConfig {
             prep_friction: None,
             prep_overlap_limit: None,
             servo_alpha: 0.5,
+            servo_integral: SERVO_INTEGRAL,
             max_wall_step: 1e-4,
             control_interval: 1,
             iso_tolerance: 0.01,
@@ -193,6 +203,9 @@ impl ProtocolConfig {
         pos("iso_stress_agreement", self.iso_stress_agreement)?;
         if !(self.servo_alpha > 0.0 && self.servo_alpha <= 1.0) {
             return Err(format!("servo_alpha = {}: valid range is 0 < servo_alpha <= 1", self.servo_alpha));
+        }
+        if !(self.servo_integral >= 0.0 && self.servo_integral <= 1.0) {
+            return Err(format!("servo_integral = {}: valid range is 0 <= servo_integral <= 1", self.servo_integral));
         }
         if !(self.final_strain > 0.0 && self.final_strain < 1.0) {
             return Err(format!("final_strain = {}: valid range is 0 < final_strain < 1", self.final_strain));
@@ -257,41 +270,29 @@ impl Loading {
     }
 }
 
-/// Wall velocities for the given axis controls, from the current wall state.
-pub fn wall_velocities<R: Rig>(rig: &R, ctl: [AxisControl; 3], cfg: &ProtocolConfig, d50: f64) -> [f64; 6] {
-    let (lo, hi) = rig.walls();
-    let ext = hi - lo;
-    let area = [ext.y * ext.z, ext.x * ext.z, ext.x * ext.y];
-    let f = rig.wall_forces();
-    let k = rig.wall_stiffness();
-    let dt = rig.dt();
-    let vmax = cfg.max_wall_step * d50 / dt;
-    let mut v = [0.0; 6];
-    for a in 0..3 {
-        match ctl[a] {
-            AxisControl::Fixed => {}
-            AxisControl::Strain(rate) => {
-                let vin = 0.5 * rate * ext[a];
-                v[2 * a] = vin;
-                v[2 * a + 1] = -vin;
-            }
-            AxisControl::Close(speed) => {
-                v[2 * a] = speed;
-                v[2 * a + 1] = -speed;
-            }
-            AxisControl::Stress(target) => {
-                for side in 0..2 {
-                    let w = 2 * a + side;
-                    let sigma = f[w] / area[a];
-                    let kw = k[w].max(WALL_STIFFNESS_FLOOR);
-                    let vin = (cfg.servo_alpha * (target - sigma) * area[a] / (kw * dt)).clamp(-vmax, vmax);
-                    v[w] = if side == 0 { vin } else { -vin };
-                }
-            }
-        }
-    }
-    v
+/// The kernel's wall controls for the given axis controls (wall `2a` the lower, `2a + 1` the
+/// upper wall of axis `a`).
+pub fn wall_controls(ctl: [AxisControl; 3]) -> [WallControl; 6] {
+    core::array::from_fn(|w| match ctl[w / 2] {
+        AxisControl::Fixed => WallControl::Fixed,
+        AxisControl::Strain(rate) => WallControl::StrainRate(rate),
+        AxisControl::Stress(target) => WallControl::Stress(target),
+        AxisControl::Close(speed) => WallControl::Velocity(speed),
+    })
 }
+
+/// The kernel servo's constants for the rig's current time step: α, `v_max = max_wall_step ·
+/// d50 / Δt`, γ.
+pub fn servo_params<R: Rig>(rig: &R, cfg: &ProtocolConfig, d50: f64) -> ServoParams {
+    ServoParams { alpha: cfg.servo_alpha, max_velocity: cfg.max_wall_step * d50 / rig.dt(), integral: cfg.servo_integral }
+}
+
+/// Default integral gain of the servo per step. Chosen from the measured lateral-stress bias of
+/// drained compressions (sphere packings of 1000 and 5000 grains at 0.01–0.02/s, see
+/// `reference/lab/servo/`): the proportional servo (γ = 0) holds the lateral walls 3–7 % above
+/// σ0; γ = 0.002 (time constant ≈ 1000 steps, short against the ~10⁵ steps of a shear, long
+/// against the contact period of ~20 steps) brings the mean within 1 % without a limit cycle.
+pub const SERVO_INTEGRAL: f64 = 0.002;
 
 /// A record falls due when |εz| is within this of the scheduled strain: the strain is a log of
 /// wall positions accumulated in steps of ~1e-7, so 1e-12 only absorbs round-off.
@@ -323,16 +324,9 @@ pub struct PhaseResult {
     pub last: Record,
 }
 
-fn advance<R: Rig>(rig: &mut R, ctl: [AxisControl; 3], cfg: &ProtocolConfig, d50: f64, n: u64) -> Result<(), String> {
-    let mut left = n;
-    while left > 0 {
-        let m = cfg.control_interval.min(left);
-        let v = wall_velocities(rig, ctl, cfg, d50);
-        rig.set_wall_velocities(v);
-        rig.step(m)?;
-        left -= m;
-    }
-    Ok(())
+fn advance<R: Rig>(rig: &mut R, ctl: [AxisControl; 3], n: u64) -> Result<(), String> {
+    rig.set_wall_controls(wall_controls(ctl));
+    rig.step(n)
 }
 
 /// Step (a), first half: with friction `gas_friction`, all six walls close at
@@ -356,13 +350,13 @@ pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, friction: f64, d5
         let l_target = target_v.cbrt();
         let gap = 0.5 * (e.x.min(e.y).min(e.z) - l_target).max(0.0);
         let n = ((gap / (speed * rig.dt())).ceil() as u64).clamp(1, CHUNK);
-        advance(rig, [AxisControl::Close(speed); 3], cfg, d50, n)?;
+        advance(rig, [AxisControl::Close(speed); 3], n)?;
         steps += n;
         let frac = ((v_start - v) / (v_start - target_v)).clamp(0.0, 1.0);
         progress(&Progress { phase: "gas", steps, fraction: Some(frac), status: format!("e = {:.3}", v / vs - 1.0) });
         if steps > cfg.iso_max_steps { return Err(format!("gas compression exceeded iso_max_steps = {}", cfg.iso_max_steps)); }
     }
-    rig.set_wall_velocities([0.0; 6]);
+    rig.set_wall_controls([WallControl::Fixed; 6]);
     rig.set_friction(friction);
     let s = rig.snapshot();
     Ok(PhaseResult { steps, last: make_record("gas", steps, &s, None, 0.0, rig.kinetic_energy()) })
@@ -370,7 +364,7 @@ pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, friction: f64, d5
 
 /// Step (a), second half: fixed walls, velocities zeroed every `zero_interval` steps.
 pub fn cycle<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
-    rig.set_wall_velocities([0.0; 6]);
+    rig.set_wall_controls([WallControl::Fixed; 6]);
     let mut steps = 0;
     while steps < cfg.cycle_steps {
         let n = cfg.zero_interval.min(cfg.cycle_steps - steps);
@@ -388,11 +382,12 @@ pub fn cycle<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, progress: &mut dyn FnMut
 /// with the wall p within `iso_stress_agreement`, at `iso_checks` consecutive checks.
 pub fn consolidate<R: Rig>(rig: &mut R, model: ContactModel, name: &str, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
     rig.set_contact_model(model);
+    rig.set_servo(servo_params(rig, cfg, d50));
     let ctl = [AxisControl::Stress(cfg.confining); 3];
     let mut steps = 0u64;
     let mut ok = 0u32;
     loop {
-        advance(rig, ctl, cfg, d50, cfg.iso_check_interval)?;
+        advance(rig, ctl, cfg.iso_check_interval)?;
         steps += cfg.iso_check_interval;
         let s = rig.snapshot();
         let w = s.wall_stress();
@@ -408,7 +403,7 @@ pub fn consolidate<R: Rig>(rig: &mut R, model: ContactModel, name: &str, cfg: &P
             status: format!("p_wall = {:.1} kPa, p = {:.1} kPa, e = {:.4}", pw / 1e3, p / 1e3, s.box_volume() / s.solid_volume() - 1.0),
         });
         if ok >= cfg.iso_checks {
-            rig.set_wall_velocities([0.0; 6]);
+            rig.set_wall_controls([WallControl::Fixed; 6]);
             return Ok(PhaseResult { steps, last: make_record(name, steps, &s, None, 0.0, rig.kinetic_energy()) });
         }
         if steps >= cfg.iso_max_steps {
@@ -479,6 +474,7 @@ pub fn shear<R: Rig>(
     progress: &mut dyn FnMut(&Progress),
 ) -> Result<(), String> {
     let name = state.loading.name();
+    rig.set_servo(servo_params(rig, cfg, d50));
     let mut done_here = 0u64;
     while done_here < max_steps {
         let ez = state.axial_strain(rig).abs();
@@ -498,14 +494,13 @@ pub fn shear<R: Rig>(
             });
             if ez >= cfg.final_strain {
                 state.done = true;
-                rig.set_wall_velocities([0.0; 6]);
+                rig.set_wall_controls([WallControl::Fixed; 6]);
                 return Ok(());
             }
         }
         let w = rig.snapshot_wall_stress();
         let ctl = shear_controls(state.loading, cfg, w);
-        let v = wall_velocities(rig, ctl, cfg, d50);
-        rig.set_wall_velocities(v);
+        rig.set_wall_controls(wall_controls(ctl));
         rig.step(cfg.control_interval)?;
         state.steps += cfg.control_interval;
         done_here += cfg.control_interval;

@@ -1,6 +1,15 @@
 //! The recorder: one CSV row per recording interval with the paper's macro- and
 //! micro-measures (p, q, q/p, εz, εv, e, Z, ⟨fn⟩, ζs, ζw, Ac, Abv, Af, b, ⟨Kn⟩, ⟨ks⟩) plus the
 //! wall stresses, the inertial number and the kinetic energy.
+//!
+//! Three stresses, side by side (definitions in `reference/crosscheck/DEFINITIONS.md`):
+//! * `p`, `q`, `qp` — **the paper's**: eq. 6 over the particle–particle contacts, V the box
+//!   volume ("V is the total volume of the assembly … l the branch vector joining the centres
+//!   of the two contacting particles"): the headline q/p of every table and figure;
+//! * `p_full`, `q_full`, `qp_full` — eq. 6 over all contacts including the particle–wall
+//!   contacts the step recorded (equals the wall stress in static equilibrium);
+//! * `p_wall`, `q_wall`, `qp_wall` — from the wall forces (`sx`, `sy`, `sz` per axis, and each
+//!   wall on its own in `s_xlo` … `s_zhi`).
 
 use crate::lab::measures::{self, Micro};
 use crate::lab::snapshot::Snapshot;
@@ -30,16 +39,43 @@ pub struct Record {
     /// Mean stress from particle–particle and particle–wall contacts, Pa
     /// ([`measures::full_stress`]).
     pub p_full: f64,
+    /// Deviatoric stress from particle–particle and particle–wall contacts, Pa.
+    #[serde(default)]
+    pub q_full: f64,
+    /// q/p from particle–particle and particle–wall contacts.
+    #[serde(default)]
+    pub qp_full: f64,
     /// Mean stress from the walls, Pa.
     pub p_wall: f64,
     /// Deviatoric stress from the walls, Pa.
     pub q_wall: f64,
+    /// q/p from the walls.
+    #[serde(default)]
+    pub qp_wall: f64,
     /// Wall stress on the x walls, Pa.
     pub sx: f64,
     /// Wall stress on the y walls, Pa.
     pub sy: f64,
     /// Wall stress on the z walls, Pa.
     pub sz: f64,
+    /// Stress on wall 0 (x_lo), Pa; likewise `s_xhi` … `s_zhi` for walls 1–5.
+    #[serde(default)]
+    pub s_xlo: f64,
+    /// Stress on wall 1 (x_hi), Pa.
+    #[serde(default)]
+    pub s_xhi: f64,
+    /// Stress on wall 2 (y_lo), Pa.
+    #[serde(default)]
+    pub s_ylo: f64,
+    /// Stress on wall 3 (y_hi), Pa.
+    #[serde(default)]
+    pub s_yhi: f64,
+    /// Stress on wall 4 (z_lo), Pa.
+    #[serde(default)]
+    pub s_zlo: f64,
+    /// Stress on wall 5 (z_hi), Pa.
+    #[serde(default)]
+    pub s_zhi: f64,
     /// Intermediate principal stress ratio b of the contact stress.
     pub b: f64,
     /// Mean coordination number.
@@ -86,7 +122,10 @@ pub fn make_record(phase: &str, step: u64, s: &Snapshot, strain: Option<StrainRe
     let sig = measures::contact_stress(s);
     let (p, q) = measures::p_q(&sig);
     let w = s.wall_stress();
+    let w6 = s.each_wall_stress();
     let (p_wall, q_wall) = measures::p_q(&measures::diag(w));
+    let (p_full, q_full) = measures::p_q(&measures::full_stress(s));
+    let ratio = |q: f64, p: f64| if p > 0.0 { q / p } else { 0.0 };
     let m: Micro = measures::micro(s);
     let (ez, ev) = match strain {
         Some(r) => ((r.h0 / s.extents().z).ln(), (s.box_volume() / r.v0).ln()),
@@ -101,13 +140,22 @@ pub fn make_record(phase: &str, step: u64, s: &Snapshot, strain: Option<StrainRe
         e: s.box_volume() / s.solid_volume() - 1.0,
         p,
         q,
-        qp: if p > 0.0 { q / p } else { 0.0 },
-        p_full: measures::p_q(&measures::full_stress(s)).0,
+        qp: ratio(q, p),
+        p_full,
+        q_full,
+        qp_full: ratio(q_full, p_full),
         p_wall,
         q_wall,
+        qp_wall: ratio(q_wall, p_wall),
         sx: w[0],
         sy: w[1],
         sz: w[2],
+        s_xlo: w6[0],
+        s_xhi: w6[1],
+        s_ylo: w6[2],
+        s_yhi: w6[3],
+        s_zlo: w6[4],
+        s_zhi: w6[5],
         b: measures::b_value(&sig),
         z: m.z,
         mean_fn: m.mean_fn,

@@ -49,17 +49,27 @@ impl ContactState {
     pub fn force(&self) -> Vec3 { self.normal * self.fn_ + self.ft }
 }
 
-/// One particle–wall contact.
+/// One particle–wall contact, as the step recorded it (`curvdem_kernels::dem::WallContactRecord`).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WallContactState {
     /// The particle.
     pub particle: usize,
     /// The wall (0 x_lo … 5 z_hi).
     pub wall: usize,
-    /// Contact point (midway through the overlap), m.
+    /// Where the force acts (on the plane for Hertz–Mindlin walls, midway through the overlap
+    /// for linear walls), m.
     pub point: Vec3,
-    /// Force of the wall on the particle, N.
+    /// Overlap, m.
+    #[serde(default)]
+    pub delta: f64,
+    /// Force of the wall on the particle (normal and tangential), N.
     pub force: Vec3,
+    /// Normal-secant stiffness, N/m.
+    #[serde(default)]
+    pub kn: f64,
+    /// Tangential stiffness, N/m (0 for a frictionless linear wall).
+    #[serde(default)]
+    pub ks: f64,
 }
 
 /// Everything the recorders need at one instant.
@@ -93,6 +103,12 @@ impl Snapshot {
     }
     /// Solid volume, m³.
     pub fn solid_volume(&self) -> f64 { self.particles.iter().map(|p| p.volume).sum() }
+    /// Stress on each wall, Pa: its normal force over its current face area.
+    pub fn each_wall_stress(&self) -> [f64; 6] {
+        let e = self.extents();
+        let area = [e.y * e.z, e.x * e.z, e.x * e.y];
+        core::array::from_fn(|k| self.wall_forces[k] / area[k / 2])
+    }
     /// Wall stress per axis, Pa: mean of the two opposite wall forces over the face area.
     pub fn wall_stress(&self) -> [f64; 3] {
         let e = self.extents();

@@ -232,6 +232,23 @@ pub struct SummaryRow {
     pub servo_error: f64,
     /// Largest relative difference between contact and wall mean stress during shear.
     pub stress_mismatch: f64,
+    /// Largest bias of a lateral wall held at σ0 during shear: `|mean(σ_wall)/σ0 − 1|` over the
+    /// shear records, the worst of the walls at σ0 (x and y walls; y walls for constant b).
+    #[serde(default)]
+    pub lateral_bias: f64,
+    /// The standard deviation of that wall's stress over the shear records, over σ0 (the
+    /// largest of the walls at σ0).
+    #[serde(default)]
+    pub lateral_std: f64,
+    /// Peak q/p from the wall stresses (beside the paper's `peak_qp` from eq. 6).
+    #[serde(default)]
+    pub peak_qp_wall: f64,
+    /// q/p from the wall stresses at the end.
+    #[serde(default)]
+    pub qp_end_wall: f64,
+    /// DEM steps of the shear.
+    #[serde(default)]
+    pub steps: u64,
 }
 
 /// Summarises the records of one shear run.
@@ -248,6 +265,20 @@ pub fn summarise(specimen: &str, loading: Loading, confining: f64, recs: &[Recor
         })
         .fold(0.0, f64::max);
     let stress_mismatch = recs.iter().map(|r| if r.p_wall > 0.0 { (r.p_full / r.p_wall - 1.0).abs() } else { 0.0 }).fold(0.0, f64::max);
+    let shear = &recs[1.min(recs.len() - 1)..];
+    let walls_at_confining: &[fn(&Record) -> f64] = match loading {
+        Loading::ConstantB => &[|r| r.s_ylo, |r| r.s_yhi],
+        _ => &[|r| r.s_xlo, |r| r.s_xhi, |r| r.s_ylo, |r| r.s_yhi],
+    };
+    let (mut lateral_bias, mut lateral_std) = (0.0f64, 0.0f64);
+    for wall in walls_at_confining {
+        let n = shear.len() as f64;
+        let mean = shear.iter().map(wall).sum::<f64>() / n;
+        let var = shear.iter().map(|r| (wall(r) - mean).powi(2)).sum::<f64>() / n;
+        lateral_bias = lateral_bias.max((mean / confining - 1.0).abs());
+        lateral_std = lateral_std.max(var.sqrt() / confining);
+    }
+    let peak_wall = recs.iter().map(|r| r.qp_wall).fold(0.0, f64::max);
     Some(SummaryRow {
         specimen: specimen.to_string(),
         loading: loading.name().to_string(),
@@ -264,18 +295,45 @@ pub fn summarise(specimen: &str, loading: Loading, confining: f64, recs: &[Recor
         inertial_max: recs.iter().map(|r| r.inertial).fold(0.0, f64::max),
         servo_error,
         stress_mismatch,
+        lateral_bias,
+        lateral_std,
+        peak_qp_wall: peak_wall,
+        qp_end_wall: last.qp_wall,
+        steps: last.step,
     })
 }
 
 /// The summary as a fixed-width text table.
 pub fn summary_table(rows: &[SummaryRow]) -> String {
     let mut o = String::new();
-    let _ = writeln!(o, "{:<8} {:<11} {:>6} {:>6} {:>6} {:>9} {:>7} {:>7} {:>7} {:>8} {:>9} {:>9} {:>8}", "specimen", "loading", "e0", "e0_int", "Z0", "<fn>0 N", "peakq/p", "at ez", "q/p end", "ev end", "Kn0 N/m", "ks0 N/m", "I max");
+    let _ = writeln!(o, "q/p: eq. 6 over particle contacts (the paper's); qp_w: from the wall stresses. σ3 bias/std: the lateral walls at σ0, mean and spread over the shear.");
+    let _ = writeln!(
+        o,
+        "{:<8} {:<11} {:>6} {:>6} {:>6} {:>9} {:>7} {:>7} {:>7} {:>8} {:>9} {:>9} {:>8} {:>7} {:>7} {:>8} {:>8} {:>9}",
+        "specimen", "loading", "e0", "e0_int", "Z0", "<fn>0 N", "peakq/p", "at ez", "q/p end", "ev end", "Kn0 N/m", "ks0 N/m", "I max", "peak_w", "end_w", "σ3 bias", "σ3 std", "steps"
+    );
     for r in rows {
         let _ = writeln!(
             o,
-            "{:<8} {:<11} {:>6.3} {:>6} {:>6.3} {:>9.4} {:>7.3} {:>7.4} {:>7.3} {:>8.4} {:>9.3e} {:>9.3e} {:>8.1e}",
-            r.specimen, r.loading, r.e0, r.e0_interior.map_or("-".to_string(), |x| format!("{x:.3}")), r.z0, r.fn0, r.peak_qp, r.ez_at_peak, r.qp_end, r.ev_end, r.kn0, r.ks0, r.inertial_max
+            "{:<8} {:<11} {:>6.3} {:>6} {:>6.3} {:>9.4} {:>7.3} {:>7.4} {:>7.3} {:>8.4} {:>9.3e} {:>9.3e} {:>8.1e} {:>7.3} {:>7.3} {:>7.2}% {:>7.2}% {:>9}",
+            r.specimen,
+            r.loading,
+            r.e0,
+            r.e0_interior.map_or("-".to_string(), |x| format!("{x:.3}")),
+            r.z0,
+            r.fn0,
+            r.peak_qp,
+            r.ez_at_peak,
+            r.qp_end,
+            r.ev_end,
+            r.kn0,
+            r.ks0,
+            r.inertial_max,
+            r.peak_qp_wall,
+            r.qp_end_wall,
+            100.0 * r.lateral_bias,
+            100.0 * r.lateral_std,
+            r.steps
         );
     }
     o
@@ -335,7 +393,7 @@ pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
         if cfg.prep_overlap_limit.is_some() { rig.set_overlap_limit(Params::default().max_overlap_fraction); }
         let r = protocol::consolidate(&mut rig, scene.material.model(ModelName::HM), "iso-HM", cfg, d50, &mut pr)?;
         prep.write(&r.last).map_err(|e| e.to_string())?;
-        bar.message(&format!("{g}-HM consolidated: e = {:.4}, Z = {:.3}, p = {:.1} kPa", r.last.e, r.last.z, r.last.p / 1e3));
+        bar.message(&format!("{g}-HM consolidated: e = {:.4}, Z = {:.3}, p_wall = {:.1} kPa, p (all contacts) = {:.1} kPa, p (particle contacts, eq. 6) = {:.1} kPa", r.last.e, r.last.z, r.last.p_wall / 1e3, r.last.p_full / 1e3, r.last.p / 1e3));
         save_world(&rig, &hm_path)?;
         rig
     };
@@ -356,7 +414,7 @@ pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
             let label = spec.clone();
             let r = protocol::consolidate(&mut rig, scene.material.model(m), &format!("iso-{}", m.name()), cfg, d50, &mut |p| bar.report(&label, p))?;
             prep.write(&r.last).map_err(|e| e.to_string())?;
-            bar.message(&format!("{spec} consolidated: e = {:.4}, Z = {:.3}, p = {:.1} kPa", r.last.e, r.last.z, r.last.p / 1e3));
+            bar.message(&format!("{spec} consolidated: e = {:.4}, Z = {:.3}, p_wall = {:.1} kPa, p (all contacts) = {:.1} kPa, p (particle contacts, eq. 6) = {:.1} kPa", r.last.e, r.last.z, r.last.p_wall / 1e3, r.last.p_full / 1e3, r.last.p / 1e3));
             save_world(&rig, &cons_path)?;
             rig
         };

@@ -1,13 +1,14 @@
 //! The [`Rig`] of the protocols on top of the kernel's DEM loop (`curvdem_kernels::dem::World`).
 //!
-//! Walls are driven by velocity: the protocol's servo ([`crate::lab::protocol`]) computes each
-//! wall's velocity every `control_interval` steps from the wall loads the world reports.
+//! Walls are driven by the kernel's wall controls (servo, strain rate, velocity), which the
+//! step evaluates; the snapshots carry the step's own contact records, particle–particle and
+//! particle–wall: nothing here recomputes a force.
 
 use crate::lab::protocol::{ContactModel, Rig};
 use crate::lab::shapes;
 use crate::lab::snapshot::{ContactState, ParticleState, Snapshot, WallContactState};
 use crate::lab::specimen::Specimen;
-use curvdem_kernels::dem::{self, ParticleSpec, Params, WallControl, World};
+use curvdem_kernels::dem::{self, ParticleSpec, Params, ServoParams, WallControl, World};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Shape;
 use curvdem_kernels::Vec3;
@@ -68,17 +69,22 @@ impl DemRig {
 impl Rig for DemRig {
     fn dt(&self) -> f64 { self.world.dt() }
     fn step(&mut self, n: u64) -> Result<(), String> { self.world.step(n).map(|_| ()).map_err(|e| e.to_string()) }
-    fn set_wall_velocities(&mut self, v: [f64; 6]) {
-        for (k, &vk) in v.iter().enumerate() {
-            // The world's wall speed is inward: +axis for lower walls, −axis for upper walls.
-            let inward = if k % 2 == 0 { vk } else { -vk };
-            // Indices and finite speeds are valid by construction: the only error cases.
-            let _ = self.world.set_wall_control(k, WallControl::Velocity(if inward.is_finite() { inward } else { 0.0 }));
+    fn set_wall_controls(&mut self, c: [WallControl; 6]) {
+        for (k, &ck) in c.iter().enumerate() {
+            // The protocols build finite controls for walls 0..=5: the only error cases.
+            let _ = self.world.set_wall_control(k, ck);
+        }
+    }
+    fn set_servo(&mut self, servo: ServoParams) {
+        let mut p = *self.world.params();
+        if p.servo != servo {
+            p.servo = servo;
+            // Validated with the scene (ProtocolConfig::validate).
+            let _ = self.world.set_params(p);
         }
     }
     fn walls(&self) -> (Vec3, Vec3) { self.world.box_extent() }
     fn wall_forces(&self) -> [f64; 6] { core::array::from_fn(|k| self.world.walls()[k].force) }
-    fn wall_stiffness(&self) -> [f64; 6] { core::array::from_fn(|k| self.world.walls()[k].stiffness) }
     fn kinetic_energy(&self) -> f64 { self.world.kinetic_energy() }
     fn zero_velocities(&mut self) { self.world.zero_velocities(); }
     fn set_contact_model(&mut self, m: ContactModel) {
@@ -111,42 +117,14 @@ impl Rig for DemRig {
             .map(|c| ContactState { i: c.i as usize, j: c.j as usize, point: c.point, normal: c.normal, delta: c.delta, fn_: c.fn_, ft: c.fs, kn: c.kn_secant, ks: c.ks, sliding: c.sliding })
             .collect();
         let (lo, hi) = w.box_extent();
-        let wall_law = w.params().wall;
-        let mut wall_contacts = Vec::new();
-        for i in 0..w.len() {
-            let (x, q) = (w.positions()[i], w.orientations()[i]);
-            for (k, wall) in w.walls().iter().enumerate() {
-                let n = wall.plane.normal;
-                // The particle's deepest point towards the wall: its support point along −n.
-                let deepest = match &w.shapes()[i] {
-                    Shape::Sphere(s) => x - n * s.radius,
-                    Shape::Superellipsoid(e) => x + q.rotate(e.support_point(q.inverse_rotate(-n))),
-                };
-                let delta = wall.plane.offset - n.dot(deepest);
-                if delta > 0.0 {
-                    wall_contacts.push(WallContactState { particle: i, wall: k, point: deepest + n * (0.5 * delta), force: n * wall_normal_force(&wall_law, &w.params().model, &w.shapes()[i], delta) });
-                }
-            }
-        }
+        let wall_contacts = w
+            .wall_contacts()
+            .iter()
+            .map(|c| {
+                let n = w.walls()[c.wall as usize].plane.normal;
+                WallContactState { particle: c.particle as usize, wall: c.wall as usize, point: c.point, delta: c.delta, force: n * c.fn_ + c.fs, kn: c.kn_secant, ks: c.ks }
+            })
+            .collect();
         Snapshot { time: w.time(), particles, contacts, wall_contacts, lo, hi, wall_forces: self.wall_forces() }
-    }
-}
-
-/// The elastic normal force of a particle–wall contact at overlap `delta`: linear `kn δ`;
-/// Hertz–Mindlin `4/3 E* √R* δ^{3/2}` with `R*` the sphere radius (for a superellipsoid,
-/// its smallest semi-axis: an estimate, the loop uses its curvatures at the contact).
-fn wall_normal_force(law: &curvdem_kernels::dem::WallLaw, model: &curvdem_kernels::dem::ContactModel, shape: &Shape, delta: f64) -> f64 {
-    use curvdem_kernels::dem::{ContactModel, WallLaw};
-    match (law, model) {
-        (WallLaw::LinearSpring { kn }, _) => kn * delta,
-        (WallLaw::HertzMindlin { wall, .. }, ContactModel::HertzMindlin(m)) => {
-            let r = match shape {
-                Shape::Sphere(s) => s.radius,
-                Shape::Superellipsoid(e) => e.rx.min(e.ry).min(e.rz),
-            };
-            curvdem_kernels::phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked(r, delta, m, wall).fn_
-        }
-        // refused by Params::validate
-        (WallLaw::HertzMindlin { .. }, ContactModel::LinearSpring(_)) => 0.0,
     }
 }

@@ -174,6 +174,12 @@ pub struct Params {
     pub local_damping: f64,
     /// Viscous normal damping ratio β, in [0, 1) (0: none; used for impact cases).
     pub normal_damping: f64,
+    /// Viscous normal damping ratio of the particle–wall contacts, in [0, 1); `None` (the
+    /// default): the same as `normal_damping`. The paper's walls are undamped; with scaled
+    /// masses a damped wall contact can dominate the servo's force balance (a limit cycle of the
+    /// six-wall isotropic servo at 1.4–2.8× its target was measured with β = 0.5 on the walls).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub wall_normal_damping: Option<f64>,
     /// What the tangential history stores.
     pub history: TangentialHistory,
     /// The particle–wall contact law (paper: linear, frictionless, `kn = 1e6` N/m).
@@ -201,6 +207,7 @@ impl Default for Params {
             friction: 0.5,
             local_damping: 0.3,
             normal_damping: 0.0,
+            wall_normal_damping: None,
             history: TangentialHistory::Force,
             wall: WallLaw::default(),
             gravity: Vec3::ZERO,
@@ -233,6 +240,11 @@ impl Params {
         if !(self.normal_damping >= 0.0 && self.normal_damping < 1.0) {
             return Err(Error::invalid("normal_damping", self.normal_damping, "0 <= normal_damping < 1"));
         }
+        if let Some(b) = self.wall_normal_damping {
+            if !(b >= 0.0 && b < 1.0) {
+                return Err(Error::invalid("wall_normal_damping", b, "0 <= wall_normal_damping < 1"));
+            }
+        }
         self.wall.validate(&self.model)?;
         if !self.gravity.is_finite() {
             return Err(Error::invalid("gravity", f64::NAN, "finite components"));
@@ -248,6 +260,7 @@ impl Params {
             return Err(Error::invalid("servo.alpha", self.servo.alpha, "0 < alpha <= 1"));
         }
         check_positive("servo.max_velocity", self.servo.max_velocity)?;
+        check_closed("servo.integral", self.servo.integral, 0.0, 1.0, "0 <= integral <= 1")?;
         Ok(())
     }
 }
@@ -340,6 +353,37 @@ impl ContactRecord {
     pub fn force(&self) -> Vec3 { self.normal * self.fn_ + self.fs }
 }
 
+/// One particle–wall contact, as recorded by the last step: the force the step applied, so that
+/// the snapshots, stresses and criteria of the laboratory read the step's own wall forces.
+/// Per wall, the `fn_` of its records summed in particle order is the wall's `force`, bit for
+/// bit.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct WallContactRecord {
+    /// The particle.
+    pub particle: u32,
+    /// The wall (0 x-min … 5 z-max); the force's normal is the wall's inward normal.
+    pub wall: u8,
+    /// Overlap δ, m.
+    pub delta: f64,
+    /// Where the force acts, world frame: the contact point on the plane (Hertz–Mindlin wall),
+    /// midway through the overlap (linear wall).
+    pub point: Vec3,
+    /// Normal force the step applied (elastic plus any viscous part), N, along the wall's
+    /// inward normal.
+    pub fn_: f64,
+    /// Its elastic part `Kn δ`, N.
+    pub fn_elastic: f64,
+    /// Tangential force on the particle, N (zero for a frictionless wall).
+    pub fs: Vec3,
+    /// Normal secant stiffness `Kn`, N/m.
+    pub kn_secant: f64,
+    /// Tangential stiffness `ks`, N/m (0 for the linear wall).
+    pub ks: f64,
+    /// Sliding (`|Fs| = μ Fn`).
+    pub sliding: bool,
+}
+
 /// The other party of a watchdog diagnostic.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Other {
@@ -365,6 +409,15 @@ pub enum Trip {
         energy: f64,
         /// Initial energy plus external work, J.
         budget: f64,
+    },
+    /// A contact stiffer than the time step allows: `k Δt² > m'`, `m' = min(m, I_min/r²)` of
+    /// the lighter body (the critical-step estimate's own bound, checked at every contact and
+    /// every step: HM stiffens with δ after the step was chosen).
+    TimeStep {
+        /// The contact's largest tangent stiffness (normal or tangential), N/m.
+        stiffness: f64,
+        /// The critical step of that contact, `sqrt(m'/k)`, s.
+        critical: f64,
     },
     /// An overlap above `max_overlap_fraction` of the particle size.
     Overlap {
@@ -434,6 +487,7 @@ impl fmt::Display for StepError {
                     Trip::NonFinite(what) => write!(f, ": non-finite {what}"),
                     Trip::EnergyBlowUp { energy, budget } => write!(f, ": energy {energy:e} J exceeds the budget {budget:e} J (blow-up)"),
                     Trip::Overlap { delta, fraction } => write!(f, ": overlap {delta:e} m = {fraction:.4} of the particle size"),
+                    Trip::TimeStep { stiffness, critical } => write!(f, ": contact stiffness {stiffness:e} N/m needs dt <= {critical:e} s (the step is larger; lower dt_fraction)"),
                 }
             }
             StepError::Kernel { step, particle, other, error, pair } => {
@@ -465,6 +519,14 @@ pub struct PairState {
     pub hist: ContactHistory,
     /// Warm start of the iterative contact detection (superellipsoids).
     pub warm: WarmStart,
+}
+
+/// The mass of the critical-step estimate, `min(m, I_min/r²)`, kg (`r` the bounding radius):
+/// the translational or the rotational degree of freedom, whichever is lighter.
+#[inline]
+fn timestep_mass(m: f64, inertia: Vec3, r: f64) -> f64 {
+    let imin = inertia.x.min(inertia.y).min(inertia.z);
+    m.min(imin / (r * r))
 }
 
 /// Per-pair stiffness constants precomputed from the model.
@@ -545,6 +607,9 @@ pub struct World {
     #[cfg_attr(feature = "serde", serde(default))]
     wall_kmax: f64,
     contacts: Vec<ContactRecord>,
+    /// Active particle–wall contacts of the last step, in (particle, wall) order.
+    #[cfg_attr(feature = "serde", serde(default))]
+    wall_contacts: Vec<WallContactRecord>,
     energy_budget: f64,
     budget_stale: bool,
     elastic_energy: f64,
@@ -561,6 +626,10 @@ struct Scratch {
     hist_swap: Vec<PairState>,
     wall_hist: Vec<ContactHistory>,
     contacts: Vec<ContactRecord>,
+    wall_contacts: Vec<WallContactRecord>,
+    /// `min(m, I_min/r²)` per particle, for the per-contact time-step check (masses and
+    /// inertias never change after a particle is added: rebuilt when the count changes).
+    dt_mass: Vec<f64>,
     pos: Vec<Vec3>,
     vel: Vec<Vec3>,
     omega: Vec<Vec3>,
@@ -614,6 +683,7 @@ impl World {
             wall_hist: Vec::new(),
             wall_kmax: 0.0,
             contacts: Vec::new(),
+            wall_contacts: Vec::new(),
             energy_budget: 0.0,
             budget_stale: true,
             elastic_energy: 0.0,
@@ -726,10 +796,7 @@ impl World {
         }
         let mut dt = f64::INFINITY;
         for i in 0..self.pos.len() {
-            let r = self.radius[i];
-            let imin = self.inertia[i].x.min(self.inertia[i].y).min(self.inertia[i].z);
-            let m = self.mass[i].min(imin / (r * r));
-            dt = dt.min(math::sqrt(m / kmax));
+            dt = dt.min(math::sqrt(timestep_mass(self.mass[i], self.inertia[i], self.radius[i]) / kmax));
         }
         dt
     }
@@ -775,8 +842,11 @@ impl World {
             return Err(Error::invalid("wall", k as f64, "0 <= wall <= 5"));
         }
         match control {
-            WallControl::Velocity(v) | WallControl::Stress(v) if !v.is_finite() => {
+            WallControl::Velocity(v) | WallControl::StrainRate(v) if !v.is_finite() => {
                 return Err(Error::invalid("control", v, "finite"));
+            }
+            WallControl::Stress(v) if !(v >= 0.0 && v.is_finite()) => {
+                return Err(Error::invalid("control", v, "stress target 0 <= sigma < inf (compression positive)"));
             }
             _ => {}
         }
@@ -848,6 +918,9 @@ impl World {
     /// Active particle–particle contacts of the last step, in `(i, j)` order (empty unless
     /// `record_contacts`).
     pub fn contacts(&self) -> &[ContactRecord] { &self.contacts }
+    /// Active particle–wall contacts of the last step, in (particle, wall) order (empty unless
+    /// `record_contacts`): the forces the step applied.
+    pub fn wall_contacts(&self) -> &[WallContactRecord] { &self.wall_contacts }
     /// Tangential histories of the particle–wall contacts, particle `i` against wall `k` at
     /// `6 i + k` (sliding flag included); empty unless the wall law has friction > 0.
     pub fn wall_histories(&self) -> &[ContactHistory] { &self.wall_hist }

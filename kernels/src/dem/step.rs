@@ -16,6 +16,11 @@ impl World {
             self.nl.build(&self.pos, &self.radius, &mut self.hist, &mut self.scratch.hist_swap);
         }
         let World { params, pos, vel, omega, orient, angmom, shape, is_sphere, radius, size, mass, inertia, walls, nl, hist, wall_hist, scratch: s, .. } = self;
+        if s.dt_mass.len() != n {
+            s.dt_mass.clear();
+            s.dt_mass.extend((0..n).map(|i| timestep_mass(mass[i], inertia[i], radius[i])));
+        }
+        let dt_mass = &s.dt_mass[..];
         let p = *params;
         let stiff = Stiff::from_model(&p.model);
         let maxfrac = p.max_overlap_fraction;
@@ -86,6 +91,11 @@ impl World {
             if frac > maxfrac {
                 return Err(StepError::Watchdog { step, trip: Trip::Overlap { delta: c.delta, fraction: frac }, particle: i as u32, other });
             }
+            let kc = kn_tan.max(ks);
+            if kc * h * h > dt_mass[i].min(dt_mass[j]) {
+                let m = dt_mass[i].min(dt_mass[j]);
+                return Err(StepError::Watchdog { step, trip: Trip::TimeStep { stiffness: kc, critical: math::sqrt(m / kc) }, particle: i as u32, other });
+            }
             let nrm = c.normal;
             let fn_el = kn_sec * c.delta;
             let ai = c.point - pos[i];
@@ -132,6 +142,8 @@ impl World {
             s.wall_hist.resize(6 * n, ContactHistory::default());
         }
         let mut wall_kmax = 0.0f64;
+        s.wall_contacts.clear();
+        let wall_beta = p.wall_normal_damping.unwrap_or(p.normal_damping);
         for i in 0..n {
             for (wk, w) in nw.iter_mut().enumerate() {
                 let pose = Pose { position: pos[i], orientation: orient[i] };
@@ -156,12 +168,13 @@ impl World {
                 }
                 match wstiff {
                     WallStiff::Ls { kn: kw } => {
-                        let mut fmag = kw * c.delta;
-                        if p.normal_damping > 0.0 {
+                        let fn_el = kw * c.delta;
+                        let mut fmag = fn_el;
+                        if wall_beta > 0.0 {
                             let arm = c.point - pos[i];
                             let vp = vel[i] + omega[i].cross(arm);
                             let rate = w.velocity - vp.dot(w.plane.normal);
-                            fmag += viscous_normal_coefficient(p.normal_damping, mass[i], kw) * rate;
+                            fmag += viscous_normal_coefficient(wall_beta, mass[i], kw) * rate;
                         }
                         let f = w.plane.normal * fmag;
                         s.force[i] += f;
@@ -172,6 +185,12 @@ impl World {
                         w.stiffness += kw;
                         w.contacts += 1;
                         eel += 0.5 * kw * c.delta * c.delta;
+                        if kw * h * h > dt_mass[i] {
+                            return Err(StepError::Watchdog { step, trip: Trip::TimeStep { stiffness: kw, critical: math::sqrt(dt_mass[i] / kw) }, particle: i as u32, other: Some(Other::Wall(wk as u8)) });
+                        }
+                        if p.record_contacts {
+                            s.wall_contacts.push(WallContactRecord { particle: i as u32, wall: wk as u8, delta: c.delta, point: c.point, fn_: fmag, fn_elastic: fn_el, fs: Vec3::ZERO, kn_secant: kw, ks: 0.0, sliding: false });
+                        }
                     }
                     WallStiff::Hm { cn, cs, particle, wall, .. } => {
                         let (kn_sec, kn_tan, ks) = if is_sphere[i] {
@@ -196,13 +215,17 @@ impl World {
                         let vrel = vel[i] + omega[i].cross(arm) - nrm * w.velocity;
                         let vn = nrm.dot(vrel);
                         let mut fmag = fn_el;
-                        if p.normal_damping > 0.0 {
-                            fmag -= viscous_normal_coefficient(p.normal_damping, mass[i], kn_tan) * vn;
+                        if wall_beta > 0.0 {
+                            fmag -= viscous_normal_coefficient(wall_beta, mass[i], kn_tan) * vn;
                         }
                         let mut f = nrm * fmag;
+                        let mut fs = Vec3::ZERO;
+                        let mut sliding = false;
                         if wall_fric {
                             let vt = vrel - nrm * vn;
-                            let fs = tangential_update(p.history, &mut s.wall_hist[6 * i + wk], nrm, vt * h, ks, fn_el, wall_friction);
+                            let hw = &mut s.wall_hist[6 * i + wk];
+                            fs = tangential_update(p.history, hw, nrm, vt * h, ks, fn_el, wall_friction);
+                            sliding = hw.sliding;
                             if ks > 0.0 {
                                 eel += 0.5 * fs.norm2() / ks;
                             }
@@ -214,7 +237,14 @@ impl World {
                         w.stiffness += kn_tan;
                         w.contacts += 1;
                         eel += 0.4 * fn_el * c.delta;
-                        wall_kmax = wall_kmax.max(kn_tan).max(ks);
+                        let kc = kn_tan.max(ks);
+                        wall_kmax = wall_kmax.max(kc);
+                        if kc * h * h > dt_mass[i] {
+                            return Err(StepError::Watchdog { step, trip: Trip::TimeStep { stiffness: kc, critical: math::sqrt(dt_mass[i] / kc) }, particle: i as u32, other: Some(Other::Wall(wk as u8)) });
+                        }
+                        if p.record_contacts {
+                            s.wall_contacts.push(WallContactRecord { particle: i as u32, wall: wk as u8, delta: c.delta, point: c.point_j, fn_: fmag, fn_elastic: fn_el, fs, kn_secant: kn_sec, ks, sliding });
+                        }
                     }
                 }
             }
@@ -274,13 +304,18 @@ impl World {
         }
 
         // 5. walls
+        let (box_lo, box_hi) = box_extent(walls);
         for (k, w) in nw.iter_mut().enumerate() {
             let v = match w.control {
                 WallControl::Fixed => 0.0,
                 WallControl::Velocity(v) => v,
                 WallControl::Stress(target) => {
                     let area = wall_area(walls, k);
-                    wall::servo_velocity(&p.servo, target, w.force / area, area, w.stiffness, h)
+                    wall::servo_velocity(&p.servo, target, w.force / area, area, w.stiffness, h, &mut w.servo_integral)
+                }
+                WallControl::StrainRate(rate) => {
+                    let a = wall::wall_axis(k);
+                    wall::strain_rate_velocity(rate, box_hi[a] - box_lo[a])
                 }
             };
             // work of the previous step's displacement, by the trapezoid rule on the force
@@ -321,8 +356,10 @@ impl World {
         *walls = nw;
         if p.record_contacts {
             core::mem::swap(&mut self.contacts, &mut s.contacts);
+            core::mem::swap(&mut self.wall_contacts, &mut s.wall_contacts);
         } else {
             self.contacts.clear();
+            self.wall_contacts.clear();
         }
         self.wall_kmax = wall_kmax;
         self.energy_budget = budget;
