@@ -249,6 +249,11 @@ pub struct SummaryRow {
     /// DEM steps of the shear.
     #[serde(default)]
     pub steps: u64,
+    /// The time step of the shear, s (`dt_fraction` of this model's own critical step: the
+    /// steps of two models compare their costs at their own stable steps; at one common step
+    /// the cost scales with `steps · dt / dt_common`).
+    #[serde(default)]
+    pub dt: f64,
 }
 
 /// Summarises the records of one shear run.
@@ -300,6 +305,7 @@ pub fn summarise(specimen: &str, loading: Loading, confining: f64, recs: &[Recor
         peak_qp_wall: peak_wall,
         qp_end_wall: last.qp_wall,
         steps: last.step,
+        dt: if last.step > first.step { (last.time - first.time) / (last.step - first.step) as f64 } else { 0.0 },
     })
 }
 
@@ -309,13 +315,13 @@ pub fn summary_table(rows: &[SummaryRow]) -> String {
     let _ = writeln!(o, "q/p: eq. 6 over particle contacts (the paper's); qp_w: from the wall stresses. σ3 bias/std: the lateral walls at σ0, mean and spread over the shear.");
     let _ = writeln!(
         o,
-        "{:<8} {:<11} {:>6} {:>6} {:>6} {:>9} {:>7} {:>7} {:>7} {:>8} {:>9} {:>9} {:>8} {:>7} {:>7} {:>8} {:>8} {:>9}",
-        "specimen", "loading", "e0", "e0_int", "Z0", "<fn>0 N", "peakq/p", "at ez", "q/p end", "ev end", "Kn0 N/m", "ks0 N/m", "I max", "peak_w", "end_w", "σ3 bias", "σ3 std", "steps"
+        "{:<8} {:<11} {:>6} {:>6} {:>6} {:>9} {:>7} {:>7} {:>7} {:>8} {:>9} {:>9} {:>8} {:>7} {:>7} {:>8} {:>8} {:>9} {:>9}",
+        "specimen", "loading", "e0", "e0_int", "Z0", "<fn>0 N", "peakq/p", "at ez", "q/p end", "ev end", "Kn0 N/m", "ks0 N/m", "I max", "peak_w", "end_w", "σ3 bias", "σ3 std", "steps", "dt s"
     );
     for r in rows {
         let _ = writeln!(
             o,
-            "{:<8} {:<11} {:>6.3} {:>6} {:>6.3} {:>9.4} {:>7.3} {:>7.4} {:>7.3} {:>8.4} {:>9.3e} {:>9.3e} {:>8.1e} {:>7.3} {:>7.3} {:>7.2}% {:>7.2}% {:>9}",
+            "{:<8} {:<11} {:>6.3} {:>6} {:>6.3} {:>9.4} {:>7.3} {:>7.4} {:>7.3} {:>8.4} {:>9.3e} {:>9.3e} {:>8.1e} {:>7.3} {:>7.3} {:>7.2}% {:>7.2}% {:>9} {:>9.3e}",
             r.specimen,
             r.loading,
             r.e0,
@@ -333,7 +339,8 @@ pub fn summary_table(rows: &[SummaryRow]) -> String {
             r.qp_end_wall,
             100.0 * r.lateral_bias,
             100.0 * r.lateral_std,
-            r.steps
+            r.steps,
+            r.dt
         );
     }
     o
