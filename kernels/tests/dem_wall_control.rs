@@ -225,3 +225,41 @@ fn a_contact_stiffer_than_the_step_allows_stops_the_run_naming_it() {
     w.set_dt(0.05 * crit, false).unwrap();
     w.step(1).unwrap();
 }
+
+/// The six-wall isotropic servo with viscously damped particle pairs (β = 0.5): returns the
+/// mean and the spread (max − min) of the mean wall stress over the last third of the hold,
+/// relative to σ0.
+fn isotropic_hold(wall_beta: Option<f64>) -> (f64, f64) {
+    let sigma0 = 1e5;
+    let mut p = ls1(ServoParams::default());
+    p.normal_damping = 0.5;
+    p.wall_normal_damping = wall_beta;
+    let mut w = packing(6, 3e-4, 42, p);
+    w.set_dt_fraction(0.5).unwrap();
+    w.set_isotropic_stress(sigma0).unwrap();
+    let mut s = Vec::new();
+    for _ in 0..900 {
+        w.step(40).unwrap();
+        s.push((0..6).map(|k| w.wall_stress(k)).sum::<f64>() / 6.0 / sigma0);
+    }
+    let tail = &s[600..];
+    let mean = tail.iter().sum::<f64>() / tail.len() as f64;
+    let spread = tail.iter().cloned().fold(f64::MIN, f64::max) - tail.iter().cloned().fold(f64::MAX, f64::min);
+    (mean, spread)
+}
+
+/// With the particle pairs' viscous damping also on the wall contacts, the wall force the servo
+/// reads includes `c_n v` of every wall contact; the walls' own motion then feeds back through
+/// it (scaled masses make `c_n` large). Undamped wall contacts (the paper's walls) settle.
+/// Measured (216 spheres, LS1, α = 0.5, last 12 000 of 36 000 steps): undamped walls mean
+/// 0.9999 σ0, spread 0.0010 σ0; walls damped as the pairs: mean 9.46 σ0, spread 25.9 σ0 (the
+/// servo does not hold). Caught: `wall_normal_damping` ignored (both cases fail to hold).
+#[test]
+fn isotropic_servo_with_damped_particles_settles_with_undamped_walls() {
+    let (m0, s0) = isotropic_hold(Some(0.0));
+    let (m1, s1) = isotropic_hold(None);
+    eprintln!("walls undamped: mean {m0:.4}, spread {s0:.4}; walls damped as pairs (β = 0.5): mean {m1:.4}, spread {s1:.4}");
+    assert!((m0 - 1.0).abs() < 1e-3 && s0 < 0.01, "undamped walls: mean {m0}, spread {s0}");
+    // the failure mode this setting exists for: with damped wall contacts the servo does not hold
+    assert!((m1 - 1.0).abs() > 0.4 || s1 > 0.4, "damped walls held: mean {m1}, spread {s1}");
+}
