@@ -37,9 +37,16 @@ enum Command {
     Run {
         /// Scene file.
         scene: std::path::PathBuf,
-        /// Resume from the scene's checkpoint if it exists.
+        /// Continue the run from the scene's checkpoint (refused if the scene differs from the
+        /// run's; starts from step 0 if there is no checkpoint yet).
         #[arg(long)]
         resume: bool,
+        /// Replace the outputs of an earlier run (without it, existing outputs are refused).
+        #[arg(long, conflicts_with = "resume")]
+        force: bool,
+        /// No progress line.
+        #[arg(long)]
+        quiet: bool,
     },
     /// The paper's true-triaxial laboratory. With no arguments: the embedded demo (500 spheres,
     /// HM and LS1, compression to 10 % axial strain). Otherwise the paper's defaults, overridden
@@ -69,8 +76,8 @@ fn run(cli: Cli) -> Result<(), String> {
             cli::csv_eval::run_csv(k.as_ref(), std::io::stdin().lock(), std::io::stdout().lock())
         }
         Command::Crosscheck { out, quick, cases } => curvdem::crosscheck::run(&out, quick, &cases),
-        Command::Run { scene, resume } => {
-            let (w, r) = curvdem::scene::run(&scene, resume)?;
+        Command::Run { scene, resume, force, quiet } => {
+            let (w, r) = curvdem::scene::run_with(&scene, curvdem::scene::RunFlags { resume, force, quiet })?;
             let m = curvdem_kernels::measure::stress_from_walls(&w);
             println!("steps {} (this run {}), time {:.6e} s, dt {:.6e} s = {:.3} of critical", r.steps, r.steps_here, w.time(), r.dt, r.dt_fraction);
             println!("particles {}, contacts {}, Z {:.3}, wall stress [{:.6e}, {:.6e}, {:.6e}] Pa", w.len(), w.contacts().len(), curvdem_kernels::measure::coordination_number(&w), m.x, m.y, m.z);

@@ -463,43 +463,138 @@ pub struct RunReport {
     pub ns_per_contact_step: f64,
 }
 
-/// Runs a scene: builds (or resumes from the checkpoint when `resume` and it exists), steps,
-/// checkpoints, writes the output.
-pub fn run(path: &Path, resume: bool) -> Result<(World, RunReport), String> {
+/// How [`run_with`] treats earlier results and whether it prints progress.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RunFlags {
+    /// Continue from the scene's checkpoint (refused when the inputs differ from the run's).
+    pub resume: bool,
+    /// Start afresh even when the outputs exist (they are replaced).
+    pub force: bool,
+    /// No progress line.
+    pub quiet: bool,
+}
+
+/// Seconds between progress lines of `curvdem run`.
+pub const PROGRESS_EVERY_S: f64 = 2.0;
+
+/// Largest number of steps between two looks at the clock (progress) in [`run_with`]; the
+/// chunking does not change the result (`World::step(n)` is `n` single steps).
+const PROGRESS_CHUNK: u64 = 200;
+
+/// The manifest of a scene: every key of the scene file as parsed (`section.key`), plus the
+/// FNV-1a hash of the particle CSV's content.
+pub fn manifest(path: &Path, scene: &Scene) -> Result<crate::checkpoint::Manifest, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
+    let v: toml::Value = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut inputs = std::collections::BTreeMap::new();
+    crate::checkpoint::flatten_toml(&v, "", &mut inputs);
+    if let Some(csv) = &scene.particles.csv {
+        let p = path.parent().unwrap_or(Path::new(".")).join(csv);
+        let b = std::fs::read(&p).map_err(|e| format!("particles.csv {}: {e}", p.display()))?;
+        inputs.insert("particles.csv (content fnv1a64)".into(), format!("{:016x}", crate::checkpoint::fnv1a64(&b)));
+    }
+    Ok(crate::checkpoint::Manifest::new("run", inputs))
+}
+
+/// [`run_with`] as a library call: earlier outputs are replaced (the CLI refuses them unless
+/// `--force`), no progress line.
+pub fn run(path: &Path, resume: bool) -> Result<(World, RunReport), String> { run_with(path, RunFlags { resume, force: true, quiet: true }) }
+
+/// Runs a scene: builds (or resumes from the checkpoint when `flags.resume` and it exists),
+/// steps, checkpoints, writes the output.
+///
+/// * Without `resume`, an existing `run.output` or `run.checkpoint` is refused unless
+///   `force` (then both are removed before the first step).
+/// * With `resume`, the checkpoint's manifest must match the scene (every key except
+///   `run.steps`, which may grow: the run continues to the new count); a mismatch is refused,
+///   naming each differing field. A missing checkpoint starts from step 0, saying so.
+/// * The outputs are probed for writability before the first step.
+/// * Progress on stderr every [`PROGRESS_EVERY_S`] s: step, fraction, rate, ETA.
+pub fn run_with(path: &Path, flags: RunFlags) -> Result<(World, RunReport), String> {
+    use crate::checkpoint::{self, Checkpoint};
     let scene = Scene::load(path)?;
     let base = path.parent().unwrap_or(Path::new("."));
     let ckpt = scene.run.checkpoint.as_ref().map(|c| base.join(c));
-    let mut w = match (&ckpt, resume) {
-        (Some(c), true) if c.exists() => crate::checkpoint::load(c)?,
-        _ => {
+    let output = scene.run.output.as_ref().map(|o| base.join(o));
+    let every = scene.run.checkpoint_every.unwrap_or(0);
+    if ckpt.is_some() && every == 0 {
+        return Err("run.checkpoint_every: required with run.checkpoint (1 <= checkpoint_every)".into());
+    }
+    if every > 0 && ckpt.is_none() {
+        return Err("run.checkpoint_every: needs run.checkpoint (the file to write)".into());
+    }
+    let now = manifest(path, &scene)?;
+    if !flags.resume && !flags.force {
+        for (what, p) in [("run.output", &output), ("run.checkpoint", &ckpt)] {
+            if let Some(p) = p.as_ref().filter(|p| p.exists()) {
+                return Err(format!("{what} = {}: exists (an earlier run's result); continue that run with --resume or replace it with --force", p.display()));
+            }
+        }
+    }
+    for (what, p) in [("run.output", &output), ("run.checkpoint", &ckpt)] {
+        if let Some(p) = p {
+            checkpoint::probe_writable(p, what)?;
+        }
+    }
+    let resumed = match (&ckpt, flags.resume) {
+        (Some(c), true) if c.exists() => {
+            let ck = checkpoint::load_checkpoint(c)?;
+            let m = ck.manifest.as_ref().ok_or_else(|| format!("{}: no manifest (not written by `curvdem run`); start afresh with --force", c.display()))?;
+            m.check_resume(&now, c, &["run.steps"])?;
+            if ck.world.steps() > scene.run.steps {
+                return Err(format!("run.steps = {}: the checkpoint {} is at step {}; valid range is run.steps >= {}", scene.run.steps, c.display(), ck.world.steps(), ck.world.steps()));
+            }
+            Some(ck.world)
+        }
+        (Some(c), true) => {
+            eprintln!("run: no checkpoint {} yet: starting from step 0", c.display());
+            None
+        }
+        (None, true) => return Err("--resume: the scene has no run.checkpoint to resume from".into()),
+        _ => None,
+    };
+    let mut w = match resumed {
+        Some(w) => w,
+        None => {
+            for p in [&output, &ckpt].into_iter().flatten() {
+                let _ = std::fs::remove_file(p);
+            }
             let mut w = scene.build(base)?;
             scene.set_dt(&mut w)?;
             w
         }
     };
     let dt_fraction = w.dt() / w.critical_timestep();
-    let every = scene.run.checkpoint_every.unwrap_or(0);
-    if ckpt.is_some() && every == 0 {
-        return Err("run.checkpoint_every: required with run.checkpoint (1 <= checkpoint_every)".into());
-    }
     let start = w.steps();
     let t0 = std::time::Instant::now();
+    let mut last_print = t0;
     let mut stats = curvdem_kernels::dem::StepStats::default();
+    let abort_at = checkpoint::abort_at();
     while w.steps() < scene.run.steps {
-        let mut n = scene.run.steps - w.steps();
+        let mut n = (scene.run.steps - w.steps()).min(PROGRESS_CHUNK);
         if every > 0 {
             n = n.min(every - w.steps() % every);
+        }
+        if let Some(a) = abort_at.filter(|&a| a > w.steps()) {
+            n = n.min(a - w.steps());
         }
         let st = w.step(n).map_err(|e| format!("run stopped: {e}"))?;
         stats.particle_steps += st.particle_steps;
         stats.contact_steps += st.contact_steps;
+        checkpoint::abort_point(w.steps());
         if let (Some(c), true) = (&ckpt, every > 0 && w.steps() % every == 0) {
-            crate::checkpoint::save(&w, c)?;
+            let ck = Checkpoint { manifest: Some(now.clone()), ..Checkpoint::bare(w) };
+            checkpoint::save_checkpoint(&ck, c)?;
+            w = ck.world;
+        }
+        if !flags.quiet && last_print.elapsed().as_secs_f64() >= PROGRESS_EVERY_S {
+            last_print = std::time::Instant::now();
+            eprintln!("{}", progress_line(w.steps(), start, scene.run.steps, t0.elapsed().as_secs_f64()));
         }
     }
     let ns = t0.elapsed().as_nanos() as f64;
-    if let Some(o) = &scene.run.output {
-        write_state_csv(&w, &base.join(o))?;
+    if let Some(o) = &output {
+        write_state_csv(&w, o)?;
     }
     let rep = RunReport {
         steps: w.steps(),
@@ -510,4 +605,15 @@ pub fn run(path: &Path, resume: bool) -> Result<(World, RunReport), String> {
         ns_per_contact_step: if stats.contact_steps > 0 { ns / stats.contact_steps as f64 } else { 0.0 },
     };
     Ok((w, rep))
+}
+
+/// The progress line of `curvdem run`: `run: step S/N (F %), R steps/s, ETA T`, the rate and
+/// ETA from the steps of this invocation (`start` is where it began).
+pub fn progress_line(steps: u64, start: u64, total: u64, elapsed: f64) -> String {
+    let done = (steps - start) as f64;
+    let rate = if elapsed > 0.0 { done / elapsed } else { 0.0 };
+    let eta = if rate > 0.0 { (total - steps) as f64 / rate } else { f64::INFINITY };
+    let rate_s = if rate >= 1e3 { format!("{:.1}k", rate / 1e3) } else { format!("{rate:.0}") };
+    let frac = if total > 0 { 100.0 * steps as f64 / total as f64 } else { 100.0 };
+    format!("run: step {steps}/{total} ({frac:.1} %), {rate_s} steps/s, ETA {}", crate::lab::progress::ProgressBar::hms(eta))
 }

@@ -51,6 +51,7 @@
 
 pub mod neighbour;
 pub mod rotation;
+pub mod restore;
 mod step;
 pub mod wall;
 

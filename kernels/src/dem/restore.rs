@@ -1,0 +1,219 @@
+//! Validation of a [`World`] that did not come from [`World::new`] and
+//! [`World::add_particle`] — a deserialised checkpoint — before it is stepped.
+//!
+//! A fresh world is valid by construction: every setter checks its input. A restored world
+//! bypasses the setters, so [`World::validate_restored`] applies the same checks to the
+//! restored state (the same kernel functions: [`Params::validate`], [`Sphere::new`],
+//! [`Superellipsoid::new`], positive mass and inertia, finite kinematics) and adds what the
+//! step relies on without checking: every per-particle array has one entry per particle, the
+//! per-pair history is parallel to the neighbour list, the list's pairs are sorted and refer
+//! to existing particles, and the derived arrays (`radius`, `size`, `is_sphere`) agree with the
+//! shapes. A world that passes can be stepped without an out-of-bounds index or a silent
+//! loss of particles; one that fails reports the field (its name in the checkpoint), the
+//! entry and the valid range.
+
+use core::fmt;
+
+use super::{Params, World};
+use crate::error::{check_positive, Error};
+use crate::shape::{Shape, Sphere, Superellipsoid};
+
+/// Largest `| |q| − 1 |` of a restored superellipsoid orientation (and `| |n| − 1 |` of a
+/// wall normal). The step keeps `q` unit to
+/// round-off (≈ 1e-15 per step, renormalised by the rotation); 1e-9 leaves six orders of
+/// magnitude for accumulated round-off and still catches a hand-edited or corrupt quaternion.
+pub const RESTORED_UNIT_TOL: f64 = 1e-9;
+
+/// A restored world that is not valid: the checkpoint field (e.g. `mass`, `nl.pairs`,
+/// `params`), the entry when the field is an array, and what is wrong with it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RestoreError {
+    /// The field's name in the serialised world.
+    pub field: &'static str,
+    /// The offending entry of an array field.
+    pub index: Option<usize>,
+    /// What is wrong, with the valid range.
+    pub error: Error,
+}
+
+impl fmt::Display for RestoreError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.index {
+            Some(i) => write!(f, "{}[{i}]: {}", self.field, self.error),
+            None => write!(f, "{}: {}", self.field, self.error),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for RestoreError {}
+
+fn err(field: &'static str, index: Option<usize>, error: Error) -> RestoreError { RestoreError { field, index, error } }
+
+fn finite3(field: &'static str, i: usize, v: crate::linalg::Vec3) -> Result<(), RestoreError> {
+    if v.is_finite() { Ok(()) } else { Err(err(field, Some(i), Error::invalid(field, f64::NAN, "finite components"))) }
+}
+
+fn finite(field: &'static str, v: f64) -> Result<(), RestoreError> {
+    if v.is_finite() { Ok(()) } else { Err(err(field, None, Error::invalid(field, v, "finite"))) }
+}
+
+impl World {
+    /// Checks a restored (deserialised) world; see the module documentation. `Ok` means the
+    /// world satisfies every invariant that [`World::new`], [`World::add_particle`] and the
+    /// step establish, so it can be stepped.
+    pub fn validate_restored(&self) -> Result<(), RestoreError> {
+        let p: &Params = &self.params;
+        p.validate().map_err(|e| err("params", None, e))?;
+        if !(self.dt >= 0.0 && self.dt.is_finite()) {
+            return Err(err("dt", None, Error::invalid("dt", self.dt, "0 <= dt < inf")));
+        }
+        if self.steps > 0 && !(self.dt > 0.0) {
+            return Err(err("dt", None, Error::invalid("dt", self.dt, "0 < dt < inf once steps > 0")));
+        }
+        finite("time", self.time)?;
+        finite("energy_budget", self.energy_budget)?;
+        finite("elastic_energy", self.elastic_energy)?;
+        if !(self.wall_kmax >= 0.0 && self.wall_kmax.is_finite()) {
+            return Err(err("wall_kmax", None, Error::invalid("wall_kmax", self.wall_kmax, "0 <= wall_kmax < inf")));
+        }
+
+        // Per-particle arrays: one entry per particle. The odd one out (against the length most
+        // arrays share) is named, so a shortened `pos` is reported as `pos`.
+        let n = self.pos.len();
+        let lens = [
+            ("pos", n),
+            ("shape", self.shape.len()),
+            ("is_sphere", self.is_sphere.len()),
+            ("radius", self.radius.len()),
+            ("size", self.size.len()),
+            ("mass", self.mass.len()),
+            ("inertia", self.inertia.len()),
+            ("vel", self.vel.len()),
+            ("omega", self.omega.len()),
+            ("orient", self.orient.len()),
+            ("angmom", self.angmom.len()),
+        ];
+        let count = |l: usize| lens.iter().filter(|x| x.1 == l).count();
+        let common = lens.iter().map(|x| x.1).fold(n, |best, l| if count(l) > count(best) { l } else { best });
+        if let Some(&(name, len)) = lens.iter().find(|x| x.1 != common) {
+            return Err(err(name, None, Error::invalid("length", len as f64, "the length of the other per-particle arrays")));
+        }
+        if n > u32::MAX as usize {
+            return Err(err("pos", None, Error::invalid("length", n as f64, "at most 2^32 - 1 particles")));
+        }
+
+        // Per particle: the checks of `add_particle`, and the derived arrays.
+        for i in 0..n {
+            check_positive("mass", self.mass[i]).map_err(|e| err("mass", Some(i), e))?;
+            for k in 0..3 {
+                check_positive("inertia", self.inertia[i][k]).map_err(|e| err("inertia", Some(i), e))?;
+            }
+            finite3("pos", i, self.pos[i])?;
+            finite3("vel", i, self.vel[i])?;
+            finite3("omega", i, self.omega[i])?;
+            finite3("angmom", i, self.angmom[i])?;
+            let (sphere, radius, size) = match self.shape[i] {
+                Shape::Sphere(s) => {
+                    let s = Sphere::new(s.radius).map_err(|e| err("shape", Some(i), e))?;
+                    (true, s.radius, s.radius)
+                }
+                Shape::Superellipsoid(se) => {
+                    let se = Superellipsoid::new(se.rx, se.ry, se.rz, se.eps1, se.eps2).map_err(|e| err("shape", Some(i), e))?;
+                    (false, se.bounding_radius(), se.rx.min(se.ry).min(se.rz))
+                }
+            };
+            if self.is_sphere[i] != sphere {
+                return Err(err("is_sphere", Some(i), Error::invalid("is_sphere", f64::from(u8::from(self.is_sphere[i])), "true exactly for a sphere `shape`")));
+            }
+            if self.radius[i] != radius {
+                return Err(err("radius", Some(i), Error::invalid("radius", self.radius[i], "the bounding radius of `shape`")));
+            }
+            if self.size[i] != size {
+                return Err(err("size", Some(i), Error::invalid("size", self.size[i], "the radius or smallest semi-axis of `shape`")));
+            }
+            let q = self.orient[i];
+            let qn = q.norm();
+            if !q.is_finite() || (qn - 1.0).abs() > RESTORED_UNIT_TOL {
+                return Err(err("orient", Some(i), Error::invalid("orient", qn, "a unit quaternion (|q| = 1 within 1e-9)")));
+            }
+        }
+
+        // Walls.
+        for (k, w) in self.walls.iter().enumerate() {
+            let nn = w.plane.normal.norm();
+            if !w.plane.normal.is_finite() || !w.plane.offset.is_finite() || (nn - 1.0).abs() > RESTORED_UNIT_TOL {
+                return Err(err("walls", Some(k), Error::invalid("plane", nn, "a finite plane with a unit normal")));
+            }
+            let c = match w.control {
+                super::WallControl::Fixed => 0.0,
+                super::WallControl::Velocity(v) | super::WallControl::Stress(v) => v,
+            };
+            if !c.is_finite() {
+                return Err(err("walls", Some(k), Error::invalid("control", c, "finite velocity or stress")));
+            }
+            for (name, v) in [("velocity", w.velocity), ("force", w.force), ("stiffness", w.stiffness), ("displacement", w.displacement)] {
+                if !v.is_finite() {
+                    return Err(err("walls", Some(k), Error::invalid(name, v, "finite")));
+                }
+            }
+        }
+        let (lo, hi) = self.box_extent();
+        for a in 0..3 {
+            if !(hi[a] > lo[a]) {
+                return Err(err("walls", None, Error::invalid("box", hi[a] - lo[a], "finite lo < hi on every axis")));
+            }
+        }
+
+        // Neighbour list and the per-pair history parallel to it.
+        let nl = &self.nl;
+        if !(nl.skin >= 0.0 && nl.skin.is_finite()) {
+            return Err(err("nl.skin", None, Error::invalid("skin", nl.skin, "0 <= skin < inf")));
+        }
+        if !nl.ref_pos.is_empty() {
+            if nl.ref_pos.len() != n {
+                return Err(err("nl.ref_pos", None, Error::invalid("length", nl.ref_pos.len() as f64, "0 or one entry per particle")));
+            }
+            for (i, r) in nl.ref_pos.iter().enumerate() {
+                finite3("nl.ref_pos", i, *r)?;
+            }
+        }
+        let mut prev: Option<[u32; 2]> = None;
+        for (k, &[i, j]) in nl.pairs.iter().enumerate() {
+            if !(i < j && (j as usize) < n) {
+                return Err(err("nl.pairs", Some(k), Error::invalid("pair", j as f64, "i < j < number of particles")));
+            }
+            if prev.is_some_and(|q| q >= [i, j]) {
+                return Err(err("nl.pairs", Some(k), Error::invalid("pair", i as f64, "pairs sorted by (i, j), no duplicates")));
+            }
+            prev = Some([i, j]);
+        }
+        if self.hist.len() != nl.pairs.len() {
+            return Err(err("hist", None, Error::invalid("length", self.hist.len() as f64, "one entry per listed pair (the length of `nl.pairs`)")));
+        }
+        for (k, h) in self.hist.iter().enumerate() {
+            if !h.hist.h.is_finite() || !h.warm.normal_body_i.is_finite() {
+                return Err(err("hist", Some(k), Error::invalid("hist", f64::NAN, "finite components")));
+            }
+        }
+        if !(self.wall_hist.is_empty() || self.wall_hist.len() == 6 * n) {
+            return Err(err("wall_hist", None, Error::invalid("length", self.wall_hist.len() as f64, "0 or 6 entries per particle")));
+        }
+        for (k, h) in self.wall_hist.iter().enumerate() {
+            finite3("wall_hist", k, h.h)?;
+        }
+        if self.active > nl.pairs.len() {
+            return Err(err("active", None, Error::invalid("active", self.active as f64, "0 <= active <= the length of `nl.pairs`")));
+        }
+        for (k, c) in self.contacts.iter().enumerate() {
+            if !(c.i < c.j && (c.j as usize) < n) {
+                return Err(err("contacts", Some(k), Error::invalid("j", c.j as f64, "i < j < number of particles")));
+            }
+            let ok = c.delta.is_finite() && c.normal.is_finite() && c.point.is_finite() && c.branch.is_finite() && c.fn_.is_finite() && c.fs.is_finite() && c.kn_secant.is_finite() && c.ks.is_finite();
+            if !ok {
+                return Err(err("contacts", Some(k), Error::invalid("contact", f64::NAN, "finite components")));
+            }
+        }
+        Ok(())
+    }
+}
