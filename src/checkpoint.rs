@@ -209,7 +209,12 @@ impl OutputMark {
     /// Checks that `dir/file` still starts with the marked content and truncates it to the
     /// mark (dropping what was written after the checkpoint). `ckpt` names the checkpoint in
     /// the error.
-    pub fn reconcile(&self, dir: &Path, ckpt: &Path) -> Result<(), String> {
+    pub fn reconcile(&self, dir: &Path, ckpt: &Path) -> Result<(), String> { self.verify(dir, ckpt, true) }
+
+    /// Checks that `dir/file` still starts with the marked content (it may be longer).
+    pub fn check(&self, dir: &Path, ckpt: &Path) -> Result<(), String> { self.verify(dir, ckpt, false) }
+
+    fn verify(&self, dir: &Path, ckpt: &Path, truncate: bool) -> Result<(), String> {
         let p = dir.join(&self.file);
         let b = match std::fs::read(&p) {
             Ok(b) => b,
@@ -229,7 +234,7 @@ impl OutputMark {
         if format!("{:016x}", fnv1a64(prefix)) != self.fnv1a64 {
             return Err(format!("{}: its first {} bytes differ from those at the checkpoint {} (edited or corrupt; start afresh with --force)", p.display(), self.bytes, ckpt.display()));
         }
-        if b.len() as u64 > self.bytes {
+        if truncate && b.len() as u64 > self.bytes {
             let f = std::fs::OpenOptions::new().write(true).open(&p).map_err(|e| format!("{}: {e}", p.display()))?;
             f.set_len(self.bytes).map_err(|e| format!("truncating {}: {e}", p.display()))?;
             f.sync_all().map_err(|e| format!("syncing {}: {e}", p.display()))?;

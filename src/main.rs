@@ -57,6 +57,9 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "curvdem-demo")]
         out: std::path::PathBuf,
+        /// Replace the results of an earlier demo in the output directory.
+        #[arg(long)]
+        force: bool,
     },
     /// Figures (SVG) from the CSV output of one or more `curvdem triaxial` directories.
     Plot {
@@ -85,7 +88,7 @@ fn run(cli: Cli) -> Result<(), String> {
             Ok(())
         }
         Command::Triaxial(a) => curvdem::lab::cli::triaxial(a),
-        Command::Demo { out } => curvdem::lab::cli::demo(out),
+        Command::Demo { out, force } => curvdem::lab::cli::demo(out, force),
         Command::Plot { dirs, out } => curvdem::lab::cli::plot(&dirs, out),
     }
 }

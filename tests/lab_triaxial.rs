@@ -92,11 +92,11 @@ fn interrupted_run_resumes_to_the_same_records() {
     scene.checkpoint_every = 2000;
     let base = std::env::temp_dir().join(format!("curvdem-lab-resume-{}", std::process::id()));
     let (a, b) = (base.join("straight"), base.join("resumed"));
-    let rows_a = triaxial::run(&scene, &RunOptions { out: a.clone(), resume: false, quiet: true, stop_after: None }).unwrap();
-    let partial = triaxial::run(&scene, &RunOptions { out: b.clone(), resume: false, quiet: true, stop_after: Some(3000) }).unwrap();
+    let rows_a = triaxial::run(&scene, &RunOptions { out: a.clone(), resume: false, force: false, quiet: true, stop_after: None }).unwrap();
+    let partial = triaxial::run(&scene, &RunOptions { out: b.clone(), resume: false, force: false, quiet: true, stop_after: Some(3000) }).unwrap();
     assert!(partial.is_empty(), "the interrupted run stops before its summary");
     assert!(b.join("G1-HM-compression.ckpt.json").exists());
-    let rows_b = triaxial::run(&scene, &RunOptions { out: b.clone(), resume: true, quiet: true, stop_after: None }).unwrap();
+    let rows_b = triaxial::run(&scene, &RunOptions { out: b.clone(), resume: true, force: false, quiet: true, stop_after: None }).unwrap();
     assert_eq!(rows_a, rows_b);
     let ra = std::fs::read_to_string(a.join("G1-HM-compression.csv")).unwrap();
     let rb = std::fs::read_to_string(b.join("G1-HM-compression.csv")).unwrap();

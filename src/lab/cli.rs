@@ -39,6 +39,9 @@ pub struct TriaxialArgs {
     /// Continue an interrupted run from the checkpoints in the output directory.
     #[arg(long)]
     pub resume: bool,
+    /// Replace the results of an earlier run in the output directory (without it they are refused).
+    #[arg(long, conflicts_with = "resume")]
+    pub force: bool,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -52,7 +55,7 @@ pub struct TriaxialArgs {
 
 impl TriaxialArgs {
     fn is_empty(&self) -> bool {
-        self.scene.is_none() && self.group.is_none() && self.model.is_empty() && self.loading.is_empty() && self.particles.is_none() && self.strain.is_none() && self.strain_rate.is_none() && self.seed.is_none() && self.out.is_none() && !self.resume && !self.print_scene && self.stop_after.is_none()
+        self.scene.is_none() && self.group.is_none() && self.model.is_empty() && self.loading.is_empty() && self.particles.is_none() && self.strain.is_none() && self.strain_rate.is_none() && self.seed.is_none() && self.out.is_none() && !self.resume && !self.force && !self.print_scene && self.stop_after.is_none()
     }
 }
 
@@ -87,20 +90,20 @@ fn run_and_report(scene: &Scene, opt: RunOptions) -> Result<(), String> {
 
 /// `curvdem triaxial`.
 pub fn triaxial(a: TriaxialArgs) -> Result<(), String> {
-    if a.is_empty() { return demo(PathBuf::from("curvdem-demo")); }
+    if a.is_empty() { return demo(PathBuf::from("curvdem-demo"), false); }
     let scene = scene_from_args(&a)?;
     if a.print_scene {
         print!("{}", scene.to_toml());
         return Ok(());
     }
     let out = a.out.clone().unwrap_or_else(|| PathBuf::from(format!("curvdem-{}", scene.group.name())));
-    run_and_report(&scene, RunOptions { out, resume: a.resume, quiet: a.quiet, stop_after: a.stop_after })
+    run_and_report(&scene, RunOptions { out, resume: a.resume, force: a.force, quiet: a.quiet, stop_after: a.stop_after })
 }
 
-/// `curvdem demo`.
-pub fn demo(out: PathBuf) -> Result<(), String> {
+/// `curvdem demo`; `force` replaces the results of an earlier demo in `out`.
+pub fn demo(out: PathBuf, force: bool) -> Result<(), String> {
     eprintln!("curvdem demo: 500 spheres (G1), HM and LS1, axisymmetric compression to 10 % axial strain -> {}", out.display());
-    run_and_report(&Scene::demo(), RunOptions { out, resume: false, quiet: false, stop_after: None })
+    run_and_report(&Scene::demo(), RunOptions { out, resume: false, force, quiet: false, stop_after: None })
 }
 
 /// `curvdem plot DIR...`.

@@ -12,7 +12,9 @@
 //! | `G1-LS1.world.json` | the re-consolidated G1-LS1, likewise for every model |
 //! | `G1-HM-compression.csv` | the shear records of one specimen and loading path |
 //! | `G1-HM-compression_{start,end}_{particles,contacts}.{csv,vtk}` | snapshots |
-//! | `G1-HM-compression.ckpt.json`, `.state.json` | the running checkpoint (removed when done) |
+//! | `G1-HM-compression.ckpt.json` | the running checkpoint: world, shear state, manifest, mark of the records (removed when done) |
+//! | `G1-HM-compression.done.json` | the final state of a finished shear with the mark of its records |
+//! | `manifest.json` | the effective inputs, their hash and the code version |
 //! | `summary.csv`, `summary.txt` | the summary table |
 
 use crate::checkpoint;
@@ -286,8 +288,11 @@ pub fn summary_table(rows: &[SummaryRow]) -> String {
 pub struct RunOptions {
     /// Output directory.
     pub out: PathBuf,
-    /// Continue from the checkpoints in `out`.
+    /// Continue from the checkpoints in `out` (refused when the scene differs from the run's
+    /// manifest).
     pub resume: bool,
+    /// Replace the results of an earlier run in `out` (without it they are refused).
+    pub force: bool,
     /// No progress bar.
     pub quiet: bool,
     /// Stop (with checkpoints written) after this many shear steps in this invocation; for
@@ -295,29 +300,124 @@ pub struct RunOptions {
     pub stop_after: Option<u64>,
 }
 
-fn save_world(rig: &DemRig, path: &Path) -> Result<(), String> { checkpoint::save(&rig.world, path) }
+/// The run directory's manifest file.
+pub const MANIFEST_FILE: &str = "manifest.json";
 
-fn load_world(path: &Path, dt_fraction: f64) -> Result<DemRig, String> { Ok(DemRig::from_world(checkpoint::load(path)?, dt_fraction)) }
+/// True for the files a run writes into its directory (see the module documentation).
+pub fn is_result_file(name: &str) -> bool {
+    let fixed = ["scene.toml", MANIFEST_FILE, "prep.csv", "summary.csv", "summary.txt"];
+    let suffixes = [".world.json", ".ckpt.json", ".state.json", ".done.json"];
+    let snapshot = ["_start_", "_end_"].iter().any(|m| name.contains(m)) && (name.ends_with(".csv") || name.ends_with(".vtk")) && name.starts_with('G');
+    fixed.contains(&name) || suffixes.iter().any(|x| name.ends_with(x)) || crate::lab::figures::parse_run_name(name).is_some() || snapshot
+}
+
+/// The result files of an earlier run in `dir` (sorted), plus `plots/` if it holds figures.
+pub fn result_files(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir).into_iter().flatten().filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| is_result_file(n)).collect();
+    v.sort();
+    let plots = dir.join("plots");
+    if std::fs::read_dir(&plots).into_iter().flatten().filter_map(|e| e.ok()).any(|e| e.file_name().to_string_lossy().ends_with(".svg")) {
+        v.push("plots/".into());
+    }
+    v
+}
+
+/// Removes the result files of an earlier run (only files a run writes; others are kept).
+fn clear_results(dir: &Path) -> Result<(), String> {
+    for n in result_files(dir) {
+        if n == "plots/" {
+            for e in std::fs::read_dir(dir.join("plots")).into_iter().flatten().filter_map(|e| e.ok()) {
+                if e.file_name().to_string_lossy().ends_with(".svg") {
+                    std::fs::remove_file(e.path()).map_err(|x| format!("{}: {x}", e.path().display()))?;
+                }
+            }
+        } else {
+            let p = dir.join(&n);
+            std::fs::remove_file(&p).map_err(|e| format!("removing {}: {e}", p.display()))?;
+        }
+    }
+    Ok(())
+}
+
+/// The manifest of a scene: every field of the effective scene (`section.key`).
+pub fn manifest(scene: &Scene) -> Result<checkpoint::Manifest, String> {
+    let v = toml::Value::try_from(scene).map_err(|e| format!("scene: {e}"))?;
+    let mut inputs = std::collections::BTreeMap::new();
+    checkpoint::flatten_toml(&v, "", &mut inputs);
+    Ok(checkpoint::Manifest::new("triaxial", inputs))
+}
+
+/// A checkpoint of the run: the world, the manifest, the marks of `outputs` (files in `out`).
+fn save_ckpt(rig: &DemRig, path: &Path, out: &Path, manifest: &checkpoint::Manifest, state: Option<&ShearState>, outputs: &[&str]) -> Result<(), String> {
+    let outputs = outputs.iter().map(|f| checkpoint::OutputMark::of(out, f)).collect::<Result<Vec<_>, _>>()?;
+    let state = state.map(|s| serde_json::to_value(s).map_err(|e| format!("{}: {e}", path.display()))).transpose()?;
+    let c = checkpoint::Checkpoint { manifest: Some(manifest.clone()), state, outputs, ..checkpoint::Checkpoint::bare(rig.world.clone()) };
+    checkpoint::save_checkpoint(&c, path)
+}
+
+/// Loads a checkpoint of this run: validated, its manifest equal to `manifest`.
+fn load_ckpt(path: &Path, manifest: &checkpoint::Manifest) -> Result<checkpoint::Checkpoint, String> {
+    let c = checkpoint::load_checkpoint(path)?;
+    let m = c.manifest.as_ref().ok_or_else(|| format!("{}: no manifest (written by an older curvdem); start afresh with --force", path.display()))?;
+    m.check_resume(manifest, path, &[])?;
+    Ok(c)
+}
 
 /// Runs a scene. Returns the summary rows (also written to `summary.csv` / `summary.txt`).
+///
+/// Without `resume`, a directory that holds results ([`result_files`]) is refused unless
+/// `force` (then they are removed first). With `resume`, the directory's manifest and every
+/// checkpoint's must equal the scene's (differences are refused, naming the fields); each
+/// checkpoint carries the marks of the record files, which are checked (missing or edited
+/// rows are an error naming the file) and truncated to the checkpoint, so the resumed
+/// outputs are byte-identical to an uninterrupted run.
 pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
     scene.validate()?;
     let out = &opt.out;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let manifest = manifest(scene)?;
+    let manifest_path = out.join(MANIFEST_FILE);
+    let earlier = result_files(out);
+    if opt.resume {
+        if manifest_path.exists() {
+            checkpoint::Manifest::read(&manifest_path)?.check_resume(&manifest, &manifest_path, &[])?;
+        } else if !earlier.is_empty() {
+            return Err(format!("{}: missing, so the results in {} cannot be checked against the scene; start afresh with --force", manifest_path.display(), out.display()));
+        }
+    } else if !earlier.is_empty() {
+        if !opt.force {
+            return Err(format!(
+                "{} holds the results of an earlier run ({}{}): continue it with --resume or replace them with --force",
+                out.display(),
+                earlier.iter().take(4).cloned().collect::<Vec<_>>().join(", "),
+                if earlier.len() > 4 { format!(" and {} more", earlier.len() - 4) } else { String::new() }
+            ));
+        }
+        clear_results(out)?;
+    }
+    // The first write is the probe: an unwritable directory fails before any step.
+    manifest.write(&manifest_path).map_err(|e| format!("{e}; nothing was run"))?;
     write_atomic(&out.join("scene.toml"), scene.to_toml().as_bytes()).map_err(|e| e.to_string())?;
     let mut bar = ProgressBar::new(opt.quiet);
     let g = scene.group.name();
     let cfg = &scene.protocol;
     let d50 = scene.gsd.diameter_at(0.5);
     let hm_path = out.join(format!("{g}-HM.world.json"));
+    let prep_csv = out.join("prep.csv");
 
-    // Steps (a)–(c): the G-HM specimen.
-    let hm = if opt.resume && hm_path.exists() {
+    // Steps (a)–(c): the G-HM specimen. `prep_mark` is prep.csv at the last consolidated
+    // checkpoint; a consolidation that is run again first truncates prep.csv to it.
+    let (hm, mut prep_mark) = if opt.resume && hm_path.exists() {
         bar.message(&format!("resuming: {} found", hm_path.display()));
-        load_world(&hm_path, scene.dt_fraction)?
+        let c = load_ckpt(&hm_path, &manifest)?;
+        let mark = c.outputs.iter().find(|m| m.file == "prep.csv").cloned();
+        if let Some(m) = &mark {
+            m.check(out, &hm_path)?;
+        }
+        (DemRig::from_world(c.world, scene.dt_fraction), mark)
     } else {
-        let _ = std::fs::remove_file(out.join("prep.csv"));
-        let mut prep = Recorder::append(&out.join("prep.csv")).map_err(|e| e.to_string())?;
+        let _ = std::fs::remove_file(&prep_csv);
+        let mut prep = Recorder::append(&prep_csv).map_err(|e| e.to_string())?;
         let sp = specimen::generate(&SpecimenConfig { group: scene.group, particles: scene.particles, gsd: scene.gsd.clone(), gas_fraction: scene.gas_fraction, seed: scene.seed })?;
         bar.message(&format!("{g}: {} grains generated, gas void ratio {:.3}, box {:.3} mm", sp.grains.len(), sp.void_ratio(), 1e3 * (sp.hi.x - sp.lo.x)));
         let mut rig = DemRig::new(&sp, scene.params(scene.material.prep_model), scene.material.density, scene.dt_fraction)?;
@@ -336,8 +436,9 @@ pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
         let r = protocol::consolidate(&mut rig, scene.material.model(ModelName::HM), "iso-HM", cfg, d50, &mut pr)?;
         prep.write(&r.last).map_err(|e| e.to_string())?;
         bar.message(&format!("{g}-HM consolidated: e = {:.4}, Z = {:.3}, p = {:.1} kPa", r.last.e, r.last.z, r.last.p / 1e3));
-        save_world(&rig, &hm_path)?;
-        rig
+        save_ckpt(&rig, &hm_path, out, &manifest, None, &["prep.csv"])?;
+        let mark = checkpoint::OutputMark::of(out, "prep.csv")?;
+        (rig, Some(mark))
     };
 
     let mut rows = Vec::new();
@@ -349,37 +450,59 @@ pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
         let consolidated = if m == ModelName::HM {
             hm.clone()
         } else if opt.resume && cons_path.exists() {
-            load_world(&cons_path, scene.dt_fraction)?
+            let c = load_ckpt(&cons_path, &manifest)?;
+            prep_mark = c.outputs.iter().find(|m| m.file == "prep.csv").cloned();
+            if let Some(m) = &prep_mark {
+                m.check(out, &cons_path)?;
+            }
+            DemRig::from_world(c.world, scene.dt_fraction)
         } else {
+            if let Some(mk) = &prep_mark {
+                mk.reconcile(out, &hm_path)?;
+            }
             let mut rig = hm.clone();
-            let mut prep = Recorder::append(&out.join("prep.csv")).map_err(|e| e.to_string())?;
+            let mut prep = Recorder::append(&prep_csv).map_err(|e| e.to_string())?;
             let label = spec.clone();
             let r = protocol::consolidate(&mut rig, scene.material.model(m), &format!("iso-{}", m.name()), cfg, d50, &mut |p| bar.report(&label, p))?;
             prep.write(&r.last).map_err(|e| e.to_string())?;
             bar.message(&format!("{spec} consolidated: e = {:.4}, Z = {:.3}, p = {:.1} kPa", r.last.e, r.last.z, r.last.p / 1e3));
-            save_world(&rig, &cons_path)?;
+            save_ckpt(&rig, &cons_path, out, &manifest, None, &["prep.csv"])?;
+            prep_mark = Some(checkpoint::OutputMark::of(out, "prep.csv")?);
             rig
         };
         for &loading in &scene.loadings {
             let run = format!("{spec}-{}", loading.name());
-            let csv = out.join(format!("{run}.csv"));
+            let csv_name = format!("{run}.csv");
+            let csv = out.join(&csv_name);
             let ckpt = out.join(format!("{run}.ckpt.json"));
-            let state_path = out.join(format!("{run}.state.json"));
-            let done_marker = out.join(format!("{run}_end_particles.csv"));
-            if !(opt.resume && done_marker.exists()) {
-                let (mut rig, mut state) = if opt.resume && ckpt.exists() && state_path.exists() {
-                    let rig = load_world(&ckpt, scene.dt_fraction)?;
-                    let st: ShearState = serde_json::from_str(&std::fs::read_to_string(&state_path).map_err(|e| e.to_string())?).map_err(|e| format!("{}: {e}", state_path.display()))?;
-                    // Drop records written after the checkpoint.
-                    let recs: Vec<Record> = read_records(&csv).unwrap_or_default().into_iter().filter(|r| r.step < st.steps).collect();
-                    let _ = std::fs::remove_file(&csv);
-                    let mut w = Recorder::append(&csv).map_err(|e| e.to_string())?;
-                    for r in &recs {
-                        w.write(r).map_err(|e| e.to_string())?;
+            let done_path = out.join(format!("{run}.done.json"));
+            // A shear state beside the checkpoint is the layout before the state moved into
+            // the checkpoint; it is never read.
+            let _ = std::fs::remove_file(out.join(format!("{run}.state.json")));
+            let done = if opt.resume && done_path.exists() {
+                let c = load_ckpt(&done_path, &manifest)?;
+                c.reconcile_outputs(out, &done_path)?;
+                true
+            } else {
+                false
+            };
+            if !done {
+                let (mut rig, mut state) = if opt.resume && ckpt.exists() {
+                    let c = load_ckpt(&ckpt, &manifest)?;
+                    let st: ShearState = c.state_as(&ckpt)?;
+                    if st.loading != loading {
+                        return Err(format!("{}: field state.loading = {}: valid is {} (the file's run)", ckpt.display(), st.loading.name(), loading.name()));
                     }
+                    if !c.outputs.iter().any(|m| m.file == csv_name) {
+                        return Err(format!("{}: no mark of {csv_name}; start afresh with --force", ckpt.display()));
+                    }
+                    c.reconcile_outputs(out, &ckpt)?;
                     bar.message(&format!("{run}: resuming at step {}", st.steps));
-                    (rig, st)
+                    (DemRig::from_world(c.world, scene.dt_fraction), st)
                 } else {
+                    if opt.resume && csv.exists() {
+                        bar.message(&format!("{run}: no checkpoint {}: the shear restarts from step 0", ckpt.display()));
+                    }
                     let mut rig = consolidated.clone();
                     // Shear always uses the paper's friction (preparation may have used
                     // `protocol.prep_friction`).
@@ -396,28 +519,32 @@ pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
                         None => scene.checkpoint_every,
                     };
                     let label = run.clone();
-                    protocol::shear(&mut rig, &mut state, cfg, d50, scene.material.density, chunk, &mut |r| rec.write(r).map_err(|e| e.to_string()), &mut |p| bar.report(&label, p))?;
+                    let mut record = |r: &Record| {
+                        rec.write(r).map_err(|e| format!("{}: {e}", csv.display()))?;
+                        checkpoint::abort_point(r.step);
+                        Ok(())
+                    };
+                    protocol::shear(&mut rig, &mut state, cfg, d50, scene.material.density, chunk, &mut record, &mut |p| bar.report(&label, p))?;
                     if let Some(b) = budget.as_mut() {
                         *b = b.saturating_sub(chunk);
                     }
                     if state.done { break; }
-                    // Checkpoint: world first, then the state that refers to it.
-                    save_world(&rig, &ckpt)?;
-                    write_atomic(&state_path, serde_json::to_string(&state).map_err(|e| e.to_string())?.as_bytes()).map_err(|e| e.to_string())?;
+                    // Checkpoint: the world, the shear state and the records' mark, one file.
+                    save_ckpt(&rig, &ckpt, out, &manifest, Some(&state), &[&csv_name])?;
+                    checkpoint::abort_point(state.steps);
                     if budget == Some(0) {
                         bar.message(&format!("{run}: stopped at step {} (checkpoint written; continue with --resume)", state.steps));
                         return Ok(rows);
                     }
                 }
                 vtk::write_snapshot(out, &format!("{run}_end"), &rig.snapshot()).map_err(|e| e.to_string())?;
+                save_ckpt(&rig, &done_path, out, &manifest, Some(&state), &[&csv_name])?;
                 let _ = std::fs::remove_file(&ckpt);
-                let _ = std::fs::remove_file(&state_path);
             }
             let recs = read_records(&csv)?;
-            if let Some(row) = summarise(&spec, loading, cfg.confining, &recs) {
-                bar.message(&format!("{run}: peak q/p {:.3} at εz {:.4}, end q/p {:.3}, εv {:.4}", row.peak_qp, row.ez_at_peak, row.qp_end, row.ev_end));
-                rows.push(row);
-            }
+            let row = summarise(&spec, loading, cfg.confining, &recs).ok_or_else(|| format!("{}: no records", csv.display()))?;
+            bar.message(&format!("{run}: peak q/p {:.3} at εz {:.4}, end q/p {:.3}, εv {:.4}", row.peak_qp, row.ez_at_peak, row.qp_end, row.ev_end));
+            rows.push(row);
         }
     }
     let mut w = csv::Writer::from_writer(Vec::new());
