@@ -91,6 +91,44 @@ fn histogram_is_a_density() {
     let w = h[1].0 - h[0].0;
     assert!((h.iter().map(|p| p.1 * w).sum::<f64>() - 1.0).abs() < HIST_TOL);
     assert!(curvdem::lab::figures::histogram(&[], 5).is_empty());
-    // Equal values: one bin of unit width holds all the mass.
-    assert_eq!(curvdem::lab::figures::histogram(&[2.0, 2.0], 3)[0].1, 1.0);
+    // Equal values: one bin, narrow against the value, holds all the mass (it had unit width:
+    // an LS stiffness of 3e5 N/m was a "1 m/N" spike).
+    let h = curvdem::lab::figures::histogram(&[3e5, 3e5], 3);
+    assert_eq!(h.len(), 1);
+    assert_eq!(h[0].0, 3e5);
+    assert!((h[0].1 * curvdem::lab::figures::CONSTANT_BIN_WIDTH * 3e5 - 1.0).abs() < HIST_TOL, "{h:?}");
+}
+
+/// Catches the Fig. 6 failure with an LS model present: a constant sample beside a spread
+/// one, and disjoint samples, on one grid. A linear grid puts a disjoint sample into a single
+/// bin (its spread lost) and gives the constant one a bin of width 1.
+#[test]
+fn shared_log_histogram_keeps_constant_and_disjoint_samples_readable() {
+    use curvdem::lab::figures::histograms_log_shared;
+    let hm: Vec<f64> = (0..500).map(|i| 1e5 * 10f64.powf(i as f64 / 499.0)).collect(); // 1e5..1e6
+    let ls = vec![3e5; 200];
+    let far: Vec<f64> = (0..300).map(|i| 1e8 * (1.0 + i as f64 / 299.0)).collect(); // 1e8..2e8, disjoint
+    let h = histograms_log_shared(&[&hm, &ls, &far], 30);
+    assert_eq!(h.len(), 3);
+    for (k, s) in h.iter().enumerate() {
+        assert_eq!(s.len(), 30);
+        assert!((s.iter().map(|p| p.1).sum::<f64>() - 1.0).abs() < HIST_TOL, "sample {k} does not sum to 1");
+        assert!(s.windows(2).all(|w| w[1].0 > w[0].0), "shared, increasing bin centres");
+    }
+    let nonzero = |s: &[(f64, f64)]| s.iter().filter(|p| p.1 > 0.0).count();
+    // The constant sample: one bin, holding everything, whose centre is within a bin of 3e5.
+    assert_eq!(nonzero(&h[1]), 1);
+    let at = h[1].iter().find(|p| p.1 > 0.0).unwrap().0;
+    let bin = 10f64.powf((2e8f64.log10() - 1e5f64.log10()) / 30.0);
+    assert!(at / 3e5 < bin && 3e5 / at < bin, "constant sample drawn at {at}");
+    // The spread samples keep their shape: HM spans its decade (9 of 30 bins over 3.3 decades),
+    // the disjoint one its factor 2.
+    assert!(nonzero(&h[0]) >= 8, "HM flattened into {} bins", nonzero(&h[0]));
+    assert!(nonzero(&h[2]) >= 2, "disjoint sample in {} bin(s)", nonzero(&h[2]));
+    // Every value equal across all samples: one decade around it, still a single full bin.
+    let h = histograms_log_shared(&[&ls, &ls], 30);
+    assert!(h.iter().all(|s| nonzero(s) == 1 && (s.iter().map(|p| p.1).sum::<f64>() - 1.0).abs() < HIST_TOL));
+    // Non-positive values fall outside (the total drops, so the caller can say so).
+    let h = histograms_log_shared(&[&[0.0, 1.0, 2.0]], 4);
+    assert!((h[0].iter().map(|p| p.1).sum::<f64>() - 2.0 / 3.0).abs() < HIST_TOL);
 }

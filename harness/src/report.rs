@@ -45,13 +45,35 @@ pub fn run_selected_with(out: &Path, quick: bool, only: &[String], generator: Op
         }
     }
     let models = [ContactModel::Hm(ElasticMaterial::QUARTZ), ContactModel::Ls(LinearSpring::LS1)];
+    // Progress on stderr: one line when a case starts and one when it ends (the external
+    // runs print their own, `run::run_logged`).
+    let selected: Vec<&str> = ["two-sphere", "impact", "cost", "packing"].into_iter().filter(|c| want(c)).collect();
+    let t_all = std::time::Instant::now();
+    let mut k = 0;
+    let mut case = |name: &str| -> Option<std::time::Instant> {
+        if !want(name) { return None; }
+        k += 1;
+        eprintln!("crosscheck: case {k}/{} {name} ({:.0} s so far) ...", selected.len(), t_all.elapsed().as_secs_f64());
+        Some(std::time::Instant::now())
+    };
+    let done = |name: &str, t: Option<std::time::Instant>, n: usize, e: usize| {
+        if let Some(t) = t { eprintln!("crosscheck: case {name} done in {:.1} s: {n} checks, {e} errors", t.elapsed().as_secs_f64()); }
+    };
+    let t = case("two-sphere");
     let c1 = if want("two-sphere") { crate::two_sphere::run(out, &models, quick) } else { Default::default() };
+    done("two-sphere", t, c1.checks.len(), c1.errors.len());
     errors.extend(c1.errors.iter().cloned());
+    let t = case("impact");
     let c2 = if want("impact") { crate::impact::run(out, quick) } else { Default::default() };
+    done("impact", t, c2.checks.len(), c2.errors.len());
     errors.extend(c2.errors.iter().cloned());
+    let t = case("cost");
     let c4 = if want("cost") { crate::cost::run(out, quick) } else { Default::default() };
+    done("cost", t, c4.checks.len(), c4.errors.len());
     errors.extend(c4.errors.iter().cloned());
+    let t = case("packing");
     let c3 = if want("packing") { crate::packing::run(out, quick, generator) } else { Default::default() };
+    done("packing", t, c3.checks.len(), c3.errors.len());
     errors.extend(c3.errors.iter().cloned());
     let checks: Vec<Check> = c1.checks.iter().chain(&c2.checks).chain(&c3.checks).chain(&c4.checks).cloned().collect();
     let diffs: Vec<Difference> = c1.differences.iter().chain(&c2.differences).cloned().collect();

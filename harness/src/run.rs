@@ -23,6 +23,7 @@ pub fn run_logged(program: &str, args: &[&str], dir: &Path, log: &str) -> Result
     let log_path = dir.join(log);
     let file = std::fs::File::create(&log_path).map_err(|e| format!("{}: {e}", log_path.display()))?;
     let err = file.try_clone().map_err(|e| e.to_string())?;
+    eprintln!("crosscheck:   {program} {} in {} (log {log}) ...", args.join(" "), dir.display());
     let t0 = Instant::now();
     let status = Command::new(exe)
         .args(args)
@@ -33,6 +34,7 @@ pub fn run_logged(program: &str, args: &[&str], dir: &Path, log: &str) -> Result
         .status()
         .map_err(|e| format!("cannot start `{program}`: {e}"))?;
     let secs = t0.elapsed().as_secs_f64();
+    eprintln!("crosscheck:   {program} finished in {secs:.1} s ({status})");
     if !status.success() {
         let text = std::fs::read_to_string(&log_path).unwrap_or_default();
         let tail: Vec<&str> = text.lines().rev().take(15).collect();

@@ -156,6 +156,42 @@ fn dash_attr(style: Style) -> &'static str {
 /// Line styles to tell overlaid curves apart, in order of use.
 pub const OVERLAY_STYLES: [Style; 4] = [Style::Line, Style::Dashed, Style::Dotted, Style::DashDot];
 
+/// The drawn pixels of a series: its points, and for lines 8 samples per segment.
+fn sample_path(pts: &[(f64, f64)], points_only: bool) -> Vec<(f64, f64)> {
+    if points_only || pts.len() < 2 {
+        return pts.to_vec();
+    }
+    let mut v = Vec::with_capacity(8 * pts.len());
+    for w in pts.windows(2) {
+        for k in 0..8 {
+            let t = k as f64 / 8.0;
+            v.push((w[0].0 + t * (w[1].0 - w[0].0), w[0].1 + t * (w[1].1 - w[0].1)));
+        }
+    }
+    v.push(pts[pts.len() - 1]);
+    v
+}
+
+/// The top-left corner of a `w` × `h` legend inside `area` (x0, top, x1, bottom), 6 px from
+/// its edges: of the four corners the one covering the fewest of the `drawn` pixels, in the
+/// order top-left, top-right, bottom-right, bottom-left on ties.
+pub fn legend_corner(drawn: &[(f64, f64)], area: (f64, f64, f64, f64), w: f64, h: f64) -> (f64, f64) {
+    let (x0, top, x1, bottom) = area;
+    let m = 6.0;
+    let corners = [(x0 + m, top + m), (x1 - m - w, top + m), (x1 - m - w, bottom - m - h), (x0 + m, bottom - m - h)];
+    let covered = |(cx, cy): (f64, f64)| drawn.iter().filter(|&&(px, py)| px >= cx - 3.0 && px <= cx + w + 3.0 && py >= cy - 3.0 && py <= cy + h + 3.0).count();
+    let mut best = corners[0];
+    let mut best_n = covered(best);
+    for &c in &corners[1..] {
+        let n = covered(c);
+        if n < best_n {
+            best = c;
+            best_n = n;
+        }
+    }
+    best
+}
+
 fn usable(v: f64, log: bool) -> bool { v.is_finite() && (!log || v > 0.0) }
 
 fn data_range(axis: &Axis, vals: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -225,7 +261,8 @@ impl Chart {
                 let _ = writeln!(o, r##"<text x="{}" y="{:.2}" text-anchor="end" fill="#555">{}</text>"##, x1 - 4.0, py - 4.0, esc(label));
             }
         }
-        // Series.
+        // Series (pixel points kept for the legend placement).
+        let mut drawn: Vec<(f64, f64)> = Vec::new();
         for (k, s) in self.series.iter().enumerate() {
             let color = PALETTE[k % PALETTE.len()];
             let pts: Vec<(f64, f64)> = s
@@ -235,6 +272,7 @@ impl Chart {
                 .map(|p| (sx.map(p.0), sy.map(p.1)))
                 .collect();
             let dash = dash_attr(s.style);
+            drawn.extend(sample_path(&pts, matches!(s.style, Style::Points)));
             if matches!(s.style, Style::Line | Style::Dashed | Style::Dotted | Style::DashDot | Style::LinePoints) && pts.len() > 1 {
                 let mut d = String::new();
                 for (n, (px, py)) in pts.iter().enumerate() {
@@ -247,11 +285,22 @@ impl Chart {
                     let _ = writeln!(o, r#"<circle cx="{px:.2}" cy="{py:.2}" r="3" fill="{color}" clip-path="url(#plot)"/>"#);
                 }
             }
-            // Legend entry.
-            let ly = y1 + 14.0 + 16.0 * k as f64;
-            let lx = x0 + 10.0;
-            let _ = writeln!(o, r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{color}" stroke-width="2"{dash}/>"#, lx + 18.0);
-            let _ = writeln!(o, r#"<text x="{}" y="{}">{}</text>"#, lx + 24.0, ly + 4.0, esc(&s.name));
+        }
+        // Legend: in the corner of the plot area that covers the fewest drawn points, on a
+        // white background.
+        if !self.series.is_empty() {
+            let chars = self.series.iter().map(|s| s.name.chars().count()).max().unwrap_or(0) as f64;
+            let (w, h) = (34.0 + 6.6 * chars, 8.0 + 16.0 * self.series.len() as f64);
+            let (bx, by) = legend_corner(&drawn, (x0, y1, x1, y0), w, h);
+            let _ = writeln!(o, r##"<rect x="{bx:.2}" y="{by:.2}" width="{w:.2}" height="{h:.2}" fill="white" fill-opacity="0.85" stroke="#bbb"/>"##);
+            for (k, s) in self.series.iter().enumerate() {
+                let color = PALETTE[k % PALETTE.len()];
+                let dash = dash_attr(s.style);
+                let ly = by + 12.0 + 16.0 * k as f64;
+                let lx = bx + 6.0;
+                let _ = writeln!(o, r#"<line x1="{lx:.2}" y1="{ly:.2}" x2="{:.2}" y2="{ly:.2}" stroke="{color}" stroke-width="2"{dash}/>"#, lx + 18.0);
+                let _ = writeln!(o, r#"<text x="{:.2}" y="{:.2}">{}</text>"#, lx + 24.0, ly + 4.0, esc(&s.name));
+            }
         }
         o.push_str("</svg>\n");
         o
@@ -278,6 +327,22 @@ mod tests {
         // Two plottable points of series a (the negative x and NaN are skipped) + one of b.
         assert_eq!(svg.matches("<circle").count(), 3);
         assert!(!svg.contains("NaN"));
+    }
+
+    /// Catches a legend drawn at a fixed corner over the data (the top-left one before).
+    #[test]
+    fn legend_goes_to_the_emptiest_corner() {
+        // A falling curve fills the top-left and the bottom-right; the top-right is empty.
+        let pts: Vec<(f64, f64)> = (0..=50).map(|i| { let x = i as f64 / 50.0; (x, 1.0 - x) }).collect();
+        let svg = Chart::new("t", Axis::linear("x"), Axis::linear("y")).with(Series::new("falling", pts, Style::Line)).to_svg();
+        let rect = svg.lines().find(|l| l.contains(r#"fill-opacity="0.85""#)).expect("legend box");
+        let x: f64 = rect.split("x=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+        let y: f64 = rect.split("y=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+        assert!(x > WIDTH / 2.0 && y < HEIGHT / 2.0, "legend at ({x}, {y}), not top-right");
+        // and a rising curve sends it to the top-left
+        let pts: Vec<(f64, f64)> = (0..=50).map(|i| { let x = i as f64 / 50.0; (x, x) }).collect();
+        let (bx, by) = legend_corner(&sample_path(&pts.iter().map(|&(x, y)| (LEFT + x * 500.0, 364.0 - y * 300.0)).collect::<Vec<_>>(), false), (LEFT, TOP, WIDTH - RIGHT, HEIGHT - BOTTOM), 100.0, 24.0);
+        assert!(bx < WIDTH / 2.0 && by < HEIGHT / 2.0, "({bx}, {by})");
     }
 
     #[test]

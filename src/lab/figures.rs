@@ -111,11 +111,12 @@ pub fn write_all(dirs: &[PathBuf], out: &Path) -> Result<usize, String> {
         if l != "compression" { continue; }
         for when in ["start", "end"] {
             let (mut kn, mut ks, mut fnp) = (
-                Chart::new(format!("{g}: normal-secant stiffness Kn, {when} of shear"), Axis::linear("Kn (N/m)"), Axis::linear("probability density (m/N)")),
-                Chart::new(format!("{g}: tangential stiffness ks, {when} of shear"), Axis::linear("ks (N/m)"), Axis::linear("probability density (m/N)")),
+                Chart::new(format!("{g}: normal-secant stiffness Kn, {when} of shear"), Axis::log("Kn (N/m)"), Axis::linear("fraction of contacts per bin (30 log bins)")),
+                Chart::new(format!("{g}: tangential stiffness ks, {when} of shear"), Axis::log("ks (N/m)"), Axis::linear("fraction of contacts per bin (30 log bins)")),
                 Chart::new(format!("{g}: PDF of fn/⟨fn⟩, {when} of shear"), Axis::linear("fn/⟨fn⟩"), Axis::log("PDF")),
             );
             let mut any = false;
+            let mut stiff: Vec<(String, Vec<f64>, Vec<f64>)> = Vec::new();
             for r in rs {
                 let Some(dir) = dirs.iter().find(|d| d.join(format!("{}-{}-{}.csv", r.group, r.model, r.loading)).exists()) else { continue };
                 let path = dir.join(format!("{}-{}-{}_{when}_contacts.csv", r.group, r.model, r.loading));
@@ -126,8 +127,17 @@ pub fn write_all(dirs: &[PathBuf], out: &Path) -> Result<usize, String> {
                 let mean = cols[0].iter().sum::<f64>() / cols[0].len() as f64;
                 let norm: Vec<f64> = cols[0].iter().map(|f| f / mean).collect();
                 fnp = fnp.with(Series::new(name.clone(), histogram(&norm, 30), Style::LinePoints));
-                kn = kn.with(Series::new(name.clone(), histogram(&cols[1], 30), Style::LinePoints));
-                ks = ks.with(Series::new(name, histogram(&cols[2], 30), Style::LinePoints));
+                stiff.push((name, cols[1].clone(), cols[2].clone()));
+            }
+            // Kn, ks: one shared log grid, so that a constant LS sample and a spread HM one
+            // are both readable (a linear density gave LS a spike and flattened HM).
+            for (chart, col) in [(&mut kn, 1usize), (&mut ks, 2)] {
+                let samples: Vec<&[f64]> = stiff.iter().map(|s| if col == 1 { &s.1[..] } else { &s.2[..] }).collect();
+                for ((name, ..), (h, x)) in stiff.iter().zip(histograms_log_shared(&samples, 30).into_iter().zip(&samples)) {
+                    let bad = x.iter().filter(|&&v| !(v > 0.0 && v.is_finite())).count();
+                    let label = if bad > 0 { format!("{name} ({bad} ≤ 0 not shown)") } else { name.clone() };
+                    chart.series.push(Series::new(label, h, Style::LinePoints));
+                }
             }
             if any {
                 put(format!("fig6_{g}_kn_{when}.svg"), kn)?;
@@ -157,19 +167,56 @@ pub fn write_all(dirs: &[PathBuf], out: &Path) -> Result<usize, String> {
     Ok(n)
 }
 
+/// Relative width of the single bin of a constant sample in [`histogram`].
+pub const CONSTANT_BIN_WIDTH: f64 = 1e-3;
+
 /// A probability-density histogram: `(bin centre, density)` over `bins` equal bins spanning
-/// the data (a single value gives one bin of unit width around it).
+/// the data. A constant sample `v` gives one bin of width `CONSTANT_BIN_WIDTH · |v|` (1e-3
+/// if `v = 0`) around it, so the density still integrates to 1 in the sample's own units.
 pub fn histogram(x: &[f64], bins: usize) -> Vec<(f64, f64)> {
     if x.is_empty() || bins == 0 { return Vec::new(); }
     let lo = x.iter().cloned().fold(f64::INFINITY, f64::min);
     let hi = x.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-    let w = if hi > lo { (hi - lo) / bins as f64 } else { 1.0 };
+    if !(hi > lo) {
+        let w = if lo != 0.0 { CONSTANT_BIN_WIDTH * lo.abs() } else { CONSTANT_BIN_WIDTH };
+        return vec![(lo, 1.0 / w)];
+    }
+    let w = (hi - lo) / bins as f64;
     let mut c = vec![0usize; bins];
     for &v in x {
         c[(((v - lo) / w) as usize).min(bins - 1)] += 1;
     }
     let n = x.len() as f64;
     c.iter().enumerate().map(|(i, &k)| (lo + (i as f64 + 0.5) * w, k as f64 / (n * w))).collect()
+}
+
+/// Histograms of several samples on one shared grid of `bins` logarithmic bins spanning the
+/// positive values of all of them (one decade around the value when they are all equal):
+/// per sample `(geometric bin centre, fraction of the sample in the bin)`, empty bins
+/// included. Samples of different scales (HM spread over a decade, LS constant) are drawn
+/// on one log axis, each with its own shape: a constant sample is one bin holding fraction 1,
+/// disjoint samples each keep their spread. Non-positive values are outside every bin (they
+/// lower the sample's total below 1; the caller reports them).
+pub fn histograms_log_shared(samples: &[&[f64]], bins: usize) -> Vec<Vec<(f64, f64)>> {
+    let pos = || samples.iter().flat_map(|s| s.iter().copied()).filter(|&v| v > 0.0 && v.is_finite());
+    let lo = pos().fold(f64::INFINITY, f64::min);
+    let hi = pos().fold(f64::NEG_INFINITY, f64::max);
+    if bins == 0 || !lo.is_finite() {
+        return samples.iter().map(|_| Vec::new()).collect();
+    }
+    let (a, b) = if hi > lo { (lo.log10(), hi.log10()) } else { (lo.log10() - 0.5, lo.log10() + 0.5) };
+    let w = (b - a) / bins as f64;
+    samples
+        .iter()
+        .map(|s| {
+            let mut c = vec![0usize; bins];
+            for &v in s.iter().filter(|&&v| v > 0.0 && v.is_finite()) {
+                c[(((v.log10() - a) / w) as usize).min(bins - 1)] += 1;
+            }
+            let n = s.len().max(1) as f64;
+            c.iter().enumerate().map(|(i, &k)| (10f64.powf(a + (i as f64 + 0.5) * w), k as f64 / n)).collect()
+        })
+        .collect()
 }
 
 /// Named numeric columns of a CSV file.
