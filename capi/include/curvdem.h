@@ -1,7 +1,12 @@
 /* curvdem C ABI: Hertz–Mindlin and linear-spring contact kernels for spheres and
  * superellipsoids. Link with libcurvdem_c.a (static; also -lm -lpthread -ldl) or
  * libcurvdem_c.so. Every function returns a curvdem_status; outputs are written only on
- * success. Units are SI. */
+ * success. Units are SI.
+ *
+ * Every input is checked: a NaN or infinite value, a negative overlap, a normal that is not a
+ * unit vector (| |n| - 1 | > 1e-9), or superellipsoid semi-axes outside [1e-50, 1e50] m where
+ * curvatures are computed, returns CURVDEM_INVALID_PARAMETER naming the field; so does a result
+ * that would not be finite (inputs that overflow double together), naming the output. */
 #ifndef CURVDEM_H
 #define CURVDEM_H
 
@@ -39,12 +44,14 @@ typedef struct {
     double ks;        /* tangential no-slip stiffness, N/m */
 } curvdem_hm_sphere_result;
 
-/* Hertz–Mindlin stiffness of spheres of radii r_i, r_j (m) at overlap delta (m). */
+/* Hertz–Mindlin stiffness of spheres of radii r_i, r_j (m) at overlap delta (m): r in (0, inf),
+ * delta in [0, inf); outputs that overflow are refused naming them ("Fn", "Kn", "kn", "ks"). */
 curvdem_status curvdem_hm_sphere(double r_i, double r_j, double delta,
                                  const curvdem_material *mat_i, const curvdem_material *mat_j,
                                  curvdem_hm_sphere_result *out);
 
-/* Linear-spring normal force kn*delta, validating kn in (0, inf) and ks in [0, inf). */
+/* Linear-spring normal force kn*delta, validating kn in (0, inf), ks in [0, inf), delta in
+ * [0, inf) (a gap carries no force) and a finite result (field "Fn"). */
 curvdem_status curvdem_linear_spring_normal_force(double kn, double ks, double delta, double *out_fn);
 
 
@@ -83,7 +90,8 @@ typedef struct {
     double dir1[3];   /* unit direction of rho1 (any unit tangent at umbilic points) */
 } curvdem_surface_curvature;
 
-/* Surface point, normal and principal curvatures at parametric angles (theta, phi). */
+/* Surface point, normal and principal curvatures at parametric angles (theta, phi); semi-axes
+ * in [1e-50, 1e50] m (field "shape"; outside, the curvature loses all accuracy). */
 curvdem_status curvdem_superellipsoid_curvature(const curvdem_superellipsoid *shape, double theta,
                                                 double phi, curvdem_surface_curvature *out);
 
@@ -113,11 +121,14 @@ typedef struct {
     double point_j[3];  /* deepest point of j inside i */
 } curvdem_contact_result;
 
-/* Contact detection; warm may be NULL. A failed solve returns CURVDEM_NOT_CONVERGED. */
+/* Contact detection; warm may be NULL. A failed solve returns CURVDEM_NOT_CONVERGED. A warm
+ * start with valid != 0 must hold a finite unit normal (field "warm.normal_body_i"). */
 curvdem_status curvdem_contact(const curvdem_body *body_i, const curvdem_body *body_j,
                                curvdem_warm_start *warm, curvdem_contact_result *out);
 
-/* Curvatures of both bodies at a contact from curvdem_contact (HM needs them; LS does not). */
+/* Curvatures of both bodies at a contact from curvdem_contact (HM needs them; LS does not).
+ * The contact is checked: delta in [0, inf), a finite unit normal, finite points, poses as in
+ * curvdem_contact, superellipsoid semi-axes in [1e-50, 1e50] m. */
 curvdem_status curvdem_contact_curvatures(const curvdem_body *body_i, const curvdem_body *body_j,
                                           const curvdem_contact_result *contact,
                                           curvdem_curvature_pair *out);
@@ -132,7 +143,9 @@ typedef struct {
 
 /* One step of the incremental tangential law with Coulomb slip: rotates the history into the
  * plane normal to `normal`, adds the increment du (of j relative to i), caps at mu*fn, and
- * writes the tangential force on j. */
+ * writes the tangential force on j. Refused, with hist unchanged: ks, fn, mu outside [0, inf);
+ * a normal that is not a finite unit vector (| |n| - 1 | <= 1e-9); du or hist->h not finite;
+ * a force or history that overflows ("Fs", "hist.h"). */
 curvdem_status curvdem_tangential_update(int32_t mode, curvdem_tangential_history *hist,
                                          const double normal[3], const double du[3], double ks,
                                          double fn, double mu, double out_fs[3]);

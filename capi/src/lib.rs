@@ -8,6 +8,13 @@
 //!   the offending field's name and valid range copied into fixed-size NUL-terminated buffers;
 //! * all structs are plain old data (`#[repr(C)]`, doubles and 32-bit integers);
 //! * outputs are written through caller-owned pointers, only on success;
+//! * every input is checked — non-finite values, negative overlaps, non-unit normals
+//!   (`| |n| − 1 | > 1e-9`, `curvdem_kernels::tol::UNIT_NORMAL_NORM`), semi-axes outside the
+//!   curvature kernel's range — and so is every output: a result that is not finite (inputs
+//!   that overflow f64 together) is `CURVDEM_INVALID_PARAMETER` naming the output, never a
+//!   NaN or inf written to the caller. Where a checked kernel exists
+//!   (`LinearSpring::normal_force_checked`, `tangential_update_checked`, the stiffness
+//!   functions) the C entry calls it, so Rust callers get the same errors;
 //! * no panic crosses the boundary: each entry point runs under `catch_unwind` and reports
 //!   `CURVDEM_PANIC` instead (none is known to occur; the guard is defence in depth).
 //!
@@ -19,11 +26,11 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use curvdem_kernels::geom::{self, ContactStatus, Pose, WarmStart};
-use curvdem_kernels::law::tangential::{tangential_update, ContactHistory, TangentialHistory};
+use curvdem_kernels::law::tangential::{tangential_update_checked, ContactHistory, TangentialHistory};
 use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic, ContactCurvatures, HmElliptic};
 use curvdem_kernels::phys::{self, ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
-use curvdem_kernels::{Error, Method, Quat, Vec3};
+use curvdem_kernels::{tol, Error, Method, Quat, Vec3};
 
 /// Success.
 pub const CURVDEM_OK: i32 = 0;
@@ -91,6 +98,44 @@ unsafe fn read<T: Copy>(p: *const T, field: &str) -> Result<T, CurvdemStatus> {
     if p.is_null() { Err(CurvdemStatus::null(field)) } else { Ok(*p) }
 }
 
+/// `CURVDEM_INVALID_PARAMETER` naming `field` unless every component of `v` is finite.
+fn finite(field: &str, v: &[f64], range: &str) -> Result<(), CurvdemStatus> {
+    match v.iter().find(|x| !x.is_finite()) {
+        Some(&x) => Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, field, x, range)),
+        None => Ok(()),
+    }
+}
+
+/// Output guard: a result component that is not finite is reported naming the output.
+fn finite_out(field: &str, v: &[f64]) -> Result<(), CurvdemStatus> { finite(field, v, "finite output (the inputs overflow f64)") }
+
+/// A unit normal: finite and `| |n| − 1 | <= tol::UNIT_NORMAL_NORM`.
+fn unit_normal(field: &str, n: [f64; 3]) -> Result<Vec3, CurvdemStatus> {
+    finite(field, &n, "finite unit vector")?;
+    let v = Vec3::from_array(n);
+    let nn = v.norm();
+    if (nn - 1.0).abs() <= tol::UNIT_NORMAL_NORM {
+        Ok(v)
+    } else {
+        Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, field, nn, "unit vector: | |n| - 1 | <= 1e-9"))
+    }
+}
+
+/// Semi-axes in the curvature kernel's range (`tol::CURVATURE_SIZE_MIN..=MAX`).
+fn curvature_sizes(field: &str, s: &Shape) -> Result<(), CurvdemStatus> {
+    // Spheres take the closed form 1/r, exact for every radius the shape accepts.
+    let axes = match s {
+        Shape::Sphere(_) => return Ok(()),
+        Shape::Superellipsoid(se) => [se.rx, se.ry, se.rz],
+    };
+    for r in axes {
+        if !(r >= tol::CURVATURE_SIZE_MIN && r <= tol::CURVATURE_SIZE_MAX) {
+            return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, field, r, "1e-50 <= semi-axis <= 1e50 m (curvature)"));
+        }
+    }
+    Ok(())
+}
+
 /// Writes through a `*mut T`, reporting NULL as `CURVDEM_NULL_POINTER` naming `field`.
 unsafe fn write<T>(p: *mut T, field: &str, v: T) -> Result<(), CurvdemStatus> {
     if p.is_null() { Err(CurvdemStatus::null(field)) } else { p.write(v); Ok(()) }
@@ -124,12 +169,13 @@ pub unsafe extern "C" fn curvdem_hm_sphere(
     })
 }
 
-/// Linear-spring normal force `kn·delta` after validating `kn` and `ks`.
+/// Linear-spring normal force `kn·delta` (`LinearSpring::normal_force_checked`) after
+/// validating `kn` and `ks`; `delta` in `[0, inf)` (a gap has no force), the force finite.
 #[no_mangle]
 pub unsafe extern "C" fn curvdem_linear_spring_normal_force(kn: f64, ks: f64, delta: f64, out_fn: *mut f64) -> CurvdemStatus {
     guarded(|| {
         let ls = LinearSpring::new(kn, ks)?;
-        write(out_fn, "out_fn", ls.normal_force(delta))
+        write(out_fn, "out_fn", ls.normal_force_checked(delta)?)
     })
 }
 
@@ -222,6 +268,7 @@ pub unsafe extern "C" fn curvdem_superellipsoid_curvature(
 ) -> CurvdemStatus {
     guarded(|| {
         let s = read(shape, "shape")?.validated()?;
+        curvature_sizes("shape", &Shape::Superellipsoid(s))?;
         for (name, v) in [("theta", theta), ("phi", phi)] {
             if !v.is_finite() {
                 return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, name, v, "finite angle (rad)"));
@@ -230,7 +277,12 @@ pub unsafe extern "C" fn curvdem_superellipsoid_curvature(
         let p = s.point(theta, phi);
         let n = s.outward_normal(p);
         let c = s.curvature(p);
-        write(out, "out", CurvdemSurfaceCurvature { point: p.to_array(), normal: n.to_array(), rho1: c.rho1, rho2: c.rho2, dir1: c.dir1.to_array() })
+        let r = CurvdemSurfaceCurvature { point: p.to_array(), normal: n.to_array(), rho1: c.rho1, rho2: c.rho2, dir1: c.dir1.to_array() };
+        finite_out("out.point", &r.point)?;
+        finite_out("out.normal", &r.normal)?;
+        finite_out("out.rho", &[r.rho1, r.rho2])?;
+        finite_out("out.dir1", &r.dir1)?;
+        write(out, "out", r)
     })
 }
 
@@ -314,7 +366,10 @@ pub unsafe extern "C" fn curvdem_contact(
             WarmStart::default()
         } else {
             let w = *warm;
-            WarmStart { normal_body_i: Vec3::from_array(w.normal_body_i), valid: w.valid != 0 }
+            // A stored warm start is the kernel's own unit normal; anything else would seed
+            // the solver with NaN or a scaled direction.
+            let n = if w.valid != 0 { unit_normal("warm.normal_body_i", w.normal_body_i)? } else { Vec3::from_array(w.normal_body_i) };
+            WarmStart { normal_body_i: n, valid: w.valid != 0 }
         };
         if out.is_null() {
             return Err(CurvdemStatus::null("out"));
@@ -332,6 +387,11 @@ pub unsafe extern "C" fn curvdem_contact(
                 point_j: c.point_j.to_array(),
             },
         };
+        finite_out("out.delta", &[result.delta])?;
+        finite_out("out.normal", &result.normal)?;
+        finite_out("out.point", &result.point)?;
+        finite_out("out.point_i", &result.point_i)?;
+        finite_out("out.point_j", &result.point_j)?;
         if !warm.is_null() {
             *warm = CurvdemWarmStart { normal_body_i: ws.normal_body_i.to_array(), valid: ws.valid as i32 };
         }
@@ -354,9 +414,21 @@ pub unsafe extern "C" fn curvdem_contact_curvatures(
         if c.touching == 0 {
             return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, "contact.touching", 0.0, "1 (a contact from curvdem_contact)"));
         }
+        // The poses as `curvdem_contact` checks them (geom::contact_curvatures takes them as given).
+        geom::dispatch::validate_pose(&pi, "pose_i.position", "pose_i.orientation")?;
+        geom::dispatch::validate_pose(&pj, "pose_j.position", "pose_j.orientation")?;
+        curvature_sizes("body_i.shape", &si)?;
+        curvature_sizes("body_j.shape", &sj)?;
+        if !(c.delta >= 0.0 && c.delta.is_finite()) {
+            return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, "contact.delta", c.delta, "0 <= delta < inf"));
+        }
+        let normal = unit_normal("contact.normal", c.normal)?;
+        finite("contact.point", &c.point, "finite coordinates (m)")?;
+        finite("contact.point_i", &c.point_i, "finite coordinates (m)")?;
+        finite("contact.point_j", &c.point_j, "finite coordinates (m)")?;
         let gc = geom::Contact {
             delta: c.delta,
-            normal: Vec3::from_array(c.normal),
+            normal,
             point: Vec3::from_array(c.point),
             point_i: Vec3::from_array(c.point_i),
             point_j: Vec3::from_array(c.point_j),
@@ -364,7 +436,10 @@ pub unsafe extern "C" fn curvdem_contact_curvatures(
             status: ContactStatus::Converged,
         };
         let k = geom::contact_curvatures(&si, &pi, &sj, &pj, &gc)?;
-        write(out, "out", CurvdemContactCurvatures { rho1_i: k.i.rho1, rho2_i: k.i.rho2, rho1_j: k.j.rho1, rho2_j: k.j.rho2, omega: k.omega })
+        let r = CurvdemContactCurvatures { rho1_i: k.i.rho1, rho2_i: k.i.rho2, rho1_j: k.j.rho1, rho2_j: k.j.rho2, omega: k.omega };
+        finite_out("out.rho", &[r.rho1_i, r.rho2_i, r.rho1_j, r.rho2_j])?;
+        finite_out("out.omega", &[r.omega])?;
+        write(out, "out", r)
     })
 }
 
@@ -384,8 +459,10 @@ pub struct CurvdemTangentialHistory {
 }
 
 /// One step of the incremental tangential law with Coulomb slip
-/// (`curvdem_kernels::law::tangential::tangential_update`): updates `hist`, writes the
-/// tangential force on body j to `out_fs`.
+/// (`curvdem_kernels::law::tangential::tangential_update_checked`): updates `hist`, writes the
+/// tangential force on body j to `out_fs`. Refused, with `hist` unchanged: `ks`, `fn`, `mu`
+/// outside `[0, inf)`; `normal` not a finite unit vector (`| |n| − 1 | <= 1e-9`); `du` or
+/// `hist.h` not finite; a force or history that overflows.
 #[no_mangle]
 pub unsafe extern "C" fn curvdem_tangential_update(
     mode: i32,
@@ -403,11 +480,6 @@ pub unsafe extern "C" fn curvdem_tangential_update(
             CURVDEM_HISTORY_DISPLACEMENT => TangentialHistory::Displacement,
             m => return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, "mode", m as f64, "CURVDEM_HISTORY_FORCE (0) or CURVDEM_HISTORY_DISPLACEMENT (1)")),
         };
-        for (name, v, lo) in [("ks", ks, 0.0), ("fn", fn_, 0.0), ("mu", mu, 0.0)] {
-            if !(v >= lo && v.is_finite()) {
-                return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, name, v, "0 <= value < inf"));
-            }
-        }
         let n = Vec3::from_array(read(normal, "normal")?);
         let d = Vec3::from_array(read(du, "du")?);
         if hist.is_null() {
@@ -418,7 +490,7 @@ pub unsafe extern "C" fn curvdem_tangential_update(
         }
         let h0 = *hist;
         let mut state = ContactHistory { h: Vec3::from_array(h0.h), sliding: h0.sliding != 0 };
-        let fs = tangential_update(mode, &mut state, n, d, ks, fn_, mu);
+        let fs = tangential_update_checked(mode, &mut state, n, d, ks, fn_, mu)?;
         *hist = CurvdemTangentialHistory { h: state.h.to_array(), sliding: state.sliding as i32 };
         write(out_fs, "out_fs", fs.to_array())
     })

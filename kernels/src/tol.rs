@@ -75,3 +75,24 @@ pub const POSE_QUAT_NORM: f64 = 1e-9;
 /// reported as 0) when `ρI − ρII ≤` this times ρI. At that level the ω term of eq. 14
 /// changes F_ρ by less than 1e-10.
 pub const CONTACT_UMBILIC_REL: f64 = 1e-10;
+
+/// Checked contact laws ([`crate::law::tangential::tangential_update_checked`], the C ABI):
+/// a contact normal must have `| |n| − 1 | ≤` this. A normal computed in f64 as `d/|d|` is
+/// within a few ulps (≤ 1e-15) of unit length; a normal off by `e` leaves a component
+/// `≤ 2e |h|` of the rotated history along the normal, so 1e-9 bounds that at 2e-9 of the
+/// force while rejecting any unnormalised (or zero, or single-precision) input. The same
+/// level as [`POSE_QUAT_NORM`].
+pub const UNIT_NORMAL_NORM: f64 = 1e-9;
+
+/// Superellipsoid curvature at a surface point (the `curvature` CLI kernel and the C ABI
+/// entries that return curvatures): semi-axes must lie in `[CURVATURE_SIZE_MIN,
+/// CURVATURE_SIZE_MAX]` m. The implicit route raises coordinates over semi-axes to powers up
+/// to `2/ε`, which overflow or underflow for extreme sizes. Measured by scale equivariance
+/// (`ρ(s·shape)·s = ρ(shape)`; ε1 ∈ {0.05 … 1.9}, ε2 ∈ {0.05 … 1.9}, 8 angles, 280 points
+/// per size): within 4e-13 for every size 1e-60 … 1e60, wrong by up to 1e229 at 1e-80
+/// (`ρI = 1.8e308`, `ρII = 0`) and by 100 % at 1e80. The stated range keeps ten decades of
+/// margin on either side.
+pub const CURVATURE_SIZE_MIN: f64 = 1e-50;
+
+/// Upper end of the semi-axis range of [`CURVATURE_SIZE_MIN`], m.
+pub const CURVATURE_SIZE_MAX: f64 = 1e50;

@@ -11,7 +11,7 @@ pub mod damping;
 pub mod tangential;
 
 pub use damping::{local_damping, local_damping_vec, viscous_normal_coefficient};
-pub use tangential::{tangential_update, ContactHistory, TangentialHistory};
+pub use tangential::{tangential_update, tangential_update_checked, ContactHistory, TangentialHistory};
 
 /// Normal force of paper eq. 1a, `Fn = Kn δ`, with `Kn` the secant stiffness (`Kn = kn` for
 /// LS, `Kn = 2kn/3` for HM). Non-negative for `δ ≥ 0`.

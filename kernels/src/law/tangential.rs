@@ -21,8 +21,10 @@
 //! recomputed as `ks(δ) · |u|`, so it falls with the stiffness. Thornton et al. (2013,
 //! Powder Technol. 233) discuss both. When the contact opens (`δ ≤ 0`) both modes reset `h`.
 
+use crate::error::Error;
 use crate::linalg::Vec3;
 use crate::math;
+use crate::tol;
 
 /// What the tangential history of a contact stores.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -86,6 +88,46 @@ pub fn tangential_update(mode: TangentialHistory, hist: &mut ContactHistory, n: 
     };
     hist.sliding = sliding;
     fs
+}
+
+/// [`tangential_update`] with every input and output checked, for callers outside the DEM
+/// loop (the C ABI, embedding solvers that want errors rather than NaN). Where the inputs are
+/// valid the force and the new history are those of [`tangential_update`] bit for bit; on an
+/// error `hist` is left as it was.
+///
+/// Errors (field named): `ks`, `fn`, `mu` outside `[0, inf)`; `normal` not finite or
+/// `| |n| − 1 | > ` [`tol::UNIT_NORMAL_NORM`] (zero and unnormalised normals are refused);
+/// `du` not finite; `hist.h` not finite (a history already corrupted is not propagated);
+/// `Fs` or the new `hist.h` not finite (`ks·du` overflows).
+pub fn tangential_update_checked(mode: TangentialHistory, hist: &mut ContactHistory, n: Vec3, du: Vec3, ks: f64, fn_: f64, mu: f64) -> Result<Vec3, Error> {
+    for (name, v) in [("ks", ks), ("fn", fn_), ("mu", mu)] {
+        if !(v >= 0.0 && v.is_finite()) {
+            return Err(Error::invalid(name, v, "0 <= value < inf"));
+        }
+    }
+    first_non_finite("normal", n)?;
+    let nn = n.norm();
+    if !(math::abs(nn - 1.0) <= tol::UNIT_NORMAL_NORM) {
+        return Err(Error::invalid("normal", nn, "unit vector: | |normal| - 1 | <= 1e-9"));
+    }
+    first_non_finite("du", du)?;
+    first_non_finite("hist.h", hist.h)?;
+    let mut next = *hist;
+    let fs = tangential_update(mode, &mut next, n, du, ks, fn_, mu);
+    first_non_finite("Fs", fs).map_err(|_| Error::invalid("Fs", fs.norm(), "finite: ks*du overflows, reduce ks or du"))?;
+    first_non_finite("hist.h", next.h).map_err(|_| Error::invalid("hist.h", next.h.norm(), "finite: the accumulated displacement overflows"))?;
+    *hist = next;
+    Ok(fs)
+}
+
+/// `Err` naming `name` (and the first non-finite component's value) unless `v` is finite.
+fn first_non_finite(name: &'static str, v: Vec3) -> Result<(), Error> {
+    for c in [v.x, v.y, v.z] {
+        if !c.is_finite() {
+            return Err(Error::invalid(name, c, "finite components"));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -223,7 +223,8 @@ fn check_material(name: &'static str, m: &ElasticMaterial) -> Result<(), Error> 
 /// stiffness denominators by one shared reciprocal) is off the chain except its last multiply.
 ///
 /// Errors: see [`relative_curvatures`]; `delta` outside `[0, inf)`; `G_i`, `G_j`, `nu_i`,
-/// `nu_j` outside `G > 0`, `0 ≤ ν ≤ 0.5`; [`Error::NotConverged`] never seen in tests.
+/// `nu_j` outside `G > 0`, `0 ≤ ν ≤ 0.5`; an output (`a`, `b`, `Fn`, `Kn`, `kn`, `kx`, `ky`,
+/// `ks`) that overflows f64 names that output; [`Error::NotConverged`] never seen in tests.
 pub fn hertz_mindlin_elliptic(
     curv: &ContactCurvatures,
     delta: f64,
@@ -245,7 +246,12 @@ pub fn hertz_mindlin_elliptic(
         Method::Paper => ellipse_ratio_paper(beta),
         Method::Accurate => ellipse_ratio_accurate(beta)?,
     };
-    Ok(hm_from_ratio(&ratio, a_rel + b_rel, delta, mat_i, mat_j))
+    let h = hm_from_ratio(&ratio, a_rel + b_rel, delta, mat_i, mat_j);
+    const OVERFLOW: &str = "finite: delta/(A+B) or the stiffness overflows, reduce delta or raise the curvatures";
+    for (name, v) in [("a", h.a), ("b", h.b), ("Fn", h.fn_), ("Kn", h.kn_secant), ("kn", h.kn), ("kx", h.kx), ("ky", h.ky), ("ks", h.ks)] {
+        crate::phys::check_output(name, v, OVERFLOW)?;
+    }
+    Ok(h)
 }
 
 /// The DEM hot path: no input checks. Valid inputs as for [`hertz_mindlin_elliptic`]; the

@@ -33,15 +33,25 @@ pub struct HmSphere {
 
 /// Hertz–Mindlin stiffness of spheres of radii `r_i`, `r_j` (m) at overlap `delta` (m).
 ///
-/// Errors: `R_i`, `R_j` must be in (0, inf); `delta` in [0, inf).
+/// Errors: `R_i`, `R_j` must be in (0, inf); `delta` in [0, inf); an output (`Fn`, `Kn`,
+/// `kn`, `ks`) that overflows f64 (e.g. radii and overlap of 1e300) is an error naming it.
 pub fn hertz_mindlin_sphere(r_i: f64, r_j: f64, delta: f64, mat_i: &ElasticMaterial, mat_j: &ElasticMaterial) -> Result<HmSphere, Error> {
     check_positive("R_i", r_i)?;
     check_positive("R_j", r_j)?;
     if !(delta >= 0.0 && delta.is_finite()) {
         return Err(Error::invalid("delta", delta, "0 <= delta < inf"));
     }
-    let r_eff = r_i * r_j / (r_i + r_j);
-    Ok(hertz_mindlin_sphere_unchecked(r_eff, delta, mat_i, mat_j))
+    // R* = Ri Rj/(Ri + Rj) written as Ri/(1 + Ri/Rj) after ordering, so that it cannot
+    // overflow for radii below 1.8e308 (the product Ri Rj would from 1.3e154).
+    let (lo, hi) = if r_i <= r_j { (r_i, r_j) } else { (r_j, r_i) };
+    let r_eff = if hi * lo < f64::MAX { r_i * r_j / (r_i + r_j) } else { lo / (1.0 + lo / hi) };
+    let h = hertz_mindlin_sphere_unchecked(r_eff, delta, mat_i, mat_j);
+    const OVERFLOW: &str = "finite: R* delta or the stiffness overflows, reduce R_i, R_j or delta";
+    crate::phys::check_output("Fn", h.fn_, OVERFLOW)?;
+    crate::phys::check_output("Kn", h.kn_secant, OVERFLOW)?;
+    crate::phys::check_output("kn", h.kn, OVERFLOW)?;
+    crate::phys::check_output("ks", h.ks, OVERFLOW)?;
+    Ok(h)
 }
 
 /// The same formula from the effective radius, without input checks (the DEM loop's hot path).

@@ -34,4 +34,17 @@ impl LinearSpring {
     /// Normal force at overlap `delta` (m): `kn δ`.
     #[inline(always)]
     pub fn normal_force(&self, delta: f64) -> f64 { self.kn * delta }
+
+    /// [`LinearSpring::normal_force`] with its inputs and output checked, for callers outside
+    /// the DEM loop (the C ABI, the CLI): the same value bit for bit where valid.
+    ///
+    /// Errors: `delta` outside `[0, inf)` (a negative overlap is a gap, which carries no
+    /// force: the law is compressive only; NaN is refused); `Fn` not finite (`kn·δ` overflows).
+    pub fn normal_force_checked(&self, delta: f64) -> Result<f64, Error> {
+        check_positive("kn", self.kn)?;
+        if !(delta >= 0.0 && delta.is_finite()) {
+            return Err(Error::invalid("delta", delta, "0 <= delta < inf (a gap, delta < 0, has no force)"));
+        }
+        crate::phys::check_output("Fn", self.normal_force(delta), "finite: kn*delta overflows, reduce kn or delta")
+    }
 }

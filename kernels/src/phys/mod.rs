@@ -11,3 +11,13 @@ pub use linear_spring::LinearSpring;
 pub use material::ElasticMaterial;
 pub mod hertz_mindlin_elliptic;
 pub use hertz_mindlin_elliptic::{hertz_mindlin_elliptic, hertz_mindlin_elliptic_unchecked, relative_curvatures, ContactCurvatures, HmElliptic};
+
+use crate::error::Error;
+
+/// The checked entry points' output guard: an output that is not finite means the inputs,
+/// each in its range, overflowed f64 together (e.g. radii and overlap of 1e300). Reported as an
+/// [`Error::InvalidParameter`] naming the output, with `range` saying which inputs to reduce.
+#[inline]
+pub(crate) fn check_output(name: &'static str, value: f64, range: &'static str) -> Result<f64, Error> {
+    if value.is_finite() { Ok(value) } else { Err(Error::invalid(name, value, range)) }
+}
