@@ -13,6 +13,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Evaluate a kernel row by row: CSV with a header on stdin, same rows with outputs appended on stdout.
+    #[command(after_help = cli::eval_help())]
     Eval {
         /// Kernel name.
         kernel: String,

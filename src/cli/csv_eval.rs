@@ -19,8 +19,25 @@ pub fn fmt17(x: f64) -> String {
     if x.is_finite() { format!("{:.16e}", x) } else if x.is_nan() { "NaN".into() } else if x > 0.0 { "inf".into() } else { "-inf".into() }
 }
 
+/// The output guard of every kernel: a value that is not finite, or that sits at ±f64::MAX
+/// (where a kernel saturates an overflow, e.g. a curvature of 1.8e308), is an error naming the
+/// output column. Such a value means the row's inputs, each in its own range, overflow f64
+/// together; no row with one is written.
+pub fn check_outputs(kernel: &dyn RowKernel, outputs: &[f64]) -> Result<(), String> {
+    for (name, &v) in kernel.outputs().iter().zip(outputs) {
+        if !(v.is_finite() && v.abs() < f64::MAX) {
+            return Err(format!(
+                "column `{name}`: output {} out of range: valid range is finite, |{name}| < 1.7976931348623157e308 (the row's inputs overflow the kernel)",
+                fmt17(v)
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Runs `kernel` over the CSV on `input`, writing to `output`. Errors name row (1-based data
-/// row) and column.
+/// row) and column, for inputs and for outputs ([`check_outputs`]); rows before the failing
+/// one have been written.
 pub fn run_csv(kernel: &dyn RowKernel, input: impl Read, output: impl Write) -> Result<(), String> {
     let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(input);
     let headers = rdr.headers().map_err(|e| format!("reading CSV header: {e}"))?.clone();
@@ -47,6 +64,7 @@ pub fn run_csv(kernel: &dyn RowKernel, input: impl Read, output: impl Write) -> 
         }
         outputs.clear();
         kernel.eval(&inputs, &mut outputs).map_err(|e| format!("row {}: {e}", row + 1))?;
+        check_outputs(kernel, &outputs).map_err(|e| format!("row {}: {e}", row + 1))?;
         let mut out: Vec<String> = rec.iter().map(String::from).collect();
         out.extend(outputs.iter().map(|&v| fmt17(v)));
         wtr.write_record(&out).map_err(|e| e.to_string())?;

@@ -45,6 +45,11 @@ impl RowKernel for ContactKernel {
         let (sj, pj) = body(&x[12..24], "_j")?;
         match contact(&si, &pi, &sj, &pj, &mut WarmStart::default()) {
             Ok(Some(c)) => {
+                for (b, sfx) in [(&si, "_i"), (&sj, "_j")] {
+                    if let Shape::Superellipsoid(s) = b {
+                        crate::cli::eval_shape::check_curvature_sizes(&[s.rx, s.ry, s.rz], [&format!("rx{sfx}") as &str, &format!("ry{sfx}"), &format!("rz{sfx}")])?;
+                    }
+                }
                 let k = contact_curvatures(&si, &pi, &sj, &pj, &c).map_err(|e| e.to_string())?;
                 let status = match c.status { ContactStatus::Converged => 0.0, ContactStatus::Fallback => 1.0, ContactStatus::Failed => 2.0 };
                 out.extend_from_slice(&[

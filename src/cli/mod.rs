@@ -17,6 +17,30 @@ pub fn parse_method(s: &str) -> Result<Method, String> {
     }
 }
 
+/// The names of the kernels `curvdem eval` knows, in the order `eval --help` lists them, with
+/// a one-line description each.
+pub const EVAL_KERNELS: &[(&str, &str)] = &[
+    ("elliptic", "complete elliptic integrals K, E and D1 = (K-E)/m, D2 = ((1-m)K-E)/m; 0 <= m < 1 (--method)"),
+    ("ellipse-ratio", "contact-ellipse semi-axis ratio alpha = a/b from beta = A/B, 1 <= beta <= 1e8 (--method)"),
+    ("hm", "elliptical Hertz-Mindlin stiffness from the contact curvatures, paper eq. 13-25 (--method)"),
+    ("hm-sphere", "Hertz-Mindlin stiffness of two spheres, paper eq. 3-4"),
+    ("curvature", "superellipsoid surface point, normal and principal curvatures at (theta, phi), body frame"),
+    ("contact", "contact detection between two posed bodies (sphere if rx = ry = rz, eps1 = eps2 = 1)"),
+];
+
+/// The text `curvdem eval --help` prints after the options: every kernel with its input and
+/// output columns, taken from the kernels themselves so that it cannot go stale.
+pub fn eval_help() -> String {
+    let mut o = String::from("Kernels (input columns must be present in the header; extra columns pass through):
+");
+    for (name, what) in EVAL_KERNELS {
+        let Ok(k) = eval_kernel(name, Method::Accurate) else { continue };
+        o.push_str(&format!("\n  {name}: {what}\n    in:  {}\n    out: {}\n", k.inputs().join(","), k.outputs().join(",")));
+    }
+    o.push_str("\nA row whose inputs are out of range, or whose outputs are not finite, is an error naming the\nrow, the column and the valid range (exit status 2); rows before it have been written.\nExample: printf 'm\\n0.5\\n' | curvdem eval elliptic");
+    o
+}
+
 /// The kernels `curvdem eval` knows, by name. Each entry lives in its own module.
 pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>, String> {
     let _ = method;
@@ -28,6 +52,6 @@ pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>, Str
         "hm" => Ok(Box::new(eval_special::Hm(method))),
         "hm-sphere" => Ok(Box::new(eval_special::HmSphere)),
         "curvature" => Ok(Box::new(eval_shape::Curvature)),
-        _ => Err(format!("unknown kernel `{name}`")),
+        _ => Err(format!("unknown kernel `{name}` (known: {}; see `curvdem eval --help`)", EVAL_KERNELS.iter().map(|k| k.0).collect::<Vec<_>>().join(", "))),
     }
 }
