@@ -38,7 +38,12 @@
 //! checkpoint_every = 1000
 //! ```
 //!
-//! Every field is checked; an error names it (`section.field`) and its valid range.
+//! Every field is checked; an error names it (`section.field`) and its valid range. A field
+//! that would have no effect with the other choices (`model.kn` with `kind = "hm"`,
+//! `walls.servo_alpha` without a stress-controlled wall, `run.force_dt` without `run.dt`,
+//! `run.checkpoint_every` without `run.checkpoint`, a CSV column the reader does not use) is
+//! refused, naming it. Particle sizes must lie in [`PARTICLE_SIZE_MIN`, `PARTICLE_SIZE_MAX`]
+//! with a largest/smallest ratio of at most [`PARTICLE_SIZE_RATIO_MAX`].
 
 use std::path::{Path, PathBuf};
 
@@ -47,7 +52,7 @@ use serde::Deserialize;
 use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, WallControl, WallLaw, World};
 use curvdem_kernels::law::TangentialHistory;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
-use curvdem_kernels::shape::Superellipsoid;
+use curvdem_kernels::shape::{Shape, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
 
 use crate::lab::rng::SplitMix;
@@ -219,7 +224,23 @@ fn field(section: &str, e: curvdem_kernels::Error) -> String {
     }
 }
 
-/// Parses a wall control word.
+/// Smallest particle size (sphere radius, superellipsoid semi-axis, grid `r0`), m: 1 nm. A
+/// grain of a few atoms is outside both contact laws (Hertz's continuum, a spring between
+/// grains), and the critical step, which scales as `r^{3/2}` (LS) or `r^{5/4}` (HM), is already
+/// below 1e-12 s there: a radius of 1e-30 m gave `dt = 3e-44 s`.
+pub const PARTICLE_SIZE_MIN: f64 = 1e-9;
+
+/// Largest particle size, m: 10 km (rubble-pile asteroid boulders are below 1 km).
+pub const PARTICLE_SIZE_MAX: f64 = 1e4;
+
+/// Largest ratio of the largest to the smallest particle size (bounding radii) in one scene.
+/// The time step follows the smallest grain and the neighbour grid the largest: a ratio of
+/// 1e3 already costs 3e4 times the steps of the largest grain alone (LS, `dt ∝ r^{3/2}`); the
+/// paper's grain size distributions span 1.4 (Ottawa 20–30).
+pub const PARTICLE_SIZE_RATIO_MAX: f64 = 1e3;
+
+/// Parses a wall control word. `stress:S` needs `0 <= S < inf` (Pa, compressive: a wall
+/// pushes and cannot pull; `S = 0` is a free wall).
 pub fn parse_control(s: &str) -> Result<WallControl, String> {
     let bad = || format!("walls.control: `{s}` is not `fixed`, `velocity:V` or `stress:S` with a finite number");
     if s == "fixed" {
@@ -232,21 +253,52 @@ pub fn parse_control(s: &str) -> Result<WallControl, String> {
     }
     match kind.trim() {
         "velocity" => Ok(WallControl::Velocity(v)),
-        "stress" => Ok(WallControl::Stress(v)),
+        "stress" if v >= 0.0 => Ok(WallControl::Stress(v)),
+        "stress" => Err(format!("walls.control: `{s}`: valid range is stress:S with 0 <= S < inf Pa (compressive; a wall cannot pull)")),
         _ => Err(bad()),
     }
 }
 
 impl Scene {
-    /// Reads and parses a scene file.
+    /// Reads, parses and checks a scene file ([`Scene::validate`]).
     pub fn load(path: &Path) -> Result<Scene, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
-        toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
+        let scene: Scene = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        scene.validate()?;
+        Ok(scene)
+    }
+
+    /// Checks every section without reading the particles: the loop parameters
+    /// ([`Scene::params`], which also refuses model and wall fields that do not apply), the
+    /// wall controls, and the `[run]` fields that only apply together.
+    pub fn validate(&self) -> Result<(), String> {
+        self.params()?;
+        if let Some(c) = &self.walls.control {
+            for w in c {
+                parse_control(w)?;
+            }
+        }
+        if self.run.force_dt && self.run.dt.is_none() {
+            return Err("run.force_dt: applies only with run.dt (a dt_fraction <= 1 is never above the critical step); remove it".into());
+        }
+        if self.run.checkpoint_every.is_some() && self.run.checkpoint.is_none() {
+            return Err("run.checkpoint_every: applies only with run.checkpoint (no checkpoint file given); add run.checkpoint or remove it".into());
+        }
+        Ok(())
     }
 
     /// The loop parameters.
     pub fn params(&self) -> Result<Params, String> {
         let m = &self.model;
+        let unused = |kind: &str, fields: &[(&str, bool)], takes: &str| -> Result<(), String> {
+            let given: Vec<String> = fields.iter().filter(|f| f.1).map(|f| format!("model.{}", f.0)).collect();
+            if given.is_empty() { Ok(()) } else { Err(format!("{}: do not apply to kind = \"{kind}\" (it takes {takes}); remove them or change model.kind", given.join(", "))) }
+        };
+        match m.kind.as_str() {
+            "hm" => unused("hm", &[("kn", m.kn.is_some()), ("ks", m.ks.is_some())], "shear_modulus, poisson")?,
+            "ls" => unused("ls", &[("shear_modulus", m.shear_modulus.is_some()), ("poisson", m.poisson.is_some())], "kn, ks")?,
+            _ => {}
+        }
         let model = match m.kind.as_str() {
             "ls" => {
                 let kn = m.kn.ok_or("model.kn: required for kind = \"ls\" (0 < kn < inf, N/m)")?;
@@ -289,6 +341,14 @@ impl Scene {
             }
             Some(l) => return Err(format!("walls.law: `{l}` is not `linear` or `hm`")),
         };
+        let servo_used = self.walls.control.as_ref().is_some_and(|c| c.iter().any(|w| w.trim_start().starts_with("stress")));
+        if !servo_used {
+            for (name, given) in [("servo_alpha", self.walls.servo_alpha.is_some()), ("servo_max_velocity", self.walls.servo_max_velocity.is_some())] {
+                if given {
+                    return Err(format!("walls.{name}: applies only to walls with control \"stress:S\" (none is stress-controlled); remove it or add a stress control"));
+                }
+            }
+        }
         let p = Params {
             model,
             friction: m.friction,
@@ -324,8 +384,17 @@ impl Scene {
             return Err(format!("particles.density = {rho}: valid range is 0 < density < inf"));
         }
         let specs = match (&self.particles.csv, &self.particles.grid) {
-            (Some(csv), None) => read_particles_csv(&base.join(csv), rho)?,
-            (None, Some(g)) => jittered_grid(*g, lo, rho)?,
+            (Some(csv), None) => {
+                let specs = read_particles_csv(&base.join(csv), rho)?;
+                check_particle_sizes(&specs)?;
+                specs
+            }
+            (None, Some(g)) => {
+                if !(g.r0 >= PARTICLE_SIZE_MIN && g.r0 <= PARTICLE_SIZE_MAX) {
+                    return Err(format!("particles.grid.r0 = {:e}: valid range is 1e-9 <= r0 <= 1e4 m", g.r0));
+                }
+                jittered_grid(*g, lo, rho)?
+            }
             _ => return Err("particles: give exactly one of `csv` or `grid`".into()),
         };
         for (row, s) in specs.into_iter().enumerate() {
@@ -360,8 +429,40 @@ impl Scene {
     }
 }
 
+/// Particle sizes of CSV rows: each sphere radius and superellipsoid semi-axis in
+/// [`PARTICLE_SIZE_MIN`, `PARTICLE_SIZE_MAX`], the largest bounding radius at most
+/// [`PARTICLE_SIZE_RATIO_MAX`] times the smallest. Errors name the row (1-based data row)
+/// and column.
+pub fn check_particle_sizes(specs: &[ParticleSpec]) -> Result<(), String> {
+    let mut smallest = (f64::INFINITY, 0usize);
+    let mut largest = (0.0f64, 0usize);
+    for (row, s) in specs.iter().enumerate() {
+        let (axes, names): (Vec<f64>, &[&str]) = match &s.shape {
+            Shape::Sphere(sp) => (vec![sp.radius], &["radius"]),
+            Shape::Superellipsoid(se) => (vec![se.rx, se.ry, se.rz], &["rx", "ry", "rz"]),
+        };
+        for (&r, name) in axes.iter().zip(names) {
+            if !(r >= PARTICLE_SIZE_MIN && r <= PARTICLE_SIZE_MAX) {
+                return Err(format!("particles.csv row {}, column `{name}`: {r:e} m: valid range is 1e-9 <= {name} <= 1e4 m", row + 1));
+            }
+        }
+        let bound = axes.iter().cloned().fold(0.0, f64::max);
+        if bound < smallest.0 { smallest = (bound, row); }
+        if bound > largest.0 { largest = (bound, row); }
+    }
+    if largest.0 > PARTICLE_SIZE_RATIO_MAX * smallest.0 {
+        return Err(format!(
+            "particles.csv row {}: size {:e} m is {:.3e} times smaller than row {} ({:e} m): valid range is largest/smallest size <= 1e3 (the time step follows the smallest grain)",
+            smallest.1 + 1, smallest.0, largest.0 / smallest.0, largest.1 + 1, largest.0
+        ));
+    }
+    Ok(())
+}
+
 /// Reads `x,y,z,radius` (spheres) or `x,y,z,rx,ry,rz,eps1,eps2,qw,qx,qy,qz` (superellipsoids)
 /// rows; mass and inertia from `density` (superellipsoids: the shape module's closed forms).
+/// A column that the chosen layout does not read (a `radius` next to the superellipsoid
+/// columns, part of them, velocities) is refused, naming it: it would be silently ignored.
 pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>, String> {
     let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).comment(Some(b'#')).from_path(path).map_err(|e| format!("particles.csv {}: {e}", path.display()))?;
     let headers = rdr.headers().map_err(|e| format!("particles.csv header: {e}"))?.clone();
@@ -373,6 +474,11 @@ pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>
     let ir = col("radius");
     if se.is_none() && ir.is_none() {
         return Err("particles.csv: need column `radius` (spheres) or rx,ry,rz,eps1,eps2,qw,qx,qy,qz (superellipsoids)".into());
+    }
+    let used: &[&str] = if se.is_some() { &["x", "y", "z", "rx", "ry", "rz", "eps1", "eps2", "qw", "qx", "qy", "qz"] } else { &["x", "y", "z", "radius"] };
+    if let Some(h) = headers.iter().find(|h| !used.contains(h)) {
+        let layout = if se.is_some() { "superellipsoid columns x,y,z,rx,ry,rz,eps1,eps2,qw,qx,qy,qz" } else { "sphere columns x,y,z,radius (superellipsoids need all of rx,ry,rz,eps1,eps2,qw,qx,qy,qz)" };
+        return Err(format!("particles.csv: column `{h}` is not read with the {layout}; remove it"));
     }
     let mut out = Vec::new();
     for (row, rec) in rdr.records().enumerate() {
