@@ -33,6 +33,10 @@ pub struct TriaxialArgs {
     /// Specimen seed.
     #[arg(long)]
     pub seed: Option<u64>,
+    /// Step limit of one shear run (protocol.max_shear_steps, default 1e8): a scene whose
+    /// projected shear is longer is refused before it starts.
+    #[arg(long)]
+    pub max_steps: Option<u64>,
     /// Output directory.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -52,7 +56,7 @@ pub struct TriaxialArgs {
 
 impl TriaxialArgs {
     fn is_empty(&self) -> bool {
-        self.scene.is_none() && self.group.is_none() && self.model.is_empty() && self.loading.is_empty() && self.particles.is_none() && self.strain.is_none() && self.strain_rate.is_none() && self.seed.is_none() && self.out.is_none() && !self.resume && !self.print_scene && self.stop_after.is_none()
+        self.scene.is_none() && self.group.is_none() && self.model.is_empty() && self.loading.is_empty() && self.particles.is_none() && self.strain.is_none() && self.strain_rate.is_none() && self.seed.is_none() && self.max_steps.is_none() && self.out.is_none() && !self.resume && !self.print_scene && self.stop_after.is_none()
     }
 }
 
@@ -69,8 +73,26 @@ pub fn scene_from_args(a: &TriaxialArgs) -> Result<Scene, String> {
     if let Some(x) = a.strain { s.protocol.final_strain = x; }
     if let Some(x) = a.strain_rate { s.protocol.strain_rate = x; }
     if let Some(x) = a.seed { s.seed = x; }
+    if let Some(x) = a.max_steps { s.protocol.max_shear_steps = x; }
     s.validate()?;
     Ok(s)
+}
+
+/// Indicative cost of one particle-step, ns, for the projected wall time: spheres 464 ns
+/// (HM, 1008-sphere FCC packing, `curvdem crosscheck --case cost`), superellipsoids ≈ 8 µs
+/// (2.6 µs per HM contact-step, `cargo bench --bench dem`, times ≈ 3 contacts per grain). A
+/// loaded machine is slower; the figure is for an order of magnitude.
+fn indicative_ns_per_particle_step(group: Group) -> f64 { if group == Group::G1 { 464.0 } else { 8000.0 } }
+
+/// The projected shear of a scene, in words, printed before the first step.
+pub fn projection_message(scene: &Scene) -> String {
+    let pr = scene.shear_projection();
+    let runs = scene.models.len() * scene.loadings.len();
+    let seconds = pr.steps * runs as f64 * scene.particles as f64 * indicative_ns_per_particle_step(scene.group) * 1e-9;
+    format!(
+        "projected shear: ≈ {:.2e} steps per specimen and loading (dt ≈ {:.2e} s, limit {}), {runs} run(s); ≈ {} of shear at an indicative {:.0} ns per particle-step",
+        pr.steps, pr.dt, scene.protocol.max_shear_steps, if seconds < 3600.0 { format!("{seconds:.0} s") } else { format!("{:.1} h", seconds / 3600.0) }, indicative_ns_per_particle_step(scene.group)
+    )
 }
 
 fn run_and_report(scene: &Scene, opt: RunOptions) -> Result<(), String> {
@@ -94,12 +116,14 @@ pub fn triaxial(a: TriaxialArgs) -> Result<(), String> {
         return Ok(());
     }
     let out = a.out.clone().unwrap_or_else(|| PathBuf::from(format!("curvdem-{}", scene.group.name())));
+    eprintln!("{}", projection_message(&scene));
     run_and_report(&scene, RunOptions { out, resume: a.resume, quiet: a.quiet, stop_after: a.stop_after })
 }
 
 /// `curvdem demo`.
 pub fn demo(out: PathBuf) -> Result<(), String> {
     eprintln!("curvdem demo: 500 spheres (G1), HM and LS1, axisymmetric compression to 10 % axial strain -> {}", out.display());
+    eprintln!("{}", projection_message(&Scene::demo()));
     run_and_report(&Scene::demo(), RunOptions { out, resume: false, quiet: false, stop_after: None })
 }
 

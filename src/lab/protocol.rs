@@ -122,6 +122,11 @@ pub struct ProtocolConfig {
     pub iso_max_steps: u64,
     /// Axial strain rate ε̇, 1/s (paper: 0.01/s).
     pub strain_rate: f64,
+    /// Step budget of one shear run (one specimen, one loading path), ours: 1e8, ≈ 120 times
+    /// the paper's ≈ 8.4e5 steps (G1, 0.01/s to 40 %). A scene whose projected shear steps
+    /// `final_strain/(strain_rate·dt)` exceed it is refused before the first step; raise it
+    /// (or `curvdem triaxial --max-steps N`) to run longer.
+    pub max_shear_steps: u64,
     /// Final axial strain |εz| (paper: 0.40).
     pub final_strain: f64,
     /// Intermediate principal stress ratio of the true-triaxial path (paper: 0.5).
@@ -155,6 +160,7 @@ impl Default for ProtocolConfig {
             iso_check_interval: 500,
             iso_max_steps: 2_000_000,
             strain_rate: 0.01,
+            max_shear_steps: 100_000_000,
             final_strain: 0.40,
             b: 0.5,
             record_strain: 0.002,
@@ -203,7 +209,7 @@ impl ProtocolConfig {
         if !(self.fine_until >= 0.0) {
             return Err(format!("fine_until = {}: valid range is 0 <= fine_until", self.fine_until));
         }
-        for (n, v) in [("zero_interval", self.zero_interval), ("control_interval", self.control_interval), ("iso_check_interval", self.iso_check_interval), ("iso_max_steps", self.iso_max_steps)] {
+        for (n, v) in [("zero_interval", self.zero_interval), ("control_interval", self.control_interval), ("iso_check_interval", self.iso_check_interval), ("iso_max_steps", self.iso_max_steps), ("max_shear_steps", self.max_shear_steps)] {
             if v == 0 { return Err(format!("{n} = 0: valid range is 1 <= {n}")); }
         }
         if self.iso_checks == 0 { return Err("iso_checks = 0: valid range is 1 <= iso_checks".into()); }

@@ -100,6 +100,29 @@ impl Material {
     }
 }
 
+/// Smallest specimen: 3 grains per box edge. With 8 grains (2 per edge) the sub-box one d50
+/// in from every wall is empty (the interior void ratio is undefined); with 1 grain there are
+/// no contacts, so q/p = 0 and the inertial number (from the contact p) is inf. 27 grains give
+/// every summary column (measured: `curvdem triaxial --particles N --model LS1 --strain 0.004`
+/// for N = 1, 8, 27, 50).
+pub const MIN_PARTICLES: usize = 27;
+
+/// The projected estimate of [`Scene::shear_projection`] against the time step of generated
+/// specimens of 60 grains, `estimate / actual` (`tests/lab_inputs.rs`), lies within
+/// `[1/DT_ESTIMATE_RATIO, DT_ESTIMATE_RATIO]` for G1, G2, G3 and HM, LS1, LS2. Measured: G1
+/// 0.970–0.975, G2 1.375–1.435, G3 1.340–1.407 (non-spheres have a smaller rotational mass
+/// than the sphere of their smallest diameter, so the projected steps are up to 1.44× short).
+pub const DT_ESTIMATE_RATIO: f64 = 2.0;
+
+/// The projected length of one shear run (one specimen, one loading path).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShearProjection {
+    /// Estimated time step, s.
+    pub dt: f64,
+    /// Estimated steps to `final_strain`.
+    pub steps: f64,
+}
+
 /// A scene: everything a run needs. Every field has the paper's default (see
 /// `reference/lab/paper.toml`).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -165,11 +188,17 @@ impl Scene {
     /// The scene as TOML.
     pub fn to_toml(&self) -> String { toml::to_string(self).unwrap_or_default() }
 
-    /// Checks every field; errors name it and its range.
+    /// Checks every field; errors name it and its range. Also refuses a shear run whose
+    /// projected steps ([`Scene::shear_projection`]) exceed `protocol.max_shear_steps`.
     pub fn validate(&self) -> Result<(), String> {
         self.gsd.validate()?;
         self.protocol.validate()?;
-        if self.particles == 0 { return Err("particles = 0: valid range is 1 <= particles".into()); }
+        if self.particles < MIN_PARTICLES {
+            return Err(format!(
+                "particles = {}: valid range is {MIN_PARTICLES} <= particles (3 grains per box edge; with fewer the specimen has no interior grains, and with 1 no contacts: q/p = 0, inertial number inf)",
+                self.particles
+            ));
+        }
         if self.models.is_empty() { return Err("models: give at least one of HM, LS1, LS2".into()); }
         if self.loadings.is_empty() { return Err("loadings: give at least one of compression, extension, constant-b".into()); }
         if !(self.dt_fraction > 0.0 && self.dt_fraction <= 1.0) { return Err(format!("dt_fraction = {}: valid range is 0 < dt_fraction <= 1", self.dt_fraction)); }
@@ -182,7 +211,42 @@ impl Scene {
         if !(m.friction >= 0.0 && m.friction.is_finite()) { return Err(format!("material.friction = {}: valid range is 0 <= friction < inf", m.friction)); }
         if !(0.0..1.0).contains(&m.local_damping) { return Err(format!("material.local_damping = {}: valid range is 0 <= local_damping < 1", m.local_damping)); }
         if m.prep_model == ModelName::HM { return Err("material.prep_model: step (b) uses an LS model (LS1 or LS2)".into()); }
+        let pr = self.shear_projection();
+        if !(pr.steps <= self.protocol.max_shear_steps as f64) {
+            return Err(format!(
+                "protocol.strain_rate = {:e}: the shear to final_strain = {} would take ≈ {:.2e} steps per specimen and loading (dt ≈ {:.2e} s), above protocol.max_shear_steps = {}; raise the strain rate, or raise protocol.max_shear_steps (flag --max-steps) to run that long",
+                self.protocol.strain_rate, self.protocol.final_strain, pr.steps, pr.dt, self.protocol.max_shear_steps
+            ));
+        }
         Ok(())
+    }
+
+    /// The projected length of each shear run, before any specimen exists: the time step is
+    /// `dt_fraction` times the critical step of the loop (`World::critical_timestep`) for a
+    /// sphere of the smallest diameter of the grain size distribution (rotational mass
+    /// `I/r² = 0.4 m`), against the stiffest law of the sheared models (LS `kn`, `ks`, the
+    /// wall `Kn`; HM at the loop's reference overlap between the largest and smallest grain),
+    /// and the shear takes `final_strain/(strain_rate·dt)` steps. Measured against the time
+    /// step of generated specimens (`tests/lab_inputs.rs`): see [`DT_ESTIMATE_RATIO`].
+    pub fn shear_projection(&self) -> ShearProjection {
+        let (dmin, dmax) = self.gsd.range();
+        let (rmin, rmax) = (0.5 * dmin, 0.5 * dmax);
+        let mass = self.material.density * std::f64::consts::PI / 6.0 * dmin * dmin * dmin;
+        let mut kmax = self.material.wall_kn;
+        for &model in &self.models {
+            let k = match self.material.model(model) {
+                ContactModel::Ls { kn, ks } => kn.max(ks),
+                ContactModel::Hm { shear_modulus, poisson } => {
+                    let mat = curvdem_kernels::phys::ElasticMaterial { shear_modulus, poisson };
+                    // a² = R* δ with R* = rmax/2, δ = reference overlap × rmin, as the loop does
+                    let h = curvdem_kernels::phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked(0.5 * rmax, curvdem_kernels::tol::DEM_HM_REFERENCE_OVERLAP * rmin, &mat, &mat);
+                    h.kn.max(h.ks)
+                }
+            };
+            kmax = kmax.max(k);
+        }
+        let dt = self.dt_fraction * (0.4 * mass / kmax).sqrt();
+        ShearProjection { dt, steps: self.protocol.final_strain / (self.protocol.strain_rate * dt) }
     }
 
     /// The kernel parameters for a model.
