@@ -351,7 +351,7 @@ impl Scene {
         };
         let servo_used = self.walls.control.as_ref().is_some_and(|c| c.iter().any(|w| w.trim_start().starts_with("stress")));
         if !servo_used {
-            for (name, given) in [("servo_alpha", self.walls.servo_alpha.is_some()), ("servo_max_velocity", self.walls.servo_max_velocity.is_some())] {
+            for (name, given) in [("servo_alpha", self.walls.servo_alpha.is_some()), ("servo_max_velocity", self.walls.servo_max_velocity.is_some()), ("servo_integral", self.walls.servo_integral.is_some())] {
                 if given {
                     return Err(format!("walls.{name}: applies only to walls with control \"stress:S\" (none is stress-controlled); remove it or add a stress control"));
                 }
