@@ -4,22 +4,13 @@
 //! damping is its own setting, and the per-contact time-step check stops a run whose contact
 //! stiffness outgrew the step.
 
+mod common;
+
+use common::SplitMix64 as Rng;
 use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, StepError, Trip, WallControl, WallLaw, World, PAPER_DENSITY};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Quat, Vec3};
-
-/// The published SplitMix64 (Steele et al. 2014), seeded: the only source of randomness here.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// `m³` spheres with radii uniform in [0.8, 1] r0 on a jittered grid of pitch 2.2 r0.
 fn packing(m: usize, r0: f64, seed: u64, params: Params) -> World {

@@ -20,3 +20,19 @@ pub fn read_vectors(name: &str) -> Vec<HashMap<String, f64>> {
 pub fn rel(x: f64, r: f64) -> f64 {
     if r == 0.0 { x.abs() } else { ((x - r) / r).abs() }
 }
+
+/// The published SplitMix64 (Steele, Lea & Flood 2014), seeded, as uniform f64 in [0, 1): the
+/// random source of tests written after the laboratory's generator was fixed (older tests keep
+/// their own variant, so that the numbers measured on their configurations stay valid).
+pub struct SplitMix64(pub u64);
+
+impl SplitMix64 {
+    /// The next uniform in [0, 1).
+    pub fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}

@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# The long laboratory runs as a campaign whose state lives in the repository.
+#
+#   scripts/campaign.sh status  [CAMPAIGN]                 strain reached, CPU spent, CPU left
+#   scripts/campaign.sh advance [CAMPAIGN] --budget SECONDS [--jobs N] [--only NAME]
+#
+# CAMPAIGN (default reference/lab/campaign/runs.txt) lists one run per line:
+#   NAME  ARGUMENTS OF `curvdem triaxial` (without --out)
+# Each run's state is kept in reference/lab/campaign/NAME/: the run directory's records,
+# manifest and summary as they are, and its checkpoints gzip-compressed (`gzip -n`: the same
+# bytes give the same file; the JSON is exact, so a resume from it is bit-identical). `advance`
+# unpacks a run into target/campaign/NAME, continues it with `curvdem triaxial --resume` on one
+# core per run (nice), stops it when the budget is spent — a kill between checkpoints is safe:
+# the resume starts from the last checkpoint and truncates records written after it — and
+# packs it back: checkpoints replaced, not accumulated. A finished run keeps its records,
+# summary and final snapshot; its checkpoints are deleted. CPU seconds per advance are appended
+# to NAME/cpu.log.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+cmd=${1:-status}; shift || true
+campaign=reference/lab/campaign/runs.txt
+if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then campaign=$1; shift; fi
+budget=0; jobs=1; only=""
+while [ $# -gt 0 ]; do
+  case $1 in
+    --budget) budget=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
+    --only) only=$2; shift 2 ;;
+    *) echo "campaign: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+store=$(dirname "$campaign")
+bin=${CURVDEM:-$root/target/release/curvdem}
+
+runs() { grep -v '^\s*#' "$campaign" | grep -v '^\s*$'; }
+
+# The last record's |εz| and the final strain of a run directory.
+progress() {
+  local dir=$1 args=$2 final
+  final=$(echo "$args" | sed -n 's/.*--strain \([0-9.e+-]*\).*/\1/p'); final=${final:-0.40}
+  local last="" f
+  for f in "$dir"/*-compression.csv "$dir"/*-extension.csv "$dir"/*-constant-b.csv; do
+    [ -s "$f" ] || continue
+    last="$last $(basename "$f" .csv)=$(tail -n 1 "$f" | awk -F, 'NR==1{print $4}')"
+  done
+  echo "final $final;${last:- no shear yet}"
+}
+
+unpack() {
+  local name=$1 work=target/campaign/$1
+  rm -rf "$work"; mkdir -p "$work"
+  [ -d "$store/$name" ] || return 0
+  local f
+  for f in "$store/$name"/*; do
+    case $f in
+      *.json.gz) gzip -dc "$f" > "$work/$(basename "$f" .gz)" ;;
+      */cpu.log|*/README.md) ;;
+      *) cp "$f" "$work/" ;;
+    esac
+  done
+}
+
+pack() {
+  local name=$1 work=target/campaign/$1 dest=$store/$1
+  mkdir -p "$dest"
+  find "$dest" -maxdepth 1 -type f ! -name cpu.log ! -name README.md -delete
+  local f finished=1
+  for f in "$work"/*; do
+    case $f in
+      *.ckpt.json) finished=0; gzip -n -9 -c "$f" > "$dest/$(basename "$f").gz" ;;
+      *.world.json|*.done.json) ;;
+      *_end_particles.csv) gzip -n -9 -c "$f" > "$dest/$(basename "$f").gz" ;;
+      *.vtk|*_contacts.csv|*_start_particles.csv) ;;
+      *) [ -f "$f" ] && cp "$f" "$dest/" ;;
+    esac
+  done
+  [ -f "$work/summary.csv" ] || finished=0
+  if [ $finished = 0 ]; then
+    # unfinished: the consolidated specimens and finished shears are needed to resume
+    for f in "$work"/*.world.json "$work"/*.done.json; do
+      [ -f "$f" ] && gzip -n -9 -c "$f" > "$dest/$(basename "$f").gz"
+    done
+  fi
+  return 0
+}
+
+case $cmd in
+  status)
+    printf '%-16s %-12s %s\n' run cpu_s progress
+    runs | while read -r name args; do
+      [ -n "$only" ] && [ "$name" != "$only" ] && continue
+      cpu=$( [ -f "$store/$name/cpu.log" ] && awk '{s+=$2} END{print s+0}' "$store/$name/cpu.log" || echo 0)
+      state="not started"
+      if [ -d "$store/$name" ]; then
+        d=$(mktemp -d); for f in "$store/$name"/*.csv; do [ -f "$f" ] && cp "$f" "$d/"; done
+        state=$(progress "$d" "$args"); rm -rf "$d"
+        [ -f "$store/$name/summary.csv" ] && ! ls "$store/$name"/*.ckpt.json.gz >/dev/null 2>&1 && state="finished; $state"
+      fi
+      printf '%-16s %-12s %s\n' "$name" "$cpu" "$state"
+    done ;;
+  advance)
+    [ "$budget" -gt 0 ] || { echo "campaign: advance needs --budget SECONDS" >&2; exit 2; }
+    [ -x "$bin" ] || { echo "campaign: $bin missing (cargo build --release)" >&2; exit 2; }
+    pending=()
+    while read -r name args; do
+      [ -n "$only" ] && [ "$name" != "$only" ] && continue
+      if [ -f "$store/$name/summary.csv" ] && ! ls "$store/$name"/*.ckpt.json.gz >/dev/null 2>&1; then continue; fi
+      pending+=("$name")
+    done < <(runs)
+    running=0
+    for name in "${pending[@]}"; do
+      args=$(runs | awk -v n="$name" '$1==n {$1=""; print substr($0,2)}')
+      unpack "$name"
+      resume=""; [ -f "target/campaign/$name/manifest.json" ] && resume=--resume
+      (
+        start=$(date +%s)
+        # shellcheck disable=SC2086
+        /usr/bin/time -f "%U %S" -o "target/campaign/$name.time" timeout -s TERM -k 30 "$budget" nice -n 10 "$bin" triaxial $args --out "target/campaign/$name" $resume --quiet > "target/campaign/$name.log" 2>&1 || true
+        cpu=$(awk 'END{print $1+$2}' "target/campaign/$name.time" 2>/dev/null || echo 0)
+        pack "$name"
+        echo "$(date -u +%FT%TZ) $cpu $(( $(date +%s) - start ))" >> "$store/$name/cpu.log"
+        echo "campaign: $name: $(progress "target/campaign/$name" "$args"); CPU $cpu s"
+      ) &
+      running=$((running + 1))
+      if [ $running -ge "$jobs" ]; then wait -n || true; running=$((running - 1)); fi
+    done
+    wait ;;
+  *) echo "campaign: status or advance" >&2; exit 2 ;;
+esac

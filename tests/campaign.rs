@@ -1,0 +1,68 @@
+//! `scripts/campaign.sh` on a small campaign: a run advanced in pieces — killed mid-shear, its
+//! checkpoints packed (gzip) into the campaign's store and unpacked again — ends with records
+//! and summary byte-identical to an uninterrupted run, and its checkpoints are removed once it
+//! has finished.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const ARGS: &str = "--group G1 --particles 40 --model HM --strain 0.01 --strain-rate 0.02 --seed 5";
+
+fn root() -> PathBuf { PathBuf::from(env!("CARGO_MANIFEST_DIR")) }
+
+fn advance(campaign: &Path, abort_at: Option<u64>) -> String {
+    let mut c = Command::new("bash");
+    c.arg(root().join("scripts/campaign.sh")).arg("advance").arg(campaign).args(["--budget", "600"]).env("CURVDEM", env!("CARGO_BIN_EXE_curvdem"));
+    match abort_at {
+        Some(n) => c.env("CURVDEM_ABORT_AT_STEP", n.to_string()),
+        None => c.env_remove("CURVDEM_ABORT_AT_STEP"),
+    };
+    let o = c.output().unwrap();
+    assert!(o.status.success(), "campaign.sh: {}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Caught: a pack that drops the checkpoint (the second advance restarts the shear: the records
+/// repeat or the manifest refuses), a pack that keeps records beyond the checkpoint without the
+/// resume truncating them (a duplicated row), a non-exact compression (the resumed state
+/// differs), a finished run that keeps its checkpoint.
+#[test]
+fn a_campaign_run_advanced_in_pieces_equals_an_uninterrupted_run() {
+    let base = std::env::temp_dir().join(format!("curvdem-campaign-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    std::fs::create_dir_all(&base).unwrap();
+    std::fs::write(base.join("small.toml"), "checkpoint_every = 300\n").unwrap();
+    let name = format!("small-{}", std::process::id());
+    let args = format!("--scene {} {ARGS}", base.join("small.toml").display());
+    let campaign = base.join("runs.txt");
+    std::fs::write(&campaign, format!("# a test campaign\n{name} {args}\n")).unwrap();
+
+    // uninterrupted reference
+    let straight = base.join("straight");
+    let o = Command::new(env!("CARGO_BIN_EXE_curvdem")).arg("triaxial").args(args.split(' ')).arg("--out").arg(&straight).arg("--quiet").output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+
+    // killed after the checkpoint at step 600, before the next: records past it must go
+    advance(&campaign, Some(750));
+    let store = base.join(&name);
+    assert!(store.join("G1-HM-compression.ckpt.json.gz").exists(), "checkpoint packed");
+    assert!(!store.join("summary.csv").exists(), "not finished yet");
+    // the rest
+    let out = advance(&campaign, None);
+    assert!(out.contains(&name), "{out}");
+    for f in ["G1-HM-compression.csv", "summary.csv", "prep.csv"] {
+        let a = std::fs::read(straight.join(f)).unwrap();
+        let b = std::fs::read(store.join(f)).unwrap();
+        assert!(a == b, "{f} differs from the uninterrupted run");
+    }
+    assert!(!store.join("G1-HM-compression.ckpt.json.gz").exists(), "a finished run keeps no checkpoint");
+    assert!(store.join("G1-HM-compression_end_particles.csv.gz").exists(), "final snapshot kept");
+    // a finished run is not advanced again; status says finished
+    let again = advance(&campaign, None);
+    assert!(!again.contains(&name), "{again}");
+    let st = Command::new("bash").arg(root().join("scripts/campaign.sh")).arg("status").arg(&campaign).output().unwrap();
+    let st = String::from_utf8_lossy(&st.stdout);
+    assert!(st.contains("finished"), "{st}");
+    let _ = std::fs::remove_dir_all(&base);
+    let _ = std::fs::remove_dir_all(root().join("target/campaign").join(&name));
+}
