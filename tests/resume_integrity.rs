@@ -136,7 +136,7 @@ fn run_refuses_changed_inputs_and_existing_outputs() {
     let e = err(&curvdem(&["run", sp, "--quiet"], None));
     assert!(e.contains("run.output") && e.contains("--force"), "{e}");
     ok(&curvdem(&["run", sp, "--quiet", "--force"], None));
-    for (from, to, field) in [("poisson = 0.31", "poisson = 0.3", "model.poisson: 0.31 in the run, 0.3 now"), ("kind = \"hm\"", "kind = \"ls\"\nkn = 3e5", "model.kind"), ("density = 2650e6", "density = -1.0", "particles.density")] {
+    for (from, to, field) in [("poisson = 0.31", "poisson = 0.3", "model.poisson: 0.31 in the run, 0.3 now"), ("kind = \"hm\"\nshear_modulus = 29e9\npoisson = 0.31", "kind = \"ls\"\nkn = 3e5", "model.kind"), ("density = 2650e6", "density = -1.0", "particles.density")] {
         std::fs::write(&s, run_scene(1000).replace(from, to)).unwrap();
         let e = err(&curvdem(&["run", sp, "--quiet", "--resume"], None));
         assert!(e.contains("refusing to resume") && e.contains(field), "`{to}`: {e}");
