@@ -386,3 +386,79 @@ fn shortcut_not_taken_where_curvature_jumps() {
     }
     assert!((a.delta - b.delta).abs() <= LENGTH_REL * scale, "δ {} from i, {} from j", a.delta, b.delta);
 }
+
+/// The pair of the fuzz input `fuzz/corpus/contact_geometry/warm-restart-sharp-ridge`: a nearly
+/// octahedral body (ε = 1.89) against the sharp equatorial ridge (ε2 = 1.75) of a body that is
+/// boxy in its xy section (ε1 = 0.30). Along the ridge the Weingarten map has κmax = 1.1e10/m
+/// and κmin = 7e-7/m; from the 2×2 alone κmin was round-off, the radius tensor came out
+/// negative definite (−1.4e6 m) at some normals, and Newton restarted at the converged normal
+/// stalled (`NotConverged`, 496 iterations). Both cold solves converged (11 and 10 iterations)
+/// with their contact points 2.3e-4 apart.
+fn sharp_ridge_pair() -> (Superellipsoid, Pose, Superellipsoid, Pose) {
+    let si = Superellipsoid::new(1.8869138769456077, 2.217725544623645, 2.4840978991157887, 1.8883824341525097, 1.8883824341525097).unwrap();
+    let sj = Superellipsoid::new(2.805900860184482, 7.811846640484164, 0.8417707096161265, 0.3000435829188575, 1.7535734089358692).unwrap();
+    let pi = pose(Vec3::ZERO, Quat::new(-0.9488290299073202, -0.3094997842135094, 0.04434319697960583, 0.044351284745230674));
+    let pj = pose(
+        Vec3::new(0.09005935058514858, 0.09002759375792468, -4.5930268798426015),
+        Quat::new(-0.6469073089206985, 0.3361281055198625, -0.6468930422081183, -0.22373694886480844),
+    );
+    (si, pi, sj, pj)
+}
+
+/// Regression (fuzz: warm restart from a converged contact gave `NotConverged`). Now: both
+/// cold solves converge (6 iterations each, measured), the restart from the cold solution
+/// converges at once with the same δ (measured difference 1.4e-17 m), and the two orders give
+/// the same contact points (measured 2e-16 m; before: 2.3e-4 m). Fails on the 2×2-determinant
+/// radius tensor: the warm restart returns `Err(NotConverged)`.
+#[test]
+fn warm_restart_at_a_sharp_ridge_of_a_boxy_body() {
+    let (si, pi, sj, pj) = sharp_ridge_pair();
+    let scale = sj.rz;
+    let mut warm = WarmStart::default();
+    let a = contact(&se(si), &pi, &se(sj), &pj, &mut warm).unwrap().unwrap();
+    let b = contact(&se(sj), &pj, &se(si), &pi, &mut WarmStart::default()).unwrap().unwrap();
+    let w = contact(&se(si), &pi, &se(sj), &pj, &mut warm.clone()).unwrap().unwrap();
+    for c in [&a, &b, &w] {
+        assert_eq!(c.status, ContactStatus::Converged);
+    }
+    assert!(w.iterations <= 1, "warm restart took {} iterations", w.iterations);
+    assert!((w.delta - a.delta).abs() <= LENGTH_REL * scale, "warm δ {} vs cold {}", w.delta, a.delta);
+    assert!((b.delta - a.delta).abs() <= LENGTH_REL * scale, "swap δ {} vs {}", b.delta, a.delta);
+    let dp = (a.point_i - b.point_j).norm().max((a.point_j - b.point_i).norm());
+    assert!(dp <= LENGTH_REL * 10.0 * scale, "contact points from the two orders {dp:e} apart");
+}
+
+/// The radius-of-curvature tensor of the support map (`dp/dn` in the tangent plane) against
+/// central differences of the support point, along the sharp ridge of the pair above (j's
+/// side, normals within 1e-3 rad of the contact normal): the larger radius (up to 1e7 m here)
+/// within 3e-4 relative (differences with a step of 1e-12 rad: measured worst 3.3e-5, the
+/// differencing error), and the tensor positive definite (the smaller radius, ~1e-10 m, is
+/// below the tensor's round-off, so only `λmin ≥ −1e-15 λmax` is asserted).
+#[test]
+fn radius_tensor_at_a_sharp_ridge_matches_finite_differences() {
+    use curvdem_kernels::geom::support::{SupportMap, SuperellipsoidSupport};
+    let (si, pi, sj, pj) = sharp_ridge_pair();
+    let c = contact(&se(si), &pi, &se(sj), &pj, &mut WarmStart::default()).unwrap().unwrap();
+    let map = SuperellipsoidSupport::new(&sj, pj.position, pj.orientation, sj.rz);
+    let mut worst = 0.0f64;
+    for k in 0..40 {
+        let t = c.normal.any_orthonormal();
+        let (s, co) = (k as f64 * 0.157).sin_cos();
+        let n = (-c.normal + (t * co + c.normal.cross(t) * s) * (1e-3 * k as f64 / 40.0)).try_normalize().unwrap();
+        let t1 = n.any_orthonormal();
+        let t2 = n.cross(t1);
+        let r = map.support_radii(n, t1, t2).unwrap().radii;
+        let (lmax, lmin) = r.eigenvalues();
+        assert!(lmax > 0.0 && lmin >= -1e-15 * lmax, "normal {k}: radii ({lmax:e}, {lmin:e})");
+        // The direction of the larger radius, and dp/dn along it by central differences.
+        let (ax, ay) = if r.b.abs() > 0.0 { (r.b, lmax - r.a) } else if r.a >= r.c { (1.0, 0.0) } else { (0.0, 1.0) };
+        let e = (t1 * ax + t2 * ay).try_normalize().unwrap();
+        let h = 1e-12;
+        let dp = (map.support((n + e * h).try_normalize().unwrap()).unwrap() - map.support((n - e * h).try_normalize().unwrap()).unwrap()) / (2.0 * h);
+        let fd = e.dot(dp);
+        let rel = (fd - lmax).abs() / lmax;
+        worst = worst.max(rel);
+        assert!(rel <= 3e-4, "normal {k}: largest radius {lmax:e}, finite differences {fd:e}");
+    }
+    eprintln!("worst relative difference of the largest radius: {worst:e}");
+}
