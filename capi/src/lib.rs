@@ -73,6 +73,7 @@ impl From<Error> for CurvdemStatus {
             Error::InvalidParameter { name, value, range } => Self::with(CURVDEM_INVALID_PARAMETER, name, value, range),
             Error::NotConverged { what, residual, .. } => Self::with(CURVDEM_NOT_CONVERGED, what, residual, "converged solution"),
             Error::Unsupported(what) => Self::with(CURVDEM_UNSUPPORTED, what, f64::NAN, "a supported combination"),
+            Error::Degenerate { what, value, needs } => Self::with(CURVDEM_INVALID_PARAMETER, what, value, needs),
         }
     }
 }

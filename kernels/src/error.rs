@@ -25,12 +25,28 @@ pub enum Error {
     },
     /// The requested combination is not supported (e.g. a shape pair with no contact routine).
     Unsupported(&'static str),
+    /// The input is valid field by field, but the geometry it describes is degenerate: the
+    /// quantity `what` has the value `value`, for which the result is undefined (two bodies at
+    /// the same centre have no contact normal).
+    Degenerate {
+        /// The degenerate quantity, e.g. `"centre distance |c_j - c_i|"`.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+        /// What it must be, and why, e.g. `"> 0: coincident centres have no contact normal"`.
+        needs: &'static str,
+    },
 }
 
 impl Error {
     /// Shorthand for [`Error::InvalidParameter`].
     pub const fn invalid(name: &'static str, value: f64, range: &'static str) -> Self {
         Error::InvalidParameter { name, value, range }
+    }
+    /// The error of two bodies at the same centre (zero centre distance): the contact normal
+    /// is undefined. Returned by every pair routine of [`crate::geom`].
+    pub const fn coincident_centres() -> Self {
+        Error::Degenerate { what: "centre distance |c_j - c_i|", value: 0.0, needs: "> 0: coincident centres have no contact normal" }
     }
 }
 
@@ -44,6 +60,7 @@ impl fmt::Display for Error {
                 write!(f, "{what} did not converge in {iterations} iterations (residual {residual:e})")
             }
             Error::Unsupported(what) => write!(f, "unsupported: {what}"),
+            Error::Degenerate { what, value, needs } => write!(f, "degenerate geometry: {what} = {value}, needs {needs}"),
         }
     }
 }

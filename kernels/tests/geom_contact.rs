@@ -70,7 +70,7 @@ fn spheres_through_the_general_path_match_the_closed_form() {
     let cases = [(1.0, 0.7, Vec3::new(1.6, 0.2, -0.1)), (0.5, 2.0, Vec3::new(-0.3, 2.4, 0.4)), (1.0, 1.0, Vec3::new(0.0, 0.0, 2.0 - 1e-8))];
     for (ri, rj, d) in cases {
         let (ci, cj) = (Vec3::new(0.3, -0.2, 0.1), Vec3::new(0.3, -0.2, 0.1) + d);
-        let exact = contact_sphere_sphere(ci, ri, cj, rj).unwrap();
+        let exact = contact_sphere_sphere(ci, ri, cj, rj).unwrap().unwrap();
         let (a, b) = (Superellipsoid::new(ri, ri, ri, 1.0, 1.0).unwrap(), Superellipsoid::new(rj, rj, rj, 1.0, 1.0).unwrap());
         let qi = Quat::new(0.9, 0.1, -0.3, 0.2).try_normalize().unwrap();
         let qj = Quat::new(0.2, 0.7, 0.1, -0.4).try_normalize().unwrap();
@@ -86,11 +86,67 @@ fn spheres_through_the_general_path_match_the_closed_form() {
     }
 }
 
+/// Two bodies at the same centre: `Error::Degenerate` (centre distance 0) for every shape
+/// pair, through the dispatcher and from the pair routines themselves. Before: spheres gave
+/// `None` from `contact_sphere_sphere` (and `Unsupported` from the dispatcher), superellipsoids
+/// a "contact" from a cold start along body i's x axis. Catches `Ok(_)` and any other error.
 #[test]
-fn concentric_spheres_are_an_error_not_a_silent_miss() {
-    let s = Shape::Sphere(Sphere::new(1.0).unwrap());
-    let p = Pose::default();
-    assert!(matches!(contact(&s, &p, &s, &p, &mut WarmStart::default()), Err(Error::Unsupported(_))));
+fn coincident_centres_are_a_degenerate_error_for_every_pair() {
+    use curvdem_kernels::geom::{contact_sphere_superellipsoid, contact_superellipsoid_sphere, contact_superellipsoid_superellipsoid};
+    let degenerate = |r: Result<Option<curvdem_kernels::geom::Contact>, Error>, what: &str| match r {
+        Err(Error::Degenerate { what: w, value, .. }) => assert!(w.contains("centre distance") && value == 0.0, "{what}: {w} = {value}"),
+        other => panic!("{what}: expected Error::Degenerate, got {other:?}"),
+    };
+    let c = Vec3::new(0.3, -0.2, 0.1);
+    let (qi, qj) = (Quat::from_axis_angle(Vec3::new(0.0, 0.6, 0.8), 0.4), Quat::from_axis_angle(Vec3::X, 1.1));
+    let (pi, pj) = (pose(c, qi), pose(c, qj));
+    let sph = Shape::Sphere(Sphere::new(1.0).unwrap());
+    let small = Shape::Sphere(Sphere::new(0.5).unwrap());
+    let a = Superellipsoid::paper_family(1.0, 1.5, 0.8).unwrap();
+    let b = Superellipsoid::new(1.0, 2.0, 0.7, 0.4, 1.6).unwrap();
+    for (si, sj, name) in [(sph, small, "sphere-sphere"), (sph, se(a), "sphere-superellipsoid"), (se(a), small, "superellipsoid-sphere"), (se(a), se(b), "superellipsoid-superellipsoid"), (se(a), se(a), "identical superellipsoids")] {
+        degenerate(contact(&si, &pi, &sj, &pj, &mut WarmStart::default()), name);
+        // A warm start does not make the pair less degenerate.
+        degenerate(contact(&si, &pi, &sj, &pj, &mut WarmStart { normal_body_i: Vec3::Z, valid: true }), name);
+    }
+    degenerate(contact_sphere_sphere(c, 1.0, c, 0.5), "contact_sphere_sphere");
+    degenerate(contact_sphere_superellipsoid(c, 1.0, &a, &pj, &pi, &mut WarmStart::default()), "contact_sphere_superellipsoid");
+    degenerate(contact_superellipsoid_sphere(&a, &pi, c, 1.0, &mut WarmStart::default()), "contact_superellipsoid_sphere");
+    degenerate(contact_superellipsoid_superellipsoid(&a, &pi, &b, &pj, &mut WarmStart::default()), "contact_superellipsoid_superellipsoid");
+}
+
+/// Non-finite centres, radii and orientations given straight to the pair routines (which the
+/// dispatcher's validation does not guard) are errors naming the argument. Before: NaN
+/// centres or radii gave `Ok(None)` from `contact_sphere_sphere` (every compare fails), and a
+/// NaN orientation `NotConverged` after 496 iterations. Catches `Ok(None)` and a wrong name.
+#[test]
+fn non_finite_pair_inputs_name_the_argument() {
+    use curvdem_kernels::geom::{contact_sphere_superellipsoid, contact_superellipsoid_sphere, contact_superellipsoid_superellipsoid};
+    let named = |r: Result<Option<curvdem_kernels::geom::Contact>, Error>, expect: &str| match r {
+        Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, expect),
+        other => panic!("expected InvalidParameter {expect}, got {other:?}"),
+    };
+    let (nan, inf) = (f64::NAN, f64::INFINITY);
+    let c = Vec3::new(0.3, -0.2, 0.1);
+    let far = Vec3::new(10.0, 0.0, 0.0);
+    named(contact_sphere_sphere(Vec3::new(nan, 0.0, 0.0), 1.0, c, 1.0), "c_i");
+    named(contact_sphere_sphere(c, 1.0, Vec3::new(0.0, inf, 0.0), 1.0), "c_j");
+    named(contact_sphere_sphere(c, nan, far, 1.0), "r_i");
+    named(contact_sphere_sphere(c, 1.0, c + Vec3::X, inf), "r_j");
+    // Finite and separated is still `Ok(None)`, and overlapping is a contact.
+    assert_eq!(contact_sphere_sphere(c, 1.0, far, 1.0), Ok(None));
+    assert!(contact_sphere_sphere(c, 1.0, c + Vec3::X, 1.0).unwrap().is_some());
+    let a = Superellipsoid::paper_family(1.0, 1.5, 0.8).unwrap();
+    let ok = pose(c, Quat::IDENTITY);
+    let nan_q = pose(c + Vec3::X, Quat::new(nan, 0.0, 0.0, 0.0));
+    let nan_p = pose(Vec3::new(0.0, 0.0, nan), Quat::IDENTITY);
+    named(contact_superellipsoid_superellipsoid(&a, &ok, &a, &nan_p, &mut WarmStart::default()), "pose_b.position");
+    named(contact_superellipsoid_superellipsoid(&a, &nan_p, &a, &ok, &mut WarmStart::default()), "pose_a.position");
+    named(contact_superellipsoid_superellipsoid(&a, &ok, &a, &nan_q, &mut WarmStart::default()), "pose_b.orientation");
+    named(contact_sphere_superellipsoid(Vec3::new(inf, 0.0, 0.0), 1.0, &a, &ok, &ok, &mut WarmStart::default()), "c");
+    named(contact_sphere_superellipsoid(c + Vec3::X, 1.0, &a, &pose(c, Quat::new(nan, 0.0, 0.0, 0.0)), &ok, &mut WarmStart::default()), "pose_b.orientation");
+    named(contact_superellipsoid_sphere(&a, &nan_q, c, 1.0, &mut WarmStart::default()), "pose_a.orientation");
+    named(contact_superellipsoid_sphere(&a, &ok, Vec3::new(0.0, nan, 0.0), 1.0, &mut WarmStart::default()), "c");
 }
 
 #[test]

@@ -36,8 +36,10 @@ impl World {
             let mut ps = hist[k];
             let other = Some(Other::Particle { j: j as u32, pair: k as u32 });
             let (c, kn_sec, kn_tan, ks) = if is_sphere[i] && is_sphere[j] {
-                let Some(c) = contact_sphere_sphere(pos[i], ri, pos[j], rj) else {
-                    continue;
+                let c = match contact_sphere_sphere(pos[i], ri, pos[j], rj) {
+                    Ok(Some(c)) => c,
+                    Ok(None) => continue,
+                    Err(error) => return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: None }),
                 };
                 let (kn_sec, kn_tan, ks) = match stiff {
                     Stiff::Ls { kn, ks } => (kn, kn, ks),

@@ -4,11 +4,14 @@
 use crate::error::Error;
 use crate::geom::common_normal::iterative_contact;
 use crate::geom::support::SuperellipsoidSupport;
-use crate::geom::{Contact, Pose, WarmStart};
+use crate::geom::{centre_offset, finite_orientation, Contact, Pose, WarmStart};
 use crate::shape::Superellipsoid;
 
 /// Contact of superellipsoid `a` at `pose_a` (body `i`) with `b` at `pose_b` (body `j`):
-/// `Ok(None)` when separated, [`Error::NotConverged`] when the solve and its fallback fail.
+/// `Ok(None)` when separated, [`Error::NotConverged`] when the solve and its fallback fail,
+/// [`Error::Degenerate`] for coincident centres (δ is defined there, but no contact normal
+/// is: a cold start has no direction), [`Error::InvalidParameter`] naming a non-finite
+/// `pose_a.*` / `pose_b.*`.
 ///
 /// δ = min over unit `n` of `h_a(n) + h_b(−n)` (the minimum translation distance), `n` from
 /// `i` to `j`; `point_i`, `point_j` are the support points with normals `n` and `−n`, and
@@ -31,9 +34,12 @@ use crate::shape::Superellipsoid;
 ///   Sharp tips are outside the validated region. No overlapping pair was ever reported as
 ///   separated (separation is certified by a direction with negative overlap).
 pub fn contact_superellipsoid_superellipsoid(a: &Superellipsoid, pose_a: &Pose, b: &Superellipsoid, pose_b: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
-    let scale = a.rx.min(a.ry).min(a.rz).min(b.rx).min(b.ry).min(b.rz);
     let o = pose_a.position;
+    let d = centre_offset(o, pose_b.position, "pose_a.position", "pose_b.position")?;
+    finite_orientation(pose_a.orientation, "pose_a.orientation")?;
+    finite_orientation(pose_b.orientation, "pose_b.orientation")?;
+    let scale = a.rx.min(a.ry).min(a.rz).min(b.rx).min(b.ry).min(b.rz);
     let sa = SuperellipsoidSupport::new(a, crate::linalg::Vec3::ZERO, pose_a.orientation, scale);
-    let sb = SuperellipsoidSupport::new(b, pose_b.position - o, pose_b.orientation, scale);
+    let sb = SuperellipsoidSupport::new(b, d, pose_b.orientation, scale);
     iterative_contact(&sa, &sb, o, pose_a.orientation, scale, warm)
 }

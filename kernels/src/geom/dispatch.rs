@@ -50,7 +50,9 @@ fn bounds(shape: &Shape) -> Result<(f64, Vec3), Error> {
 /// (bounding spheres, then world AABBs), then the pair routine. `warm` is read as the
 /// starting normal of the iterative pairs and updated with the new normal or separating
 /// direction; closed-form pairs leave it untouched. An iterative solve that fails even
-/// after its fallback returns [`Error::NotConverged`], never a contact.
+/// after its fallback returns [`Error::NotConverged`], never a contact; two bodies at the same
+/// centre return [`Error::Degenerate`] for every shape pair (the broad phase cannot separate
+/// them).
 pub fn contact(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
     validate_shape(shape_i)?;
     validate_shape(shape_j)?;
@@ -65,12 +67,7 @@ pub fn contact(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, w
         return Ok(None);
     }
     match (shape_i, shape_j) {
-        (Shape::Sphere(a), Shape::Sphere(b)) => {
-            if pose_i.position == pose_j.position {
-                return Err(Error::Unsupported("concentric spheres: the contact normal is undefined"));
-            }
-            Ok(contact_sphere_sphere(pose_i.position, a.radius, pose_j.position, b.radius))
-        }
+        (Shape::Sphere(a), Shape::Sphere(b)) => contact_sphere_sphere(pose_i.position, a.radius, pose_j.position, b.radius),
         (Shape::Sphere(a), Shape::Superellipsoid(b)) => {
             crate::geom::contact_sphere_superellipsoid(pose_i.position, a.radius, b, pose_j, pose_i, warm)
         }

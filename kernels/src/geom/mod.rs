@@ -1,7 +1,10 @@
 //! Contact detection, one file per shape pair, and a dispatcher.
 //!
 //! Every routine works on two posed bodies `i`, `j` and returns a [`Contact`] whose normal
-//! points from `i` to `j`, or `None` when the bodies are separated.
+//! points from `i` to `j`, or `None` when the bodies are separated. Every pair routine returns
+//! [`Error::Degenerate`](crate::Error::Degenerate) for two bodies at the same centre (no
+//! contact normal) and [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming a
+//! non-finite centre, radius or orientation, never a silent `None`.
 //!
 //! | pair                          | method                                              | file |
 //! |-------------------------------|-----------------------------------------------------|------|
@@ -20,7 +23,44 @@
 // `!(x > 0.0)` is deliberate throughout geom: NaN must fail the test and take the safe branch.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::error::Error;
 use crate::linalg::{Quat, Vec3};
+
+/// The centre offset `c_j − c_i` of a pair, checked: both centres finite (else an error
+/// naming `name_i` or `name_j` and the offending component), distinct (else
+/// [`Error::coincident_centres`]) and the squared distance finite.
+#[inline]
+pub(crate) fn centre_offset(c_i: Vec3, c_j: Vec3, name_i: &'static str, name_j: &'static str) -> Result<Vec3, Error> {
+    let d = c_j - c_i;
+    let d2 = d.norm2();
+    if d2 > 0.0 && d2 <= f64::MAX {
+        return Ok(d);
+    }
+    Err(centre_error(c_i, c_j, d2, name_i, name_j))
+}
+
+/// The error for a pair of centres that failed [`centre_offset`] (or the sphere–sphere test).
+#[cold]
+pub(crate) fn centre_error(c_i: Vec3, c_j: Vec3, d2: f64, name_i: &'static str, name_j: &'static str) -> Error {
+    for (c, name) in [(c_i, name_i), (c_j, name_j)] {
+        for v in [c.x, c.y, c.z] {
+            if !v.is_finite() {
+                return Error::invalid(name, v, "finite");
+            }
+        }
+    }
+    if d2 == 0.0 {
+        Error::coincident_centres()
+    } else {
+        Error::invalid(name_j, crate::math::sqrt(d2), "|c_j - c_i| < 1e154 (squared distance finite)")
+    }
+}
+
+/// Checks that an orientation quaternion is finite (unit length is the dispatcher's check).
+#[inline]
+pub(crate) fn finite_orientation(q: Quat, name: &'static str) -> Result<(), Error> {
+    if q.is_finite() { Ok(()) } else { Err(Error::invalid(name, q.norm(), "finite unit quaternion")) }
+}
 
 /// Principal curvatures and the world-frame direction of the larger one at a surface point.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
