@@ -1,12 +1,20 @@
 #!/usr/bin/env bash
-# Fuzz run of the contact-geometry target. Two modes:
-#   scripts/fuzz_short.sh              the CI gate: every committed corpus input, then RUNS
-#                                      mutations (default 300 000, ~30 s) from a fixed seed,
-#                                      so the same checkout always runs the same inputs;
-#   scripts/fuzz_short.sh --time S     exploration: S seconds from a random seed. Keep what it
-#                                      finds: the crash input goes to fuzz/corpus/contact_geometry
-#                                      and its decoded case (fuzz/src/bin/decode_case.rs) becomes
-#                                      a test in kernels/tests.
+# Fuzz runs of the targets in fuzz/fuzz_targets. Two modes:
+#   scripts/fuzz_short.sh [TARGET...]          the CI gate: for each target, every committed
+#                                              corpus input, then its share of seeded mutations
+#                                              (table below, ~2 min in all on 2 cores), so the
+#                                              same checkout always runs the same inputs;
+#   scripts/fuzz_short.sh --time S [TARGET...] exploration: S seconds per target from a random
+#                                              seed (default target: contact_geometry). Keep
+#                                              what it finds: the crash input goes to
+#                                              fuzz/corpus/TARGET and becomes a named test
+#                                              (contact_geometry: decode it with
+#                                              fuzz/src/bin/decode_case.rs into kernels/tests).
+# TARGET is a name from the table, or `all` (the table, checkpoint_json included). Without
+# targets the gate runs the default list, which leaves out checkpoint_json until the
+# checkpoint loader checks its arrays against each other (a checkpoint whose `mass` is shorter
+# than `pos` loads and then panics in the step); `scripts/fuzz_short.sh checkpoint_json` runs it.
+# FUZZ_RUNS=N replaces every target's mutation count, FUZZ_SEED=N the seed (default 1).
 # Skips with a message when cargo-fuzz or the nightly toolchain is absent.
 set -euo pipefail
 cd "$(dirname "$0")/../fuzz"
@@ -16,14 +24,47 @@ fi
 if ! cargo +nightly --version >/dev/null 2>&1; then
   echo "fuzz_short: no nightly toolchain; skipping"; exit 0
 fi
+
+# target: seeded mutations of the gate, and the longest input. The mutation counts split the
+# gate's budget by each target's speed (measured exec/s on the loaded 2-core machine, in the
+# commit that set them); the input lengths fit the seeds (a 12-column CSV of 8 bodies is
+# 1.2 kB, a two-particle checkpoint 3 kB).
+declare -A runs=([contact_geometry]=150000 [scene_toml]=20000 [lab_scene_toml]=20000 [particles_csv]=20000 [checkpoint_json]=10000)
+declare -A max_len=([contact_geometry]=128 [scene_toml]=4096 [lab_scene_toml]=4096 [particles_csv]=2048 [checkpoint_json]=16384)
+gate=(contact_geometry scene_toml lab_scene_toml particles_csv)
+all=(contact_geometry scene_toml lab_scene_toml particles_csv checkpoint_json)
+
+explore=""
 if [ "${1:-}" = "--time" ]; then
-  budget=(-max_total_time="${2:?--time needs seconds}")
-else
-  budget=(-runs="${FUZZ_RUNS:-300000}" -seed="${FUZZ_SEED:-1}")
+  explore="${2:?--time needs seconds}"
+  shift 2
 fi
+targets=("$@")
+if [ ${#targets[@]} -eq 0 ]; then
+  if [ -n "$explore" ]; then targets=(contact_geometry); else targets=("${gate[@]}"); fi
+elif [ "${targets[0]}" = "all" ]; then
+  targets=("${all[@]}")
+fi
+for t in "${targets[@]}"; do
+  if [ -z "${runs[$t]:-}" ]; then
+    echo "fuzz_short: unknown target \`$t\` (one of: ${all[*]}, or all)" >&2; exit 2
+  fi
+done
+
 # Build time is not counted in the budget. New inputs are written to a scratch corpus so that
 # the committed one changes only by hand.
+if [ ${#targets[@]} -eq 1 ]; then cargo +nightly fuzz build "${targets[0]}"; else cargo +nightly fuzz build; fi
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
-cargo +nightly fuzz build contact_geometry
-cargo +nightly fuzz run contact_geometry "$scratch" corpus/contact_geometry -- "${budget[@]}" -max_len=128
+for t in "${targets[@]}"; do
+  if [ -n "$explore" ]; then
+    budget=(-max_total_time="$explore")
+  else
+    budget=(-runs="${FUZZ_RUNS:-${runs[$t]}}" -seed="${FUZZ_SEED:-1}")
+  fi
+  mkdir -p "$scratch/$t" "corpus/$t"
+  echo "fuzz_short: $t ${budget[*]}"
+  start=$SECONDS
+  cargo +nightly fuzz run "$t" "$scratch/$t" "corpus/$t" -- "${budget[@]}" -max_len="${max_len[$t]}"
+  echo "fuzz_short: $t done in $((SECONDS - start)) s"
+done

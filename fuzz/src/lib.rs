@@ -4,6 +4,9 @@
 //! Bytes → two shapes (sphere or superellipsoid, semi-axes in [0.05, 5], exponents in
 //! [0.3, 1.9]), two poses (body i at the origin, body j within a few sizes, any rotation), a
 //! plane for body i and a warm-start direction. Missing bytes read as zero.
+//!
+//! The decoder targets (`scene_toml`, `lab_scene_toml`, `particles_csv`, `checkpoint_json`)
+//! share [`assert_named`], the check that a rejection carries its message.
 
 use curvdem_kernels::geom::{Plane, Pose};
 use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
@@ -87,4 +90,25 @@ pub fn decode(data: &[u8]) -> Case {
 pub fn overlap_along(si: &Shape, pi: &Pose, sj: &Shape, pj: &Pose, n: Vec3) -> f64 {
     let world = |s: &Shape, p: &Pose, d: Vec3| p.position + p.orientation.rotate(s.support_point(p.orientation.inverse_rotate(d)));
     n.dot(world(si, pi, n) - world(sj, pj, -n))
+}
+
+/// A rejection must be an error value that says what is wrong. The decoders return
+/// `Result<_, String>` whose message names the field or section and its valid range (or the
+/// parser's line and column); here the message must at least be present: 8 or more
+/// non-blank characters. Panics (the fuzz failure) otherwise, naming the stage that refused.
+pub fn assert_named(message: &str, stage: &str) {
+    assert!(message.trim().chars().count() >= 8, "{stage}: rejected without a message: {message:?}");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::assert_named;
+
+    /// The wrong variant the decoder targets catch: a rejection without a message.
+    #[test]
+    #[should_panic(expected = "rejected without a message")]
+    fn a_blank_rejection_fails() { assert_named("  \n", "params") }
+
+    #[test]
+    fn a_named_rejection_passes() { assert_named("model.kn = -1: valid range is 0 < kn < inf", "params") }
 }

@@ -288,11 +288,14 @@ impl ParticleSpec {
     }
 
     /// A sphere of radius `r` at rest at `position` with density `density` (kg/m³):
-    /// `m = ρ 4/3 π r³`, `I = 2/5 m r²`.
+    /// `m = ρ 4/3 π r³`, `I = 2/5 m r²`; an error names `mass` or `inertia` when the product
+    /// overflows or underflows (e.g. r = 1e110 m).
     pub fn sphere(r: f64, position: Vec3, density: f64) -> Result<Self, Error> {
         let s = Sphere::new(r)?;
         check_positive("density", density)?;
         let m = density * s.volume();
+        check_positive("mass", m)?;
+        check_positive("inertia", 0.4 * m * r * r)?;
         Ok(ParticleSpec {
             shape: Shape::Sphere(s),
             position,

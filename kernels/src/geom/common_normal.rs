@@ -29,7 +29,9 @@
 //! evaluating the supports at its end: the points move by the radius-of-curvature tensors
 //! and δ follows from the quadratic model (`predicted_end`). A warm-started contact then costs two support-pair evaluations instead
 //! of three: 5 970 callgrind instructions instead of 7 790 (ε = 0.5, `examples/contact_cost.rs`),
-//! with the reference accuracy unchanged (`kernels/tests/geom_reference.rs`).
+//! with the reference accuracy unchanged (`kernels/tests/geom_reference.rs`). The cofactor
+//! determinant of the radius tensor (`support.rs`) and the pair routines' checks of centres
+//! and orientations brought it to 6 090 (ε = 1.4: 6 630; before 6 500).
 //!
 //! A Newton run that stalls or exceeds its budget is followed by a fallback: `g` is sampled
 //! on a Fibonacci sphere of [`FALLBACK_DIRECTIONS`] directions, and a strongly damped Newton
