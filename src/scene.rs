@@ -425,7 +425,7 @@ pub fn jittered_grid(g: GridSpec, lo: Vec3, density: f64) -> Result<Vec<Particle
                 let c = lo
                     + Vec3::new(i as f64 + 0.5, j as f64 + 0.5, k as f64 + 0.5) * pitch
                     + Vec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5) * (2.0 * slack * 0.99);
-                out.push(ParticleSpec::sphere(r, c, density).map_err(|e| e.to_string())?);
+                out.push(ParticleSpec::sphere(r, c, density).map_err(|e| format!("particles.grid: {e}"))?);
             }
         }
     }
