@@ -70,7 +70,7 @@ fn spheres_through_the_general_path_match_the_closed_form() {
     let cases = [(1.0, 0.7, Vec3::new(1.6, 0.2, -0.1)), (0.5, 2.0, Vec3::new(-0.3, 2.4, 0.4)), (1.0, 1.0, Vec3::new(0.0, 0.0, 2.0 - 1e-8))];
     for (ri, rj, d) in cases {
         let (ci, cj) = (Vec3::new(0.3, -0.2, 0.1), Vec3::new(0.3, -0.2, 0.1) + d);
-        let exact = contact_sphere_sphere(ci, ri, cj, rj).unwrap();
+        let exact = contact_sphere_sphere(ci, ri, cj, rj).unwrap().unwrap();
         let (a, b) = (Superellipsoid::new(ri, ri, ri, 1.0, 1.0).unwrap(), Superellipsoid::new(rj, rj, rj, 1.0, 1.0).unwrap());
         let qi = Quat::new(0.9, 0.1, -0.3, 0.2).try_normalize().unwrap();
         let qj = Quat::new(0.2, 0.7, 0.1, -0.4).try_normalize().unwrap();
@@ -86,11 +86,67 @@ fn spheres_through_the_general_path_match_the_closed_form() {
     }
 }
 
+/// Two bodies at the same centre: `Error::Degenerate` (centre distance 0) for every shape
+/// pair, through the dispatcher and from the pair routines themselves. Before: spheres gave
+/// `None` from `contact_sphere_sphere` (and `Unsupported` from the dispatcher), superellipsoids
+/// a "contact" from a cold start along body i's x axis. Catches `Ok(_)` and any other error.
 #[test]
-fn concentric_spheres_are_an_error_not_a_silent_miss() {
-    let s = Shape::Sphere(Sphere::new(1.0).unwrap());
-    let p = Pose::default();
-    assert!(matches!(contact(&s, &p, &s, &p, &mut WarmStart::default()), Err(Error::Unsupported(_))));
+fn coincident_centres_are_a_degenerate_error_for_every_pair() {
+    use curvdem_kernels::geom::{contact_sphere_superellipsoid, contact_superellipsoid_sphere, contact_superellipsoid_superellipsoid};
+    let degenerate = |r: Result<Option<curvdem_kernels::geom::Contact>, Error>, what: &str| match r {
+        Err(Error::Degenerate { what: w, value, .. }) => assert!(w.contains("centre distance") && value == 0.0, "{what}: {w} = {value}"),
+        other => panic!("{what}: expected Error::Degenerate, got {other:?}"),
+    };
+    let c = Vec3::new(0.3, -0.2, 0.1);
+    let (qi, qj) = (Quat::from_axis_angle(Vec3::new(0.0, 0.6, 0.8), 0.4), Quat::from_axis_angle(Vec3::X, 1.1));
+    let (pi, pj) = (pose(c, qi), pose(c, qj));
+    let sph = Shape::Sphere(Sphere::new(1.0).unwrap());
+    let small = Shape::Sphere(Sphere::new(0.5).unwrap());
+    let a = Superellipsoid::paper_family(1.0, 1.5, 0.8).unwrap();
+    let b = Superellipsoid::new(1.0, 2.0, 0.7, 0.4, 1.6).unwrap();
+    for (si, sj, name) in [(sph, small, "sphere-sphere"), (sph, se(a), "sphere-superellipsoid"), (se(a), small, "superellipsoid-sphere"), (se(a), se(b), "superellipsoid-superellipsoid"), (se(a), se(a), "identical superellipsoids")] {
+        degenerate(contact(&si, &pi, &sj, &pj, &mut WarmStart::default()), name);
+        // A warm start does not make the pair less degenerate.
+        degenerate(contact(&si, &pi, &sj, &pj, &mut WarmStart { normal_body_i: Vec3::Z, valid: true }), name);
+    }
+    degenerate(contact_sphere_sphere(c, 1.0, c, 0.5), "contact_sphere_sphere");
+    degenerate(contact_sphere_superellipsoid(c, 1.0, &a, &pj, &pi, &mut WarmStart::default()), "contact_sphere_superellipsoid");
+    degenerate(contact_superellipsoid_sphere(&a, &pi, c, 1.0, &mut WarmStart::default()), "contact_superellipsoid_sphere");
+    degenerate(contact_superellipsoid_superellipsoid(&a, &pi, &b, &pj, &mut WarmStart::default()), "contact_superellipsoid_superellipsoid");
+}
+
+/// Non-finite centres, radii and orientations given straight to the pair routines (which the
+/// dispatcher's validation does not guard) are errors naming the argument. Before: NaN
+/// centres or radii gave `Ok(None)` from `contact_sphere_sphere` (every compare fails), and a
+/// NaN orientation `NotConverged` after 496 iterations. Catches `Ok(None)` and a wrong name.
+#[test]
+fn non_finite_pair_inputs_name_the_argument() {
+    use curvdem_kernels::geom::{contact_sphere_superellipsoid, contact_superellipsoid_sphere, contact_superellipsoid_superellipsoid};
+    let named = |r: Result<Option<curvdem_kernels::geom::Contact>, Error>, expect: &str| match r {
+        Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, expect),
+        other => panic!("expected InvalidParameter {expect}, got {other:?}"),
+    };
+    let (nan, inf) = (f64::NAN, f64::INFINITY);
+    let c = Vec3::new(0.3, -0.2, 0.1);
+    let far = Vec3::new(10.0, 0.0, 0.0);
+    named(contact_sphere_sphere(Vec3::new(nan, 0.0, 0.0), 1.0, c, 1.0), "c_i");
+    named(contact_sphere_sphere(c, 1.0, Vec3::new(0.0, inf, 0.0), 1.0), "c_j");
+    named(contact_sphere_sphere(c, nan, far, 1.0), "r_i");
+    named(contact_sphere_sphere(c, 1.0, c + Vec3::X, inf), "r_j");
+    // Finite and separated is still `Ok(None)`, and overlapping is a contact.
+    assert_eq!(contact_sphere_sphere(c, 1.0, far, 1.0), Ok(None));
+    assert!(contact_sphere_sphere(c, 1.0, c + Vec3::X, 1.0).unwrap().is_some());
+    let a = Superellipsoid::paper_family(1.0, 1.5, 0.8).unwrap();
+    let ok = pose(c, Quat::IDENTITY);
+    let nan_q = pose(c + Vec3::X, Quat::new(nan, 0.0, 0.0, 0.0));
+    let nan_p = pose(Vec3::new(0.0, 0.0, nan), Quat::IDENTITY);
+    named(contact_superellipsoid_superellipsoid(&a, &ok, &a, &nan_p, &mut WarmStart::default()), "pose_b.position");
+    named(contact_superellipsoid_superellipsoid(&a, &nan_p, &a, &ok, &mut WarmStart::default()), "pose_a.position");
+    named(contact_superellipsoid_superellipsoid(&a, &ok, &a, &nan_q, &mut WarmStart::default()), "pose_b.orientation");
+    named(contact_sphere_superellipsoid(Vec3::new(inf, 0.0, 0.0), 1.0, &a, &ok, &ok, &mut WarmStart::default()), "c");
+    named(contact_sphere_superellipsoid(c + Vec3::X, 1.0, &a, &pose(c, Quat::new(nan, 0.0, 0.0, 0.0)), &ok, &mut WarmStart::default()), "pose_b.orientation");
+    named(contact_superellipsoid_sphere(&a, &nan_q, c, 1.0, &mut WarmStart::default()), "pose_a.orientation");
+    named(contact_superellipsoid_sphere(&a, &ok, Vec3::new(0.0, nan, 0.0), 1.0, &mut WarmStart::default()), "c");
 }
 
 #[test]
@@ -385,4 +441,80 @@ fn shortcut_not_taken_where_curvature_jumps() {
         assert!((support(s, p, c.normal) - c.point_i).norm() <= PREDICTED_POINT_REL * scale, "point_i is not the support point");
     }
     assert!((a.delta - b.delta).abs() <= LENGTH_REL * scale, "δ {} from i, {} from j", a.delta, b.delta);
+}
+
+/// The pair of the fuzz input `fuzz/corpus/contact_geometry/warm-restart-sharp-ridge`: a nearly
+/// octahedral body (ε = 1.89) against the sharp equatorial ridge (ε2 = 1.75) of a body that is
+/// boxy in its xy section (ε1 = 0.30). Along the ridge the Weingarten map has κmax = 1.1e10/m
+/// and κmin = 7e-7/m; from the 2×2 alone κmin was round-off, the radius tensor came out
+/// negative definite (−1.4e6 m) at some normals, and Newton restarted at the converged normal
+/// stalled (`NotConverged`, 496 iterations). Both cold solves converged (11 and 10 iterations)
+/// with their contact points 2.3e-4 apart.
+fn sharp_ridge_pair() -> (Superellipsoid, Pose, Superellipsoid, Pose) {
+    let si = Superellipsoid::new(1.8869138769456077, 2.217725544623645, 2.4840978991157887, 1.8883824341525097, 1.8883824341525097).unwrap();
+    let sj = Superellipsoid::new(2.805900860184482, 7.811846640484164, 0.8417707096161265, 0.3000435829188575, 1.7535734089358692).unwrap();
+    let pi = pose(Vec3::ZERO, Quat::new(-0.9488290299073202, -0.3094997842135094, 0.04434319697960583, 0.044351284745230674));
+    let pj = pose(
+        Vec3::new(0.09005935058514858, 0.09002759375792468, -4.5930268798426015),
+        Quat::new(-0.6469073089206985, 0.3361281055198625, -0.6468930422081183, -0.22373694886480844),
+    );
+    (si, pi, sj, pj)
+}
+
+/// Regression (fuzz: warm restart from a converged contact gave `NotConverged`). Now: both
+/// cold solves converge (6 iterations each, measured), the restart from the cold solution
+/// converges at once with the same δ (measured difference 1.4e-17 m), and the two orders give
+/// the same contact points (measured 2e-16 m; before: 2.3e-4 m). Fails on the 2×2-determinant
+/// radius tensor: the warm restart returns `Err(NotConverged)`.
+#[test]
+fn warm_restart_at_a_sharp_ridge_of_a_boxy_body() {
+    let (si, pi, sj, pj) = sharp_ridge_pair();
+    let scale = sj.rz;
+    let mut warm = WarmStart::default();
+    let a = contact(&se(si), &pi, &se(sj), &pj, &mut warm).unwrap().unwrap();
+    let b = contact(&se(sj), &pj, &se(si), &pi, &mut WarmStart::default()).unwrap().unwrap();
+    let w = contact(&se(si), &pi, &se(sj), &pj, &mut warm.clone()).unwrap().unwrap();
+    for c in [&a, &b, &w] {
+        assert_eq!(c.status, ContactStatus::Converged);
+    }
+    assert!(w.iterations <= 1, "warm restart took {} iterations", w.iterations);
+    assert!((w.delta - a.delta).abs() <= LENGTH_REL * scale, "warm δ {} vs cold {}", w.delta, a.delta);
+    assert!((b.delta - a.delta).abs() <= LENGTH_REL * scale, "swap δ {} vs {}", b.delta, a.delta);
+    let dp = (a.point_i - b.point_j).norm().max((a.point_j - b.point_i).norm());
+    assert!(dp <= LENGTH_REL * 10.0 * scale, "contact points from the two orders {dp:e} apart");
+}
+
+/// The radius-of-curvature tensor of the support map (`dp/dn` in the tangent plane) against
+/// central differences of the support point, along the sharp ridge of the pair above (j's
+/// side, normals within 1e-3 rad of the contact normal): the larger radius (up to 1e7 m here)
+/// within 3e-4 relative (differences with a step of 1e-12 rad: measured worst 3.3e-5, the
+/// differencing error), and the tensor positive definite (the smaller radius, ~1e-10 m, is
+/// below the tensor's round-off, so only `λmin ≥ −1e-15 λmax` is asserted).
+#[test]
+fn radius_tensor_at_a_sharp_ridge_matches_finite_differences() {
+    use curvdem_kernels::geom::support::{SupportMap, SuperellipsoidSupport};
+    let (si, pi, sj, pj) = sharp_ridge_pair();
+    let c = contact(&se(si), &pi, &se(sj), &pj, &mut WarmStart::default()).unwrap().unwrap();
+    let map = SuperellipsoidSupport::new(&sj, pj.position, pj.orientation, sj.rz);
+    let mut worst = 0.0f64;
+    for k in 0..40 {
+        let t = c.normal.any_orthonormal();
+        let (s, co) = (k as f64 * 0.157).sin_cos();
+        let n = (-c.normal + (t * co + c.normal.cross(t) * s) * (1e-3 * k as f64 / 40.0)).try_normalize().unwrap();
+        let t1 = n.any_orthonormal();
+        let t2 = n.cross(t1);
+        let r = map.support_radii(n, t1, t2).unwrap().radii;
+        let (lmax, lmin) = r.eigenvalues();
+        assert!(lmax > 0.0 && lmin >= -1e-15 * lmax, "normal {k}: radii ({lmax:e}, {lmin:e})");
+        // The direction of the larger radius, and dp/dn along it by central differences.
+        let (ax, ay) = if r.b.abs() > 0.0 { (r.b, lmax - r.a) } else if r.a >= r.c { (1.0, 0.0) } else { (0.0, 1.0) };
+        let e = (t1 * ax + t2 * ay).try_normalize().unwrap();
+        let h = 1e-12;
+        let dp = (map.support((n + e * h).try_normalize().unwrap()).unwrap() - map.support((n - e * h).try_normalize().unwrap()).unwrap()) / (2.0 * h);
+        let fd = e.dot(dp);
+        let rel = (fd - lmax).abs() / lmax;
+        worst = worst.max(rel);
+        assert!(rel <= 3e-4, "normal {k}: largest radius {lmax:e}, finite differences {fd:e}");
+    }
+    eprintln!("worst relative difference of the largest radius: {worst:e}");
 }
