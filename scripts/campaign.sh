@@ -3,6 +3,10 @@
 #
 #   scripts/campaign.sh status  [CAMPAIGN]                 strain reached, CPU spent, CPU left
 #   scripts/campaign.sh advance [CAMPAIGN] --budget SECONDS [--jobs N] [--only NAME]
+#   scripts/campaign.sh pack    [CAMPAIGN] --only NAME [--cpu SECONDS]
+#                                 packs target/campaign/NAME (a run continued by hand with
+#                                 `curvdem triaxial ... --out target/campaign/NAME --resume`,
+#                                 stopped at any point) into the store, logging its CPU seconds
 #
 # CAMPAIGN (default reference/lab/campaign/runs.txt) lists one run per line:
 #   NAME  ARGUMENTS OF `curvdem triaxial` (without --out)
@@ -21,12 +25,13 @@ root=$(pwd)
 cmd=${1:-status}; shift || true
 campaign=reference/lab/campaign/runs.txt
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then campaign=$1; shift; fi
-budget=0; jobs=1; only=""
+budget=0; jobs=1; only=""; cpu_given=0
 while [ $# -gt 0 ]; do
   case $1 in
     --budget) budget=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
+    --cpu) cpu_given=$2; shift 2 ;;
     *) echo "campaign: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -126,5 +131,9 @@ case $cmd in
       if [ $running -ge "$jobs" ]; then wait -n || true; running=$((running - 1)); fi
     done
     wait ;;
-  *) echo "campaign: status or advance" >&2; exit 2 ;;
+  pack)
+    [ -n "$only" ] && [ -d "target/campaign/$only" ] || { echo "campaign: pack needs --only NAME with target/campaign/NAME" >&2; exit 2; }
+    pack "$only"
+    echo "$(date -u +%FT%TZ) $cpu_given 0" >> "$store/$only/cpu.log" ;;
+  *) echo "campaign: status, advance or pack" >&2; exit 2 ;;
 esac
