@@ -585,6 +585,10 @@ impl WallStiff {
 pub struct World {
     params: Params,
     dt: f64,
+    /// The step was set above the critical-step estimate on purpose (`set_dt(.., force)`): the
+    /// per-contact time-step check is off, the energy watchdog stays.
+    #[cfg_attr(feature = "serde", serde(default))]
+    dt_forced: bool,
     time: f64,
     steps: u64,
     // particles (struct of arrays)
@@ -668,6 +672,7 @@ impl World {
         Ok(World {
             params,
             dt: 0.0,
+            dt_forced: false,
             time: 0.0,
             steps: 0,
             shape: Vec::new(),
@@ -806,7 +811,8 @@ impl World {
     }
 
     /// Sets the time step. A step above [`World::critical_timestep`] is refused (error naming
-    /// `dt`) unless `force`. Returns the fraction `dt / dt_crit`.
+    /// `dt`) unless `force`, which also turns off the per-contact time-step check
+    /// ([`Trip::TimeStep`]) until the next `set_dt`/`set_dt_fraction`. Returns `dt / dt_crit`.
     pub fn set_dt(&mut self, dt: f64, force: bool) -> Result<f64, Error> {
         check_positive("dt", dt)?;
         let crit = self.critical_timestep();
@@ -814,6 +820,7 @@ impl World {
             return Err(Error::invalid("dt", dt, "0 < dt <= critical time step (pass force to override)"));
         }
         self.dt = dt;
+        self.dt_forced = force && dt > crit;
         Ok(dt / crit)
     }
 
@@ -825,6 +832,7 @@ impl World {
             return Err(Error::invalid("dt_fraction", fraction, "needs particles (critical step is infinite)"));
         }
         self.dt = dt;
+        self.dt_forced = false;
         Ok(dt)
     }
 

@@ -15,12 +15,15 @@ impl World {
         if self.nl.needs_rebuild(&self.pos) {
             self.nl.build(&self.pos, &self.radius, &mut self.hist, &mut self.scratch.hist_swap);
         }
+        let self_dt_forced = self.dt_forced;
         let World { params, pos, vel, omega, orient, angmom, shape, is_sphere, radius, size, mass, inertia, walls, nl, hist, wall_hist, scratch: s, .. } = self;
         if s.dt_mass.len() != n {
             s.dt_mass.clear();
             s.dt_mass.extend((0..n).map(|i| timestep_mass(mass[i], inertia[i], radius[i])));
         }
         let dt_mass = &s.dt_mass[..];
+        // per-contact time-step check: `k h² > m'` trips (never, when the step was forced)
+        let h2 = if self_dt_forced { 0.0 } else { h * h };
         let p = *params;
         let stiff = Stiff::from_model(&p.model);
         let maxfrac = p.max_overlap_fraction;
@@ -94,7 +97,7 @@ impl World {
                 return Err(StepError::Watchdog { step, trip: Trip::Overlap { delta: c.delta, fraction: frac }, particle: i as u32, other });
             }
             let kc = kn_tan.max(ks);
-            if kc * h * h > dt_mass[i].min(dt_mass[j]) {
+            if kc * h2 > dt_mass[i].min(dt_mass[j]) {
                 let m = dt_mass[i].min(dt_mass[j]);
                 return Err(StepError::Watchdog { step, trip: Trip::TimeStep { stiffness: kc, critical: math::sqrt(m / kc) }, particle: i as u32, other });
             }
@@ -187,7 +190,7 @@ impl World {
                         w.stiffness += kw;
                         w.contacts += 1;
                         eel += 0.5 * kw * c.delta * c.delta;
-                        if kw * h * h > dt_mass[i] {
+                        if kw * h2 > dt_mass[i] {
                             return Err(StepError::Watchdog { step, trip: Trip::TimeStep { stiffness: kw, critical: math::sqrt(dt_mass[i] / kw) }, particle: i as u32, other: Some(Other::Wall(wk as u8)) });
                         }
                         if p.record_contacts {
@@ -241,7 +244,7 @@ impl World {
                         eel += 0.4 * fn_el * c.delta;
                         let kc = kn_tan.max(ks);
                         wall_kmax = wall_kmax.max(kc);
-                        if kc * h * h > dt_mass[i] {
+                        if kc * h2 > dt_mass[i] {
                             return Err(StepError::Watchdog { step, trip: Trip::TimeStep { stiffness: kc, critical: math::sqrt(dt_mass[i] / kc) }, particle: i as u32, other: Some(Other::Wall(wk as u8)) });
                         }
                         if p.record_contacts {
