@@ -10,10 +10,9 @@
 #                                              fuzz/corpus/TARGET and becomes a named test
 #                                              (contact_geometry: decode it with
 #                                              fuzz/src/bin/decode_case.rs into kernels/tests).
-# TARGET is a name from the table, or `all` (the table, checkpoint_json included). Without
-# targets the gate runs the default list, which leaves out checkpoint_json until the
-# checkpoint loader checks its arrays against each other (a checkpoint whose `mass` is shorter
-# than `pos` loads and then panics in the step); `scripts/fuzz_short.sh checkpoint_json` runs it.
+# TARGET is a name from the table, or `all`. Without targets the gate runs every target
+# (checkpoint_json's corpus keeps the checkpoint whose `mass` is shorter than `pos`, which
+# panicked in the step before the loader validated a restored world).
 # FUZZ_RUNS=N replaces every target's mutation count, FUZZ_SEED=N the seed (default 1).
 # Skips with a message when cargo-fuzz or the nightly toolchain is absent.
 set -euo pipefail
@@ -31,7 +30,7 @@ fi
 # 1.2 kB, a two-particle checkpoint 3 kB).
 declare -A runs=([contact_geometry]=150000 [scene_toml]=20000 [lab_scene_toml]=20000 [particles_csv]=20000 [checkpoint_json]=10000)
 declare -A max_len=([contact_geometry]=128 [scene_toml]=4096 [lab_scene_toml]=4096 [particles_csv]=2048 [checkpoint_json]=16384)
-gate=(contact_geometry scene_toml lab_scene_toml particles_csv)
+gate=(contact_geometry scene_toml lab_scene_toml particles_csv checkpoint_json)
 all=(contact_geometry scene_toml lab_scene_toml particles_csv checkpoint_json)
 
 explore=""

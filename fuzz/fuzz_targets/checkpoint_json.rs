@@ -3,9 +3,8 @@
 //!
 //! Checks: no panic; every rejection is an `Err` with a message; a restored world either steps
 //! or stops with a `StepError`, and re-serialises to a checkpoint that restores it (exact
-//! round trip). Not in the default gate of `scripts/fuzz_short.sh` until the loader checks
-//! the arrays' lengths against each other: a checkpoint with `mass` shorter than `pos` loads
-//! and then panics in the step (kept in `fuzz/corpus/checkpoint_json/`).
+//! round trip). The corpus keeps a checkpoint with `mass` shorter than `pos`, which loaded and
+//! then panicked in the step before `World::validate_restored` (now refused naming `mass`).
 
 #![no_main]
 
