@@ -1,20 +1,8 @@
 //! `curvdem eval` for the special-function and Hertz–Mindlin kernels, through the binary.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod common;
 
-fn eval(kernel: &str, method: &str, input: &str) -> (i32, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_curvdem"))
-        .args(["eval", kernel, "--method", method])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("run curvdem");
-    child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
-    let out = child.wait_with_output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
-}
+fn eval(kernel: &str, method: &str, input: &str) -> (i32, String, String) { common::curvdem_with_input(&["eval", kernel, "--method", method], input) }
 
 fn last_row(out: &str) -> Vec<String> {
     out.lines().last().unwrap().split(',').map(String::from).collect()

@@ -6,21 +6,11 @@
 use curvdem::cli::csv_eval::{check_outputs, run_csv, RowKernel};
 use curvdem::cli::{eval_kernel, EVAL_KERNELS};
 use curvdem_kernels::Method;
-use std::io::Write;
-use std::process::{Command, Stdio};
+use std::process::Command;
 
-fn eval(kernel: &str, input: &str) -> (i32, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_curvdem"))
-        .args(["eval", kernel])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("run curvdem");
-    child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
-    let out = child.wait_with_output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
-}
+mod common;
+
+fn eval(kernel: &str, input: &str) -> (i32, String, String) { common::curvdem_with_input(&["eval", kernel], input) }
 
 #[track_caller]
 fn assert_refused(kernel: &str, input: &str, row: usize, column: &str, range_words: &str) {

@@ -1,8 +1,7 @@
 //! `curvdem eval curvature` end to end: the binary reproduces the high-precision reference vectors,
 //! stays NaN-free at singular angles and names invalid columns.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod common;
 
 /// Agreement with the reference, relative to ρI (the kernel's budget; measured ~1e-14).
 const REF_REL: f64 = 1e-10;
@@ -10,16 +9,8 @@ const REF_REL: f64 = 1e-10;
 const ROUNDOFF: f64 = 1e-12;
 
 fn run(input: &str) -> (bool, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_curvdem"))
-        .args(["eval", "curvature"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn curvdem");
-    child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
-    let out = child.wait_with_output().unwrap();
-    (out.status.success(), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
+    let (code, out, err) = common::curvdem_with_input(&["eval", "curvature"], input);
+    (code == 0, out, err)
 }
 
 #[test]
