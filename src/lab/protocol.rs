@@ -294,10 +294,11 @@ pub fn servo_params<R: Rig>(rig: &R, cfg: &ProtocolConfig, d50: f64) -> ServoPar
 }
 
 /// Default integral gain of the servo per step. Chosen from the measured lateral-stress bias of
-/// drained compressions (sphere packings of 1000 and 5000 grains at 0.01–0.02/s, see
-/// `reference/lab/servo/`): the proportional servo (γ = 0) holds the lateral walls 3–7 % above
-/// σ0; γ = 0.002 (time constant ≈ 1000 steps, short against the ~10⁵ steps of a shear, long
-/// against the contact period of ~20 steps) brings the mean within 1 % without a limit cycle.
+/// drained compressions (`reference/lab/servo/`): on 1000 G1 spheres at 0.02/s the
+/// proportional servo (γ = 0) holds the lateral walls 6.5 % (HM) and 9.1 % (LS1) above σ0,
+/// γ = 0.002 0.34 % and 0.72 %; on 5000 spheres at 0.01/s +0.1 % (std 0.44 %). Its time
+/// constant, ≈ 1000 steps, is short against the ~10⁵–10⁶ steps of a shear and long against a
+/// contact's period (~20 steps), so it adds no oscillation.
 pub const SERVO_INTEGRAL: f64 = 0.002;
 
 /// A record falls due when |εz| is within this of the scheduled strain: the strain is a log of

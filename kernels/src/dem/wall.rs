@@ -23,7 +23,8 @@
 //! the proportional servo of the paper's reference, which must hold a stress error
 //! `σ − σ₀ = v k_w Δt/(α A)` to move the wall at speed `v`: when a lateral wall follows a
 //! dilating specimen at the speed the imposed strain rate causes, that is a bias of a few
-//! per cent (measured 3–7 % on 1000–5000 spheres at 0.01–0.02/s). The integral term `v_I`
+//! per cent (measured 2.2 % on 216 spheres, 6.5–9.1 % on 1000 at 0.02/s, 4.6–6.8 % on 5000 at
+//! 0.01/s with the former laboratory servo). The integral term `v_I`
 //! learns that speed — the role of YADE's velocity memory in `TriaxialStressController` — so
 //! that the mean error vanishes for a steady wall speed; `γ` is its gain per step
 //! (`1/(α γ)` steps is its time constant on a stiff linear wall). With no contact (`k_w = 0`)
