@@ -305,10 +305,6 @@ pub const SERVO_INTEGRAL: f64 = 0.002;
 /// wall positions accumulated in steps of ~1e-7, so 1e-12 only absorbs round-off.
 pub const RECORD_STRAIN_SLACK: f64 = 1e-12;
 
-/// Smallest stiffness the servo divides by: one particle–wall contact of the paper
-/// (LS, Kn = 1e6 N/m), so that a wall with no contacts approaches at the capped speed.
-pub const WALL_STIFFNESS_FLOOR: f64 = 1e6;
-
 /// Progress of a phase, for the progress bar.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Progress<'a> {
