@@ -2,11 +2,11 @@
 //! and LIGGGHTS (crate `curvdem-harness`) and writes its report under DIR.
 
 use crate::lab::gsd::Gsd;
-use crate::lab::protocol::{self, AxisControl, Loading, ProtocolConfig, Rig, WallStress};
+use crate::lab::protocol::{self, ProtocolConfig, Rig, WallStress};
 use crate::lab::specimen::{self, Group, SpecimenConfig};
 use crate::lab::world_rig::DemRig;
-use curvdem_harness::packing::{GenSpec, Lab, Packing, Phase, RunSpec, CONFINING};
-use curvdem_kernels::dem::{ContactModel, Params, World};
+use curvdem_harness::packing::{GenSpec, Packing};
+use curvdem_kernels::dem::{ContactModel, Params};
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::shape::Shape;
 use std::path::Path;
@@ -14,44 +14,13 @@ use std::path::Path;
 /// Runs the suite; `Ok(())` when every quantity passes, otherwise an error listing every
 /// failing quantity (and every missing program or failed run).
 pub fn run(out: &Path, quick: bool, only: &[String]) -> Result<(), String> {
-    let lab = Lab { generate: &packing_state, protocol: &packing_protocol };
-    let o = curvdem_harness::report::run_selected_with(out, quick, only, Some(lab))?;
+    let o = curvdem_harness::report::run_selected_with(out, quick, only, Some(&packing_state))?;
     eprintln!("crosscheck: {} checks, report in {}", o.n_checks, out.join("report.md").display());
     if o.failures.is_empty() {
         Ok(())
     } else {
         Err(format!("{} failing:\n  {}", o.failures.len(), o.failures.join("\n  ")))
     }
-}
-
-/// curvdem's runs of case 3 through the laboratory's protocol functions: the isotropic phase
-/// holds the stress servo on all six walls ([`protocol::hold`] with `AxisControl::Stress(σ0)`),
-/// the axial phase the controls of the laboratory's axisymmetric compression
-/// ([`protocol::shear_controls`] → [`protocol::wall_controls`]: z at the true strain rate, the
-/// lateral walls on the servo) — the same functions the paper's shears go through. The case's
-/// world keeps its own servo constants (proportional, as the other codes' servos are set up) and
-/// time step; the fixed step counts are the case's, for a step-by-step comparison.
-pub fn packing_protocol(world: World, spec: &RunSpec, observe: &mut dyn FnMut(&World, Phase, u64)) -> Result<(), String> {
-    let mut rig = DemRig::from_world(world, 1.0);
-    let cfg = ProtocolConfig { confining: CONFINING, strain_rate: spec.strain_rate, ..ProtocolConfig::default() };
-    let every = spec.record_every.max(1);
-    let mut s = 0;
-    while s < spec.iso_steps {
-        let n = every.min(spec.iso_steps - s);
-        protocol::hold(&mut rig, [AxisControl::Stress(CONFINING); 3], n)?;
-        s += n;
-        observe(&rig.world, Phase::Iso, s);
-    }
-    observe(&rig.world, Phase::Axial, 0);
-    let ctl = protocol::shear_controls(Loading::Compression, &cfg, rig.snapshot_wall_stress());
-    let mut s = 0;
-    while s < spec.axial_steps {
-        let n = every.min(spec.axial_steps - s);
-        protocol::hold(&mut rig, ctl, n)?;
-        s += n;
-        observe(&rig.world, Phase::Axial, s);
-    }
-    Ok(())
 }
 
 /// Confining stress of the generated state, Pa: a tenth of case 3's σ0, so that every code's

@@ -8,7 +8,7 @@
 
 use crate::case::{ContactModel, PathCase, SweepCase};
 use crate::trace::{PairSample, Trace};
-use curvdem_kernels::dem::{ContactModel as DemModel, Params, ParticleSpec, WallLaw, World};
+use curvdem_kernels::dem::{ContactModel as DemModel, Params, ParticleSpec, WallControl, WallLaw, World};
 use curvdem_kernels::law::tangential::TangentialHistory;
 use curvdem_kernels::linalg::Vec3;
 use std::time::Instant;
@@ -162,9 +162,8 @@ pub fn packing_wall_law(model: &crate::packing::Model) -> WallLaw {
     }
 }
 
-/// The packing world of case 3 (walls on the packing's box, friction, local damping, servo:
-/// proportional, γ = 0, as YADE's and LIGGGHTS's servos are set up here).
-pub fn packing_world(p: &crate::packing::Packing, model: &crate::packing::Model) -> Result<World, String> {
+/// The packing world of case 3 (walls on the packing's box, friction, local damping, servo).
+fn packing_world(p: &crate::packing::Packing, model: &crate::packing::Model) -> Result<World, String> {
     use crate::packing::{Model, DENSITY, FRICTION, LOCAL_DAMPING, SERVO_ALPHA};
     let params = Params {
         model: match model {
@@ -202,13 +201,38 @@ fn packing_row(w: &World, phase: crate::packing::Phase, step: u64) -> crate::pac
     crate::packing::Row { phase, step, walls, forces, contacts: c.len() as u64, sum_fn: c.iter().map(|k| k.fn_).sum() }
 }
 
-/// Case 3 in the curvdem loop, driven by the laboratory's protocol (`protocol`, see
-/// [`crate::packing::LabProtocol`]): the kernel's stress servo on all six walls, then the top and
+/// Steps between updates of the axial wall speed `0.5 ε̇ H` (true strain rate): the height
+/// changes by ε̇ Δt ≈ 1e-6 of itself per update.
+const AXIAL_UPDATE_STEPS: u64 = 10;
+
+/// Case 3 in the curvdem loop: isotropic kernel servo on all six walls, then the top and
 /// bottom walls at the true strain rate and the lateral walls on the servo.
-pub fn run_packing(p: &crate::packing::Packing, spec: &crate::packing::RunSpec, protocol: crate::packing::LabProtocol) -> Result<Vec<crate::packing::Row>, String> {
+pub fn run_packing(p: &crate::packing::Packing, spec: &crate::packing::RunSpec) -> Result<Vec<crate::packing::Row>, String> {
+    use crate::packing::{Phase, CONFINING};
     let mut w = packing_world(p, &spec.model)?;
     w.set_dt(spec.dt, false).map_err(|e| e.to_string())?;
+    w.set_isotropic_stress(CONFINING).map_err(|e| e.to_string())?;
     let mut rows = Vec::new();
-    protocol(w, spec, &mut |w, phase, step| rows.push(packing_row(w, phase, step)))?;
+    let mut s = 0;
+    while s < spec.iso_steps {
+        let n = spec.record_every.min(spec.iso_steps - s);
+        w.step(n).map_err(|e| e.to_string())?;
+        s += n;
+        rows.push(packing_row(&w, Phase::Iso, s));
+    }
+    let mut s = 0;
+    rows.push(packing_row(&w, Phase::Axial, 0));
+    while s < spec.axial_steps {
+        let (lo, hi) = w.box_extent();
+        let v = 0.5 * spec.strain_rate * (hi.z - lo.z);
+        w.set_wall_control(4, WallControl::Velocity(v)).map_err(|e| e.to_string())?;
+        w.set_wall_control(5, WallControl::Velocity(v)).map_err(|e| e.to_string())?;
+        let n = AXIAL_UPDATE_STEPS.min(spec.axial_steps - s);
+        w.step(n).map_err(|e| e.to_string())?;
+        s += n;
+        if s % spec.record_every < n || s == spec.axial_steps {
+            rows.push(packing_row(&w, Phase::Axial, s));
+        }
+    }
     Ok(rows)
 }

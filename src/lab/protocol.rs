@@ -327,9 +327,7 @@ pub struct PhaseResult {
     pub last: Record,
 }
 
-/// Drives the walls by the axis controls `ctl` for `n` steps (the building block of every
-/// phase, and of the cross-code case 3).
-pub fn hold<R: Rig>(rig: &mut R, ctl: [AxisControl; 3], n: u64) -> Result<(), String> {
+fn advance<R: Rig>(rig: &mut R, ctl: [AxisControl; 3], n: u64) -> Result<(), String> {
     rig.set_wall_controls(wall_controls(ctl));
     rig.step(n)
 }
@@ -355,7 +353,7 @@ pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, friction: f64, d5
         let l_target = target_v.cbrt();
         let gap = 0.5 * (e.x.min(e.y).min(e.z) - l_target).max(0.0);
         let n = ((gap / (speed * rig.dt())).ceil() as u64).clamp(1, CHUNK);
-        hold(rig, [AxisControl::Close(speed); 3], n)?;
+        advance(rig, [AxisControl::Close(speed); 3], n)?;
         steps += n;
         let frac = ((v_start - v) / (v_start - target_v)).clamp(0.0, 1.0);
         progress(&Progress { phase: "gas", steps, fraction: Some(frac), status: format!("e = {:.3}", v / vs - 1.0) });
@@ -392,7 +390,7 @@ pub fn consolidate<R: Rig>(rig: &mut R, model: ContactModel, name: &str, cfg: &P
     let mut steps = 0u64;
     let mut ok = 0u32;
     loop {
-        hold(rig, ctl, cfg.iso_check_interval)?;
+        advance(rig, ctl, cfg.iso_check_interval)?;
         steps += cfg.iso_check_interval;
         let s = rig.snapshot();
         let w = s.wall_stress();
