@@ -108,6 +108,8 @@ typedef struct {
 typedef struct {
     double normal_body_i[3];
     int32_t valid;
+    double previous_body_i[3];    /* the solution before normal_body_i, or zeros */
+    double gap;                   /* output: the gap when the last solve found the bodies apart, else 0 */
 } curvdem_warm_start;
 
 typedef struct {
@@ -122,7 +124,8 @@ typedef struct {
 } curvdem_contact_result;
 
 /* Contact detection; warm may be NULL. A failed solve returns CURVDEM_NOT_CONVERGED. A warm
- * start with valid != 0 must hold a finite unit normal (field "warm.normal_body_i"). */
+ * start with valid != 0 must hold a finite unit normal (field "warm.normal_body_i") and a
+ * previous_body_i that is zero or a finite unit normal (field "warm.previous_body_i"). */
 curvdem_status curvdem_contact(const curvdem_body *body_i, const curvdem_body *body_j,
                                curvdem_warm_start *warm, curvdem_contact_result *out);
 

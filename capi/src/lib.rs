@@ -326,6 +326,12 @@ pub struct CurvdemWarmStart {
     pub normal_body_i: [f64; 3],
     /// Non-zero when `normal_body_i` holds a previous solution.
     pub valid: i32,
+    /// The solution before `normal_body_i` (body i's frame), or zeros; the next solve starts
+    /// from the extrapolation of the two.
+    pub previous_body_i: [f64; 3],
+    /// Output only: the gap along `normal_body_i` when the last solve found the bodies apart,
+    /// else 0 (see `curvdem_kernels::geom::WarmStart::gap`).
+    pub gap: f64,
 }
 
 /// The contact of two bodies.
@@ -370,7 +376,9 @@ pub unsafe extern "C" fn curvdem_contact(
             // A stored warm start is the kernel's own unit normal; anything else would seed
             // the solver with NaN or a scaled direction.
             let n = if w.valid != 0 { unit_normal("warm.normal_body_i", w.normal_body_i)? } else { Vec3::from_array(w.normal_body_i) };
-            WarmStart { normal_body_i: n, valid: w.valid != 0 }
+            let p = Vec3::from_array(w.previous_body_i);
+            let previous_body_i = if w.valid != 0 && p != Vec3::ZERO { unit_normal("warm.previous_body_i", w.previous_body_i)? } else { Vec3::ZERO };
+            WarmStart { normal_body_i: n, valid: w.valid != 0, previous_body_i, gap: 0.0 }
         };
         if out.is_null() {
             return Err(CurvdemStatus::null("out"));
@@ -394,7 +402,7 @@ pub unsafe extern "C" fn curvdem_contact(
         finite_out("out.point_i", &result.point_i)?;
         finite_out("out.point_j", &result.point_j)?;
         if !warm.is_null() {
-            *warm = CurvdemWarmStart { normal_body_i: ws.normal_body_i.to_array(), valid: ws.valid as i32 };
+            *warm = CurvdemWarmStart { normal_body_i: ws.normal_body_i.to_array(), valid: ws.valid as i32, previous_body_i: ws.previous_body_i.to_array(), gap: ws.gap };
         }
         write(out, "out", result)
     })

@@ -162,10 +162,13 @@ fn contact_refuses_non_finite_poses_and_a_bad_warm_start() {
     unsafe { assert_invalid(curvdem_contact(&i, &bad, std::ptr::null_mut(), &mut c), "pose_j.orientation") };
     // A warm start marked valid must hold a unit normal (before: a NaN seed was iterated on).
     let (si, sj) = (se_body(1e-3, 0.0), se_body(1e-3, 1.3e-3));
-    let mut w = CurvdemWarmStart { normal_body_i: [f64::NAN, 0.0, 0.0], valid: 1 };
+    let mut w = CurvdemWarmStart { normal_body_i: [f64::NAN, 0.0, 0.0], valid: 1, previous_body_i: [0.0; 3], gap: 0.0 };
     unsafe { assert_invalid(curvdem_contact(&si, &sj, &mut w, &mut c), "warm.normal_body_i") };
+    // So must a non-zero previous normal.
+    let mut w = CurvdemWarmStart { normal_body_i: [1.0, 0.0, 0.0], valid: 1, previous_body_i: [2.0, 0.0, 0.0], gap: 0.0 };
+    unsafe { assert_invalid(curvdem_contact(&si, &sj, &mut w, &mut c), "warm.previous_body_i") };
     // An invalid (cold) warm start may hold anything.
-    let mut w = CurvdemWarmStart { normal_body_i: [f64::NAN, 0.0, 0.0], valid: 0 };
+    let mut w = CurvdemWarmStart { normal_body_i: [f64::NAN, 0.0, 0.0], valid: 0, previous_body_i: [0.0; 3], gap: 0.0 };
     assert_eq!(unsafe { curvdem_contact(&si, &sj, &mut w, &mut c) }.code, CURVDEM_OK);
     assert_eq!(w.valid, 1);
 }

@@ -83,7 +83,7 @@ fuzz_target!(|data: &[u8]| {
     // A warm start from an arbitrary direction (as after a large jump between steps): any
     // contact it reports satisfies δ = g(n), and it never calls an overlapping pair separated
     // (separation is reported only with a direction of negative overlap).
-    let mut arbitrary = WarmStart { normal_body_i: warm_dir, valid: true };
+    let mut arbitrary = WarmStart { normal_body_i: warm_dir, valid: true, ..WarmStart::default() };
     match contact(&si, &pi, &sj, &pj, &mut arbitrary) {
         Ok(Some(c)) => {
             let g = overlap_along(&si, &pi, &sj, &pj, c.normal);

@@ -107,7 +107,7 @@ fn coincident_centres_are_a_degenerate_error_for_every_pair() {
     for (si, sj, name) in [(sph, small, "sphere-sphere"), (sph, se(a), "sphere-superellipsoid"), (se(a), small, "superellipsoid-sphere"), (se(a), se(b), "superellipsoid-superellipsoid"), (se(a), se(a), "identical superellipsoids")] {
         degenerate(contact(&si, &pi, &sj, &pj, &mut WarmStart::default()), name);
         // A warm start does not make the pair less degenerate.
-        degenerate(contact(&si, &pi, &sj, &pj, &mut WarmStart { normal_body_i: Vec3::Z, valid: true }), name);
+        degenerate(contact(&si, &pi, &sj, &pj, &mut WarmStart { normal_body_i: Vec3::Z, valid: true, previous_body_i: Vec3::ZERO, gap: 0.0 }), name);
     }
     degenerate(contact_sphere_sphere(c, 1.0, c, 0.5), "contact_sphere_sphere");
     degenerate(contact_sphere_superellipsoid(c, 1.0, &a, &pj, &pi, &mut WarmStart::default()), "contact_sphere_superellipsoid");
@@ -355,7 +355,7 @@ fn regression_g3_pair_near_a_symmetry_plane_eps_0_64() {
         Vec3::new(0.00451102044839009, 0.004736542492167616, 0.004321749838963478),
         Quat::new(-0.6842465738098576, 0.6143257430030585, -0.3085617315662936, -0.24331084136557055),
     );
-    let warm_in = WarmStart { normal_body_i: Vec3::new(0.9660378877910808, 0.25363588734708925, 0.049392671539430055), valid: true };
+    let warm_in = WarmStart { normal_body_i: Vec3::new(0.9660378877910808, 0.25363588734708925, 0.049392671539430055), valid: true, previous_body_i: Vec3::ZERO, gap: 0.0 };
     let scale = si.rx.min(sj.rx);
     let brute = (0..BRUTE_DIRECTIONS_DENSE)
         .map(|k| {
@@ -517,4 +517,43 @@ fn radius_tensor_at_a_sharp_ridge_matches_finite_differences() {
         assert!(rel <= 3e-4, "normal {k}: largest radius {lmax:e}, finite differences {fd:e}");
     }
     eprintln!("worst relative difference of the largest radius: {worst:e}");
+}
+
+/// A pair whose normal turns and whose body `j` spins at constant rates (2e-5 and 1e-5 rad per
+/// step, about what a contact of the superellipsoid bench packing turns per step), solved step
+/// after step from its warm start. With the extrapolated start (the warm start keeps the last
+/// two normals) every solve agrees with a cold solve of the same pose — δ within 1e-12 of the
+/// size, the normal within 1e-9 rad — and the run takes fewer iterations than from the last
+/// normal alone (`previous_body_i` zeroed before each solve). Measured over steps 2–199: 98 vs
+/// 198 iterations at ε = 0.5, 99 vs 198 at ε = 1.4. A start extrapolated the wrong way
+/// (`2 n_previous − n`) takes 198 and fails the count.
+#[test]
+fn extrapolated_warm_start_follows_a_smooth_motion_in_fewer_iterations() {
+    for eps in [0.5, 1.4] {
+        let s = Superellipsoid::paper_family(1.0, 1.5, eps).unwrap();
+        let pi = pose(Vec3::ZERO, Quat::from_axis_angle(Vec3::new(0.0, 0.6, 0.8), 0.3));
+        let (mut extrapolated, mut plain) = (WarmStart::default(), WarmStart::default());
+        let (mut it_ex, mut it_plain) = (0u32, 0u32);
+        for k in 0..200 {
+            let t = k as f64;
+            let n = Quat::from_axis_angle(Vec3::new(1.0, -0.3, 0.2).try_normalize().unwrap(), 2e-5 * t).rotate(Vec3::new(0.5, 0.5, 0.70710678118654757));
+            let qj = Quat::from_axis_angle(Vec3::new(0.1, 0.9, -0.4).try_normalize().unwrap(), 1e-5 * t);
+            let pj = construct(&s, &pi, &s, qj, n, 1e-3);
+            let cold = contact(&se(s), &pi, &se(s), &pj, &mut WarmStart::default()).unwrap().unwrap();
+            let ex = contact(&se(s), &pi, &se(s), &pj, &mut extrapolated).unwrap().unwrap();
+            plain.previous_body_i = Vec3::ZERO;
+            let pl = contact(&se(s), &pi, &se(s), &pj, &mut plain).unwrap().unwrap();
+            for (name, c) in [("extrapolated", ex), ("plain", pl)] {
+                assert!((c.delta - cold.delta).abs() <= 1e-12, "ε={eps} step {k} {name}: δ {} vs cold {}", c.delta, cold.delta);
+                let angle = c.normal.cross(cold.normal).norm();
+                assert!(angle <= 1e-9, "ε={eps} step {k} {name}: normal {angle:e} rad from the cold solve");
+            }
+            if k > 1 {
+                it_ex += ex.iterations;
+                it_plain += pl.iterations;
+            }
+        }
+        eprintln!("ε = {eps}: iterations extrapolated {it_ex}, last normal {it_plain}");
+        assert!(it_ex < it_plain, "ε={eps}: extrapolated start took {it_ex} iterations, the last normal alone {it_plain}");
+    }
 }

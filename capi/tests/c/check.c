@@ -99,7 +99,7 @@ int main(void) {
     };
     int pairs[3][2] = {{0, 1}, {2, 0}, {2, 3}};
     for (int p = 0; p < 3; p++) {
-        curvdem_warm_start ws = {{0.0, 0.0, 0.0}, 0};
+        curvdem_warm_start ws = {{0.0, 0.0, 0.0}, 0, {0.0, 0.0, 0.0}, 0.0};
         for (int pass = 0; pass < 2; pass++) {
             curvdem_contact_result cr;
             curvdem_curvature_pair cc;

@@ -197,9 +197,18 @@ impl World {
             return Err(err("hist", None, Error::invalid("length", self.hist.len() as f64, "one entry per listed pair (the length of `nl.pairs`)")));
         }
         for (k, h) in self.hist.iter().enumerate() {
-            if !h.hist.h.is_finite() || !h.warm.normal_body_i.is_finite() {
+            if !h.hist.h.is_finite() || !h.warm.normal_body_i.is_finite() || !h.warm.previous_body_i.is_finite() {
                 return Err(err("hist", Some(k), Error::invalid("hist", f64::NAN, "finite components")));
             }
+            if !(h.clear_until >= 0.0 && h.clear_until.is_finite() && h.warm.gap >= 0.0 && h.warm.gap.is_finite()) {
+                return Err(err("hist", Some(k), Error::invalid("clear_until", h.clear_until, "finite, >= 0 (with a finite gap >= 0)")));
+            }
+        }
+        if !(self.motion.is_empty() || self.motion.len() == n) {
+            return Err(err("motion", None, Error::invalid("length", self.motion.len() as f64, "0 or one entry per particle")));
+        }
+        if let Some(k) = self.motion.iter().position(|m| !(*m >= 0.0 && m.is_finite())) {
+            return Err(err("motion", Some(k), Error::invalid("motion", self.motion[k], "finite, >= 0")));
         }
         if !(self.wall_hist.is_empty() || self.wall_hist.len() == 6 * n) {
             return Err(err("wall_hist", None, Error::invalid("length", self.wall_hist.len() as f64, "0 or 6 entries per particle")));

@@ -16,7 +16,10 @@ impl World {
             self.nl.build(&self.pos, &self.radius, &mut self.hist, &mut self.scratch.hist_swap);
         }
         let self_dt_forced = self.dt_forced;
-        let World { params, pos, vel, omega, orient, angmom, shape, is_sphere, radius, size, mass, inertia, walls, nl, hist, wall_hist, scratch: s, .. } = self;
+        let World { params, pos, vel, omega, orient, angmom, shape, is_sphere, radius, size, mass, inertia, walls, motion, nl, hist, wall_hist, scratch: s, .. } = self;
+        if motion.len() != n {
+            motion.resize(n, 0.0);
+        }
         if s.dt_mass.len() != n {
             s.dt_mass.clear();
             s.dt_mass.extend((0..n).map(|i| timestep_mass(mass[i], inertia[i], radius[i])));
@@ -62,16 +65,24 @@ impl World {
                 // broad phase, which costs powf calls)
                 let rs = ri + rj;
                 if (pos[j] - pos[i]).norm2() >= rs * rs {
-                    s.hist[k] = PairState { hist: ContactHistory::default(), warm: ps.warm };
+                    s.hist[k] = PairState { hist: ContactHistory::default(), ..ps };
                     continue;
                 }
+                // apart at the last solve by more than both have moved since: still apart
+                let moved = motion[i] + motion[j];
+                if ps.clear_until > moved {
+                    s.hist[k] = PairState { hist: ContactHistory::default(), ..ps };
+                    continue;
+                }
+                ps.warm.gap = 0.0;
                 let pi = Pose { position: pos[i], orientation: orient[i] };
                 let pj = Pose { position: pos[j], orientation: orient[j] };
                 let warm_before = ps.warm;
                 let c = match crate::geom::contact(&shape[i], &pi, &shape[j], &pj, &mut ps.warm) {
                     Ok(Some(c)) => c,
                     Ok(None) => {
-                        s.hist[k] = PairState { hist: ContactHistory::default(), warm: ps.warm };
+                        let clear_until = separation_certificate(ps.warm.gap, moved);
+                        s.hist[k] = PairState { hist: ContactHistory::default(), warm: ps.warm, clear_until };
                         continue;
                     }
                     Err(error) => {
@@ -124,6 +135,7 @@ impl World {
             if ks > 0.0 {
                 eel += 0.5 * fs.norm2() / ks;
             }
+            ps.clear_until = 0.0;
             s.hist[k] = ps;
             active += 1;
             if p.record_contacts {
@@ -262,6 +274,7 @@ impl World {
         s.omega.resize(n, Vec3::ZERO);
         s.orient.resize(n, Quat::IDENTITY);
         s.angmom.resize(n, Vec3::ZERO);
+        s.motion.resize(n, 0.0);
         let alpha = p.local_damping;
         let mut ke = 0.0;
         let mut work = 0.0;
@@ -269,6 +282,7 @@ impl World {
             let (pos, vel, omega, orient, angmom) = (&pos[..n], &vel[..n], &omega[..n], &orient[..n], &angmom[..n]);
             let (mass, inertia, is_sphere, force, torque) = (&mass[..n], &inertia[..n], &is_sphere[..n], &s.force[..n], &s.torque[..n]);
             let (xo, vo, wo, qo, lo) = (&mut s.pos[..n], &mut s.vel[..n], &mut s.omega[..n], &mut s.orient[..n], &mut s.angmom[..n]);
+            let (motion, mo, radius) = (&motion[..n], &mut s.motion[..n], &radius[..n]);
             let mut all_finite = true;
             for i in 0..n {
                 let m = mass[i];
@@ -292,6 +306,9 @@ impl World {
                     all_finite &= q.is_finite();
                     rotation::rotational_energy(q, l, inertia[i])
                 };
+                // displacement bound of the particle's points (see `separation_certificate`)
+                let turn = if is_sphere[i] { 0.0 } else { 2.0 * radius[i] * quat_distance(orient[i], qo[i]) };
+                mo[i] = motion[i] + ((x - pos[i]).norm() + turn);
                 all_finite &= x.is_finite() & v.is_finite() & wo[i].is_finite();
                 ke += 0.5 * m * v.norm2() + erot;
                 xo[i] = x;
@@ -352,6 +369,7 @@ impl World {
         core::mem::swap(omega, &mut s.omega);
         core::mem::swap(orient, &mut s.orient);
         core::mem::swap(angmom, &mut s.angmom);
+        core::mem::swap(motion, &mut s.motion);
         core::mem::swap(hist, &mut s.hist);
         if wall_fric {
             core::mem::swap(wall_hist, &mut s.wall_hist);
@@ -404,4 +422,14 @@ fn kinetic_energy_of(mass: &[f64], inertia: &[Vec3], is_sphere: &[bool], vel: &[
         e += if is_sphere[i] { 0.5 * inertia[i].x * omega[i].norm2() } else { rotation::rotational_energy(orient[i], angmom[i], inertia[i]) };
     }
     e
+}
+
+/// `|q' − q|` for the sign of `q'` with `q·q' ≥ 0` (both unit): `2 sin(θ/4)` for the rotation
+/// angle θ between them.
+#[inline]
+fn quat_distance(a: Quat, b: Quat) -> f64 {
+    let d = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+    let s = if d < 0.0 { -1.0 } else { 1.0 };
+    let (w, x, y, z) = (b.w * s - a.w, b.x * s - a.x, b.y * s - a.y, b.z * s - a.z);
+    math::sqrt(w * w + x * x + y * y + z * z)
 }

@@ -71,6 +71,8 @@ pub enum Outcome {
     Separated {
         /// A separating direction (from `a` towards `b`): `g(normal) < 0`.
         normal: Vec3,
+        /// The gap along it, `−g(normal) > 0`.
+        gap: f64,
         /// Support-pair evaluations used.
         iterations: u32,
     },
@@ -141,7 +143,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
     let mut prev_len = f64::INFINITY;
     for it in 0..max_iter {
         if cur.delta < 0.0 {
-            return Run::Done(Outcome::Separated { normal: cur.n, iterations: it + 1 });
+            return Run::Done(Outcome::Separated { normal: cur.n, gap: -cur.delta, iterations: it + 1 });
         }
         // Model Hessian K = R_a + R_b − δ I, eigenvalues floored.
         let k = cur.ra.plus(cur.rb).plus(Sym2::iso(-cur.delta));
@@ -181,7 +183,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
             let trial = (cur.n + cur.t1 * s1 + cur.t2 * s2).try_normalize().and_then(|n| evaluate(a, b, n));
             if let Some(e) = trial {
                 if e.delta < 0.0 {
-                    return Run::Done(Outcome::Separated { normal: e.n, iterations: it + 1 });
+                    return Run::Done(Outcome::Separated { normal: e.n, gap: -e.delta, iterations: it + 1 });
                 }
                 let slope = cur.g1 * s1 + cur.g2 * s2;
                 if e.delta <= cur.delta + ARMIJO * slope + round {
@@ -190,7 +192,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
                     cur = if refined {
                         match line_minimum(a, b, cur.n, v, slope, e) {
                             Ok(m) => m,
-                            Err(sep) => return Run::Done(Outcome::Separated { normal: sep, iterations: it + 1 }),
+                            Err((normal, gap)) => return Run::Done(Outcome::Separated { normal, gap, iterations: it + 1 }),
                         }
                     } else {
                         e
@@ -265,7 +267,7 @@ fn directional_slope(e: &Eval, v: Vec3, t: f64) -> f64 {
 /// overshot (`φ'(0) = slope0 < 0 < φ'(1)`): Illinois regula falsi on `φ'`, stopping when
 /// `|φ'| ≤ LINE_SLOPE_REL |φ'(0)|` or after [`LINE_EVALUATIONS`] evaluations; returns the
 /// evaluation with the smallest overlap among `end` (the Armijo-accepted step) and the
-/// search points, or `Err(n)` with a separating direction.
+/// search points, or `Err((n, −g(n)))` with a separating direction and its gap.
 ///
 /// Why: near the symmetry planes of a body with ε < 1 its support point moves as
 /// `|n_⊥|^(ε/(2−ε))`, so `g` grows like `|s|^(1 + ε/(2−ε))` across them and its Hessian is
@@ -273,7 +275,7 @@ fn directional_slope(e: &Eval, v: Vec3, t: f64) -> f64 {
 /// exceeds 1 for ε < 2/3: the plain iteration bounces across the plane without converging
 /// (the G3 specimens, ε ≈ 0.64). The 1-D minimum along the Newton direction removes the
 /// overshoot; a smooth minimum (where `φ'(1) ≈ 0`) never triggers the search.
-fn line_minimum<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3, v: Vec3, slope0: f64, end: Eval) -> Result<Eval, Vec3> {
+fn line_minimum<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3, v: Vec3, slope0: f64, end: Eval) -> Result<Eval, (Vec3, f64)> {
     let (mut lo, mut flo) = (0.0, slope0);
     let (mut hi, mut fhi) = (1.0, directional_slope(&end, v, 1.0));
     let mut best = end;
@@ -283,7 +285,7 @@ fn line_minimum<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3, v: Vec3, sl
         let t = if t > lo && t < hi { t } else { 0.5 * (lo + hi) };
         let Some(e) = (n + v * t).try_normalize().and_then(|m| evaluate(a, b, m)) else { break };
         if e.delta < 0.0 {
-            return Err(e.n);
+            return Err((e.n, -e.delta));
         }
         if e.delta < best.delta {
             best = e;
@@ -334,7 +336,7 @@ pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -
         };
         let g = n.dot(pa - pb);
         if g < 0.0 {
-            return Outcome::Separated { normal: n, iterations: used + k + 1 };
+            return Outcome::Separated { normal: n, gap: -g, iterations: used + k + 1 };
         }
         if g < best.0 {
             best = (g, n);
@@ -348,7 +350,7 @@ pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -
         Run::Done(Outcome::Overlap { normal, point_a, point_b, delta, iterations, .. }) => {
             Outcome::Overlap { normal, point_a, point_b, delta, iterations: base + iterations, fallback: true }
         }
-        Run::Done(Outcome::Separated { normal, iterations }) => Outcome::Separated { normal, iterations: base + iterations },
+        Run::Done(Outcome::Separated { normal, gap, iterations }) => Outcome::Separated { normal, gap, iterations: base + iterations },
         Run::Done(Outcome::Failed { iterations, residual }) | Run::Stalled { iterations, residual } => {
             Outcome::Failed { iterations: base + iterations, residual }
         }
@@ -380,6 +382,24 @@ fn best_candidate<A: SupportMap, B: SupportMap>(a: &A, b: &B, q_i: crate::linalg
     best
 }
 
+/// The starting normal of a warm solve (body `i`'s frame): the linear extrapolation
+/// `normalize(2 n − n_previous)` of the last two solutions when both are held, else the last.
+///
+/// Why: in a DEM run a contact normal turns smoothly from step to step, so the last normal is
+/// off by one step's turn and Newton needs a second evaluation; the extrapolation is off by
+/// the change of the turn. On the 1000-grain superellipsoid bench packing (HM, 100 steps,
+/// `examples/dem_profile.rs`) the first Newton step fell from 1e-5–1e-4 rad (97 % of
+/// contacts) to 1e-7–1e-5 rad, and the loop's time by 13 %.
+#[inline]
+fn extrapolated_start(warm: &crate::geom::WarmStart) -> Vec3 {
+    let (n, p) = (warm.normal_body_i, warm.previous_body_i);
+    if p.norm2() > 0.0 {
+        (n * 2.0 - p).try_normalize().unwrap_or(n)
+    } else {
+        n
+    }
+}
+
 /// The iterative contact of two support maps placed in a frame whose origin is `origin`
 /// (world), with the warm start kept in the frame of body `i` (orientation `q_i`); `scale` is
 /// the pair's length scale (the smallest semi-axis). Shared by
@@ -397,7 +417,7 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
     let n0 = if cold {
         match (b.centre() - a.centre()).try_normalize() { Some(d) => d, None => q_i.rotate(Vec3::X) }
     } else {
-        q_i.rotate(warm.normal_body_i)
+        q_i.rotate(extrapolated_start(warm))
     };
     let mut out = solve(a, b, n0, scale);
     // Cold starts: a stationary point is accepted only if no candidate direction beats it;
@@ -417,12 +437,13 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
         }
     }
     match out {
-        Outcome::Separated { normal, .. } => {
-            *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true };
+        Outcome::Separated { normal, gap, .. } => {
+            *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true, previous_body_i: Vec3::ZERO, gap };
             Ok(None)
         }
         Outcome::Overlap { normal, point_a, point_b, delta, iterations, fallback } => {
-            *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true };
+            let previous_body_i = if warm.valid { warm.normal_body_i } else { Vec3::ZERO };
+            *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true, previous_body_i, gap: 0.0 };
             if !(delta > 0.0) {
                 return Ok(None);
             }

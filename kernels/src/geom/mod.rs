@@ -142,6 +142,18 @@ pub struct WarmStart {
     pub normal_body_i: Vec3,
     /// True when `normal_body_i` holds a previous solution.
     pub valid: bool,
+    /// The solution before `normal_body_i` (same frame), or zero when there is none: after a
+    /// cold start, and after a solve that found the bodies apart. When both are held, the next
+    /// solve starts from the linear extrapolation `normalize(2 n − n_previous)`.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub previous_body_i: Vec3,
+    /// Output: when the last solve found the bodies apart, the gap `−g > 0` along
+    /// `normal_body_i` (rotated to the world by body `i`'s orientation of that solve) — a
+    /// certificate: the bodies stay apart while the points of both together move by less than
+    /// this; 0 otherwise, and left unchanged when the broad phase separates the pair. The
+    /// solver does not read it.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub gap: f64,
 }
 
 /// Curvatures of both bodies at a contact, with the angle between their principal directions.

@@ -4,6 +4,7 @@
 
 use crate::linalg::{Quat, Vec3};
 use crate::shape::Superellipsoid;
+use crate::shape::superellipsoid_support::EqualEpsForm;
 
 /// A 2×2 symmetric tensor `[a b; b c]` in a tangent basis `(t1, t2)`.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -114,6 +115,8 @@ pub struct SuperellipsoidSupport<'a> {
     pub rot: crate::linalg::Mat3,
     /// Its transpose (world → body).
     pub rot_t: crate::linalg::Mat3,
+    /// The shape's ε1 = ε2 constants (`None` for ε1 ≠ ε2), built once per pair.
+    pub form: Option<EqualEpsForm>,
 }
 
 impl<'a> SuperellipsoidSupport<'a> {
@@ -122,7 +125,7 @@ impl<'a> SuperellipsoidSupport<'a> {
     #[inline]
     pub fn new(shape: &'a Superellipsoid, c: Vec3, q: Quat, scale: f64) -> Self {
         let rot = q.to_mat3();
-        SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale), rot, rot_t: rot.transpose() }
+        SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale), rot, rot_t: rot.transpose(), form: EqualEpsForm::new(shape) }
     }
 }
 
@@ -157,7 +160,8 @@ impl SupportMap for SuperellipsoidSupport<'_> {
         // the determinant of the tangent block `Tᵀ ∇∇f T` (for an orthonormal frame (u, v, nb)
         // the 2×2 block's determinant is the (nb, nb) cofactor), from products of the Hessian's
         // entries without the cancellation of `ac − b²` (see below).
-        let (pb, tu, adj) = if let Some((pb, d)) = self.shape.support_hessian_equal_eps(nb) {
+        let equal = match &self.form { Some(f) => self.shape.support_hessian_with(f, nb), None => None };
+        let (pb, tu, adj) = if let Some((pb, d)) = equal {
             let hu = Vec3::new(d.x * u.x, d.y * u.y, d.z * u.z);
             let adj = nb.x * nb.x * (d.y * d.z) + nb.y * nb.y * (d.x * d.z) + nb.z * nb.z * (d.x * d.y);
             (pb, Sym2 { a: u.dot(hu), b: v.dot(hu), c: v.dot(Vec3::new(d.x * v.x, d.y * v.y, d.z * v.z)) }, adj)
@@ -170,8 +174,8 @@ impl SupportMap for SuperellipsoidSupport<'_> {
         // |∇f| by Euler's relation: f is homogeneous of degree 2/ε2 (both of its terms are), so
         // x·∇f = 2/ε2 on the surface, and ∇f = |∇f| nb there: |∇f| = 2 / (ε2 nb·x). Saves the
         // six `powf` of the gradient; nb·x > 0 is the support value (the centre is inside).
-        let g = 2.0 / (self.shape.eps2 * nb.dot(pb));
-        let m = Sym2 { a: tu.a / g, b: tu.b / g, c: tu.c / g };
+        let g_inv = 0.5 * self.shape.eps2 * nb.dot(pb);
+        let m = Sym2 { a: tu.a * g_inv, b: tu.b * g_inv, c: tu.c * g_inv };
         // The Weingarten eigenvalues: the larger from the 2×2 (no cancellation), the smaller as
         // det/κmax with det = adj/|∇f|². From the 2×2 alone (m − r, or ac − b²) the smaller one
         // is lost below ~1e-16 κmax — on the sharp ridge of an ε = (0.30, 1.75) body κmax is
@@ -180,12 +184,12 @@ impl SupportMap for SuperellipsoidSupport<'_> {
         // `warm_restart_at_a_sharp_ridge_of_a_boxy_body`). Floor the smaller at the curvature of
         // the largest radius used, then invert: R = adj(M + shift I) / det(M + shift I).
         let (kmax, _) = m.eigenvalues();
-        let det0 = adj / (g * g);
+        let det0 = adj * (g_inv * g_inv);
         let kmin = if kmax > 0.0 { det0 / kmax } else { kmax };
         let shift = if kmin < self.min_curvature { self.min_curvature - kmin } else { 0.0 };
         let (a, b, c) = (m.a + shift, m.b, m.c + shift);
-        let det = (kmax + shift) * (kmin + shift);
-        let radii = Sym2 { a: c / det, b: -b / det, c: a / det };
+        let inv_det = 1.0 / ((kmax + shift) * (kmin + shift));
+        let radii = Sym2 { a: c * inv_det, b: -b * inv_det, c: a * inv_det };
         let point = self.c + self.rot.mul_vec(pb);
         if point.is_finite() && radii.a.is_finite() && radii.b.is_finite() && radii.c.is_finite() {
             Some(SupportPoint { point, radii })

@@ -11,6 +11,34 @@ use crate::math::{self, signed_pow};
 use crate::shape::superellipsoid::Superellipsoid;
 use crate::shape::superellipsoid_surface::SINGULAR_FLOOR;
 
+/// The constants of the ε1 = ε2 support map and Hessian of one shape, computed once per pair
+/// by [`crate::geom::support::SuperellipsoidSupport::new`]: `k = 1/(2 − ε)`, the Hessian
+/// factors `p(p − 1)/r_i²` (`p = 2/ε`; ellipsoids: the Hessian `2/r_i²` itself).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EqualEpsForm {
+    k: f64,
+    ellipsoid: bool,
+    hess: Vec3,
+    /// `p − 2`, for the floored value `SINGULAR_FLOOR^(p−2)` (computed only where needed).
+    p_minus_2: f64,
+}
+
+impl EqualEpsForm {
+    /// The constants of `s`, or `None` when ε1 ≠ ε2.
+    pub fn new(s: &Superellipsoid) -> Option<Self> {
+        if s.eps1 != s.eps2 {
+            return None;
+        }
+        let r2 = Vec3::new(s.rx * s.rx, s.ry * s.ry, s.rz * s.rz);
+        if s.is_ellipsoid() {
+            return Some(EqualEpsForm { k: 1.0, ellipsoid: true, hess: Vec3::new(2.0 / r2.x, 2.0 / r2.y, 2.0 / r2.z), p_minus_2: 0.0 });
+        }
+        let p = 2.0 / s.eps1;
+        let c = p * (p - 1.0);
+        Some(EqualEpsForm { k: 1.0 / (2.0 - s.eps1), ellipsoid: false, hess: Vec3::new(c / r2.x, c / r2.y, c / r2.z), p_minus_2: p - 2.0 })
+    }
+}
+
 /// `max_{t ∈ [0,1]} A t^ε + B (1 − t)^ε` for `A, B >= 0`: `max(A, B)` for ε >= 1 (convex in
 /// t), `(A^k + B^k)^(1/k)` with `k = 1/(1 − ε)` for ε < 1 (stationary point; Hölder).
 fn max_blend(a: f64, b: f64, eps: f64) -> f64 {
@@ -71,54 +99,57 @@ impl Superellipsoid {
     ///
     /// With ε1 = ε2 the general closed form collapses (`Λ^((2−ε1)/(2−ε2)) = Λ`): with
     /// `g_i = |m_i|^(1/(2−ε))` and `ρ = |g|`, `X_i = s(m_i) (g_i/ρ)^ε`, hence
-    /// `|X_i|^(2/ε) = (g_i/ρ)²` without a further power. Four `ln`, six `exp` and one `sqrt`
-    /// instead of eight `powf` and two `hypot`; `f = Σ|X_i|^(2/ε)` is then separable, so its Hessian is
-    /// diagonal (used by the contact support map).
+    /// `|X_i|^(2/ε) = g_i²/ρ²` without a further power: `l_i = ln|m_i| /(2 − ε)`,
+    /// `g_i = exp l_i`, `X_i = exp(ε (l_i − ½ ln ρ²))` (four `ln`, six `exp`, no square root);
+    /// `l_i = −∞` at `m_i = 0` gives exact zeros. (Branch-free polynomial `log2`/`exp2` of
+    /// 1.5–1.9 ulp, vectorisable over the three lanes, measured 7 % slower than the platform's
+    /// `ln`/`exp` here on x86-64 without FMA, so the platform's are kept.) `f = Σ|X_i|^(2/ε)` is then separable, so its
+    /// Hessian is diagonal (used by the contact support map).
     #[inline]
     pub(crate) fn support_equal_eps(&self, m: Vec3) -> (Vec3, Vec3, Vec3) {
-        let k = 1.0 / (2.0 - self.eps1);
+        self.support_equal_eps_with(1.0 / (2.0 - self.eps1), m)
+    }
+
+    /// [`Self::support_equal_eps`] with `k = 1/(2 − ε)` given.
+    #[inline(always)]
+    fn support_equal_eps_with(&self, k: f64, m: Vec3) -> (Vec3, Vec3, Vec3) {
         let e = self.eps1;
-        // One logarithm per coordinate feeds both powers: g_i = exp(k l_i) and
-        // X_i = exp(ε (k l_i − ln ρ)); l_i = −∞ at m_i = 0 gives exact zeros.
-        let l = Vec3::new(math::ln(math::abs(m.x)) * k, math::ln(math::abs(m.y)) * k, math::ln(math::abs(m.z)) * k);
-        let g = Vec3::new(math::exp(l.x), math::exp(l.y), math::exp(l.z));
-        // max g_i = 1 (m has max-norm one), so ρ ∈ [1, √3]: no overflow or underflow.
-        let r2 = g.dot(g);
-        let t = g / math::sqrt(r2);
+        let l = [math::ln(math::abs(m.x)) * k, math::ln(math::abs(m.y)) * k, math::ln(math::abs(m.z)) * k];
+        let g = [math::exp(l[0]), math::exp(l[1]), math::exp(l[2])];
+        // max g_i = 1 (m has max-norm one), so ρ² ∈ [1, 3]: no overflow or underflow.
+        let r2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
         let lr = 0.5 * math::ln(r2);
-        let q = Vec3::new(math::exp(e * (l.x - lr)), math::exp(e * (l.y - lr)), math::exp(e * (l.z - lr)));
+        let q = [math::exp(e * (l[0] - lr)), math::exp(e * (l[1] - lr)), math::exp(e * (l[2] - lr))];
+        let inv_r2 = 1.0 / r2;
         let sg = |v: f64, m: f64| if m < 0.0 { -v } else { v };
-        let x = Vec3::new(self.rx * sg(q.x, m.x), self.ry * sg(q.y, m.y), self.rz * sg(q.z, m.z));
-        (x, Vec3::new(t.x * t.x, t.y * t.y, t.z * t.z), q)
+        let x = Vec3::new(self.rx * sg(q[0], m.x), self.ry * sg(q[1], m.y), self.rz * sg(q[2], m.z));
+        (x, Vec3::new(g[0] * g[0] * inv_r2, g[1] * g[1] * inv_r2, g[2] * g[2] * inv_r2), Vec3::new(q[0], q[1], q[2]))
     }
 
     /// The support point with normal `n` (body frame, unit) and the diagonal of the implicit
-    /// Hessian `∇∇f` there (1/m²), for ε1 = ε2 (`None` otherwise; ellipsoids: `2/r_i²`):
-    /// `f_ii = p(p − 1) |X_i|^(p−2) / r_i²`, `p = 2/ε`, with `|X_i|^(p−2) = |X_i|^p / |X_i|²`
-    /// (no power) and `|X_i|` floored at [`SINGULAR_FLOOR`] as in [`Self::implicit_hessian`].
-    #[inline]
-    pub(crate) fn support_hessian_equal_eps(&self, n: Vec3) -> Option<(Vec3, Vec3)> {
-        if self.eps1 != self.eps2 {
-            return None;
-        }
+    /// Hessian `∇∇f` there (1/m²), for ε1 = ε2 with the shape's constants `c`
+    /// ([`EqualEpsForm::new`], ellipsoids: `2/r_i²`): `f_ii = p(p − 1) |X_i|^(p−2) / r_i²`,
+    /// `p = 2/ε`, with `|X_i|^(p−2) = |X_i|^p / |X_i|²` (no power; the three reciprocals
+    /// `1/X_i²` from one division) and `|X_i|` floored at [`SINGULAR_FLOOR`] as in
+    /// [`Self::implicit_hessian`].
+    #[inline(always)]
+    pub(crate) fn support_hessian_with(&self, c: &EqualEpsForm, n: Vec3) -> Option<(Vec3, Vec3)> {
         let m = Vec3::new(self.rx * n.x, self.ry * n.y, self.rz * n.z);
         let mm = m.abs().max_elem();
         if !(mm > 0.0 && mm.is_finite()) { return None; }
-        if self.is_ellipsoid() {
+        let m = m * (1.0 / mm);
+        if c.ellipsoid {
             // x = D²n/|Dn|, ∇∇f = 2 D⁻².
-            let m = m / mm;
-            let s = m.norm();
-            let x = Vec3::new(self.rx * m.x / s, self.ry * m.y / s, self.rz * m.z / s);
-            return Some((x, Vec3::new(2.0 / (self.rx * self.rx), 2.0 / (self.ry * self.ry), 2.0 / (self.rz * self.rz))));
+            let s = 1.0 / m.norm();
+            return Some((Vec3::new(self.rx * m.x * s, self.ry * m.y * s, self.rz * m.z * s), c.hess));
         }
-        let (x, qp, q) = self.support_equal_eps(m / mm);
-        let p = 2.0 / self.eps1;
-        let c = p * (p - 1.0);
-        let h = |qp: f64, q: f64, r: f64| {
-            let f = if q > SINGULAR_FLOOR { qp / (q * q) } else { math::powf(SINGULAR_FLOOR, p - 2.0) };
-            c * f / (r * r)
-        };
-        Some((x, Vec3::new(h(qp.x, q.x, self.rx), h(qp.y, q.y, self.ry), h(qp.z, q.z, self.rz))))
+        let (x, qp, q) = self.support_equal_eps_with(c.k, m);
+        let f = SINGULAR_FLOOR;
+        let (qx, qy, qz) = (q.x.max(f), q.y.max(f), q.z.max(f));
+        let inv = 1.0 / (qx * qy * qz);
+        let (ix, iy, iz) = (inv * qy * qz, inv * qx * qz, inv * qx * qy);
+        let h = |qp: f64, q: f64, i: f64, hess: f64| if q > f { hess * qp * (i * i) } else { hess * math::powf(f, c.p_minus_2) };
+        Some((x, Vec3::new(h(qp.x, q.x, ix, c.hess.x), h(qp.y, q.y, iy, c.hess.y), h(qp.z, q.z, iz, c.hess.z))))
     }
 
     /// The support function `h(d) = max_x d·x` over the body.
