@@ -28,6 +28,8 @@
 //! Z = 3.38, LS Z = 3.55) and the contact-shortcut guard, two runs on an idle machine gave
 //! HM 2.58 / 2.75 µs and LS 1.64 / 2.05 µs per contact-step (HM/LS = 1.58 / 1.34): the
 //! ratio moves by more than the kernel change between runs.
+//! 2026-12-18, the same machine with one other job: HM 2196 → 1634 ns and LS 1646 → 1007 ns
+//! per contact-step (1.34×, 1.63×) from extrapolated warm starts and separation certificates.
 //! Neighbour-list build alone (loose jittered grid): 568, 577, 595 ns per particle at
 //! N = 512, 4913, 50 653: flat, i.e. O(N); a build happens every few hundred steps.
 
