@@ -96,3 +96,19 @@ pub const CURVATURE_SIZE_MIN: f64 = 1e-50;
 
 /// Upper end of the semi-axis range of [`CURVATURE_SIZE_MIN`], m.
 pub const CURVATURE_SIZE_MAX: f64 = 1e50;
+
+/// The Hertz–Mindlin chain of a contact (detection → curvatures at the contact points → ω →
+/// stiffness) against the 40-digit reference (`kernels/tests/geom_reference.rs`,
+/// `hm_chain_matches_the_high_precision_reference`, 55 contacts): principal curvatures,
+/// relative. Measured 5.9e-8: the kernel's contact points are within 1.4e-8 sizes of the
+/// reference points (Newton stops at 1e-9 rad), and the curvature there varies on the scale
+/// of the radius; bound 5× that. The seed's error (curvature at the other body's point) is
+/// 19× off in kn.
+pub const CHAIN_CURVATURE_REL: f64 = 3e-7;
+/// The chain's ω, rad: measured 5.3e-9 (the same point offset turning the principal
+/// directions); bound 6× that.
+pub const CHAIN_OMEGA_ABS: f64 = 3e-8;
+/// The chain's kn and ks, relative: measured 6.4e-9 (the stiffness goes with about the square
+/// root of the curvature sums, and most of a body's curvature error cancels in them); bound
+/// 5× that. Ignoring ω moves them by up to 0.26.
+pub const CHAIN_STIFFNESS_REL: f64 = 3e-8;

@@ -80,3 +80,70 @@ fn omega_of_crossed_ellipsoids_is_the_crossing_angle() {
         assert!((k.omega - expect).abs() < 1e-9, "α = {alpha}: ω = {}", k.omega);
     }
 }
+
+/// The whole Hertz–Mindlin chain of each reference contact — contact detection, curvatures at
+/// the contact points, ω, stiffness — against `reference/vectors/contact_chain.csv` (principal
+/// curvatures of the implicit surfaces at the 40-digit reference points, ω from their
+/// directions, kn and ks by Boussinesq/Cerruti quadrature; generator
+/// `reference/generate/contact_chain_reference.py`; ridge contacts of ε = 1.9 bodies left out
+/// there). Quartz on quartz.
+///
+/// Catches the error of the seed's own code (curvature evaluated at the other body's contact
+/// point, which lies inside the body by δ: `wrong_point` below) and a chain that ignores ω.
+#[test]
+fn hm_chain_matches_the_high_precision_reference() {
+    use curvdem_kernels::geom::superellipsoid_curvature_frame;
+    use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic, ContactCurvatures};
+    use curvdem_kernels::phys::ElasticMaterial;
+    use curvdem_kernels::tol;
+    use curvdem_kernels::Method;
+    let text = include_str!("../../reference/vectors/contact_reference.csv");
+    let mut rdr = csv::ReaderBuilder::new().comment(Some(b'#')).from_reader(text.as_bytes());
+    let cases: std::collections::HashMap<u64, Vec<f64>> = rdr
+        .records()
+        .map(|r| r.unwrap().iter().map(|s| s.parse::<f64>().unwrap()).collect::<Vec<f64>>())
+        .map(|v| (v[0] as u64, v))
+        .collect();
+    let chain = include_str!("../../reference/vectors/contact_chain.csv");
+    let mut rdr = csv::ReaderBuilder::new().comment(Some(b'#')).from_reader(chain.as_bytes());
+    let q = ElasticMaterial::QUARTZ;
+    let (mut worst_rho, mut worst_omega, mut worst_k) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut worst_wrong, mut worst_no_omega) = (0.0f64, 0.0f64);
+    let mut rows = 0;
+    for rec in rdr.records() {
+        let r: Vec<f64> = rec.unwrap().iter().map(|s| s.parse::<f64>().unwrap()).collect();
+        let v = &cases[&(r[0] as u64)];
+        let (bi, bj) = (&v[1..13], &v[13..25]);
+        let pose = |b: &[f64]| Pose { position: Vec3::new(b[5], b[6], b[7]), orientation: Quat::new(b[8], b[9], b[10], b[11]).try_normalize().unwrap() };
+        let (si, sj) = (shape(bi), shape(bj));
+        let (pi, pj) = (pose(bi), pose(bj));
+        let c = contact(&si, &pi, &sj, &pj, &mut WarmStart::default()).unwrap().unwrap();
+        let k = contact_curvatures(&si, &pi, &sj, &pj, &c).unwrap();
+        let rel = |x: f64, y: f64| ((x - y) / y).abs();
+        let e_rho = rel(k.i.rho1, r[1]).max(rel(k.i.rho2, r[2])).max(rel(k.j.rho1, r[3])).max(rel(k.j.rho2, r[4]));
+        let e_omega = (k.omega - r[5]).abs();
+        let hm = |cc: &ContactCurvatures| hertz_mindlin_elliptic(cc, r[6], &q, &q, Method::Accurate).unwrap();
+        let curv = ContactCurvatures { rho1_i: k.i.rho1, rho2_i: k.i.rho2, rho1_j: k.j.rho1, rho2_j: k.j.rho2, omega: k.omega };
+        let h = hm(&curv);
+        let e_k = rel(h.kn, r[7]).max(rel(h.ks, r[8]));
+        assert!(e_rho <= tol::CHAIN_CURVATURE_REL, "case {}: curvatures off by {e_rho:e}: {k:?} vs {:?}", r[0], &r[1..6]);
+        assert!(e_omega <= tol::CHAIN_OMEGA_ABS, "case {}: ω {} vs {} ({e_omega:e})", r[0], k.omega, r[5]);
+        assert!(e_k <= tol::CHAIN_STIFFNESS_REL, "case {}: kn {:e} vs {:e}, ks {:e} vs {:e}", r[0], h.kn, r[7], h.ks, r[8]);
+        (worst_rho, worst_omega, worst_k) = (worst_rho.max(e_rho), worst_omega.max(e_omega), worst_k.max(e_k));
+        // The seed's error: each body's curvature at the other body's contact point.
+        let wrong_point = |s: &Shape, p: &Pose, at: Vec3, other: &curvdem_kernels::geom::CurvatureFrame| match s {
+            Shape::Superellipsoid(se) => superellipsoid_curvature_frame(se, p, at).unwrap(),
+            Shape::Sphere(_) => *other,
+        };
+        let (wi, wj) = (wrong_point(&si, &pi, c.point_j, &k.i), wrong_point(&sj, &pj, c.point_i, &k.j));
+        let hw = hm(&ContactCurvatures { rho1_i: wi.rho1, rho2_i: wi.rho2, rho1_j: wj.rho1, rho2_j: wj.rho2, omega: k.omega });
+        worst_wrong = worst_wrong.max(rel(hw.kn, r[7]));
+        let h0 = hm(&ContactCurvatures { omega: 0.0, ..curv });
+        worst_no_omega = worst_no_omega.max(rel(h0.kn, r[7]).max(rel(h0.ks, r[8])));
+        rows += 1;
+    }
+    eprintln!("HM chain: {rows} rows; max rel error ρ {worst_rho:.2e}, ω {worst_omega:.2e} rad, kn/ks {worst_k:.2e}; curvature at the other body's point: kn off by up to {worst_wrong:.2e}; ω = 0: {worst_no_omega:.2e}");
+    assert!(rows >= 50, "only {rows} chain rows");
+    assert!(worst_wrong > tol::CHAIN_STIFFNESS_REL, "the wrong-point variant was not caught: {worst_wrong:e}");
+    assert!(worst_no_omega > tol::CHAIN_STIFFNESS_REL, "ignoring ω was not caught: {worst_no_omega:e}");
+}
