@@ -18,6 +18,7 @@ fn reproduces_reference_vectors() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/reference/vectors/shape_curvature.csv");
     let text = std::fs::read_to_string(path).unwrap();
     let rows: Vec<Vec<f64>> = text.lines().filter(|l| !l.starts_with('#')).skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 184, "shape_curvature.csv: {} rows, the generator wrote 184", rows.len());
     let mut input = String::from("rx,ry,rz,eps1,eps2,theta,phi\n");
     for r in &rows {
         input += &r[..7].iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(",");

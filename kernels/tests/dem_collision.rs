@@ -6,8 +6,17 @@ use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::Vec3;
 
 /// Leapfrog's kinetic-energy error after a collision resolved with `dt = 2 %` of the critical
-/// step: O((ω dt)²) ≈ 4e-4 at most; measured ≈ 1e-6 (HM) / 1e-7 (LS), see the asserts' messages.
-const COLLISION_ENERGY_REL: f64 = 1e-4;
+/// step, O((ω dt)²): measured 3.0e-7 (HM, 213 contact steps) and 2.9e-6 (LS, 321), see the
+/// asserts' messages; bounds 5× and 3× those.
+const COLLISION_ENERGY_REL_HM: f64 = 1.5e-6;
+const COLLISION_ENERGY_REL_LS: f64 = 1e-5;
+/// Head-on HM collision against Hertz's theory (largest overlap and contact duration from the
+/// closed form, computed here from G, ν, r, m, v — not from the kernel): the overlap sampled
+/// once per step misses the maximum by at most (π/n)²/8 ≈ 2e-5 of it for n = 245 steps per
+/// contact (the leapfrog error is smaller), and the duration is resolved to one step (4.1e-3).
+/// Measured: δ_max 1.6e-6, t_c 1.2e-3; bounds 6× and 4× those.
+const HERTZ_DELTA_MAX_REL: f64 = 1e-5;
+const HERTZ_DURATION_REL: f64 = 5e-3;
 /// Restitution of a damped LS impact vs exp(−πβ/√(1−β²)), relative error per unit β: the
 /// damping force uses the leapfrog velocity half a step old, an O(β ω Δt) error; with 300 steps
 /// per contact measured 5.3e-3 β (β = 0.05), 6.1e-3 β (0.2), 1.7e-2 β (0.5).
@@ -48,7 +57,7 @@ fn undamped_elastic_collision_conserves_energy_hm() {
     assert!(n > 50, "contact resolved in {n} steps");
     let rel = ((e1 - e0) / e0).abs();
     eprintln!("HM energy change {rel:e} over {n} contact steps");
-    assert!(rel < COLLISION_ENERGY_REL, "HM energy change {rel:e}");
+    assert!(rel < COLLISION_ENERGY_REL_HM, "HM energy change {rel:e}");
 }
 
 #[test]
@@ -57,7 +66,7 @@ fn undamped_elastic_collision_conserves_energy_ls() {
     assert!(n > 50, "contact resolved in {n} steps");
     let rel = ((e1 - e0) / e0).abs();
     eprintln!("LS energy change {rel:e} over {n} contact steps");
-    assert!(rel < COLLISION_ENERGY_REL, "LS energy change {rel:e}");
+    assert!(rel < COLLISION_ENERGY_REL_LS, "LS energy change {rel:e}");
 }
 
 #[test]
@@ -89,4 +98,42 @@ fn damped_sphere_wall_impact_restitution_matches_the_damped_oscillator() {
         let exact = (-core::f64::consts::PI * beta / (1.0f64 - beta * beta).sqrt()).exp();
         assert!(((e - exact) / exact).abs() < RESTITUTION_REL_PER_BETA * beta, "beta {beta}: e = {e}, exact {exact}");
     }
+}
+
+/// Hertz's head-on impact of two equal quartz spheres: `δ_max = (15 m* v² / (16 E* √R*))^(2/5)`
+/// and `t_c = 2.94328 δ_max / v` (v the approach speed; the constant is
+/// `2 ∫₀¹ (1 − x^(5/2))^(−1/2) dx = (4/5) B(2/5, 1/2)`), `E* = G/(1 − ν)` for equal materials,
+/// `R* = r/2`, `m* = m/2`. Catches a wrong HM prefactor (the secant 2/3 taken as 1: δ_max
+/// 15 % low) that the energy tests, conservative for any elastic law, cannot.
+#[test]
+fn head_on_hm_collision_matches_hertz_theory() {
+    let (r, v) = (3e-4, 0.005);
+    let g = ElasticMaterial::QUARTZ.shear_modulus;
+    let nu = ElasticMaterial::QUARTZ.poisson;
+    let p = Params { model: ContactModel::HertzMindlin(ElasticMaterial::QUARTZ), local_damping: 0.0, friction: 0.0, ..Params::default() };
+    let mut w = World::new(p, Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
+    let mut a = ParticleSpec::sphere(r, Vec3::new(-1.01 * r, 0.0, 0.0), PAPER_DENSITY).unwrap();
+    a.velocity = Vec3::new(0.5 * v, 0.0, 0.0);
+    let mut b = ParticleSpec::sphere(r, Vec3::new(1.01 * r, 0.0, 0.0), PAPER_DENSITY).unwrap();
+    b.velocity = Vec3::new(-0.5 * v, 0.0, 0.0);
+    let m = a.mass;
+    w.add_particle(a).unwrap();
+    w.add_particle(b).unwrap();
+    w.set_dt_fraction(0.02).unwrap();
+    let (mut dmax, mut steps, mut started) = (0.0f64, 0u64, false);
+    for _ in 0..200_000 {
+        let st = w.step(1).unwrap();
+        let d = 2.0 * r - (w.positions()[1] - w.positions()[0]).norm();
+        dmax = dmax.max(d);
+        if st.contact_steps > 0 { started = true; steps += 1; } else if started { break; }
+    }
+    let e_star = g / (1.0 - nu);
+    let (r_star, m_star) = (0.5 * r, 0.5 * m);
+    let delta_max = (15.0 * m_star * v * v / (16.0 * e_star * r_star.sqrt())).powf(0.4);
+    let t_c = 2.943_28 * delta_max / v;
+    let (e_d, e_t) = ((dmax - delta_max).abs() / delta_max, (steps as f64 * w.dt() - t_c).abs() / t_c);
+    eprintln!("Hertz impact: δ_max {dmax:e} vs {delta_max:e} ({e_d:.2e}), t_c {:e} vs {t_c:e} ({e_t:.2e}), {steps} steps", steps as f64 * w.dt());
+    assert!(steps > 100, "contact resolved in {steps} steps");
+    assert!(e_d <= HERTZ_DELTA_MAX_REL, "δ_max {dmax:e} vs Hertz {delta_max:e}");
+    assert!(e_t <= HERTZ_DURATION_REL, "t_c {:e} vs Hertz {t_c:e}", steps as f64 * w.dt());
 }

@@ -8,13 +8,21 @@ pub fn read_vectors(name: &str) -> Vec<HashMap<String, f64>> {
     let path = format!("{}/../reference/vectors/{}", env!("CARGO_MANIFEST_DIR"), name);
     let mut rdr = csv::ReaderBuilder::new().comment(Some(b'#')).from_path(&path).expect("reference vector file");
     let headers = rdr.headers().unwrap().clone();
-    rdr.records()
+    let rows: Vec<HashMap<String, f64>> = rdr
+        .records()
         .map(|r| {
             let r = r.unwrap();
             headers.iter().zip(r.iter()).map(|(h, v)| (h.to_string(), v.parse::<f64>().unwrap())).collect()
         })
-        .collect()
+        .collect();
+    let expected = VECTOR_ROWS.iter().find(|(n, _)| *n == name).unwrap_or_else(|| panic!("{name}: no row count in VECTOR_ROWS")).1;
+    assert_eq!(rows.len(), expected, "{name}: {} rows, the generator wrote {expected} (truncated or regenerated file?)", rows.len());
+    rows
 }
+
+/// The number of rows each reference vector file read by [`read_vectors`] holds as generated:
+/// an emptied or truncated file fails instead of passing with nothing checked.
+pub const VECTOR_ROWS: &[(&str, usize)] = &[("elliptic.csv", 74), ("ellipse_ratio.csv", 58), ("hm_elliptic.csv", 18), ("hm_sphere.csv", 4)];
 
 /// Relative error `|x − r| / |r|` (absolute when `r = 0`).
 pub fn rel(x: f64, r: f64) -> f64 {
