@@ -13,8 +13,10 @@ const BAND: f64 = 0.02;
 /// Bound on the overshoot above σ0 after the first crossing. Measured (216 spheres, LS1,
 /// α = 0.5, v_max = 0.01 m/s, dt = 0.5 dt_crit): 0.17 %, first reach after 17 780 steps,
 /// settled within ±2 % after 21 540 steps (0.47 s of simulated time after the first reach).
-const MAX_OVERSHOOT: f64 = 0.05;
-/// Every wall within this band of σ0 at the end of the hold.
+/// Bound 6× the measured overshoot (it was 5 %, 30×).
+const MAX_OVERSHOOT: f64 = 0.01;
+/// Every wall within this band of σ0 at the end of the hold (measured: the largest deviation
+/// 1.8 %; the walls of 216 spheres fluctuate by about that).
 const HOLD_REL: f64 = 0.02;
 
 /// A splitmix64-style mixer, seeded: the test's only source of randomness.
@@ -78,6 +80,8 @@ fn servo_holds_100_kpa_on_a_random_packing() {
     eprintln!("neighbour-list builds: {} in {} steps", w.neighbour_list().builds, w.steps());
     assert!(overshoot < MAX_OVERSHOOT, "overshoot {overshoot}");
     assert!(last_out + 1 < history.len() * 3 / 4, "not settled in the first three quarters of the hold");
+    let worst = (0..6).map(|k| (w.wall_stress(k) / SIGMA0 - 1.0).abs()).fold(0.0, f64::max);
+    eprintln!("largest wall deviation at the end of the hold: {:.3} %", 100.0 * worst);
     for k in 0..6 {
         let r = w.wall_stress(k) / SIGMA0 - 1.0;
         assert!(r.abs() < HOLD_REL, "wall {k}: {:.4} of target", r);
