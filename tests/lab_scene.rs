@@ -15,6 +15,24 @@ fn paper_toml_is_the_default_scene() {
     assert_eq!(Scene::from_toml(&Scene::default().to_toml()).unwrap(), Scene::default());
 }
 
+/// The defaults against the paper's own numbers, typed here from its text (Zhao, Evans & Zhou
+/// 2018: Table 2, and the preparation and loading paragraphs), not from the code: catches a
+/// default that drifts from the paper while `paper.toml` is regenerated along with it.
+#[test]
+fn defaults_are_the_papers_values() {
+    let s = Scene::default();
+    let m = &s.material;
+    // Table 2: density 2650 × 10^6 kg/m³ (scaled), ν = 0.31, G of quartz 29 GPa, LS1 Kn = ks =
+    // 3 × 10^5 N/m, LS2 3 × 10^4 N/m, μ = 0.3; text: local damping 0.3, wall Kn = 10^6 N/m.
+    assert_eq!((m.density, m.poisson, m.shear_modulus, m.ls1, m.ls2, m.friction), (2650e6, 0.31, 29e9, 3e5, 3e4, 0.3));
+    assert_eq!((m.local_damping, m.wall_kn), (0.3, 1e6));
+    // Preparation: about 5000 particles at an initial void ratio of 0.6, σ0 = 100 kPa.
+    assert_eq!((s.particles, s.protocol.initial_void_ratio, s.protocol.confining), (5000, 0.6, 1e5));
+    // Loading: 0.01/s to 40 % axial strain; the constant-b tests (Fig. 13) at b0 = 0.5.
+    assert_eq!((s.protocol.strain_rate, s.protocol.final_strain, s.protocol.b), (0.01, 0.4, 0.5));
+    assert_eq!(s.models, vec![ModelName::HM, ModelName::LS1, ModelName::LS2]);
+}
+
 #[test]
 fn demo_toml_is_the_embedded_demo() {
     let s = Scene::from_toml(&std::fs::read_to_string(reference("demo.toml")).unwrap()).unwrap();
