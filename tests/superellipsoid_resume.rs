@@ -64,3 +64,37 @@ fn superellipsoid_world_resumes_bit_for_bit() {
     assert!(certified > 0 && extrapolating > 0, "the save held no certificate ({certified}) or no extrapolating warm start ({extrapolating})");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A checkpoint whose pair states hold separation certificates but which lacks the motion
+/// totals they bound (an edited or truncated file) is refused on load, naming the field;
+/// read as zeros, the certificates would skip pairs that touch.
+#[test]
+fn certificates_without_motion_totals_are_refused() {
+    let dir = std::env::temp_dir().join(format!("curvdem_se_motion_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("w.json");
+    let mut w = tumbling_grains();
+    w.step(200).unwrap();
+    while w.pair_states().iter().all(|p| p.clear_until == 0.0) {
+        w.step(1).unwrap();
+    }
+    checkpoint::save(&w, &path).unwrap();
+    fn clear_motion(v: &mut serde_json::Value) -> bool {
+        match v {
+            serde_json::Value::Object(m) => {
+                if let Some(x) = m.get_mut("motion") {
+                    *x = serde_json::Value::Array(vec![]);
+                    return true;
+                }
+                m.values_mut().any(clear_motion)
+            }
+            _ => false,
+        }
+    }
+    let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert!(clear_motion(&mut v), "no motion field in the checkpoint");
+    std::fs::write(&path, serde_json::to_string(&v).unwrap()).unwrap();
+    let e = checkpoint::load(&path).unwrap_err();
+    assert!(e.contains("clear_until"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -210,6 +210,12 @@ impl World {
         if let Some(k) = self.motion.iter().position(|m| !(*m >= 0.0 && m.is_finite())) {
             return Err(err("motion", Some(k), Error::invalid("motion", self.motion[k], "finite, >= 0")));
         }
+        // a certificate is a bound on the motion totals: without them it would skip pairs
+        if self.motion.is_empty() {
+            if let Some(k) = self.hist.iter().position(|h| h.clear_until > 0.0) {
+                return Err(err("hist", Some(k), Error::invalid("clear_until", self.hist[k].clear_until, "0 when the checkpoint has no `motion`")));
+            }
+        }
         if !(self.wall_hist.is_empty() || self.wall_hist.len() == 6 * n) {
             return Err(err("wall_hist", None, Error::invalid("length", self.wall_hist.len() as f64, "0 or 6 entries per particle")));
         }
