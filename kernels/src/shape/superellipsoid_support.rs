@@ -101,10 +101,11 @@ impl Superellipsoid {
     /// `g_i = |m_i|^(1/(2−ε))` and `ρ = |g|`, `X_i = s(m_i) (g_i/ρ)^ε`, hence
     /// `|X_i|^(2/ε) = g_i²/ρ²` without a further power: `l_i = ln|m_i| /(2 − ε)`,
     /// `g_i = exp l_i`, `X_i = exp(ε (l_i − ½ ln ρ²))` (four `ln`, six `exp`, no square root);
-    /// `l_i = −∞` at `m_i = 0` gives exact zeros. (Branch-free polynomial `log2`/`exp2` of
-    /// 1.5–1.9 ulp, vectorisable over the three lanes, measured 7 % slower than the platform's
-    /// `ln`/`exp` here on x86-64 without FMA, so the platform's are kept.) `f = Σ|X_i|^(2/ε)` is then separable, so its
-    /// Hessian is diagonal (used by the contact support map).
+    /// `l_i = −∞` at `m_i = 0` gives exact zeros. `f = Σ|X_i|^(2/ε)` is then separable, so its
+    /// Hessian is diagonal (used by the contact support map). Branch-free polynomial
+    /// `log2`/`exp2` (1.5–1.9 ulp against mpmath, vectorisable over the three lanes) were
+    /// measured 7 % slower per warm contact than the platform's `ln`/`exp` in a baseline x86-64
+    /// build (no FMA), so the platform's are kept.
     #[inline]
     pub(crate) fn support_equal_eps(&self, m: Vec3) -> (Vec3, Vec3, Vec3) {
         self.support_equal_eps_with(1.0 / (2.0 - self.eps1), m)
