@@ -1,0 +1,155 @@
+//! The DEM step is unchanged bit for bit by restructuring: four small scenes (spheres and
+//! superellipsoids, HM and LS, linear and frictional Hertz–Mindlin walls, viscous damping,
+//! stress servo, strain-rate and velocity walls) are stepped and their whole state folded into
+//! a 64-bit FNV-1a digest of the raw bits, compared with the digest recorded from the loop
+//! before the contact law was factored out of the step (commit 9041679).
+//!
+//! Every step's state and contact records enter the digest, so a change of one bit in any
+//! force, stiffness or position at any step changes it.
+
+use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, WallControl, WallLaw, World, PAPER_DENSITY};
+use curvdem_kernels::law::TangentialHistory;
+use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
+use curvdem_kernels::shape::Superellipsoid;
+use curvdem_kernels::{Quat, Vec3};
+
+/// FNV-1a over 64-bit words.
+struct Digest(u64);
+impl Digest {
+    fn new() -> Self { Digest(0xcbf2_9ce4_8422_2325) }
+    fn word(&mut self, w: u64) {
+        for b in w.to_le_bytes() {
+            self.0 ^= b as u64;
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    fn f(&mut self, x: f64) { self.word(x.to_bits()) }
+    fn v(&mut self, v: Vec3) { self.f(v.x); self.f(v.y); self.f(v.z) }
+}
+
+fn digest(w: &World) -> u64 {
+    let mut d = Digest::new();
+    for i in 0..w.len() {
+        d.v(w.positions()[i]);
+        d.v(w.velocities()[i]);
+        d.v(w.angular_velocities()[i]);
+        let q = w.orientations()[i];
+        d.f(q.w); d.f(q.x); d.f(q.y); d.f(q.z);
+    }
+    for wall in w.walls() {
+        d.f(wall.plane.offset);
+        d.f(wall.force);
+        d.f(wall.velocity);
+    }
+    for c in w.contacts() {
+        d.word(((c.i as u64) << 32) | c.j as u64);
+        d.f(c.delta); d.f(c.fn_); d.v(c.fs); d.f(c.kn_secant); d.f(c.ks);
+    }
+    for c in w.wall_contacts() {
+        d.word(((c.particle as u64) << 8) | c.wall as u64);
+        d.f(c.fn_); d.f(c.fn_elastic); d.v(c.fs); d.f(c.kn_secant); d.f(c.ks);
+    }
+    d.f(w.elastic_energy());
+    d.f(w.kinetic_energy());
+    d.word(w.steps());
+    d.0
+}
+
+/// A deterministic low-discrepancy number in [0, 1) (no RNG needed).
+fn weyl(k: usize, a: f64) -> f64 { (k as f64 * a).fract() }
+
+/// `m³` bodies on a grid of pitch `2.05 r0`, slightly jittered and turned, so that a short
+/// compression brings them into contact; `sphere(k)` chooses a sphere for body `k`.
+fn scene(params: Params, m: usize, sphere: impl Fn(usize) -> bool) -> World {
+    let r0 = 1e-3;
+    let pitch = 2.05 * r0;
+    let l = pitch * m as f64;
+    let mut w = World::new(params, Vec3::ZERO, Vec3::splat(l)).unwrap();
+    let mut k = 0;
+    for i in 0..m {
+        for j in 0..m {
+            for l in 0..m {
+                let c = Vec3::new(i as f64 + 0.5, j as f64 + 0.5, l as f64 + 0.5) * pitch
+                    + Vec3::new(weyl(k, 0.618_033_988_7) - 0.5, weyl(k, 0.414_213_562_3) - 0.5, weyl(k, 0.732_050_807_5) - 0.5) * (0.04 * r0);
+                let spec = if sphere(k) {
+                    ParticleSpec::sphere(r0 * (0.95 + 0.05 * weyl(k, 0.236_067_977_5)), c, PAPER_DENSITY).unwrap()
+                } else {
+                    let eps = 0.6 + 0.8 * weyl(k, 0.302_775_637_7);
+                    let s = Superellipsoid::new(r0, 0.96 * r0, 0.93 * r0, eps, 1.0 + 0.3 * (eps - 1.0)).unwrap();
+                    let q = Quat { w: 1.0, x: 0.2 * (weyl(k, 0.162_277_660_2) - 0.5), y: 0.2 * (weyl(k, 0.605_551_275_5) - 0.5), z: 0.2 * (weyl(k, 0.872_983_346_2) - 0.5) }.try_normalize().unwrap();
+                    ParticleSpec::superellipsoid(s, c, q, PAPER_DENSITY).unwrap()
+                };
+                w.add_particle(spec).unwrap();
+                k += 1;
+            }
+        }
+    }
+    w
+}
+
+/// Scales the box by `squeeze` per axis, then steps `n` times with the walls' controls; the
+/// digest of every step's state and contacts folded into one.
+fn run(mut w: World, squeeze: f64, controls: [WallControl; 6], n: u64) -> u64 {
+    w.affine_scale(Vec3::splat(squeeze)).unwrap();
+    w.set_dt_fraction(0.4).unwrap();
+    for (k, c) in controls.into_iter().enumerate() {
+        w.set_wall_control(k, c).unwrap();
+    }
+    let (mut d, mut pc, mut wc) = (Digest::new(), 0, 0);
+    for _ in 0..n {
+        w.step(1).unwrap();
+        d.word(digest(&w));
+        pc += w.contacts().len();
+        wc += w.wall_contacts().len();
+    }
+    // the scene exercises what it names: particle and wall contacts are active
+    assert!(pc >= 300 && wc >= 300, "{pc} particle and {wc} wall contact-steps");
+    d.0
+}
+
+/// The box scale of the superellipsoid scenes (smaller bodies than the spheres').
+const SQUEEZE: f64 = 0.965;
+
+const QUARTZ: ElasticMaterial = ElasticMaterial::QUARTZ;
+
+fn hm_wall(friction: f64) -> WallLaw { WallLaw::HertzMindlin { wall: QUARTZ, friction } }
+
+#[test]
+fn spheres_hm_frictional_walls_servo() {
+    let p = Params { model: ContactModel::HertzMindlin(QUARTZ), wall: hm_wall(0.3), normal_damping: 0.1, history: TangentialHistory::Displacement, ..Params::default() };
+    let w = scene(p, 3, |_| true);
+    let d = run(w, 0.985, [WallControl::Stress(1e5); 6], 300);
+    assert_eq!(d, GOLDEN[0], "digest {d:#018x}");
+}
+
+#[test]
+fn superellipsoids_hm_linear_walls_strain_rate() {
+    let p = Params { model: ContactModel::HertzMindlin(QUARTZ), ..Params::default() };
+    let w = scene(p, 3, |_| false);
+    let mut c = [WallControl::Stress(1e5); 6];
+    c[4] = WallControl::StrainRate(0.5);
+    c[5] = WallControl::StrainRate(0.5);
+    let d = run(w, SQUEEZE, c, 200);
+    assert_eq!(d, GOLDEN[1], "digest {d:#018x}");
+}
+
+#[test]
+fn superellipsoids_ls_damped_walls_velocity() {
+    let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), normal_damping: 0.2, wall_normal_damping: Some(0.05), ..Params::default() };
+    let w = scene(p, 3, |_| false);
+    let mut c = [WallControl::Fixed; 6];
+    c[5] = WallControl::Velocity(1e-3);
+    let d = run(w, SQUEEZE, c, 200);
+    assert_eq!(d, GOLDEN[2], "digest {d:#018x}");
+}
+
+#[test]
+fn mixed_hm_frictional_hm_walls() {
+    let p = Params { model: ContactModel::HertzMindlin(QUARTZ), wall: hm_wall(0.5), normal_damping: 0.05, ..Params::default() };
+    let w = scene(p, 3, |k| k % 3 == 0);
+    let d = run(w, SQUEEZE, [WallControl::Stress(2e5); 6], 200);
+    assert_eq!(d, GOLDEN[3], "digest {d:#018x}");
+}
+
+/// Recorded from the loop at commit 9041679.
+const GOLDEN: [u64; 4] = [0x7694_9937_87c9_d0cc, 0x71fc_332d_93c0_a74b, 0x45b2_8697_23e9_553e, 0x3659_dbd6_ae79_1f06];
