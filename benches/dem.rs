@@ -42,7 +42,8 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use curvdem::checkpoint;
 use curvdem::lab::rng::SplitMix;
 use curvdem::scene::{jittered_grid, GridSpec};
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::measure;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
@@ -67,7 +68,7 @@ fn packing(kind: &str, m: usize) -> World {
         return w;
     }
     let t0 = Instant::now();
-    let params = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), friction: 0.5, servo: ServoParams { alpha: 0.5, max_velocity: 0.02, integral: 0.0 }, ..Params::default() };
+    let params = Params { model: ContactLaw::LinearSpring(LinearSpring::LS1), friction: 0.5, servo: ServoParams { alpha: 0.5, max_velocity: 0.02, integral: 0.0 }, ..Params::default() };
     let l = 2.2 * R0 * m as f64;
     let mut w = World::new(params, Vec3::ZERO, Vec3::splat(l)).unwrap();
     let g = jittered_grid(GridSpec { n: [m, m, m], r0: R0, seed: 2018 }, Vec3::ZERO, PAPER_DENSITY).unwrap();
@@ -127,7 +128,7 @@ impl ShapeRadius for ParticleSpec {
     }
 }
 
-fn with_model(mut w: World, model: ContactModel) -> World {
+fn with_model(mut w: World, model: ContactLaw) -> World {
     let p = Params { model, ..*w.params() };
     w.set_params(p).unwrap();
     w.set_dt_fraction(0.5).unwrap();
@@ -149,7 +150,7 @@ fn bench_loop(c: &mut Criterion) {
     for kind in shapes() {
         for n in sizes() {
             let base = packing(&kind, side(n));
-            for (name, model) in [("HM", ContactModel::HertzMindlin(ElasticMaterial::QUARTZ)), ("LS", ContactModel::LinearSpring(LinearSpring::LS1))] {
+            for (name, model) in [("HM", ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ)), ("LS", ContactLaw::LinearSpring(LinearSpring::LS1))] {
                 let mut w = with_model(base.clone(), model);
                 let np = w.len();
                 let steps = 5u64;
@@ -190,7 +191,7 @@ fn bench_ideal(c: &mut Criterion) {
         return;
     }
     for n in sizes() {
-        let w = with_model(packing("sphere", side(n)), ContactModel::HertzMindlin(ElasticMaterial::QUARTZ));
+        let w = with_model(packing("sphere", side(n)), ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ));
         let mut il = ideal_loop::IdealLoop::from_world(&w);
         let np = il.len();
         let nc = il.pairs.len();

@@ -1,13 +1,14 @@
 //! Steps a cached bench packing (`target/bench_packings/KIND_N.json`, made by
 //! `cargo bench --bench dem`) for profiling: `dem_profile KIND_N MODEL STEPS`, MODEL = HM or LS.
-use curvdem_kernels::dem::{ContactModel, Params};
+use curvdem_kernels::dem::{Params};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     let path = format!("{}/target/bench_packings/{}.json", env!("CARGO_MANIFEST_DIR"), a.get(1).map_or("superellipsoid_1000", |s| s));
     let mut w = curvdem::checkpoint::load(std::path::Path::new(&path)).expect("packing");
-    let model = if a.get(2).map_or("HM", |s| s) == "HM" { ContactModel::HertzMindlin(ElasticMaterial::QUARTZ) } else { ContactModel::LinearSpring(LinearSpring::LS1) };
+    let model = if a.get(2).map_or("HM", |s| s) == "HM" { ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ) } else { ContactLaw::LinearSpring(LinearSpring::LS1) };
     let p = Params { model, ..*w.params() };
     w.set_params(p).unwrap();
     w.set_dt_fraction(0.5).unwrap();

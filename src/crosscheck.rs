@@ -6,7 +6,8 @@ use crate::lab::protocol::{self, ProtocolConfig, Rig, WallStress};
 use crate::lab::specimen::{self, Group, SpecimenConfig};
 use crate::lab::world_rig::DemRig;
 use curvdem_harness::packing::{GenSpec, Packing};
-use curvdem_kernels::dem::{ContactModel, Params};
+use curvdem_kernels::dem::{Params};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::shape::Shape;
 use std::path::Path;
@@ -55,12 +56,11 @@ pub fn generate_packing_state(spec: &GenSpec) -> Result<Packing, String> {
     let gsd = Gsd::ottawa_20_30();
     let d50 = gsd.diameter_at(0.5);
     let sp = specimen::generate(&SpecimenConfig { seed: spec.seed, ..SpecimenConfig::paper(Group::G1, spec.particles) })?;
-    let params = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), friction: 0.0, local_damping: 0.3, ..Params::default() };
+    let params = Params { model: ContactLaw::LinearSpring(LinearSpring::LS1), friction: 0.0, local_damping: 0.3, ..Params::default() };
     let mut rig = DemRig::new(&sp, params, curvdem_kernels::dem::PAPER_DENSITY, 0.2)?;
     let cfg = ProtocolConfig { confining: PACKING_START_STRESS, iso_tolerance: 0.05, iso_stress_agreement: 0.05, ..ProtocolConfig::default() };
     protocol::compress_gas(&mut rig, &cfg, 0.0, d50, &mut |_| {})?;
-    let ls = LinearSpring::LS1;
-    protocol::consolidate(&mut rig, protocol::ContactModel::Ls { kn: ls.kn, ks: ls.ks }, "generate", &cfg, d50, &mut |_| {})?;
+    protocol::consolidate(&mut rig, ContactLaw::LS1, "generate", &cfg, d50, &mut |_| {})?;
     let s = rig.snapshot_wall_stress();
     if s.iter().any(|x| !(x.is_finite())) {
         return Err("packing generation: non-finite wall stress".into());

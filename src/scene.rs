@@ -51,11 +51,11 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, WallControl, WallLaw, World};
-use curvdem_kernels::law::TangentialHistory;
+use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, WallControl, World};
+use curvdem_kernels::law::{ContactLaw, TangentialHistory, WallLaw};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::{Shape, Superellipsoid};
-use curvdem_kernels::{Quat, Vec3};
+use curvdem_kernels::{Method, Quat, Vec3};
 
 use crate::lab::rng::SplitMix;
 
@@ -134,6 +134,10 @@ pub struct ModelSpec {
     /// "force" or "displacement".
     #[serde(default)]
     pub history: Option<String>,
+    /// HM elliptical kernel: "accurate" (default) or "paper" (the paper's printed
+    /// approximations of K, E and the ellipse ratio).
+    #[serde(default)]
+    pub method: Option<String>,
 }
 
 fn default_friction() -> f64 { Params::default().friction }
@@ -303,20 +307,25 @@ impl Scene {
             if given.is_empty() { Ok(()) } else { Err(format!("{}: do not apply to kind = \"{kind}\" (it takes {takes}); remove them or change model.kind", given.join(", "))) }
         };
         match m.kind.as_str() {
-            "hm" => unused("hm", &[("kn", m.kn.is_some()), ("ks", m.ks.is_some())], "shear_modulus, poisson")?,
-            "ls" => unused("ls", &[("shear_modulus", m.shear_modulus.is_some()), ("poisson", m.poisson.is_some())], "kn, ks")?,
+            "hm" => unused("hm", &[("kn", m.kn.is_some()), ("ks", m.ks.is_some())], "shear_modulus, poisson, method")?,
+            "ls" => unused("ls", &[("shear_modulus", m.shear_modulus.is_some()), ("poisson", m.poisson.is_some()), ("method", m.method.is_some())], "kn, ks")?,
             _ => {}
         }
         let model = match m.kind.as_str() {
             "ls" => {
                 let kn = m.kn.ok_or("model.kn: required for kind = \"ls\" (0 < kn < inf, N/m)")?;
                 let ks = m.ks.unwrap_or(kn);
-                ContactModel::LinearSpring(LinearSpring::new(kn, ks).map_err(|e| field("model", e))?)
+                ContactLaw::LinearSpring(LinearSpring::new(kn, ks).map_err(|e| field("model", e))?)
             }
             "hm" => {
                 let g = m.shear_modulus.ok_or("model.shear_modulus: required for kind = \"hm\" (0 < G < inf, Pa)")?;
                 let nu = m.poisson.ok_or("model.poisson: required for kind = \"hm\" (0 <= nu <= 0.5)")?;
-                ContactModel::HertzMindlin(ElasticMaterial::new(g, nu).map_err(|e| field("model", e))?)
+                let method = match m.method.as_deref() {
+                    None | Some("accurate") => Method::Accurate,
+                    Some("paper") => Method::Paper,
+                    Some(x) => return Err(format!("model.method: `{x}` is not `accurate` or `paper`")),
+                };
+                ContactLaw::hertz_mindlin(ElasticMaterial::new(g, nu).map_err(|e| field("model", e))?).with_method(method)
             }
             k => return Err(format!("model.kind: `{k}` is not `hm` or `ls`")),
         };
@@ -338,9 +347,8 @@ impl Scene {
                 if self.walls.kn.is_some() {
                     return Err("walls.kn: only for law = \"linear\" (HM walls take shear_modulus, poisson)".into());
                 }
-                let pm = match model {
-                    ContactModel::HertzMindlin(m) => m,
-                    ContactModel::LinearSpring(_) => return Err("walls.law: \"hm\" needs model.kind = \"hm\"".into()),
+                let Some(pm) = model.material() else {
+                    return Err("walls.law: \"hm\" needs model.kind = \"hm\"".into());
                 };
                 WallLaw::HertzMindlin {
                     wall: ElasticMaterial { shear_modulus: self.walls.shear_modulus.unwrap_or(pm.shear_modulus), poisson: self.walls.poisson.unwrap_or(pm.poisson) },

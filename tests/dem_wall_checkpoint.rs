@@ -2,14 +2,15 @@
 //! per-wall tangential histories are saved, and the resumed run is bit-identical.
 
 use curvdem::checkpoint;
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, WallLaw, World};
+use curvdem_kernels::dem::{ParticleSpec, Params, World};
+use curvdem_kernels::law::{ContactLaw, WallLaw};
 use curvdem_kernels::phys::ElasticMaterial;
 use curvdem_kernels::Vec3;
 
 #[test]
 fn checkpoint_round_trip_keeps_wall_histories_and_resumes_bit_identically() {
     let p = Params {
-        model: ContactModel::HertzMindlin(ElasticMaterial::QUARTZ),
+        model: ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ),
         wall: WallLaw::HertzMindlin { wall: ElasticMaterial { shear_modulus: 80e9, poisson: 0.29 }, friction: 0.3 },
         local_damping: 0.0,
         normal_damping: 0.1,

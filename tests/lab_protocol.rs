@@ -4,7 +4,9 @@
 //! kernel's wall controls with the kernel's own functions (`dem::wall::servo_velocity`,
 //! `strain_rate_velocity`) every step, as `World::step` does.
 
-use curvdem::lab::protocol::{self, ContactModel, Loading, ProtocolConfig, Rig, ShearState};
+use curvdem::lab::protocol::{self, Loading, ProtocolConfig, Rig, ShearState};
+use curvdem_kernels::law::ContactLaw;
+use curvdem_kernels::phys::LinearSpring;
 use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot};
 use curvdem_kernels::dem::{wall, ServoParams, WallControl};
 use curvdem_kernels::shape::{Shape, Sphere};
@@ -23,7 +25,7 @@ struct MockRig {
     controls: [WallControl; 6],
     servo: ServoParams,
     integral: [f64; 6],
-    model: Option<ContactModel>,
+    model: Option<ContactLaw>,
     friction: f64,
     steps: u64,
 }
@@ -83,7 +85,7 @@ impl Rig for MockRig {
     }
     fn kinetic_energy(&self) -> f64 { 0.0 }
     fn zero_velocities(&mut self) {}
-    fn set_contact_model(&mut self, m: ContactModel) { self.model = Some(m); }
+    fn set_contact_model(&mut self, m: ContactLaw) { self.model = Some(m); }
     fn set_friction(&mut self, mu: f64) { self.friction = mu; }
     fn snapshot(&self) -> Snapshot {
         let e = self.hi - self.lo;
@@ -118,7 +120,7 @@ fn quick_cfg() -> ProtocolConfig {
 fn consolidation_reaches_confining_stress_and_sets_model() {
     let mut rig = MockRig::new(5e-3, 5e-3);
     let cfg = quick_cfg();
-    let m = ContactModel::Ls { kn: 3e5, ks: 3e5 };
+    let m = ContactLaw::LinearSpring(LinearSpring { kn: 3e5, ks: 3e5 });
     let r = protocol::consolidate(&mut rig, m, "iso-LS", &cfg, D50, &mut |_| {}).unwrap();
     assert_eq!(rig.model, Some(m));
     for s in rig.stress() {
@@ -161,7 +163,7 @@ fn gas_compression_stops_at_the_stress_cap_when_the_packing_jams_early() {
 fn run_shear(loading: Loading) -> (MockRig, Vec<curvdem::lab::record::Record>) {
     let mut rig = MockRig::new(5e-3, 5e-3);
     let cfg = quick_cfg();
-    protocol::consolidate(&mut rig, ContactModel::Ls { kn: 1.0, ks: 1.0 }, "iso", &cfg, D50, &mut |_| {}).unwrap();
+    protocol::consolidate(&mut rig, ContactLaw::LinearSpring(LinearSpring { kn: 1.0, ks: 1.0 }), "iso", &cfg, D50, &mut |_| {}).unwrap();
     let mut st = ShearState::start(&rig, loading);
     let mut recs = Vec::new();
     protocol::shear(&mut rig, &mut st, &cfg, D50, 2650e6, u64::MAX, &mut |r| { recs.push(r.clone()); Ok(()) }, &mut |_| {}).unwrap();

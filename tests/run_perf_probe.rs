@@ -8,7 +8,8 @@ use std::time::Instant;
 #[allow(dead_code)]
 mod ideal_loop;
 
-use curvdem_kernels::dem::{ContactModel, Params};
+use curvdem_kernels::dem::{Params};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::phys::ElasticMaterial;
 
 #[test]
@@ -22,7 +23,7 @@ fn probe() {
         ("no record", |p: Params| Params { record_contacts: false, ..p }),
     ] {
         let mut w = base.clone();
-        let p = f(Params { model: ContactModel::HertzMindlin(ElasticMaterial::QUARTZ), ..*w.params() });
+        let p = f(Params { model: ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ), ..*w.params() });
         w.set_params(p).unwrap();
         w.set_dt_fraction(0.5).unwrap();
         w.step(10).unwrap();
@@ -35,7 +36,7 @@ fn probe() {
     }
     // the idealised floor on the same packing
     let mut w = base.clone();
-    w.set_params(Params { model: ContactModel::HertzMindlin(ElasticMaterial::QUARTZ), ..*w.params() }).unwrap();
+    w.set_params(Params { model: ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ), ..*w.params() }).unwrap();
     w.set_dt_fraction(0.5).unwrap();
     w.step(10).unwrap();
     let mut il = ideal_loop::IdealLoop::from_world(&w);

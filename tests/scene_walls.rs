@@ -1,7 +1,7 @@
 //! `[walls]` of a scene: the linear default, `law = "hm"`, and the errors naming the field.
 
 use curvdem::scene::Scene;
-use curvdem_kernels::dem::WallLaw;
+use curvdem_kernels::law::WallLaw;
 use curvdem_kernels::phys::ElasticMaterial;
 
 fn scene(model: &str, walls: &str) -> Result<Scene, String> {

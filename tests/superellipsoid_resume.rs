@@ -7,7 +7,8 @@
 //! straight run skipped), or a `PairState`/`WarmStart` field left out of the serialisation.
 
 use curvdem::checkpoint;
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::phys::ElasticMaterial;
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Quat, Vec3};
@@ -15,7 +16,7 @@ use curvdem_kernels::{Quat, Vec3};
 const R: f64 = 3e-4;
 
 fn tumbling_grains() -> World {
-    let p = Params { model: ContactModel::HertzMindlin(ElasticMaterial::QUARTZ), friction: 0.3, ..Params::default() };
+    let p = Params { model: ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ), friction: 0.3, ..Params::default() };
     let mut w = World::new(p, Vec3::splat(-6.0 * R), Vec3::splat(6.0 * R)).unwrap();
     let s = Superellipsoid::paper_family(R, 1.5, 0.6).unwrap();
     let (across, along) = (1.9 * s.bounding_radius(), 2.1 * s.bounding_radius());

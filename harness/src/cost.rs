@@ -16,7 +16,8 @@
 
 use crate::compare::Check;
 use crate::run::run_logged;
-use curvdem_kernels::dem::{ContactModel as DemModel, Params, ParticleSpec, WallLaw, World};
+use curvdem_kernels::dem::{Params, ParticleSpec, World};
+use curvdem_kernels::law::{ContactLaw as DemModel, WallLaw};
 use curvdem_kernels::linalg::Vec3;
 use curvdem_kernels::phys::ElasticMaterial;
 use std::fmt::Write as _;
@@ -110,7 +111,7 @@ fn young() -> f64 {
 }
 
 fn curvdem(p: &[[f64; 3]], dt: f64, steps: usize) -> Result<Cost, String> {
-    let params = Params { model: DemModel::HertzMindlin(material()), friction: 0.5, local_damping: 0.0, wall: WallLaw::HertzMindlin { wall: material(), friction: 0.5 }, ..Params::default() };
+    let params = Params { model: DemModel::hertz_mindlin(material()), friction: 0.5, local_damping: 0.0, wall: WallLaw::HertzMindlin { wall: material(), friction: 0.5 }, ..Params::default() };
     let (lo, hi) = walls(p);
     let mut w = World::new(params, Vec3::new(lo[0], lo[1], lo[2]), Vec3::new(hi[0], hi[1], hi[2])).map_err(|e| e.to_string())?;
     for x in p {
@@ -212,7 +213,7 @@ pub fn run(dir: &Path, quick: bool) -> Case4 {
     let steps = if quick { 500 } else { 3000 };
     // a quarter of the Rayleigh-type critical step of the curvdem loop
     let dt = {
-        let mut w = match World::new(Params { model: DemModel::HertzMindlin(material()), ..Params::default() }, Vec3::splat(-1.0), Vec3::splat(1.0)) {
+        let mut w = match World::new(Params { model: DemModel::hertz_mindlin(material()), ..Params::default() }, Vec3::splat(-1.0), Vec3::splat(1.0)) {
             Ok(w) => w,
             Err(e) => {
                 res.errors.push(format!("cost: {e}"));

@@ -8,7 +8,8 @@
 
 use crate::case::{ContactModel, PathCase, SweepCase};
 use crate::trace::{PairSample, Trace};
-use curvdem_kernels::dem::{ContactModel as DemModel, Params, ParticleSpec, WallControl, WallLaw, World};
+use curvdem_kernels::dem::{Params, ParticleSpec, WallControl, World};
+use curvdem_kernels::law::{ContactLaw as DemModel, WallLaw};
 use curvdem_kernels::law::tangential::TangentialHistory;
 use curvdem_kernels::linalg::Vec3;
 use std::time::Instant;
@@ -19,7 +20,7 @@ const DRIVEN_MASS: f64 = 1e30;
 fn params(model: &ContactModel, mu: f64, history: TangentialHistory) -> Params {
     Params {
         model: match model {
-            ContactModel::Hm(m) => DemModel::HertzMindlin(*m),
+            ContactModel::Hm(m) => DemModel::hertz_mindlin(*m),
             ContactModel::Ls(ls) => DemModel::LinearSpring(*ls),
         },
         friction: mu,
@@ -126,7 +127,7 @@ fn run_wall_impact(c: &crate::impact::ImpactCase, dt: f64) -> Result<(f64, Vec<c
     let e = |e: curvdem_kernels::Error| e.to_string();
     let mat = |young: f64| curvdem_kernels::phys::ElasticMaterial::new(young / (2.0 * (1.0 + c.poisson)), c.poisson).map_err(e);
     let p = Params {
-        model: DemModel::HertzMindlin(mat(c.young)?),
+        model: DemModel::hertz_mindlin(mat(c.young)?),
         wall: WallLaw::HertzMindlin { wall: mat(c.wall_young)?, friction: c.mu },
         friction: 0.0,
         local_damping: 0.0,
@@ -167,7 +168,7 @@ fn packing_world(p: &crate::packing::Packing, model: &crate::packing::Model) -> 
     use crate::packing::{Model, DENSITY, FRICTION, LOCAL_DAMPING, SERVO_ALPHA};
     let params = Params {
         model: match model {
-            Model::Hm(m) => DemModel::HertzMindlin(*m),
+            Model::Hm(m) => DemModel::hertz_mindlin(*m),
             Model::Ls(ls) => DemModel::LinearSpring(*ls),
         },
         friction: FRICTION,

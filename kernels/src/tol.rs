@@ -112,3 +112,9 @@ pub const CHAIN_OMEGA_ABS: f64 = 3e-8;
 /// root of the curvature sums, and most of a body's curvature error cancels in them); bound
 /// 5× that. Ignoring ω moves them by up to 0.26.
 pub const CHAIN_STIFFNESS_REL: f64 = 3e-8;
+
+/// A curved HM contact in the DEM loop with `Method::Paper` against `Method::Accurate`:
+/// relative difference of `Kn`. The paper's fits change `K`, `E` by up to `PAPER_K_ABS`,
+/// `PAPER_E_ABS` and α by `PAPER_ALPHA_ABS`; measured on the superellipsoid pair of
+/// `kernels/tests/dem_contact_law.rs`: 1.23e-6. Bound 8× that.
+pub const PAPER_METHOD_KN_REL: f64 = 1e-5;

@@ -1,7 +1,8 @@
 //! Known answers for binary collisions: energy conservation of an undamped elastic
 //! sphere–sphere collision (HM and LS) and the restitution of a damped sphere–wall impact.
 
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::Vec3;
 
@@ -22,7 +23,7 @@ const HERTZ_DURATION_REL: f64 = 5e-3;
 /// per contact measured 5.3e-3 β (β = 0.05), 6.1e-3 β (0.2), 1.7e-2 β (0.5).
 const RESTITUTION_REL_PER_BETA: f64 = 2e-2;
 
-fn two_spheres(model: ContactModel, v: f64) -> World {
+fn two_spheres(model: ContactLaw, v: f64) -> World {
     let p = Params { model, local_damping: 0.0, friction: 0.0, ..Params::default() };
     let r = 3e-4;
     let mut w = World::new(p, Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
@@ -35,7 +36,7 @@ fn two_spheres(model: ContactModel, v: f64) -> World {
     w
 }
 
-fn collide(model: ContactModel) -> (f64, f64, u64) {
+fn collide(model: ContactLaw) -> (f64, f64, u64) {
     let mut w = two_spheres(model, 0.005);
     w.set_dt_fraction(0.02).unwrap();
     let e0 = w.kinetic_energy();
@@ -53,7 +54,7 @@ fn collide(model: ContactModel) -> (f64, f64, u64) {
 #[test]
 fn undamped_elastic_collision_conserves_energy_hm() {
     // Oblique, frictionless: only the (conservative) normal law acts.
-    let (e0, e1, n) = collide(ContactModel::HertzMindlin(ElasticMaterial::QUARTZ));
+    let (e0, e1, n) = collide(ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ));
     assert!(n > 50, "contact resolved in {n} steps");
     let rel = ((e1 - e0) / e0).abs();
     eprintln!("HM energy change {rel:e} over {n} contact steps");
@@ -62,7 +63,7 @@ fn undamped_elastic_collision_conserves_energy_hm() {
 
 #[test]
 fn undamped_elastic_collision_conserves_energy_ls() {
-    let (e0, e1, n) = collide(ContactModel::LinearSpring(LinearSpring { kn: 3e5, ks: 0.0 }));
+    let (e0, e1, n) = collide(ContactLaw::LinearSpring(LinearSpring { kn: 3e5, ks: 0.0 }));
     assert!(n > 50, "contact resolved in {n} steps");
     let rel = ((e1 - e0) / e0).abs();
     eprintln!("LS energy change {rel:e} over {n} contact steps");
@@ -72,7 +73,7 @@ fn undamped_elastic_collision_conserves_energy_ls() {
 #[test]
 fn damped_sphere_wall_impact_restitution_matches_the_damped_oscillator() {
     for beta in [0.05, 0.2, 0.5] {
-        let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), local_damping: 0.0, normal_damping: beta, ..Params::default() };
+        let p = Params { model: ContactLaw::LinearSpring(LinearSpring::LS1), local_damping: 0.0, normal_damping: beta, ..Params::default() };
         let r = 3e-4;
         let mut w = World::new(p, Vec3::splat(0.0), Vec3::splat(0.01)).unwrap();
         let mut a = ParticleSpec::sphere(r, Vec3::new(0.005, 0.005, 1.5 * r), PAPER_DENSITY).unwrap();
@@ -110,7 +111,7 @@ fn head_on_hm_collision_matches_hertz_theory() {
     let (r, v) = (3e-4, 0.005);
     let g = ElasticMaterial::QUARTZ.shear_modulus;
     let nu = ElasticMaterial::QUARTZ.poisson;
-    let p = Params { model: ContactModel::HertzMindlin(ElasticMaterial::QUARTZ), local_damping: 0.0, friction: 0.0, ..Params::default() };
+    let p = Params { model: ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ), local_damping: 0.0, friction: 0.0, ..Params::default() };
     let mut w = World::new(p, Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
     let mut a = ParticleSpec::sphere(r, Vec3::new(-1.01 * r, 0.0, 0.0), PAPER_DENSITY).unwrap();
     a.velocity = Vec3::new(0.5 * v, 0.0, 0.0);

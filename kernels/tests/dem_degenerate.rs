@@ -1,14 +1,15 @@
 //! Degenerate pairs inside a step: two particles at the same centre are an error of the step
 //! naming both particles and the degenerate quantity, never a run that finds no contact.
 
-use curvdem_kernels::dem::{ContactModel, Other, ParticleSpec, Params, StepError, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{Other, ParticleSpec, Params, StepError, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Error, Quat, Vec3};
 
 const R: f64 = 3e-4;
 
-fn world(model: ContactModel) -> World { World::new(Params { model, ..Params::default() }, Vec3::splat(-1e-2), Vec3::splat(1e-2)).unwrap() }
+fn world(model: ContactLaw) -> World { World::new(Params { model, ..Params::default() }, Vec3::splat(-1e-2), Vec3::splat(1e-2)).unwrap() }
 
 /// The step's error for a world whose particles 1 and 2 share a centre (particle 0 is apart).
 fn coincident_error(mut w: World) -> StepError {
@@ -35,7 +36,7 @@ fn assert_names_the_pair(e: &StepError) {
 /// error without the pair or of another kind (`Unsupported`, `InvalidParameter`).
 #[test]
 fn coincident_spheres_are_a_step_error_naming_both() {
-    let mut w = world(ContactModel::LinearSpring(LinearSpring::LS2));
+    let mut w = world(ContactLaw::LinearSpring(LinearSpring::LS2));
     let c = Vec3::new(1e-3, 0.0, 0.0);
     w.add_particle(ParticleSpec::sphere(R, Vec3::new(-1e-3, 0.0, 0.0), PAPER_DENSITY).unwrap()).unwrap();
     w.add_particle(ParticleSpec::sphere(R, c, PAPER_DENSITY).unwrap()).unwrap();
@@ -48,7 +49,7 @@ fn coincident_spheres_are_a_step_error_naming_both() {
 /// step returns `Ok` or a watchdog trip on the bogus overlap) and an error without the pair.
 #[test]
 fn coincident_superellipsoids_are_a_step_error_naming_both() {
-    for model in [ContactModel::LinearSpring(LinearSpring::LS2), ContactModel::HertzMindlin(curvdem_kernels::phys::ElasticMaterial::QUARTZ)] {
+    for model in [ContactLaw::LinearSpring(LinearSpring::LS2), ContactLaw::hertz_mindlin(curvdem_kernels::phys::ElasticMaterial::QUARTZ)] {
         let mut w = world(model);
         let s = Superellipsoid::paper_family(R, 1.25, 0.8).unwrap();
         let c = Vec3::new(1e-3, 0.0, 0.0);
@@ -63,7 +64,7 @@ fn coincident_superellipsoids_are_a_step_error_naming_both() {
 /// A sphere at the centre of a superellipsoid (the mixed pair, in the order the list holds it).
 #[test]
 fn sphere_at_the_centre_of_a_superellipsoid_is_a_step_error_naming_both() {
-    let mut w = world(ContactModel::LinearSpring(LinearSpring::LS2));
+    let mut w = world(ContactLaw::LinearSpring(LinearSpring::LS2));
     let s = Superellipsoid::paper_family(R, 1.25, 0.8).unwrap();
     let c = Vec3::new(1e-3, 0.0, 0.0);
     w.add_particle(ParticleSpec::sphere(R, Vec3::new(-1e-3, 0.0, 0.0), PAPER_DENSITY).unwrap()).unwrap();

@@ -4,7 +4,8 @@
 //! `δ = (3F / (4 E* √R*))^{2/3}` with `1/E* = 2(1 − ν²)/E`, `E = 2G(1 + ν)`, `R* = R/2` (HM;
 //! Johnson 1985 eq. 4.22, a route independent of the paper's eq. 3) or `δ = F/kn` (LS).
 
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::measure;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::Vec3;
@@ -23,7 +24,7 @@ const EQ6_REL: f64 = 1e-5;
 /// The linear wall's stiffness of the parameters (the lattice uses linear walls).
 fn wall_kn(p: &Params) -> f64 {
     match p.wall {
-        curvdem_kernels::dem::WallLaw::LinearSpring { kn } => kn,
+        curvdem_kernels::law::WallLaw::LinearSpring { kn } => kn,
         w => panic!("lattice test expects linear walls, got {w:?}"),
     }
 }
@@ -31,7 +32,7 @@ fn wall_kn(p: &Params) -> f64 {
 const R: f64 = 3e-4;
 const N: usize = 4;
 
-fn lattice(model: ContactModel) -> World {
+fn lattice(model: ContactLaw) -> World {
     let p = Params { model, friction: 0.5, local_damping: 0.3, servo: ServoParams { alpha: 0.5, max_velocity: 1e-3, integral: 0.0 }, ..Params::default() };
     let l = 2.0 * R * N as f64;
     let mut w = World::new(p, Vec3::ZERO, Vec3::splat(l)).unwrap();
@@ -47,18 +48,18 @@ fn lattice(model: ContactModel) -> World {
     w
 }
 
-fn delta_of(model: &ContactModel, f: f64) -> f64 {
+fn delta_of(model: &ContactLaw, f: f64) -> f64 {
     match model {
-        ContactModel::LinearSpring(ls) => f / ls.kn,
-        ContactModel::HertzMindlin(m) => {
-            let e = 2.0 * m.shear_modulus * (1.0 + m.poisson);
-            let e_star = e / (2.0 * (1.0 - m.poisson * m.poisson));
+        ContactLaw::LinearSpring(ls) => f / ls.kn,
+        &ContactLaw::HertzMindlin { shear_modulus, poisson, .. } => {
+            let e = 2.0 * shear_modulus * (1.0 + poisson);
+            let e_star = e / (2.0 * (1.0 - poisson * poisson));
             (3.0 * f / (4.0 * e_star * (0.5 * R).sqrt())).powf(2.0 / 3.0)
         }
     }
 }
 
-fn check(model: ContactModel, sigmas: &[f64]) {
+fn check(model: ContactLaw, sigmas: &[f64]) {
     let mut w = lattice(model);
     let l0 = 2.0 * R * N as f64;
     for &sigma in sigmas {
@@ -93,10 +94,10 @@ fn check(model: ContactModel, sigmas: &[f64]) {
 
 #[test]
 fn simple_cubic_lattice_follows_hertz_hm() {
-    check(ContactModel::HertzMindlin(ElasticMaterial::QUARTZ), &[1e5, 1e6]);
+    check(ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ), &[1e5, 1e6]);
 }
 
 #[test]
 fn simple_cubic_lattice_follows_linear_law_ls() {
-    check(ContactModel::LinearSpring(LinearSpring::LS2), &[1e5, 4e5]);
+    check(ContactLaw::LinearSpring(LinearSpring::LS2), &[1e5, 4e5]);
 }

@@ -1,7 +1,8 @@
 //! Measures against known answers: fabric and anisotropy of constructed contact sets, eq. 6
 //! stress of a two-sphere contact, strains (eq. 8), coordination and force statistics.
 
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::measure::{self, FabricOf};
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::{Mat3, Vec3};
@@ -12,7 +13,7 @@ const R: f64 = 3e-4;
 
 /// A world whose single step records the contacts of spheres placed at `centres`.
 fn world(centres: &[Vec3]) -> World {
-    let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), ..Params::default() };
+    let p = Params { model: ContactLaw::LinearSpring(LinearSpring::LS1), ..Params::default() };
     let mut w = World::new(p, Vec3::splat(-0.01), Vec3::splat(0.01)).unwrap();
     for c in centres {
         w.add_particle(ParticleSpec::sphere(R, *c, PAPER_DENSITY).unwrap()).unwrap();

@@ -8,7 +8,8 @@
 //! without the rotation term would issue (translation `|Δx|` only), and the test requires that
 //! variant to skip pairs that touch (it did: 40 skipped touching pair-steps of 1 485 in this run; with the rotation term dropped in the loop itself the first assertion fails at step 302).
 
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::geom::{contact, Pose, WarmStart};
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::shape::{Shape, Superellipsoid};
@@ -21,7 +22,7 @@ const R: f64 = 3e-4;
 /// keeps them apart at the start, translating slowly and spinning fast: rotation brings
 /// their corners together.
 fn spinning_grains() -> World {
-    let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), local_damping: 0.0, friction: 0.3, ..Params::default() };
+    let p = Params { model: ContactLaw::LinearSpring(LinearSpring::LS1), local_damping: 0.0, friction: 0.3, ..Params::default() };
     let mut w = World::new(p, Vec3::splat(-6.0 * R), Vec3::splat(6.0 * R)).unwrap();
     let s = Superellipsoid::paper_family(R, 1.5, 0.5).unwrap();
     let (across, along) = (1.9 * s.bounding_radius(), 2.1 * s.bounding_radius());

@@ -1,7 +1,8 @@
 //! The stress servo holding 100 kPa on a random packing (the paper's consolidation, stage b,
 //! LS1), with its overshoot and settling time measured and bounded.
 
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::measure;
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::Vec3;
@@ -55,7 +56,7 @@ pub fn jittered_packing(m: usize, r0: f64, seed: u64, params: Params) -> World {
 
 #[test]
 fn servo_holds_100_kpa_on_a_random_packing() {
-    let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), servo: ServoParams { alpha: 0.5, max_velocity: 0.01, integral: 0.0 }, ..Params::default() };
+    let p = Params { model: ContactLaw::LinearSpring(LinearSpring::LS1), servo: ServoParams { alpha: 0.5, max_velocity: 0.01, integral: 0.0 }, ..Params::default() };
     let mut w = jittered_packing(6, 3e-4, 42, p);
     w.set_dt_fraction(0.5).unwrap();
     w.set_isotropic_stress(SIGMA0).unwrap();

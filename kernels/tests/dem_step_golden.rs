@@ -7,7 +7,8 @@
 //! Every step's state and contact records enter the digest, so a change of one bit in any
 //! force, stiffness or position at any step changes it.
 
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, WallControl, WallLaw, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{ParticleSpec, Params, WallControl, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw, WallLaw};
 use curvdem_kernels::law::TangentialHistory;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
@@ -116,7 +117,7 @@ fn hm_wall(friction: f64) -> WallLaw { WallLaw::HertzMindlin { wall: QUARTZ, fri
 
 #[test]
 fn spheres_hm_frictional_walls_servo() {
-    let p = Params { model: ContactModel::HertzMindlin(QUARTZ), wall: hm_wall(0.3), normal_damping: 0.1, history: TangentialHistory::Displacement, ..Params::default() };
+    let p = Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.3), normal_damping: 0.1, history: TangentialHistory::Displacement, ..Params::default() };
     let w = scene(p, 3, |_| true);
     let d = run(w, 0.985, [WallControl::Stress(1e5); 6], 300);
     assert_eq!(d, GOLDEN[0], "digest {d:#018x}");
@@ -124,7 +125,7 @@ fn spheres_hm_frictional_walls_servo() {
 
 #[test]
 fn superellipsoids_hm_linear_walls_strain_rate() {
-    let p = Params { model: ContactModel::HertzMindlin(QUARTZ), ..Params::default() };
+    let p = Params { model: ContactLaw::hertz_mindlin(QUARTZ), ..Params::default() };
     let w = scene(p, 3, |_| false);
     let mut c = [WallControl::Stress(1e5); 6];
     c[4] = WallControl::StrainRate(0.5);
@@ -135,7 +136,7 @@ fn superellipsoids_hm_linear_walls_strain_rate() {
 
 #[test]
 fn superellipsoids_ls_damped_walls_velocity() {
-    let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), normal_damping: 0.2, wall_normal_damping: Some(0.05), ..Params::default() };
+    let p = Params { model: ContactLaw::LinearSpring(LinearSpring::LS1), normal_damping: 0.2, wall_normal_damping: Some(0.05), ..Params::default() };
     let w = scene(p, 3, |_| false);
     let mut c = [WallControl::Fixed; 6];
     c[5] = WallControl::Velocity(1e-3);
@@ -145,7 +146,7 @@ fn superellipsoids_ls_damped_walls_velocity() {
 
 #[test]
 fn mixed_hm_frictional_hm_walls() {
-    let p = Params { model: ContactModel::HertzMindlin(QUARTZ), wall: hm_wall(0.5), normal_damping: 0.05, ..Params::default() };
+    let p = Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.5), normal_damping: 0.05, ..Params::default() };
     let w = scene(p, 3, |k| k % 3 == 0);
     let d = run(w, SQUEEZE, [WallControl::Stress(2e5); 6], 200);
     assert_eq!(d, GOLDEN[3], "digest {d:#018x}");

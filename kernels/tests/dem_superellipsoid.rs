@@ -1,7 +1,8 @@
 //! Superellipsoids in the loop: the sphere limit through the general path, and energy
 //! conservation of undamped impacts of tumbling non-spherical bodies (HM and LS, walls).
 
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Quat, Vec3};
@@ -21,7 +22,7 @@ const HM_NONCONSERVATIVE_BOUND: f64 = 1e-2;
 
 const R: f64 = 3e-4;
 
-fn pair_world(model: ContactModel, as_superellipsoid: bool) -> World {
+fn pair_world(model: ContactLaw, as_superellipsoid: bool) -> World {
     let p = Params { model, local_damping: 0.0, friction: 0.0, ..Params::default() };
     let mut w = World::new(p, Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
     let v = 0.005;
@@ -41,7 +42,7 @@ fn pair_world(model: ContactModel, as_superellipsoid: bool) -> World {
 
 #[test]
 fn sphere_limit_through_the_general_path() {
-    for model in [ContactModel::HertzMindlin(ElasticMaterial::QUARTZ), ContactModel::LinearSpring(LinearSpring::LS1)] {
+    for model in [ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ), ContactLaw::LinearSpring(LinearSpring::LS1)] {
         let mut a = pair_world(model, false);
         let mut b = pair_world(model, true);
         a.set_dt_fraction(0.05).unwrap();
@@ -63,7 +64,7 @@ fn sphere_limit_through_the_general_path() {
 
 /// One undamped, frictionless impact of two tumbling superellipsoids (η = 1.5, ε = 0.7);
 /// returns the relative kinetic-energy change and the number of contact steps.
-fn tumbling_impact(model: ContactModel, dt_fraction: f64) -> (f64, u64) {
+fn tumbling_impact(model: ContactLaw, dt_fraction: f64) -> (f64, u64) {
     let p = Params { model, local_damping: 0.0, friction: 0.0, ..Params::default() };
     let mut w = World::new(p, Vec3::splat(-1.0), Vec3::splat(1.0)).unwrap();
     let se = Superellipsoid::paper_family(R, 1.5, 0.7).unwrap();
@@ -92,7 +93,7 @@ fn tumbling_impact(model: ContactModel, dt_fraction: f64) -> (f64, u64) {
 /// with the step (measured −6.8e-6, 4.3e-6, 1.6e-7 at 4 %, 2 %, 0.5 % of the critical step).
 #[test]
 fn tumbling_superellipsoids_collide_elastically_ls() {
-    let (de, n) = tumbling_impact(ContactModel::LinearSpring(LinearSpring::LS1), 0.02);
+    let (de, n) = tumbling_impact(ContactLaw::LinearSpring(LinearSpring::LS1), 0.02);
     assert!(n > 100, "{n} contact steps");
     assert!(de.abs() < IMPACT_ENERGY_REL, "LS energy change {de:e}");
 }
@@ -104,7 +105,7 @@ fn tumbling_superellipsoids_collide_elastically_ls() {
 /// integrator: the change converges as the step shrinks.
 #[test]
 fn elliptical_hm_impact_energy_change_is_a_model_property() {
-    let model = ContactModel::HertzMindlin(ElasticMaterial::QUARTZ);
+    let model = ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ);
     let (de_coarse, _) = tumbling_impact(model, 0.04);
     let (de_fine, n) = tumbling_impact(model, 0.01);
     eprintln!("HM tumbling impact: dE/E = {de_coarse:e} (4 %), {de_fine:e} (1 %), {n} contact steps");

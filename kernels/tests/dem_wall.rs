@@ -1,7 +1,8 @@
 //! Particle–wall contacts: the wall law's parameter checks, Hertz–Mindlin walls against
 //! closed forms (normal impact, restitution, gross-sliding oblique impact), wall friction.
 
-use curvdem_kernels::dem::{ContactModel, Params, WallLaw};
+use curvdem_kernels::dem::{Params};
+use curvdem_kernels::law::{ContactLaw, WallLaw};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::Error;
 
@@ -14,8 +15,8 @@ fn field(e: Error) -> &'static str {
 
 #[test]
 fn wall_law_errors_name_the_field() {
-    let hm = ContactModel::HertzMindlin(ElasticMaterial::QUARTZ);
-    let bad = |wall: WallLaw, model: ContactModel| field(Params { model, wall, ..Params::default() }.validate().unwrap_err());
+    let hm = ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ);
+    let bad = |wall: WallLaw, model: ContactLaw| field(Params { model, wall, ..Params::default() }.validate().unwrap_err());
     assert_eq!(bad(WallLaw::LinearSpring { kn: 0.0 }, hm), "wall.kn");
     assert_eq!(bad(WallLaw::LinearSpring { kn: f64::NAN }, hm), "wall.kn");
     assert_eq!(bad(WallLaw::HertzMindlin { wall: ElasticMaterial::QUARTZ, friction: -0.1 }, hm), "wall.friction");
@@ -23,7 +24,7 @@ fn wall_law_errors_name_the_field() {
     assert_eq!(bad(WallLaw::HertzMindlin { wall: ElasticMaterial { shear_modulus: -1.0, poisson: 0.3 }, friction: 0.0 }, hm), "wall.G");
     assert_eq!(bad(WallLaw::HertzMindlin { wall: ElasticMaterial { shear_modulus: 1e9, poisson: 0.6 }, friction: 0.0 }, hm), "wall.nu");
     // a Hertz–Mindlin wall needs the particles' material
-    assert_eq!(bad(WallLaw::HertzMindlin { wall: ElasticMaterial::QUARTZ, friction: 0.0 }, ContactModel::LinearSpring(LinearSpring { kn: 1e5, ks: 1e5 })), "wall");
+    assert_eq!(bad(WallLaw::HertzMindlin { wall: ElasticMaterial::QUARTZ, friction: 0.0 }, ContactLaw::LinearSpring(LinearSpring { kn: 1e5, ks: 1e5 })), "wall");
     // the default is the paper's linear wall
     assert_eq!(Params::default().wall, WallLaw::LinearSpring { kn: 1e6 });
     assert!(Params { wall: WallLaw::HertzMindlin { wall: ElasticMaterial::QUARTZ, friction: 0.2 }, ..Params::default() }.validate().is_ok());
@@ -95,7 +96,7 @@ impl Impact {
     /// `vn` down and `vt` along +y.
     fn world(&self, beta: f64, mu: f64, vn: f64, vt: f64, dt: f64) -> World {
         let p = Params {
-            model: ContactModel::HertzMindlin(mat(self.young, self.poisson)),
+            model: ContactLaw::hertz_mindlin(mat(self.young, self.poisson)),
             wall: WallLaw::HertzMindlin { wall: mat(self.wall_young, self.poisson), friction: mu },
             friction: 0.0,
             local_damping: 0.0,
@@ -255,7 +256,7 @@ fn sphere_sliding_on_a_wall_obeys_coulomb_exactly_and_starts_rolling() {
     let e_eff = 1.0 / (nu2 / c.young + nu2 / c.wall_young);
     let delta0 = (m * g / (4.0 / 3.0 * e_eff * c.radius.sqrt())).powf(2.0 / 3.0);
     let p = Params {
-        model: ContactModel::HertzMindlin(mat(c.young, c.poisson)),
+        model: ContactLaw::hertz_mindlin(mat(c.young, c.poisson)),
         wall: WallLaw::HertzMindlin { wall: mat(c.wall_young, c.poisson), friction: mu },
         local_damping: 0.0,
         gravity: Vec3::new(0.0, 0.0, -g),
@@ -362,7 +363,7 @@ const WALL_SYMMETRY_REL: f64 = 1e-12;
 fn impact_on_wall(k: usize, vn: f64, vt: f64, beta: f64, mu: f64) -> (f64, f64, f64, f64) {
     let c = AL_OXIDE;
     let p = Params {
-        model: ContactModel::HertzMindlin(mat(c.young, c.poisson)),
+        model: ContactLaw::hertz_mindlin(mat(c.young, c.poisson)),
         wall: WallLaw::HertzMindlin { wall: mat(c.wall_young, c.poisson), friction: mu },
         local_damping: 0.0,
         normal_damping: beta,
@@ -420,7 +421,7 @@ fn ellipsoid_on_hm_wall_matches_the_elliptical_hertz_reference() {
     let (fn_ref, kn_ref, ks_ref) = (1.302939174991841522459, 1954408.762487762372129, 1598505.780393008760643);
     let q = ElasticMaterial::QUARTZ;
     let p = Params {
-        model: ContactModel::HertzMindlin(q),
+        model: ContactLaw::hertz_mindlin(q),
         wall: WallLaw::HertzMindlin { wall: q, friction: 1e6 },
         local_damping: 0.0,
         ..Params::default()

@@ -7,7 +7,8 @@
 mod common;
 
 use common::SplitMix64 as Rng;
-use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, StepError, Trip, WallControl, WallLaw, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, StepError, Trip, WallControl, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw, WallLaw};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Quat, Vec3};
@@ -30,7 +31,7 @@ fn packing(m: usize, r0: f64, seed: u64, params: Params) -> World {
     w
 }
 
-fn ls1(servo: ServoParams) -> Params { Params { model: ContactModel::LinearSpring(LinearSpring::LS1), friction: 0.3, servo, ..Params::default() } }
+fn ls1(servo: ServoParams) -> Params { Params { model: ContactLaw::LinearSpring(LinearSpring::LS1), friction: 0.3, servo, ..Params::default() } }
 
 /// Consolidates isotropically to `sigma` (servo on all walls) for `steps` steps.
 fn consolidate(w: &mut World, sigma: f64, steps: u64) {
@@ -72,7 +73,7 @@ fn wall_records_are_the_step_forces_linear_walls_with_damping() {
 #[test]
 fn wall_records_are_the_step_forces_frictional_hm_walls_and_superellipsoids() {
     let quartz = ElasticMaterial::QUARTZ;
-    let p = Params { model: ContactModel::HertzMindlin(quartz), friction: 0.3, wall: WallLaw::HertzMindlin { wall: quartz, friction: 0.3 }, ..Params::default() };
+    let p = Params { model: ContactLaw::hertz_mindlin(quartz), friction: 0.3, wall: WallLaw::HertzMindlin { wall: quartz, friction: 0.3 }, ..Params::default() };
     let mut w = World::new(p, Vec3::ZERO, Vec3::splat(4.4e-3)).unwrap();
     let mut rng = Rng(3);
     for i in 0..4 {
@@ -168,7 +169,7 @@ const INTEGRAL_BIAS_MAX: f64 = 0.005;
 #[test]
 fn wall_damping_is_its_own_setting() {
     let restitution = |wall_beta: Option<f64>| {
-        let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS1), local_damping: 0.0, normal_damping: 0.3, wall_normal_damping: wall_beta, friction: 0.0, ..Params::default() };
+        let p = Params { model: ContactLaw::LinearSpring(LinearSpring::LS1), local_damping: 0.0, normal_damping: 0.3, wall_normal_damping: wall_beta, friction: 0.0, ..Params::default() };
         let mut w = World::new(p, Vec3::splat(-1e-2), Vec3::splat(1e-2)).unwrap();
         let r = 3e-4;
         let i = w.add_particle(ParticleSpec::sphere(r, Vec3::new(-1e-2 + r + 1e-6, 0.0, 0.0), 2650.0).unwrap()).unwrap();

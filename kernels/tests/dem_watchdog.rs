@@ -1,6 +1,7 @@
 //! Watchdog, time-step guard, determinism and the neighbour list against brute force.
 
-use curvdem_kernels::dem::{ContactModel, Other, ParticleSpec, Params, StepError, Trip, World, PAPER_DENSITY};
+use curvdem_kernels::dem::{Other, ParticleSpec, Params, StepError, Trip, World, PAPER_DENSITY};
+use curvdem_kernels::law::{ContactLaw};
 use curvdem_kernels::law::TangentialHistory;
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::{Error, Vec3};
@@ -20,7 +21,7 @@ fn two(v: f64, params: Params) -> World {
 
 #[test]
 fn overlap_trip_names_both_particles_and_keeps_the_last_good_state() {
-    let mut w = two(1.0, Params { model: ContactModel::LinearSpring(LinearSpring::LS2), ..Params::default() });
+    let mut w = two(1.0, Params { model: ContactLaw::LinearSpring(LinearSpring::LS2), ..Params::default() });
     w.set_dt_fraction(0.1).unwrap();
     let mut last = w.clone();
     let err = loop {
@@ -52,7 +53,7 @@ fn overlap_trip_names_both_particles_and_keeps_the_last_good_state() {
 fn a_forced_unstable_step_is_stopped_as_an_energy_blow_up() {
     // A sphere squeezed off-centre between two walls, dt 3x the critical step: the oscillation
     // grows geometrically.
-    let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS2), local_damping: 0.0, max_overlap_fraction: 1.0, ..Params::default() };
+    let p = Params { model: ContactLaw::LinearSpring(LinearSpring::LS2), local_damping: 0.0, max_overlap_fraction: 1.0, ..Params::default() };
     let mut w = World::new(p, Vec3::new(-0.999 * R, -1.0, -1.0), Vec3::new(0.999 * R, 1.0, 1.0)).unwrap();
     w.add_particle(ParticleSpec::sphere(R, Vec3::new(1e-4 * R, 0.0, 0.0), PAPER_DENSITY).unwrap()).unwrap();
     let crit = w.critical_timestep();
@@ -89,7 +90,7 @@ fn rng(seed: &mut u64) -> f64 {
 fn random_gas(n: usize, seed: u64, history: TangentialHistory) -> World {
     let mut s = seed;
     let l = 12.0 * R;
-    let p = Params { model: ContactModel::LinearSpring(LinearSpring::LS2), history, ..Params::default() };
+    let p = Params { model: ContactLaw::LinearSpring(LinearSpring::LS2), history, ..Params::default() };
     let mut w = World::new(p, Vec3::ZERO, Vec3::splat(l)).unwrap();
     let mut placed: Vec<(Vec3, f64)> = Vec::new();
     while placed.len() < n {

@@ -25,26 +25,8 @@ use crate::lab::measures;
 use crate::lab::record::{make_record, Record, StrainRef};
 use crate::lab::snapshot::Snapshot;
 use curvdem_kernels::dem::{ServoParams, WallControl};
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::Vec3;
-
-/// The contact law between particles.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub enum ContactModel {
-    /// No-slip Hertz–Mindlin: shear modulus G (Pa) and Poisson ratio ν.
-    Hm {
-        /// Shear modulus, Pa.
-        shear_modulus: f64,
-        /// Poisson ratio.
-        poisson: f64,
-    },
-    /// Linear spring: constant kn = Kn and ks, N/m.
-    Ls {
-        /// Normal stiffness, N/m.
-        kn: f64,
-        /// Tangential stiffness, N/m.
-        ks: f64,
-    },
-}
 
 /// The DEM system as the protocols see it. Wall index `w`: 0 = x_lo, 1 = x_hi, 2 = y_lo,
 /// 3 = y_hi, 4 = z_lo, 5 = z_hi.
@@ -66,7 +48,7 @@ pub trait Rig: Clone {
     /// Sets every particle velocity (and angular velocity) to zero.
     fn zero_velocities(&mut self);
     /// Replaces the particle–particle contact law (histories are kept).
-    fn set_contact_model(&mut self, m: ContactModel);
+    fn set_contact_model(&mut self, m: ContactLaw);
     /// Sets the interparticle friction coefficient.
     fn set_friction(&mut self, mu: f64);
     /// The current picture of the system.
@@ -383,7 +365,7 @@ pub fn cycle<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, progress: &mut dyn FnMut
 /// Steps (b)–(d): isotropic consolidation to σ0 by the servo with the given contact model.
 /// Ends when all wall stresses are within `iso_tolerance` of σ0 and the contact-stress p agrees
 /// with the wall p within `iso_stress_agreement`, at `iso_checks` consecutive checks.
-pub fn consolidate<R: Rig>(rig: &mut R, model: ContactModel, name: &str, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
+pub fn consolidate<R: Rig>(rig: &mut R, model: ContactLaw, name: &str, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
     rig.set_contact_model(model);
     rig.set_servo(servo_params(rig, cfg, d50));
     let ctl = [AxisControl::Stress(cfg.confining); 3];

@@ -21,11 +21,13 @@ use crate::checkpoint;
 use crate::io_util::write_atomic;
 use crate::lab::gsd::Gsd;
 use crate::lab::progress::ProgressBar;
-use crate::lab::protocol::{self, ContactModel, Loading, ProtocolConfig, Rig, ShearState};
+use crate::lab::protocol::{self, Loading, ProtocolConfig, Rig, ShearState};
 use crate::lab::record::{read_records, Record, Recorder};
 use crate::lab::specimen::{self, Group, SpecimenConfig, DEFAULT_GAS_FRACTION};
 use crate::lab::vtk;
-use crate::lab::world_rig::{kernel_model, DemRig};
+use crate::lab::world_rig::DemRig;
+use curvdem_kernels::law::ContactLaw;
+use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::dem::Params;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -92,12 +94,12 @@ impl Default for Material {
 }
 
 impl Material {
-    /// The protocol's contact model for a model name.
-    pub fn model(&self, m: ModelName) -> ContactModel {
+    /// The contact law of a model name (paper Table 2, with this material's constants).
+    pub fn model(&self, m: ModelName) -> ContactLaw {
         match m {
-            ModelName::HM => ContactModel::Hm { shear_modulus: self.shear_modulus, poisson: self.poisson },
-            ModelName::LS1 => ContactModel::Ls { kn: self.ls1, ks: self.ls1 },
-            ModelName::LS2 => ContactModel::Ls { kn: self.ls2, ks: self.ls2 },
+            ModelName::HM => ContactLaw::hertz_mindlin(ElasticMaterial { shear_modulus: self.shear_modulus, poisson: self.poisson }),
+            ModelName::LS1 => ContactLaw::LinearSpring(LinearSpring { kn: self.ls1, ks: self.ls1 }),
+            ModelName::LS2 => ContactLaw::LinearSpring(LinearSpring { kn: self.ls2, ks: self.ls2 }),
         }
     }
 }
@@ -237,9 +239,9 @@ impl Scene {
         let mut kmax = self.material.wall_kn;
         for &model in &self.models {
             let k = match self.material.model(model) {
-                ContactModel::Ls { kn, ks } => kn.max(ks),
-                ContactModel::Hm { shear_modulus, poisson } => {
-                    let mat = curvdem_kernels::phys::ElasticMaterial { shear_modulus, poisson };
+                ContactLaw::LinearSpring(ls) => ls.kn.max(ls.ks),
+                ContactLaw::HertzMindlin { shear_modulus, poisson, .. } => {
+                    let mat = ElasticMaterial { shear_modulus, poisson };
                     // a² = R* δ with R* = rmax/2, δ = reference overlap × rmin, as the loop does
                     let h = curvdem_kernels::phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked(0.5 * rmax, curvdem_kernels::tol::DEM_HM_REFERENCE_OVERLAP * rmin, &mat, &mat);
                     h.kn.max(h.ks)
@@ -254,10 +256,10 @@ impl Scene {
     /// The kernel parameters for a model.
     pub fn params(&self, m: ModelName) -> Params {
         Params {
-            model: kernel_model(self.material.model(m)),
+            model: self.material.model(m),
             friction: self.material.friction,
             local_damping: self.material.local_damping,
-            wall: curvdem_kernels::dem::WallLaw::LinearSpring { kn: self.material.wall_kn },
+            wall: curvdem_kernels::law::WallLaw::LinearSpring { kn: self.material.wall_kn },
             ..Params::default()
         }
     }

@@ -4,12 +4,12 @@
 //! step evaluates; the snapshots carry the step's own contact records, particle–particle and
 //! particle–wall: nothing here recomputes a force.
 
-use crate::lab::protocol::{ContactModel, Rig};
+use crate::lab::protocol::Rig;
+use curvdem_kernels::law::ContactLaw;
 use crate::lab::shapes;
 use crate::lab::snapshot::{ContactState, ParticleState, Snapshot, WallContactState};
 use crate::lab::specimen::Specimen;
-use curvdem_kernels::dem::{self, ParticleSpec, Params, ServoParams, WallControl, World};
-use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
+use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, WallControl, World};
 use curvdem_kernels::shape::Shape;
 use curvdem_kernels::Vec3;
 
@@ -22,14 +22,6 @@ pub struct DemRig {
     pub dt_fraction: f64,
     /// Particle volumes, m³ (constant).
     volumes: Vec<f64>,
-}
-
-/// The kernel's contact model for a protocol model.
-pub fn kernel_model(m: ContactModel) -> dem::ContactModel {
-    match m {
-        ContactModel::Hm { shear_modulus, poisson } => dem::ContactModel::HertzMindlin(ElasticMaterial { shear_modulus, poisson }),
-        ContactModel::Ls { kn, ks } => dem::ContactModel::LinearSpring(LinearSpring { kn, ks }),
-    }
 }
 
 /// Mass and principal inertia of a grain of density `rho`.
@@ -87,9 +79,9 @@ impl Rig for DemRig {
     fn wall_forces(&self) -> [f64; 6] { core::array::from_fn(|k| self.world.walls()[k].force) }
     fn kinetic_energy(&self) -> f64 { self.world.kinetic_energy() }
     fn zero_velocities(&mut self) { self.world.zero_velocities(); }
-    fn set_contact_model(&mut self, m: ContactModel) {
+    fn set_contact_model(&mut self, m: ContactLaw) {
         let mut p = *self.world.params();
-        p.model = kernel_model(m);
+        p.model = m;
         // Valid by construction (the protocol's models are validated when the scene is read).
         let _ = self.world.set_params(p);
         let _ = self.world.set_dt_fraction(self.dt_fraction);

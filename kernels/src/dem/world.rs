@@ -1,0 +1,402 @@
+//! The simulated system: particles (struct of arrays), walls, contact laws and contact list,
+//! with its constructors and accessors. The step is in `step.rs`, the time step in
+//! `timestep.rs`.
+
+use alloc::vec::Vec;
+
+use crate::error::{check_positive, Error};
+use crate::law::ContactHistory;
+use crate::linalg::{Quat, Vec3};
+use crate::shape::Shape;
+
+use super::{box_extent, rotation, wall, wall_area, ContactRecord, NeighbourList, PairState, Params, ParticleSpec, StepError, Wall, WallContactRecord, WallControl};
+
+/// The simulated system.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct World {
+    pub(super) params: Params,
+    pub(super) dt: f64,
+    /// The step was set above the critical-step estimate on purpose (`set_dt(.., force)`): the
+    /// per-contact time-step check is off, the energy watchdog stays.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub(super) dt_forced: bool,
+    pub(super) time: f64,
+    pub(super) steps: u64,
+    // particles (struct of arrays)
+    pub(super) shape: Vec<Shape>,
+    pub(super) is_sphere: Vec<bool>,
+    pub(super) radius: Vec<f64>,
+    pub(super) size: Vec<f64>,
+    pub(super) mass: Vec<f64>,
+    pub(super) inertia: Vec<Vec3>,
+    pub(super) pos: Vec<Vec3>,
+    pub(super) vel: Vec<Vec3>,
+    pub(super) omega: Vec<Vec3>,
+    pub(super) orient: Vec<Quat>,
+    pub(super) angmom: Vec<Vec3>,
+    pub(super) walls: [Wall; 6],
+    /// Per particle, the sum over steps of a bound on the displacement of its points,
+    /// `|Δx| + 2 r |Δq|` (m; spheres: `|Δx|`), for the separation certificates of
+    /// [`PairState::clear_until`]. Empty in checkpoints written before it existed (read as 0).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub(super) motion: Vec<f64>,
+    pub(super) nl: NeighbourList,
+    pub(super) hist: Vec<PairState>,
+    /// Tangential history of particle `i` against wall `k` at `6 i + k` (frictional
+    /// Hertz–Mindlin walls only; empty otherwise).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub(super) wall_hist: Vec<ContactHistory>,
+    /// Largest tangent stiffness (normal or tangential) of the last step's Hertz–Mindlin
+    /// wall contacts, N/m (0 for linear walls), for the critical step.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub(super) wall_kmax: f64,
+    pub(super) contacts: Vec<ContactRecord>,
+    /// Active particle–wall contacts of the last step, in (particle, wall) order.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub(super) wall_contacts: Vec<WallContactRecord>,
+    pub(super) energy_budget: f64,
+    pub(super) budget_stale: bool,
+    pub(super) elastic_energy: f64,
+    pub(super) active: usize,
+    #[cfg_attr(feature = "serde", serde(skip))]
+    pub(super) scratch: Scratch,
+}
+
+#[derive(Clone, Debug, Default)]
+pub(super) struct Scratch {
+    pub(super) force: Vec<Vec3>,
+    pub(super) torque: Vec<Vec3>,
+    pub(super) hist: Vec<PairState>,
+    pub(super) hist_swap: Vec<PairState>,
+    pub(super) wall_hist: Vec<ContactHistory>,
+    pub(super) contacts: Vec<ContactRecord>,
+    pub(super) wall_contacts: Vec<WallContactRecord>,
+    /// `min(m, I_min/r²)` per particle, for the per-contact time-step check (masses and
+    /// inertias never change after a particle is added: rebuilt when the count changes).
+    pub(super) dt_mass: Vec<f64>,
+    pub(super) pos: Vec<Vec3>,
+    pub(super) vel: Vec<Vec3>,
+    pub(super) omega: Vec<Vec3>,
+    pub(super) orient: Vec<Quat>,
+    pub(super) angmom: Vec<Vec3>,
+    pub(super) motion: Vec<f64>,
+}
+
+/// Scratch buffers carry no state between steps: they never make two worlds differ.
+impl PartialEq for Scratch {
+    fn eq(&self, _: &Self) -> bool { true }
+}
+
+/// Cost counters of [`World::step`] calls, for the ns per particle-step / contact-step report.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepStats {
+    /// Particle-steps done.
+    pub particle_steps: u64,
+    /// Contact-steps done (active particle–particle contacts summed over steps).
+    pub contact_steps: u64,
+}
+
+impl World {
+    /// An empty world in the box `[lo, hi]` with parameters `params` and time step `dt`
+    /// (checked against the critical step when particles are present, see [`World::set_dt`]).
+    pub fn new(params: Params, lo: Vec3, hi: Vec3) -> Result<Self, Error> {
+        params.validate()?;
+        for a in 0..3 {
+            if !(hi[a] > lo[a]) || !lo[a].is_finite() || !hi[a].is_finite() {
+                return Err(Error::invalid("box", hi[a] - lo[a], "finite lo < hi on every axis"));
+            }
+        }
+        Ok(World {
+            params,
+            dt: 0.0,
+            dt_forced: false,
+            time: 0.0,
+            steps: 0,
+            shape: Vec::new(),
+            is_sphere: Vec::new(),
+            radius: Vec::new(),
+            size: Vec::new(),
+            mass: Vec::new(),
+            inertia: Vec::new(),
+            pos: Vec::new(),
+            vel: Vec::new(),
+            omega: Vec::new(),
+            orient: Vec::new(),
+            angmom: Vec::new(),
+            walls: wall::box_walls(lo, hi),
+            motion: Vec::new(),
+            nl: NeighbourList::new(0.0),
+            hist: Vec::new(),
+            wall_hist: Vec::new(),
+            wall_kmax: 0.0,
+            contacts: Vec::new(),
+            wall_contacts: Vec::new(),
+            energy_budget: 0.0,
+            budget_stale: true,
+            elastic_energy: 0.0,
+            active: 0,
+            scratch: Scratch::default(),
+        })
+    }
+
+    /// Adds a particle; returns its index. Errors name `mass`, `inertia`, `position`,
+    /// `velocity`, `angular_velocity` or `orientation`.
+    pub fn add_particle(&mut self, p: ParticleSpec) -> Result<usize, Error> {
+        check_positive("mass", p.mass)?;
+        for k in 0..3 {
+            check_positive("inertia", p.inertia[k])?;
+        }
+        if !p.position.is_finite() {
+            return Err(Error::invalid("position", f64::NAN, "finite components"));
+        }
+        if !p.velocity.is_finite() {
+            return Err(Error::invalid("velocity", f64::NAN, "finite components"));
+        }
+        if !p.angular_velocity.is_finite() {
+            return Err(Error::invalid("angular_velocity", f64::NAN, "finite components"));
+        }
+        let (sphere, radius, size) = match p.shape {
+            Shape::Sphere(s) => {
+                check_positive("radius", s.radius)?;
+                (true, s.radius, s.radius)
+            }
+            Shape::Superellipsoid(se) => {
+                let se = crate::shape::Superellipsoid::new(se.rx, se.ry, se.rz, se.eps1, se.eps2)?;
+                (false, se.bounding_radius(), se.rx.min(se.ry).min(se.rz))
+            }
+        };
+        let q = if sphere {
+            Quat::IDENTITY
+        } else {
+            let n = p.orientation.norm();
+            if !(n > 0.0 && n.is_finite()) {
+                return Err(Error::invalid("orientation", n, "non-zero finite quaternion"));
+            }
+            p.orientation.try_normalize().unwrap_or(Quat::IDENTITY)
+        };
+        self.shape.push(p.shape);
+        self.is_sphere.push(sphere);
+        self.radius.push(radius);
+        self.size.push(size);
+        self.mass.push(p.mass);
+        self.inertia.push(p.inertia);
+        self.pos.push(p.position);
+        self.vel.push(p.velocity);
+        self.omega.push(p.angular_velocity);
+        self.orient.push(q);
+        self.angmom.push(if sphere { Vec3::ZERO } else { rotation::angular_momentum(q, p.angular_velocity, p.inertia) });
+        self.invalidate();
+        Ok(self.pos.len() - 1)
+    }
+
+    pub(super) fn invalidate(&mut self) {
+        self.nl.ref_pos.clear();
+        self.budget_stale = true;
+        // particles may have moved or appeared outside the step: no certificate survives
+        self.hist.iter_mut().for_each(|h| h.clear_until = 0.0);
+    }
+
+    // ---------------------------------------------------------------- parameters
+
+    /// The parameters.
+    pub fn params(&self) -> &Params { &self.params }
+
+    /// Replaces the parameters (e.g. to switch LS → HM between stages). The contact histories
+    /// are kept.
+    pub fn set_params(&mut self, p: Params) -> Result<(), Error> {
+        p.validate()?;
+        self.params = p;
+        self.invalidate();
+        Ok(())
+    }
+
+    /// The time step, s.
+    pub fn dt(&self) -> f64 { self.dt }
+    /// Simulated time, s.
+    pub fn time(&self) -> f64 { self.time }
+    /// Steps completed.
+    pub fn steps(&self) -> u64 { self.steps }
+
+    // ---------------------------------------------------------------- walls
+
+    /// The six box walls (0 x-min, 1 x-max, 2 y-min, 3 y-max, 4 z-min, 5 z-max).
+    pub fn walls(&self) -> &[Wall; 6] { &self.walls }
+
+    /// Sets how wall `k` is driven. Errors name `wall` (0..=5) or `control` (finite).
+    pub fn set_wall_control(&mut self, k: usize, control: WallControl) -> Result<(), Error> {
+        if k >= 6 {
+            return Err(Error::invalid("wall", k as f64, "0 <= wall <= 5"));
+        }
+        match control {
+            WallControl::Velocity(v) | WallControl::StrainRate(v) if !v.is_finite() => {
+                return Err(Error::invalid("control", v, "finite"));
+            }
+            WallControl::Stress(v) if !(v >= 0.0 && v.is_finite()) => {
+                return Err(Error::invalid("control", v, "stress target 0 <= sigma < inf (compression positive)"));
+            }
+            _ => {}
+        }
+        self.walls[k].control = control;
+        if let WallControl::Fixed = control {
+            self.walls[k].velocity = 0.0;
+        }
+        Ok(())
+    }
+
+    /// Sets all six walls to the stress servo with target `sigma` (Pa).
+    pub fn set_isotropic_stress(&mut self, sigma: f64) -> Result<(), Error> {
+        for k in 0..6 {
+            self.set_wall_control(k, WallControl::Stress(sigma))?;
+        }
+        Ok(())
+    }
+
+    /// Moves box wall `k` to coordinate `x` along its axis.
+    pub fn set_wall_coordinate(&mut self, k: usize, x: f64) -> Result<(), Error> {
+        if k >= 6 {
+            return Err(Error::invalid("wall", k as f64, "0 <= wall <= 5"));
+        }
+        if !x.is_finite() {
+            return Err(Error::invalid("coordinate", x, "finite"));
+        }
+        self.walls[k].plane.offset = if k % 2 == 0 { x } else { -x };
+        self.budget_stale = true;
+        Ok(())
+    }
+
+    /// The normal stress on wall `k` at the last step, Pa (compression positive).
+    pub fn wall_stress(&self, k: usize) -> f64 { self.walls[k].force / wall_area(&self.walls, k) }
+
+    /// The box's corners.
+    pub fn box_extent(&self) -> (Vec3, Vec3) { box_extent(&self.walls) }
+
+    /// The box volume, m³.
+    pub fn box_volume(&self) -> f64 {
+        let (lo, hi) = self.box_extent();
+        let d = hi - lo;
+        d.x * d.y * d.z
+    }
+
+    // ---------------------------------------------------------------- state access
+
+    /// Number of particles.
+    pub fn len(&self) -> usize { self.pos.len() }
+    /// True when there are no particles.
+    pub fn is_empty(&self) -> bool { self.pos.is_empty() }
+    /// Positions, m.
+    pub fn positions(&self) -> &[Vec3] { &self.pos }
+    /// Velocities (at the last half step), m/s.
+    pub fn velocities(&self) -> &[Vec3] { &self.vel }
+    /// Angular velocities, world frame, rad/s.
+    pub fn angular_velocities(&self) -> &[Vec3] { &self.omega }
+    /// Orientations (body → world).
+    pub fn orientations(&self) -> &[Quat] { &self.orient }
+    /// Shapes.
+    pub fn shapes(&self) -> &[Shape] { &self.shape }
+    /// Masses, kg.
+    pub fn masses(&self) -> &[f64] { &self.mass }
+    /// Principal moments of inertia, kg m².
+    pub fn inertias(&self) -> &[Vec3] { &self.inertia }
+    /// Bounding radii, m.
+    pub fn bounding_radii(&self) -> &[f64] { &self.radius }
+    /// Particle sizes used by the overlap watchdog (radius, or smallest semi-axis), m.
+    pub fn sizes(&self) -> &[f64] { &self.size }
+    /// Active particle–particle contacts of the last step, in `(i, j)` order (empty unless
+    /// `record_contacts`).
+    pub fn contacts(&self) -> &[ContactRecord] { &self.contacts }
+    /// Active particle–wall contacts of the last step, in (particle, wall) order (empty unless
+    /// `record_contacts`): the forces the step applied.
+    pub fn wall_contacts(&self) -> &[WallContactRecord] { &self.wall_contacts }
+    /// Tangential histories of the particle–wall contacts, particle `i` against wall `k` at
+    /// `6 i + k` (sliding flag included); empty unless the wall law has friction > 0.
+    pub fn wall_histories(&self) -> &[ContactHistory] { &self.wall_hist }
+    /// Elastic energy stored in the contacts at the last step, J.
+    pub fn elastic_energy(&self) -> f64 { self.elastic_energy }
+    /// The neighbour list.
+    pub fn neighbour_list(&self) -> &NeighbourList { &self.nl }
+    /// The state of each listed pair, in the order of `neighbour_list().pairs`.
+    pub fn pair_states(&self) -> &[PairState] { &self.hist }
+    /// Per particle, the accumulated displacement bound of its points, m (see
+    /// [`separation_certificate`]; empty before the first step).
+    pub fn motion(&self) -> &[f64] { &self.motion }
+
+    /// Sets every particle's velocity and angular velocity to zero (the paper's energy
+    /// dissipation during specimen generation).
+    pub fn zero_velocities(&mut self) {
+        self.vel.iter_mut().for_each(|v| *v = Vec3::ZERO);
+        self.omega.iter_mut().for_each(|v| *v = Vec3::ZERO);
+        self.angmom.iter_mut().for_each(|v| *v = Vec3::ZERO);
+        self.budget_stale = true;
+    }
+
+    /// Scales the particle positions and the box homogeneously about the box centre by
+    /// `factor` per axis (all in (0, inf)), e.g. to compress a loose specimen quickly; the
+    /// velocities are kept.
+    pub fn affine_scale(&mut self, factor: Vec3) -> Result<(), Error> {
+        for a in 0..3 {
+            check_positive("factor", factor[a])?;
+        }
+        let (lo, hi) = self.box_extent();
+        let c = (lo + hi) * 0.5;
+        for p in self.pos.iter_mut() {
+            *p = c + (*p - c).mul_elem(factor);
+        }
+        let (lo, hi) = (c + (lo - c).mul_elem(factor), c + (hi - c).mul_elem(factor));
+        for k in 0..6 {
+            let a = wall::wall_axis(k);
+            self.walls[k].plane.offset = if k % 2 == 0 { lo[a] } else { -hi[a] };
+        }
+        self.invalidate();
+        Ok(())
+    }
+
+    /// Sets particle `i`'s velocity and angular velocity.
+    pub fn set_velocity(&mut self, i: usize, v: Vec3, omega: Vec3) -> Result<(), Error> {
+        if i >= self.len() {
+            return Err(Error::invalid("particle", i as f64, "0 <= particle < len"));
+        }
+        if !v.is_finite() || !omega.is_finite() {
+            return Err(Error::invalid("velocity", f64::NAN, "finite components"));
+        }
+        self.vel[i] = v;
+        self.omega[i] = omega;
+        if !self.is_sphere[i] {
+            self.angmom[i] = rotation::angular_momentum(self.orient[i], omega, self.inertia[i]);
+        }
+        self.budget_stale = true;
+        Ok(())
+    }
+
+    /// Translational + rotational kinetic energy, J.
+    pub fn kinetic_energy(&self) -> f64 {
+        let mut e = 0.0;
+        for i in 0..self.len() {
+            e += 0.5 * self.mass[i] * self.vel[i].norm2();
+            e += if self.is_sphere[i] {
+                0.5 * self.inertia[i].x * self.omega[i].norm2()
+            } else {
+                rotation::rotational_energy(self.orient[i], self.angmom[i], self.inertia[i])
+            };
+        }
+        e
+    }
+
+    // ---------------------------------------------------------------- stepping
+
+    /// Advances `n` steps, stopping at the first failure (the state before the failing step
+    /// is kept). Returns the cost counters.
+    pub fn step(&mut self, n: u64) -> Result<StepStats, StepError> {
+        if !(self.dt > 0.0) {
+            return Err(StepError::Kernel { step: self.steps, particle: 0, other: None, error: Error::invalid("dt", self.dt, "set a time step first: 0 < dt"), pair: None });
+        }
+        let mut st = StepStats::default();
+        for _ in 0..n {
+            self.step_once()?;
+            st.particle_steps += self.len() as u64;
+            st.contact_steps += self.active as u64;
+        }
+        Ok(st)
+    }
+}
+
