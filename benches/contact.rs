@@ -22,7 +22,7 @@ fn support(s: &Shape, p: &Pose, n: Vec3) -> Vec3 {
 type Case = (Shape, Pose, Shape, Pose, WarmStart);
 
 fn cases(shape: Shape, seed: u64) -> Vec<Case> {
-    let mut rng = SplitMix(seed);
+    let mut rng = SplitMix::new(seed);
     (0..64)
         .map(|_| {
             let pi = Pose { position: Vec3::ZERO, orientation: rng.quat() };

@@ -71,7 +71,7 @@ fn packing(kind: &str, m: usize) -> World {
     let l = 2.2 * R0 * m as f64;
     let mut w = World::new(params, Vec3::ZERO, Vec3::splat(l)).unwrap();
     let g = jittered_grid(GridSpec { n: [m, m, m], r0: R0, seed: 2018 }, Vec3::ZERO, PAPER_DENSITY).unwrap();
-    let mut rng = SplitMix(77);
+    let mut rng = SplitMix::new(77);
     for sp in g {
         let spec = if kind == "sphere" {
             sp

@@ -3,6 +3,7 @@
 //! cost per call. Run: `cargo bench --bench special -- --warm-up-time 1 --measurement-time 2`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
+use curvdem::lab::rng::SplitMix;
 use curvdem_kernels::phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic_unchecked;
 use curvdem_kernels::phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked;
 use curvdem_kernels::phys::{ContactCurvatures, ElasticMaterial};
@@ -17,8 +18,8 @@ const N: usize = 64;
 fn inputs() -> (Vec<f64>, Vec<f64>, Vec<ContactCurvatures>) {
     let ms: Vec<f64> = (0..N).map(|i| (i as f64 + 0.5) / N as f64).collect();
     let betas: Vec<f64> = (0..N).map(|i| 10f64.powf(4.0 * i as f64 / N as f64)).collect();
-    let mut s = 0x2545_f491_4f6c_dd1du64; // xorshift, seeded
-    let mut u = || { s ^= s << 13; s ^= s >> 7; s ^= s << 17; (s >> 11) as f64 / (1u64 << 53) as f64 };
+    let mut rng = SplitMix::new(0x2545_f491_4f6c_dd1d);
+    let mut u = || rng.next();
     let curv = (0..N)
         .map(|_| {
             let r1i = 1e3 + 9e3 * u();

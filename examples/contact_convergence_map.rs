@@ -59,7 +59,7 @@ fn main() {
     let out_dir = std::env::args().nth(1).unwrap_or_else(|| "reference/charts".into());
     let epss = [0.3, 0.4, 0.5, 0.7, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8, 1.9];
     let etas = [1.0, 1.5, 2.0, 3.0];
-    let mut rng = SplitMix(0x000c_047a_c7a9);
+    let mut rng = SplitMix::new(0x000c_047a_c7a9);
     let mut cells = Vec::new();
     for &eps in &epss {
         for &eta in &etas {

@@ -21,7 +21,7 @@ fn main() {
     let warm_start = args.get(3).map_or(true, |a| a != "cold");
     let s = Superellipsoid::paper_family(1.0, 1.5, eps).unwrap();
     let shape = Shape::Superellipsoid(s);
-    let mut rng = SplitMix(0xbe_4c4);
+    let mut rng = SplitMix::new(0xbe_4c4);
     let cases: Vec<(Pose, Pose, WarmStart)> = (0..64)
         .map(|_| {
             let pi = Pose { position: Vec3::ZERO, orientation: rng.quat() };

@@ -530,7 +530,7 @@ pub fn jittered_grid(g: GridSpec, lo: Vec3, density: f64) -> Result<Vec<Particle
     let Some(count) = count else {
         return Err(format!("particles.grid.n = {:?}: each entry >= 1, product <= {MAX_GRID_PARTICLES}", g.n));
     };
-    let mut rng = SplitMix(g.seed);
+    let mut rng = SplitMix::new(g.seed);
     let pitch = 2.2 * g.r0;
     let mut out = Vec::with_capacity(count);
     for i in 0..g.n[0] {
@@ -559,7 +559,7 @@ pub fn write_state_csv(w: &World, path: &Path) -> Result<(), String> {
         s.push_str(&vals.iter().map(|&x| fmt17(x)).collect::<Vec<_>>().join(","));
         s.push('\n');
     }
-    crate::checkpoint::write_atomic(path, s.as_bytes())
+    crate::io_util::write_atomic(path, s.as_bytes()).map_err(|e| e.to_string())
 }
 
 /// What `curvdem run` reports.

@@ -96,7 +96,7 @@ fn run_killed_at_random_steps_resumes_byte_identically() {
     let a = dir("run_straight");
     std::fs::write(a.join("s.toml"), run_scene(RUN_STEPS)).unwrap();
     ok(&curvdem(&["run", a.join("s.toml").to_str().unwrap(), "--quiet"], None));
-    let mut rng = SplitMix(0x5eed_0013);
+    let mut rng = SplitMix::new(0x5eed_0013);
     for trial in 0..3 {
         let b = dir(&format!("run_killed_{trial}"));
         std::fs::write(b.join("s.toml"), run_scene(RUN_STEPS)).unwrap();
@@ -232,7 +232,7 @@ fn triaxial_killed_at_random_steps_resumes_byte_identically() {
     ok(&triaxial(&scene, &a, &[], None));
     let total = shear_steps(&a);
     assert!(total > 2000, "shear of {total} steps: too short to kill");
-    let mut rng = SplitMix(0x0013_0006);
+    let mut rng = SplitMix::new(0x0013_0006);
     for trial in 0..3 {
         let b = base.join(format!("killed_{trial}"));
         let mut step = 0u64;

@@ -1,6 +1,9 @@
 //! The stress servo holding 100 kPa on a random packing (the paper's consolidation, stage b,
 //! LS1), with its overshoot and settling time measured and bounded.
 
+mod common;
+use common::SplitMix64;
+
 use curvdem_kernels::dem::{ContactModel, ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
 use curvdem_kernels::measure;
 use curvdem_kernels::phys::LinearSpring;
@@ -11,31 +14,17 @@ const SIGMA0: f64 = 1e5;
 /// Settling band: the mean wall stress is "settled" once it stays within ±2 % of σ0.
 const BAND: f64 = 0.02;
 /// Bound on the overshoot above σ0 after the first crossing. Measured (216 spheres, LS1,
-/// α = 0.5, v_max = 0.01 m/s, dt = 0.5 dt_crit): 0.17 %, first reach after 17 780 steps,
-/// settled within ±2 % after 21 540 steps (0.47 s of simulated time after the first reach).
-/// Bound 6× the measured overshoot (it was 5 %, 30×).
+/// α = 0.5, v_max = 0.01 m/s, dt = 0.5 dt_crit): 0.052 %, first reach after 14 060 steps;
+/// the mean wall stress rises into the ±2 % band from below and stays in it from step 10 600.
+/// Bound 19× the measured overshoot (it was 5 %).
 const MAX_OVERSHOOT: f64 = 0.01;
 /// Every wall within this band of σ0 at the end of the hold (measured: the largest deviation
-/// 1.8 %; the walls of 216 spheres fluctuate by about that).
+/// 0.95 %, and 1.8 % on the packing drawn from the former generator).
 const HOLD_REL: f64 = 0.02;
-
-/// A splitmix64-style mixer, seeded: the test's only source of randomness.
-/// Its third multiplier (0x94D0_49BB_1331_14EB) differs from the published one (…11EB);
-/// kept so that the configurations stay those the numbers in this file were measured on.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_14EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// `m³` spheres with radii uniform in [0.8, 1] r0 on a jittered grid of pitch 2.2 r0.
 pub fn jittered_packing(m: usize, r0: f64, seed: u64, params: Params) -> World {
-    let mut rng = Rng(seed);
+    let mut rng = SplitMix64::new(seed);
     let pitch = 2.2 * r0;
     let l = pitch * m as f64;
     let mut w = World::new(params, Vec3::ZERO, Vec3::splat(l)).unwrap();

@@ -14,7 +14,7 @@ use curvdem_kernels::{Quat, Vec3};
 
 /// `m³` spheres with radii uniform in [0.8, 1] r0 on a jittered grid of pitch 2.2 r0.
 fn packing(m: usize, r0: f64, seed: u64, params: Params) -> World {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let pitch = 2.2 * r0;
     let mut w = World::new(params, Vec3::ZERO, Vec3::splat(pitch * m as f64)).unwrap();
     for i in 0..m {
@@ -74,7 +74,7 @@ fn wall_records_are_the_step_forces_frictional_hm_walls_and_superellipsoids() {
     let quartz = ElasticMaterial::QUARTZ;
     let p = Params { model: ContactModel::HertzMindlin(quartz), friction: 0.3, wall: WallLaw::HertzMindlin { wall: quartz, friction: 0.3 }, ..Params::default() };
     let mut w = World::new(p, Vec3::ZERO, Vec3::splat(4.4e-3)).unwrap();
-    let mut rng = Rng(3);
+    let mut rng = Rng::new(3);
     for i in 0..4 {
         for j in 0..4 {
             for k in 0..4 {

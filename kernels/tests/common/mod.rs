@@ -29,18 +29,20 @@ pub fn rel(x: f64, r: f64) -> f64 {
     if r == 0.0 { x.abs() } else { ((x - r) / r).abs() }
 }
 
-/// The published SplitMix64 (Steele, Lea & Flood 2014), seeded, as uniform f64 in [0, 1): the
-/// random source of tests written after the laboratory's generator was fixed (older tests keep
-/// their own variant, so that the numbers measured on their configurations stay valid).
-pub struct SplitMix64(pub u64);
+/// SplitMix64 (Steele, Lea & Flood 2014; `rand_xoshiro`), seeded, as uniform f64 in [0, 1):
+/// the random source of the tests, the same stream as the laboratory's `SplitMix`.
+pub struct SplitMix64(rand_xoshiro::SplitMix64);
 
 impl SplitMix64 {
-    /// The next uniform in [0, 1).
+    /// A stream whose state starts at `seed`.
+    pub fn new(seed: u64) -> Self {
+        use rand_xoshiro::rand_core::SeedableRng;
+        SplitMix64(rand_xoshiro::SplitMix64::seed_from_u64(seed))
+    }
+
+    /// The next uniform in [0, 1) (53 random bits).
     pub fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        use rand_xoshiro::rand_core::Rng;
+        (self.0.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
     }
 }
