@@ -28,6 +28,8 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
 
+use crate::io_util::write_atomic;
+
 use curvdem_kernels::dem::World;
 
 /// Format tag of [`Checkpoint`] files.
@@ -47,19 +49,6 @@ pub fn from_json(s: &str) -> Result<World, String> {
     Ok(w)
 }
 
-/// Writes `bytes` to `path` atomically: `path.tmp` is written and synced, then renamed.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    let mut tmp = path.as_os_str().to_owned();
-    tmp.push(".tmp");
-    let tmp = std::path::PathBuf::from(tmp);
-    {
-        let mut f = std::fs::File::create(&tmp).map_err(|e| format!("creating {}: {e}", tmp.display()))?;
-        f.write_all(bytes).map_err(|e| format!("writing {}: {e}", tmp.display()))?;
-        f.sync_all().map_err(|e| format!("syncing {}: {e}", tmp.display()))?;
-    }
-    std::fs::rename(&tmp, path).map_err(|e| format!("renaming {} to {}: {e}", tmp.display(), path.display()))
-}
-
 /// Checks before the first step that `path` can be written: creates (and removes) a probe
 /// file beside it. `what` names the setting (`run.output`).
 pub fn probe_writable(path: &Path, what: &str) -> Result<(), String> {
@@ -72,7 +61,7 @@ pub fn probe_writable(path: &Path, what: &str) -> Result<(), String> {
 }
 
 /// Saves a bare world at `path` (atomically).
-pub fn save(world: &World, path: &Path) -> Result<(), String> { write_atomic(path, to_json(world)?.as_bytes()) }
+pub fn save(world: &World, path: &Path) -> Result<(), String> { write_atomic(path, to_json(world)?.as_bytes()).map_err(|e| e.to_string()) }
 
 /// Loads the world of a checkpoint at `path` — a [`Checkpoint`] file or a bare world — and
 /// validates it; errors name the file.
@@ -156,7 +145,7 @@ impl Manifest {
     /// Writes the manifest (pretty JSON) atomically.
     pub fn write(&self, path: &Path) -> Result<(), String> {
         let s = serde_json::to_string_pretty(self).map_err(|e| format!("{}: {e}", path.display()))?;
-        write_atomic(path, s.as_bytes())
+        write_atomic(path, s.as_bytes()).map_err(|e| e.to_string())
     }
 
     /// Reads a manifest; errors name the file.
@@ -279,7 +268,7 @@ impl Checkpoint {
 /// Saves a checkpoint atomically.
 pub fn save_checkpoint(c: &Checkpoint, path: &Path) -> Result<(), String> {
     let s = serde_json::to_string(c).map_err(|e| format!("serialising {}: {e}", path.display()))?;
-    write_atomic(path, s.as_bytes())
+    write_atomic(path, s.as_bytes()).map_err(|e| e.to_string())
 }
 
 /// Loads a checkpoint (or a bare world, as a [`Checkpoint::bare`]) and validates its world;
