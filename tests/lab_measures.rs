@@ -1,10 +1,15 @@
 //! The packing measures against independent identities.
 
-use curvdem::lab::measures::{anisotropy, b_value, contact_stress, diag, eigenvalues, fabric, full_stress, micro, p_q};
+use curvdem::lab::measures::{contact_stress, full_stress, micro};
+use curvdem_kernels::measure::{anisotropy, b_value, eigenvalues, fabric_of as fabric, p_q};
+use curvdem_kernels::Mat3;
 use curvdem::lab::rng::Rng;
 use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot, WallContactState};
 use curvdem_kernels::shape::{Shape, Sphere};
 use curvdem_kernels::{Quat, Vec3};
+
+/// A diagonal stress as a matrix.
+fn diag(s: [f64; 3]) -> Mat3 { Mat3::diag(Vec3::from_array(s)) }
 
 /// Round-off on O(1) stress combinations.
 const TOL: f64 = 1e-12;

@@ -61,6 +61,32 @@ fn recorder_appends_without_repeating_the_header() {
     std::fs::remove_file(&path).unwrap();
 }
 
+/// Committed records read back and written again are the same bytes: the column order, the
+/// headers and the number formatting of the record files (with the micro-measures nested in
+/// `Record::micro`) are those the committed data was written with.
+#[test]
+fn committed_records_round_trip_byte_for_byte() {
+    for file in ["reference/lab/campaign/g1-5000-s2/G1-HM-compression.csv", "reference/lab/demo/G1-LS1-compression.csv"] {
+        let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
+        let records = read_records(&src).unwrap();
+        assert!(records.len() > 10 && records.iter().any(|r| r.micro.contacts > 0 && r.micro.a_f > 0.0), "{file}: records with contacts");
+        let out = std::env::temp_dir().join(format!("curvdem-lab-roundtrip-{}.csv", std::process::id()));
+        let _ = std::fs::remove_file(&out);
+        let mut w = Recorder::append(&out).unwrap();
+        for r in &records {
+            w.write(r).unwrap();
+        }
+        drop(w);
+        let (a, b) = (std::fs::read_to_string(&src).unwrap(), std::fs::read_to_string(&out).unwrap());
+        assert_eq!(a.lines().next(), b.lines().next(), "{file}: header");
+        for (k, (x, y)) in a.lines().zip(b.lines()).enumerate() {
+            assert_eq!(x, y, "{file}: line {}", k + 1);
+        }
+        assert_eq!(a.lines().count(), b.lines().count(), "{file}");
+        std::fs::remove_file(&out).unwrap();
+    }
+}
+
 #[test]
 fn run_names() {
     assert_eq!(parse_run_name("G3-LS2-constant-b.csv"), Some(("G3".into(), "LS2".into(), "constant-b".into())));

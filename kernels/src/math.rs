@@ -56,6 +56,10 @@ pub use backend::*;
 #[inline(always)]
 pub fn abs(x: f64) -> f64 { f64::from_bits(x.to_bits() & !(1u64 << 63)) }
 
+/// `f64::signum` without std: ±1 with the sign bit of `x` (so −1 for −0.0), NaN for NaN.
+#[inline(always)]
+pub fn signum(x: f64) -> f64 { if x.is_nan() { f64::NAN } else { f64::from_bits((x.to_bits() & (1u64 << 63)) | 1f64.to_bits()) } }
+
 /// `sign(t)·|t|^e`, the signed power of the superellipsoid parametrisation.
 #[inline]
 pub fn signed_pow(t: f64, e: f64) -> f64 {

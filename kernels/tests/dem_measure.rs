@@ -67,9 +67,10 @@ fn contact_stress_of_one_pair_is_f_outer_l_over_v() {
     assert!((measure::mean_stress(&s) - f * d / v / 3.0).abs() < ROUNDOFF * f * d / v);
     // uniaxial: q = |σ1 − σ3| = σ_xx
     assert!((measure::deviatoric_stress(&s) - f * d / v).abs() < 1e-9 * f * d / v);
-    assert_eq!(measure::mean_normal_force(w.contacts()), w.contacts()[0].fn_);
-    assert_eq!(measure::sliding_fraction(w.contacts()), 0.0);
-    assert_eq!(measure::weak_fraction(w.contacts()), 0.0);
+    let samples = measure::contact_samples(&w);
+    assert_eq!(measure::mean_normal_force(&samples), w.contacts()[0].fn_);
+    assert_eq!(measure::sliding_fraction(&samples), 0.0);
+    assert_eq!(measure::weak_fraction(&samples), 0.0);
 }
 
 #[test]

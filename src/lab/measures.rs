@@ -1,14 +1,30 @@
-//! Measures of a packing computed from a `Snapshot`: the
-//! paper's stress (eq. 6–7), strains (eq. 8), coordination, sliding and weak contact
-//! proportions, and fabric anisotropies (eq. 11–12).
+//! The measures of a packing evaluated on a [`Snapshot`]: the snapshot supplies the plain
+//! data ([`contact_samples`], the (force, lever) pairs of eq. 6) and the formulas are those of
+//! `curvdem_kernels::measure`, the project's one home of the paper's stress (eq. 6–7), strains
+//! (eq. 8), coordination, sliding and weak contact proportions and fabric anisotropies
+//! (eq. 11–12). What needs the grains' shapes in a sub-box (the interior void ratio) lives
+//! here.
 //!
 //! Conventions: stresses compressive positive. Strains: `εz = ln(H0/H)` compression positive
 //! (as the paper's figures plot it; its eq. 8a prints `−ln(H0/H)`, see reference/ERRATA.md),
 //! `εv = ln(V/V0)` dilation positive (eq. 8b).
 
 use crate::lab::snapshot::Snapshot;
-use curvdem_kernels::measure::{self as kmeasure, stress_from_pairs};
-use curvdem_kernels::{Mat3, Vec3};
+use curvdem_kernels::measure::{self as kmeasure, stress_from_pairs, symmetric_part, ContactSample, Micro};
+use curvdem_kernels::Vec3;
+use curvdem_kernels::Mat3;
+
+/// The kernel measures the protocols call through this module.
+pub use curvdem_kernels::measure::{inertial_number, p_q};
+
+/// The snapshot's particle–particle contacts as the kernel measures read them; the branch
+/// vector is `xj − xi` from the snapshot's positions.
+pub fn contact_samples(s: &Snapshot) -> Vec<ContactSample> {
+    s.contacts
+        .iter()
+        .map(|c| ContactSample { normal: c.normal, branch: branch(s, c.i, c.j), force: c.force(), fn_: c.fn_, kn: c.kn, ks: c.ks, sliding: c.sliding })
+        .collect()
+}
 
 /// The paper's eq. 6: `σij = (1/V) Σc fi lj`, with `f` the force on `j` and `l = xj − xi` the
 /// branch vector, V the box volume (`curvdem_kernels::measure::stress_from_pairs`).
@@ -30,121 +46,9 @@ pub fn full_stress(s: &Snapshot) -> Mat3 {
 
 fn branch(s: &Snapshot, i: usize, j: usize) -> Vec3 { s.particles[j].position - s.particles[i].position }
 
-fn symmetric_part(m: &Mat3) -> Mat3 { m.add(&m.transpose()).scale(0.5) }
-
-/// `p = σii/3` and `q = sqrt(3/2 σ'ij σ'ij)` (eq. 7).
-pub fn p_q(m: &Mat3) -> (f64, f64) { (kmeasure::mean_stress(m), kmeasure::deviatoric_stress(m)) }
-
-/// A diagonal stress as a matrix.
-pub fn diag(s: [f64; 3]) -> Mat3 { Mat3::diag(Vec3::from_array(s)) }
-
-/// Eigenvalues of a symmetric 3×3 matrix, descending (cyclic Jacobi rotations to round-off).
-pub fn eigenvalues(m: &Mat3) -> [f64; 3] {
-    let mut a = m.m;
-    for _sweep in 0..50 {
-        let off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
-        let scale = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2] + off;
-        if off <= f64::EPSILON * f64::EPSILON * scale || off == 0.0 { break; }
-        for (p, q) in [(0usize, 1usize), (0, 2), (1, 2)] {
-            if a[p][q] == 0.0 { continue; }
-            let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
-            let t = if theta == 0.0 { 1.0 } else { t };
-            let c = 1.0 / (t * t + 1.0).sqrt();
-            let s = t * c;
-            // A ← Jᵀ A J with the rotation in the (p, q) plane.
-            for k in 0..3 {
-                let (akp, akq) = (a[k][p], a[k][q]);
-                a[k][p] = c * akp - s * akq;
-                a[k][q] = s * akp + c * akq;
-            }
-            for k in 0..3 {
-                let (apk, aqk) = (a[p][k], a[q][k]);
-                a[p][k] = c * apk - s * aqk;
-                a[q][k] = s * apk + c * aqk;
-            }
-        }
-    }
-    let mut e = [a[0][0], a[1][1], a[2][2]];
-    e.sort_by(|x, y| y.total_cmp(x));
-    e
-}
-
-/// Intermediate principal stress ratio `b = (σ2 − σ3)/(σ1 − σ3)`; 0 when `σ1 = σ3`.
-pub fn b_value(m: &Mat3) -> f64 {
-    let e = eigenvalues(m);
-    if e[0] - e[2] > 0.0 { (e[1] - e[2]) / (e[0] - e[2]) } else { 0.0 }
-}
-
-/// Fabric tensor of eq. 11, `Φij = (1/N) Σ ni nj`, over the given vectors
-/// (`curvdem_kernels::measure::fabric_of`).
-pub fn fabric<I: IntoIterator<Item = Vec3>>(vectors: I) -> Option<Mat3> { kmeasure::fabric_of(vectors) }
-
-/// Anisotropy of a fabric tensor, `A = sqrt(3/2 Φ'ij Φ'ij) / Φkk`
-/// (`curvdem_kernels::measure::anisotropy`).
-///
-/// For unit vectors (`Φkk = 1`) this is the paper's eq. 12. For force vectors `Φkk` divides
-/// outside the root so that `A` stays dimensionless (eq. 12 as printed puts `Φkk` under the
-/// root, which leaves units of force; see reference/ERRATA.md).
-pub fn anisotropy(phi: &Mat3) -> f64 { kmeasure::anisotropy(phi) }
-
-/// The micro-measures of one record.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct Micro {
-    /// Mean coordination number `Z = 2 Nc / Np` (all particles, rattlers included).
-    pub z: f64,
-    /// Mean normal contact force ⟨fn⟩, N.
-    pub mean_fn: f64,
-    /// Proportion of sliding contacts ζs.
-    pub zeta_s: f64,
-    /// Proportion of weak contacts ζw (fn < ⟨fn⟩).
-    pub zeta_w: f64,
-    /// Contact normal anisotropy Ac.
-    pub a_c: f64,
-    /// Branch vector anisotropy Abv (unit branch vectors).
-    pub a_bv: f64,
-    /// Contact force anisotropy Af (force vectors, see [`anisotropy`]).
-    pub a_f: f64,
-    /// Mean normal-secant stiffness ⟨Kn⟩, N/m.
-    pub mean_kn: f64,
-    /// Mean tangential stiffness ⟨ks⟩, N/m.
-    pub mean_ks: f64,
-    /// Number of particle–particle contacts.
-    pub contacts: usize,
-}
-
-/// Computes the micro-measures (zero when there are no contacts).
-pub fn micro(s: &Snapshot) -> Micro {
-    let nc = s.contacts.len();
-    let np = s.particles.len().max(1);
-    if nc == 0 { return Micro::default(); }
-    let n = nc as f64;
-    let mean_fn = s.contacts.iter().map(|c| c.fn_).sum::<f64>() / n;
-    let zeta_s = s.contacts.iter().filter(|c| c.sliding).count() as f64 / n;
-    let zeta_w = s.contacts.iter().filter(|c| c.fn_ < mean_fn).count() as f64 / n;
-    let a_c = fabric(s.contacts.iter().map(|c| c.normal)).map(|f| anisotropy(&f)).unwrap_or(0.0);
-    let a_bv = fabric(s.contacts.iter().filter_map(|c| (s.particles[c.j].position - s.particles[c.i].position).try_normalize()))
-        .map(|f| anisotropy(&f))
-        .unwrap_or(0.0);
-    let a_f = fabric(s.contacts.iter().map(|c| c.force())).map(|f| anisotropy(&f)).unwrap_or(0.0);
-    Micro {
-        z: 2.0 * n / np as f64,
-        mean_fn,
-        zeta_s,
-        zeta_w,
-        a_c,
-        a_bv,
-        a_f,
-        mean_kn: s.contacts.iter().map(|c| c.kn).sum::<f64>() / n,
-        mean_ks: s.contacts.iter().map(|c| c.ks).sum::<f64>() / n,
-        contacts: nc,
-    }
-}
-
-/// The inertial number `I = ε̇ d sqrt(ρ/p)`.
-pub fn inertial_number(strain_rate: f64, d: f64, density: f64, p: f64) -> f64 {
-    if p > 0.0 { strain_rate * d * (density / p).sqrt() } else { f64::INFINITY }
-}
+/// The micro-measures of the snapshot (`curvdem_kernels::measure::micro`; zero when there are
+/// no contacts).
+pub fn micro(s: &Snapshot) -> Micro { kmeasure::micro(&contact_samples(s), s.particles.len()) }
 
 /// Margin of the interior sub-box from every wall, in units of the mass-median diameter d50
 /// of the packing: the ordered layer that a flat wall induces decays within about one to two

@@ -11,12 +11,16 @@
 //! * `p_wall`, `q_wall`, `qp_wall` — from the wall forces (`sx`, `sy`, `sz` per axis, and each
 //!   wall on its own in `s_xlo` … `s_zhi`).
 
-use crate::lab::measures::{self, Micro};
+use crate::lab::measures;
+use curvdem_kernels::measure::{b_value, p_q, Micro};
+use curvdem_kernels::{Mat3, Vec3};
 use crate::lab::snapshot::Snapshot;
 use std::path::Path;
 
-/// One recorded row. Column names are the field names.
-#[derive(Clone, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+/// One recorded row. Column names are the field names, the micro-measures' in their place
+/// between `b` and `inertial` (a CSV row is flat). A record dereferences to its micro-measures
+/// (`r.z` is `r.micro.z`).
+#[derive(Clone, Debug, PartialEq, Default, serde::Deserialize)]
 pub struct Record {
     /// Protocol phase (e.g. `iso-HM`, `compression`).
     pub phase: String,
@@ -78,26 +82,13 @@ pub struct Record {
     pub s_zhi: f64,
     /// Intermediate principal stress ratio b of the contact stress.
     pub b: f64,
-    /// Mean coordination number.
-    pub z: f64,
-    /// Mean normal contact force, N.
-    pub mean_fn: f64,
-    /// Sliding contact proportion.
-    pub zeta_s: f64,
-    /// Weak contact proportion.
-    pub zeta_w: f64,
-    /// Contact normal anisotropy.
-    pub a_c: f64,
-    /// Branch vector anisotropy.
-    pub a_bv: f64,
-    /// Contact force anisotropy.
-    pub a_f: f64,
-    /// Mean normal-secant stiffness, N/m.
-    pub mean_kn: f64,
-    /// Mean tangential stiffness, N/m.
-    pub mean_ks: f64,
-    /// Number of particle–particle contacts.
-    pub contacts: usize,
+    /// The micro-measures, columns `z`, `mean_fn`, `zeta_s`, `zeta_w`, `a_c`, `a_bv`, `a_f`,
+    /// `mean_kn`, `mean_ks`, `contacts` (mean coordination number, mean normal contact force
+    /// in N, sliding and weak contact proportions, contact normal, branch vector and contact
+    /// force anisotropies, mean normal-secant and tangential stiffness in N/m, number of
+    /// particle–particle contacts).
+    #[serde(flatten)]
+    pub micro: Micro,
     /// Inertial number `ε̇ d50 sqrt(ρ/p)` (0 outside shear).
     pub inertial: f64,
     /// Translational kinetic energy, J.
@@ -106,6 +97,60 @@ pub struct Record {
     /// ([`measures::interior_void_ratio_d50`]); empty in records written before it existed.
     #[serde(default)]
     pub e_interior: Option<f64>,
+}
+
+/// Serialised flat, in the column order of the record files (the derived form of the nested
+/// [`Micro`] would be a map, which CSV cannot write); reading back uses the derived
+/// `Deserialize` by column name.
+impl serde::Serialize for Record {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut row = serializer.serialize_struct("Record", 38)?;
+        row.serialize_field("phase", &self.phase)?;
+        row.serialize_field("step", &self.step)?;
+        row.serialize_field("time", &self.time)?;
+        row.serialize_field("ez", &self.ez)?;
+        row.serialize_field("ev", &self.ev)?;
+        row.serialize_field("e", &self.e)?;
+        row.serialize_field("p", &self.p)?;
+        row.serialize_field("q", &self.q)?;
+        row.serialize_field("qp", &self.qp)?;
+        row.serialize_field("p_full", &self.p_full)?;
+        row.serialize_field("q_full", &self.q_full)?;
+        row.serialize_field("qp_full", &self.qp_full)?;
+        row.serialize_field("p_wall", &self.p_wall)?;
+        row.serialize_field("q_wall", &self.q_wall)?;
+        row.serialize_field("qp_wall", &self.qp_wall)?;
+        row.serialize_field("sx", &self.sx)?;
+        row.serialize_field("sy", &self.sy)?;
+        row.serialize_field("sz", &self.sz)?;
+        row.serialize_field("s_xlo", &self.s_xlo)?;
+        row.serialize_field("s_xhi", &self.s_xhi)?;
+        row.serialize_field("s_ylo", &self.s_ylo)?;
+        row.serialize_field("s_yhi", &self.s_yhi)?;
+        row.serialize_field("s_zlo", &self.s_zlo)?;
+        row.serialize_field("s_zhi", &self.s_zhi)?;
+        row.serialize_field("b", &self.b)?;
+        row.serialize_field("z", &self.micro.z)?;
+        row.serialize_field("mean_fn", &self.micro.mean_fn)?;
+        row.serialize_field("zeta_s", &self.micro.zeta_s)?;
+        row.serialize_field("zeta_w", &self.micro.zeta_w)?;
+        row.serialize_field("a_c", &self.micro.a_c)?;
+        row.serialize_field("a_bv", &self.micro.a_bv)?;
+        row.serialize_field("a_f", &self.micro.a_f)?;
+        row.serialize_field("mean_kn", &self.micro.mean_kn)?;
+        row.serialize_field("mean_ks", &self.micro.mean_ks)?;
+        row.serialize_field("contacts", &self.micro.contacts)?;
+        row.serialize_field("inertial", &self.inertial)?;
+        row.serialize_field("kinetic", &self.kinetic)?;
+        row.serialize_field("e_interior", &self.e_interior)?;
+        row.end()
+    }
+}
+
+impl std::ops::Deref for Record {
+    type Target = Micro;
+    fn deref(&self) -> &Micro { &self.micro }
 }
 
 /// Reference state for strains: height and volume at the start of shear.
@@ -120,13 +165,12 @@ pub struct StrainRef {
 /// Builds a record from a snapshot. `strain` is `None` outside shear.
 pub fn make_record(phase: &str, step: u64, s: &Snapshot, strain: Option<StrainRef>, inertial: f64, kinetic: f64) -> Record {
     let sig = measures::contact_stress(s);
-    let (p, q) = measures::p_q(&sig);
+    let (p, q) = p_q(&sig);
     let w = s.wall_stress();
     let w6 = s.each_wall_stress();
-    let (p_wall, q_wall) = measures::p_q(&measures::diag(w));
-    let (p_full, q_full) = measures::p_q(&measures::full_stress(s));
+    let (p_wall, q_wall) = p_q(&Mat3::diag(Vec3::from_array(w)));
+    let (p_full, q_full) = p_q(&measures::full_stress(s));
     let ratio = |q: f64, p: f64| if p > 0.0 { q / p } else { 0.0 };
-    let m: Micro = measures::micro(s);
     let (ez, ev) = match strain {
         Some(r) => ((r.h0 / s.extents().z).ln(), (s.box_volume() / r.v0).ln()),
         None => (0.0, 0.0),
@@ -156,17 +200,8 @@ pub fn make_record(phase: &str, step: u64, s: &Snapshot, strain: Option<StrainRe
         s_yhi: w6[3],
         s_zlo: w6[4],
         s_zhi: w6[5],
-        b: measures::b_value(&sig),
-        z: m.z,
-        mean_fn: m.mean_fn,
-        zeta_s: m.zeta_s,
-        zeta_w: m.zeta_w,
-        a_c: m.a_c,
-        a_bv: m.a_bv,
-        a_f: m.a_f,
-        mean_kn: m.mean_kn,
-        mean_ks: m.mean_ks,
-        contacts: m.contacts,
+        b: b_value(&sig),
+        micro: measures::micro(s),
         inertial,
         kinetic,
         e_interior: measures::interior_void_ratio_d50(s),

@@ -1,9 +1,13 @@
 //! Measures of a packing: stress tensor, strains, coordination, fabric (paper eq. 6–12).
 //!
-//! All functions are pure: they read a [`World`] (or its contact records) and return
-//! numbers. Sums run in the contact list's `(i, j)` order, so results are bit-reproducible.
+//! All functions are pure: they read plain data — [`ContactSample`]s, (force, lever) pairs,
+//! vectors, tensors — that a [`World`] ([`contact_samples`]) and the laboratory's snapshots
+//! both provide, and return numbers; a few conveniences read a [`World`] directly. Sums run in
+//! the order given (a world's contact list is in `(i, j)` order), so results are
+//! bit-reproducible.
 
 use crate::dem::{wall_area, ContactRecord, World};
+use alloc::vec::Vec;
 use crate::linalg::{Mat3, Vec3};
 use crate::math;
 
@@ -41,6 +45,56 @@ pub fn mean_stress(s: &Mat3) -> f64 { s.trace() / 3.0 }
 /// The deviatoric part `s' = s − (tr s / 3) I`.
 pub fn deviator(s: &Mat3) -> Mat3 { s.add(&Mat3::IDENTITY.scale(-s.trace() / 3.0)) }
 
+/// `(p, q)` of a stress tensor (eq. 7).
+pub fn p_q(s: &Mat3) -> (f64, f64) { (mean_stress(s), deviatoric_stress(s)) }
+
+/// The symmetric part `(m + mᵀ) / 2`.
+pub fn symmetric_part(m: &Mat3) -> Mat3 { m.add(&m.transpose()).scale(0.5) }
+
+/// Eigenvalues of a symmetric 3×3 matrix, descending (cyclic Jacobi rotations to round-off).
+pub fn eigenvalues(m: &Mat3) -> [f64; 3] {
+    let mut a = m.m;
+    for _sweep in 0..50 {
+        let off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+        let scale = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2] + off;
+        if off <= f64::EPSILON * f64::EPSILON * scale || off == 0.0 { break; }
+        for (p, q) in [(0usize, 1usize), (0, 2), (1, 2)] {
+            if a[p][q] == 0.0 { continue; }
+            let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+            let t = math::signum(theta) / (math::abs(theta) + math::sqrt(theta * theta + 1.0));
+            let t = if theta == 0.0 { 1.0 } else { t };
+            let c = 1.0 / math::sqrt(t * t + 1.0);
+            let s = t * c;
+            // A ← Jᵀ A J with the rotation in the (p, q) plane.
+            for k in 0..3 {
+                let (akp, akq) = (a[k][p], a[k][q]);
+                a[k][p] = c * akp - s * akq;
+                a[k][q] = s * akp + c * akq;
+            }
+            for k in 0..3 {
+                let (apk, aqk) = (a[p][k], a[q][k]);
+                a[p][k] = c * apk - s * aqk;
+                a[q][k] = s * apk + c * aqk;
+            }
+        }
+    }
+    let mut e = [a[0][0], a[1][1], a[2][2]];
+    e.sort_unstable_by(|x, y| y.total_cmp(x));
+    e
+}
+
+/// Intermediate principal stress ratio `b = (σ2 − σ3)/(σ1 − σ3)` of a symmetric stress; 0 when
+/// `σ1 = σ3`.
+pub fn b_value(m: &Mat3) -> f64 {
+    let e = eigenvalues(m);
+    if e[0] - e[2] > 0.0 { (e[1] - e[2]) / (e[0] - e[2]) } else { 0.0 }
+}
+
+/// The inertial number `I = ε̇ d sqrt(ρ/p)` (infinite when `p ≤ 0`).
+pub fn inertial_number(strain_rate: f64, d: f64, density: f64, p: f64) -> f64 {
+    if p > 0.0 { strain_rate * d * math::sqrt(density / p) } else { f64::INFINITY }
+}
+
 /// Double contraction `a_ij b_ij`.
 pub fn ddot(a: &Mat3, b: &Mat3) -> f64 {
     let mut t = 0.0;
@@ -73,20 +127,102 @@ pub fn coordination_number(world: &World) -> f64 {
     if world.is_empty() { 0.0 } else { 2.0 * world.contacts().len() as f64 / world.len() as f64 }
 }
 
+/// One contact as the measures read it: plain data that a world's contact records
+/// ([`contact_samples`]) and a laboratory snapshot both provide.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactSample {
+    /// Unit normal from `i` to `j`.
+    pub normal: Vec3,
+    /// Branch vector `x_j − x_i`, m.
+    pub branch: Vec3,
+    /// Total contact force on `j`, N.
+    pub force: Vec3,
+    /// Normal force magnitude (compressive positive), N.
+    pub fn_: f64,
+    /// Normal-secant stiffness `Kn = Fn/δ`, N/m.
+    pub kn: f64,
+    /// Tangential stiffness, N/m.
+    pub ks: f64,
+    /// True when the tangential force is at the Coulomb limit.
+    pub sliding: bool,
+}
+
+impl From<&ContactRecord> for ContactSample {
+    /// The record's own branch vector (at detection) and force.
+    fn from(c: &ContactRecord) -> Self {
+        ContactSample { normal: c.normal, branch: c.branch, force: c.force(), fn_: c.fn_, kn: c.kn_secant, ks: c.ks, sliding: c.sliding }
+    }
+}
+
+/// The particle–particle contacts of the last step as [`ContactSample`]s, in list order.
+pub fn contact_samples(world: &World) -> Vec<ContactSample> { world.contacts().iter().map(ContactSample::from).collect() }
+
 /// Mean normal contact force `<fn>`, N (0 without contacts).
-pub fn mean_normal_force(contacts: &[ContactRecord]) -> f64 {
+pub fn mean_normal_force(contacts: &[ContactSample]) -> f64 {
     if contacts.is_empty() { 0.0 } else { contacts.iter().map(|c| c.fn_).sum::<f64>() / contacts.len() as f64 }
 }
 
 /// Fraction of contacts that slide (`|Fs| = μ Fn`).
-pub fn sliding_fraction(contacts: &[ContactRecord]) -> f64 {
+pub fn sliding_fraction(contacts: &[ContactSample]) -> f64 {
     if contacts.is_empty() { 0.0 } else { contacts.iter().filter(|c| c.sliding).count() as f64 / contacts.len() as f64 }
 }
 
 /// Fraction of weak contacts, `fn < <fn>` (Radjai et al. 1998).
-pub fn weak_fraction(contacts: &[ContactRecord]) -> f64 {
+pub fn weak_fraction(contacts: &[ContactSample]) -> f64 {
     let m = mean_normal_force(contacts);
     if contacts.is_empty() { 0.0 } else { contacts.iter().filter(|c| c.fn_ < m).count() as f64 / contacts.len() as f64 }
+}
+
+/// Mean of `f` over the contacts (0 without contacts).
+fn mean_of(contacts: &[ContactSample], f: impl Fn(&ContactSample) -> f64) -> f64 {
+    if contacts.is_empty() { 0.0 } else { contacts.iter().map(f).sum::<f64>() / contacts.len() as f64 }
+}
+
+/// The micro-measures of a packing, as the laboratory records them.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Micro {
+    /// Mean coordination number `Z = 2 Nc / Np` (all particles, rattlers included).
+    pub z: f64,
+    /// Mean normal contact force ⟨fn⟩, N.
+    pub mean_fn: f64,
+    /// Proportion of sliding contacts ζs.
+    pub zeta_s: f64,
+    /// Proportion of weak contacts ζw (fn < ⟨fn⟩).
+    pub zeta_w: f64,
+    /// Contact normal anisotropy Ac.
+    pub a_c: f64,
+    /// Branch vector anisotropy Abv (unit branch vectors).
+    pub a_bv: f64,
+    /// Contact force anisotropy Af (force vectors, see [`anisotropy`]).
+    pub a_f: f64,
+    /// Mean normal-secant stiffness ⟨Kn⟩, N/m.
+    pub mean_kn: f64,
+    /// Mean tangential stiffness ⟨ks⟩, N/m.
+    pub mean_ks: f64,
+    /// Number of particle–particle contacts.
+    pub contacts: usize,
+}
+
+/// The micro-measures of `particles` particles with these contacts (all zero without
+/// contacts): Z, ⟨fn⟩, ζs, ζw, the anisotropies of the contact normals (as given), of the
+/// unit branch vectors and of the force vectors (eq. 11–12), ⟨Kn⟩ and ⟨ks⟩.
+pub fn micro(contacts: &[ContactSample], particles: usize) -> Micro {
+    if contacts.is_empty() { return Micro::default(); }
+    let n = contacts.len() as f64;
+    let fabric_anisotropy = |v: &mut dyn Iterator<Item = Vec3>| fabric_of(v).map(|f| anisotropy(&f)).unwrap_or(0.0);
+    Micro {
+        z: 2.0 * n / particles.max(1) as f64,
+        mean_fn: mean_normal_force(contacts),
+        zeta_s: sliding_fraction(contacts),
+        zeta_w: weak_fraction(contacts),
+        a_c: fabric_anisotropy(&mut contacts.iter().map(|c| c.normal)),
+        a_bv: fabric_anisotropy(&mut contacts.iter().filter_map(|c| c.branch.try_normalize())),
+        a_f: fabric_anisotropy(&mut contacts.iter().map(|c| c.force)),
+        mean_kn: mean_of(contacts, |c| c.kn),
+        mean_ks: mean_of(contacts, |c| c.ks),
+        contacts: contacts.len(),
+    }
 }
 
 /// Which vector of each contact a fabric tensor is built from.
