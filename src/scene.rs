@@ -59,10 +59,13 @@ use curvdem_kernels::{Quat, Vec3};
 
 use crate::lab::rng::SplitMix;
 
-/// The scene file.
+/// A scene for `curvdem run`: one DEM world (walls, particles, model, damping) and how long
+/// to step it. The laboratory's scene, which describes a whole triaxial experiment (specimen
+/// generation, preparation, shear), is `lab::triaxial::TriaxialScene`; the two share no
+/// section.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Scene {
+pub struct RunScene {
     /// Box walls.
     #[serde(rename = "box")]
     pub box_: BoxSpec,
@@ -267,17 +270,17 @@ pub fn parse_control(s: &str) -> Result<WallControl, String> {
     }
 }
 
-impl Scene {
-    /// Reads, parses and checks a scene file ([`Scene::validate`]).
-    pub fn load(path: &Path) -> Result<Scene, String> {
+impl RunScene {
+    /// Reads, parses and checks a scene file ([`RunScene::validate`]).
+    pub fn load(path: &Path) -> Result<RunScene, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
-        let scene: Scene = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let scene: RunScene = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
         scene.validate()?;
         Ok(scene)
     }
 
     /// Checks every section without reading the particles: the loop parameters
-    /// ([`Scene::params`], which also refuses model and wall fields that do not apply), the
+    /// ([`RunScene::params`], which also refuses model and wall fields that do not apply), the
     /// wall controls, and the `[run]` fields that only apply together.
     pub fn validate(&self) -> Result<(), String> {
         self.params()?;
@@ -383,7 +386,7 @@ impl Scene {
         Ok(p)
     }
 
-    /// Builds the world (particles and walls; the time step is set by [`Scene::set_dt`]).
+    /// Builds the world (particles and walls; the time step is set by [`RunScene::set_dt`]).
     pub fn build(&self, base: &Path) -> Result<World, String> {
         let p = self.params()?;
         let lo = Vec3::new(self.box_.lo[0], self.box_.lo[1], self.box_.lo[2]);
@@ -599,7 +602,7 @@ const PROGRESS_CHUNK: u64 = 200;
 
 /// The manifest of a scene: every key of the scene file as parsed (`section.key`), plus the
 /// FNV-1a hash of the particle CSV's content.
-pub fn manifest(path: &Path, scene: &Scene) -> Result<crate::checkpoint::Manifest, String> {
+pub fn manifest(path: &Path, scene: &RunScene) -> Result<crate::checkpoint::Manifest, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
     let v: toml::Value = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut inputs = std::collections::BTreeMap::new();
@@ -628,7 +631,7 @@ pub fn run(path: &Path, resume: bool) -> Result<(World, RunReport), String> { ru
 /// * Progress on stderr every [`PROGRESS_EVERY_S`] s: step, fraction, rate, ETA.
 pub fn run_with(path: &Path, flags: RunFlags) -> Result<(World, RunReport), String> {
     use crate::checkpoint::{self, Checkpoint};
-    let scene = Scene::load(path)?;
+    let scene = RunScene::load(path)?;
     let base = path.parent().unwrap_or(Path::new("."));
     let ckpt = scene.run.checkpoint.as_ref().map(|c| base.join(c));
     let output = scene.run.output.as_ref().map(|o| base.join(o));

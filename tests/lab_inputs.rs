@@ -4,7 +4,7 @@
 
 use curvdem::lab::cli::{scene_from_args, TriaxialArgs};
 use curvdem::lab::specimen::{generate, Group, SpecimenConfig};
-use curvdem::lab::triaxial::{ModelName, Scene, DT_ESTIMATE_RATIO, MIN_PARTICLES};
+use curvdem::lab::triaxial::{ModelName, TriaxialScene, DT_ESTIMATE_RATIO, MIN_PARTICLES};
 use curvdem::lab::world_rig::DemRig;
 
 #[test]
@@ -16,7 +16,7 @@ fn too_few_particles_are_refused_with_the_reason() {
     // The minimum itself is valid (catches `<=` for `<`).
     scene_from_args(&TriaxialArgs { particles: Some(MIN_PARTICLES), ..TriaxialArgs::default() }).unwrap();
     // A scene file is held to the same minimum.
-    assert!(Scene::from_toml("particles = 2").unwrap_err().contains("particles = 2"));
+    assert!(TriaxialScene::from_toml("particles = 2").unwrap_err().contains("particles = 2"));
 }
 
 #[test]
@@ -27,7 +27,7 @@ fn a_shear_beyond_the_step_limit_is_refused_unless_the_limit_is_raised() {
         assert!(e.contains(want), "`{e}` lacks `{want}`");
     }
     // Raising the limit above the projection accepts it (catches a limit that cannot be raised).
-    let pr = Scene { protocol: curvdem::lab::protocol::ProtocolConfig { strain_rate: 1e-9, ..Default::default() }, ..Scene::default() }.shear_projection();
+    let pr = TriaxialScene { protocol: curvdem::lab::protocol::ProtocolConfig { strain_rate: 1e-9, ..Default::default() }, ..TriaxialScene::default() }.shear_projection();
     let raised = TriaxialArgs { max_steps: Some(pr.steps.ceil() as u64), ..slow };
     let s = scene_from_args(&raised).unwrap();
     assert_eq!(s.protocol.max_shear_steps, pr.steps.ceil() as u64);
@@ -35,7 +35,7 @@ fn a_shear_beyond_the_step_limit_is_refused_unless_the_limit_is_raised() {
     let e = scene_from_args(&TriaxialArgs { max_steps: Some((0.99 * pr.steps) as u64), strain_rate: Some(1e-9), ..TriaxialArgs::default() }).unwrap_err();
     assert!(e.contains("protocol.max_shear_steps"), "{e}");
     // The paper's scene is well inside the default limit: ≈ 8.4e5 steps (G1, 0.01/s, 40 %).
-    let paper = Scene::default().shear_projection();
+    let paper = TriaxialScene::default().shear_projection();
     assert!((paper.steps / 8.4e5 - 1.0).abs() < 0.05, "paper projection {paper:?}");
 }
 
@@ -47,7 +47,7 @@ fn projected_time_step_matches_the_generated_specimens() {
     let mut worst: f64 = 1.0;
     for group in [Group::G1, Group::G2, Group::G3] {
         for model in [ModelName::HM, ModelName::LS1, ModelName::LS2] {
-            let scene = Scene { group, models: vec![model], particles: 60, ..Scene::default() };
+            let scene = TriaxialScene { group, models: vec![model], particles: 60, ..TriaxialScene::default() };
             let sp = generate(&SpecimenConfig::paper(group, 60)).unwrap();
             let rig = DemRig::new(&sp, scene.params(model), scene.material.density, scene.dt_fraction).unwrap();
             let ratio = scene.shear_projection().dt / rig.world.dt();

@@ -3,16 +3,16 @@
 use curvdem::lab::cli::{scene_from_args, TriaxialArgs};
 use curvdem::lab::protocol::Loading;
 use curvdem::lab::specimen::Group;
-use curvdem::lab::triaxial::{ModelName, Scene};
+use curvdem::lab::triaxial::{ModelName, TriaxialScene};
 use std::path::PathBuf;
 
 fn reference(name: &str) -> PathBuf { PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("reference/lab").join(name) }
 
 #[test]
 fn paper_toml_is_the_default_scene() {
-    let s = Scene::from_toml(&std::fs::read_to_string(reference("paper.toml")).unwrap()).unwrap();
-    assert_eq!(s, Scene::default());
-    assert_eq!(Scene::from_toml(&Scene::default().to_toml()).unwrap(), Scene::default());
+    let s = TriaxialScene::from_toml(&std::fs::read_to_string(reference("paper.toml")).unwrap()).unwrap();
+    assert_eq!(s, TriaxialScene::default());
+    assert_eq!(TriaxialScene::from_toml(&TriaxialScene::default().to_toml()).unwrap(), TriaxialScene::default());
 }
 
 /// The defaults against the paper's own numbers, typed here from its text (Zhao, Evans & Zhou
@@ -20,7 +20,7 @@ fn paper_toml_is_the_default_scene() {
 /// default that drifts from the paper while `paper.toml` is regenerated along with it.
 #[test]
 fn defaults_are_the_papers_values() {
-    let s = Scene::default();
+    let s = TriaxialScene::default();
     let m = &s.material;
     // Table 2: density 2650 × 10^6 kg/m³ (scaled), ν = 0.31, G of quartz 29 GPa, LS1 Kn = ks =
     // 3 × 10^5 N/m, LS2 3 × 10^4 N/m, μ = 0.3; text: local damping 0.3, wall Kn = 10^6 N/m.
@@ -35,20 +35,20 @@ fn defaults_are_the_papers_values() {
 
 #[test]
 fn demo_toml_is_the_embedded_demo() {
-    let s = Scene::from_toml(&std::fs::read_to_string(reference("demo.toml")).unwrap()).unwrap();
-    assert_eq!(s, Scene::demo());
+    let s = TriaxialScene::from_toml(&std::fs::read_to_string(reference("demo.toml")).unwrap()).unwrap();
+    assert_eq!(s, TriaxialScene::demo());
     assert_eq!(s.particles, 500);
     assert_eq!(s.models, vec![ModelName::HM, ModelName::LS1]);
 }
 
 #[test]
 fn unknown_keys_and_bad_values_are_errors_naming_the_field() {
-    assert!(Scene::from_toml("particels = 10").unwrap_err().contains("particels"));
-    let e = Scene::from_toml("[protocol]\nstrain_rate = -1.0").unwrap_err();
+    assert!(TriaxialScene::from_toml("particels = 10").unwrap_err().contains("particels"));
+    let e = TriaxialScene::from_toml("[protocol]\nstrain_rate = -1.0").unwrap_err();
     assert!(e.contains("strain_rate"), "{e}");
-    let e = Scene::from_toml("[material]\npoisson = 0.7").unwrap_err();
+    let e = TriaxialScene::from_toml("[material]\npoisson = 0.7").unwrap_err();
     assert!(e.contains("poisson") && e.contains("0.5"), "{e}");
-    assert!(Scene::from_toml("models = []").unwrap_err().contains("models"));
+    assert!(TriaxialScene::from_toml("models = []").unwrap_err().contains("models"));
 }
 
 #[test]
@@ -72,22 +72,22 @@ fn flags_override_the_scene_file() {
 
 #[test]
 fn preparation_study_scenes_differ_from_the_paper_scene_only_in_their_switches() {
-    let k = Scene::from_toml(&std::fs::read_to_string(reference("prep-overlap.toml")).unwrap()).unwrap();
+    let k = TriaxialScene::from_toml(&std::fs::read_to_string(reference("prep-overlap.toml")).unwrap()).unwrap();
     assert_eq!((k.protocol.prep_friction, k.protocol.prep_overlap_limit), (Some(0.0), Some(0.5)));
     let mut back = k.clone();
     back.protocol.prep_friction = None;
     back.protocol.prep_overlap_limit = None;
-    back.protocol.gas_stress_cap = Scene::default().protocol.gas_stress_cap;
-    assert_eq!(back, Scene::default());
-    let f = Scene::from_toml(&std::fs::read_to_string(reference("prep-frictionless.toml")).unwrap()).unwrap();
+    back.protocol.gas_stress_cap = TriaxialScene::default().protocol.gas_stress_cap;
+    assert_eq!(back, TriaxialScene::default());
+    let f = TriaxialScene::from_toml(&std::fs::read_to_string(reference("prep-frictionless.toml")).unwrap()).unwrap();
     let mut back = f.clone();
     assert_eq!(f.protocol.prep_friction, Some(0.0));
     back.protocol.prep_friction = None;
-    assert_eq!(back, Scene::default());
+    assert_eq!(back, TriaxialScene::default());
     // Round trip keeps the switches.
-    assert_eq!(Scene::from_toml(&k.to_toml()).unwrap(), k);
-    let e = Scene::from_toml("[protocol]\nprep_overlap_limit = 1.5").unwrap_err();
+    assert_eq!(TriaxialScene::from_toml(&k.to_toml()).unwrap(), k);
+    let e = TriaxialScene::from_toml("[protocol]\nprep_overlap_limit = 1.5").unwrap_err();
     assert!(e.contains("prep_overlap_limit") && e.contains("<= 1"), "{e}");
-    let e = Scene::from_toml("[protocol]\nprep_friction = -0.1").unwrap_err();
+    let e = TriaxialScene::from_toml("[protocol]\nprep_friction = -0.1").unwrap_err();
     assert!(e.contains("prep_friction"), "{e}");
 }

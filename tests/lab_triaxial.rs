@@ -6,7 +6,7 @@ use curvdem::lab::measures;
 use curvdem::lab::protocol::{self, Loading, Rig, ShearState};
 use curvdem::lab::record::Record;
 use curvdem::lab::specimen::{generate, SpecimenConfig};
-use curvdem::lab::triaxial::{self, ModelName, RunOptions, Scene};
+use curvdem::lab::triaxial::{self, ModelName, RunOptions, TriaxialScene};
 use curvdem::lab::world_rig::DemRig;
 
 /// Particles of the reduced run (the paper: ~5000).
@@ -29,7 +29,7 @@ const SOFTENING_MARGIN: f64 = 0.03;
 
 #[test]
 fn reduced_g1_run_physics_checks() {
-    let mut scene = Scene { particles: N, ..Scene::default() };
+    let mut scene = TriaxialScene { particles: N, ..TriaxialScene::default() };
     scene.protocol.final_strain = FINAL_STRAIN;
     scene.protocol.strain_rate = STRAIN_RATE;
     let cfg = scene.protocol.clone();
@@ -95,7 +95,7 @@ fn reduced_g1_run_physics_checks() {
 
 #[test]
 fn interrupted_run_resumes_to_the_same_records() {
-    let mut scene = Scene { particles: 60, models: vec![ModelName::HM], ..Scene::default() };
+    let mut scene = TriaxialScene { particles: 60, models: vec![ModelName::HM], ..TriaxialScene::default() };
     scene.protocol.final_strain = 0.004;
     scene.protocol.strain_rate = STRAIN_RATE;
     scene.checkpoint_every = 2000;

@@ -201,7 +201,7 @@ fn unwritable_output_is_refused_before_the_first_step() {
 // ------------------------------------------------------------------ curvdem triaxial
 
 fn triaxial_scene(d: &Path) -> PathBuf {
-    let mut s = curvdem::lab::triaxial::Scene { particles: 40, models: vec![curvdem::lab::triaxial::ModelName::HM], ..Default::default() };
+    let mut s = curvdem::lab::triaxial::TriaxialScene { particles: 40, models: vec![curvdem::lab::triaxial::ModelName::HM], ..Default::default() };
     s.protocol.final_strain = 0.003;
     s.checkpoint_every = 500;
     let p = d.join("scene-in.toml");

@@ -45,7 +45,7 @@ fn restored_world_continues_bit_identically() {
     let d = dir("ckpt_lib");
     let p = d.join("s.toml");
     std::fs::write(&p, scene_text(2000, false)).unwrap();
-    let sc = scene::Scene::load(&p).unwrap();
+    let sc = scene::RunScene::load(&p).unwrap();
     let mut a = sc.build(&d).unwrap();
     sc.set_dt(&mut a).unwrap();
     let mut b = a.clone();

@@ -2,7 +2,7 @@
 //! and particle sizes outside the stated range are refused, naming the field. Every refusal
 //! below was accepted before (the comment says what happened instead).
 
-use curvdem::scene::{self, Scene};
+use curvdem::scene::{self, RunScene};
 use std::path::{Path, PathBuf};
 
 const BOX: &str = "[box]\nlo = [0.0, 0.0, 0.0]\nhi = [2.64e-3, 2.64e-3, 2.64e-3]\n";
@@ -26,7 +26,7 @@ fn try_scene(name: &str, text: &str, csv: Option<&str>) -> Result<f64, String> {
     }
     let p = d.join("s.toml");
     std::fs::write(&p, text).unwrap();
-    let s = Scene::load(&p)?;
+    let s = RunScene::load(&p)?;
     let mut w = s.build(&d)?;
     s.set_dt(&mut w)?;
     Ok(w.dt())
@@ -125,7 +125,7 @@ fn committed_scenes_still_validate() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("reference/scenes");
     for name in ["servo_spheres.toml", "superellipsoids_8.toml"] {
         let p = root.join(name);
-        let s = Scene::load(&p).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let s = RunScene::load(&p).unwrap_or_else(|e| panic!("{name}: {e}"));
         s.build(&root).unwrap_or_else(|e| panic!("{name}: {e}"));
     }
 }

@@ -1,10 +1,10 @@
 //! `[walls]` of a scene: the linear default, `law = "hm"`, and the errors naming the field.
 
-use curvdem::scene::Scene;
+use curvdem::scene::RunScene;
 use curvdem_kernels::dem::WallLaw;
 use curvdem_kernels::phys::ElasticMaterial;
 
-fn scene(model: &str, walls: &str) -> Result<Scene, String> {
+fn scene(model: &str, walls: &str) -> Result<RunScene, String> {
     let text = format!("[box]\nlo = [0.0, 0.0, 0.0]\nhi = [2e-3, 2e-3, 2e-3]\n[particles]\ngrid = {{ n = [2, 2, 2], r0 = 3e-4, seed = 1 }}\ndensity = 2650e6\n[model]\n{model}\n[walls]\n{walls}\n[run]\nsteps = 10\ndt_fraction = 0.5\n");
     toml::from_str(&text).map_err(|e| e.to_string())
 }

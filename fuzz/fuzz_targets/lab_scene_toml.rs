@@ -8,13 +8,13 @@
 
 #![no_main]
 
-use curvdem::lab::triaxial::Scene;
+use curvdem::lab::triaxial::TriaxialScene;
 use curvdem_fuzz::assert_named;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    let scene = match Scene::from_toml(text) {
+    let scene = match TriaxialScene::from_toml(text) {
         Ok(s) => s,
         Err(e) => return assert_named(&e, "from_toml"),
     };
@@ -23,6 +23,6 @@ fuzz_target!(|data: &[u8]| {
             panic!("scene accepted, but the kernel refuses the parameters of {m:?}: {e}");
         }
     }
-    let back = Scene::from_toml(&scene.to_toml()).unwrap_or_else(|e| panic!("accepted scene does not re-read from its own TOML: {e}"));
+    let back = TriaxialScene::from_toml(&scene.to_toml()).unwrap_or_else(|e| panic!("accepted scene does not re-read from its own TOML: {e}"));
     assert_eq!(back, scene, "scene changed through its TOML form");
 });

@@ -1,4 +1,4 @@
-//! Fuzz target: the scene file of `curvdem run` (`src/scene.rs`): TOML text → `Scene` →
+//! Fuzz target: the scene file of `curvdem run` (`src/scene.rs`): TOML text → `RunScene` →
 //! parameters → world (walls, particles, wall control) → time step → one step.
 //!
 //! Checks: no panic anywhere on that path; every rejection is an `Err` with a message (the
@@ -12,7 +12,7 @@
 
 #![no_main]
 
-use curvdem::scene::Scene;
+use curvdem::scene::RunScene;
 use curvdem_fuzz::assert_named;
 use libfuzzer_sys::fuzz_target;
 
@@ -23,7 +23,7 @@ const MAX_GRID: usize = 512;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    let scene: Scene = match toml::from_str(text) {
+    let scene: RunScene = match toml::from_str(text) {
         Ok(s) => s,
         Err(e) => return assert_named(&e.to_string(), "toml"),
     };

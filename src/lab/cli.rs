@@ -3,7 +3,7 @@
 use crate::lab::figures;
 use crate::lab::protocol::Loading;
 use crate::lab::specimen::Group;
-use crate::lab::triaxial::{self, ModelName, RunOptions, Scene};
+use crate::lab::triaxial::{self, ModelName, RunOptions, TriaxialScene};
 use std::path::{Path, PathBuf};
 
 /// Flags of `curvdem triaxial`.
@@ -64,10 +64,10 @@ impl TriaxialArgs {
 }
 
 /// Builds the scene from the flags.
-pub fn scene_from_args(a: &TriaxialArgs) -> Result<Scene, String> {
+pub fn scene_from_args(a: &TriaxialArgs) -> Result<TriaxialScene, String> {
     let mut s = match &a.scene {
-        Some(p) => Scene::from_toml(&std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?)?,
-        None => Scene::default(),
+        Some(p) => TriaxialScene::from_toml(&std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?)?,
+        None => TriaxialScene::default(),
     };
     if let Some(g) = &a.group { s.group = Group::parse(g)?; }
     if !a.model.is_empty() { s.models = a.model.iter().map(|m| ModelName::parse(m)).collect::<Result<_, _>>()?; }
@@ -88,7 +88,7 @@ pub fn scene_from_args(a: &TriaxialArgs) -> Result<Scene, String> {
 fn indicative_ns_per_particle_step(group: Group) -> f64 { if group == Group::G1 { 464.0 } else { 8000.0 } }
 
 /// The projected shear of a scene, in words, printed before the first step.
-pub fn projection_message(scene: &Scene) -> String {
+pub fn projection_message(scene: &TriaxialScene) -> String {
     let pr = scene.shear_projection();
     let runs = scene.models.len() * scene.loadings.len();
     let seconds = pr.steps * runs as f64 * scene.particles as f64 * indicative_ns_per_particle_step(scene.group) * 1e-9;
@@ -98,7 +98,7 @@ pub fn projection_message(scene: &Scene) -> String {
     )
 }
 
-fn run_and_report(scene: &Scene, opt: RunOptions) -> Result<(), String> {
+fn run_and_report(scene: &TriaxialScene, opt: RunOptions) -> Result<(), String> {
     let t0 = std::time::Instant::now();
     let rows = triaxial::run(scene, &opt)?;
     if rows.is_empty() { return Ok(()); }
@@ -126,8 +126,8 @@ pub fn triaxial(a: TriaxialArgs) -> Result<(), String> {
 /// `curvdem demo`; `force` replaces the results of an earlier demo in `out`.
 pub fn demo(out: PathBuf, force: bool) -> Result<(), String> {
     eprintln!("curvdem demo: 500 spheres (G1), HM and LS1, axisymmetric compression to 10 % axial strain -> {}", out.display());
-    eprintln!("{}", projection_message(&Scene::demo()));
-    run_and_report(&Scene::demo(), RunOptions { out, resume: false, force, quiet: false, stop_after: None })
+    eprintln!("{}", projection_message(&TriaxialScene::demo()));
+    run_and_report(&TriaxialScene::demo(), RunOptions { out, resume: false, force, quiet: false, stop_after: None })
 }
 
 /// `curvdem plot DIR...`.

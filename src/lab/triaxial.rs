@@ -109,7 +109,7 @@ impl Material {
 /// for N = 1, 8, 27, 50).
 pub const MIN_PARTICLES: usize = 27;
 
-/// The projected estimate of [`Scene::shear_projection`] against the time step of generated
+/// The projected estimate of [`TriaxialScene::shear_projection`] against the time step of generated
 /// specimens of 60 grains, `estimate / actual` (`tests/lab_inputs.rs`), lies within
 /// `[1/DT_ESTIMATE_RATIO, DT_ESTIMATE_RATIO]` for G1, G2, G3 and HM, LS1, LS2. Measured: G1
 /// 0.970–0.975, G2 1.375–1.435, G3 1.340–1.407 (non-spheres have a smaller rotational mass
@@ -125,11 +125,12 @@ pub struct ShearProjection {
     pub steps: f64,
 }
 
-/// A scene: everything a run needs. Every field has the paper's default (see
-/// `reference/lab/paper.toml`).
+/// A scene for `curvdem triaxial`: everything a laboratory run needs (specimen, materials,
+/// protocol). Every field has the paper's default (see `reference/lab/paper.toml`). A single
+/// DEM world stepped from data is `scene::RunScene` (`curvdem run`).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
-pub struct Scene {
+pub struct TriaxialScene {
     /// Particle group.
     pub group: Group,
     /// Number of particles (paper: ~5000).
@@ -154,9 +155,9 @@ pub struct Scene {
     pub checkpoint_every: u64,
 }
 
-impl Default for Scene {
+impl Default for TriaxialScene {
     fn default() -> Self {
-        Scene {
+        TriaxialScene {
             group: Group::G1,
             particles: 5000,
             models: vec![ModelName::HM, ModelName::LS1, ModelName::LS2],
@@ -172,17 +173,17 @@ impl Default for Scene {
     }
 }
 
-impl Scene {
+impl TriaxialScene {
     /// The embedded demo: 500 spheres, HM and LS1, compression to 10 % axial strain.
     pub fn demo() -> Self {
-        let mut s = Scene { particles: 500, models: vec![ModelName::HM, ModelName::LS1], ..Scene::default() };
+        let mut s = TriaxialScene { particles: 500, models: vec![ModelName::HM, ModelName::LS1], ..TriaxialScene::default() };
         s.protocol.final_strain = 0.10;
         s
     }
 
     /// Parses a TOML scene (unknown keys are errors).
-    pub fn from_toml(text: &str) -> Result<Scene, String> {
-        let s: Scene = toml::from_str(text).map_err(|e| format!("scene: {e}"))?;
+    pub fn from_toml(text: &str) -> Result<TriaxialScene, String> {
+        let s: TriaxialScene = toml::from_str(text).map_err(|e| format!("scene: {e}"))?;
         s.validate()?;
         Ok(s)
     }
@@ -191,7 +192,7 @@ impl Scene {
     pub fn to_toml(&self) -> String { toml::to_string(self).unwrap_or_default() }
 
     /// Checks every field; errors name it and its range. Also refuses a shear run whose
-    /// projected steps ([`Scene::shear_projection`]) exceed `protocol.max_shear_steps`.
+    /// projected steps ([`TriaxialScene::shear_projection`]) exceed `protocol.max_shear_steps`.
     pub fn validate(&self) -> Result<(), String> {
         self.gsd.validate()?;
         self.protocol.validate()?;
@@ -469,7 +470,7 @@ fn clear_results(dir: &Path) -> Result<(), String> {
 }
 
 /// The manifest of a scene: every field of the effective scene (`section.key`).
-pub fn manifest(scene: &Scene) -> Result<checkpoint::Manifest, String> {
+pub fn manifest(scene: &TriaxialScene) -> Result<checkpoint::Manifest, String> {
     let v = toml::Value::try_from(scene).map_err(|e| format!("scene: {e}"))?;
     let mut inputs = std::collections::BTreeMap::new();
     checkpoint::flatten_toml(&v, "", &mut inputs);
@@ -500,7 +501,7 @@ fn load_ckpt(path: &Path, manifest: &checkpoint::Manifest) -> Result<checkpoint:
 /// checkpoint carries the marks of the record files, which are checked (missing or edited
 /// rows are an error naming the file) and truncated to the checkpoint, so the resumed
 /// outputs are byte-identical to an uninterrupted run.
-pub fn run(scene: &Scene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
+pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
     scene.validate()?;
     let out = &opt.out;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
