@@ -68,3 +68,14 @@ pub fn signed_pow(t: f64, e: f64) -> f64 {
 
 /// π, re-exported for convenience.
 pub const PI: f64 = core::f64::consts::PI;
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn signum_is_the_std_one() {
+        for x in [0.0, -0.0, 1e-310, -1e-310, 2.5, -2.5, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MIN_POSITIVE] {
+            assert_eq!(super::signum(x).to_bits(), f64::signum(x).to_bits(), "{x}");
+        }
+        assert!(super::signum(f64::NAN).is_nan());
+    }
+}

@@ -81,3 +81,40 @@ fn log_strain_is_eq_8() {
     let (a, b, c) = (1.3, 1.1, 0.7);
     assert!((measure::log_strain(a, c) - measure::log_strain(a, b) - measure::log_strain(b, c)).abs() < ROUNDOFF);
 }
+
+/// The micro-measures of a world's contact samples are the world-level measures, bit for bit:
+/// one formula whichever side (a world, a laboratory snapshot) supplies the contacts.
+#[test]
+fn micro_of_a_world_matches_the_world_measures() {
+    let d = 1.99 * R;
+    let w = world(&[Vec3::ZERO, Vec3::X * d, Vec3::X * (2.0 * d), Vec3::Y * (1.98 * R)]);
+    let samples = measure::contact_samples(&w);
+    assert!(samples.len() >= 3, "{} contacts", samples.len());
+    let m = measure::micro(&samples, w.len());
+    assert_eq!(m.contacts, w.contacts().len());
+    assert_eq!(m.z, measure::coordination_number(&w));
+    assert_eq!(m.mean_fn, measure::mean_normal_force(&samples));
+    assert_eq!(m.a_c, measure::anisotropy(&measure::fabric_tensor(&w, FabricOf::Normal, false)));
+    assert_eq!(m.a_bv, measure::anisotropy(&measure::fabric_tensor(&w, FabricOf::Branch, true)));
+    assert_eq!(m.a_f, measure::anisotropy(&measure::fabric_tensor(&w, FabricOf::Force, false)));
+    assert!(m.a_c > 0.1, "an anisotropic set: A = {}", m.a_c);
+    let mean_kn = w.contacts().iter().map(|c| c.kn_secant).sum::<f64>() / w.contacts().len() as f64;
+    assert_eq!(m.mean_kn, mean_kn);
+    assert_eq!(measure::micro(&[], w.len()), measure::Micro::default());
+}
+
+/// Eigenvalues of a symmetric matrix: descending, with its trace, and `b` of a diagonal stress.
+#[test]
+fn eigenvalues_and_b_of_a_rotated_diagonal_stress() {
+    let q = curvdem_kernels::Quat::from_axis_angle(Vec3::new(1.0, 2.0, 3.0) / 14f64.sqrt(), 0.7);
+    let r = q.to_mat3();
+    let s = r.mul_mat(&Mat3::diag(Vec3::new(1.0, 3.0, 2.0))).mul_mat(&r.transpose());
+    let e = measure::eigenvalues(&s);
+    for (x, y) in e.iter().zip([3.0, 2.0, 1.0]) {
+        assert!((x - y).abs() < ROUNDOFF, "{e:?}");
+    }
+    assert!((measure::b_value(&s) - 0.5).abs() < ROUNDOFF);
+    assert_eq!(measure::b_value(&Mat3::IDENTITY), 0.0);
+    assert_eq!(measure::inertial_number(1e-2, 1e-3, 4e6, 1e5), 1e-2 * 1e-3 * 40f64.sqrt());
+    assert_eq!(measure::inertial_number(1e-2, 1e-3, 4e6, 0.0), f64::INFINITY);
+}
