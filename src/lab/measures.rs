@@ -11,8 +11,7 @@
 
 use crate::lab::snapshot::Snapshot;
 use curvdem_kernels::measure::{self as kmeasure, stress_from_pairs, symmetric_part, ContactSample, Micro};
-use curvdem_kernels::Vec3;
-use curvdem_kernels::Mat3;
+use curvdem_kernels::{Mat3, Vec3};
 
 /// The kernel measures the protocols call through this module.
 pub use curvdem_kernels::measure::{inertial_number, p_q};
