@@ -12,9 +12,9 @@
 //!   wall on its own in `s_xlo` … `s_zhi`).
 
 use crate::lab::measures;
+use crate::lab::snapshot::Snapshot;
 use curvdem_kernels::measure::{b_value, p_q, Micro};
 use curvdem_kernels::{Mat3, Vec3};
-use crate::lab::snapshot::Snapshot;
 use std::path::Path;
 
 /// One recorded row. Column names are the field names, the micro-measures' in their place
