@@ -56,6 +56,10 @@ pub use backend::*;
 #[inline(always)]
 pub fn abs(x: f64) -> f64 { f64::from_bits(x.to_bits() & !(1u64 << 63)) }
 
+/// `f64::signum` without std: ±1 with the sign bit of `x` (so −1 for −0.0), NaN for NaN.
+#[inline(always)]
+pub fn signum(x: f64) -> f64 { if x.is_nan() { f64::NAN } else { f64::from_bits((x.to_bits() & (1u64 << 63)) | 1f64.to_bits()) } }
+
 /// `sign(t)·|t|^e`, the signed power of the superellipsoid parametrisation.
 #[inline]
 pub fn signed_pow(t: f64, e: f64) -> f64 {
@@ -64,3 +68,14 @@ pub fn signed_pow(t: f64, e: f64) -> f64 {
 
 /// π, re-exported for convenience.
 pub const PI: f64 = core::f64::consts::PI;
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn signum_is_the_std_one() {
+        for x in [0.0, -0.0, 1e-310, -1e-310, 2.5, -2.5, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MIN_POSITIVE] {
+            assert_eq!(super::signum(x).to_bits(), f64::signum(x).to_bits(), "{x}");
+        }
+        assert!(super::signum(f64::NAN).is_nan());
+    }
+}
