@@ -43,7 +43,7 @@ use curvdem::checkpoint;
 use curvdem::lab::rng::SplitMix;
 use curvdem::scene::{jittered_grid, GridSpec};
 use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
-use curvdem_kernels::law::{ContactLaw};
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::measure;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;

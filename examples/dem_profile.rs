@@ -1,7 +1,7 @@
 //! Steps a cached bench packing (`target/bench_packings/KIND_N.json`, made by
 //! `cargo bench --bench dem`) for profiling: `dem_profile KIND_N MODEL STEPS`, MODEL = HM or LS.
-use curvdem_kernels::dem::{Params};
-use curvdem_kernels::law::{ContactLaw};
+use curvdem_kernels::dem::Params;
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 
 fn main() {

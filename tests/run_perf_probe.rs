@@ -8,8 +8,8 @@ use std::time::Instant;
 #[allow(dead_code)]
 mod ideal_loop;
 
-use curvdem_kernels::dem::{Params};
-use curvdem_kernels::law::{ContactLaw};
+use curvdem_kernels::dem::Params;
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::ElasticMaterial;
 
 #[test]

@@ -8,7 +8,7 @@
 
 use curvdem::checkpoint;
 use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
-use curvdem_kernels::law::{ContactLaw};
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::ElasticMaterial;
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Quat, Vec3};

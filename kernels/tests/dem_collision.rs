@@ -2,7 +2,7 @@
 //! sphere–sphere collision (HM and LS) and the restitution of a damped sphere–wall impact.
 
 use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
-use curvdem_kernels::law::{ContactLaw};
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::Vec3;
 

@@ -2,7 +2,7 @@
 //! naming both particles and the degenerate quantity, never a run that finds no contact.
 
 use curvdem_kernels::dem::{Other, ParticleSpec, Params, StepError, World, PAPER_DENSITY};
-use curvdem_kernels::law::{ContactLaw};
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Error, Quat, Vec3};

@@ -5,7 +5,7 @@
 //! Johnson 1985 eq. 4.22, a route independent of the paper's eq. 3) or `δ = F/kn` (LS).
 
 use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
-use curvdem_kernels::law::{ContactLaw};
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::measure;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::Vec3;

@@ -2,7 +2,7 @@
 //! stress of a two-sphere contact, strains (eq. 8), coordination and force statistics.
 
 use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
-use curvdem_kernels::law::{ContactLaw};
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::measure::{self, FabricOf};
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::{Mat3, Vec3};

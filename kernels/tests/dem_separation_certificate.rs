@@ -9,7 +9,7 @@
 //! variant to skip pairs that touch (it did: 40 skipped touching pair-steps of 1 485 in this run; with the rotation term dropped in the loop itself the first assertion fails at step 302).
 
 use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
-use curvdem_kernels::law::{ContactLaw};
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::geom::{contact, Pose, WarmStart};
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::shape::{Shape, Superellipsoid};

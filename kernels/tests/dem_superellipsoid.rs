@@ -2,7 +2,7 @@
 //! conservation of undamped impacts of tumbling non-spherical bodies (HM and LS, walls).
 
 use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
-use curvdem_kernels::law::{ContactLaw};
+use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Quat, Vec3};

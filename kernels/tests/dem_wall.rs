@@ -1,7 +1,7 @@
 //! Particle–wall contacts: the wall law's parameter checks, Hertz–Mindlin walls against
 //! closed forms (normal impact, restitution, gross-sliding oblique impact), wall friction.
 
-use curvdem_kernels::dem::{Params};
+use curvdem_kernels::dem::Params;
 use curvdem_kernels::law::{ContactLaw, WallLaw};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::Error;
