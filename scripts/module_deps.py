@@ -3,10 +3,16 @@
 
     scripts/module_deps.py [SRC_DIR]      (default harness/src)
 
-Every `crate::…`, `super::…` and `self::…` path outside comments (in `use` lines and inline
-paths, test modules included) is resolved to the longest module prefix that is a file; `mod`
-declarations are not dependencies. Prints the edges, then every cycle (strongly connected set
-of more than one file), and exits 1 if there is one.
+Every `crate::…`, `super::…`, `self::…` and `child::…` path (a child module named relative
+to the file) outside comments, in `use` lines and inline paths, test modules included, is
+resolved to the longest module prefix that is a file; `mod` declarations are not
+dependencies. Prints the edges, then every cycle (strongly connected set of more than one
+file), and exits 1 if there is one.
+
+With `--harness-layers` it also checks the layering of curvdem-harness: every edge goes from
+a higher layer to a lower one (the suite `cases` > a case's `mod.rs` > its code runners >
+its `spec.rs` > `codes` > the shared modules, which may use each other), so a runner uses
+neither another runner nor its case's `mod.rs`, and nothing below a case knows another case.
 """
 
 import os
@@ -38,7 +44,9 @@ def strip_comment(line):
 
 
 def main():
-    root = sys.argv[1] if len(sys.argv) > 1 else "harness/src"
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    layers = "--harness-layers" in sys.argv
+    root = args[0] if args else "harness/src"
     files = {}
     for d, _, names in os.walk(root):
         for n in names:
@@ -47,12 +55,17 @@ def main():
                 files[module_of(root, p)] = p
     edges = {m: set() for m in files}
     for mod, path in files.items():
+        children = [m[-1] for m in files if len(m) == len(mod) + 1 and m[: len(mod)] == mod]
+        child_path = re.compile(r"(?<![\w:])(" + "|".join(children) + r")((?:::[A-Za-z_][A-Za-z0-9_]*)*)::") if children else None
         inline = False
         for raw in open(path, encoding="utf-8"):
             if INLINE_MOD.match(raw):
                 inline = True  # `super` now names this file's module (test modules)
             line = strip_comment(raw)
-            for head, tail, more in PATH.findall(line):
+            refs = PATH.findall(line)
+            if child_path and not re.match(r"\s*(pub(\([^)]*\))?\s+)?mod\s", line):
+                refs += [("self", "::" + c + t, "::") for c, t in child_path.findall(line)]
+            for head, tail, more in refs:
                 if not tail and not more:
                     continue  # `pub(crate)`, `pub(super)`, a bare word
                 segs = [s for s in tail.split("::") if s]
@@ -109,7 +122,25 @@ def main():
     print(f"{len(files)} files, {sum(len(e) for e in edges.values())} edges, {len(sccs)} cycles")
     for c in sccs:
         print("cycle: " + ", ".join(name(m) for m in c))
-    return 1 if sccs else 0
+    bad = []
+    if layers:
+        def layer(m):
+            if m == ("cases",):
+                return 5
+            if m[:1] == ("cases",):
+                return 4 if len(m) == 2 else 2 if m[2] == "spec" else 3
+            if m[:1] == ("codes",):
+                return 1
+            return 0
+        for m in sorted(edges):
+            for d in sorted(edges[m]):
+                same_case = m[:2] == d[:2] or m == ("cases",) or d[:1] != ("cases",)
+                if not (layer(m) > layer(d) or layer(m) == layer(d) == 0) or not same_case:
+                    bad.append(f"{name(m)} -> {name(d)}")
+        print(f"layering: {len(bad)} edges against it")
+        for b in bad:
+            print("against the layering: " + b)
+    return 1 if sccs or bad else 0
 
 
 if __name__ == "__main__":

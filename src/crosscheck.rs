@@ -5,7 +5,7 @@ use crate::lab::gsd::Gsd;
 use crate::lab::protocol::{self, ProtocolConfig, Rig, WallStress};
 use crate::lab::specimen::{self, Group, SpecimenConfig};
 use crate::lab::world_rig::DemRig;
-use curvdem_harness::packing::{GenSpec, Packing};
+use curvdem_harness::cases::packing::spec::{GenSpec, Packing};
 use curvdem_kernels::dem::{ContactModel, Params};
 use curvdem_kernels::phys::LinearSpring;
 use curvdem_kernels::shape::Shape;
@@ -14,7 +14,7 @@ use std::path::Path;
 /// Runs the suite; `Ok(())` when every quantity passes, otherwise an error listing every
 /// failing quantity (and every missing program or failed run).
 pub fn run(out: &Path, quick: bool, only: &[String]) -> Result<(), String> {
-    let o = curvdem_harness::report::run_selected_with(out, quick, only, Some(&packing_state))?;
+    let o = curvdem_harness::cases::run_selected_with(out, quick, only, Some(&packing_state))?;
     eprintln!("crosscheck: {} checks, report in {}", o.n_checks, out.join("report.md").display());
     if o.failures.is_empty() {
         Ok(())

@@ -2,10 +2,9 @@
 //! the replay of its documented rule: force history or displacement history, lever arm to the
 //! mid-plane contact point. Needs no external program.
 
-use curvdem_harness::case::{tangential_path, ContactModel};
+use curvdem_harness::cases::two_sphere::curvdem::run_path;
+use curvdem_harness::cases::two_sphere::spec::{replay_tangential, tangential_path, Arm, ContactModel, History, TangentialDef};
 use curvdem_harness::compare::max_rel_peak;
-use curvdem_harness::curvdem_run::run_path;
-use curvdem_harness::reference::{replay_tangential, Arm, History, TangentialDef};
 use curvdem_harness::tol::PATH_REL;
 use curvdem_kernels::law::tangential::TangentialHistory;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};

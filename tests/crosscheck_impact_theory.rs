@@ -1,7 +1,8 @@
-//! The Hertz impact theory of the cross-check (closed forms in `curvdem_harness::impact`)
-//! against the 30-digit quadrature/root-finding reference `reference/vectors/hertz_impact.csv`.
+//! The Hertz impact theory of the cross-check (closed forms in
+//! `curvdem_harness::cases::impact::spec`) against the 30-digit quadrature/root-finding
+//! reference `reference/vectors/hertz_impact.csv`.
 
-use curvdem_harness::impact::chung_ooi_cases;
+use curvdem_harness::cases::impact::spec::chung_ooi_cases;
 use curvdem_harness::tol::CLOSED_FORM_REL;
 
 #[test]

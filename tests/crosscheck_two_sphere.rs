@@ -1,10 +1,9 @@
 //! Runs the two-sphere Hertz–Mindlin sweep in YADE and LIGGGHTS (a few overlaps) and requires
 //! every closed-form check to pass. A missing program fails the test with its name.
 
-use curvdem_harness::case::{normal_sweep, ContactModel};
-use curvdem_harness::reference::closed_form;
+use curvdem_harness::cases::two_sphere::spec::{closed_form, normal_sweep, ContactModel};
+use curvdem_harness::cases::two_sphere::yade::YadeOptions;
 use curvdem_harness::tol::CLOSED_FORM_REL;
-use curvdem_harness::yade::YadeOptions;
 use curvdem_kernels::phys::ElasticMaterial;
 
 fn out_dir(name: &str) -> std::path::PathBuf {
@@ -17,8 +16,8 @@ fn out_dir(name: &str) -> std::path::PathBuf {
 fn hm_sweep_yade_and_liggghts_match_closed_form() {
     let c = normal_sweep(ContactModel::Hm(ElasticMaterial::QUARTZ), 4);
     let dir = out_dir("crosscheck_two_sphere");
-    let y = curvdem_harness::yade::run_sweep(&dir, &c, YadeOptions { avoid_granular_ratcheting: true }, "t_yade").unwrap();
-    let l = curvdem_harness::liggghts::run_sweep(&dir, &c, "t_liggghts").unwrap();
+    let y = curvdem_harness::cases::two_sphere::yade::run_sweep(&dir, &c, YadeOptions { avoid_granular_ratcheting: true }, "t_yade").unwrap();
+    let l = curvdem_harness::cases::two_sphere::liggghts::run_sweep(&dir, &c, "t_liggghts").unwrap();
     for (code, t, arm_mid) in [("yade", &y, false), ("liggghts", &l, true)] {
         assert_eq!(t.samples.len(), c.deltas.len());
         for (i, s) in t.samples.iter().enumerate() {

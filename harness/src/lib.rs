@@ -1,23 +1,18 @@
 //! curvdem-harness: drives YADE and LIGGGHTS on inputs generated from one case description,
 //! parses their output, compares with the curvdem kernels and writes a report.
 //!
-//! Layout: [`case`] (descriptions shared by all codes), [`yade`] and [`liggghts`] (deck, run,
-//! parse), [`reference`] (closed form and documented history rules), [`compare`] (checks),
-//! [`report`] (markdown, CSV, SVG), one module per case ([`two_sphere`], [`impact`],
-//! [`packing`], [`cost`]).
+//! Layout: [`cases`] holds one folder per case ([`cases::two_sphere`], [`cases::impact`],
+//! [`cases::packing`], [`cases::cost`]), each with its description (`spec`), one runner per
+//! code (`yade`, `liggghts`, `curvdem`) and the orchestration (`mod`), and the suite that runs
+//! them ([`cases::run_selected`]); [`codes`] finds and starts YADE and LIGGGHTS; shared:
+//! [`compare`] (checks), [`report`] (markdown, CSV), [`svg`] (overlays), [`tol`] (named
+//! tolerances), [`trace`] (contact samples), [`run`] (running a program).
 
-pub mod case;
+pub mod cases;
+pub mod codes;
 pub mod compare;
-pub mod cost;
-pub mod curvdem_run;
-pub mod impact;
-pub mod liggghts;
-pub mod packing;
-pub mod reference;
 pub mod report;
 pub mod run;
 pub mod svg;
 pub mod tol;
 pub mod trace;
-pub mod two_sphere;
-pub mod yade;

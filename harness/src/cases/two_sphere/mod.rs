@@ -1,14 +1,22 @@
 //! Case 1: two spheres, HM and LS — normal sweep (Fn, kn, ks) and the tangential path (ramp to
 //! sliding, hold while δ goes up and down, unload–reload), in YADE (with and without
-//! `avoidGranularRatcheting`) and LIGGGHTS, each against the definition it documents.
+//! `avoidGranularRatcheting`), LIGGGHTS and curvdem, each against the definition it documents.
+//!
+//! [`spec`] describes the case and its reference (closed form, replay of the documented
+//! tangential rules); [`yade`], [`liggghts`] and [`curvdem`] run it in each code; this module
+//! runs them, compares and writes the case's report section.
 
-use crate::case::{normal_sweep, tangential_path, ContactModel, PathCase};
+pub mod curvdem;
+pub mod liggghts;
+pub mod spec;
+pub mod yade;
+
 use crate::compare::{max_rel_each, max_rel_peak, Check, Difference};
-use crate::reference::{closed_form, replay_tangential, Arm, History, TangentialDef};
 use crate::svg::line_chart;
 use crate::tol::{CLOSED_FORM_REL, PATH_REL};
 use crate::trace::Trace;
-use crate::yade::YadeOptions;
+use spec::{closed_form, normal_sweep, replay_tangential, tangential_path, Arm, ContactModel, History, PathCase, SweepCase, TangentialDef};
+use yade::YadeOptions;
 use curvdem_kernels::law::tangential::TangentialHistory;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -37,25 +45,25 @@ const ALL_DEFS: [TangentialDef; 4] = [
     TangentialDef { history: History::Displacement, arm: Arm::MidPlane },
 ];
 
-fn run_variant_sweep(dir: &Path, v: &Variant, c: &crate::case::SweepCase) -> Result<Trace, String> {
+fn run_variant_sweep(dir: &Path, v: &Variant, c: &SweepCase) -> Result<Trace, String> {
     let stem = format!("{}_{}", c.name, v.code);
     match v.code {
-        "yade" => crate::yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
-        "yade-noAGR" => crate::yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: false }, &stem),
-        "curvdem-force" => crate::curvdem_run::run_sweep(c, TangentialHistory::Force),
-        "curvdem-displacement" => crate::curvdem_run::run_sweep(c, TangentialHistory::Displacement),
-        _ => crate::liggghts::run_sweep(dir, c, &stem),
+        "yade" => yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
+        "yade-noAGR" => yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: false }, &stem),
+        "curvdem-force" => curvdem::run_sweep(c, TangentialHistory::Force),
+        "curvdem-displacement" => curvdem::run_sweep(c, TangentialHistory::Displacement),
+        _ => liggghts::run_sweep(dir, c, &stem),
     }
 }
 
 fn run_variant_path(dir: &Path, v: &Variant, c: &PathCase) -> Result<Trace, String> {
     let stem = format!("{}_{}", c.name, v.code);
     match v.code {
-        "yade" => crate::yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
-        "yade-noAGR" => crate::yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: false }, &stem),
-        "curvdem-force" => crate::curvdem_run::run_path(c, TangentialHistory::Force),
-        "curvdem-displacement" => crate::curvdem_run::run_path(c, TangentialHistory::Displacement),
-        _ => crate::liggghts::run_path(dir, c, &stem),
+        "yade" => yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
+        "yade-noAGR" => yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: false }, &stem),
+        "curvdem-force" => curvdem::run_path(c, TangentialHistory::Force),
+        "curvdem-displacement" => curvdem::run_path(c, TangentialHistory::Displacement),
+        _ => liggghts::run_path(dir, c, &stem),
     }
 }
 
@@ -89,7 +97,7 @@ pub fn run(dir: &Path, models: &[ContactModel], quick: bool) -> Case1 {
         "Radii r1 = {} m, r2 = {} m, μ = {}. Sweep: {n_sweep} overlaps log-spaced in 1e-8…1e-5 m, one step with a spin giving a \
          tangential displacement of 1e-3 δ. Path: δ0 = 1e-6 m, {steps} steps per stage (ramp to sliding; partial unload; hold while \
          δ → 2δ0 → δ0/2 → δ0; unload through zero; reload).\n",
-        crate::case::R1, crate::case::R2, crate::case::MU
+        spec::R1, spec::R2, spec::MU
     );
     for model in models {
         sweep(dir, model, n_sweep, &mut res);

@@ -15,7 +15,7 @@
 //! 1 − 0.2 α` gives the steady gain `(1 − stressDamping)/(1 − 0.8) = α` of the curvdem servo.
 //! `strainDamping = 0` (the strain-controlled walls take the rate at once).
 
-use crate::packing::{Model, Packing, Row, RunSpec, CONFINING, DENSITY, FRICTION, LOCAL_DAMPING, ROW_HEADER, SERVO_ALPHA, SERVO_MAX_VELOCITY};
+use super::spec::{parse_rows, Model, Packing, Row, RunSpec, CONFINING, DENSITY, FRICTION, LOCAL_DAMPING, ROW_HEADER, SERVO_ALPHA, SERVO_MAX_VELOCITY};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -31,7 +31,7 @@ pub fn script(p: &Packing, spec: &RunSpec, exchange: &str, out: &str) -> String 
     let _ = writeln!(s, "box = [float(x) for x in rows[0][1:]]\nsph = [[float(x) for x in r[1:]] for r in rows[1:]]\nN = len(sph)");
     match spec.model {
         Model::Hm(m) => {
-            let e = crate::case::young(&m);
+            let e = crate::codes::young(&m);
             let _ = writeln!(s, "pm = O.materials.append(FrictMat(young={e:e}, poisson={:e}, frictionAngle=math.atan(MU), density=RHO))", m.poisson);
             let _ = writeln!(s, "wm = O.materials.append(FrictMat(young={e:e}, poisson={:e}, frictionAngle=0, density=RHO))", m.poisson);
             let _ = writeln!(s, "mat = lambda r: pm");
@@ -69,9 +69,9 @@ pub fn script(p: &Packing, spec: &RunSpec, exchange: &str, out: &str) -> String 
 /// Runs case 3 in YADE (files `<stem>.py`, `<stem>.yade.csv`, log) and returns the rows.
 pub fn run(dir: &Path, stem: &str, exchange: &str, p: &Packing, spec: &RunSpec) -> Result<Vec<Row>, String> {
     let out = format!("{stem}.yade.csv");
-    crate::yade::run_script(dir, stem, &script(p, spec, exchange, &out))?;
+    crate::codes::yade::run_script(dir, &format!("{stem}.py"), &script(p, spec, exchange, &out), &format!("{stem}.yade.log"), None)?;
     let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
-    crate::packing::parse_rows(&text)
+    parse_rows(&text)
 }
 
 #[cfg(test)]

@@ -1,10 +1,8 @@
-//! YADE (Debian `yade`, 2023.02a): script generation for the shared cases, running
-//! (`yade -n -x script.py`) and parsing of the CSV the script writes.
-//!
-//! Numbers go into the script in Rust's shortest round-trip form and come back through
-//! Python's `repr`, so no digit is lost either way.
+//! Case 1 in YADE: the scripts of the normal sweep and the tangential path, and the CSV they
+//! write (one row per pair or per step, numbers through Python's `repr`).
 
-use crate::case::{young, ContactModel, PathCase, SweepCase};
+use super::spec::{ContactModel, PathCase, SweepCase};
+use crate::codes::young;
 use crate::trace::{PairSample, Trace};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -93,11 +91,10 @@ pub fn path_script(c: &PathCase, opt: YadeOptions, out: &str) -> String {
     s
 }
 
-/// Runs a YADE script (written to `<dir>/<stem>.py`) and returns the wall time, s.
-pub fn run_script(dir: &Path, stem: &str, script: &str) -> Result<f64, String> {
-    let py = format!("{stem}.py");
-    std::fs::write(dir.join(&py), script).map_err(|e| e.to_string())?;
-    crate::run::run_logged("yade", &["-n", "-x", &py], dir, &format!("{stem}.yade.log"))
+/// Runs a YADE script (written to `<dir>/<stem>.py`, log `<stem>.yade.log`) and returns the
+/// wall time, s.
+fn run_script(dir: &Path, stem: &str, script: &str) -> Result<f64, String> {
+    crate::codes::yade::run_script(dir, &format!("{stem}.py"), script, &format!("{stem}.yade.log"), None)
 }
 
 /// Parses the CSV of [`sweep_script`] or [`path_script`] (first column an index).
@@ -150,4 +147,3 @@ mod tests {
         assert!(parse_rows("h\n0,1,2\n").unwrap_err().contains("expected 6 columns"));
     }
 }
-pub mod packing;

@@ -1,15 +1,13 @@
-//! LIGGGHTS (Debian `liggghts`, 3.8.0): deck generation for the shared cases, running
-//! (`liggghts -in deck -log none`) and parsing of the per-atom dump.
+//! Case 1 in LIGGGHTS: the decks of the normal sweep and the tangential path and the per-atom
+//! dump they write (`id x y z fx fy fz`, `%.17g`).
 //!
-//! Traps handled here: `hard_particles yes` is needed for Young's moduli above 1e9 Pa in SI;
-//! numbers are written as literals in Rust's shortest round-trip form (LIGGGHTS' variable
-//! substitution keeps only 15 digits, so no `${…}` variables are used); the dump is written
-//! with `%.17g`. Sphere 1 is driven by `fix move linear`, the spin of sphere 2 by
-//! `fix move rotate` about its own centre (LIGGGHTS 3.8 has no `set … omega`, and
-//! `fix move linear` leaves ω unchanged), so a stage without spin uses a rotation period of
-//! 1e300 s (ω ≈ 6e-300 rad/s).
+//! No `${…}` variables (LIGGGHTS' substitution keeps 15 digits). Sphere 1 is driven by
+//! `fix move linear`, the spin of sphere 2 by `fix move rotate` about its own centre
+//! (LIGGGHTS 3.8 has no `set … omega`, and `fix move linear` leaves ω unchanged), so a stage
+//! without spin uses a rotation period of 1e300 s (ω ≈ 6e-300 rad/s).
 
-use crate::case::{young, ContactModel, PathCase, SweepCase};
+use super::spec::{ContactModel, PathCase, SweepCase};
+use crate::codes::young;
 use crate::trace::{PairSample, Trace};
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
@@ -155,9 +153,7 @@ fn sample(r1: f64, r2: f64, a: &AtomRow, b: &AtomRow) -> PairSample {
 }
 
 fn run_deck(dir: &Path, stem: &str, deck: &str, out: &str) -> Result<(f64, BTreeMap<u64, BTreeMap<u64, AtomRow>>), String> {
-    let file = format!("{stem}.in");
-    std::fs::write(dir.join(&file), deck).map_err(|e| e.to_string())?;
-    let secs = crate::run::run_logged("liggghts", &["-in", &file, "-log", "none"], dir, &format!("{stem}.liggghts.log"))?;
+    let secs = crate::codes::liggghts::run_deck(dir, &format!("{stem}.in"), deck, &format!("{stem}.liggghts.log"))?;
     let text = std::fs::read_to_string(dir.join(out)).map_err(|e| format!("{out}: {e}"))?;
     Ok((secs, parse_dump(&text)?))
 }
@@ -213,4 +209,3 @@ mod tests {
         assert_eq!(f[&1][&2].f[1], 6.3800566760921945e-05);
     }
 }
-pub mod packing;
