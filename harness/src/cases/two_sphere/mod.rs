@@ -15,11 +15,11 @@ use crate::compare::{max_rel_each, max_rel_peak, Check, Difference};
 use crate::svg::line_chart;
 use crate::tol::{CLOSED_FORM_REL, PATH_REL};
 use crate::trace::Trace;
-use spec::{closed_form, normal_sweep, replay_tangential, tangential_path, Arm, ContactModel, History, PathCase, SweepCase, TangentialDef};
-use yade::YadeOptions;
 use curvdem_kernels::law::tangential::TangentialHistory;
+use spec::{closed_form, normal_sweep, replay_tangential, tangential_path, Arm, ContactModel, History, PathCase, SweepCase, TangentialDef};
 use std::fmt::Write as _;
 use std::path::Path;
+use yade::YadeOptions;
 
 const CF_REASON: &str = "closed form in double precision on the code's own overlap (tol::CLOSED_FORM_REL)";
 const PATH_REASON: &str = "step-by-step replay of the documented history rule (tol::PATH_REL)";
