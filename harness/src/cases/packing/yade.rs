@@ -15,9 +15,11 @@
 //! 1 − 0.2 α` gives the steady gain `(1 − stressDamping)/(1 − 0.8) = α` of the curvdem servo.
 //! `strainDamping = 0` (the strain-controlled walls take the rate at once).
 
-use crate::packing::{Model, Packing, Row, RunSpec, CONFINING, DENSITY, FRICTION, LOCAL_DAMPING, ROW_HEADER, SERVO_ALPHA, SERVO_MAX_VELOCITY};
+use super::spec::{parse_rows, Packing, Row, RunSpec, CONFINING, DENSITY, FRICTION, LOCAL_DAMPING, ROW_HEADER, SERVO_ALPHA, SERVO_MAX_VELOCITY};
 use std::fmt::Write as _;
 use std::path::Path;
+use curvdem_kernels::law::ContactLaw;
+use curvdem_kernels::phys::ElasticMaterial;
 
 /// Wall stiffness over the stiffest sphere's `kn/r` of the LS walls.
 const WALL_YOUNG_FACTOR: f64 = 1e20;
@@ -30,14 +32,15 @@ pub fn script(p: &Packing, spec: &RunSpec, exchange: &str, out: &str) -> String 
     let _ = writeln!(s, "rows = [l.strip().split(',') for l in open({exchange:?}) if l.strip() and not l.startswith('#')]");
     let _ = writeln!(s, "box = [float(x) for x in rows[0][1:]]\nsph = [[float(x) for x in r[1:]] for r in rows[1:]]\nN = len(sph)");
     match spec.model {
-        Model::Hm(m) => {
-            let e = crate::case::young(&m);
+        ContactLaw::HertzMindlin { shear_modulus, poisson, .. } => {
+            let m = &ElasticMaterial { shear_modulus, poisson };
+            let e = crate::codes::young(&m);
             let _ = writeln!(s, "pm = O.materials.append(FrictMat(young={e:e}, poisson={:e}, frictionAngle=math.atan(MU), density=RHO))", m.poisson);
             let _ = writeln!(s, "wm = O.materials.append(FrictMat(young={e:e}, poisson={:e}, frictionAngle=0, density=RHO))", m.poisson);
             let _ = writeln!(s, "mat = lambda r: pm");
             let _ = writeln!(s, "ig, ip, law = [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(hertzian=True)], [Ip2_FrictMat_FrictMat_MindlinPhys()], [Law2_ScGeom_MindlinPhys_Mindlin()]");
         }
-        Model::Ls(ls) => {
+        ContactLaw::LinearSpring(ls) => {
             let rmin = p.radii.iter().cloned().fold(f64::INFINITY, f64::min);
             let _ = writeln!(s, "KN, KS = {:e}, {:e}", ls.kn, ls.ks);
             let _ = writeln!(s, "wm = O.materials.append(FrictMat(young={:e}, poisson=0, frictionAngle=0, density=RHO))", WALL_YOUNG_FACTOR * ls.kn / rmin);
@@ -69,9 +72,9 @@ pub fn script(p: &Packing, spec: &RunSpec, exchange: &str, out: &str) -> String 
 /// Runs case 3 in YADE (files `<stem>.py`, `<stem>.yade.csv`, log) and returns the rows.
 pub fn run(dir: &Path, stem: &str, exchange: &str, p: &Packing, spec: &RunSpec) -> Result<Vec<Row>, String> {
     let out = format!("{stem}.yade.csv");
-    crate::yade::run_script(dir, stem, &script(p, spec, exchange, &out))?;
+    crate::codes::yade::run_script(dir, &format!("{stem}.py"), &script(p, spec, exchange, &out), &format!("{stem}.yade.log"), None)?;
     let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
-    crate::packing::parse_rows(&text)
+    parse_rows(&text)
 }
 
 #[cfg(test)]
@@ -82,7 +85,7 @@ mod tests {
     #[test]
     fn script_sets_the_protocol() {
         let p = Packing { lo: [0.0; 3], hi: [1e-3; 3], centres: vec![[5e-4; 3]], radii: vec![3e-4] };
-        let spec = RunSpec { model: Model::Ls(LinearSpring::LS1), dt: 1e-5, iso_steps: 100, axial_steps: 1000, record_every: 10, strain_rate: 0.05 };
+        let spec = RunSpec { model: ContactLaw::LinearSpring(LinearSpring::LS1), dt: 1e-5, iso_steps: 100, axial_steps: 1000, record_every: 10, strain_rate: 0.05 };
         let s = script(&p, &spec, "packing_s1.csv", "out.csv");
         assert!(s.contains("DT, ISO, AX, REC, RATE, S0, MU, RHO = 1e-5, 100, 1000, 10, 5e-2, 1e5, 3e-1, 2.65e9"), "{s}");
         assert!(s.contains("triax.stressMask = 3\ntriax.goal3 = -RATE"));
