@@ -444,8 +444,7 @@ pub unsafe extern "C" fn curvdem_contact_curvatures(
             iterations: c.iterations,
             status: ContactStatus::Converged,
         };
-        let k = geom::contact_curvatures(&si, &pi, &sj, &pj, &gc)?;
-        let r = CurvdemContactCurvatures { rho1_i: k.i.rho1, rho2_i: k.i.rho2, rho1_j: k.j.rho1, rho2_j: k.j.rho2, omega: k.omega };
+        let r = geom::contact_curvatures(&si, &pi, &sj, &pj, &gc)?;
         finite_out("out.rho", &[r.rho1_i, r.rho2_i, r.rho1_j, r.rho2_j])?;
         finite_out("out.omega", &[r.omega])?;
         write(out, "out", r)

@@ -144,7 +144,7 @@ fn c_results_equal_rust_results_bit_for_bit() {
                 rust.insert(format!("contact_{p}_{pass}_n{a}"), c.normal[a].to_bits());
                 rust.insert(format!("contact_{p}_{pass}_c{a}"), c.point[a].to_bits());
             }
-            for (n, v) in [k.i.rho1, k.i.rho2, k.j.rho1, k.j.rho2, k.omega].into_iter().enumerate() {
+            for (n, v) in [k.rho1_i, k.rho2_i, k.rho1_j, k.rho2_j, k.omega].into_iter().enumerate() {
                 rust.insert(format!("contact_{p}_{pass}_k{n}"), v.to_bits());
             }
         }

@@ -62,7 +62,7 @@ fuzz_target!(|data: &[u8]| {
         let k = contact_curvatures(&si, &pi, &sj, &pj, x);
         if let Ok(k) = k {
             assert!(k.omega >= 0.0 && k.omega <= core::f64::consts::FRAC_PI_2 + 1e-15);
-            assert!(!k.i.rho1.is_nan() && !k.j.rho1.is_nan());
+            assert!(!k.rho1_i.is_nan() && !k.rho1_j.is_nan());
         }
     }
     if let Ok(Some(x)) = &a {

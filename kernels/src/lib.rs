@@ -12,8 +12,8 @@
 //! | [`tol`]     | every named tolerance of the crate, with its reason                     |
 //! | [`linalg`]  | `Vec3`, `Mat3`, `Quat`: the small fixed-size algebra the kernels need   |
 //! | [`special`] | complete elliptic integrals, contact-ellipse semi-axis ratio            |
-//! | [`shape`]   | sphere and superellipsoid: surface, curvature, mass properties, support |
-//! | [`geom`]    | contact detection, one file per shape pair, and a dispatcher            |
+//! | [`shape`]   | the shape capability trait; sphere, superellipsoid: surface, curvature, mass, support map |
+//! | [`geom`]    | contact detection: generic over the capabilities, closed forms, a dispatcher |
 //! | [`phys`]    | contact stiffness: HM (sphere, elliptical) and LS                       |
 //! | [`law`]     | contact forces: normal force, tangential history, Coulomb slip          |
 //! | [`dem`]     | particle state, neighbour search, integration, walls and servo, step    |

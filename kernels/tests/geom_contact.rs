@@ -87,12 +87,12 @@ fn spheres_through_the_general_path_match_the_closed_form() {
 }
 
 /// Two bodies at the same centre: `Error::Degenerate` (centre distance 0) for every shape
-/// pair, through the dispatcher and from the pair routines themselves. Before: spheres gave
+/// pair, through the dispatcher and from the generic pair routine itself. Before: spheres gave
 /// `None` from `contact_sphere_sphere` (and `Unsupported` from the dispatcher), superellipsoids
 /// a "contact" from a cold start along body i's x axis. Catches `Ok(_)` and any other error.
 #[test]
 fn coincident_centres_are_a_degenerate_error_for_every_pair() {
-    use curvdem_kernels::geom::{contact_sphere_superellipsoid, contact_superellipsoid_sphere, contact_superellipsoid_superellipsoid};
+    use curvdem_kernels::geom::contact_convex;
     let degenerate = |r: Result<Option<curvdem_kernels::geom::Contact>, Error>, what: &str| match r {
         Err(Error::Degenerate { what: w, value, .. }) => assert!(w.contains("centre distance") && value == 0.0, "{what}: {w} = {value}"),
         other => panic!("{what}: expected Error::Degenerate, got {other:?}"),
@@ -110,9 +110,10 @@ fn coincident_centres_are_a_degenerate_error_for_every_pair() {
         degenerate(contact(&si, &pi, &sj, &pj, &mut WarmStart { normal_body_i: Vec3::Z, valid: true, previous_body_i: Vec3::ZERO, gap: 0.0 }), name);
     }
     degenerate(contact_sphere_sphere(c, 1.0, c, 0.5), "contact_sphere_sphere");
-    degenerate(contact_sphere_superellipsoid(c, 1.0, &a, &pj, &pi, &mut WarmStart::default()), "contact_sphere_superellipsoid");
-    degenerate(contact_superellipsoid_sphere(&a, &pi, c, 1.0, &mut WarmStart::default()), "contact_superellipsoid_sphere");
-    degenerate(contact_superellipsoid_superellipsoid(&a, &pi, &b, &pj, &mut WarmStart::default()), "contact_superellipsoid_superellipsoid");
+    let ball = Sphere::new(1.0).unwrap();
+    degenerate(contact_convex(&ball, &pi, &a, &pj, &mut WarmStart::default()), "contact_convex sphere-superellipsoid");
+    degenerate(contact_convex(&a, &pi, &ball, &pj, &mut WarmStart::default()), "contact_convex superellipsoid-sphere");
+    degenerate(contact_convex(&a, &pi, &b, &pj, &mut WarmStart::default()), "contact_convex superellipsoid-superellipsoid");
 }
 
 /// Non-finite centres, radii and orientations given straight to the pair routines (which the
@@ -121,7 +122,7 @@ fn coincident_centres_are_a_degenerate_error_for_every_pair() {
 /// NaN orientation `NotConverged` after 496 iterations. Catches `Ok(None)` and a wrong name.
 #[test]
 fn non_finite_pair_inputs_name_the_argument() {
-    use curvdem_kernels::geom::{contact_sphere_superellipsoid, contact_superellipsoid_sphere, contact_superellipsoid_superellipsoid};
+    use curvdem_kernels::geom::contact_convex;
     let named = |r: Result<Option<curvdem_kernels::geom::Contact>, Error>, expect: &str| match r {
         Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, expect),
         other => panic!("expected InvalidParameter {expect}, got {other:?}"),
@@ -140,13 +141,14 @@ fn non_finite_pair_inputs_name_the_argument() {
     let ok = pose(c, Quat::IDENTITY);
     let nan_q = pose(c + Vec3::X, Quat::new(nan, 0.0, 0.0, 0.0));
     let nan_p = pose(Vec3::new(0.0, 0.0, nan), Quat::IDENTITY);
-    named(contact_superellipsoid_superellipsoid(&a, &ok, &a, &nan_p, &mut WarmStart::default()), "pose_b.position");
-    named(contact_superellipsoid_superellipsoid(&a, &nan_p, &a, &ok, &mut WarmStart::default()), "pose_a.position");
-    named(contact_superellipsoid_superellipsoid(&a, &ok, &a, &nan_q, &mut WarmStart::default()), "pose_b.orientation");
-    named(contact_sphere_superellipsoid(Vec3::new(inf, 0.0, 0.0), 1.0, &a, &ok, &ok, &mut WarmStart::default()), "c");
-    named(contact_sphere_superellipsoid(c + Vec3::X, 1.0, &a, &pose(c, Quat::new(nan, 0.0, 0.0, 0.0)), &ok, &mut WarmStart::default()), "pose_b.orientation");
-    named(contact_superellipsoid_sphere(&a, &nan_q, c, 1.0, &mut WarmStart::default()), "pose_a.orientation");
-    named(contact_superellipsoid_sphere(&a, &ok, Vec3::new(0.0, nan, 0.0), 1.0, &mut WarmStart::default()), "c");
+    let ball = Sphere::new(1.0).unwrap();
+    named(contact_convex(&a, &ok, &a, &nan_p, &mut WarmStart::default()), "pose_b.position");
+    named(contact_convex(&a, &nan_p, &a, &ok, &mut WarmStart::default()), "pose_a.position");
+    named(contact_convex(&a, &ok, &a, &nan_q, &mut WarmStart::default()), "pose_b.orientation");
+    named(contact_convex(&ball, &pose(Vec3::new(inf, 0.0, 0.0), Quat::IDENTITY), &a, &ok, &mut WarmStart::default()), "pose_a.position");
+    named(contact_convex(&ball, &pose(c + Vec3::X, Quat::IDENTITY), &a, &pose(c, Quat::new(nan, 0.0, 0.0, 0.0)), &mut WarmStart::default()), "pose_b.orientation");
+    named(contact_convex(&a, &nan_q, &ball, &ok, &mut WarmStart::default()), "pose_a.orientation");
+    named(contact_convex(&a, &ok, &ball, &pose(Vec3::new(0.0, nan, 0.0), Quat::IDENTITY), &mut WarmStart::default()), "pose_b.position");
 }
 
 #[test]
@@ -492,7 +494,8 @@ fn warm_restart_at_a_sharp_ridge_of_a_boxy_body() {
 /// below the tensor's round-off, so only `λmin ≥ −1e-15 λmax` is asserted).
 #[test]
 fn radius_tensor_at_a_sharp_ridge_matches_finite_differences() {
-    use curvdem_kernels::geom::support::{SupportMap, SuperellipsoidSupport};
+    use curvdem_kernels::shape::superellipsoid_support::SuperellipsoidSupport;
+    use curvdem_kernels::shape::support_map::SupportMap;
     let (si, pi, sj, pj) = sharp_ridge_pair();
     let c = contact(&se(si), &pi, &se(sj), &pj, &mut WarmStart::default()).unwrap().unwrap();
     let map = SuperellipsoidSupport::new(&sj, pj.position, pj.orientation, sj.rz);

@@ -50,11 +50,10 @@ fn contacts_match_the_high_precision_reference() {
         assert!(ep <= POINT_REL, "case {}: points off by {ep:e}", v[0]);
         worst = (worst.0.max(ed), worst.1.max(en), worst.2.max(ep));
         rows += 1;
-        // Curvatures: finite, ordered, directions tangent, ω in [0, π/2].
+        // Curvatures: finite, ordered, ω in [0, π/2].
         let k = contact_curvatures(&si, &pi, &sj, &pj, &c).unwrap();
-        for f in [k.i, k.j] {
-            assert!(f.rho1 >= f.rho2 && f.rho2 >= 0.0 && f.rho1.is_finite());
-            assert!(f.dir1.dot(c.normal).abs() <= 1e-12, "case {}: ρI direction not tangent: {f:?} n {:?}", v[0], c.normal);
+        for (rho1, rho2) in [(k.rho1_i, k.rho2_i), (k.rho1_j, k.rho2_j)] {
+            assert!(rho1 >= rho2 && rho2 >= 0.0 && rho1.is_finite(), "case {}: curvatures {k:?}", v[0]);
         }
         assert!((0.0..=std::f64::consts::FRAC_PI_2).contains(&k.omega));
     }
@@ -74,7 +73,7 @@ fn omega_of_crossed_ellipsoids_is_the_crossing_angle() {
         let c = contact(&s, &pi, &s, &pj, &mut WarmStart::default()).unwrap().unwrap();
         let k = contact_curvatures(&s, &pi, &s, &pj, &c).unwrap();
         // At the tip of the 0.5 axis the curvatures are c/a² and c/b² with c = 0.5.
-        assert!((k.i.rho1 - 0.5).abs() < 1e-12 && (k.i.rho2 - 0.5 / 9.0).abs() < 1e-12, "{:?}", k.i);
+        assert!((k.rho1_i - 0.5).abs() < 1e-12 && (k.rho2_i - 0.5 / 9.0).abs() < 1e-12, "{k:?}");
         let expect = { let a = alpha % std::f64::consts::PI; if a > std::f64::consts::FRAC_PI_2 { std::f64::consts::PI - a } else { a } };
         // ρI is along body x (the short in-plane axis): ω between the two bodies' x axes.
         assert!((k.omega - expect).abs() < 1e-9, "α = {alpha}: ω = {}", k.omega);
@@ -92,7 +91,7 @@ fn omega_of_crossed_ellipsoids_is_the_crossing_angle() {
 /// point, which lies inside the body by δ: `wrong_point` below) and a chain that ignores ω.
 #[test]
 fn hm_chain_matches_the_high_precision_reference() {
-    use curvdem_kernels::geom::superellipsoid_curvature_frame;
+    use curvdem_kernels::geom::curvature_frame;
     use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic, ContactCurvatures};
     use curvdem_kernels::phys::ElasticMaterial;
     use curvdem_kernels::tol;
@@ -120,10 +119,10 @@ fn hm_chain_matches_the_high_precision_reference() {
         let c = contact(&si, &pi, &sj, &pj, &mut WarmStart::default()).unwrap().unwrap();
         let k = contact_curvatures(&si, &pi, &sj, &pj, &c).unwrap();
         let rel = |x: f64, y: f64| ((x - y) / y).abs();
-        let e_rho = rel(k.i.rho1, r[1]).max(rel(k.i.rho2, r[2])).max(rel(k.j.rho1, r[3])).max(rel(k.j.rho2, r[4]));
+        let e_rho = rel(k.rho1_i, r[1]).max(rel(k.rho2_i, r[2])).max(rel(k.rho1_j, r[3])).max(rel(k.rho2_j, r[4]));
         let e_omega = (k.omega - r[5]).abs();
         let hm = |cc: &ContactCurvatures| hertz_mindlin_elliptic(cc, r[6], &q, &q, Method::Accurate).unwrap();
-        let curv = ContactCurvatures { rho1_i: k.i.rho1, rho2_i: k.i.rho2, rho1_j: k.j.rho1, rho2_j: k.j.rho2, omega: k.omega };
+        let curv = k;
         let h = hm(&curv);
         let e_k = rel(h.kn, r[7]).max(rel(h.ks, r[8]));
         assert!(e_rho <= tol::CHAIN_CURVATURE_REL, "case {}: curvatures off by {e_rho:e}: {k:?} vs {:?}", r[0], &r[1..6]);
@@ -131,12 +130,9 @@ fn hm_chain_matches_the_high_precision_reference() {
         assert!(e_k <= tol::CHAIN_STIFFNESS_REL, "case {}: kn {:e} vs {:e}, ks {:e} vs {:e}", r[0], h.kn, r[7], h.ks, r[8]);
         (worst_rho, worst_omega, worst_k) = (worst_rho.max(e_rho), worst_omega.max(e_omega), worst_k.max(e_k));
         // The seed's error: each body's curvature at the other body's contact point.
-        let wrong_point = |s: &Shape, p: &Pose, at: Vec3, other: &curvdem_kernels::geom::CurvatureFrame| match s {
-            Shape::Superellipsoid(se) => superellipsoid_curvature_frame(se, p, at).unwrap(),
-            Shape::Sphere(_) => *other,
-        };
-        let (wi, wj) = (wrong_point(&si, &pi, c.point_j, &k.i), wrong_point(&sj, &pj, c.point_i, &k.j));
-        let hw = hm(&ContactCurvatures { rho1_i: wi.rho1, rho2_i: wi.rho2, rho1_j: wj.rho1, rho2_j: wj.rho2, omega: k.omega });
+        let wrong_point = |s: &Shape, p: &Pose, at: Vec3| curvature_frame(s, p, at).unwrap();
+        let (wi, wj) = (wrong_point(&si, &pi, c.point_j), wrong_point(&sj, &pj, c.point_i));
+        let hw = hm(&ContactCurvatures::from_frames(&wi, &wj, k.omega));
         worst_wrong = worst_wrong.max(rel(hw.kn, r[7]));
         let h0 = hm(&ContactCurvatures { omega: 0.0, ..curv });
         worst_no_omega = worst_no_omega.max(rel(h0.kn, r[7]).max(rel(h0.ks, r[8])));

@@ -2,7 +2,7 @@
 //! agreement of the implicit and parametric routes, closed-form limits, invariances, the
 //! paper's sign convention, singular points and the HM regularisation.
 
-use curvdem_kernels::geom::CurvatureFrame;
+use curvdem_kernels::shape::CurvatureFrame;
 use curvdem_kernels::shape::superellipsoid_curvature::{CURVATURE_CEILING_FACTOR, CURVATURE_FLOOR_FACTOR, PARAM_FALLBACK_BAND};
 use curvdem_kernels::shape::{curvature_from_gradient_hessian, Sphere, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};

@@ -54,7 +54,7 @@ impl RowKernel for ContactKernel {
                 let status = match c.status { ContactStatus::Converged => 0.0, ContactStatus::Fallback => 1.0, ContactStatus::Failed => 2.0 };
                 out.extend_from_slice(&[
                     1.0, c.delta, c.normal.x, c.normal.y, c.normal.z, c.point.x, c.point.y, c.point.z,
-                    k.i.rho1, k.i.rho2, k.j.rho1, k.j.rho2, k.omega, c.iterations as f64, status,
+                    k.rho1_i, k.rho2_i, k.rho1_j, k.rho2_j, k.omega, c.iterations as f64, status,
                 ]);
             }
             Ok(None) => out.extend_from_slice(&[0.0; 15]),

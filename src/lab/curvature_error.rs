@@ -20,7 +20,7 @@
 
 use crate::lab::snapshot::{ContactState, ParticleState, Snapshot};
 use curvdem_kernels::geom::{contact_curvatures, Contact, ContactStatus, Pose};
-use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic, ContactCurvatures};
+use curvdem_kernels::phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic;
 use curvdem_kernels::phys::ElasticMaterial;
 use curvdem_kernels::shape::Shape;
 use curvdem_kernels::{Method, Quat, Vec3};
@@ -54,21 +54,12 @@ fn point_with_normal(p: &ParticleState, d: Vec3) -> Vec3 {
     p.position + q.rotate(p.shape.support_point(q.inverse_rotate(d)))
 }
 
-fn regularised(shape: &Shape, f: curvdem_kernels::geom::CurvatureFrame) -> curvdem_kernels::geom::CurvatureFrame {
-    match shape {
-        Shape::Superellipsoid(s) => s.curvature_limits().apply(f),
-        Shape::Sphere(_) => f,
-    }
-}
-
 /// HM normal secant and tangential stiffness of contact `c` between `pi` and `pj` with the
 /// curvatures of i at the point with outward normal `ni` and of j at the one with `−ni`.
 fn hm_with_curvature_normal(pi: &ParticleState, pj: &ParticleState, c: &ContactState, ni: Vec3, mat: &ElasticMaterial) -> Result<(f64, f64), String> {
     let fake = Contact { delta: c.delta, normal: c.normal, point: c.point, point_i: point_with_normal(pi, ni), point_j: point_with_normal(pj, -ni), iterations: 0, status: ContactStatus::Converged };
     let pose = |p: &ParticleState| Pose { position: p.position, orientation: p.orientation };
-    let cc = contact_curvatures(&pi.shape, &pose(pi), &pj.shape, &pose(pj), &fake).map_err(|e| e.to_string())?;
-    let (fi, fj) = (regularised(&pi.shape, cc.i), regularised(&pj.shape, cc.j));
-    let curv = ContactCurvatures { rho1_i: fi.rho1, rho2_i: fi.rho2, rho1_j: fj.rho1, rho2_j: fj.rho2, omega: cc.omega };
+    let curv = contact_curvatures(&pi.shape, &pose(pi), &pj.shape, &pose(pj), &fake).map_err(|e| e.to_string())?.regularised(&pi.shape, &pj.shape);
     let hm = hertz_mindlin_elliptic(&curv, c.delta, mat, mat, Method::Accurate).map_err(|e| e.to_string())?;
     Ok((hm.kn_secant, hm.ks))
 }

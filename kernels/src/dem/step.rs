@@ -95,8 +95,7 @@ impl World {
                     ContactModel::HertzMindlin(mat) => {
                         let cc = crate::geom::contact_curvatures(&shape[i], &pi, &shape[j], &pj, &c)
                             .map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?;
-                        let (fi, fj) = (regularised(&shape[i], cc.i), regularised(&shape[j], cc.j));
-                        let curv = crate::phys::hertz_mindlin_elliptic::ContactCurvatures { rho1_i: fi.rho1, rho2_i: fi.rho2, rho1_j: fj.rho1, rho2_j: fj.rho2, omega: cc.omega };
+                        let curv = cc.regularised(&shape[i], &shape[j]);
                         let hm = crate::phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic_unchecked(&curv, c.delta, mat, mat, crate::Method::Accurate);
                         (hm.kn_secant, hm.kn, hm.ks)
                     }

@@ -51,14 +51,3 @@ pub fn bounding_spheres_overlap(c_i: Vec3, r_i: f64, c_j: Vec3, r_j: f64) -> boo
     let s = r_i + r_j;
     (c_j - c_i).norm2() <= s * s
 }
-
-/// An upper bound of a superellipsoid's bounding radius without `powf`: the x–y section
-/// reaches at most `max(rx, ry)` for ε1 ≥ 1 and `|(rx, ry)|` otherwise, and likewise for the
-/// meridian with ε2. Exact for ε1, ε2 ≥ 1; at most the box half-diagonal otherwise
-/// (the exact radius is [`crate::shape::Superellipsoid::bounding_radius`], which costs three `powf`).
-#[inline]
-pub fn superellipsoid_radius_bound(s: &crate::shape::Superellipsoid) -> f64 {
-    let xy2 = if s.eps1 >= 1.0 { (s.rx * s.rx).max(s.ry * s.ry) } else { s.rx * s.rx + s.ry * s.ry };
-    let r2 = if s.eps2 >= 1.0 { xy2.max(s.rz * s.rz) } else { xy2 + s.rz * s.rz };
-    math::sqrt(r2)
-}

@@ -30,14 +30,14 @@
 //! and δ follows from the quadratic model (`predicted_end`). A warm-started contact then costs two support-pair evaluations instead
 //! of three: 5 970 callgrind instructions instead of 7 790 (ε = 0.5, `examples/contact_cost.rs`),
 //! with the reference accuracy unchanged (`kernels/tests/geom_reference.rs`). The cofactor
-//! determinant of the radius tensor (`support.rs`) and the pair routines' checks of centres
+//! determinant of the radius tensor (`shape/superellipsoid_support.rs`) and the pair routines' checks of centres
 //! and orientations brought it to 6 090 (ε = 1.4: 6 630; before 6 500).
 //!
 //! A Newton run that stalls or exceeds its budget is followed by a fallback: `g` is sampled
 //! on a Fibonacci sphere of [`FALLBACK_DIRECTIONS`] directions, and a strongly damped Newton
 //! run starts from the best one. If that fails too, the solve is reported as failed.
 
-use crate::geom::support::{Sym2, SupportMap};
+use crate::shape::support_map::{Sym2, SupportMap};
 use crate::linalg::Vec3;
 use crate::math;
 use crate::tol;

@@ -3,10 +3,11 @@
 
 use crate::error::Error;
 use crate::geom::broad_phase::{bounding_spheres_overlap, Aabb};
-use crate::geom::{Contact, ContactCurvatures, CurvatureFrame, Plane, Pose, WarmStart};
-use crate::geom::{contact_sphere_plane, contact_sphere_sphere};
+use crate::geom::contact_convex::{contact_convex, contact_convex_plane};
+use crate::geom::curvature::curvature_frame;
+use crate::geom::{contact_sphere_plane, contact_sphere_sphere, Contact, Plane, Pose, WarmStart};
 use crate::linalg::Vec3;
-use crate::shape::Shape;
+use crate::shape::{each_shape, ContactCurvatures, CurvatureFrame, Shape};
 use crate::tol;
 
 /// Checks a pose: finite position, finite unit quaternion (within [`tol::POSE_QUAT_NORM`]).
@@ -25,24 +26,7 @@ pub fn validate_pose(pose: &Pose, position: &'static str, orientation: &'static 
 }
 
 /// Checks a shape's parameters (the fields are public, so a shape may bypass its constructor).
-pub fn validate_shape(shape: &Shape) -> Result<(), Error> {
-    match shape {
-        Shape::Sphere(s) => crate::shape::Sphere::new(s.radius).map(|_| ()),
-        Shape::Superellipsoid(s) => crate::shape::Superellipsoid::new(s.rx, s.ry, s.rz, s.eps1, s.eps2).map(|_| ()),
-        #[allow(unreachable_patterns)]
-        _ => Err(Error::Unsupported("shape kind without validation")),
-    }
-}
-
-/// Bounding radius and body-frame half-box of a shape.
-fn bounds(shape: &Shape) -> Result<(f64, Vec3), Error> {
-    match shape {
-        Shape::Sphere(s) => Ok((s.radius, Vec3::splat(s.radius))),
-        Shape::Superellipsoid(s) => Ok((crate::geom::broad_phase::superellipsoid_radius_bound(s), Vec3::new(s.rx, s.ry, s.rz))),
-        #[allow(unreachable_patterns)]
-        _ => Err(Error::Unsupported("shape kind without bounds")),
-    }
-}
+pub fn validate_shape(shape: &Shape) -> Result<(), Error> { shape.validate() }
 
 /// Contact between two posed shapes, normal from `i` to `j`; `Ok(None)` when separated.
 ///
@@ -58,28 +42,19 @@ pub fn contact(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, w
     validate_shape(shape_j)?;
     validate_pose(pose_i, "pose_i.position", "pose_i.orientation")?;
     validate_pose(pose_j, "pose_j.position", "pose_j.orientation")?;
-    let (bi, hi) = bounds(shape_i)?;
-    let (bj, hj) = bounds(shape_j)?;
+    let (bi, hi) = shape_i.broad_phase_bounds();
+    let (bj, hj) = shape_j.broad_phase_bounds();
     if !bounding_spheres_overlap(pose_i.position, bi, pose_j.position, bj) {
         return Ok(None);
     }
     if !Aabb::of_oriented_box(hi, pose_i).overlaps(&Aabb::of_oriented_box(hj, pose_j)) {
         return Ok(None);
     }
-    match (shape_i, shape_j) {
-        (Shape::Sphere(a), Shape::Sphere(b)) => contact_sphere_sphere(pose_i.position, a.radius, pose_j.position, b.radius),
-        (Shape::Sphere(a), Shape::Superellipsoid(b)) => {
-            crate::geom::contact_sphere_superellipsoid(pose_i.position, a.radius, b, pose_j, pose_i, warm)
-        }
-        (Shape::Superellipsoid(a), Shape::Sphere(b)) => {
-            crate::geom::contact_superellipsoid_sphere(a, pose_i, pose_j.position, b.radius, warm)
-        }
-        (Shape::Superellipsoid(a), Shape::Superellipsoid(b)) => {
-            crate::geom::contact_superellipsoid_superellipsoid(a, pose_i, b, pose_j, warm)
-        }
-        #[allow(unreachable_patterns)]
-        _ => Err(Error::Unsupported("no contact routine for this shape pair")),
+    // Closed forms where they beat the generic path; every other pair by its capabilities.
+    if let (Some(a), Some(b)) = (shape_i.as_sphere(), shape_j.as_sphere()) {
+        return contact_sphere_sphere(pose_i.position, a.radius, pose_j.position, b.radius);
     }
+    each_shape!(shape_i, a => each_shape!(shape_j, b => contact_convex(a, pose_i, b, pose_j, warm)))
 }
 
 /// Contact between a posed shape (body `i`) and a plane (body `j`); the normal is
@@ -95,12 +70,10 @@ pub fn contact_plane(shape: &Shape, pose: &Pose, plane: &Plane) -> Result<Option
     if !plane.offset.is_finite() {
         return Err(Error::invalid("plane.offset", plane.offset, "finite"));
     }
-    match shape {
-        Shape::Sphere(s) => Ok(contact_sphere_plane(pose.position, s.radius, plane)),
-        Shape::Superellipsoid(s) => Ok(crate::geom::contact_superellipsoid_plane(s, pose, plane)),
-        #[allow(unreachable_patterns)]
-        _ => Err(Error::Unsupported("no plane contact routine for this shape")),
+    if let Some(s) = shape.as_sphere() {
+        return Ok(contact_sphere_plane(pose.position, s.radius, plane));
     }
+    Ok(each_shape!(shape, s => contact_convex_plane(s, pose, plane)))
 }
 
 /// The angle ω ∈ [0, π/2] between two tangent directions taken as lines, in the plane ⊥ `n`
@@ -111,19 +84,6 @@ pub fn principal_angle(d_i: Vec3, d_j: Vec3, n: Vec3) -> f64 {
     let c = crate::math::abs(a.dot(b));
     let s = crate::math::abs(a.cross(b).dot(n));
     if a.norm2() == 0.0 || b.norm2() == 0.0 { 0.0 } else { crate::math::atan2(s, c) }
-}
-
-/// Curvatures of one posed shape at the world point `p` with world outward normal `n`.
-fn curvature_frame(shape: &Shape, pose: &Pose, p: Vec3, n: Vec3) -> Result<CurvatureFrame, Error> {
-    match shape {
-        Shape::Sphere(s) => {
-            let k = 1.0 / s.radius;
-            Ok(CurvatureFrame { rho1: k, rho2: k, dir1: n.any_orthonormal() })
-        }
-        Shape::Superellipsoid(s) => crate::geom::superellipsoid_curvature_frame(s, pose, p),
-        #[allow(unreachable_patterns)]
-        _ => Err(Error::Unsupported("no curvature routine for this shape")),
-    }
 }
 
 /// Principal curvatures and directions of both bodies at a contact found by [`contact`], and
@@ -138,9 +98,9 @@ pub fn contact_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_
         f.dir1 = (f.dir1 - c.normal * c.normal.dot(f.dir1)).try_normalize().unwrap_or_else(|| c.normal.any_orthonormal());
         f
     };
-    let ci = tangent(curvature_frame(shape_i, pose_i, c.point_i, c.normal)?);
-    let cj = tangent(curvature_frame(shape_j, pose_j, c.point_j, -c.normal)?);
+    let ci = tangent(curvature_frame(shape_i, pose_i, c.point_i)?);
+    let cj = tangent(curvature_frame(shape_j, pose_j, c.point_j)?);
     let umbilic = |f: &CurvatureFrame| (f.rho1 - f.rho2) <= tol::CONTACT_UMBILIC_REL * f.rho1;
     let omega = if umbilic(&ci) || umbilic(&cj) { 0.0 } else { principal_angle(ci.dir1, cj.dir1, c.normal) };
-    Ok(ContactCurvatures { i: ci, j: cj, omega })
+    Ok(ContactCurvatures::from_frames(&ci, &cj, omega))
 }

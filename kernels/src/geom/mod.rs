@@ -1,4 +1,5 @@
-//! Contact detection, one file per shape pair, and a dispatcher.
+//! Contact detection: generic routines over the shapes' capabilities, closed forms where
+//! they beat them, and a dispatcher.
 //!
 //! Every routine works on two posed bodies `i`, `j` and returns a [`Contact`] whose normal
 //! points from `i` to `j`, or `None` when the bodies are separated. Every pair routine returns
@@ -6,18 +7,18 @@
 //! contact normal) and [`Error::InvalidParameter`](crate::Error::InvalidParameter) naming a
 //! non-finite centre, radius or orientation, never a silent `None`.
 //!
-//! | pair                          | method                                              | file |
-//! |-------------------------------|-----------------------------------------------------|------|
-//! | sphere–sphere                 | closed form                                         | [`contact_sphere_sphere()`] |
-//! | sphere–plane                  | closed form                                         | [`contact_sphere_plane()`] |
-//! | superellipsoid–plane          | support point with the plane's normal               | [`contact_superellipsoid_plane()`] |
-//! | sphere–superellipsoid         | common-normal Newton ([`common_normal`]), warm start | [`contact_sphere_superellipsoid()`] |
-//! | superellipsoid–superellipsoid | common-normal Newton ([`common_normal`]), warm start | [`contact_superellipsoid_superellipsoid()`] |
+//! | pair                       | method                                                          | file |
+//! |----------------------------|-----------------------------------------------------------------|------|
+//! | sphere–sphere              | closed form                                                     | [`contact_sphere_sphere()`] |
+//! | sphere–plane               | closed form                                                     | [`contact_sphere_plane()`] |
+//! | any convex shape–plane     | support point with the plane's normal                           | [`contact_convex_plane()`] |
+//! | any two convex shapes      | common-normal Newton ([`common_normal`]) on the support maps, warm start | [`contact_convex()`] |
 //!
-//! [`dispatch::contact`] picks the routine from the [`Shape`](crate::shape::Shape) pair after
-//! a broad phase ([`broad_phase`]: bounding spheres, then AABBs) and ends in
-//! [`Error::Unsupported`](crate::Error::Unsupported). Curvatures at the contact (the inputs
-//! of the elliptical Hertz–Mindlin stiffness) are computed only on request by
+//! [`dispatch::contact`] runs a broad phase ([`broad_phase`]: bounding spheres, then AABBs)
+//! on the shapes' bounds, takes a closed form when both bodies are spheres, and otherwise the
+//! generic routine, monomorphised for the pair of shape kinds
+//! ([`crate::shape::ConvexShape`], [`each_shape!`](crate::shape)). Curvatures at the contact
+//! (the inputs of the elliptical Hertz–Mindlin stiffness) are computed only on request by
 //! [`dispatch::contact_curvatures`].
 
 // `!(x > 0.0)` is deliberate throughout geom: NaN must fail the test and take the safe branch.
@@ -60,19 +61,6 @@ pub(crate) fn centre_error(c_i: Vec3, c_j: Vec3, d2: f64, name_i: &'static str, 
 #[inline]
 pub(crate) fn finite_orientation(q: Quat, name: &'static str) -> Result<(), Error> {
     if q.is_finite() { Ok(()) } else { Err(Error::invalid(name, q.norm(), "finite unit quaternion")) }
-}
-
-/// Principal curvatures and the world-frame direction of the larger one at a surface point.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[repr(C)]
-pub struct CurvatureFrame {
-    /// Larger principal curvature ρI, 1/m (positive for convex).
-    pub rho1: f64,
-    /// Smaller principal curvature ρII ≤ ρI, 1/m.
-    pub rho2: f64,
-    /// Unit direction of ρI in the world frame (tangent to the surface).
-    pub dir1: Vec3,
 }
 
 /// How an iterative contact solve ended.
@@ -156,43 +144,20 @@ pub struct WarmStart {
     pub gap: f64,
 }
 
-/// Curvatures of both bodies at a contact, with the angle between their principal directions.
-///
-/// `omega` (ω, eq. 14 of Zhao, Evans & Zhou 2018) is the angle in the tangent plane between
-/// the ρI directions of `i` and `j`, taken as lines (sign-free): `ω = atan2(|d_i × d_j|·n,
-/// |d_i·d_j|)` after projecting both onto the plane ⊥ `n`, so ω ∈ [0, π/2]. Eq. 14 uses only
-/// cos 2ω, which is the same for the ρII directions. When a body is umbilic at the contact
-/// (ρI = ρII, e.g. a sphere) its ρI direction is undefined, the term it multiplies in eq. 14
-/// vanishes, and ω is reported as 0.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[repr(C)]
-pub struct ContactCurvatures {
-    /// Body `i` at `Contact::point_i`.
-    pub i: CurvatureFrame,
-    /// Body `j` at `Contact::point_j`.
-    pub j: CurvatureFrame,
-    /// ω ∈ [0, π/2], rad.
-    pub omega: f64,
-}
-
 pub mod broad_phase;
 pub mod common_normal;
+pub mod contact_convex;
 pub mod contact_sphere_plane;
 pub mod contact_sphere_sphere;
+pub mod curvature;
 pub mod dispatch;
-pub mod support;
 
-pub use dispatch::{contact, contact_curvatures, contact_plane};
-
+pub use contact_convex::{contact_convex, contact_convex_plane};
 pub use contact_sphere_plane::contact_sphere_plane;
 pub use contact_sphere_sphere::contact_sphere_sphere;
-pub mod contact_sphere_superellipsoid;
-pub mod contact_superellipsoid_plane;
-pub mod contact_superellipsoid_superellipsoid;
-pub mod curvature;
+pub use curvature::{curvature_frame, superellipsoid_curvature_frame};
+pub use dispatch::{contact, contact_curvatures, contact_plane};
 
-pub use contact_sphere_superellipsoid::{contact_sphere_superellipsoid, contact_superellipsoid_sphere};
-pub use contact_superellipsoid_plane::contact_superellipsoid_plane;
-pub use contact_superellipsoid_superellipsoid::contact_superellipsoid_superellipsoid;
-pub use curvature::superellipsoid_curvature_frame;
+/// The shape layer's curvature record, re-exported: [`superellipsoid_curvature_frame`] and
+/// [`curvature_frame`] return it.
+pub use crate::shape::CurvatureFrame;

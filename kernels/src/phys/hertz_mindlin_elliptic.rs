@@ -43,23 +43,9 @@ use crate::special::poly::estrin;
 use crate::special::ellipse_ratio::{ellipse_ratio_accurate, ellipse_ratio_paper, EllipseRatio, BETA_MAX};
 use crate::Method;
 
-/// Principal curvatures of both bodies at the contact (1/m) and the angle between their
-/// larger-curvature directions (rad).
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[repr(C)]
-pub struct ContactCurvatures {
-    /// ρI of body i (larger), 1/m.
-    pub rho1_i: f64,
-    /// ρII of body i (smaller, ≥ 0), 1/m.
-    pub rho2_i: f64,
-    /// ρI of body j, 1/m.
-    pub rho1_j: f64,
-    /// ρII of body j, 1/m.
-    pub rho2_j: f64,
-    /// Angle between the ρI directions of i and j, rad.
-    pub omega: f64,
-}
+/// The stiffness's input, produced by the contact geometry (defined in the shape layer, which
+/// both use).
+pub use crate::shape::ContactCurvatures;
 
 /// Hertz–Mindlin force and stiffnesses of an elliptical contact.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,61 +1,90 @@
-//! Shapes: sphere and superellipsoid — surface, curvature, mass properties, support.
+//! Shapes by capability: every shape implements [`ConvexShape`] (support map, principal
+//! curvatures, mass properties, bounds); [`Shape`] holds one of them and the contact code
+//! dispatches on it through [`each_shape!`], monomorphised per shape.
+//!
+//! A new smooth convex shape is one file (`shape/<name>.rs`: the type, its [`ConvexShape`]
+//! and [`SupportMap`](support_map::SupportMap) implementations) and one line in the
+//! registration below.
 
-pub mod sphere;
-pub mod superellipsoid;
+pub mod convex;
+pub mod curvature;
 pub mod superellipsoid_curvature;
 pub mod superellipsoid_mass;
 pub mod superellipsoid_support;
 pub mod superellipsoid_surface;
+pub mod support_map;
 
-pub use sphere::Sphere;
-pub use superellipsoid::Superellipsoid;
-pub use superellipsoid_surface::ParamDerivatives;
+pub use convex::ConvexShape;
+pub use curvature::{ContactCurvatures, CurvatureFrame};
 pub use superellipsoid_curvature::{curvature_from_gradient_hessian, CurvatureLimits};
+pub use superellipsoid_surface::ParamDerivatives;
 
-/// A particle shape. Spheres take the cheaper sphere paths everywhere.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum Shape {
-    /// A sphere.
-    Sphere(Sphere),
-    /// A superellipsoid (ellipsoids are the case ε1 = ε2 = 1).
-    Superellipsoid(Superellipsoid),
-}
-
-use crate::geom::CurvatureFrame;
+use crate::error::Error;
 use crate::linalg::{Quat, Vec3};
 
-impl Sphere {
-    /// The surface point maximising `d·x`: `r d/|d|` (zero or non-finite `d`: `(0, 0, r)`).
-    pub fn support_point(&self, d: Vec3) -> Vec3 {
-        match d.try_normalize() { Some(n) => n * self.radius, None => Vec3::new(0.0, 0.0, self.radius) }
-    }
-    /// Principal moments of inertia per unit density, `(8/15) π r⁵` each.
-    pub fn inertia_per_density(&self) -> Vec3 { Vec3::splat(8.0 / 15.0 * crate::math::PI * crate::math::powi(self.radius, 5)) }
-    /// Curvature bounds of the HM stiffness (same factors as the superellipsoid; `1/r` is inside).
-    pub fn curvature_limits(&self) -> CurvatureLimits {
-        use superellipsoid_curvature::{CURVATURE_CEILING_FACTOR, CURVATURE_FLOOR_FACTOR};
-        CurvatureLimits { rho_min: CURVATURE_FLOOR_FACTOR / self.radius, rho_max: CURVATURE_CEILING_FACTOR / self.radius }
-    }
+/// Declares each registered shape's module, re-exports its type, and builds [`Shape`] and
+/// [`each_shape!`] from the list (`$d` is the `$` token, passed in so that the generated
+/// macro can have metavariables of its own).
+macro_rules! register_shapes {
+    ($d:tt $($(#[$doc:meta])* $variant:ident($module:ident::$ty:ident),)*) => {
+        $(pub mod $module; pub use $module::$ty;)*
+
+        /// A particle shape: one of the registered kinds. Spheres take the cheaper sphere
+        /// paths everywhere.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+        pub enum Shape {
+            $($(#[$doc])* $variant($ty),)*
+        }
+
+        /// `each_shape!(shape, s => expr)` evaluates `expr` with `s` bound to the concrete shape
+        /// held by `shape` (a `&Shape`): static dispatch over the registered kinds.
+        macro_rules! each_shape {
+            ($d shape:expr, $d s:ident => $d body:expr) => {
+                match $d shape { $($crate::shape::Shape::$variant($d s) => $d body,)* }
+            };
+        }
+        pub(crate) use each_shape;
+    };
+}
+
+// The registration: one line per shape kind.
+register_shapes! { $
+    /// A sphere.
+    Sphere(sphere::Sphere),
+    /// A superellipsoid (ellipsoids are the case ε1 = ε2 = 1).
+    Superellipsoid(superellipsoid::Superellipsoid),
 }
 
 impl Shape {
+    /// The sphere, for the closed-form sphere paths; `None` for every other kind (a
+    /// superellipsoid with equal axes and ε = 1 included).
+    #[inline]
+    pub fn as_sphere(&self) -> Option<&Sphere> { if let Shape::Sphere(s) = self { Some(s) } else { None } }
+    /// Checks the shape's parameters (see [`ConvexShape::validate`]).
+    pub fn validate(&self) -> Result<(), Error> { each_shape!(self, s => s.validate()) }
     /// Volume, m³.
-    pub fn volume(&self) -> f64 { match self { Shape::Sphere(s) => s.volume(), Shape::Superellipsoid(s) => s.volume() } }
+    pub fn volume(&self) -> f64 { each_shape!(self, s => ConvexShape::volume(s)) }
     /// Principal moments of inertia about the body axes per unit density, m⁵.
-    pub fn inertia_per_density(&self) -> Vec3 { match self { Shape::Sphere(s) => s.inertia_per_density(), Shape::Superellipsoid(s) => s.inertia_per_density() } }
+    pub fn inertia_per_density(&self) -> Vec3 { each_shape!(self, s => ConvexShape::inertia_per_density(s)) }
     /// Volume-equivalent diameter, m.
-    pub fn equivalent_diameter(&self) -> f64 { match self { Shape::Sphere(s) => 2.0 * s.radius, Shape::Superellipsoid(s) => s.equivalent_diameter() } }
+    pub fn equivalent_diameter(&self) -> f64 { each_shape!(self, s => ConvexShape::equivalent_diameter(s)) }
     /// Radius of the smallest centred bounding sphere, m.
-    pub fn bounding_radius(&self) -> f64 { match self { Shape::Sphere(s) => s.radius, Shape::Superellipsoid(s) => s.bounding_radius() } }
+    pub fn bounding_radius(&self) -> f64 { each_shape!(self, s => ConvexShape::bounding_radius(s)) }
     /// Half-extents of the world AABB of the body rotated by `q`, m.
-    pub fn aabb_half_extents(&self, q: Quat) -> Vec3 { match self { Shape::Sphere(s) => Vec3::splat(s.radius), Shape::Superellipsoid(s) => s.aabb_half_extents(q) } }
+    pub fn aabb_half_extents(&self, q: Quat) -> Vec3 { each_shape!(self, s => ConvexShape::aabb_half_extents(s, q)) }
+    /// The broad phase's bounding-radius bound and body-frame half-box (see [`ConvexShape::broad_phase_bounds`]).
+    #[inline]
+    pub fn broad_phase_bounds(&self) -> (f64, Vec3) { each_shape!(self, s => s.broad_phase_bounds()) }
+    /// The smallest radius or semi-axis, m (see [`ConvexShape::length_scale`]).
+    #[inline]
+    pub fn length_scale(&self) -> f64 { each_shape!(self, s => s.length_scale()) }
     /// Support point in the body frame (the surface point maximising `d·x`).
-    pub fn support_point(&self, d: Vec3) -> Vec3 { match self { Shape::Sphere(s) => s.support_point(d), Shape::Superellipsoid(s) => s.support_point(d) } }
+    pub fn support_point(&self, d: Vec3) -> Vec3 { each_shape!(self, s => ConvexShape::support_point(s, d)) }
     /// Principal curvatures at the body-frame surface point `p` (`dir1` in the body frame).
-    pub fn curvature(&self, p: Vec3) -> CurvatureFrame { match self { Shape::Sphere(s) => s.curvature(p), Shape::Superellipsoid(s) => s.curvature(p) } }
+    pub fn curvature(&self, p: Vec3) -> CurvatureFrame { each_shape!(self, s => ConvexShape::curvature(s, p)) }
     /// Curvature bounds of the HM stiffness.
-    pub fn curvature_limits(&self) -> CurvatureLimits { match self { Shape::Sphere(s) => s.curvature_limits(), Shape::Superellipsoid(s) => s.curvature_limits() } }
+    pub fn curvature_limits(&self) -> CurvatureLimits { each_shape!(self, s => ConvexShape::curvature_limits(s)) }
     /// [`Self::curvature`] clamped by [`Self::curvature_limits`]: what the HM stiffness uses.
     pub fn curvature_regularized(&self, p: Vec3) -> CurvatureFrame { self.curvature_limits().apply(self.curvature(p)) }
 }

@@ -1,6 +1,10 @@
-//! The sphere.
+//! The sphere: geometry, mass properties, curvature and support map, all in closed form.
 
 use crate::error::{check_positive, Error};
+use crate::linalg::{Quat, Vec3};
+use crate::shape::superellipsoid_curvature::{CURVATURE_CEILING_FACTOR, CURVATURE_FLOOR_FACTOR};
+use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
+use crate::shape::{ConvexShape, CurvatureFrame, CurvatureLimits};
 
 /// A sphere of radius `radius` (m), centred at the body origin.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,4 +22,63 @@ impl Sphere {
     }
     /// Volume `4/3 π r³`.
     pub fn volume(&self) -> f64 { 4.0 / 3.0 * crate::math::PI * self.radius * self.radius * self.radius }
+    /// The surface point maximising `d·x`: `r d/|d|` (zero or non-finite `d`: `(0, 0, r)`).
+    pub fn support_point(&self, d: Vec3) -> Vec3 {
+        match d.try_normalize() { Some(n) => n * self.radius, None => Vec3::new(0.0, 0.0, self.radius) }
+    }
+    /// Principal moments of inertia per unit density, `(8/15) π r⁵` each.
+    pub fn inertia_per_density(&self) -> Vec3 { Vec3::splat(8.0 / 15.0 * crate::math::PI * crate::math::powi(self.radius, 5)) }
+    /// Curvature bounds of the HM stiffness (same factors as the superellipsoid; `1/r` is inside).
+    pub fn curvature_limits(&self) -> CurvatureLimits {
+        CurvatureLimits { rho_min: CURVATURE_FLOOR_FACTOR / self.radius, rho_max: CURVATURE_CEILING_FACTOR / self.radius }
+    }
+    /// Curvature of a sphere at the surface point `p`: ρI = ρII = 1/r, `dir1` a deterministic
+    /// unit tangent (umbilic). Exact.
+    pub fn curvature(&self, p: Vec3) -> CurvatureFrame {
+        let n = p.try_normalize().unwrap_or(Vec3::Z);
+        CurvatureFrame { rho1: 1.0 / self.radius, rho2: 1.0 / self.radius, dir1: n.any_orthonormal() }
+    }
+}
+
+/// A sphere of radius `r` centred at `c`: support `c + r n`, radii `r I`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SphereSupport {
+    /// Centre.
+    pub c: Vec3,
+    /// Radius.
+    pub r: f64,
+}
+
+impl SupportMap for SphereSupport {
+    #[inline]
+    fn support(&self, n: Vec3) -> Option<Vec3> { Some(self.c + n * self.r) }
+    #[inline]
+    fn support_radii(&self, n: Vec3, _t1: Vec3, _t2: Vec3) -> Option<SupportPoint> {
+        Some(SupportPoint { point: self.c + n * self.r, radii: Sym2::iso(self.r) })
+    }
+    #[inline]
+    fn bounding_radius(&self) -> f64 { self.r }
+    #[inline]
+    fn centre(&self) -> Vec3 { self.c }
+    #[inline]
+    fn frame(&self) -> (Quat, Vec3) { (Quat::IDENTITY, Vec3::splat(self.r)) }
+}
+
+impl ConvexShape for Sphere {
+    type Posed<'a> = SphereSupport;
+    fn validate(&self) -> Result<(), Error> { Sphere::new(self.radius).map(|_| ()) }
+    fn volume(&self) -> f64 { Sphere::volume(self) }
+    fn inertia_per_density(&self) -> Vec3 { Sphere::inertia_per_density(self) }
+    fn equivalent_diameter(&self) -> f64 { 2.0 * self.radius }
+    fn bounding_radius(&self) -> f64 { self.radius }
+    fn aabb_half_extents(&self, _q: Quat) -> Vec3 { Vec3::splat(self.radius) }
+    #[inline]
+    fn broad_phase_bounds(&self) -> (f64, Vec3) { (self.radius, Vec3::splat(self.radius)) }
+    #[inline]
+    fn length_scale(&self) -> f64 { self.radius }
+    fn support_point(&self, d: Vec3) -> Vec3 { Sphere::support_point(self, d) }
+    #[inline]
+    fn posed(&self, centre: Vec3, _q: Quat, _scale: f64) -> SphereSupport { SphereSupport { c: centre, r: self.radius } }
+    fn curvature(&self, p: Vec3) -> CurvatureFrame { Sphere::curvature(self, p) }
+    fn curvature_limits(&self) -> CurvatureLimits { Sphere::curvature_limits(self) }
 }

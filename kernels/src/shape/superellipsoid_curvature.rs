@@ -41,11 +41,10 @@
 //! (large) value there, never NaN. The parametric route falls back to the implicit route
 //! within [`PARAM_FALLBACK_BAND`] of its singular parameter lines.
 
-use crate::geom::CurvatureFrame;
 use crate::linalg::{Mat3, Vec3};
 use crate::math::{self, abs};
 use crate::shape::superellipsoid::Superellipsoid;
-use crate::shape::Sphere;
+use crate::shape::{CurvatureFrame, Sphere};
 
 /// Distance (in |cos θ|, |sin θ|, |cos φ|, |sin φ|) from a singular parameter line inside
 /// which [`Superellipsoid::curvature_parametric`] delegates to the implicit route. Measured
@@ -95,9 +94,11 @@ impl CurvatureLimits {
     /// Clamps both curvatures of `c` to `[rho_min, rho_max]` (NaN becomes `rho_max`); `dir1`
     /// is kept. With both bodies regularised, `A + B = (ρI + ρII + ρI' + ρII')/2 >= 2 rho_min`.
     pub fn apply(&self, c: CurvatureFrame) -> CurvatureFrame {
-        let cl = |r: f64| if r.is_nan() { self.rho_max } else { r.max(self.rho_min).min(self.rho_max) };
-        CurvatureFrame { rho1: cl(c.rho1), rho2: cl(c.rho2), dir1: c.dir1 }
+        CurvatureFrame { rho1: self.clamp(c.rho1), rho2: self.clamp(c.rho2), dir1: c.dir1 }
     }
+    /// One curvature clamped to `[rho_min, rho_max]` (NaN becomes `rho_max`).
+    #[inline]
+    pub fn clamp(&self, rho: f64) -> f64 { if rho.is_nan() { self.rho_max } else { rho.max(self.rho_min).min(self.rho_max) } }
     /// True when [`Self::apply`] changes `c`.
     pub fn acts_on(&self, c: &CurvatureFrame) -> bool {
         !(c.rho1 >= self.rho_min && c.rho1 <= self.rho_max && c.rho2 >= self.rho_min && c.rho2 <= self.rho_max)
@@ -202,15 +203,6 @@ fn sanitize(c: CurvatureFrame) -> CurvatureFrame {
     let (r1, r2) = (fin(c.rho1), fin(c.rho2));
     let (rho1, rho2) = if r2 > r1 { (r2, r1) } else { (r1, r2) };
     CurvatureFrame { rho1, rho2, dir1: if c.dir1.is_finite() { c.dir1 } else { Vec3::X } }
-}
-
-impl Sphere {
-    /// Curvature of a sphere at the surface point `p`: ρI = ρII = 1/r, `dir1` a deterministic
-    /// unit tangent (umbilic). Exact.
-    pub fn curvature(&self, p: Vec3) -> CurvatureFrame {
-        let n = p.try_normalize().unwrap_or(Vec3::Z);
-        CurvatureFrame { rho1: 1.0 / self.radius, rho2: 1.0 / self.radius, dir1: n.any_orthonormal() }
-    }
 }
 
 impl Superellipsoid {

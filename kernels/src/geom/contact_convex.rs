@@ -1,0 +1,74 @@
+//! Contacts of any two smooth convex shapes, and of one with a plane, from their
+//! capabilities ([`ConvexShape`]): the common-normal Newton iteration of
+//! [`crate::geom::common_normal`] on the two posed support maps, warm-started; the support
+//! point with the plane's inward normal.
+
+use crate::error::Error;
+use crate::geom::common_normal::iterative_contact;
+use crate::geom::{centre_offset, finite_orientation, Contact, ContactStatus, Plane, Pose, WarmStart};
+use crate::linalg::Vec3;
+use crate::shape::ConvexShape;
+
+/// Contact of shape `a` at `pose_a` (body `i`) with `b` at `pose_b` (body `j`):
+/// `Ok(None)` when separated, [`Error::NotConverged`] when the solve and its fallback fail,
+/// [`Error::Degenerate`] for coincident centres (δ is defined there, but no contact normal
+/// is: a cold start has no direction), [`Error::InvalidParameter`] naming a non-finite
+/// `pose_a.*` / `pose_b.*`.
+///
+/// δ = min over unit `n` of `h_a(n) + h_b(−n)` (the minimum translation distance), `n` from
+/// `i` to `j`; `point_i`, `point_j` are the support points with normals `n` and `−n`, and
+/// `point` their midpoint. The solver works in a frame centred at `pose_a.position`, with the
+/// pair's length scale the smaller [`ConvexShape::length_scale`]. No broad phase here (the
+/// dispatcher does it).
+///
+/// Measured accuracy (`kernels/tests/geom_reference.rs`, 67 superellipsoid and sphere pairs
+/// against 40-digit references from `reference/generate/contact_reference.py`): δ within
+/// 2.0e-15 of the smaller semi-axis, normal within 9.2e-10 rad, surface points within 1.5e-8
+/// semi-axes (the 1e-9 rad stopping angle times radii of curvature up to ~1e1 semi-axes).
+///
+/// Valid region for two superellipsoids (`reference/charts/contact_convergence.csv`, 15 360
+/// constructed cases over ε ∈ [0.3, 1.9], η ∈ [1, 3], δ/r ∈ [1e-8, 0.1], random orientations,
+/// cold start, checked against a 2000-direction brute force):
+/// - ε ∈ [0.3, 1.2], all η, all δ/r: every case right and global; |δ − δ_ref| ≤ 1.3e-7 δ
+///   (round-off of δ at δ/r = 1e-8), mean 4–6 cold iterations, 1.8 warm;
+/// - the paper's range (η ∈ [1, 1.5], ε ∈ [0.5, 1.4]): 4480 of 4480 right and global;
+/// - ε = 1.4 with η ≥ 2: 3 of 1280 stop at a non-global stationary point (δ overestimated);
+/// - ε ≥ 1.6: up to 28 % of a cell non-global (mostly η ≥ 2, δ/r ≥ 1e-3), and for ε ≥ 1.8
+///   at δ/r ≤ 1e-6 up to 38 % [`Error::NotConverged`] (reported, never a wrong contact).
+///   Sharp tips are outside the validated region. No overlapping pair was ever reported as
+///   separated (separation is certified by a direction with negative overlap).
+pub fn contact_convex<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &B, pose_b: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
+    let o = pose_a.position;
+    let d = centre_offset(o, pose_b.position, "pose_a.position", "pose_b.position")?;
+    finite_orientation(pose_a.orientation, "pose_a.orientation")?;
+    finite_orientation(pose_b.orientation, "pose_b.orientation")?;
+    let scale = a.length_scale().min(b.length_scale());
+    let sa = a.posed(Vec3::ZERO, pose_a.orientation, scale);
+    let sb = b.posed(d, pose_b.orientation, scale);
+    iterative_contact(&sa, &sb, o, pose_a.orientation, scale, warm)
+}
+
+/// Contact of shape `s` at `pose` (body `i`) with `plane` (body `j`), or `None` when
+/// separated. The deepest point is the support point in direction `−plane.normal`,
+/// `p = c + R x_s(−Rᵀ n)`; δ = offset − n·p; the contact normal (from `i` to the plane) is
+/// `−n`; `point_j = p + δ n` is its projection on the plane. Exact up to the support point's
+/// accuracy (superellipsoids: 1e-15 relative, shape tests).
+#[inline]
+pub fn contact_convex_plane<S: ConvexShape>(s: &S, pose: &Pose, plane: &Plane) -> Option<Contact> {
+    let q = pose.orientation;
+    let point_i = pose.position + q.rotate(s.support_point(q.inverse_rotate(-plane.normal)));
+    let delta = plane.offset - plane.normal.dot(point_i);
+    if !(delta > 0.0) {
+        return None;
+    }
+    let point_j = point_i + plane.normal * delta;
+    Some(Contact {
+        delta,
+        normal: -plane.normal,
+        point: (point_i + point_j) * 0.5,
+        point_i,
+        point_j,
+        iterations: 0,
+        status: ContactStatus::Converged,
+    })
+}

@@ -1,0 +1,64 @@
+//! The shape capability interface: what the contact code, the stiffness and the DEM need of
+//! a smooth convex body, all in its body frame (centre at the origin).
+//!
+//! The contact dispatcher ([`crate::geom::dispatch`]) and the generic contact routines
+//! ([`crate::geom::contact_convex`]) are written against this trait and monomorphised per
+//! shape pair (static dispatch, no allocation). A new smooth convex shape implements it in its
+//! own file and is registered by one line in [`crate::shape`]; every contact pair, the plane
+//! contact and the contact curvatures then come from the generic routines.
+
+use crate::error::Error;
+use crate::linalg::{Quat, Vec3};
+use crate::shape::support_map::SupportMap;
+use crate::shape::{CurvatureFrame, CurvatureLimits};
+
+/// A smooth convex body shape.
+pub trait ConvexShape {
+    /// The body posed in the solver's frame, seen through its support map.
+    type Posed<'a>: SupportMap
+    where
+        Self: 'a;
+
+    /// Checks the parameters (the fields are public, so a value may bypass its constructor);
+    /// the error names the field and its valid range.
+    fn validate(&self) -> Result<(), Error>;
+
+    /// Volume, m³.
+    fn volume(&self) -> f64;
+    /// Principal moments of inertia about the body axes per unit density, m⁵.
+    fn inertia_per_density(&self) -> Vec3;
+    /// Volume-equivalent diameter, m.
+    fn equivalent_diameter(&self) -> f64;
+
+    /// Radius of the smallest centred bounding sphere, m.
+    fn bounding_radius(&self) -> f64;
+    /// Half-extents of the world AABB of the body rotated by `q`, m.
+    fn aabb_half_extents(&self, q: Quat) -> Vec3;
+    /// The broad phase's bounds: a cheap upper bound of [`Self::bounding_radius`] and the
+    /// half-extents of a body-frame box enclosing the body, m.
+    fn broad_phase_bounds(&self) -> (f64, Vec3);
+    /// The length scale of the contact solver's tolerances: the smallest radius or semi-axis, m.
+    fn length_scale(&self) -> f64;
+
+    /// The surface point maximising `d·x` (the support point).
+    fn support_point(&self, d: Vec3) -> Vec3;
+    /// The body centred at `centre` with orientation `q` (body → solver frame); `scale` is the
+    /// pair's length scale (the smaller [`Self::length_scale`]).
+    fn posed(&self, centre: Vec3, q: Quat, scale: f64) -> Self::Posed<'_>;
+
+    /// Principal curvatures at the surface point `p` (`dir1` in the body frame).
+    fn curvature(&self, p: Vec3) -> CurvatureFrame;
+    /// Bounds applied to the curvatures before they enter the HM stiffness.
+    fn curvature_limits(&self) -> CurvatureLimits;
+
+    /// Principal curvatures at the world surface point `p` of the body centred at `position`
+    /// with orientation `q` (body → world), `dir1` in the world frame; an error naming
+    /// `contact point` when they are not finite there.
+    fn world_curvature(&self, position: Vec3, q: Quat, p: Vec3) -> Result<CurvatureFrame, Error> {
+        let c = self.curvature(q.inverse_rotate(p - position));
+        if !(c.rho1.is_finite() && c.rho2.is_finite() && c.dir1.is_finite()) {
+            return Err(Error::invalid("contact point", c.rho1, "a surface point with finite curvature"));
+        }
+        Ok(CurvatureFrame { rho1: c.rho1, rho2: c.rho2, dir1: q.rotate(c.dir1) })
+    }
+}

@@ -1,0 +1,64 @@
+//! Support maps: the farthest point of a posed convex body in a world direction, with the
+//! local radius-of-curvature tensor there. These are the only shape-specific inputs of the
+//! common-normal solver in [`crate::geom::common_normal`]; each shape's file implements
+//! [`SupportMap`] for its posed form ([`crate::shape::ConvexShape::posed`]).
+
+use crate::linalg::{Quat, Vec3};
+
+/// A 2×2 symmetric tensor `[a b; b c]` in a tangent basis `(t1, t2)`.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Sym2 {
+    /// `t1·T·t1`.
+    pub a: f64,
+    /// `t1·T·t2 = t2·T·t1`.
+    pub b: f64,
+    /// `t2·T·t2`.
+    pub c: f64,
+}
+
+impl Sym2 {
+    /// The isotropic tensor `s I`.
+    #[inline]
+    pub const fn iso(s: f64) -> Self { Sym2 { a: s, b: 0.0, c: s } }
+    /// Sum.
+    #[inline]
+    pub fn plus(self, o: Sym2) -> Sym2 { Sym2 { a: self.a + o.a, b: self.b + o.b, c: self.c + o.c } }
+    /// Eigenvalues `(λmax, λmin)`.
+    #[inline]
+    pub fn eigenvalues(self) -> (f64, f64) {
+        let m = 0.5 * (self.a + self.c);
+        let h = 0.5 * (self.a - self.c);
+        // sqrt(h² + b²) rather than hypot (5× slower in glibc): entries are radii or
+        // curvatures within [1e-12, 1e12] body sizes, far from overflow.
+        let r = crate::math::sqrt(h * h + self.b * self.b);
+        (m + r, m - r)
+    }
+}
+
+/// A support point with normal `n`: `point` is the (world-frame) point of the body surface
+/// whose outward unit normal is `n`, i.e. the maximiser of `n·x` over the body; `radii` is
+/// the derivative `dp/dn` restricted to the tangent plane (the inverse of the Weingarten map,
+/// i.e. the radius-of-curvature tensor), in the tangent basis the caller supplied.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct SupportPoint {
+    /// Surface point, world frame, relative to the solver's origin.
+    pub point: Vec3,
+    /// Radius-of-curvature tensor in the caller's tangent basis, m.
+    pub radii: Sym2,
+}
+
+/// A convex body seen through its support map, for the common-normal solver.
+pub trait SupportMap {
+    /// Point with outward unit normal `n` (world frame); `None` when it cannot be computed
+    /// finitely.
+    fn support(&self, n: Vec3) -> Option<Vec3>;
+    /// Point with outward unit normal `n` and its radius-of-curvature tensor in the tangent
+    /// basis `(t1, t2)` (orthonormal, both ⊥ `n`).
+    fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint>;
+    /// Radius of a bounding sphere about the body centre, m.
+    fn bounding_radius(&self) -> f64;
+    /// The body centre, in the solver's frame.
+    fn centre(&self) -> Vec3;
+    /// Body orientation and semi-axes, for cold-start candidate directions.
+    fn frame(&self) -> (Quat, Vec3);
+}
