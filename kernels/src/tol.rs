@@ -112,3 +112,16 @@ pub const CHAIN_OMEGA_ABS: f64 = 3e-8;
 /// root of the curvature sums, and most of a body's curvature error cancels in them); bound
 /// 5× that. Ignoring ω moves them by up to 0.26.
 pub const CHAIN_STIFFNESS_REL: f64 = 3e-8;
+
+/// Capsule support points against the 30-digit reference, in units of `h + r`: the closed
+/// form is a normalisation and one multiply-add (a few ulps); measured 1.5e-16.
+pub const CAPSULE_SUPPORT_REL: f64 = 1e-15;
+/// Capsule principal curvatures against the reference, `|Δρ| r`: `1/r` and 0 are exact up to
+/// the rounding of `1/r`; measured 0 (the reference's numerical differentiation agrees to
+/// 30 digits), so the bound is a few ulps.
+pub const CAPSULE_CURVATURE_REL: f64 = 1e-15;
+/// Capsule ρI directions on the flank, `1 − |d·d_ref|`: one normalisation; measured 2.2e-16.
+pub const CAPSULE_DIRECTION_ABS: f64 = 1e-15;
+/// Capsule volume and inertia against quadrature, relative: a handful of products; measured
+/// 3.9e-16.
+pub const CAPSULE_MASS_REL: f64 = 1e-15;

@@ -6,6 +6,7 @@
 //! and [`SupportMap`](support_map::SupportMap) implementations) and one line in the
 //! registration below.
 
+pub mod capsule;
 pub mod convex;
 pub mod curvature;
 pub mod superellipsoid_curvature;
