@@ -11,7 +11,7 @@
 //!
 //! Not yet a [`Shape`](crate::shape::Shape) kind: the DEM's particle setup and checkpoint
 //! validation match on the kinds exhaustively. Contacts come from the generic routines
-//! ([`crate::geom::contact_convex`], [`crate::geom::contact_convex_plane`]): plane contacts
+//! ([`crate::geom::contact_convex()`], [`crate::geom::contact_convex_plane()`]): plane contacts
 //! and contacts whose normal meets a cap are exact (tested against closed forms); a contact
 //! on the flank is reported as [`Error::NotConverged`], never as a wrong contact (see
 //! [`CapsuleSupport`]).

@@ -2,7 +2,7 @@
 //! a smooth convex body, all in its body frame (centre at the origin).
 //!
 //! The contact dispatcher ([`crate::geom::dispatch`]) and the generic contact routines
-//! ([`crate::geom::contact_convex`]) are written against this trait and monomorphised per
+//! ([`crate::geom::contact_convex()`]) are written against this trait and monomorphised per
 //! shape pair (static dispatch, no allocation). A new smooth convex shape implements it in its
 //! own file and is registered by one line in [`crate::shape`]; every contact pair, the plane
 //! contact and the contact curvatures then come from the generic routines.

@@ -20,7 +20,7 @@ pub struct CurvatureFrame {
 /// Principal curvatures of both bodies at a contact (1/m) and the angle between their
 /// larger-curvature directions (rad): what the contact geometry
 /// ([`crate::geom::contact_curvatures`]) produces and the elliptical Hertz–Mindlin stiffness
-/// ([`crate::phys::hertz_mindlin_elliptic`]) consumes.
+/// ([`crate::phys::hertz_mindlin_elliptic()`]) consumes.
 ///
 /// `omega` (ω, eq. 14 of Zhao, Evans & Zhou 2018) is the angle in the tangent plane between
 /// the ρI directions of `i` and `j`, taken as lines (sign-free): `ω = atan2(|d_i × d_j|·n,

@@ -1,6 +1,6 @@
 //! Shapes by capability: every shape implements [`ConvexShape`] (support map, principal
 //! curvatures, mass properties, bounds); [`Shape`] holds one of them and the contact code
-//! dispatches on it through [`each_shape!`], monomorphised per shape.
+//! dispatches on it through `each_shape!`, monomorphised per shape.
 //!
 //! A new smooth convex shape is one file (`shape/<name>.rs`: the type, its [`ConvexShape`]
 //! and [`SupportMap`](support_map::SupportMap) implementations) and one line in the
