@@ -432,30 +432,14 @@ fn check_time_step(k: &ContactStiffness, h2: f64, dt_mass: f64) -> Result<(), Tr
 /// bounds applied (tips and flat faces, see `CURVATURE_CEILING_FACTOR`).
 #[inline]
 fn pair_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, c: &Contact) -> Result<ContactCurvatures, Error> {
-    let cc = crate::geom::contact_curvatures(shape_i, pose_i, shape_j, pose_j, c)?;
-    let (fi, fj) = (regularised(shape_i, cc.i), regularised(shape_j, cc.j));
-    Ok(ContactCurvatures { rho1_i: fi.rho1, rho2_i: fi.rho2, rho1_j: fj.rho1, rho2_j: fj.rho2, omega: cc.omega })
+    Ok(crate::geom::contact_curvatures(shape_i, pose_i, shape_j, pose_j, c)?.regularised(shape_i, shape_j))
 }
 
-/// Principal curvatures of a curved body at its deepest point `p` against a wall, bounded.
+/// Principal curvatures of a curved body at its deepest point `p` against a wall, bounded by
+/// the shape's curvature limits.
 #[inline]
 fn wall_curvature(shape: &Shape, pose: &Pose, p: Vec3) -> Result<CurvatureFrame, Error> {
-    let fr = match shape {
-        Shape::Superellipsoid(se) => crate::geom::superellipsoid_curvature_frame(se, pose, p),
-        #[allow(unreachable_patterns)]
-        _ => Err(Error::Unsupported("no curvature routine for this shape")),
-    }?;
-    Ok(regularised(shape, fr))
-}
-
-/// The shape module's curvature bounds applied to a superellipsoid's curvatures; spheres
-/// unchanged.
-#[inline]
-fn regularised(shape: &Shape, f: CurvatureFrame) -> CurvatureFrame {
-    match shape {
-        Shape::Superellipsoid(s) => s.curvature_limits().apply(f),
-        _ => f,
-    }
+    Ok(shape.curvature_limits().apply(crate::geom::curvature_frame(shape, pose, p)?))
 }
 
 /// `|q' − q|` for the sign of `q'` with `q·q' ≥ 0` (both unit): `2 sin(θ/4)` for the rotation
