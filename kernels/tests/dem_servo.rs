@@ -17,8 +17,9 @@ const BAND: f64 = 0.02;
 /// Bound on the overshoot above σ0 after the first crossing. Measured (216 spheres, LS1,
 /// α = 0.5, v_max = 0.01 m/s, dt = 0.5 dt_crit): 0.052 %, first reach after 14 060 steps;
 /// the mean wall stress rises into the ±2 % band from below and stays in it from step 10 600.
-/// Bound 19× the measured overshoot (it was 5 %).
-const MAX_OVERSHOOT: f64 = 0.01;
+/// Bound 8× the measured overshoot (it was 5 %, then 1 % against 0.17 % on the packing drawn
+/// from the former generator).
+const MAX_OVERSHOOT: f64 = 0.004;
 /// Every wall within this band of σ0 at the end of the hold (measured: the largest deviation
 /// 0.95 %, and 1.8 % on the packing drawn from the former generator).
 const HOLD_REL: f64 = 0.02;

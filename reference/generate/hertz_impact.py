@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Reference values of elastic Hertz impacts (Chung & Ooi 2011, tests 1 and 2) at 30 digits.
 
-Independent of the closed forms used by curvdem-harness (harness/src/impact.rs):
+Independent of the closed forms used by curvdem-harness (harness/src/cases/impact/):
   * delta_max by root-finding the energy balance 1/2 m* v0^2 = integral_0^dmax Fn(d) dd,
     with the integral done by quadrature (not by its closed form 8/15 E* sqrt(R*) d^{5/2});
   * the contact duration as 2 * integral_0^dmax dd / v(d), v(d) from the energy balance,
