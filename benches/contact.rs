@@ -9,7 +9,7 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughpu
 use curvdem_kernels::geom::{contact, Pose, WarmStart};
 use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
-use curvdem::lab::rng::SplitMix;
+use curvdem_lab::rng::SplitMix;
 
 
 fn support(s: &Shape, p: &Pose, n: Vec3) -> Vec3 {

@@ -39,9 +39,9 @@ use std::time::Instant;
 mod ideal_loop;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use curvdem::checkpoint;
-use curvdem::lab::rng::SplitMix;
-use curvdem::scene::{jittered_grid, GridSpec};
+use curvdem_lab::checkpoint;
+use curvdem_lab::rng::SplitMix;
+use curvdem_lab::scene::{jittered_grid, GridSpec};
 use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, World, PAPER_DENSITY};
 use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::measure;

@@ -3,7 +3,7 @@
 //! cost per call. Run: `cargo bench --bench special -- --warm-up-time 1 --measurement-time 2`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
-use curvdem::lab::rng::SplitMix;
+use curvdem_lab::rng::SplitMix;
 use curvdem_kernels::phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic_unchecked;
 use curvdem_kernels::phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked;
 use curvdem_kernels::phys::{ContactCurvatures, ElasticMaterial};

@@ -13,13 +13,13 @@
 //! (writes contact_convergence.csv, contact_convergence.svg, contact_error.svg,
 //! contact_fraction.svg there).
 
-use curvdem::plot::{Axis, Chart, Series, Style};
+use curvdem_lab::plot::{Axis, Chart, Series, Style};
 use curvdem_kernels::geom::common_normal::fibonacci_direction;
 use curvdem_kernels::geom::{contact, ContactStatus, Pose, WarmStart};
 use curvdem_kernels::shape::{Shape, Superellipsoid};
 use curvdem_kernels::{Error, Quat, Vec3};
 use std::fmt::Write as _;
-use curvdem::lab::rng::SplitMix;
+use curvdem_lab::rng::SplitMix;
 
 /// Cases per (ε, η, δ decade) cell.
 const CASES: usize = 40;

@@ -9,7 +9,7 @@ use curvdem_kernels::geom::{contact, Pose, WarmStart};
 use curvdem_kernels::shape::{Shape, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
 use std::hint::black_box;
-use curvdem::lab::rng::SplitMix;
+use curvdem_lab::rng::SplitMix;
 
 
 fn support(s: &Superellipsoid, p: &Pose, n: Vec3) -> Vec3 { p.position + p.orientation.rotate(s.support_point(p.orientation.inverse_rotate(n))) }

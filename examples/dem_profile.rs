@@ -7,7 +7,7 @@ use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     let path = format!("{}/target/bench_packings/{}.json", env!("CARGO_MANIFEST_DIR"), a.get(1).map_or("superellipsoid_1000", |s| s));
-    let mut w = curvdem::checkpoint::load(std::path::Path::new(&path)).expect("packing");
+    let mut w = curvdem_lab::checkpoint::load(std::path::Path::new(&path)).expect("packing");
     let model = if a.get(2).map_or("HM", |s| s) == "HM" { ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ) } else { ContactLaw::LinearSpring(LinearSpring::LS1) };
     let p = Params { model, ..*w.params() };
     w.set_params(p).unwrap();

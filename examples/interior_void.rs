@@ -5,14 +5,14 @@
 //! cargo run --release --example interior_void -- DIR/G1-HM.world.json ...
 //! ```
 
-use curvdem::lab::measures::{interior_void_ratio, mass_median_diameter};
-use curvdem::lab::protocol::Rig;
-use curvdem::lab::world_rig::DemRig;
+use curvdem_lab::measures::{interior_void_ratio, mass_median_diameter};
+use curvdem_lab::protocol::Rig;
+use curvdem_lab::world_rig::DemRig;
 
 fn main() -> Result<(), String> {
     println!("file,particles,box_side_d50,e_box,e_int_0.5d50,e_int_1d50,e_int_2d50,e_int_3d50");
     for path in std::env::args().skip(1) {
-        let s = DemRig::from_world(curvdem::checkpoint::load(std::path::Path::new(&path))?, 0.2).snapshot();
+        let s = DemRig::from_world(curvdem_lab::checkpoint::load(std::path::Path::new(&path))?, 0.2).snapshot();
         let d50 = mass_median_diameter(&s);
         let e = |m: f64| interior_void_ratio(&s, m * d50).map_or("-".to_string(), |x| format!("{x:.4}"));
         let ext = s.extents();

@@ -9,7 +9,7 @@
 //! reference/charts/special_naive_d.csv, and prints both tables. Timings depend on the
 //! machine and its load; compare ratios.
 
-use curvdem::plot::{Axis, Chart, Series, Style};
+use curvdem_lab::plot::{Axis, Chart, Series, Style};
 use curvdem_kernels::phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic_unchecked;
 use curvdem_kernels::phys::{hertz_mindlin_sphere, ContactCurvatures, ElasticMaterial};
 use curvdem_kernels::special::ellipse_ratio::{ellipse_ratio_accurate, ellipse_ratio_paper};

@@ -1,5 +1,5 @@
 //! The HM normal stiffness of a consolidated specimen's contacts with the curvatures taken at
-//! SudoDEM's points (`curvdem::lab::curvature_error`) against the contact points, and against
+//! SudoDEM's points (`curvdem_lab::curvature_error`) against the contact points, and against
 //! a constant LS1 stiffness.
 //!
 //! ```text
@@ -10,10 +10,10 @@
 //! `curvdem triaxial` writes at the start and end of each shear).
 //! Prints one summary line per file (CSV, header first).
 
-use curvdem::lab::curvature_error::recheck_snapshot;
-use curvdem::lab::protocol::Rig;
-use curvdem::lab::world_rig::DemRig;
-use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot};
+use curvdem_lab::curvature_error::recheck_snapshot;
+use curvdem_lab::protocol::Rig;
+use curvdem_lab::world_rig::DemRig;
+use curvdem_lab::snapshot::{ContactState, ParticleState, Snapshot};
 use curvdem_kernels::phys::ElasticMaterial;
 use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
@@ -60,11 +60,11 @@ fn main() -> Result<(), String> {
     let num = |i: usize, d: f64| args.get(i).map(|s| s.parse::<f64>().map_err(|e| format!("{s}: {e}"))).unwrap_or(Ok(d));
     let mat = ElasticMaterial { shear_modulus: num(1, 29e9)?, poisson: num(2, 0.31)? };
     let kls = num(3, 3e5)?;
-    let s = if path.ends_with("_contacts.csv") { snapshot_from_csv(path)? } else { DemRig::from_world(curvdem::checkpoint::load(std::path::Path::new(path))?, 0.2).snapshot() };
+    let s = if path.ends_with("_contacts.csv") { snapshot_from_csv(path)? } else { DemRig::from_world(curvdem_lab::checkpoint::load(std::path::Path::new(path))?, 0.2).snapshot() };
     let r = recheck_snapshot(&s, &mat)?;
     if r.is_empty() { return Err("no non-spherical contacts".into()); }
     let n = r.len() as f64;
-    let mean = |f: &dyn Fn(&curvdem::lab::curvature_error::Recheck) -> f64| r.iter().map(f).sum::<f64>() / n;
+    let mean = |f: &dyn Fn(&curvdem_lab::curvature_error::Recheck) -> f64| r.iter().map(f).sum::<f64>() / n;
     let mut ratio: Vec<f64> = r.iter().map(|x| x.kn_sudodem / x.kn_contact).collect();
     let stored_dev = r.iter().map(|x| (x.kn_contact / x.kn_stored - 1.0).abs()).fold(0.0, f64::max);
     let err_sudo = mean(&|x| (x.kn_sudodem / x.kn_contact - 1.0).abs());

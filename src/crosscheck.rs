@@ -1,10 +1,10 @@
 //! `curvdem crosscheck [--quick] --out DIR`: runs the cross-code regression suite against YADE
 //! and LIGGGHTS (crate `curvdem-harness`) and writes its report under DIR.
 
-use crate::lab::gsd::Gsd;
-use crate::lab::protocol::{self, ProtocolConfig, Rig, WallStress};
-use crate::lab::specimen::{self, Group, SpecimenConfig};
-use crate::lab::world_rig::DemRig;
+use curvdem_lab::gsd::Gsd;
+use curvdem_lab::protocol::{self, ProtocolConfig, Rig, WallStress};
+use curvdem_lab::specimen::{self, Group, SpecimenConfig};
+use curvdem_lab::world_rig::DemRig;
 use curvdem_harness::cases::packing::spec::{GenSpec, Packing};
 use curvdem_kernels::dem::Params;
 use curvdem_kernels::law::ContactLaw;

@@ -1,15 +1,6 @@
-//! curvdem: the laboratory on top of `curvdem-kernels` — scenes, test protocols
-//! (preparation, triaxial), analysis, output, and the command-line interface.
+//! curvdem: the command-line interface over `curvdem-kernels` (`curvdem eval KERNEL`) and
+//! `curvdem-lab` (`curvdem run`, `triaxial`, `demo`, `plot`), and the front of the cross-code
+//! harness (`curvdem crosscheck`).
 
-pub mod checkpoint;
 pub mod cli;
 pub mod crosscheck;
-pub mod lab;
-pub mod scene;
-
-pub use curvdem_output::plot;
-
-/// Atomic file output (re-exported from `curvdem-output`).
-pub mod io_util {
-    pub use curvdem_output::write_atomic;
-}

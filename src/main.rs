@@ -52,7 +52,7 @@ enum Command {
     /// The paper's true-triaxial laboratory. With no arguments: the embedded demo (500 spheres,
     /// HM and LS1, compression to 10 % axial strain). Otherwise the paper's defaults, overridden
     /// by a TOML scene file and then by the flags.
-    Triaxial(curvdem::lab::cli::TriaxialArgs),
+    Triaxial(curvdem::cli::lab::TriaxialArgs),
     /// The embedded demo (same as `curvdem triaxial` with no arguments).
     Demo {
         /// Output directory.
@@ -81,16 +81,16 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Crosscheck { out, quick, cases } => curvdem::crosscheck::run(&out, quick, &cases),
         Command::Run { scene, resume, force, quiet } => {
-            let (w, r) = curvdem::scene::run_with(&scene, curvdem::scene::RunFlags { resume, force, quiet })?;
+            let (w, r) = curvdem_lab::scene::run_with(&scene, curvdem_lab::scene::RunFlags { resume, force, quiet })?;
             let m = curvdem_kernels::measure::stress_from_walls(&w);
             println!("steps {} (this run {}), time {:.6e} s, dt {:.6e} s = {:.3} of critical", r.steps, r.steps_here, w.time(), r.dt, r.dt_fraction);
             println!("particles {}, contacts {}, Z {:.3}, wall stress [{:.6e}, {:.6e}, {:.6e}] Pa", w.len(), w.contacts().len(), curvdem_kernels::measure::coordination_number(&w), m.x, m.y, m.z);
             println!("cost {:.1} ns per particle-step, {:.1} ns per contact-step", r.ns_per_particle_step, r.ns_per_contact_step);
             Ok(())
         }
-        Command::Triaxial(a) => curvdem::lab::cli::triaxial(a),
-        Command::Demo { out, force } => curvdem::lab::cli::demo(out, force),
-        Command::Plot { dirs, out } => curvdem::lab::cli::plot(&dirs, out),
+        Command::Triaxial(a) => curvdem::cli::lab::triaxial(a),
+        Command::Demo { out, force } => curvdem::cli::lab::demo(out, force),
+        Command::Plot { dirs, out } => curvdem::cli::lab::plot(&dirs, out),
     }
 }
 

@@ -1,7 +1,7 @@
 //! Checkpoint round trip of a world with frictional Hertz–Mindlin walls: the per-particle,
 //! per-wall tangential histories are saved, and the resumed run is bit-identical.
 
-use curvdem::checkpoint;
+use curvdem_lab::checkpoint;
 use curvdem_kernels::dem::{ParticleSpec, Params, World};
 use curvdem_kernels::law::{ContactLaw, WallLaw};
 use curvdem_kernels::phys::ElasticMaterial;

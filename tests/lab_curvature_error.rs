@@ -1,8 +1,8 @@
-//! SudoDEM's HM curvature point (`curvdem::lab::curvature_error`) against hand-derived cases.
+//! SudoDEM's HM curvature point (`curvdem_lab::curvature_error`) against hand-derived cases.
 
-use curvdem::lab::curvature_error::{centre_line_frame, recheck_contact, sudodem_curvature_normal};
-use curvdem::lab::rng::Rng;
-use curvdem::lab::snapshot::{ContactState, ParticleState};
+use curvdem_lab::curvature_error::{centre_line_frame, recheck_contact, sudodem_curvature_normal};
+use curvdem_lab::rng::Rng;
+use curvdem_lab::snapshot::{ContactState, ParticleState};
 use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic, ContactCurvatures};
 use curvdem_kernels::phys::ElasticMaterial;
 use curvdem_kernels::shape::{Shape, Superellipsoid};

@@ -1,9 +1,9 @@
 //! Grain size distribution, grain shapes and gas generation.
 
-use curvdem::lab::gsd::{empirical_passing, Gsd};
-use curvdem::lab::rng::Rng;
-use curvdem::lab::shapes;
-use curvdem::lab::specimen::{generate, Group, SpecimenConfig};
+use curvdem_lab::gsd::{empirical_passing, Gsd};
+use curvdem_lab::rng::Rng;
+use curvdem_lab::shapes;
+use curvdem_lab::specimen::{generate, Group, SpecimenConfig};
 use curvdem_kernels::shape::{Shape, Superellipsoid};
 use proptest::prelude::*;
 

@@ -2,10 +2,10 @@
 //! limit. Each refusal below was accepted before: `--particles 1` ran and reported q/p = 0 and
 //! an inertial number of inf; `--strain-rate 1e-9` started a shear of ≈ 8e12 steps.
 
-use curvdem::lab::cli::{scene_from_args, TriaxialArgs};
-use curvdem::lab::specimen::{generate, Group, SpecimenConfig};
-use curvdem::lab::triaxial::{ModelName, TriaxialScene, DT_ESTIMATE_RATIO, MIN_PARTICLES};
-use curvdem::lab::world_rig::DemRig;
+use curvdem::cli::lab::{scene_from_args, TriaxialArgs};
+use curvdem_lab::specimen::{generate, Group, SpecimenConfig};
+use curvdem_lab::triaxial::{ModelName, TriaxialScene, DT_ESTIMATE_RATIO, MIN_PARTICLES};
+use curvdem_lab::world_rig::DemRig;
 
 #[test]
 fn too_few_particles_are_refused_with_the_reason() {
@@ -27,7 +27,7 @@ fn a_shear_beyond_the_step_limit_is_refused_unless_the_limit_is_raised() {
         assert!(e.contains(want), "`{e}` lacks `{want}`");
     }
     // Raising the limit above the projection accepts it (catches a limit that cannot be raised).
-    let pr = TriaxialScene { protocol: curvdem::lab::protocol::ProtocolConfig { strain_rate: 1e-9, ..Default::default() }, ..TriaxialScene::default() }.shear_projection();
+    let pr = TriaxialScene { protocol: curvdem_lab::protocol::ProtocolConfig { strain_rate: 1e-9, ..Default::default() }, ..TriaxialScene::default() }.shear_projection();
     let raised = TriaxialArgs { max_steps: Some(pr.steps.ceil() as u64), ..slow };
     let s = scene_from_args(&raised).unwrap();
     assert_eq!(s.protocol.max_shear_steps, pr.steps.ceil() as u64);

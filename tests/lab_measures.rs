@@ -1,10 +1,10 @@
 //! The packing measures against independent identities.
 
-use curvdem::lab::measures::{contact_stress, full_stress, micro};
+use curvdem_lab::measures::{contact_stress, full_stress, micro};
 use curvdem_kernels::measure::{anisotropy, b_value, eigenvalues, fabric_of as fabric, p_q};
 use curvdem_kernels::Mat3;
-use curvdem::lab::rng::Rng;
-use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot, WallContactState};
+use curvdem_lab::rng::Rng;
+use curvdem_lab::snapshot::{ContactState, ParticleState, Snapshot, WallContactState};
 use curvdem_kernels::shape::{Shape, Sphere};
 use curvdem_kernels::{Quat, Vec3};
 
@@ -124,7 +124,7 @@ fn no_contacts_gives_zeros_not_nan() {
 
 // ---- Interior void ratio (sub-box solid volume) against constructed packings ----
 
-use curvdem::lab::measures::{interior_void_ratio, mass_median_diameter, solid_volume_in_box};
+use curvdem_lab::measures::{interior_void_ratio, mass_median_diameter, solid_volume_in_box};
 use curvdem_kernels::shape::Superellipsoid;
 
 /// Relative error allowed on the solid volume of one grain cut by the sub-box: the midpoint
@@ -134,7 +134,7 @@ use curvdem_kernels::shape::Superellipsoid;
 const LATTICE_REL_TOL: f64 = 1e-2;
 
 fn grain(shape: Shape, position: Vec3, orientation: Quat) -> ParticleState {
-    let volume = curvdem::lab::shapes::volume(&shape);
+    let volume = curvdem_lab::shapes::volume(&shape);
     ParticleState { shape, position, orientation, velocity: Vec3::ZERO, volume }
 }
 
@@ -154,9 +154,9 @@ fn cases() -> Vec<(ParticleState, f64, &'static str)> {
     let ell = Shape::Superellipsoid(Superellipsoid::new(0.6, 0.45, 0.4, 1.0, 1.0).unwrap());
     let box_ish = Shape::Superellipsoid(Superellipsoid::new(0.5, 0.5, 0.7, 0.6, 0.6).unwrap());
     let round = Shape::Superellipsoid(Superellipsoid::new(0.5, 0.5, 0.6, 1.3, 1.3).unwrap());
-    let ve = curvdem::lab::shapes::volume(&ell);
-    let vb = curvdem::lab::shapes::volume(&box_ish);
-    let vr = curvdem::lab::shapes::volume(&round);
+    let ve = curvdem_lab::shapes::volume(&ell);
+    let vb = curvdem_lab::shapes::volume(&box_ish);
+    let vr = curvdem_lab::shapes::volume(&round);
     vec![
         (grain(sph, Vec3::splat(5.0), Quat::IDENTITY), v, "sphere inside"),
         (grain(sph, Vec3::new(0.5, 5.0, 5.0), Quat::IDENTITY), 0.0, "sphere outside (touching the face)"),

@@ -1,12 +1,12 @@
 //! Output formats: VTK legacy files, snapshot tables, the CSV recorder, run-file names, the
 //! progress line.
 
-use curvdem::lab::figures::parse_run_name;
-use curvdem::lab::progress::ProgressBar;
-use curvdem::lab::protocol::Progress;
-use curvdem::lab::record::{read_records, Record, Recorder};
-use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot};
-use curvdem::lab::vtk;
+use curvdem_lab::figures::parse_run_name;
+use curvdem_lab::progress::ProgressBar;
+use curvdem_lab::protocol::Progress;
+use curvdem_lab::record::{read_records, Record, Recorder};
+use curvdem_lab::snapshot::{ContactState, ParticleState, Snapshot};
+use curvdem_lab::vtk;
 use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
 
@@ -112,17 +112,17 @@ const HIST_TOL: f64 = 1e-12;
 #[test]
 fn histogram_is_a_density() {
     let x: Vec<f64> = (0..1000).map(|i| ((i * 7919) % 1000) as f64 / 10.0).collect();
-    let h = curvdem::lab::figures::histogram(&x, 25);
+    let h = curvdem_lab::figures::histogram(&x, 25);
     assert_eq!(h.len(), 25);
     let w = h[1].0 - h[0].0;
     assert!((h.iter().map(|p| p.1 * w).sum::<f64>() - 1.0).abs() < HIST_TOL);
-    assert!(curvdem::lab::figures::histogram(&[], 5).is_empty());
+    assert!(curvdem_lab::figures::histogram(&[], 5).is_empty());
     // Equal values: one bin, narrow against the value, holds all the mass (it had unit width:
     // an LS stiffness of 3e5 N/m was a "1 m/N" spike).
-    let h = curvdem::lab::figures::histogram(&[3e5, 3e5], 3);
+    let h = curvdem_lab::figures::histogram(&[3e5, 3e5], 3);
     assert_eq!(h.len(), 1);
     assert_eq!(h[0].0, 3e5);
-    assert!((h[0].1 * curvdem::lab::figures::CONSTANT_BIN_WIDTH * 3e5 - 1.0).abs() < HIST_TOL, "{h:?}");
+    assert!((h[0].1 * curvdem_lab::figures::CONSTANT_BIN_WIDTH * 3e5 - 1.0).abs() < HIST_TOL, "{h:?}");
 }
 
 /// Catches the Fig. 6 failure with an LS model present: a constant sample beside a spread
@@ -130,7 +130,7 @@ fn histogram_is_a_density() {
 /// bin (its spread lost) and gives the constant one a bin of width 1.
 #[test]
 fn shared_log_histogram_keeps_constant_and_disjoint_samples_readable() {
-    use curvdem::lab::figures::histograms_log_shared;
+    use curvdem_lab::figures::histograms_log_shared;
     let hm: Vec<f64> = (0..500).map(|i| 1e5 * 10f64.powf(i as f64 / 499.0)).collect(); // 1e5..1e6
     let ls = vec![3e5; 200];
     let far: Vec<f64> = (0..300).map(|i| 1e8 * (1.0 + i as f64 / 299.0)).collect(); // 1e8..2e8, disjoint

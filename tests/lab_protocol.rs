@@ -4,10 +4,10 @@
 //! kernel's wall controls with the kernel's own functions (`dem::wall::servo_velocity`,
 //! `strain_rate_velocity`) every step, as `World::step` does.
 
-use curvdem::lab::protocol::{self, Loading, ProtocolConfig, Rig, ShearState};
+use curvdem_lab::protocol::{self, Loading, ProtocolConfig, Rig, ShearState};
 use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::LinearSpring;
-use curvdem::lab::snapshot::{ContactState, ParticleState, Snapshot};
+use curvdem_lab::snapshot::{ContactState, ParticleState, Snapshot};
 use curvdem_kernels::dem::{wall, ServoParams, WallControl};
 use curvdem_kernels::shape::{Shape, Sphere};
 use curvdem_kernels::{Quat, Vec3};
@@ -160,7 +160,7 @@ fn gas_compression_stops_at_the_stress_cap_when_the_packing_jams_early() {
     assert!(s.iter().all(|&x| x < 2.0 * cfg.gas_stress_cap), "{s:?}");
 }
 
-fn run_shear(loading: Loading) -> (MockRig, Vec<curvdem::lab::record::Record>) {
+fn run_shear(loading: Loading) -> (MockRig, Vec<curvdem_lab::record::Record>) {
     let mut rig = MockRig::new(5e-3, 5e-3);
     let cfg = quick_cfg();
     protocol::consolidate(&mut rig, ContactLaw::LinearSpring(LinearSpring { kn: 1.0, ks: 1.0 }), "iso", &cfg, D50, &mut |_| {}).unwrap();

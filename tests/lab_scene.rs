@@ -1,9 +1,9 @@
 //! Scene files and the command-line overrides.
 
-use curvdem::lab::cli::{scene_from_args, TriaxialArgs};
-use curvdem::lab::protocol::Loading;
-use curvdem::lab::specimen::Group;
-use curvdem::lab::triaxial::{ModelName, TriaxialScene};
+use curvdem::cli::lab::{scene_from_args, TriaxialArgs};
+use curvdem_lab::protocol::Loading;
+use curvdem_lab::specimen::Group;
+use curvdem_lab::triaxial::{ModelName, TriaxialScene};
 use std::path::PathBuf;
 
 fn reference(name: &str) -> PathBuf { PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("reference/lab").join(name) }

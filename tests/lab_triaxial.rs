@@ -2,12 +2,12 @@
 //! (a)–(d) and sheared in axisymmetric compression, with robust physics checks; and the
 //! end-to-end pipeline with an interrupted and resumed run.
 
-use curvdem::lab::measures;
-use curvdem::lab::protocol::{self, Loading, Rig, ShearState};
-use curvdem::lab::record::Record;
-use curvdem::lab::specimen::{generate, SpecimenConfig};
-use curvdem::lab::triaxial::{self, ModelName, RunOptions, TriaxialScene};
-use curvdem::lab::world_rig::DemRig;
+use curvdem_lab::measures;
+use curvdem_lab::protocol::{self, Loading, Rig, ShearState};
+use curvdem_lab::record::Record;
+use curvdem_lab::specimen::{generate, SpecimenConfig};
+use curvdem_lab::triaxial::{self, ModelName, RunOptions, TriaxialScene};
+use curvdem_lab::world_rig::DemRig;
 
 /// Particles of the reduced run (the paper: ~5000).
 const N: usize = 300;
@@ -115,7 +115,7 @@ fn interrupted_run_resumes_to_the_same_records() {
         assert!(b.join(f).exists(), "{f}");
     }
     // The figures come from the CSV.
-    let n = curvdem::lab::figures::write_all(&[b.clone()], &b.join("plots")).unwrap();
+    let n = curvdem_lab::figures::write_all(&[b.clone()], &b.join("plots")).unwrap();
     assert!(n >= 9 && b.join("plots/fig4_G1_compression_qp.svg").exists());
     std::fs::remove_dir_all(&base).unwrap();
 }

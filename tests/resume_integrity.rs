@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use curvdem::lab::rng::SplitMix;
+use curvdem_lab::rng::SplitMix;
 
 const EXE: &str = env!("CARGO_BIN_EXE_curvdem");
 
@@ -181,9 +181,9 @@ fn corrupt_checkpoints_are_refused_naming_file_and_field() {
     let mut v = good.clone();
     v["world"]["mass"].as_array_mut().unwrap().pop();
     std::fs::write(&ck, serde_json::to_string(&v).unwrap()).unwrap();
-    assert!(curvdem::checkpoint::load(&ck).is_err());
+    assert!(curvdem_lab::checkpoint::load(&ck).is_err());
     std::fs::write(&ck, serde_json::to_string(&good).unwrap()).unwrap();
-    assert!(curvdem::checkpoint::load(&ck).is_ok(), "the unedited checkpoint must load");
+    assert!(curvdem_lab::checkpoint::load(&ck).is_ok(), "the unedited checkpoint must load");
 }
 
 /// Catches: a run that discovers its output is unwritable only after all its steps.
@@ -201,7 +201,7 @@ fn unwritable_output_is_refused_before_the_first_step() {
 // ------------------------------------------------------------------ curvdem triaxial
 
 fn triaxial_scene(d: &Path) -> PathBuf {
-    let mut s = curvdem::lab::triaxial::TriaxialScene { particles: 40, models: vec![curvdem::lab::triaxial::ModelName::HM], ..Default::default() };
+    let mut s = curvdem_lab::triaxial::TriaxialScene { particles: 40, models: vec![curvdem_lab::triaxial::ModelName::HM], ..Default::default() };
     s.protocol.final_strain = 0.003;
     s.checkpoint_every = 500;
     let p = d.join("scene-in.toml");
@@ -290,7 +290,7 @@ fn triaxial_refuses_changed_inputs_lost_records_and_existing_results() {
     // untouched, it resumes
     ok(&triaxial(&scene, &out, &["--resume"], None));
     // --force replaces every result: no file of the earlier run survives
-    let old = curvdem::lab::triaxial::result_files(&out);
+    let old = curvdem_lab::triaxial::result_files(&out);
     assert!(old.iter().any(|f| f == "plots/"));
     std::fs::write(out.join("G1-LS2-compression.csv"), &full).unwrap();
     ok(&triaxial(&scene, &out, &["--force", "--strain", "0.001"], None));

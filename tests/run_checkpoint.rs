@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-use curvdem::{checkpoint, scene};
+use curvdem_lab::{checkpoint, scene};
 
 fn scene_text(steps: u64, ckpt: bool) -> String {
     let mut s = String::from(

@@ -17,7 +17,7 @@ use curvdem_kernels::phys::ElasticMaterial;
 fn probe() {
     let name = std::env::var("PROBE_PACKING").unwrap_or_else(|_| "sphere_1000".into());
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("target/bench_packings/{name}.json"));
-    let Ok(base) = curvdem::checkpoint::load(&path) else { return };
+    let Ok(base) = curvdem_lab::checkpoint::load(&path) else { return };
     for (label, f) in [
         ("default", (|p: Params| p) as fn(Params) -> Params),
         ("no record", |p: Params| Params { record_contacts: false, ..p }),

@@ -3,7 +3,7 @@
 //! a method on a linear-spring model (which has no elliptical kernel), is refused naming the
 //! field.
 
-use curvdem::scene::RunScene;
+use curvdem_lab::scene::RunScene;
 use curvdem_kernels::Method;
 use std::path::PathBuf;
 

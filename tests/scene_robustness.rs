@@ -97,7 +97,7 @@ proptest! {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("scene.toml");
         std::fs::write(&path, h.toml()).unwrap();
-        match curvdem::scene::run(&path, false) {
+        match curvdem_lab::scene::run(&path, false) {
             Ok((w, rep)) => {
                 prop_assert!(rep.dt > 0.0 && rep.dt.is_finite(), "dt {} accepted\n{}", rep.dt, h.toml());
                 for p in w.positions() {
@@ -122,7 +122,7 @@ proptest! {
 /// tried to generate 2^64 spheres.
 #[test]
 fn grid_count_overflow_is_refused() {
-    let g = curvdem::scene::GridSpec { n: [1 << 32, 1 << 32, 1], r0: 3e-4, seed: 1 };
-    let e = curvdem::scene::jittered_grid(g, curvdem_kernels::Vec3::ZERO, 2650e6).err().expect("overflowing grid accepted");
+    let g = curvdem_lab::scene::GridSpec { n: [1 << 32, 1 << 32, 1], r0: 3e-4, seed: 1 };
+    let e = curvdem_lab::scene::jittered_grid(g, curvdem_kernels::Vec3::ZERO, 2650e6).err().expect("overflowing grid accepted");
     assert!(e.starts_with("particles.grid.n = [4294967296, 4294967296, 1]: each entry >= 1, product <= 10000000"), "{e}");
 }

@@ -2,7 +2,7 @@
 //! and particle sizes outside the stated range are refused, naming the field. Every refusal
 //! below was accepted before (the comment says what happened instead).
 
-use curvdem::scene::{self, RunScene};
+use curvdem_lab::scene::{self, RunScene};
 use std::path::{Path, PathBuf};
 
 const BOX: &str = "[box]\nlo = [0.0, 0.0, 0.0]\nhi = [2.64e-3, 2.64e-3, 2.64e-3]\n";

@@ -1,6 +1,6 @@
 //! `[walls]` of a scene: the linear default, `law = "hm"`, and the errors naming the field.
 
-use curvdem::scene::RunScene;
+use curvdem_lab::scene::RunScene;
 use curvdem_kernels::law::WallLaw;
 use curvdem_kernels::phys::ElasticMaterial;
 

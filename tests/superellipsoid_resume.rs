@@ -6,7 +6,7 @@
 //! from the saved one; had the comparison been skipped, the restored run would solve pairs the
 //! straight run skipped), or a `PairState`/`WarmStart` field left out of the serialisation.
 
-use curvdem::checkpoint;
+use curvdem_lab::checkpoint;
 use curvdem_kernels::dem::{ParticleSpec, Params, World, PAPER_DENSITY};
 use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::ElasticMaterial;

@@ -8,7 +8,7 @@
 
 #![no_main]
 
-use curvdem::checkpoint::{from_json, to_json};
+use curvdem_lab::checkpoint::{from_json, to_json};
 use curvdem_fuzz::assert_named;
 use libfuzzer_sys::fuzz_target;
 

@@ -8,7 +8,7 @@
 
 #![no_main]
 
-use curvdem::lab::triaxial::TriaxialScene;
+use curvdem_lab::triaxial::TriaxialScene;
 use curvdem_fuzz::assert_named;
 use libfuzzer_sys::fuzz_target;
 

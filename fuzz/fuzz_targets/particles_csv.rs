@@ -8,7 +8,7 @@
 
 #![no_main]
 
-use curvdem::scene::read_particles_csv;
+use curvdem_lab::scene::read_particles_csv;
 use curvdem_fuzz::assert_named;
 use libfuzzer_sys::fuzz_target;
 

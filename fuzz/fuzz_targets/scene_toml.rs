@@ -12,7 +12,7 @@
 
 #![no_main]
 
-use curvdem::scene::RunScene;
+use curvdem_lab::scene::RunScene;
 use curvdem_fuzz::assert_named;
 use libfuzzer_sys::fuzz_target;
 

@@ -18,7 +18,7 @@
 //! onto its tangent plane for the angle ω), HM of `curvdem_kernels::phys` with the accurate
 //! ellipse ratio and the shapes' curvature limits, curvatures at `n_w` instead of `n`.
 
-use crate::lab::snapshot::{ContactState, ParticleState, Snapshot};
+use crate::snapshot::{ContactState, ParticleState, Snapshot};
 use curvdem_kernels::geom::{contact_curvatures, Contact, ContactStatus, Pose};
 use curvdem_kernels::phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic;
 use curvdem_kernels::phys::ElasticMaterial;

@@ -4,8 +4,8 @@
 //! snapshots, Fig. 10 (ζs, ζw), Fig. 11 (Ac, Abv), Fig. 12 (Af) and Fig. 13 (extension
 //! and constant b). One chart per file; the paper's panels (a)–(c) are the groups G1–G3.
 
-use crate::lab::gsd::{empirical_passing, Gsd};
-use crate::lab::record::{read_records, Record};
+use crate::gsd::{empirical_passing, Gsd};
+use crate::record::{read_records, Record};
 use crate::plot::{Axis, Chart, Series, Style};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

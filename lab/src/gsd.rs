@@ -12,7 +12,7 @@
 //! the mass passing linear in `d` between these two sieves (`D10 = 0.625 mm`, `D50 = 0.725 mm`,
 //! `D60 = 0.75 mm`, uniformity coefficient `Cu = 1.20`).
 
-use crate::lab::rng::Rng;
+use crate::rng::Rng;
 
 /// A grain size distribution: mass-passing curve through `(d, P)` knots, `d` in metres,
 /// `P` from 0 at the first knot to 1 at the last, non-decreasing.

@@ -1,5 +1,7 @@
-//! The paper's true-triaxial laboratory: grain size distribution, specimen generation,
-//! preparation and loading protocols, recorders, snapshots (CSV, VTK) and figures.
+//! curvdem-lab: the paper's true-triaxial laboratory on the kernels' DEM loop — grain size
+//! distribution, specimen generation, preparation and loading protocols, recorders, snapshots
+//! (CSV, VTK) and figures — with the scenes of `curvdem run` and the exact JSON checkpoints.
+//! Beneath the CLI (crate `curvdem`) and usable by the harness.
 //!
 //! The protocols drive a `Rig` — the DEM system behind a small interface of wall
 //! motions, stresses and contact snapshots — so that the protocol logic is testable alone.
@@ -11,7 +13,8 @@
 //! | [`world_rig`] | `Rig` for the kernel's `dem::World` |
 //! | [`snapshot`], [`measures`], [`record`] | plain-data state, the paper's measures (eq. 6–12), the CSV recorder |
 //! | [`vtk`], [`figures`] | snapshots (CSV, VTK legacy) and the SVG figures |
-//! | [`triaxial`], [`progress`], [`cli`] | scene (TOML), orchestration with checkpoints, progress bar, sub-commands |
+//! | [`triaxial`], [`progress`] | the triaxial scene (TOML), orchestration with checkpoints, progress bar |
+//! | [`scene`], [`checkpoint`] | `curvdem run` scenes (one DEM world); checkpoints and run manifests |
 
 pub mod gsd;
 pub mod rng;
@@ -26,5 +29,18 @@ pub mod protocol;
 pub mod world_rig;
 pub mod progress;
 pub mod triaxial;
-pub mod cli;
 pub mod figures;
+pub mod scene;
+pub mod checkpoint;
+
+pub use curvdem_output::plot;
+
+/// Atomic file writes (curvdem-output's).
+pub mod io_util {
+    pub use curvdem_output::write_atomic;
+}
+
+/// Formats a float with 17 significant digits (round-trip exact); NaN and inf as words.
+pub fn fmt17(x: f64) -> String {
+    if x.is_finite() { format!("{:.16e}", x) } else if x.is_nan() { "NaN".into() } else if x > 0.0 { "inf".into() } else { "-inf".into() }
+}

@@ -9,7 +9,7 @@
 //! (as the paper's figures plot it; its eq. 8a prints `−ln(H0/H)`, see reference/ERRATA.md),
 //! `εv = ln(V/V0)` dilation positive (eq. 8b).
 
-use crate::lab::snapshot::Snapshot;
+use crate::snapshot::Snapshot;
 use curvdem_kernels::measure::{self as kmeasure, stress_from_pairs, symmetric_part, ContactSample, Micro};
 use curvdem_kernels::{Mat3, Vec3};
 
@@ -77,7 +77,7 @@ pub fn mass_median_diameter(s: &Snapshot) -> f64 {
 }
 
 /// True when the world point `x` lies inside particle `p`.
-fn contains(p: &crate::lab::snapshot::ParticleState, x: Vec3) -> bool {
+fn contains(p: &crate::snapshot::ParticleState, x: Vec3) -> bool {
     use curvdem_kernels::shape::Shape;
     let r = x - p.position;
     match &p.shape {
@@ -88,7 +88,7 @@ fn contains(p: &crate::lab::snapshot::ParticleState, x: Vec3) -> bool {
 
 /// Midpoint-rule volume of particle `p` inside the box `[a, b]` on a lattice of spacing about
 /// `step`, m³.
-fn lattice_volume(p: &crate::lab::snapshot::ParticleState, a: Vec3, b: Vec3, step: f64) -> f64 {
+fn lattice_volume(p: &crate::snapshot::ParticleState, a: Vec3, b: Vec3, step: f64) -> f64 {
     let n: [usize; 3] = core::array::from_fn(|k| ((b[k] - a[k]) / step).ceil().max(1.0) as usize);
     let cell: [f64; 3] = core::array::from_fn(|k| (b[k] - a[k]) / n[k] as f64);
     let mut count = 0usize;

@@ -1,7 +1,7 @@
 //! A progress bar on stderr: phase, bar, fraction, step rate and ETA. On a terminal it redraws
 //! one line at most 5 times a second; otherwise it prints a plain line every 10 s.
 
-use crate::lab::protocol::Progress;
+use crate::protocol::Progress;
 use std::io::{IsTerminal, Write};
 use std::time::{Duration, Instant};
 

@@ -21,9 +21,9 @@
 //! The protocols choose the controls (and, for constant b, update the x walls' target every
 //! `control_interval` steps) and read the walls and the step's recorded contacts.
 
-use crate::lab::measures;
-use crate::lab::record::{make_record, Record, StrainRef};
-use crate::lab::snapshot::Snapshot;
+use crate::measures;
+use crate::record::{make_record, Record, StrainRef};
+use crate::snapshot::Snapshot;
 use curvdem_kernels::dem::{ServoParams, WallControl};
 use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::Vec3;

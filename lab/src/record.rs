@@ -11,8 +11,8 @@
 //! * `p_wall`, `q_wall`, `qp_wall` — from the wall forces (`sx`, `sy`, `sz` per axis, and each
 //!   wall on its own in `s_xlo` … `s_zhi`).
 
-use crate::lab::measures;
-use crate::lab::snapshot::Snapshot;
+use crate::measures;
+use crate::snapshot::Snapshot;
 use curvdem_kernels::measure::{b_value, p_q, Micro};
 use curvdem_kernels::{Mat3, Vec3};
 use std::path::Path;

@@ -57,7 +57,7 @@ use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::{Shape, Superellipsoid};
 use curvdem_kernels::{Method, Quat, Vec3};
 
-use crate::lab::rng::SplitMix;
+use crate::rng::SplitMix;
 
 /// A scene for `curvdem run`: one DEM world (walls, particles, model, damping) and how long
 /// to step it. The laboratory's scene, which describes a whole triaxial experiment (specimen
@@ -562,7 +562,7 @@ pub fn jittered_grid(g: GridSpec, lo: Vec3, density: f64) -> Result<Vec<Particle
 /// Writes the particle state as CSV (`x,y,z,radius,vx,vy,vz,wx,wy,wz,qw,qx,qy,qz`, 17
 /// significant digits) atomically.
 pub fn write_state_csv(w: &World, path: &Path) -> Result<(), String> {
-    use crate::cli::csv_eval::fmt17;
+    use crate::fmt17;
     let mut s = String::from("x,y,z,radius,vx,vy,vz,wx,wy,wz,qw,qx,qy,qz\n");
     for i in 0..w.len() {
         let (p, v, o, q) = (w.positions()[i], w.velocities()[i], w.angular_velocities()[i], w.orientations()[i]);
@@ -742,5 +742,5 @@ pub fn progress_line(steps: u64, start: u64, total: u64, elapsed: f64) -> String
     let eta = if rate > 0.0 { (total - steps) as f64 / rate } else { f64::INFINITY };
     let rate_s = if rate >= 1e3 { format!("{:.1}k", rate / 1e3) } else { format!("{rate:.0}") };
     let frac = if total > 0 { 100.0 * steps as f64 / total as f64 } else { 100.0 };
-    format!("run: step {steps}/{total} ({frac:.1} %), {rate_s} steps/s, ETA {}", crate::lab::progress::ProgressBar::hms(eta))
+    format!("run: step {steps}/{total} ({frac:.1} %), {rate_s} steps/s, ETA {}", crate::progress::ProgressBar::hms(eta))
 }

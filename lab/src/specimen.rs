@@ -6,7 +6,7 @@
 //! fraction of 0.38 (void ratio ≈ 1.6), and bounding spheres of elongated grains fill even less.
 //! We therefore generate a *gas*: bounding spheres placed by random sequential addition at a
 //! bounding-sphere packing fraction `gas_fraction` (default 0.25, void ratio 3 for spheres), and
-//! the preparation protocol ([`crate::lab::protocol`]) then moves the six frictionless walls
+//! the preparation protocol ([`crate::protocol`]) then moves the six frictionless walls
 //! in until the box void ratio is 0.6 before cycling to equilibrium.
 //!
 //! Groups (paper Table 1): G1 spheres; G2 ellipsoids with aspect ratio `η = rz/rx` uniform in
@@ -14,9 +14,9 @@
 //! [0.5, 1.4]. The paper gives the ranges, not the distributions inside them; uniform is our
 //! choice. Sizes: each grain's volume-equivalent diameter is drawn from the [`Gsd`].
 
-use crate::lab::gsd::Gsd;
-use crate::lab::rng::Rng;
-use crate::lab::shapes;
+use crate::gsd::Gsd;
+use crate::rng::Rng;
+use crate::shapes;
 use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
 

@@ -19,13 +19,13 @@
 
 use crate::checkpoint;
 use crate::io_util::write_atomic;
-use crate::lab::gsd::Gsd;
-use crate::lab::progress::ProgressBar;
-use crate::lab::protocol::{self, Loading, ProtocolConfig, Rig, ShearState};
-use crate::lab::record::{read_records, Record, Recorder};
-use crate::lab::specimen::{self, Group, SpecimenConfig, DEFAULT_GAS_FRACTION};
-use crate::lab::vtk;
-use crate::lab::world_rig::DemRig;
+use crate::gsd::Gsd;
+use crate::progress::ProgressBar;
+use crate::protocol::{self, Loading, ProtocolConfig, Rig, ShearState};
+use crate::record::{read_records, Record, Recorder};
+use crate::specimen::{self, Group, SpecimenConfig, DEFAULT_GAS_FRACTION};
+use crate::vtk;
+use crate::world_rig::DemRig;
 use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::dem::Params;
@@ -276,7 +276,7 @@ pub struct SummaryRow {
     /// Void ratio after consolidation.
     pub e0: f64,
     /// Interior void ratio after consolidation (sub-box one d50 in from every wall,
-    /// [`crate::lab::measures::interior_void_ratio_d50`]).
+    /// [`crate::measures::interior_void_ratio_d50`]).
     #[serde(default)]
     pub e0_interior: Option<f64>,
     /// Coordination number after consolidation.
@@ -440,7 +440,7 @@ pub fn is_result_file(name: &str) -> bool {
     let fixed = ["scene.toml", MANIFEST_FILE, "prep.csv", "summary.csv", "summary.txt"];
     let suffixes = [".world.json", ".ckpt.json", ".state.json", ".done.json"];
     let snapshot = ["_start_", "_end_"].iter().any(|m| name.contains(m)) && (name.ends_with(".csv") || name.ends_with(".vtk")) && name.starts_with('G');
-    fixed.contains(&name) || suffixes.iter().any(|x| name.ends_with(x)) || crate::lab::figures::parse_run_name(name).is_some() || snapshot
+    fixed.contains(&name) || suffixes.iter().any(|x| name.ends_with(x)) || crate::figures::parse_run_name(name).is_some() || snapshot
 }
 
 /// The result files of an earlier run in `dir` (sorted), plus `plots/` if it holds figures.

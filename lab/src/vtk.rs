@@ -7,7 +7,7 @@
 //! centres (the branch vectors) with cell fields `fn`, `kn`, `ks`, `sliding` and `normal`.
 
 use crate::io_util::write_atomic;
-use crate::lab::snapshot::Snapshot;
+use crate::snapshot::Snapshot;
 use curvdem_kernels::shape::Shape;
 use curvdem_kernels::Vec3;
 use std::fmt::Write as _;

@@ -4,11 +4,11 @@
 //! step evaluates; the snapshots carry the step's own contact records, particle–particle and
 //! particle–wall: nothing here recomputes a force.
 
-use crate::lab::protocol::Rig;
+use crate::protocol::Rig;
 use curvdem_kernels::law::ContactLaw;
-use crate::lab::shapes;
-use crate::lab::snapshot::{ContactState, ParticleState, Snapshot, WallContactState};
-use crate::lab::specimen::Specimen;
+use crate::shapes;
+use crate::snapshot::{ContactState, ParticleState, Snapshot, WallContactState};
+use crate::specimen::Specimen;
 use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, WallControl, World};
 use curvdem_kernels::shape::Shape;
 use curvdem_kernels::Vec3;

@@ -14,10 +14,7 @@ pub trait RowKernel {
     fn eval(&self, inputs: &[f64], outputs: &mut Vec<f64>) -> Result<(), String>;
 }
 
-/// Formats a float with 17 significant digits (round-trip exact); NaN and inf as words.
-pub fn fmt17(x: f64) -> String {
-    if x.is_finite() { format!("{:.16e}", x) } else if x.is_nan() { "NaN".into() } else if x > 0.0 { "inf".into() } else { "-inf".into() }
-}
+pub use curvdem_lab::fmt17;
 
 /// The output guard of every kernel: a value that is not finite, or that sits at ±f64::MAX
 /// (where a kernel saturates an overflow, e.g. a curvature of 1.8e308), is an error naming the

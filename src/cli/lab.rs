@@ -1,9 +1,9 @@
 //! The `triaxial`, `demo` and `plot` sub-commands.
 
-use crate::lab::figures;
-use crate::lab::protocol::Loading;
-use crate::lab::specimen::Group;
-use crate::lab::triaxial::{self, ModelName, RunOptions, TriaxialScene};
+use curvdem_lab::figures;
+use curvdem_lab::protocol::Loading;
+use curvdem_lab::specimen::Group;
+use curvdem_lab::triaxial::{self, ModelName, RunOptions, TriaxialScene};
 use std::path::{Path, PathBuf};
 
 /// Flags of `curvdem triaxial`.

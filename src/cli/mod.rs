@@ -1,6 +1,7 @@
 //! The command-line interface: one module per sub-command.
 
 pub mod csv_eval;
+pub mod lab;
 pub mod eval_special;
 pub mod eval_shape;
 pub mod eval_contact;
