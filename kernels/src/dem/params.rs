@@ -4,7 +4,7 @@ use crate::error::{check_closed, check_positive, Error};
 use crate::law::{ContactLaw, TangentialHistory, WallLaw};
 use crate::linalg::Vec3;
 
-use super::ServoParams;
+use super::wall::ServoParams;
 
 /// Parameters of the loop. Defaults are the paper's (§"DEM simulations", Table 2) where it
 /// gives them.

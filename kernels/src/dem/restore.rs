@@ -14,7 +14,9 @@
 
 use core::fmt;
 
-use super::{Params, World};
+use super::params::Params;
+use super::wall::WallControl;
+use super::world::World;
 use crate::error::{check_positive, Error};
 use crate::shape::{Shape, Sphere, Superellipsoid};
 
@@ -146,13 +148,13 @@ impl World {
                 return Err(err("walls", Some(k), Error::invalid("plane", nn, "a finite plane with a unit normal")));
             }
             let c = match w.control {
-                super::WallControl::Fixed => 0.0,
-                super::WallControl::Velocity(v) | super::WallControl::Stress(v) | super::WallControl::StrainRate(v) => v,
+                WallControl::Fixed => 0.0,
+                WallControl::Velocity(v) | WallControl::Stress(v) | WallControl::StrainRate(v) => v,
             };
             if !c.is_finite() {
                 return Err(err("walls", Some(k), Error::invalid("control", c, "finite velocity, strain rate or stress")));
             }
-            if let super::WallControl::Stress(v) = w.control {
+            if let WallControl::Stress(v) = w.control {
                 if v < 0.0 {
                     return Err(err("walls", Some(k), Error::invalid("control", v, "stress target 0 <= sigma < inf (compression positive)")));
                 }

@@ -16,8 +16,9 @@ use crate::shape::Shape;
 
 use super::timestep::timestep_mass;
 use super::wall::{self, box_extent, wall_area, Wall, WallControl};
-use super::{ContactRecord, FailedPair, Other, PairState, StepError, Trip, WallContactRecord, World};
-use super::records::separation_certificate;
+use super::error::{FailedPair, Other, StepError, Trip};
+use super::records::{separation_certificate, ContactRecord, PairState, WallContactRecord};
+use super::world::World;
 
 /// What the contact stages sum over the step.
 #[derive(Default)]

@@ -5,7 +5,7 @@ use crate::linalg::Vec3;
 use crate::law::{PairLaw, WallPairLaw};
 use crate::math;
 
-use super::World;
+use super::world::World;
 
 /// The mass of the critical-step estimate, `min(m, I_min/r²)`, kg (`r` the bounding radius):
 /// the translational or the rotational degree of freedom, whichever is lighter.

@@ -9,7 +9,13 @@ use crate::law::ContactHistory;
 use crate::linalg::{Quat, Vec3};
 use crate::shape::Shape;
 
-use super::{box_extent, rotation, wall, wall_area, ContactRecord, NeighbourList, PairState, Params, ParticleSpec, StepError, Wall, WallContactRecord, WallControl};
+use super::error::StepError;
+use super::neighbour::NeighbourList;
+use super::params::Params;
+use super::particle::ParticleSpec;
+use super::records::{ContactRecord, PairState, WallContactRecord};
+use super::rotation;
+use super::wall::{self, box_extent, wall_area, Wall, WallControl};
 
 /// The simulated system.
 #[derive(Clone, Debug, PartialEq)]

@@ -247,7 +247,7 @@ pub struct Tangential<'a> {
 /// tangential law is given.
 #[inline(always)]
 pub fn contact_force<M: Fn() -> f64>(k: &ContactStiffness, delta: f64, n: Vec3, vn: f64, du: Vec3, damping: NormalDamping<M>, tangential: Option<Tangential<'_>>) -> ContactForce {
-    let fn_elastic = crate::law::normal_force(k.kn_secant, delta);
+    let fn_elastic = normal_force(k.kn_secant, delta);
     let mut fn_total = fn_elastic;
     if damping.beta > 0.0 {
         fn_total -= viscous_normal_coefficient(damping.beta, (damping.m_eff)(), k.kn) * vn;
@@ -258,3 +258,8 @@ pub fn contact_force<M: Fn() -> f64>(k: &ContactStiffness, delta: f64, n: Vec3, 
     };
     ContactForce { fn_elastic, fn_total, fs }
 }
+
+/// Normal force of paper eq. 1a, `Fn = Kn δ`, with `Kn` the secant stiffness (`Kn = kn` for
+/// LS, `Kn = 2kn/3` for HM). Non-negative for `δ ≥ 0`.
+#[inline(always)]
+pub fn normal_force(kn_secant: f64, delta: f64) -> f64 { kn_secant * delta }

@@ -15,11 +15,6 @@ pub mod tangential;
 pub mod wall_law;
 
 pub use damping::{local_damping, local_damping_vec, viscous_normal_coefficient};
-pub use contact_law::{contact_force, ContactForce, ContactLaw, ContactStiffness, NormalDamping, PairLaw, Tangential};
+pub use contact_law::{contact_force, normal_force, ContactForce, ContactLaw, ContactStiffness, NormalDamping, PairLaw, Tangential};
 pub use wall_law::{WallLaw, WallPairLaw};
 pub use tangential::{tangential_update, tangential_update_checked, ContactHistory, TangentialHistory};
-
-/// Normal force of paper eq. 1a, `Fn = Kn δ`, with `Kn` the secant stiffness (`Kn = kn` for
-/// LS, `Kn = 2kn/3` for HM). Non-negative for `δ ≥ 0`.
-#[inline(always)]
-pub fn normal_force(kn_secant: f64, delta: f64) -> f64 { kn_secant * delta }
