@@ -91,3 +91,19 @@ fn preparation_study_scenes_differ_from_the_paper_scene_only_in_their_switches()
     let e = TriaxialScene::from_toml("[protocol]\nprep_friction = -0.1").unwrap_err();
     assert!(e.contains("prep_friction"), "{e}");
 }
+
+#[test]
+fn the_hm_method_is_a_scene_choice_that_reaches_the_contact_law() {
+    use curvdem_kernels::Method;
+    use curvdem_lab::triaxial::ModelName;
+    let paper = TriaxialScene::from_toml("[material]\nhm_method = \"paper\"").unwrap();
+    assert_eq!(paper.material.model(ModelName::HM).method(), Method::Paper);
+    assert_eq!(paper.params(ModelName::HM).model.method(), Method::Paper);
+    // the manifest lists it when chosen, and not at its default (runs made before it resume)
+    let listed = |s: &TriaxialScene| curvdem_lab::triaxial::manifest(s).unwrap().inputs.contains_key("material.hm_method");
+    assert!(listed(&paper));
+    assert!(!listed(&TriaxialScene::default()));
+    assert_eq!(TriaxialScene::default().material.model(ModelName::HM).method(), Method::Accurate);
+    let e = TriaxialScene::from_toml("[material]\nhm_method = \"papr\"").unwrap_err();
+    assert!(e.contains("papr") && e.contains("hm_method"), "{e}");
+}

@@ -68,13 +68,21 @@ pub use linalg::{Mat3, Quat, Vec3};
 ///
 /// `Paper` reproduces the approximations printed in Zhao, Evans & Zhou (2018), Appendices 2–3
 /// (Abramowitz & Stegun polynomials, the Antoine et al. 2006 fit); `Accurate` is close to
-/// double-precision round-off. Each kernel documents the measured error of both.
+/// double-precision round-off. Each kernel documents the measured error of both. Serialised as
+/// `"Accurate"`, `"Paper"`; read also as `"accurate"`, `"paper"` (scene files).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Method {
     /// Near round-off accuracy (the default).
     #[default]
+    #[cfg_attr(feature = "serde", serde(alias = "accurate"))]
     Accurate,
     /// The paper's published approximations, with their published error bounds.
+    #[cfg_attr(feature = "serde", serde(alias = "paper"))]
     Paper,
+}
+
+impl Method {
+    /// True for [`Method::Accurate`] (the default).
+    pub fn is_accurate(&self) -> bool { *self == Method::Accurate }
 }

@@ -29,6 +29,7 @@ use crate::world_rig::DemRig;
 use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::dem::Params;
+use curvdem_kernels::Method;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -85,11 +86,16 @@ pub struct Material {
     pub ls2: f64,
     /// The LS model of preparation step (b) (paper: "LS"; we take LS1).
     pub prep_model: ModelName,
+    /// The HM elliptical kernel (curved contacts): `"accurate"` (default) or `"paper"` (the
+    /// paper's printed approximations of K, E and the ellipse ratio). Listed in the manifest
+    /// only when not the default, so that runs made before it existed resume.
+    #[serde(skip_serializing_if = "Method::is_accurate")]
+    pub hm_method: Method,
 }
 
 impl Default for Material {
     fn default() -> Self {
-        Material { density: 2650e6, friction: 0.3, local_damping: 0.3, wall_kn: 1e6, shear_modulus: 29e9, poisson: 0.31, ls1: 3e5, ls2: 3e4, prep_model: ModelName::LS1 }
+        Material { density: 2650e6, friction: 0.3, local_damping: 0.3, wall_kn: 1e6, shear_modulus: 29e9, poisson: 0.31, ls1: 3e5, ls2: 3e4, prep_model: ModelName::LS1, hm_method: Method::Accurate }
     }
 }
 
@@ -97,7 +103,7 @@ impl Material {
     /// The contact law of a model name (paper Table 2, with this material's constants).
     pub fn model(&self, m: ModelName) -> ContactLaw {
         match m {
-            ModelName::HM => ContactLaw::hertz_mindlin(ElasticMaterial { shear_modulus: self.shear_modulus, poisson: self.poisson }),
+            ModelName::HM => ContactLaw::hertz_mindlin(ElasticMaterial { shear_modulus: self.shear_modulus, poisson: self.poisson }).with_method(self.hm_method),
             ModelName::LS1 => ContactLaw::LinearSpring(LinearSpring { kn: self.ls1, ks: self.ls1 }),
             ModelName::LS2 => ContactLaw::LinearSpring(LinearSpring { kn: self.ls2, ks: self.ls2 }),
         }
