@@ -33,12 +33,6 @@ pub const CASES: [&str; 4] = ["two-sphere", "impact", "cost", "packing"];
 
 /// Runs the case groups named in `only` (all when empty) into `out` and writes the report.
 pub fn run_selected(out: &Path, quick: bool, only: &[String]) -> Result<Outcome, String> {
-    run_selected_with(out, quick, only, None)
-}
-
-/// As [`run_selected`], with the generator of case 3's initial states (curvdem's lab, which
-/// only the `curvdem` binary can supply); without it case 3 reports an error.
-pub fn run_selected_with(out: &Path, quick: bool, only: &[String], generator: Option<packing::spec::Generator>) -> Result<Outcome, String> {
     for o in only {
         if !CASES.contains(&o.as_str()) {
             return Err(format!("unknown case `{o}`; known: {}", CASES.join(", ")));
@@ -80,7 +74,7 @@ pub fn run_selected_with(out: &Path, quick: bool, only: &[String], generator: Op
     done("cost", t, c4.checks.len(), c4.errors.len());
     errors.extend(c4.errors.iter().cloned());
     let t = case("packing");
-    let c3 = if want("packing") { packing::run(out, quick, generator) } else { Default::default() };
+    let c3 = if want("packing") { packing::run(out, quick) } else { Default::default() };
     done("packing", t, c3.checks.len(), c3.errors.len());
     errors.extend(c3.errors.iter().cloned());
     let checks: Vec<Check> = c1.checks.iter().chain(&c2.checks).chain(&c3.checks).chain(&c4.checks).cloned().collect();

@@ -138,7 +138,7 @@ impl Packing {
     }
 }
 
-/// What the generator of initial states is asked for.
+/// What the generator of initial states ([`super::state::packing_state`]) is asked for.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GenSpec {
     /// Number of spheres.
@@ -146,10 +146,6 @@ pub struct GenSpec {
     /// Specimen seed.
     pub seed: u64,
 }
-
-/// The generator of initial states (curvdem's lab, supplied by the `curvdem` binary, which
-/// this crate cannot depend on).
-pub type Generator<'a> = &'a dyn Fn(&GenSpec) -> Result<Packing, String>;
 
 /// The protocol of case 3.
 #[derive(Clone, Debug, PartialEq)]
