@@ -13,9 +13,9 @@ use curvdem::lab::rng::SplitMix;
 
 
 fn support(s: &Shape, p: &Pose, n: Vec3) -> Vec3 {
-    match s {
-        Shape::Sphere(sp) => p.position + n * sp.radius,
-        Shape::Superellipsoid(se) => p.position + p.orientation.rotate(se.support_point(p.orientation.inverse_rotate(n))),
+    match s.as_sphere() {
+        Some(sp) => p.position + n * sp.radius,
+        None => p.position + p.orientation.rotate(s.support_point(p.orientation.inverse_rotate(n))),
     }
 }
 

@@ -121,10 +121,7 @@ trait ShapeRadius {
 }
 impl ShapeRadius for ParticleSpec {
     fn shape_radius(&self) -> f64 {
-        match self.shape {
-            curvdem_kernels::shape::Shape::Sphere(s) => s.radius,
-            curvdem_kernels::shape::Shape::Superellipsoid(s) => s.bounding_radius(),
-        }
+        self.shape.bounding_radius()
     }
 }
 

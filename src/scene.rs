@@ -461,6 +461,8 @@ pub fn check_particle_sizes(specs: &[ParticleSpec]) -> Result<(), String> {
         let (axes, names): (Vec<f64>, &[&str]) = match &s.shape {
             Shape::Sphere(sp) => (vec![sp.radius], &["radius"]),
             Shape::Superellipsoid(se) => (vec![se.rx, se.ry, se.rz], &["rx", "ry", "rz"]),
+            // a kind the CSV layouts do not name: its length scale and bounding radius
+            other => (vec![other.length_scale(), other.bounding_radius()], &["size", "bounding radius"]),
         };
         for (&r, name) in axes.iter().zip(names) {
             if !(r >= PARTICLE_SIZE_MIN && r <= PARTICLE_SIZE_MAX) {

@@ -125,11 +125,11 @@ fn unit_normal(field: &str, n: [f64; 3]) -> Result<Vec3, CurvdemStatus> {
 /// Semi-axes in the curvature kernel's range (`tol::CURVATURE_SIZE_MIN..=MAX`).
 fn curvature_sizes(field: &str, s: &Shape) -> Result<(), CurvdemStatus> {
     // Spheres take the closed form 1/r, exact for every radius the shape accepts.
-    let axes = match s {
-        Shape::Sphere(_) => return Ok(()),
-        Shape::Superellipsoid(se) => [se.rx, se.ry, se.rz],
-    };
-    for r in axes {
+    if s.as_sphere().is_some() {
+        return Ok(());
+    }
+    // the body-frame box: a superellipsoid's semi-axes
+    for r in s.broad_phase_bounds().1.to_array() {
         if !(r >= tol::CURVATURE_SIZE_MIN && r <= tol::CURVATURE_SIZE_MAX) {
             return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, field, r, "1e-50 <= semi-axis <= 1e50 m (curvature)"));
         }

@@ -68,10 +68,7 @@ fn pose(b: &mut Bytes, spread: f64) -> Pose {
 
 /// The smallest semi-axis (or the radius).
 pub fn size(s: &Shape) -> f64 {
-    match s {
-        Shape::Sphere(s) => s.radius,
-        Shape::Superellipsoid(s) => s.rx.min(s.ry).min(s.rz),
-    }
+    s.length_scale()
 }
 
 /// Decodes a fuzz input.

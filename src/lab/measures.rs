@@ -78,12 +78,7 @@ pub fn mass_median_diameter(s: &Snapshot) -> f64 {
 
 /// True when the world point `x` lies inside particle `p`.
 fn contains(p: &crate::lab::snapshot::ParticleState, x: Vec3) -> bool {
-    use curvdem_kernels::shape::Shape;
-    let r = x - p.position;
-    match &p.shape {
-        Shape::Sphere(s) => r.norm2() <= s.radius * s.radius,
-        Shape::Superellipsoid(e) => e.implicit(p.orientation.inverse_rotate(r)) <= 0.0,
-    }
+    p.shape.contains_world(p.position, p.orientation, x)
 }
 
 /// Midpoint-rule volume of particle `p` inside the box `[a, b]` on a lattice of spacing about

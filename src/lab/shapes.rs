@@ -52,10 +52,7 @@ pub fn gamma(x: f64) -> f64 {
 
 /// Volume of a shape, m³.
 pub fn volume(shape: &Shape) -> f64 {
-    match shape {
-        Shape::Sphere(s) => s.volume(),
-        Shape::Superellipsoid(s) => s.volume(),
-    }
+    shape.volume()
 }
 
 /// Superellipsoid volume by the closed form above.
@@ -67,10 +64,7 @@ pub fn superellipsoid_volume(s: &Superellipsoid) -> f64 {
 
 /// Radius of the smallest origin-centred sphere containing the shape, m.
 pub fn bounding_radius(shape: &Shape) -> f64 {
-    match shape {
-        Shape::Sphere(s) => s.radius,
-        Shape::Superellipsoid(s) => s.bounding_radius(),
-    }
+    shape.bounding_radius()
 }
 
 /// Squared distance from the centre of the surface point at (θ, φ) in the first octant.

@@ -13,12 +13,14 @@ use curvdem_kernels::Vec3;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// (rx, ry, rz, ε1, ε2) of a shape; spheres are (r, r, r, 1, 1).
+/// (rx, ry, rz, ε1, ε2) of a shape: the half-extents of its body-frame box
+/// ([`Shape::broad_phase_bounds`]: a superellipsoid's semi-axes, a sphere's radius thrice) and
+/// the superellipsoid exponents. The format's only per-kind registration: a kind without
+/// exponents (sphere, capsule) writes (1, 1), so its glyph is the ellipsoid in its box.
 pub fn shape_params(s: &Shape) -> (f64, f64, f64, f64, f64) {
-    match s {
-        Shape::Sphere(s) => (s.radius, s.radius, s.radius, 1.0, 1.0),
-        Shape::Superellipsoid(e) => (e.rx, e.ry, e.rz, e.eps1, e.eps2),
-    }
+    let h = s.broad_phase_bounds().1;
+    let (e1, e2) = if let Shape::Superellipsoid(e) = s { (e.eps1, e.eps2) } else { (1.0, 1.0) };
+    (h.x, h.y, h.z, e1, e2)
 }
 
 /// The particle table: one row per particle.

@@ -26,13 +26,7 @@ pub struct DemRig {
 
 /// Mass and principal inertia of a grain of density `rho`.
 pub fn mass_properties(shape: &Shape, rho: f64) -> Result<(f64, Vec3), String> {
-    match shape {
-        Shape::Sphere(s) => {
-            let m = rho * s.volume();
-            Ok((m, Vec3::splat(0.4 * m * s.radius * s.radius)))
-        }
-        Shape::Superellipsoid(s) => Ok((s.mass(rho).map_err(|e| e.to_string())?, s.inertia(rho).map_err(|e| e.to_string())?)),
-    }
+    shape.mass_properties(rho).map_err(|e| e.to_string())
 }
 
 impl DemRig {

@@ -10,6 +10,8 @@ fn shape_rs(s: &Shape) -> String {
     match s {
         Shape::Sphere(s) => format!("Shape::Sphere(Sphere::new({:?}).unwrap())", s.radius),
         Shape::Superellipsoid(s) => format!("Shape::Superellipsoid(Superellipsoid::new({:?}, {:?}, {:?}, {:?}, {:?}).unwrap())", s.rx, s.ry, s.rz, s.eps1, s.eps2),
+        // the decoder draws spheres and superellipsoids only
+        other => format!("{other:?}"),
     }
 }
 

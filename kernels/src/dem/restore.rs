@@ -3,8 +3,8 @@
 //!
 //! A fresh world is valid by construction: every setter checks its input. A restored world
 //! bypasses the setters, so [`World::validate_restored`] applies the same checks to the
-//! restored state (the same kernel functions: [`Params::validate`], [`Sphere::new`],
-//! [`Superellipsoid::new`], positive mass and inertia, finite kinematics) and adds what the
+//! restored state (the same kernel functions: [`Params::validate`], each shape's
+//! [`ConvexShape::validate`](crate::shape::ConvexShape::validate), positive mass and inertia, finite kinematics) and adds what the
 //! step relies on without checking: every per-particle array has one entry per particle, the
 //! per-pair history is parallel to the neighbour list, the list's pairs are sorted and refer
 //! to existing particles, and the derived arrays (`radius`, `size`, `is_sphere`) agree with the
@@ -16,7 +16,6 @@ use core::fmt;
 
 use super::{Params, World};
 use crate::error::{check_positive, Error};
-use crate::shape::{Shape, Sphere, Superellipsoid};
 
 /// Largest `| |q| − 1 |` of a restored superellipsoid orientation (and `| |n| − 1 |` of a
 /// wall normal). The step keeps `q` unit to
@@ -113,16 +112,8 @@ impl World {
             finite3("vel", i, self.vel[i])?;
             finite3("omega", i, self.omega[i])?;
             finite3("angmom", i, self.angmom[i])?;
-            let (sphere, radius, size) = match self.shape[i] {
-                Shape::Sphere(s) => {
-                    let s = Sphere::new(s.radius).map_err(|e| err("shape", Some(i), e))?;
-                    (true, s.radius, s.radius)
-                }
-                Shape::Superellipsoid(se) => {
-                    let se = Superellipsoid::new(se.rx, se.ry, se.rz, se.eps1, se.eps2).map_err(|e| err("shape", Some(i), e))?;
-                    (false, se.bounding_radius(), se.rx.min(se.ry).min(se.rz))
-                }
-            };
+            self.shape[i].validate().map_err(|e| err("shape", Some(i), e))?;
+            let (sphere, radius, size) = super::world::shape_arrays(&self.shape[i]);
             if self.is_sphere[i] != sphere {
                 return Err(err("is_sphere", Some(i), Error::invalid("is_sphere", f64::from(u8::from(self.is_sphere[i])), "true exactly for a sphere `shape`")));
             }

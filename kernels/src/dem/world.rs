@@ -156,16 +156,8 @@ impl World {
         if !p.angular_velocity.is_finite() {
             return Err(Error::invalid("angular_velocity", f64::NAN, "finite components"));
         }
-        let (sphere, radius, size) = match p.shape {
-            Shape::Sphere(s) => {
-                check_positive("radius", s.radius)?;
-                (true, s.radius, s.radius)
-            }
-            Shape::Superellipsoid(se) => {
-                let se = crate::shape::Superellipsoid::new(se.rx, se.ry, se.rz, se.eps1, se.eps2)?;
-                (false, se.bounding_radius(), se.rx.min(se.ry).min(se.rz))
-            }
-        };
+        p.shape.validate()?;
+        let (sphere, radius, size) = shape_arrays(&p.shape);
         let q = if sphere {
             Quat::IDENTITY
         } else {
@@ -400,3 +392,9 @@ impl World {
     }
 }
 
+/// The per-particle arrays a shape determines, from its capabilities: whether it takes the
+/// sphere paths, its bounding radius (broad phase, time step) and its length scale (the
+/// overlap watchdog's size: the radius or smallest semi-axis).
+pub(super) fn shape_arrays(shape: &Shape) -> (bool, f64, f64) {
+    (shape.as_sphere().is_some(), shape.bounding_radius(), shape.length_scale())
+}

@@ -9,12 +9,11 @@
 //! 2.2e-16 (1 − |cos|), volume and inertia within 3.9e-16 relative
 //! (`kernels/tests/shape_capsule.rs`, tolerances `tol::CAPSULE_*`).
 //!
-//! Not yet a [`Shape`](crate::shape::Shape) kind: the DEM's particle setup and checkpoint
-//! validation match on the kinds exhaustively. Contacts come from the generic routines
-//! ([`crate::geom::contact_convex()`], [`crate::geom::contact_convex_plane()`]): plane contacts
-//! and contacts whose normal meets a cap are exact (tested against closed forms); a contact
-//! on the flank is reported as [`Error::NotConverged`], never as a wrong contact (see
-//! [`CapsuleSupport`]).
+//! A [`Shape`](crate::shape::Shape) kind, registered by its one line in `shape/mod.rs`.
+//! Through the generic routines ([`crate::geom::contact_convex()`],
+//! [`crate::geom::contact_convex_plane()`]) plane contacts and contacts whose normal meets a
+//! cap are exact (tested against closed forms); a contact on the flank is reported as
+//! [`Error::NotConverged`], never as a wrong contact (see [`CapsuleSupport`]).
 
 use crate::error::{check_positive, Error};
 use crate::linalg::{Quat, Vec3};
@@ -137,6 +136,11 @@ impl ConvexShape for Capsule {
     fn volume(&self) -> f64 { Capsule::volume(self) }
     fn inertia_per_density(&self) -> Vec3 { Capsule::inertia_per_density(self) }
     fn equivalent_diameter(&self) -> f64 { crate::math::cbrt(6.0 * Capsule::volume(self) / crate::math::PI) }
+    /// Distance to the axis segment at most `r`.
+    fn contains(&self, p: Vec3) -> bool {
+        let z = p.z.max(-self.half_length).min(self.half_length);
+        (p - Vec3::new(0.0, 0.0, z)).norm2() <= self.radius * self.radius
+    }
     fn bounding_radius(&self) -> f64 { self.half_length + self.radius }
     fn aabb_half_extents(&self, q: Quat) -> Vec3 {
         let a = q.rotate(Vec3::Z) * self.half_length;

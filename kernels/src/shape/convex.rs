@@ -7,7 +7,7 @@
 //! own file and is registered by one line in [`crate::shape`]; every contact pair, the plane
 //! contact and the contact curvatures then come from the generic routines.
 
-use crate::error::Error;
+use crate::error::{check_positive, Error};
 use crate::linalg::{Quat, Vec3};
 use crate::shape::support_map::SupportMap;
 use crate::shape::{CurvatureFrame, CurvatureLimits};
@@ -29,6 +29,24 @@ pub trait ConvexShape {
     fn inertia_per_density(&self) -> Vec3;
     /// Volume-equivalent diameter, m.
     fn equivalent_diameter(&self) -> f64;
+    /// Mass (kg) and principal moments of inertia about the body axes (kg m²) at `density`
+    /// (kg/m³): [`Self::volume`] and [`Self::inertia_per_density`] times the density. Errors
+    /// name `density` (in (0, inf)), `mass` or `inertia` (an overflowing or underflowing product).
+    fn mass_properties(&self, density: f64) -> Result<(f64, Vec3), Error> {
+        check_positive("density", density)?;
+        let (m, i) = (self.volume() * density, self.inertia_per_density() * density);
+        check_positive("mass", m)?;
+        for k in 0..3 {
+            check_positive("inertia", i[k])?;
+        }
+        Ok((m, i))
+    }
+
+    /// True when the body-frame point `p` lies in the closed body.
+    fn contains(&self, p: Vec3) -> bool;
+    /// True when the world point `x` lies in the closed body centred at `position` with
+    /// orientation `q` (body → world).
+    fn contains_world(&self, position: Vec3, q: Quat, x: Vec3) -> bool { self.contains(q.inverse_rotate(x - position)) }
 
     /// Radius of the smallest centred bounding sphere, m.
     fn bounding_radius(&self) -> f64;

@@ -6,7 +6,6 @@
 //! and [`SupportMap`](support_map::SupportMap) implementations) and one line in the
 //! registration below.
 
-pub mod capsule;
 pub mod convex;
 pub mod curvature;
 pub mod superellipsoid_curvature;
@@ -55,6 +54,8 @@ register_shapes! { $
     Sphere(sphere::Sphere),
     /// A superellipsoid (ellipsoids are the case ε1 = ε2 = 1).
     Superellipsoid(superellipsoid::Superellipsoid),
+    /// A capsule (spherocylinder).
+    Capsule(capsule::Capsule),
 }
 
 impl Shape {
@@ -70,6 +71,10 @@ impl Shape {
     pub fn inertia_per_density(&self) -> Vec3 { each_shape!(self, s => ConvexShape::inertia_per_density(s)) }
     /// Volume-equivalent diameter, m.
     pub fn equivalent_diameter(&self) -> f64 { each_shape!(self, s => ConvexShape::equivalent_diameter(s)) }
+    /// Mass and principal inertia at `density` (see [`ConvexShape::mass_properties`]).
+    pub fn mass_properties(&self, density: f64) -> Result<(f64, Vec3), Error> { each_shape!(self, s => s.mass_properties(density)) }
+    /// True when the world point `x` lies in the body at `position`, `q` (see [`ConvexShape::contains_world`]).
+    pub fn contains_world(&self, position: Vec3, q: Quat, x: Vec3) -> bool { each_shape!(self, s => s.contains_world(position, q, x)) }
     /// Radius of the smallest centred bounding sphere, m.
     pub fn bounding_radius(&self) -> f64 { each_shape!(self, s => ConvexShape::bounding_radius(s)) }
     /// Half-extents of the world AABB of the body rotated by `q`, m.

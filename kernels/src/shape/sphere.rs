@@ -70,6 +70,18 @@ impl ConvexShape for Sphere {
     fn volume(&self) -> f64 { Sphere::volume(self) }
     fn inertia_per_density(&self) -> Vec3 { Sphere::inertia_per_density(self) }
     fn equivalent_diameter(&self) -> f64 { 2.0 * self.radius }
+    /// `m = ρ 4/3 π r³`, `I = 2/5 m r²` (the same products as [`crate::dem::ParticleSpec::sphere`]).
+    fn mass_properties(&self, density: f64) -> Result<(f64, Vec3), Error> {
+        check_positive("density", density)?;
+        let m = density * self.volume();
+        check_positive("mass", m)?;
+        let i = 0.4 * m * self.radius * self.radius;
+        check_positive("inertia", i)?;
+        Ok((m, Vec3::splat(i)))
+    }
+    fn contains(&self, p: Vec3) -> bool { p.norm2() <= self.radius * self.radius }
+    /// Orientation-free: `|x − c|² ≤ r²` without a rotation.
+    fn contains_world(&self, position: Vec3, _q: Quat, x: Vec3) -> bool { self.contains(x - position) }
     fn bounding_radius(&self) -> f64 { self.radius }
     fn aabb_half_extents(&self, _q: Quat) -> Vec3 { Vec3::splat(self.radius) }
     #[inline]
