@@ -131,3 +131,11 @@ pub const CAPSULE_DIRECTION_ABS: f64 = 1e-15;
 /// Capsule volume and inertia against quadrature, relative: a handful of products; measured
 /// 3.9e-16.
 pub const CAPSULE_MASS_REL: f64 = 1e-15;
+
+/// Two capsule axes are taken as parallel when `1 − (a_i·a_j)² ≤` this (an angle below
+/// 1e-6 rad): the closest-point parameters `(e − b f)/(1 − b²)` lose all their digits there,
+/// and the contact is put at the middle of the axes' overlap instead. Exactly parallel unit
+/// axes give `1 − b²` of a few 1e-16 after a rotation, four orders below; the distance error
+/// of the choice is second order in the angle, below `1e-12 L²/d` (axis length `L`, distance
+/// `d` between the axes).
+pub const CAPSULE_PARALLEL_SIN2: f64 = 1e-12;

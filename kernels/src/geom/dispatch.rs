@@ -5,7 +5,7 @@ use crate::error::Error;
 use crate::geom::broad_phase::{bounding_spheres_overlap, Aabb};
 use crate::geom::contact_convex::{contact_convex, contact_convex_plane};
 use crate::geom::curvature::curvature_frame;
-use crate::geom::{contact_sphere_plane, contact_sphere_sphere, Contact, Plane, Pose, WarmStart};
+use crate::geom::{contact_capsule_capsule, contact_capsule_plane, contact_sphere_plane, contact_sphere_sphere, Contact, Plane, Pose, WarmStart};
 use crate::linalg::Vec3;
 use crate::shape::{each_shape, ContactCurvatures, CurvatureFrame, Shape};
 use crate::tol;
@@ -54,6 +54,10 @@ pub fn contact(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, w
     if let (Some(a), Some(b)) = (shape_i.as_sphere(), shape_j.as_sphere()) {
         return contact_sphere_sphere(pose_i.position, a.radius, pose_j.position, b.radius);
     }
+    if let (Some(a), Some(b)) = (shape_i.swept_segment(), shape_j.swept_segment()) {
+        let axis = |p: &Pose| p.orientation.rotate(Vec3::Z);
+        return contact_capsule_capsule(pose_i.position, axis(pose_i), a, pose_j.position, axis(pose_j), b);
+    }
     each_shape!(shape_i, a => each_shape!(shape_j, b => contact_convex(a, pose_i, b, pose_j, warm)))
 }
 
@@ -72,6 +76,9 @@ pub fn contact_plane(shape: &Shape, pose: &Pose, plane: &Plane) -> Result<Option
     }
     if let Some(s) = shape.as_sphere() {
         return Ok(contact_sphere_plane(pose.position, s.radius, plane));
+    }
+    if let Some(s) = shape.swept_segment() {
+        return Ok(contact_capsule_plane(pose.position, pose.orientation.rotate(Vec3::Z), s, plane));
     }
     Ok(each_shape!(shape, s => contact_convex_plane(s, pose, plane)))
 }

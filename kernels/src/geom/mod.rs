@@ -11,11 +11,14 @@
 //! |----------------------------|-----------------------------------------------------------------|------|
 //! | sphere–sphere              | closed form                                                     | [`contact_sphere_sphere()`] |
 //! | sphere–plane               | closed form                                                     | [`contact_sphere_plane()`] |
+//! | capsule–capsule, capsule–sphere | closed form: segment closest points, then two spheres      | [`contact_capsule_capsule()`] |
+//! | capsule–plane              | closed form: the end spheres                                    | [`contact_capsule_plane()`] |
 //! | any convex shape–plane     | support point with the plane's normal                           | [`contact_convex_plane()`] |
 //! | any two convex shapes      | common-normal Newton ([`common_normal`]) on the support maps, warm start | [`contact_convex()`] |
 //!
 //! [`dispatch::contact`] runs a broad phase ([`broad_phase`]: bounding spheres, then AABBs)
-//! on the shapes' bounds, takes a closed form when both bodies are spheres, and otherwise the
+//! on the shapes' bounds, takes a closed form when both bodies are spheres or sphere-swept
+//! segments ([`crate::shape::ConvexShape::swept_segment`]), and otherwise the
 //! generic routine, monomorphised for the pair of shape kinds
 //! ([`crate::shape::ConvexShape`], [`each_shape!`](crate::shape)). Curvatures at the contact
 //! (the inputs of the elliptical Hertz–Mindlin stiffness) are computed only on request by
@@ -146,12 +149,16 @@ pub struct WarmStart {
 
 pub mod broad_phase;
 pub mod common_normal;
+pub mod contact_capsule_capsule;
+pub mod contact_capsule_plane;
 pub mod contact_convex;
 pub mod contact_sphere_plane;
 pub mod contact_sphere_sphere;
 pub mod curvature;
 pub mod dispatch;
 
+pub use contact_capsule_capsule::{contact_capsule_capsule, segment_closest_parameters};
+pub use contact_capsule_plane::contact_capsule_plane;
 pub use contact_convex::{contact_convex, contact_convex_plane};
 pub use contact_sphere_plane::contact_sphere_plane;
 pub use contact_sphere_sphere::contact_sphere_sphere;

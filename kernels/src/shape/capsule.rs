@@ -19,6 +19,7 @@ use crate::error::{check_positive, Error};
 use crate::linalg::{Quat, Vec3};
 use crate::shape::superellipsoid_curvature::{CURVATURE_CEILING_FACTOR, CURVATURE_FLOOR_FACTOR};
 use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
+use crate::shape::convex::SweptSegment;
 use crate::shape::{ConvexShape, CurvatureFrame, CurvatureLimits};
 
 /// A capsule: axis segment of half-length `half_length` along body z, radius `radius` (m).
@@ -154,4 +155,5 @@ impl ConvexShape for Capsule {
     }
     fn curvature(&self, p: Vec3) -> CurvatureFrame { Capsule::curvature(self, p) }
     fn curvature_limits(&self) -> CurvatureLimits { Capsule::curvature_limits(self) }
+    fn swept_segment(&self) -> Option<SweptSegment> { Some(SweptSegment { half_length: self.half_length, radius: self.radius }) }
 }

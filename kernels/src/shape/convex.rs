@@ -12,6 +12,17 @@ use crate::linalg::{Quat, Vec3};
 use crate::shape::support_map::SupportMap;
 use crate::shape::{CurvatureFrame, CurvatureLimits};
 
+/// A body that is the set of points within `radius` of the body-z segment from
+/// `(0, 0, −half_length)` to `(0, 0, half_length)`: a capsule, or a sphere (`half_length = 0`).
+/// Its contacts have closed forms (segment closest points, then two spheres).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweptSegment {
+    /// Half-length of the axis segment (0 for a sphere), m.
+    pub half_length: f64,
+    /// Radius, m.
+    pub radius: f64,
+}
+
 /// A smooth convex body shape.
 pub trait ConvexShape {
     /// The body posed in the solver's frame, seen through its support map.
@@ -68,6 +79,10 @@ pub trait ConvexShape {
     fn curvature(&self, p: Vec3) -> CurvatureFrame;
     /// Bounds applied to the curvatures before they enter the HM stiffness.
     fn curvature_limits(&self) -> CurvatureLimits;
+    /// The body as a sphere-swept segment, when it is one: the dispatcher then takes the
+    /// closed-form contacts ([`crate::geom::contact_capsule_capsule()`],
+    /// [`crate::geom::contact_capsule_plane()`]). `None` (the default): the generic routines.
+    fn swept_segment(&self) -> Option<SweptSegment> { None }
 
     /// Principal curvatures at the world surface point `p` of the body centred at `position`
     /// with orientation `q` (body → world), `dir1` in the world frame; an error naming

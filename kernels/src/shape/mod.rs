@@ -14,7 +14,7 @@ pub mod superellipsoid_support;
 pub mod superellipsoid_surface;
 pub mod support_map;
 
-pub use convex::ConvexShape;
+pub use convex::{ConvexShape, SweptSegment};
 pub use curvature::{ContactCurvatures, CurvatureFrame};
 pub use superellipsoid_curvature::{curvature_from_gradient_hessian, CurvatureLimits};
 pub use superellipsoid_surface::ParamDerivatives;
@@ -89,6 +89,9 @@ impl Shape {
     pub fn support_point(&self, d: Vec3) -> Vec3 { each_shape!(self, s => ConvexShape::support_point(s, d)) }
     /// Principal curvatures at the body-frame surface point `p` (`dir1` in the body frame).
     pub fn curvature(&self, p: Vec3) -> CurvatureFrame { each_shape!(self, s => ConvexShape::curvature(s, p)) }
+    /// The body as a sphere-swept segment, when it is one (see [`ConvexShape::swept_segment`]).
+    #[inline]
+    pub fn swept_segment(&self) -> Option<SweptSegment> { each_shape!(self, s => s.swept_segment()) }
     /// Curvature bounds of the HM stiffness.
     pub fn curvature_limits(&self) -> CurvatureLimits { each_shape!(self, s => ConvexShape::curvature_limits(s)) }
     /// [`Self::curvature`] clamped by [`Self::curvature_limits`]: what the HM stiffness uses.

@@ -4,6 +4,7 @@ use crate::error::{check_positive, Error};
 use crate::linalg::{Quat, Vec3};
 use crate::shape::superellipsoid_curvature::{CURVATURE_CEILING_FACTOR, CURVATURE_FLOOR_FACTOR};
 use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
+use crate::shape::convex::SweptSegment;
 use crate::shape::{ConvexShape, CurvatureFrame, CurvatureLimits};
 
 /// A sphere of radius `radius` (m), centred at the body origin.
@@ -93,4 +94,5 @@ impl ConvexShape for Sphere {
     fn posed(&self, centre: Vec3, _q: Quat, _scale: f64) -> SphereSupport { SphereSupport { c: centre, r: self.radius } }
     fn curvature(&self, p: Vec3) -> CurvatureFrame { Sphere::curvature(self, p) }
     fn curvature_limits(&self) -> CurvatureLimits { Sphere::curvature_limits(self) }
+    fn swept_segment(&self) -> Option<SweptSegment> { Some(SweptSegment { half_length: 0.0, radius: self.radius }) }
 }
