@@ -139,3 +139,17 @@ pub const CAPSULE_MASS_REL: f64 = 1e-15;
 /// of the choice is second order in the angle, below `1e-12 L²/d` (axis length `L`, distance
 /// `d` between the axes).
 pub const CAPSULE_PARALLEL_SIN2: f64 = 1e-12;
+/// Closed-form capsule contacts against the nested ternary search of
+/// `kernels/tests/geom_capsule.rs` (400 random overlapping pairs), in units of the smaller
+/// radius: δ, the surface points' distance from their axes and `point_j − point_i + δ n`.
+/// A few dot products, one division and a square root; measured 2.0e-15. Bound 5× that.
+pub const CAPSULE_CONTACT_DELTA_REL: f64 = 1e-14;
+/// Symmetry i ↔ j and invariance under a rigid motion of the capsule pair (δ, normal, points,
+/// in units of the smaller radius): the closest-point parameters of nearly parallel axes are
+/// ill-conditioned (`1/(1 − b²)`), so the points move by more than δ; measured 6.9e-14 over
+/// 300 pairs. Bound 4× that.
+pub const CAPSULE_CONTACT_PROPERTY: f64 = 3e-13;
+/// Capsules of half-length h → 0 against the sphere pair, in units of h: each axis point lies
+/// within h of its centre, so δ and the point move by at most 2h (plus rounding, 1e-7 h at
+/// h = 1e-9 m); measured 1.94 h.
+pub const CAPSULE_SPHERE_LIMIT_H: f64 = 2.0 + 1e-6;
