@@ -153,3 +153,16 @@ pub const CAPSULE_CONTACT_PROPERTY: f64 = 3e-13;
 /// within h of its centre, so δ and the point move by at most 2h (plus rounding, 1e-7 h at
 /// h = 1e-9 m); measured 1.94 h.
 pub const CAPSULE_SPHERE_LIMIT_H: f64 = 2.0 + 1e-6;
+
+/// Capsules settled on a floor (`kernels/tests/dem_capsule.rs`, four capsules, 0.15 s, local
+/// damping 0.3): kinetic energy per particle in units of `m g r`; measured 2.3e-14 (HM) and
+/// 4.5e-15 (LS), the round-off floor of the forces' balance. A capsule that rocks between its
+/// ends (a plane contact jumping from end to end) stays orders above it.
+pub const DEM_CAPSULE_REST_KINETIC: f64 = 2e-13;
+/// Capsules settled on a floor: `|z/r − 1|` (the floor overlap under the weight) and the axis'
+/// vertical component of the capsules lying on it; measured 1.3e-6 (HM overlap).
+pub const DEM_CAPSULE_REST_FLAT: f64 = 1e-5;
+/// Capsule `contains` on an 80³ midpoint lattice over the bounding box against the closed-form
+/// volume, relative: the lattice's error is that of the cells cut by the surface; measured
+/// up to 3.4e-4 (three shapes). Distance to the axis line instead of the segment: 0.2 to 0.5.
+pub const CAPSULE_LATTICE_VOLUME_REL: f64 = 1e-3;

@@ -155,3 +155,33 @@ fn flank_contacts_are_reported_not_wrong() {
         }
     }
 }
+
+/// `contains` against the closed-form volume: the fraction of a lattice over the bounding box
+/// inside the capsule, times the box volume (midpoint rule, 80³ points; error ~ surface cells).
+/// Also the mass properties: the volume and inertia per density times the density.
+#[test]
+fn capsule_contains_and_mass_properties() {
+    use curvdem_kernels::shape::ConvexShape;
+    for (h, r) in [(1.0, 0.5), (0.2, 1.0), (3.0, 0.25)] {
+        let cap = Capsule::new(h, r).unwrap();
+        let n = 80;
+        let half = Vec3::new(r, r, h + r);
+        let mut inside = 0usize;
+        for i in 0..n {
+            for j in 0..n {
+                for k in 0..n {
+                    let f = |m: usize| (m as f64 + 0.5) / n as f64 * 2.0 - 1.0;
+                    if cap.contains(Vec3::new(f(i) * half.x, f(j) * half.y, f(k) * half.z)) {
+                        inside += 1;
+                    }
+                }
+            }
+        }
+        let v = inside as f64 / (n * n * n) as f64 * 8.0 * half.x * half.y * half.z;
+        let err = (v / cap.volume() - 1.0).abs();
+        eprintln!("capsule h {h}, r {r}: lattice volume error {err:.2e}");
+        assert!(err <= curvdem_kernels::tol::CAPSULE_LATTICE_VOLUME_REL, "h {h}, r {r}: lattice volume {v} vs {} ({err:e})", cap.volume());
+        let (m, i) = cap.mass_properties(2.0).unwrap();
+        assert_eq!((m, i), (cap.volume() * 2.0, cap.inertia_per_density() * 2.0));
+    }
+}

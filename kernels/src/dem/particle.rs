@@ -39,6 +39,15 @@ impl ParticleSpec {
         })
     }
 
+    /// A particle of any shape at rest at `position` with orientation `orientation` and
+    /// density `density` (kg/m³); mass and inertia from [`Shape::mass_properties`]. Errors
+    /// name the shape's field, `density`, `mass` or `inertia`.
+    pub fn at_rest(shape: Shape, position: Vec3, orientation: Quat, density: f64) -> Result<Self, Error> {
+        shape.validate()?;
+        let (mass, inertia) = shape.mass_properties(density)?;
+        Ok(ParticleSpec { shape, position, orientation, velocity: Vec3::ZERO, angular_velocity: Vec3::ZERO, mass, inertia })
+    }
+
     /// A sphere of radius `r` at rest at `position` with density `density` (kg/m³):
     /// `m = ρ 4/3 π r³`, `I = 2/5 m r²`; an error names `mass` or `inertia` when the product
     /// overflows or underflows (e.g. r = 1e110 m).
