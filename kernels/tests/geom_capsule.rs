@@ -152,6 +152,12 @@ fn parallel_flanks_contact_at_the_middle_of_the_overlap() {
         let mid = ci + axis * (0.5 * (lo + hi)) + side * (a.radius - 0.5 * (1.2 - 1.1));
         let err = (k.delta - 0.1).abs().max((k.point - mid).norm()).max((k.normal - side).norm());
         assert!(err <= 1e-14, "shift {shift}: {k:?} vs midpoint {mid:?} ({err:e})");
+        // axes θ = 1e-7 rad apart (1 − b² ≈ 1e-14): parallel within tol::CAPSULE_PARALLEL_SIN2,
+        // the same contact up to the tilt's own motion of the points, θ (D + L) ≤ 4e-7 (the
+        // exact closest points would be at an axis end, ~1 away)
+        let tilted = Quat::from_axis_angle(side.cross(axis), 1e-7).rotate(axis);
+        let kt = contact_capsule_capsule(ci, axis, a, cj, tilted, b).unwrap().unwrap();
+        assert!((kt.point - k.point).norm() <= 4e-7 && (kt.delta - k.delta).abs() <= 4e-7, "shift {shift}, near-parallel: {kt:?} vs {k:?}");
         // antiparallel axes: the same line contact
         let ka = contact_capsule_capsule(ci, axis, a, cj, -axis, b).unwrap().unwrap();
         assert!((ka.point - k.point).norm() <= 1e-14 && (ka.delta - k.delta).abs() <= 1e-15, "antiparallel: {ka:?}");
