@@ -9,10 +9,13 @@
 //! 2.2e-16 (1 − |cos|), volume and inertia within 3.9e-16 relative
 //! (`kernels/tests/shape_capsule.rs`, tolerances `tol::CAPSULE_*`).
 //!
-//! A [`Shape`](crate::shape::Shape) kind, registered by its one line in `shape/mod.rs`.
-//! Through the generic routines ([`crate::geom::contact_convex()`],
-//! [`crate::geom::contact_convex_plane()`]) plane contacts and contacts whose normal meets a
-//! cap are exact (tested against closed forms); a contact on the flank is reported as
+//! A [`Shape`](crate::shape::Shape) kind, registered by its one line in `shape/mod.rs`. Its
+//! contacts are closed forms, chosen by the dispatcher through
+//! [`ConvexShape::swept_segment`]: [`crate::geom::contact_capsule_capsule()`] (capsules and
+//! spheres) and [`crate::geom::contact_capsule_plane()`]. Through the generic routines
+//! ([`crate::geom::contact_convex()`], [`crate::geom::contact_convex_plane()`]), which a
+//! capsule–superellipsoid pair takes, plane contacts and contacts whose normal meets a cap
+//! are exact (tested against closed forms); a contact on the flank is reported as
 //! [`Error::NotConverged`], never as a wrong contact (see [`CapsuleSupport`]).
 
 use crate::error::{check_positive, Error};
@@ -97,8 +100,9 @@ impl Capsule {
 /// the support map jumps along the flank (the body is not strictly convex; the tensor is
 /// unbounded along `a` there): the common-normal Newton run cannot converge onto that kink,
 /// and a flank contact ends as [`Error::NotConverged`] after the fallback (every flank case
-/// tried, `shape_capsule::flank_contacts_are_reported_not_wrong`). A closed-form
-/// segment-distance pair routine is the fix.
+/// tried, `shape_capsule::flank_contacts_are_reported_not_wrong`). Capsule–capsule,
+/// capsule–sphere and capsule–plane contacts therefore take the closed forms; a
+/// capsule–superellipsoid flank contact still ends as [`Error::NotConverged`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CapsuleSupport {
     /// Centre, in the solver's frame.
