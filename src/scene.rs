@@ -54,7 +54,7 @@ use serde::Deserialize;
 use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, WallControl, World};
 use curvdem_kernels::law::{ContactLaw, TangentialHistory, WallLaw};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
-use curvdem_kernels::shape::{Shape, Superellipsoid};
+use curvdem_kernels::shape::{Capsule, Shape, Superellipsoid};
 use curvdem_kernels::{Method, Quat, Vec3};
 
 use crate::lab::rng::SplitMix;
@@ -450,7 +450,8 @@ impl RunScene {
     }
 }
 
-/// Particle sizes of CSV rows: each sphere radius and superellipsoid semi-axis in
+/// Particle sizes of CSV rows: each sphere radius, superellipsoid semi-axis and capsule radius
+/// and length `h + r` in
 /// [`PARTICLE_SIZE_MIN`, `PARTICLE_SIZE_MAX`], the largest bounding radius at most
 /// [`PARTICLE_SIZE_RATIO_MAX`] times the smallest. Errors name the row (1-based data row)
 /// and column.
@@ -458,10 +459,12 @@ pub fn check_particle_sizes(specs: &[ParticleSpec]) -> Result<(), String> {
     let mut smallest = (f64::INFINITY, 0usize);
     let mut largest = (0.0f64, 0usize);
     for (row, s) in specs.iter().enumerate() {
+        #[allow(unreachable_patterns)]
         let (axes, names): (Vec<f64>, &[&str]) = match &s.shape {
             Shape::Sphere(sp) => (vec![sp.radius], &["radius"]),
             Shape::Superellipsoid(se) => (vec![se.rx, se.ry, se.rz], &["rx", "ry", "rz"]),
-            // a kind the CSV layouts do not name: its length scale and bounding radius
+            Shape::Capsule(c) => (vec![c.radius, c.half_length + c.radius], &["radius", "half_length + radius"]),
+            // a kind the CSV layouts do not name (unreachable until one is registered): its length scale and bounding radius
             other => (vec![other.length_scale(), other.bounding_radius()], &["size", "bounding radius"]),
         };
         for (&r, name) in axes.iter().zip(names) {
@@ -482,10 +485,12 @@ pub fn check_particle_sizes(specs: &[ParticleSpec]) -> Result<(), String> {
     Ok(())
 }
 
-/// Reads `x,y,z,radius` (spheres) or `x,y,z,rx,ry,rz,eps1,eps2,qw,qx,qy,qz` (superellipsoids)
-/// rows; mass and inertia from `density` (superellipsoids: the shape module's closed forms).
-/// A column that the chosen layout does not read (a `radius` next to the superellipsoid
-/// columns, part of them, velocities) is refused, naming it: it would be silently ignored.
+/// Reads `x,y,z,radius` (spheres), `x,y,z,rx,ry,rz,eps1,eps2,qw,qx,qy,qz` (superellipsoids)
+/// or `x,y,z,half_length,radius,qw,qx,qy,qz` (capsules, axis along body z) rows; mass and
+/// inertia from `density` (the shape module's closed forms). A column that the chosen layout
+/// does not read (a `radius` next to the superellipsoid columns, part of them, velocities) is
+/// refused, naming it: it would be silently ignored. The layouts are this format's
+/// registration of the shape kinds: a kind without one cannot be read from CSV.
 pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>, String> {
     let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).comment(Some(b'#')).from_path(path).map_err(|e| format!("particles.csv {}: {e}", path.display()))?;
     let headers = rdr.headers().map_err(|e| format!("particles.csv header: {e}"))?.clone();
@@ -495,12 +500,29 @@ pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>
     let se_cols = ["rx", "ry", "rz", "eps1", "eps2", "qw", "qx", "qy", "qz"];
     let se: Option<Vec<usize>> = se_cols.iter().map(|c| col(c)).collect();
     let ir = col("radius");
+    let cap_cols = ["half_length", "radius", "qw", "qx", "qy", "qz"];
+    let cap: Option<Vec<usize>> = if se.is_none() && col("half_length").is_some() { cap_cols.iter().map(|c| col(c)).collect() } else { None };
+    if se.is_none() && col("half_length").is_some() && cap.is_none() {
+        return Err("particles.csv: column `half_length` (capsules) needs all of half_length,radius,qw,qx,qy,qz".into());
+    }
     if se.is_none() && ir.is_none() {
         return Err("particles.csv: need column `radius` (spheres) or rx,ry,rz,eps1,eps2,qw,qx,qy,qz (superellipsoids)".into());
     }
-    let used: &[&str] = if se.is_some() { &["x", "y", "z", "rx", "ry", "rz", "eps1", "eps2", "qw", "qx", "qy", "qz"] } else { &["x", "y", "z", "radius"] };
+    let used: &[&str] = if se.is_some() {
+        &["x", "y", "z", "rx", "ry", "rz", "eps1", "eps2", "qw", "qx", "qy", "qz"]
+    } else if cap.is_some() {
+        &["x", "y", "z", "half_length", "radius", "qw", "qx", "qy", "qz"]
+    } else {
+        &["x", "y", "z", "radius"]
+    };
     if let Some(h) = headers.iter().find(|h| !used.contains(h)) {
-        let layout = if se.is_some() { "superellipsoid columns x,y,z,rx,ry,rz,eps1,eps2,qw,qx,qy,qz" } else { "sphere columns x,y,z,radius (superellipsoids need all of rx,ry,rz,eps1,eps2,qw,qx,qy,qz)" };
+        let layout = if se.is_some() {
+            "superellipsoid columns x,y,z,rx,ry,rz,eps1,eps2,qw,qx,qy,qz"
+        } else if cap.is_some() {
+            "capsule columns x,y,z,half_length,radius,qw,qx,qy,qz"
+        } else {
+            "sphere columns x,y,z,radius (superellipsoids need all of rx,ry,rz,eps1,eps2,qw,qx,qy,qz)"
+        };
         return Err(format!("particles.csv: column `{h}` is not read with the {layout}; remove it"));
     }
     let mut out = Vec::new();
@@ -511,16 +533,24 @@ pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>
             f.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("particles.csv row {}, column `{name}`: `{f}` is not a finite number", row + 1))
         };
         let pos = Vec3::new(num(ix, "x")?, num(iy, "y")?, num(iz, "z")?);
-        let spec = if let Some(se) = &se {
-            let v: Vec<f64> = se.iter().zip(se_cols).map(|(&i, n)| num(i, n)).collect::<Result<_, _>>()?;
-            let s = Superellipsoid::new(v[0], v[1], v[2], v[3], v[4]).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?;
-            let q = Quat::new(v[5], v[6], v[7], v[8]);
+        let unit_quat = |v: &[f64]| -> Result<Quat, String> {
+            let q = Quat::new(v[0], v[1], v[2], v[3]);
             let n = q.norm();
             if !(n > 0.0 && n.is_finite()) {
                 return Err(format!("particles.csv row {}: quaternion (qw,qx,qy,qz) has norm {n}: valid range is 0 < norm < inf (it is normalised)", row + 1));
             }
-            let q = Quat::new(q.w / n, q.x / n, q.y / n, q.z / n);
+            Ok(Quat::new(q.w / n, q.x / n, q.y / n, q.z / n))
+        };
+        let spec = if let Some(se) = &se {
+            let v: Vec<f64> = se.iter().zip(se_cols).map(|(&i, n)| num(i, n)).collect::<Result<_, _>>()?;
+            let s = Superellipsoid::new(v[0], v[1], v[2], v[3], v[4]).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?;
+            let q = unit_quat(&v[5..9])?;
             ParticleSpec::superellipsoid(s, pos, q, density).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?
+        } else if let Some(cap) = &cap {
+            let v: Vec<f64> = cap.iter().zip(cap_cols).map(|(&i, n)| num(i, n)).collect::<Result<_, _>>()?;
+            let s = Capsule::new(v[0], v[1]).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?;
+            let q = unit_quat(&v[2..6])?;
+            ParticleSpec::at_rest(Shape::Capsule(s), pos, q, density).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?
         } else {
             let r = num(ir.unwrap(), "radius")?;
             ParticleSpec::sphere(r, pos, density).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?

@@ -129,3 +129,22 @@ fn committed_scenes_still_validate() {
         s.build(&root).unwrap_or_else(|e| panic!("{name}: {e}"));
     }
 }
+
+/// Capsule rows: `x,y,z,half_length,radius,qw,qx,qy,qz` (the quaternion normalised), run
+/// through the closed-form capsule contacts; partial capsule columns, a stray column or an
+/// out-of-range size are refused naming it.
+#[test]
+fn capsule_rows_are_read_and_checked() {
+    let text = format!("{BOX}{CSV_SCENE}{HM}{WALLS}{RUN}");
+    let rows = "x,y,z,half_length,radius,qw,qx,qy,qz\n1e-3,1e-3,6e-4,3e-4,2.5e-4,2,0,0,0\n1e-3,1e-3,1.5e-3,2e-4,2.5e-4,1,1,0,0\n";
+    let dt = try_scene("capsules", &text, Some(rows)).unwrap();
+    assert!(dt > 0.0);
+    let specs = scene::read_particles_csv(&dir("capsules").join("p.csv"), 2650.0).unwrap();
+    let cap = curvdem_kernels::shape::Capsule::new(3e-4, 2.5e-4).unwrap();
+    assert_eq!(specs[0].shape, curvdem_kernels::shape::Shape::Capsule(cap));
+    assert_eq!((specs[0].orientation.w, specs[0].mass), (1.0, 2650.0 * cap.volume()));
+    assert!((specs[1].orientation.norm() - 1.0).abs() <= 1e-15);
+    refused("cap_partial", &text, Some("x,y,z,half_length,radius\n1e-3,1e-3,1e-3,3e-4,2.5e-4\n"), &["`half_length` (capsules) needs all of half_length,radius,qw,qx,qy,qz"]);
+    refused("cap_stray", &text, Some("x,y,z,half_length,radius,qw,qx,qy,qz,rx\n1e-3,1e-3,1e-3,3e-4,2.5e-4,1,0,0,0,1\n"), &["column `rx` is not read with the capsule columns"]);
+    refused("cap_radius", &text, Some("x,y,z,half_length,radius,qw,qx,qy,qz\n1e-3,1e-3,1e-3,3e-4,1e-30,1,0,0,0\n"), &["particles.csv row 1", "radius"]);
+}
