@@ -131,3 +131,38 @@ pub const CAPSULE_DIRECTION_ABS: f64 = 1e-15;
 /// Capsule volume and inertia against quadrature, relative: a handful of products; measured
 /// 3.9e-16.
 pub const CAPSULE_MASS_REL: f64 = 1e-15;
+
+/// Two capsule axes are taken as parallel when `1 − (a_i·a_j)² ≤` this (an angle below
+/// 1e-6 rad): the closest-point parameters `(e − b f)/(1 − b²)` lose all their digits there,
+/// and the contact is put at the middle of the axes' overlap instead. Exactly parallel unit
+/// axes give `1 − b²` of a few 1e-16 after a rotation, four orders below; the distance error
+/// of the choice is second order in the angle, below `1e-12 L²/d` (axis length `L`, distance
+/// `d` between the axes).
+pub const CAPSULE_PARALLEL_SIN2: f64 = 1e-12;
+/// Closed-form capsule contacts against the nested ternary search of
+/// `kernels/tests/geom_capsule.rs` (400 random overlapping pairs), in units of the smaller
+/// radius: δ, the surface points' distance from their axes and `point_j − point_i + δ n`.
+/// A few dot products, one division and a square root; measured 2.0e-15. Bound 5× that.
+pub const CAPSULE_CONTACT_DELTA_REL: f64 = 1e-14;
+/// Symmetry i ↔ j and invariance under a rigid motion of the capsule pair (δ, normal, points,
+/// in units of the smaller radius): the closest-point parameters of nearly parallel axes are
+/// ill-conditioned (`1/(1 − b²)`), so the points move by more than δ; measured 6.9e-14 over
+/// 300 pairs. Bound 4× that.
+pub const CAPSULE_CONTACT_PROPERTY: f64 = 3e-13;
+/// Capsules of half-length h → 0 against the sphere pair, in units of h: each axis point lies
+/// within h of its centre, so δ and the point move by at most 2h (plus rounding, 1e-7 h at
+/// h = 1e-9 m); measured 1.94 h.
+pub const CAPSULE_SPHERE_LIMIT_H: f64 = 2.0 + 1e-6;
+
+/// Capsules settled on a floor (`kernels/tests/dem_capsule.rs`, four capsules, 0.15 s, local
+/// damping 0.3): kinetic energy per particle in units of `m g r`; measured 2.3e-14 (HM) and
+/// 4.5e-15 (LS), the round-off floor of the forces' balance. A capsule that rocks between its
+/// ends (a plane contact jumping from end to end) stays orders above it.
+pub const DEM_CAPSULE_REST_KINETIC: f64 = 2e-13;
+/// Capsules settled on a floor: `|z/r − 1|` (the floor overlap under the weight) and the axis'
+/// vertical component of the capsules lying on it; measured 1.3e-6 (HM overlap).
+pub const DEM_CAPSULE_REST_FLAT: f64 = 1e-5;
+/// Capsule `contains` on an 80³ midpoint lattice over the bounding box against the closed-form
+/// volume, relative: the lattice's error is that of the cells cut by the surface; measured
+/// up to 3.4e-4 (three shapes). Distance to the axis line instead of the segment: 0.2 to 0.5.
+pub const CAPSULE_LATTICE_VOLUME_REL: f64 = 1e-3;

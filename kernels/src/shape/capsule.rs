@@ -9,17 +9,20 @@
 //! 2.2e-16 (1 − |cos|), volume and inertia within 3.9e-16 relative
 //! (`kernels/tests/shape_capsule.rs`, tolerances `tol::CAPSULE_*`).
 //!
-//! Not yet a [`Shape`](crate::shape::Shape) kind: the DEM's particle setup and checkpoint
-//! validation match on the kinds exhaustively. Contacts come from the generic routines
-//! ([`crate::geom::contact_convex()`], [`crate::geom::contact_convex_plane()`]): plane contacts
-//! and contacts whose normal meets a cap are exact (tested against closed forms); a contact
-//! on the flank is reported as [`Error::NotConverged`], never as a wrong contact (see
-//! [`CapsuleSupport`]).
+//! A [`Shape`](crate::shape::Shape) kind, registered by its one line in `shape/mod.rs`. Its
+//! contacts are closed forms, chosen by the dispatcher through
+//! [`ConvexShape::swept_segment`]: [`crate::geom::contact_capsule_capsule()`] (capsules and
+//! spheres) and [`crate::geom::contact_capsule_plane()`]. Through the generic routines
+//! ([`crate::geom::contact_convex()`], [`crate::geom::contact_convex_plane()`]), which a
+//! capsule–superellipsoid pair takes, plane contacts and contacts whose normal meets a cap
+//! are exact (tested against closed forms); a contact on the flank is reported as
+//! [`Error::NotConverged`], never as a wrong contact (see [`CapsuleSupport`]).
 
 use crate::error::{check_positive, Error};
 use crate::linalg::{Quat, Vec3};
 use crate::shape::superellipsoid_curvature::{CURVATURE_CEILING_FACTOR, CURVATURE_FLOOR_FACTOR};
 use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
+use crate::shape::convex::SweptSegment;
 use crate::shape::{ConvexShape, CurvatureFrame, CurvatureLimits};
 
 /// A capsule: axis segment of half-length `half_length` along body z, radius `radius` (m).
@@ -97,8 +100,9 @@ impl Capsule {
 /// the support map jumps along the flank (the body is not strictly convex; the tensor is
 /// unbounded along `a` there): the common-normal Newton run cannot converge onto that kink,
 /// and a flank contact ends as [`Error::NotConverged`] after the fallback (every flank case
-/// tried, `shape_capsule::flank_contacts_are_reported_not_wrong`). A closed-form
-/// segment-distance pair routine is the fix.
+/// tried, `shape_capsule::flank_contacts_are_reported_not_wrong`). Capsule–capsule,
+/// capsule–sphere and capsule–plane contacts therefore take the closed forms; a
+/// capsule–superellipsoid flank contact still ends as [`Error::NotConverged`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CapsuleSupport {
     /// Centre, in the solver's frame.
@@ -137,6 +141,11 @@ impl ConvexShape for Capsule {
     fn volume(&self) -> f64 { Capsule::volume(self) }
     fn inertia_per_density(&self) -> Vec3 { Capsule::inertia_per_density(self) }
     fn equivalent_diameter(&self) -> f64 { crate::math::cbrt(6.0 * Capsule::volume(self) / crate::math::PI) }
+    /// Distance to the axis segment at most `r`.
+    fn contains(&self, p: Vec3) -> bool {
+        let z = p.z.max(-self.half_length).min(self.half_length);
+        (p - Vec3::new(0.0, 0.0, z)).norm2() <= self.radius * self.radius
+    }
     fn bounding_radius(&self) -> f64 { self.half_length + self.radius }
     fn aabb_half_extents(&self, q: Quat) -> Vec3 {
         let a = q.rotate(Vec3::Z) * self.half_length;
@@ -150,4 +159,5 @@ impl ConvexShape for Capsule {
     }
     fn curvature(&self, p: Vec3) -> CurvatureFrame { Capsule::curvature(self, p) }
     fn curvature_limits(&self) -> CurvatureLimits { Capsule::curvature_limits(self) }
+    fn swept_segment(&self) -> Option<SweptSegment> { Some(SweptSegment { half_length: self.half_length, radius: self.radius }) }
 }

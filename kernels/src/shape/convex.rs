@@ -7,10 +7,21 @@
 //! own file and is registered by one line in [`crate::shape`]; every contact pair, the plane
 //! contact and the contact curvatures then come from the generic routines.
 
-use crate::error::Error;
+use crate::error::{check_positive, Error};
 use crate::linalg::{Quat, Vec3};
 use crate::shape::support_map::SupportMap;
 use crate::shape::{CurvatureFrame, CurvatureLimits};
+
+/// A body that is the set of points within `radius` of the body-z segment from
+/// `(0, 0, −half_length)` to `(0, 0, half_length)`: a capsule, or a sphere (`half_length = 0`).
+/// Its contacts have closed forms (segment closest points, then two spheres).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweptSegment {
+    /// Half-length of the axis segment (0 for a sphere), m.
+    pub half_length: f64,
+    /// Radius, m.
+    pub radius: f64,
+}
 
 /// A smooth convex body shape.
 pub trait ConvexShape {
@@ -29,6 +40,24 @@ pub trait ConvexShape {
     fn inertia_per_density(&self) -> Vec3;
     /// Volume-equivalent diameter, m.
     fn equivalent_diameter(&self) -> f64;
+    /// Mass (kg) and principal moments of inertia about the body axes (kg m²) at `density`
+    /// (kg/m³): [`Self::volume`] and [`Self::inertia_per_density`] times the density. Errors
+    /// name `density` (in (0, inf)), `mass` or `inertia` (an overflowing or underflowing product).
+    fn mass_properties(&self, density: f64) -> Result<(f64, Vec3), Error> {
+        check_positive("density", density)?;
+        let (m, i) = (self.volume() * density, self.inertia_per_density() * density);
+        check_positive("mass", m)?;
+        for k in 0..3 {
+            check_positive("inertia", i[k])?;
+        }
+        Ok((m, i))
+    }
+
+    /// True when the body-frame point `p` lies in the closed body.
+    fn contains(&self, p: Vec3) -> bool;
+    /// True when the world point `x` lies in the closed body centred at `position` with
+    /// orientation `q` (body → world).
+    fn contains_world(&self, position: Vec3, q: Quat, x: Vec3) -> bool { self.contains(q.inverse_rotate(x - position)) }
 
     /// Radius of the smallest centred bounding sphere, m.
     fn bounding_radius(&self) -> f64;
@@ -50,6 +79,10 @@ pub trait ConvexShape {
     fn curvature(&self, p: Vec3) -> CurvatureFrame;
     /// Bounds applied to the curvatures before they enter the HM stiffness.
     fn curvature_limits(&self) -> CurvatureLimits;
+    /// The body as a sphere-swept segment, when it is one: the dispatcher then takes the
+    /// closed-form contacts ([`crate::geom::contact_capsule_capsule()`],
+    /// [`crate::geom::contact_capsule_plane()`]). `None` (the default): the generic routines.
+    fn swept_segment(&self) -> Option<SweptSegment> { None }
 
     /// Principal curvatures at the world surface point `p` of the body centred at `position`
     /// with orientation `q` (body → world), `dir1` in the world frame; an error naming
