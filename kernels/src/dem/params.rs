@@ -1,7 +1,7 @@
 //! The loop's parameters: the contact laws and every other choice of a run.
 
 use crate::error::{check_closed, check_positive, Error};
-use crate::law::{ContactLaw, TangentialHistory, WallLaw};
+use crate::law::{ContactLaw, RollingResistance, TangentialHistory, WallLaw};
 use crate::linalg::Vec3;
 
 use super::ServoParams;
@@ -29,6 +29,10 @@ pub struct Params {
     pub history: TangentialHistory,
     /// The particle–wall contact law (paper: linear, frictionless, `kn = 1e6` N/m).
     pub wall: WallLaw,
+    /// Rolling resistance of particle pairs and Hertz–Mindlin walls (default: none, the
+    /// paper's; left out of records when none, so that they read and write as before).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "RollingResistance::is_none"))]
+    pub rolling: RollingResistance,
     /// Body acceleration (gravity), m/s².
     pub gravity: Vec3,
     /// Verlet skin, as a fraction of the largest bounding radius, in (0, inf).
@@ -55,6 +59,7 @@ impl Default for Params {
             wall_normal_damping: None,
             history: TangentialHistory::Force,
             wall: WallLaw::default(),
+            rolling: RollingResistance::None,
             gravity: Vec3::ZERO,
             skin_fraction: 0.2,
             max_overlap_fraction: crate::tol::DEM_MAX_OVERLAP_FRACTION,
@@ -84,6 +89,7 @@ impl Params {
             }
         }
         self.wall.validate(&self.model)?;
+        self.rolling.validate()?;
         if !self.gravity.is_finite() {
             return Err(Error::invalid("gravity", f64::NAN, "finite components"));
         }

@@ -78,6 +78,10 @@ pub struct WallContactRecord {
 pub struct PairState {
     /// Tangential history and sliding flag.
     pub hist: ContactHistory,
+    /// Rolling-resistance torque on `j`, N m ([`crate::law::rolling`]; zero without it, and
+    /// then left out of records).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_positive_zero"))]
+    pub rolling: Vec3,
     /// Warm start of the iterative contact detection (superellipsoids).
     pub warm: WarmStart,
     /// The pair is apart while `motion[i] + motion[j]` stays below this (m; 0: no
@@ -107,3 +111,8 @@ pub fn separation_certificate(gap: f64, moved: f64) -> f64 {
     let until = moved + 0.999 * gap - 1e-9 * moved;
     if gap > 0.0 && until > moved { until } else { 0.0 }
 }
+
+/// True when every component is `+0.0` (the bits of [`Vec3::ZERO`]): such a field is left out
+/// of records and reads back as the same bits.
+#[cfg(feature = "serde")]
+pub(super) fn is_positive_zero(v: &Vec3) -> bool { [v.x, v.y, v.z].iter().all(|c| c.to_bits() == 0) }

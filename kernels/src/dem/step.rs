@@ -8,7 +8,7 @@ use alloc::boxed::Box;
 
 use crate::error::Error;
 use crate::geom::{contact_sphere_plane, contact_sphere_sphere, Contact, CurvatureFrame, Pose};
-use crate::law::{contact_force, local_damping_vec, ContactHistory, ContactStiffness, NormalDamping, Tangential, WallPairLaw};
+use crate::law::{contact_force, local_damping_vec, rolling_energy, rolling_epsd2_update, rolling_stiffness, ContactHistory, ContactStiffness, NormalDamping, Tangential, WallPairLaw};
 use crate::linalg::{Quat, Vec3};
 use crate::math;
 use crate::phys::hertz_mindlin_elliptic::ContactCurvatures;
@@ -30,6 +30,8 @@ struct ContactSums {
     wall_kmax: f64,
     /// The wall law has friction: the particle–wall histories are kept.
     wall_histories: bool,
+    /// Rolling resistance acts at the (Hertz–Mindlin) walls: their rolling torques are kept.
+    wall_rolling: bool,
 }
 
 impl World {
@@ -86,6 +88,7 @@ impl World {
         let step = self.steps;
         let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, motion, nl, hist, scratch: s, .. } = self;
         let law = p.model.prepare();
+        let rolling = p.rolling.coefficient();
         let dt_mass = &s.dt_mass[..];
         for (k, pr) in nl.pairs.iter().enumerate() {
             let (i, j) = (pr[0] as usize, pr[1] as usize);
@@ -105,13 +108,13 @@ impl World {
                 // broad phase, which costs powf calls)
                 let rs = ri + rj;
                 if (pos[j] - pos[i]).norm2() >= rs * rs {
-                    s.hist[k] = PairState { hist: ContactHistory::default(), ..ps };
+                    s.hist[k] = PairState { hist: ContactHistory::default(), rolling: Vec3::ZERO, ..ps };
                     continue;
                 }
                 // apart at the last solve by more than both have moved since: still apart
                 let moved = motion[i] + motion[j];
                 if ps.clear_until > moved {
-                    s.hist[k] = PairState { hist: ContactHistory::default(), ..ps };
+                    s.hist[k] = PairState { hist: ContactHistory::default(), rolling: Vec3::ZERO, ..ps };
                     continue;
                 }
                 ps.warm.gap = 0.0;
@@ -122,7 +125,7 @@ impl World {
                     Ok(Some(c)) => c,
                     Ok(None) => {
                         let clear_until = separation_certificate(ps.warm.gap, moved);
-                        s.hist[k] = PairState { hist: ContactHistory::default(), warm: ps.warm, clear_until };
+                        s.hist[k] = PairState { hist: ContactHistory::default(), rolling: Vec3::ZERO, warm: ps.warm, clear_until };
                         continue;
                     }
                     Err(error) => {
@@ -154,6 +157,17 @@ impl World {
             s.force[i] -= f;
             s.torque[j] += aj.cross(f);
             s.torque[i] -= ai.cross(f);
+            if let Some(mu_r) = rolling {
+                // R* of the bounding radii (the radii of spheres)
+                let r_eff = ri * rj / (ri + rj);
+                let kr = rolling_stiffness(stiffness.ks, r_eff);
+                let m = rolling_epsd2_update(&mut ps.rolling, nrm, omega[j] - omega[i], h, kr, mu_r * r_eff * cf.fn_elastic);
+                s.torque[j] += m;
+                s.torque[i] -= m;
+                sums.elastic_energy += rolling_energy(m, kr);
+            } else {
+                ps.rolling = Vec3::ZERO;
+            }
             sums.elastic_energy += law.normal_energy(cf.fn_elastic, c.delta);
             if stiffness.ks > 0.0 {
                 sums.elastic_energy += 0.5 * cf.fs.norm2() / stiffness.ks;
@@ -175,7 +189,7 @@ impl World {
         let n = self.len();
         let h = self.dt;
         let step = self.steps;
-        let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, wall_hist, scratch: s, .. } = self;
+        let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, wall_hist, wall_rolling, scratch: s, .. } = self;
         for w in walls.iter_mut() {
             w.force = 0.0;
             w.stiffness = 0.0;
@@ -189,6 +203,14 @@ impl World {
             s.wall_hist.clear();
             s.wall_hist.extend_from_slice(wall_hist);
             s.wall_hist.resize(6 * n, ContactHistory::default());
+        }
+        // the linear wall has no tangential stiffness, hence no rolling stiffness
+        let rolling = p.rolling.coefficient().filter(|_| matches!(law, WallPairLaw::HertzMindlin { .. }));
+        sums.wall_rolling = rolling.is_some();
+        if rolling.is_some() {
+            s.wall_rolling.clear();
+            s.wall_rolling.extend_from_slice(wall_rolling);
+            s.wall_rolling.resize(6 * n, Vec3::ZERO);
         }
         s.wall_contacts.clear();
         let beta = p.wall_normal_damping.unwrap_or(p.normal_damping);
@@ -208,6 +230,9 @@ impl World {
                 let Some(c) = c else {
                     if frictional {
                         s.wall_hist[6 * i + wk] = ContactHistory::default();
+                    }
+                    if rolling.is_some() {
+                        s.wall_rolling[6 * i + wk] = Vec3::ZERO;
                     }
                     continue;
                 };
@@ -245,6 +270,15 @@ impl World {
                 s.force[i] += f;
                 if !is_sphere[i] || matches!(law, WallPairLaw::HertzMindlin { .. }) {
                     s.torque[i] += arm.cross(f);
+                }
+                if let Some(mu_r) = rolling {
+                    // the wall is body i (normal from the wall to the particle) and does not
+                    // rotate; R* = the particle's (bounding) radius
+                    let r_eff = radius[i];
+                    let kr = rolling_stiffness(stiffness.ks, r_eff);
+                    let m = rolling_epsd2_update(&mut s.wall_rolling[6 * i + wk], nrm, omega[i], h, kr, mu_r * r_eff * cf.fn_elastic);
+                    s.torque[i] += m;
+                    sums.elastic_energy += rolling_energy(m, kr);
                 }
                 w.force += cf.fn_total;
                 w.stiffness += stiffness.kn;
@@ -394,6 +428,11 @@ impl World {
             core::mem::swap(&mut self.wall_hist, &mut s.wall_hist);
         } else {
             self.wall_hist.clear();
+        }
+        if sums.wall_rolling {
+            core::mem::swap(&mut self.wall_rolling, &mut s.wall_rolling);
+        } else {
+            self.wall_rolling.clear();
         }
         self.walls = walls;
         if self.params.record_contacts {

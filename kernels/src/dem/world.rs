@@ -47,6 +47,11 @@ pub struct World {
     /// Hertz–Mindlin walls only; empty otherwise).
     #[cfg_attr(feature = "serde", serde(default))]
     pub(super) wall_hist: Vec<ContactHistory>,
+    /// Rolling-resistance torque on particle `i` against wall `k` at `6 i + k`, N m
+    /// (Hertz–Mindlin walls with rolling resistance only; empty otherwise, and then left out
+    /// of records).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "Vec::is_empty"))]
+    pub(super) wall_rolling: Vec<Vec3>,
     /// Largest tangent stiffness (normal or tangential) of the last step's Hertz–Mindlin
     /// wall contacts, N/m (0 for linear walls), for the critical step.
     #[cfg_attr(feature = "serde", serde(default))]
@@ -70,6 +75,7 @@ pub(super) struct Scratch {
     pub(super) hist: Vec<PairState>,
     pub(super) hist_swap: Vec<PairState>,
     pub(super) wall_hist: Vec<ContactHistory>,
+    pub(super) wall_rolling: Vec<Vec3>,
     pub(super) contacts: Vec<ContactRecord>,
     pub(super) wall_contacts: Vec<WallContactRecord>,
     /// `min(m, I_min/r²)` per particle, for the per-contact time-step check (masses and
@@ -129,6 +135,7 @@ impl World {
             nl: NeighbourList::new(0.0),
             hist: Vec::new(),
             wall_hist: Vec::new(),
+            wall_rolling: Vec::new(),
             wall_kmax: 0.0,
             contacts: Vec::new(),
             wall_contacts: Vec::new(),
@@ -311,6 +318,10 @@ impl World {
     /// Tangential histories of the particle–wall contacts, particle `i` against wall `k` at
     /// `6 i + k` (sliding flag included); empty unless the wall law has friction > 0.
     pub fn wall_histories(&self) -> &[ContactHistory] { &self.wall_hist }
+    /// Rolling-resistance torques of the particle–wall contacts on the particles, N m,
+    /// particle `i` against wall `k` at `6 i + k`; empty unless rolling resistance is on with
+    /// a Hertz–Mindlin wall.
+    pub fn wall_rolling_torques(&self) -> &[Vec3] { &self.wall_rolling }
     /// Elastic energy stored in the contacts at the last step, J.
     pub fn elastic_energy(&self) -> f64 { self.elastic_energy }
     /// The neighbour list.

@@ -1,5 +1,5 @@
 //! Contact laws: the model value ([`ContactLaw`], [`WallLaw`]), normal force, tangential
-//! history, Coulomb slip, damping.
+//! history, Coulomb slip, rolling resistance ([`RollingResistance`]), damping.
 //!
 //! The third layer of a contact, after geometry ([`crate::geom`]: overlap, normal, point) and
 //! stiffness ([`crate::phys`]: `Kn`, `kn`, `ks`). A law chooses the stiffness kernel, turns
@@ -11,12 +11,14 @@
 
 pub mod contact_law;
 pub mod damping;
+pub mod rolling;
 pub mod tangential;
 pub mod wall_law;
 
 pub use damping::{local_damping, local_damping_vec, viscous_normal_coefficient};
 pub use contact_law::{contact_force, ContactForce, ContactLaw, ContactStiffness, NormalDamping, PairLaw, Tangential};
 pub use wall_law::{WallLaw, WallPairLaw};
+pub use rolling::{rolling_energy, rolling_epsd2_update, rolling_stiffness, RollingResistance};
 pub use tangential::{tangential_update, tangential_update_checked, ContactHistory, TangentialHistory};
 
 /// Normal force of paper eq. 1a, `Fn = Kn δ`, with `Kn` the secant stiffness (`Kn = kn` for
