@@ -131,3 +131,31 @@ pub const CAPSULE_DIRECTION_ABS: f64 = 1e-15;
 /// Capsule volume and inertia against quadrature, relative: a handful of products; measured
 /// 3.9e-16.
 pub const CAPSULE_MASS_REL: f64 = 1e-15;
+
+/// Rolling resistance (EPSD2) in the loop, `kernels/tests/dem_rolling.rs`: the acceleration
+/// of a sphere rolling at the plastic cap (on a floor, down an incline) fitted over 4e3–7e3
+/// steps against the closed form. The undamped tangential and rolling springs oscillate
+/// (~50 steps per period) and the normal force with them; measured 5.8e-6 (floor) and 7.1e-6
+/// (incline); the pair radius R/2 at a wall would be off by 1.
+pub const ROLLING_DECELERATION_REL: f64 = 5e-5;
+/// Rolling resistance between two frictionless spheres: the relative spin at the cap falls
+/// linearly with no tangential spring to disturb it, the normal force constant to its tiny
+/// oscillation; measured 1.1e-13 over 3.6e3 steps.
+pub const ROLLING_PAIR_SPIN_REL: f64 = 1e-12;
+/// Rolling resistance: `|M| = μr R* Fn` after the rescaling by the cap (one division and a
+/// product: measured 2.2e-16), and the total angular momentum of a pair (measured 0).
+pub const ROLLING_CAP_ROUNDOFF_REL: f64 = 2e-15;
+/// Rolling resistance: the mechanical energy lost against the plastic work `μr R* Fn θ`, as a
+/// fraction of the initial energy. The work is summed with the half-step spin and the normal
+/// force's oscillation is left out; measured 1.7e-5.
+pub const ROLLING_ENERGY_REL: f64 = 1e-4;
+/// Rolling resistance: the elastic rolling oscillation's period against leapfrog's period of
+/// `2π √(I/kr)` (`sin(ω_h h/2) = ω h/2`, 5.8e-4 below the continuous period at 53 steps);
+/// measured 3.6e-7 over 9 periods, from the interpolated zero crossings and the normal
+/// oscillation's modulation of `ks`; `kr = kn R²` would be off by 0.1.
+pub const ROLLING_PERIOD_REL: f64 = 2e-6;
+/// Rolling resistance: energy drift of the elastic rolling oscillation, as a fraction of its
+/// swing `½ I ω0²`: leapfrog's kinetic energy is that of the half-step spin, off by up to
+/// `ω h` relative (0.12 at 53 steps per period); measured 7.7e-2. Leaving the rolling spring's
+/// energy out would swing by 1.
+pub const ROLLING_ELASTIC_ENERGY_REL: f64 = 0.2;
