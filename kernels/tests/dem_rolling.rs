@@ -97,8 +97,8 @@ fn rolling_coefficient_is_validated_and_defaults_to_none() {
 /// elastic angle `2 μr R Fn/kr`.
 ///
 /// Wrong variants caught (run): the pair radius `R/2` at the wall (deceleration halved),
-/// `ω_i − ω_j` for `ω_j − ω_i` (the torque drives the spin: it never stops), no cap (the
-/// spring stops it within a period of the rolling spring).
+/// `ω_i − ω_j` for `ω_j − ω_i` (the torque drives the spin), no cap (the elastic spring
+/// stops it within a period).
 #[test]
 fn sphere_rolling_on_a_floor_decelerates_at_the_plastic_cap() {
     let v0 = 0.05;
@@ -197,7 +197,7 @@ fn elastic_rolling_oscillates_with_the_rolling_stiffness_period() {
 /// above it it rolls at `a = g (sin θ − μr cos θ R/Rc)/(1 + I/(m Rc²))`.
 ///
 /// Wrong variants caught (run): the pair radius `R/2` at the wall (rolls at tan θ = 0.8 μr),
-/// the cap on `Fs` instead of `Fn` (holds at tan θ = 1.25 μr).
+/// no cap (holds at tan θ = 1.25 μr), `ω_i − ω_j` for `ω_j − ω_i`.
 #[test]
 fn sphere_on_an_incline_holds_below_tan_theta_mu_r_and_rolls_above() {
     for (ratio, rolls) in [(0.8, false), (1.25, true)] {
@@ -237,8 +237,8 @@ fn sphere_on_an_incline_holds_below_tan_theta_mu_r_and_rolls_above() {
 /// `M = μr R* Fn`, `R* = R/2`, `Fn = m g` it falls linearly; a spin about the normal is not
 /// resisted (bit for bit); the total angular momentum is conserved.
 ///
-/// Wrong variants caught (run): `R* = R` (twice the deceleration), the twist not removed
-/// (the spin about z decays).
+/// Wrong variants caught (run): `R* = min(Ri, Rj)` (twice the deceleration), the twist not
+/// removed (the spins about z decay), no cap.
 #[test]
 fn sphere_pair_rolling_torque_acts_on_the_relative_rotation_with_the_pair_radius() {
     let fn_ = mass() * G;
