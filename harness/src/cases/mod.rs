@@ -8,6 +8,7 @@
 pub mod cost;
 pub mod impact;
 pub mod packing;
+pub mod rolling;
 pub mod two_sphere;
 
 use crate::compare::{Check, Difference};
@@ -29,7 +30,7 @@ pub fn run_all(out: &Path, quick: bool) -> Result<Outcome, String> {
 }
 
 /// The case groups, by the name `--case` takes.
-pub const CASES: [&str; 4] = ["two-sphere", "impact", "cost", "packing"];
+pub const CASES: [&str; 5] = ["two-sphere", "impact", "rolling", "cost", "packing"];
 
 /// Runs the case groups named in `only` (all when empty) into `out` and writes the report.
 pub fn run_selected(out: &Path, quick: bool, only: &[String]) -> Result<Outcome, String> {
@@ -55,7 +56,7 @@ pub fn run_selected_with(out: &Path, quick: bool, only: &[String], generator: Op
     let models = [ContactLaw::HM_QUARTZ, ContactLaw::LinearSpring(LinearSpring::LS1)];
     // Progress on stderr: one line when a case starts and one when it ends (the external
     // runs print their own, `run::run_logged`).
-    let selected: Vec<&str> = ["two-sphere", "impact", "cost", "packing"].into_iter().filter(|c| want(c)).collect();
+    let selected: Vec<&str> = CASES.into_iter().filter(|c| want(c)).collect();
     let t_all = std::time::Instant::now();
     let mut k = 0;
     let mut case = |name: &str| -> Option<std::time::Instant> {
@@ -75,6 +76,10 @@ pub fn run_selected_with(out: &Path, quick: bool, only: &[String], generator: Op
     let c2 = if want("impact") { impact::run(out, quick) } else { Default::default() };
     done("impact", t, c2.checks.len(), c2.errors.len());
     errors.extend(c2.errors.iter().cloned());
+    let t = case("rolling");
+    let c5 = if want("rolling") { rolling::run(out, quick) } else { Default::default() };
+    done("rolling", t, c5.checks.len(), c5.errors.len());
+    errors.extend(c5.errors.iter().cloned());
     let t = case("cost");
     let c4 = if want("cost") { cost::run(out, quick) } else { Default::default() };
     done("cost", t, c4.checks.len(), c4.errors.len());
@@ -83,10 +88,10 @@ pub fn run_selected_with(out: &Path, quick: bool, only: &[String], generator: Op
     let c3 = if want("packing") { packing::run(out, quick, generator) } else { Default::default() };
     done("packing", t, c3.checks.len(), c3.errors.len());
     errors.extend(c3.errors.iter().cloned());
-    let checks: Vec<Check> = c1.checks.iter().chain(&c2.checks).chain(&c3.checks).chain(&c4.checks).cloned().collect();
-    let diffs: Vec<Difference> = c1.differences.iter().chain(&c2.differences).cloned().collect();
-    let wall: Vec<(String, f64)> = c1.wall.iter().chain(&c2.wall).chain(&c3.wall).cloned().collect();
-    let body = format!("{}{}{}{}", c1.markdown, c2.markdown, c3.markdown, c4.markdown);
+    let checks: Vec<Check> = c1.checks.iter().chain(&c2.checks).chain(&c5.checks).chain(&c3.checks).chain(&c4.checks).cloned().collect();
+    let diffs: Vec<Difference> = c1.differences.iter().chain(&c2.differences).chain(&c5.differences).cloned().collect();
+    let wall: Vec<(String, f64)> = c1.wall.iter().chain(&c2.wall).chain(&c5.wall).chain(&c3.wall).cloned().collect();
+    let body = format!("{}{}{}{}{}", c1.markdown, c2.markdown, c5.markdown, c3.markdown, c4.markdown);
     crate::report::write(out, quick, &checks, &diffs, &errors, &body, &wall)?;
     let mut failures = errors;
     failures.extend(checks.iter().filter(|c| !c.pass()).map(Check::failure_line));
