@@ -28,17 +28,24 @@
 //! contact opens. Two differences are kept: LIGGGHTS caps with its total normal force
 //! (elastic plus viscous), curvdem with the elastic one, as its Coulomb cap (identical without
 //! normal damping); LIGGGHTS does not rotate the stored torque when the normal turns (step 2;
-//! identical against a flat wall). YADE's equivalent is the bending moment of
-//! `Law2_ScGeom_MindlinPhys_Mindlin` with `includeMoment` (`kr` and `maxBendPl`), which
-//! integrates the relative rotation the same way but with its own stiffness and radius.
+//! identical against a flat wall). YADE's nearest equivalent is the bending moment of
+//! `Law2_ScGeom_MindlinPhys_Mindlin` with `includeMoment`: the same incremental spring and
+//! plastic cap, but with a constant stiffness (`Ip2_FrictMat_FrictMat_MindlinPhys.krot`) and
+//! the cap `η R̄ Fn` with the mean radius `R̄` (`maxBendPl = eta · Rmean`), not `R*`.
+//!
+//! Superellipsoids take `R*` from their bounding radii (the law is defined for spheres).
 //!
 //! Valid for `μr ≥ 0`, `ks ≥ 0`, `Fn ≥ 0`, `R* > 0`; exact by construction, as the tangential
 //! law (no approximation beyond the first-order rotation of step 2). Measured
-//! (`kernels/tests/dem_rolling.rs`): a sphere rolling on a frictional Hertz–Mindlin floor
-//! decelerates at the closed form `(μr R* Fn)/(Rc (m + I/Rc²))` within 1e-6 relative; the
-//! elastic rolling oscillation on a frictionless floor has the period `2π √(I/kr)` within
-//! 1e-4; a sphere on an incline holds below `tan θ = μr` and rolls above it at the closed-form
-//! acceleration.
+//! (`kernels/tests/dem_rolling.rs`, soft beads E = 2.5 GPa, R = 5 mm, μr = 0.1): a sphere
+//! rolling on a frictional Hertz–Mindlin floor decelerates at the closed form
+//! `μr R Fn/(Rc (m + I/Rc²))` (`Rc = R − δ`, the arm of the friction force) within 5.8e-6, and
+//! loses the plastic work `μr R Fn θ` within 1.7e-5 of its energy; the elastic rolling
+//! oscillation on a frictionless floor has leapfrog's period of `2π √(I/kr)` within 3.6e-7; on
+//! an incline the sphere holds at `tan θ = 0.8 μr` and rolls at `1.25 μr` with the closed-form
+//! acceleration within 7.1e-6; between two spheres the relative spin falls at
+//! `2 μr R* Fn/I` within 1.1e-13. Against LIGGGHTS (cross-check case 5,
+//! `reference/crosscheck/DEFINITIONS.md`): the same closed forms within 1e-5 in both codes.
 
 use crate::error::Error;
 use crate::linalg::Vec3;

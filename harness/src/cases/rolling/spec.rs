@@ -46,7 +46,7 @@ pub const ACCELERATION_REL: f64 = 5e-5;
 /// Period of the elastic rolling oscillation against leapfrog's (and velocity Verlet's) period
 /// of `2π √(I/kr)`: the normal oscillation modulates `kt`, the zero crossings are interpolated;
 /// measured 8.5e-9 (curvdem) and 1.1e-5 (LIGGGHTS, shorter: not explained by the documented
-/// law, see the case's module documentation).
+/// law, see `reference/crosscheck/DEFINITIONS.md`).
 pub const PERIOD_REL: f64 = 5e-5;
 
 /// One run of the case.
