@@ -26,3 +26,49 @@ pub fn run_deck(dir: &Path, file: &str, deck: &str, log: &str) -> Result<f64, St
 pub fn run_written_deck(dir: &Path, file: &str, log: &str) -> Result<f64, String> {
     crate::run::run_logged(PROGRAM, &["-in", file, "-log", "none"], dir, log)
 }
+
+/// One frame of a `dump custom` file: its time step and one row of numbers per atom.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DumpFrame {
+    /// The frame's time step.
+    pub step: u64,
+    /// The atom rows, in the file's order, each with the dump's columns.
+    pub rows: Vec<Vec<f64>>,
+}
+
+/// Parses a `dump custom` file whose atom columns begin with `columns` (e.g. `"id x vx"`):
+/// every frame in the file's order, with as many rows as its `NUMBER OF ATOMS`, each row of
+/// exactly as many numbers as `columns` names. Errors name the truncation, the columns found or
+/// the row.
+pub fn parse_dump(text: &str, columns: &str) -> Result<Vec<DumpFrame>, String> {
+    let want = format!("ITEM: ATOMS {columns}");
+    let ncol = columns.split_whitespace().count();
+    let mut frames = Vec::new();
+    let mut lines = text.lines();
+    while let Some(l) = lines.next() {
+        if !l.starts_with("ITEM: TIMESTEP") {
+            continue;
+        }
+        let step: u64 = lines.next().ok_or("dump: truncated after TIMESTEP")?.trim().parse().map_err(|e| format!("dump timestep: {e}"))?;
+        let _ = lines.next(); // ITEM: NUMBER OF ATOMS
+        let n: usize = lines.next().ok_or("dump: truncated")?.trim().parse().map_err(|e| format!("dump atom count: {e}"))?;
+        for _ in 0..4 {
+            lines.next(); // box bounds header + 3 lines
+        }
+        let head = lines.next().ok_or("dump: truncated before ATOMS")?;
+        if !head.starts_with(&want) {
+            return Err(format!("dump: unexpected columns `{head}`"));
+        }
+        let mut rows = Vec::with_capacity(n);
+        for _ in 0..n {
+            let row = lines.next().ok_or("dump: truncated frame")?;
+            let v: Vec<f64> = row.split_whitespace().map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("dump row `{row}`: {e}"))?;
+            if v.len() != ncol {
+                return Err(format!("dump row `{row}`: expected {ncol} columns"));
+            }
+            rows.push(v);
+        }
+        frames.push(DumpFrame { step, rows });
+    }
+    Ok(frames)
+}

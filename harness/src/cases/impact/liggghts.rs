@@ -52,31 +52,20 @@ fn deck(c: &ImpactCase, dt: f64, out: &str) -> String {
 /// Parses the dump of [`deck`] with `n_atoms` atoms, one sample per time step after the first.
 fn parse_dump(text: &str, n_atoms: usize) -> Result<Vec<ImpactSample>, String> {
     let mut out: Vec<(u64, ImpactSample)> = Vec::new();
-    let mut lines = text.lines();
-    while let Some(l) = lines.next() {
-        if !l.starts_with("ITEM: TIMESTEP") {
-            continue;
-        }
-        let step: u64 = lines.next().ok_or("dump truncated")?.trim().parse().map_err(|e| format!("dump step: {e}"))?;
-        for _ in 0..6 {
-            lines.next();
-        }
-        let head = lines.next().ok_or("dump truncated")?;
-        if !head.starts_with("ITEM: ATOMS id x vx fx vy omegaz") {
-            return Err(format!("dump: unexpected columns `{head}`"));
+    for f in crate::codes::liggghts::parse_dump(text, "id x vx fx vy omegaz")? {
+        if f.rows.len() != n_atoms {
+            return Err(format!("dump step {}: {} atoms, expected {n_atoms}", f.step, f.rows.len()));
         }
         let mut rows = [[0.0; 5]; 2];
-        for _ in 0..n_atoms {
-            let r = lines.next().ok_or("dump truncated")?;
-            let v: Vec<f64> = r.split_whitespace().map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("dump row `{r}`: {e}"))?;
+        for v in &f.rows {
             let id = v[0] as usize;
-            if v.len() != 6 || !(1..=2).contains(&id) {
-                return Err(format!("dump row `{r}`: bad row"));
+            if !(1..=2).contains(&id) {
+                return Err(format!("dump row {v:?}: bad atom id"));
             }
             rows[id - 1] = [v[1], v[2], v[3], v[4], v[5]];
         }
-        if step > 0 && out.last().map_or(true, |(k, _)| *k != step) {
-            out.push((step, ImpactSample { x0: rows[0][0], x1: rows[1][0], v0: rows[0][1], v1: rows[1][1], f0: rows[0][2], vy0: rows[0][3], wz0: rows[0][4] }));
+        if f.step > 0 && out.last().map_or(true, |(k, _)| *k != f.step) {
+            out.push((f.step, ImpactSample { x0: rows[0][0], x1: rows[1][0], v0: rows[0][1], v1: rows[1][1], f0: rows[0][2], vy0: rows[0][3], wz0: rows[0][4] }));
         }
     }
     Ok(out.into_iter().map(|(_, s)| s).collect())

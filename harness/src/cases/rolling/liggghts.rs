@@ -52,28 +52,11 @@ fn deck(run: &RollingRun, data: &str, out: &str) -> String {
 
 /// Parses the dump of [`deck`]: one sample per frame after the first.
 fn parse_dump(text: &str) -> Result<Vec<Sample>, String> {
+    let frames = crate::codes::liggghts::parse_dump(text, "id y vy omegax")?;
     let mut out = Vec::new();
-    let mut lines = text.lines();
-    while let Some(l) = lines.next() {
-        if !l.starts_with("ITEM: TIMESTEP") {
-            continue;
-        }
-        let step: u64 = lines.next().ok_or("dump truncated")?.trim().parse().map_err(|e| format!("dump step: {e}"))?;
-        for _ in 0..6 {
-            lines.next();
-        }
-        let head = lines.next().ok_or("dump truncated")?;
-        if !head.starts_with("ITEM: ATOMS id y vy omegax") {
-            return Err(format!("dump: unexpected columns `{head}`"));
-        }
-        let r = lines.next().ok_or("dump truncated")?;
-        let v: Vec<f64> = r.split_whitespace().map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("dump row `{r}`: {e}"))?;
-        if v.len() != 4 {
-            return Err(format!("dump row `{r}`: bad row"));
-        }
-        if step > 0 {
-            out.push(Sample { t: step as f64 * DT, y: v[1], vy: v[2], wx: v[3] });
-        }
+    for f in frames.into_iter().filter(|f| f.step > 0) {
+        let v = f.rows.first().ok_or_else(|| format!("dump step {}: no atom", f.step))?;
+        out.push(Sample { t: f.step as f64 * DT, y: v[1], vy: v[2], wx: v[3] });
     }
     Ok(out)
 }

@@ -112,31 +112,9 @@ pub struct AtomRow {
 /// step that appears twice (the set-up of each `run`) keeps its first frame.
 pub fn parse_dump(text: &str) -> Result<BTreeMap<u64, BTreeMap<u64, AtomRow>>, String> {
     let mut frames = BTreeMap::new();
-    let mut lines = text.lines();
-    while let Some(l) = lines.next() {
-        if !l.starts_with("ITEM: TIMESTEP") {
-            continue;
-        }
-        let step: u64 = lines.next().ok_or("dump: truncated after TIMESTEP")?.trim().parse().map_err(|e| format!("dump timestep: {e}"))?;
-        let _ = lines.next(); // ITEM: NUMBER OF ATOMS
-        let n: usize = lines.next().ok_or("dump: truncated")?.trim().parse().map_err(|e| format!("dump atom count: {e}"))?;
-        for _ in 0..4 {
-            lines.next(); // box bounds header + 3 lines
-        }
-        let head = lines.next().ok_or("dump: truncated before ATOMS")?;
-        if !head.starts_with("ITEM: ATOMS id x y z fx fy fz") {
-            return Err(format!("dump: unexpected columns `{head}`"));
-        }
-        let mut frame = BTreeMap::new();
-        for _ in 0..n {
-            let row = lines.next().ok_or("dump: truncated frame")?;
-            let v: Vec<f64> = row.split_whitespace().map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("dump row `{row}`: {e}"))?;
-            if v.len() != 7 {
-                return Err(format!("dump row `{row}`: expected 7 columns"));
-            }
-            frame.insert(v[0] as u64, AtomRow { x: [v[1], v[2], v[3]], f: [v[4], v[5], v[6]] });
-        }
-        frames.entry(step).or_insert(frame);
+    for f in crate::codes::liggghts::parse_dump(text, "id x y z fx fy fz")? {
+        let frame = f.rows.iter().map(|v| (v[0] as u64, AtomRow { x: [v[1], v[2], v[3]], f: [v[4], v[5], v[6]] })).collect();
+        frames.entry(f.step).or_insert(frame);
     }
     Ok(frames)
 }
