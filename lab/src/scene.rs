@@ -17,6 +17,7 @@
 //! poisson = 0.31
 //! friction = 0.5
 //! history = "force"          # or "displacement"
+//! method = "accurate"        # HM elliptical kernel: or "paper" (the paper's approximations)
 //!
 //! [damping]
 //! local = 0.3
