@@ -9,7 +9,7 @@ use curvdem_lab::measures::{interior_void_ratio, mass_median_diameter};
 use curvdem_lab::protocol::Rig;
 use curvdem_lab::world_rig::DemRig;
 
-fn main() -> Result<(), String> {
+fn main() -> Result<(), curvdem_lab::Error> {
     println!("file,particles,box_side_d50,e_box,e_int_0.5d50,e_int_1d50,e_int_2d50,e_int_3d50");
     for path in std::env::args().skip(1) {
         let s = DemRig::from_world(curvdem_lab::checkpoint::load(std::path::Path::new(&path))?, 0.2).snapshot();

@@ -54,7 +54,7 @@ fn snapshot_from_csv(contacts: &str) -> Result<Snapshot, String> {
     Ok(s)
 }
 
-fn main() -> Result<(), String> {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let path = args.first().ok_or("usage: sudodem_curvature WORLD.json [G nu kn_ls1]")?;
     let num = |i: usize, d: f64| args.get(i).map(|s| s.parse::<f64>().map_err(|e| format!("{s}: {e}"))).unwrap_or(Ok(d));

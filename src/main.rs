@@ -73,7 +73,7 @@ enum Command {
     },
 }
 
-fn run(cli: Cli) -> Result<(), String> {
+fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
     match cli.command {
         Command::Eval { kernel, method } => {
             let k = cli::eval_kernel(&kernel, cli::parse_method(&method)?)?;

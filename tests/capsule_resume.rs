@@ -63,7 +63,7 @@ fn capsule_world_resumes_bit_for_bit() {
     }
     assert!(negate_radius(&mut v), "no capsule in the checkpoint");
     std::fs::write(&path, serde_json::to_string(&v).unwrap()).unwrap();
-    let e = checkpoint::load(&path).unwrap_err();
+    let e = checkpoint::load(&path).unwrap_err().to_string();
     assert!(e.contains("shape") && e.contains("radius"), "{e}");
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -33,6 +33,6 @@ fn hm_sweep_yade_and_liggghts_match_closed_form() {
 #[test]
 fn missing_program_is_an_error_naming_it() {
     let dir = out_dir("crosscheck_missing");
-    let e = curvdem_harness::run::run_logged("curvdem-no-such-program", &[], &dir, "x.log").unwrap_err();
+    let e = curvdem_harness::run::run_logged("curvdem-no-such-program", &[], &dir, "x.log").unwrap_err().to_string();
     assert!(e.contains("curvdem-no-such-program"), "{e}");
 }

@@ -54,7 +54,7 @@ struct Echo;
 impl RowKernel for Echo {
     fn inputs(&self) -> &'static [&'static str] { &["x"] }
     fn outputs(&self) -> &'static [&'static str] { &["y"] }
-    fn eval(&self, i: &[f64], o: &mut Vec<f64>) -> Result<(), String> {
+    fn eval(&self, i: &[f64], o: &mut Vec<f64>) -> curvdem::cli::Result<()> {
         o.push(i[0]);
         Ok(())
     }
@@ -63,13 +63,13 @@ impl RowKernel for Echo {
 #[test]
 fn output_guard_refuses_non_finite_and_saturated_values() {
     for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, f64::MAX, -f64::MAX] {
-        let e = check_outputs(&Echo, &[bad]).unwrap_err();
+        let e = check_outputs(&Echo, &[bad]).unwrap_err().to_string();
         assert!(e.contains("column `y`") && e.contains("valid range"), "{e}");
     }
     // The largest value below saturation passes (catches a guard that refuses large finite values).
     check_outputs(&Echo, &[f64::MAX * (1.0 - f64::EPSILON)]).unwrap();
     let mut out = Vec::new();
-    let e = run_csv(&Echo, "x\n1.5\ninf\n".as_bytes(), &mut out).unwrap_err();
+    let e = run_csv(&Echo, "x\n1.5\ninf\n".as_bytes(), &mut out).unwrap_err().to_string();
     assert!(e.starts_with("row 2: column `y`"), "{e}");
 }
 

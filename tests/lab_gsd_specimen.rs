@@ -48,10 +48,10 @@ fn samples_follow_the_mass_curve() {
 
 #[test]
 fn bad_curves_name_the_problem() {
-    assert!(Gsd::new(vec![(0.6e-3, 0.0)]).unwrap_err().contains("at least 2"));
-    assert!(Gsd::new(vec![(0.6e-3, 0.0), (0.5e-3, 1.0)]).unwrap_err().contains("increase"));
-    assert!(Gsd::new(vec![(0.6e-3, 0.1), (0.8e-3, 1.0)]).unwrap_err().contains("from 0"));
-    assert!(Gsd::new(vec![(-1.0, 0.0), (0.8e-3, 1.0)]).unwrap_err().contains("0 < d"));
+    assert!(Gsd::new(vec![(0.6e-3, 0.0)]).unwrap_err().to_string().contains("at least 2"));
+    assert!(Gsd::new(vec![(0.6e-3, 0.0), (0.5e-3, 1.0)]).unwrap_err().to_string().contains("increase"));
+    assert!(Gsd::new(vec![(0.6e-3, 0.1), (0.8e-3, 1.0)]).unwrap_err().to_string().contains("from 0"));
+    assert!(Gsd::new(vec![(-1.0, 0.0), (0.8e-3, 1.0)]).unwrap_err().to_string().contains("0 < d"));
 }
 
 /// Γ spot values (exact) to the Lanczos accuracy.
@@ -163,9 +163,9 @@ fn g3_shapes_cover_table_1_ranges() {
 #[test]
 fn bad_specimen_configs_are_errors() {
     let mut cfg = SpecimenConfig::paper(Group::G1, 0);
-    assert!(generate(&cfg).unwrap_err().contains("particles"));
+    assert!(generate(&cfg).unwrap_err().to_string().contains("particles"));
     cfg.particles = 10;
     cfg.gas_fraction = 0.5;
-    assert!(generate(&cfg).unwrap_err().contains("gas_fraction"));
+    assert!(generate(&cfg).unwrap_err().to_string().contains("gas_fraction"));
     assert!(Group::parse("G4").is_err());
 }

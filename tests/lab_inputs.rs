@@ -10,19 +10,19 @@ use curvdem_lab::world_rig::DemRig;
 #[test]
 fn too_few_particles_are_refused_with_the_reason() {
     for n in [1, 8, MIN_PARTICLES - 1] {
-        let e = scene_from_args(&TriaxialArgs { particles: Some(n), ..TriaxialArgs::default() }).unwrap_err();
+        let e = scene_from_args(&TriaxialArgs { particles: Some(n), ..TriaxialArgs::default() }).unwrap_err().to_string();
         assert!(e.contains(&format!("particles = {n}")) && e.contains("valid range is 27 <= particles") && e.contains("no interior grains"), "{e}");
     }
     // The minimum itself is valid (catches `<=` for `<`).
     scene_from_args(&TriaxialArgs { particles: Some(MIN_PARTICLES), ..TriaxialArgs::default() }).unwrap();
     // A scene file is held to the same minimum.
-    assert!(TriaxialScene::from_toml("particles = 2").unwrap_err().contains("particles = 2"));
+    assert!(TriaxialScene::from_toml("particles = 2").unwrap_err().to_string().contains("particles = 2"));
 }
 
 #[test]
 fn a_shear_beyond_the_step_limit_is_refused_unless_the_limit_is_raised() {
     let slow = TriaxialArgs { strain_rate: Some(1e-9), ..TriaxialArgs::default() };
-    let e = scene_from_args(&slow).unwrap_err();
+    let e = scene_from_args(&slow).unwrap_err().to_string();
     for want in ["protocol.strain_rate = 1e-9", "protocol.max_shear_steps = 100000000", "--max-steps", "steps per specimen"] {
         assert!(e.contains(want), "`{e}` lacks `{want}`");
     }
@@ -32,7 +32,7 @@ fn a_shear_beyond_the_step_limit_is_refused_unless_the_limit_is_raised() {
     let s = scene_from_args(&raised).unwrap();
     assert_eq!(s.protocol.max_shear_steps, pr.steps.ceil() as u64);
     // ... and just below it refuses again (the comparison is with the projection, not a constant).
-    let e = scene_from_args(&TriaxialArgs { max_steps: Some((0.99 * pr.steps) as u64), strain_rate: Some(1e-9), ..TriaxialArgs::default() }).unwrap_err();
+    let e = scene_from_args(&TriaxialArgs { max_steps: Some((0.99 * pr.steps) as u64), strain_rate: Some(1e-9), ..TriaxialArgs::default() }).unwrap_err().to_string();
     assert!(e.contains("protocol.max_shear_steps"), "{e}");
     // The paper's scene is well inside the default limit: ≈ 8.4e5 steps (G1, 0.01/s, 40 %).
     let paper = TriaxialScene::default().shear_projection();

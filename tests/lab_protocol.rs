@@ -48,7 +48,7 @@ impl MockRig {
 
 impl Rig for MockRig {
     fn dt(&self) -> f64 { DT }
-    fn step(&mut self, n: u64) -> Result<(), String> {
+    fn step(&mut self, n: u64) -> curvdem_lab::Result<()> {
         for _ in 0..n {
             let e = self.hi - self.lo;
             let area = [e.y * e.z, e.x * e.z, e.x * e.y];
@@ -212,9 +212,9 @@ fn constant_b_path_keeps_b_and_minor_stress() {
 #[test]
 fn bad_config_names_the_field() {
     let cfg = ProtocolConfig { servo_alpha: 1.5, ..ProtocolConfig::default() };
-    let e = cfg.validate().unwrap_err();
+    let e = cfg.validate().unwrap_err().to_string();
     assert!(e.contains("servo_alpha") && e.contains("0 < servo_alpha <= 1"), "{e}");
     let cfg = ProtocolConfig { final_strain: -1.0, ..ProtocolConfig::default() };
-    assert!(cfg.validate().unwrap_err().contains("final_strain"));
+    assert!(cfg.validate().unwrap_err().to_string().contains("final_strain"));
     assert!(ProtocolConfig::default().validate().is_ok());
 }

@@ -43,12 +43,12 @@ fn demo_toml_is_the_embedded_demo() {
 
 #[test]
 fn unknown_keys_and_bad_values_are_errors_naming_the_field() {
-    assert!(TriaxialScene::from_toml("particels = 10").unwrap_err().contains("particels"));
-    let e = TriaxialScene::from_toml("[protocol]\nstrain_rate = -1.0").unwrap_err();
+    assert!(TriaxialScene::from_toml("particels = 10").unwrap_err().to_string().contains("particels"));
+    let e = TriaxialScene::from_toml("[protocol]\nstrain_rate = -1.0").unwrap_err().to_string();
     assert!(e.contains("strain_rate"), "{e}");
-    let e = TriaxialScene::from_toml("[material]\npoisson = 0.7").unwrap_err();
+    let e = TriaxialScene::from_toml("[material]\npoisson = 0.7").unwrap_err().to_string();
     assert!(e.contains("poisson") && e.contains("0.5"), "{e}");
-    assert!(TriaxialScene::from_toml("models = []").unwrap_err().contains("models"));
+    assert!(TriaxialScene::from_toml("models = []").unwrap_err().to_string().contains("models"));
 }
 
 #[test]
@@ -67,7 +67,7 @@ fn flags_override_the_scene_file() {
     assert_eq!(s.loadings, vec![Loading::Extension, Loading::ConstantB]);
     assert_eq!(s.protocol.final_strain, 0.10);
     let bad = TriaxialArgs { model: vec!["LS3".into()], ..TriaxialArgs::default() };
-    assert!(scene_from_args(&bad).unwrap_err().contains("LS3"));
+    assert!(scene_from_args(&bad).unwrap_err().to_string().contains("LS3"));
 }
 
 #[test]
@@ -86,9 +86,9 @@ fn preparation_study_scenes_differ_from_the_paper_scene_only_in_their_switches()
     assert_eq!(back, TriaxialScene::default());
     // Round trip keeps the switches.
     assert_eq!(TriaxialScene::from_toml(&k.to_toml()).unwrap(), k);
-    let e = TriaxialScene::from_toml("[protocol]\nprep_overlap_limit = 1.5").unwrap_err();
+    let e = TriaxialScene::from_toml("[protocol]\nprep_overlap_limit = 1.5").unwrap_err().to_string();
     assert!(e.contains("prep_overlap_limit") && e.contains("<= 1"), "{e}");
-    let e = TriaxialScene::from_toml("[protocol]\nprep_friction = -0.1").unwrap_err();
+    let e = TriaxialScene::from_toml("[protocol]\nprep_friction = -0.1").unwrap_err().to_string();
     assert!(e.contains("prep_friction"), "{e}");
 }
 
@@ -104,6 +104,6 @@ fn the_hm_method_is_a_scene_choice_that_reaches_the_contact_law() {
     assert!(listed(&paper));
     assert!(!listed(&TriaxialScene::default()));
     assert_eq!(TriaxialScene::default().material.model(ModelName::HM).method(), Method::Accurate);
-    let e = TriaxialScene::from_toml("[material]\nhm_method = \"papr\"").unwrap_err();
+    let e = TriaxialScene::from_toml("[material]\nhm_method = \"papr\"").unwrap_err().to_string();
     assert!(e.contains("papr") && e.contains("hm_method"), "{e}");
 }

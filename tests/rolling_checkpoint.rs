@@ -81,10 +81,10 @@ fn corrupt_rolling_torques_are_refused_on_restore() {
     assert!(checkpoint::from_json(&bad.to_string()).is_err());
     let mut bad = v.clone();
     bad["wall_rolling"].as_array_mut().unwrap().pop();
-    let e = checkpoint::from_json(&bad.to_string()).unwrap_err();
+    let e = checkpoint::from_json(&bad.to_string()).unwrap_err().to_string();
     assert!(e.contains("wall_rolling"), "{e}");
     let mut bad = v;
     bad["params"]["rolling"]["Epsd2"]["coefficient"] = serde_json::json!(-1.0);
-    let e = checkpoint::from_json(&bad.to_string()).unwrap_err();
+    let e = checkpoint::from_json(&bad.to_string()).unwrap_err().to_string();
     assert!(e.contains("rolling.coefficient"), "{e}");
 }

@@ -102,12 +102,12 @@ fn bad_scene_names_the_field_and_range() {
     for (from, to, expect) in cases {
         let p = d.join("s.toml");
         std::fs::write(&p, scene_text(10, false).replace(from, to)).unwrap();
-        let e = scene::run(&p, false).err().unwrap_or_else(|| panic!("`{to}` accepted"));
+        let e = scene::run(&p, false).err().unwrap_or_else(|| panic!("`{to}` accepted")).to_string();
         assert!(e.contains(expect), "`{to}`: got `{e}`, want `{expect}`");
     }
     // a time step above the critical one is refused unless forced
     let p = d.join("s.toml");
     std::fs::write(&p, scene_text(10, false).replace("dt_fraction = 0.4", "dt = 1.0")).unwrap();
-    let e = scene::run(&p, false).err().unwrap();
+    let e = scene::run(&p, false).err().unwrap().to_string();
     assert!(e.contains("run.dt = 1: valid range is 0 < dt <= critical time step"), "{e}");
 }

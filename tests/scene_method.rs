@@ -13,7 +13,7 @@ const HM: &str = "[model]\nkind = \"hm\"\nshear_modulus = 29e9\npoisson = 0.31\n
 const LS: &str = "[model]\nkind = \"ls\"\nkn = 3e5\nks = 3e5\n";
 const RUN: &str = "[run]\nsteps = 5\ndt_fraction = 0.5\n";
 
-fn load(name: &str, text: &str) -> Result<RunScene, String> {
+fn load(name: &str, text: &str) -> curvdem_lab::Result<RunScene> {
     let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("scene_method").join(name);
     std::fs::create_dir_all(&d).unwrap();
     let p = d.join("s.toml");
@@ -33,8 +33,8 @@ fn the_method_reaches_the_contact_law() {
 
 #[test]
 fn a_wrong_or_inapplicable_method_is_refused() {
-    let e = load("typo", &format!("{BOX}{GRID}{HM}method = \"papr\"\n{RUN}")).and_then(|s| s.params().map(|_| ())).unwrap_err();
+    let e = load("typo", &format!("{BOX}{GRID}{HM}method = \"papr\"\n{RUN}")).and_then(|s| s.params().map(|_| ())).unwrap_err().to_string();
     assert!(e.contains("model.method") && e.contains("accurate") && e.contains("paper"), "{e}");
-    let e = load("ls", &format!("{BOX}{GRID}{LS}method = \"paper\"\n{RUN}")).and_then(|s| s.params().map(|_| ())).unwrap_err();
+    let e = load("ls", &format!("{BOX}{GRID}{LS}method = \"paper\"\n{RUN}")).and_then(|s| s.params().map(|_| ())).unwrap_err().to_string();
     assert!(e.contains("model.method") && e.contains("kind = \"ls\""), "{e}");
 }

@@ -105,6 +105,7 @@ proptest! {
                 }
             }
             Err(e) => {
+                let e = e.to_string();
                 let p = path.display().to_string();
                 let named = e.starts_with(&p)
                     || e.starts_with("run stopped:")
@@ -123,6 +124,6 @@ proptest! {
 #[test]
 fn grid_count_overflow_is_refused() {
     let g = curvdem_lab::scene::GridSpec { n: [1 << 32, 1 << 32, 1], r0: 3e-4, seed: 1 };
-    let e = curvdem_lab::scene::jittered_grid(g, curvdem_kernels::Vec3::ZERO, 2650e6).err().expect("overflowing grid accepted");
+    let e = curvdem_lab::scene::jittered_grid(g, curvdem_kernels::Vec3::ZERO, 2650e6).err().expect("overflowing grid accepted").to_string();
     assert!(e.starts_with("particles.grid.n = [4294967296, 4294967296, 1]: each entry >= 1, product <= 10000000"), "{e}");
 }

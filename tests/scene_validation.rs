@@ -19,7 +19,7 @@ fn dir(name: &str) -> PathBuf {
 }
 
 /// Writes the scene (and a particle CSV if given) and loads, builds and sets the time step.
-fn try_scene(name: &str, text: &str, csv: Option<&str>) -> Result<f64, String> {
+fn try_scene(name: &str, text: &str, csv: Option<&str>) -> curvdem_lab::Result<f64> {
     let d = dir(name);
     if let Some(c) = csv {
         std::fs::write(d.join("p.csv"), c).unwrap();
@@ -34,7 +34,7 @@ fn try_scene(name: &str, text: &str, csv: Option<&str>) -> Result<f64, String> {
 
 #[track_caller]
 fn refused(name: &str, text: &str, csv: Option<&str>, want: &[&str]) {
-    let e = try_scene(name, text, csv).err().unwrap_or_else(|| panic!("{name}: accepted:\n{text}"));
+    let e = try_scene(name, text, csv).err().unwrap_or_else(|| panic!("{name}: accepted:\n{text}")).to_string();
     for w in want {
         assert!(e.contains(w), "{name}: `{e}` lacks `{w}`");
     }

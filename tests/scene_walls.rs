@@ -29,7 +29,7 @@ fn walls_law_linear_by_default_and_hm_on_request() {
 
 #[test]
 fn walls_law_errors_name_the_field() {
-    let err = |m: &str, w: &str| scene(m, w).unwrap().params().unwrap_err();
+    let err = |m: &str, w: &str| scene(m, w).unwrap().params().unwrap_err().to_string();
     assert!(err(HM, "law = \"soft\"").starts_with("walls.law"));
     assert!(err("kind = \"ls\"\nkn = 1e5", "law = \"hm\"").starts_with("walls.law"));
     assert!(err(HM, "law = \"hm\"\nkn = 1e6").starts_with("walls.kn"));

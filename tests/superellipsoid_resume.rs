@@ -95,7 +95,7 @@ fn certificates_without_motion_totals_are_refused() {
     let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     assert!(clear_motion(&mut v), "no motion field in the checkpoint");
     std::fs::write(&path, serde_json::to_string(&v).unwrap()).unwrap();
-    let e = checkpoint::load(&path).unwrap_err();
+    let e = checkpoint::load(&path).unwrap_err().to_string();
     assert!(e.contains("clear_until"), "{e}");
     std::fs::remove_dir_all(&dir).ok();
 }

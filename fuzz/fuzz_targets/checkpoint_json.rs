@@ -16,7 +16,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
     let mut w = match from_json(text) {
         Ok(w) => w,
-        Err(e) => return assert_named(&e, "from_json"),
+        Err(e) => return assert_named(&e.to_string(), "from_json"),
     };
     let json = to_json(&w).unwrap_or_else(|e| panic!("restored world does not serialise: {e}"));
     let again = from_json(&json).unwrap_or_else(|e| panic!("a checkpoint written from a restored world does not load: {e}"));

@@ -16,7 +16,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
     let scene = match TriaxialScene::from_toml(text) {
         Ok(s) => s,
-        Err(e) => return assert_named(&e, "from_toml"),
+        Err(e) => return assert_named(&e.to_string(), "from_toml"),
     };
     for &m in &scene.models {
         if let Err(e) = scene.params(m).validate() {

@@ -29,7 +29,7 @@ fuzz_target!(|data: &[u8]| {
                 assert!([i.x, i.y, i.z].iter().all(|v| *v > 0.0 && v.is_finite()), "row {}: inertia {i:?} (density {density})", row + 1);
             }
         }
-        Err(e) => assert_named(&e, "read_particles_csv"),
+        Err(e) => assert_named(&e.to_string(), "read_particles_csv"),
     }
 });
 

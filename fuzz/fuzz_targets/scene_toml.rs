@@ -2,7 +2,7 @@
 //! parameters → world (walls, particles, wall control) → time step → one step.
 //!
 //! Checks: no panic anywhere on that path; every rejection is an `Err` with a message (the
-//! decoders return `Result<_, String>`: a non-empty message is the named error); an accepted
+//! decoders return `curvdem_lab::Error`: a non-empty message is the named error); an accepted
 //! scene builds a world whose state is finite and whose first step either runs or stops with
 //! a `StepError` (never a panic, never a non-finite state).
 //!
@@ -28,7 +28,7 @@ fuzz_target!(|data: &[u8]| {
         Err(e) => return assert_named(&e.to_string(), "toml"),
     };
     if let Err(e) = scene.params() {
-        return assert_named(&e, "params");
+        return assert_named(&e.to_string(), "params");
     }
     if let Some(csv) = &scene.particles.csv {
         if csv.as_os_str() != SEED_CSV {
@@ -43,10 +43,10 @@ fuzz_target!(|data: &[u8]| {
     let base = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../reference/scenes"));
     let mut w = match scene.build(base) {
         Ok(w) => w,
-        Err(e) => return assert_named(&e, "build"),
+        Err(e) => return assert_named(&e.to_string(), "build"),
     };
     if let Err(e) = scene.set_dt(&mut w) {
-        return assert_named(&e, "set_dt");
+        return assert_named(&e.to_string(), "set_dt");
     }
     assert!(w.dt() > 0.0 && w.dt().is_finite(), "accepted scene with dt = {}", w.dt());
     assert!(w.positions().iter().all(|p| p.is_finite()), "accepted scene with a non-finite position");

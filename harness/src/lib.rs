@@ -9,6 +9,8 @@
 //! tolerances), [`trace`] (contact samples), [`run`] (running a program).
 
 pub mod cases;
+pub mod error;
+pub use error::{Error, Result};
 pub mod codes;
 pub mod compare;
 pub mod report;

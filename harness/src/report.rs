@@ -1,13 +1,14 @@
 //! The cross-check report: `report.md`, `checks.csv` and `differences.csv` (the cases write
 //! their own traces and SVG overlays beside them).
 
+use crate::error::{Error, Result};
 use crate::compare::{Check, Difference};
 use std::fmt::Write as _;
 use std::path::Path;
 
 /// Writes `report.md`, `checks.csv` and `differences.csv` into `out`: the header, the errors,
 /// every check, the cases' sections (`body`) and the wall times.
-pub fn write(out: &Path, quick: bool, checks: &[Check], diffs: &[Difference], errors: &[String], body: &str, wall: &[(String, f64)]) -> Result<(), String> {
+pub fn write(out: &Path, quick: bool, checks: &[Check], diffs: &[Difference], errors: &[String], body: &str, wall: &[(String, f64)]) -> Result<()> {
     let mut md = String::new();
     let n_fail = checks.iter().filter(|c| !c.pass()).count();
     let _ = writeln!(md, "# curvdem cross-check against YADE and LIGGGHTS\n");
@@ -36,7 +37,7 @@ pub fn write(out: &Path, quick: bool, checks: &[Check], diffs: &[Difference], er
         let _ = writeln!(dcsv, "{},{},\"{}\",{:e}", d.case, d.code, d.definition, d.max_rel);
     }
     for (name, text) in [("report.md", md), ("checks.csv", csv), ("differences.csv", dcsv)] {
-        std::fs::write(out.join(name), text).map_err(|e| format!("{name}: {e}"))?;
+        std::fs::write(out.join(name), text).map_err(|e| Error::io(&out.join(name), e))?;
     }
     Ok(())
 }

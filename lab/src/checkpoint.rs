@@ -28,6 +28,7 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
 
+use crate::error::{Error, Result};
 use crate::io_util::write_atomic;
 
 use curvdem_kernels::dem::World;
@@ -38,34 +39,34 @@ pub const CHECKPOINT_FORMAT: &str = "curvdem-checkpoint/1";
 pub const MANIFEST_FORMAT: &str = "curvdem-manifest/1";
 
 /// Serialises `world` to JSON text.
-pub fn to_json(world: &World) -> Result<String, String> {
-    serde_json::to_string(world).map_err(|e| format!("serialising the world: {e}"))
+pub fn to_json(world: &World) -> Result<String> {
+    serde_json::to_string(world).map_err(|e| Error::parse("serialising the world", e))
 }
 
 /// Restores a world from JSON text and validates it ([`World::validate_restored`]).
-pub fn from_json(s: &str) -> Result<World, String> {
-    let w: World = serde_json::from_str(s).map_err(|e| format!("reading checkpoint: {e}"))?;
-    w.validate_restored().map_err(|e| format!("checkpoint field {e}"))?;
+pub fn from_json(s: &str) -> Result<World> {
+    let w: World = serde_json::from_str(s).map_err(|e| Error::parse("reading checkpoint", e))?;
+    w.validate_restored().map_err(|source| Error::Restore { at: "checkpoint field ".into(), source })?;
     Ok(w)
 }
 
 /// Checks before the first step that `path` can be written: creates (and removes) a probe
 /// file beside it. `what` names the setting (`run.output`).
-pub fn probe_writable(path: &Path, what: &str) -> Result<(), String> {
+pub fn probe_writable(path: &Path, what: &str) -> Result<()> {
     let mut probe = path.as_os_str().to_owned();
     probe.push(".probe");
     let probe = std::path::PathBuf::from(probe);
     let r = std::fs::File::create(&probe).and_then(|mut f| f.write_all(b"probe"));
     let _ = std::fs::remove_file(&probe);
-    r.map_err(|e| format!("{what} = {}: not writable ({e}); nothing was run", path.display()))
+    r.map_err(|e| Error::value(what, path.display(), format!("not writable ({e}); nothing was run")))
 }
 
 /// Saves a bare world at `path` (atomically).
-pub fn save(world: &World, path: &Path) -> Result<(), String> { write_atomic(path, to_json(world)?.as_bytes()).map_err(|e| e.to_string()) }
+pub fn save(world: &World, path: &Path) -> Result<()> { write_atomic(path, to_json(world)?.as_bytes()).map_err(Error::Write) }
 
 /// Loads the world of a checkpoint at `path` — a [`Checkpoint`] file or a bare world — and
 /// validates it; errors name the file.
-pub fn load(path: &Path) -> Result<World, String> { Ok(load_checkpoint(path)?.world) }
+pub fn load(path: &Path) -> Result<World> { Ok(load_checkpoint(path)?.world) }
 
 /// 64-bit FNV-1a of `bytes` (a content fingerprint, not a cryptographic hash).
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
@@ -121,20 +122,16 @@ impl Manifest {
     /// Refuses to resume the run of `self` (read from `file`) with `now`: a different command
     /// or any differing input (except `ignore`) is an error listing every differing field. A
     /// different code version is reported on stderr, not refused.
-    pub fn check_resume(&self, now: &Manifest, file: &Path, ignore: &[&str]) -> Result<(), String> {
+    pub fn check_resume(&self, now: &Manifest, file: &Path, ignore: &[&str]) -> Result<()> {
         if self.format != MANIFEST_FORMAT {
-            return Err(format!("{}: manifest format `{}`: valid is `{MANIFEST_FORMAT}`", file.display(), self.format));
+            return Err(Error::resume(file, format!("manifest format `{}`: valid is `{MANIFEST_FORMAT}`", self.format)));
         }
         if self.command != now.command {
-            return Err(format!("{}: the run was made by `curvdem {}`, not `curvdem {}`; refusing to resume", file.display(), self.command, now.command));
+            return Err(Error::resume(file, format!("the run was made by `curvdem {}`, not `curvdem {}`; refusing to resume", self.command, now.command)));
         }
-        let d = self.differences(now, ignore);
-        if !d.is_empty() {
-            return Err(format!(
-                "{}: the inputs differ from the run's, refusing to resume (start afresh with --force):\n  {}",
-                file.display(),
-                d.join("\n  ")
-            ));
+        let differences = self.differences(now, ignore);
+        if !differences.is_empty() {
+            return Err(Error::InputsDiffer { file: file.to_path_buf(), differences });
         }
         if self.version != now.version {
             eprintln!("note: {} was written by curvdem {}; this is {}", file.display(), self.version, now.version);
@@ -143,15 +140,15 @@ impl Manifest {
     }
 
     /// Writes the manifest (pretty JSON) atomically.
-    pub fn write(&self, path: &Path) -> Result<(), String> {
-        let s = serde_json::to_string_pretty(self).map_err(|e| format!("{}: {e}", path.display()))?;
-        write_atomic(path, s.as_bytes()).map_err(|e| e.to_string())
+    pub fn write(&self, path: &Path) -> Result<()> {
+        let s = serde_json::to_string_pretty(self).map_err(|e| Error::parse_file(path, e))?;
+        write_atomic(path, s.as_bytes()).map_err(Error::Write)
     }
 
     /// Reads a manifest; errors name the file.
-    pub fn read(path: &Path) -> Result<Manifest, String> {
-        let s = std::fs::read_to_string(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
-        serde_json::from_str(&s).map_err(|e| format!("{}: {e}", path.display()))
+    pub fn read(path: &Path) -> Result<Manifest> {
+        let s = std::fs::read_to_string(path).map_err(|e| Error::io("reading", path, e))?;
+        serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))
     }
 }
 
@@ -185,12 +182,12 @@ pub struct OutputMark {
 
 impl OutputMark {
     /// The mark of `dir/file` now (an absent file is a mark of length 0).
-    pub fn of(dir: &Path, file: &str) -> Result<Self, String> {
+    pub fn of(dir: &Path, file: &str) -> Result<Self> {
         let p = dir.join(file);
         let b = match std::fs::read(&p) {
             Ok(b) => b,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Vec::new(),
-            Err(e) => return Err(format!("reading {}: {e}", p.display())),
+            Err(e) => return Err(Error::io("reading", &p, e)),
         };
         Ok(OutputMark { file: file.to_string(), bytes: b.len() as u64, fnv1a64: format!("{:016x}", fnv1a64(&b)) })
     }
@@ -198,35 +195,34 @@ impl OutputMark {
     /// Checks that `dir/file` still starts with the marked content and truncates it to the
     /// mark (dropping what was written after the checkpoint). `ckpt` names the checkpoint in
     /// the error.
-    pub fn reconcile(&self, dir: &Path, ckpt: &Path) -> Result<(), String> { self.verify(dir, ckpt, true) }
+    pub fn reconcile(&self, dir: &Path, ckpt: &Path) -> Result<()> { self.verify(dir, ckpt, true) }
 
     /// Checks that `dir/file` still starts with the marked content (it may be longer).
-    pub fn check(&self, dir: &Path, ckpt: &Path) -> Result<(), String> { self.verify(dir, ckpt, false) }
+    pub fn check(&self, dir: &Path, ckpt: &Path) -> Result<()> { self.verify(dir, ckpt, false) }
 
-    fn verify(&self, dir: &Path, ckpt: &Path, truncate: bool) -> Result<(), String> {
+    fn verify(&self, dir: &Path, ckpt: &Path, truncate: bool) -> Result<()> {
         let p = dir.join(&self.file);
         let b = match std::fs::read(&p) {
             Ok(b) => b,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound && self.bytes == 0 => return Ok(()),
-            Err(e) => return Err(format!("{}: {e}; the checkpoint {} needs its first {} bytes (delete the directory's results or start afresh with --force)", p.display(), ckpt.display(), self.bytes)),
+            Err(e) => return Err(Error::resume(&p, format!("{e}; the checkpoint {} needs its first {} bytes (delete the directory's results or start afresh with --force)", ckpt.display(), self.bytes))),
         };
         if (b.len() as u64) < self.bytes {
-            return Err(format!(
-                "{}: {} bytes, but the checkpoint {} was written after {} bytes: records are missing (start afresh with --force)",
-                p.display(),
+            return Err(Error::resume(&p, format!(
+                "{} bytes, but the checkpoint {} was written after {} bytes: records are missing (start afresh with --force)",
                 b.len(),
                 ckpt.display(),
                 self.bytes
-            ));
+            )));
         }
         let prefix = &b[..self.bytes as usize];
         if format!("{:016x}", fnv1a64(prefix)) != self.fnv1a64 {
-            return Err(format!("{}: its first {} bytes differ from those at the checkpoint {} (edited or corrupt; start afresh with --force)", p.display(), self.bytes, ckpt.display()));
+            return Err(Error::resume(&p, format!("its first {} bytes differ from those at the checkpoint {} (edited or corrupt; start afresh with --force)", self.bytes, ckpt.display())));
         }
         if truncate && b.len() as u64 > self.bytes {
-            let f = std::fs::OpenOptions::new().write(true).open(&p).map_err(|e| format!("{}: {e}", p.display()))?;
-            f.set_len(self.bytes).map_err(|e| format!("truncating {}: {e}", p.display()))?;
-            f.sync_all().map_err(|e| format!("syncing {}: {e}", p.display()))?;
+            let f = std::fs::OpenOptions::new().write(true).open(&p).map_err(|e| Error::io("opening", &p, e))?;
+            f.set_len(self.bytes).map_err(|e| Error::io("truncating", &p, e))?;
+            f.sync_all().map_err(|e| Error::io("syncing", &p, e))?;
         }
         Ok(())
     }
@@ -254,38 +250,40 @@ impl Checkpoint {
     pub fn bare(world: World) -> Self { Checkpoint { format: CHECKPOINT_FORMAT.into(), manifest: None, state: None, outputs: Vec::new(), world } }
 
     /// Checks every output against its mark and truncates it ([`OutputMark::reconcile`]).
-    pub fn reconcile_outputs(&self, dir: &Path, ckpt: &Path) -> Result<(), String> {
+    pub fn reconcile_outputs(&self, dir: &Path, ckpt: &Path) -> Result<()> {
         self.outputs.iter().try_for_each(|m| m.reconcile(dir, ckpt))
     }
 
     /// The protocol state as `T`; an absent or unreadable state is an error naming the file.
-    pub fn state_as<T: serde::de::DeserializeOwned>(&self, ckpt: &Path) -> Result<T, String> {
-        let v = self.state.clone().ok_or_else(|| format!("{}: field `state` is missing", ckpt.display()))?;
-        serde_json::from_value(v).map_err(|e| format!("{}: field `state`: {e}", ckpt.display()))
+    pub fn state_as<T: serde::de::DeserializeOwned>(&self, ckpt: &Path) -> Result<T> {
+        let v = self.state.clone().ok_or_else(|| Error::resume(ckpt, "field `state` is missing"))?;
+        serde_json::from_value(v).map_err(|e| Error::parse(format!("{}: field `state`", ckpt.display()), e))
     }
 }
 
 /// Saves a checkpoint atomically.
-pub fn save_checkpoint(c: &Checkpoint, path: &Path) -> Result<(), String> {
-    let s = serde_json::to_string(c).map_err(|e| format!("serialising {}: {e}", path.display()))?;
-    write_atomic(path, s.as_bytes()).map_err(|e| e.to_string())
+pub fn save_checkpoint(c: &Checkpoint, path: &Path) -> Result<()> {
+    let s = serde_json::to_string(c).map_err(|e| Error::parse(format!("serialising {}", path.display()), e))?;
+    write_atomic(path, s.as_bytes()).map_err(Error::Write)
 }
 
 /// Loads a checkpoint (or a bare world, as a [`Checkpoint::bare`]) and validates its world;
 /// every error names the file and the field.
-pub fn load_checkpoint(path: &Path) -> Result<Checkpoint, String> {
+pub fn load_checkpoint(path: &Path) -> Result<Checkpoint> {
     #[derive(serde::Deserialize)]
     struct Probe {
         format: Option<String>,
     }
-    let s = std::fs::read_to_string(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
-    let probe: Probe = serde_json::from_str(&s).map_err(|e| format!("{}: {e}", path.display()))?;
+    let s = std::fs::read_to_string(path).map_err(|e| Error::io("reading", path, e))?;
+    let probe: Probe = serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))?;
     let c = match probe.format.as_deref() {
-        None => Checkpoint::bare(serde_json::from_str(&s).map_err(|e| format!("{}: {e}", path.display()))?),
-        Some(CHECKPOINT_FORMAT) => serde_json::from_str(&s).map_err(|e| format!("{}: {e}", path.display()))?,
-        Some(f) => return Err(format!("{}: checkpoint format `{f}`: valid is `{CHECKPOINT_FORMAT}`", path.display())),
+        None => Checkpoint::bare(serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))?),
+        Some(CHECKPOINT_FORMAT) => serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))?,
+        Some(f) => return Err(Error::resume(path, format!("checkpoint format `{f}`: valid is `{CHECKPOINT_FORMAT}`"))),
     };
-    c.world.validate_restored().map_err(|e| format!("{}: field {}{e}", path.display(), if probe.format.is_some() { "world." } else { "" }))?;
+    c.world
+        .validate_restored()
+        .map_err(|source| Error::Restore { at: format!("{}: field {}", path.display(), if probe.format.is_some() { "world." } else { "" }), source })?;
     Ok(c)
 }
 

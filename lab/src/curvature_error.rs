@@ -18,6 +18,7 @@
 //! onto its tangent plane for the angle ω), HM of `curvdem_kernels::phys` with the accurate
 //! ellipse ratio and the shapes' curvature limits, curvatures at `n_w` instead of `n`.
 
+use crate::error::Result;
 use crate::snapshot::{ContactState, ParticleState, Snapshot};
 use curvdem_kernels::geom::{contact_curvatures, Contact, ContactStatus, Pose};
 use curvdem_kernels::phys::hertz_mindlin_elliptic::hertz_mindlin_elliptic;
@@ -56,11 +57,11 @@ fn point_with_normal(p: &ParticleState, d: Vec3) -> Vec3 {
 
 /// HM normal secant and tangential stiffness of contact `c` between `pi` and `pj` with the
 /// curvatures of i at the point with outward normal `ni` and of j at the one with `−ni`.
-fn hm_with_curvature_normal(pi: &ParticleState, pj: &ParticleState, c: &ContactState, ni: Vec3, mat: &ElasticMaterial) -> Result<(f64, f64), String> {
+fn hm_with_curvature_normal(pi: &ParticleState, pj: &ParticleState, c: &ContactState, ni: Vec3, mat: &ElasticMaterial) -> Result<(f64, f64)> {
     let fake = Contact { delta: c.delta, normal: c.normal, point: c.point, point_i: point_with_normal(pi, ni), point_j: point_with_normal(pj, -ni), iterations: 0, status: ContactStatus::Converged };
     let pose = |p: &ParticleState| Pose { position: p.position, orientation: p.orientation };
-    let curv = contact_curvatures(&pi.shape, &pose(pi), &pj.shape, &pose(pj), &fake).map_err(|e| e.to_string())?.regularised(&pi.shape, &pj.shape);
-    let hm = hertz_mindlin_elliptic(&curv, c.delta, mat, mat, Method::Accurate).map_err(|e| e.to_string())?;
+    let curv = contact_curvatures(&pi.shape, &pose(pi), &pj.shape, &pose(pj), &fake)?.regularised(&pi.shape, &pj.shape);
+    let hm = hertz_mindlin_elliptic(&curv, c.delta, mat, mat, Method::Accurate)?;
     Ok((hm.kn_secant, hm.ks))
 }
 
@@ -83,9 +84,9 @@ pub struct Recheck {
 
 /// Recomputes one contact; `None` for sphere–sphere contacts (SudoDEM's closed form is right)
 /// and contacts without overlap.
-pub fn recheck_contact(pi: &ParticleState, pj: &ParticleState, c: &ContactState, mat: &ElasticMaterial) -> Result<Option<Recheck>, String> {
+pub fn recheck_contact(pi: &ParticleState, pj: &ParticleState, c: &ContactState, mat: &ElasticMaterial) -> Result<Option<Recheck>> {
     if matches!((pi.shape, pj.shape), (Shape::Sphere(_), Shape::Sphere(_))) || !(c.delta > 0.0) { return Ok(None); }
-    let e1 = (pj.position - pi.position).try_normalize().ok_or("coincident centres")?;
+    let e1 = (pj.position - pi.position).try_normalize().ok_or(curvdem_kernels::Error::coincident_centres())?;
     let nw = sudodem_curvature_normal(c.normal, e1);
     let (kn_contact, ks_contact) = hm_with_curvature_normal(pi, pj, c, c.normal, mat)?;
     let (kn_sudodem, ks_sudodem) = hm_with_curvature_normal(pi, pj, c, nw, mat)?;
@@ -93,7 +94,7 @@ pub fn recheck_contact(pi: &ParticleState, pj: &ParticleState, c: &ContactState,
 }
 
 /// Every non-spherical contact of a snapshot recomputed (see [`recheck_contact`]).
-pub fn recheck_snapshot(s: &Snapshot, mat: &ElasticMaterial) -> Result<Vec<Recheck>, String> {
+pub fn recheck_snapshot(s: &Snapshot, mat: &ElasticMaterial) -> Result<Vec<Recheck>> {
     let mut out = Vec::new();
     for c in &s.contacts {
         if let Some(r) = recheck_contact(&s.particles[c.i], &s.particles[c.j], c, mat)? { out.push(r); }

@@ -4,6 +4,7 @@
 //! snapshots, Fig. 10 (ζs, ζw), Fig. 11 (Ac, Abv), Fig. 12 (Af) and Fig. 13 (extension
 //! and constant b). One chart per file; the paper's panels (a)–(c) are the groups G1–G3.
 
+use crate::error::{Error, Result};
 use crate::gsd::{empirical_passing, Gsd};
 use crate::record::{read_records, Record};
 use crate::plot::{Axis, Chart, Series, Style};
@@ -35,10 +36,10 @@ pub fn parse_run_name(name: &str) -> Option<(String, String, String)> {
 }
 
 /// Finds every run in the directories (sorted by group, loading, model).
-pub fn find_runs(dirs: &[PathBuf]) -> Result<Vec<Run>, String> {
+pub fn find_runs(dirs: &[PathBuf]) -> Result<Vec<Run>> {
     let mut runs = Vec::new();
     for d in dirs {
-        let rd = std::fs::read_dir(d).map_err(|e| format!("{}: {e}", d.display()))?;
+        let rd = std::fs::read_dir(d).map_err(|e| Error::io("reading", d, e))?;
         let mut names: Vec<String> = rd.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).collect();
         names.sort();
         for n in names {
@@ -75,17 +76,17 @@ fn chart(title: String, ylabel: &str, runs: &[&Run], fields: &[(&str, Field, Sty
 }
 
 /// Writes every figure the runs allow into `out`; returns the number of files.
-pub fn write_all(dirs: &[PathBuf], out: &Path) -> Result<usize, String> {
+pub fn write_all(dirs: &[PathBuf], out: &Path) -> Result<usize> {
     let runs = find_runs(dirs)?;
-    if runs.is_empty() { return Err(format!("no run records (G?-MODEL-LOADING.csv) in {dirs:?}")); }
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    if runs.is_empty() { return Err(Error::NoRuns { dirs: dirs.to_vec() }); }
+    std::fs::create_dir_all(out).map_err(|e| Error::io("creating", out, e))?;
     let mut by: BTreeMap<(String, String), Vec<&Run>> = BTreeMap::new();
     for r in &runs {
         by.entry((r.group.clone(), r.loading.clone())).or_default().push(r);
     }
     let mut n = 0;
-    let mut put = |name: String, c: Chart| -> Result<(), String> {
-        c.write(&out.join(name)).map_err(|e| e.to_string())?;
+    let mut put = |name: String, c: Chart| -> Result<()> {
+        c.write(&out.join(name)).map_err(Error::Write)?;
         n += 1;
         Ok(())
     };
@@ -220,29 +221,29 @@ pub fn histograms_log_shared(samples: &[&[f64]], bins: usize) -> Vec<Vec<(f64, f
 }
 
 /// Named numeric columns of a CSV file.
-pub fn read_columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>, String> {
-    let mut r = csv::Reader::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let h = r.headers().map_err(|e| e.to_string())?.clone();
-    let idx: Vec<usize> = names.iter().map(|n| h.iter().position(|c| c == *n).ok_or_else(|| format!("{}: no `{n}` column", path.display()))).collect::<Result<_, _>>()?;
+pub fn read_columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>> {
+    let mut r = csv::Reader::from_path(path).map_err(|e| Error::parse_file(path, e))?;
+    let h = r.headers().map_err(|e| Error::parse_file(path, e))?.clone();
+    let idx: Vec<usize> = names.iter().map(|n| h.iter().position(|c| c == *n).ok_or_else(|| Error::input(path.display().to_string(), format!("no `{n}` column")))).collect::<Result<_, _>>()?;
     let mut out = vec![Vec::new(); names.len()];
     for row in r.records() {
-        let row = row.map_err(|e| e.to_string())?;
+        let row = row.map_err(|e| Error::parse_file(path, e))?;
         for (k, &i) in idx.iter().enumerate() {
-            out[k].push(row.get(i).unwrap_or("").parse::<f64>().map_err(|e| format!("{}: {e}", path.display()))?);
+            out[k].push(row.get(i).unwrap_or("").parse::<f64>().map_err(|e| Error::parse_file(path, e))?);
         }
     }
     Ok(out)
 }
 
 /// Volume-equivalent diameters from a particle snapshot CSV (column `volume`).
-pub fn read_diameters(path: &Path) -> Result<Vec<f64>, String> {
-    let mut r = csv::Reader::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let h = r.headers().map_err(|e| e.to_string())?.clone();
-    let iv = h.iter().position(|c| c == "volume").ok_or_else(|| format!("{}: no `volume` column", path.display()))?;
+pub fn read_diameters(path: &Path) -> Result<Vec<f64>> {
+    let mut r = csv::Reader::from_path(path).map_err(|e| Error::parse_file(path, e))?;
+    let h = r.headers().map_err(|e| Error::parse_file(path, e))?.clone();
+    let iv = h.iter().position(|c| c == "volume").ok_or_else(|| Error::input(path.display().to_string(), "no `volume` column"))?;
     let mut out = Vec::new();
     for row in r.records() {
-        let row = row.map_err(|e| e.to_string())?;
-        let v: f64 = row.get(iv).unwrap_or("").parse().map_err(|e| format!("{}: {e}", path.display()))?;
+        let row = row.map_err(|e| Error::parse_file(path, e))?;
+        let v: f64 = row.get(iv).unwrap_or("").parse().map_err(|e| Error::parse_file(path, e))?;
         out.push((6.0 * v / std::f64::consts::PI).cbrt());
     }
     Ok(out)

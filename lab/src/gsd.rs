@@ -12,6 +12,7 @@
 //! the mass passing linear in `d` between these two sieves (`D10 = 0.625 mm`, `D50 = 0.725 mm`,
 //! `D60 = 0.75 mm`, uniformity coefficient `Cu = 1.20`).
 
+use crate::error::{Error, Result};
 use crate::rng::Rng;
 
 /// A grain size distribution: mass-passing curve through `(d, P)` knots, `d` in metres,
@@ -27,7 +28,7 @@ impl Gsd {
     pub fn ottawa_20_30() -> Self { Gsd { knots: vec![(0.60e-3, 0.0), (0.85e-3, 1.0)] } }
 
     /// A validated curve. Errors name `knots` and say what is wrong.
-    pub fn new(knots: Vec<(f64, f64)>) -> Result<Self, String> {
+    pub fn new(knots: Vec<(f64, f64)>) -> Result<Self> {
         let g = Gsd { knots };
         g.validate()?;
         Ok(g)
@@ -35,27 +36,27 @@ impl Gsd {
 
     /// Checks: at least two knots; `0 < d` finite and strictly increasing; `P` non-decreasing
     /// from exactly 0 to exactly 1.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<()> {
         let k = &self.knots;
         if k.len() < 2 {
-            return Err(format!("gsd.knots: need at least 2 (d, passing) knots, got {}", k.len()));
+            return Err(Error::input("gsd.knots", format!("need at least 2 (d, passing) knots, got {}", k.len())));
         }
         for (i, &(d, p)) in k.iter().enumerate() {
             if !(d > 0.0 && d.is_finite()) {
-                return Err(format!("gsd.knots[{i}].d = {d}: valid range is 0 < d < inf (metres)"));
+                return Err(Error::range(format!("gsd.knots[{i}].d"), d, "0 < d < inf (metres)"));
             }
             if !(0.0..=1.0).contains(&p) {
-                return Err(format!("gsd.knots[{i}].passing = {p}: valid range is 0 <= passing <= 1"));
+                return Err(Error::range(format!("gsd.knots[{i}].passing"), p, "0 <= passing <= 1"));
             }
             if i > 0 && !(d > k[i - 1].0) {
-                return Err(format!("gsd.knots[{i}].d = {d}: diameters must increase strictly"));
+                return Err(Error::value(format!("gsd.knots[{i}].d"), d, "diameters must increase strictly"));
             }
             if i > 0 && p < k[i - 1].1 {
-                return Err(format!("gsd.knots[{i}].passing = {p}: passing must not decrease"));
+                return Err(Error::value(format!("gsd.knots[{i}].passing"), p, "passing must not decrease"));
             }
         }
         if k[0].1 != 0.0 || k[k.len() - 1].1 != 1.0 {
-            return Err("gsd.knots: passing must run from 0 at the first knot to 1 at the last".into());
+            return Err(Error::input("gsd.knots", "passing must run from 0 at the first knot to 1 at the last"));
         }
         Ok(())
     }

@@ -15,7 +15,9 @@
 //! | [`vtk`], [`figures`] | snapshots (CSV, VTK legacy) and the SVG figures |
 //! | [`triaxial`], [`progress`] | the triaxial scene (TOML), orchestration with checkpoints, progress bar |
 //! | [`scene`], [`checkpoint`] | `curvdem run` scenes (one DEM world); checkpoints and run manifests |
+//! | [`error`] | the crate's [`Error`]: the field, file or checkpoint refused, and the valid range |
 
+pub mod error;
 pub mod gsd;
 pub mod rng;
 pub mod shapes;
@@ -34,6 +36,7 @@ pub mod scene;
 pub mod checkpoint;
 
 pub use curvdem_output::plot;
+pub use error::{Error, Result};
 
 /// Atomic file writes (curvdem-output's).
 pub mod io_util {

@@ -21,6 +21,7 @@
 //! The protocols choose the controls (and, for constant b, update the x walls' target every
 //! `control_interval` steps) and read the walls and the step's recorded contacts.
 
+use crate::error::{Error, Result};
 use crate::measures;
 use crate::record::{make_record, Record, StrainRef};
 use crate::snapshot::Snapshot;
@@ -34,7 +35,7 @@ pub trait Rig: Clone {
     /// Time step, s.
     fn dt(&self) -> f64;
     /// Advances `n` time steps with the current wall controls.
-    fn step(&mut self, n: u64) -> Result<(), String>;
+    fn step(&mut self, n: u64) -> Result<()>;
     /// Sets how each wall is driven (the kernel's controls; speeds inward positive).
     fn set_wall_controls(&mut self, c: [WallControl; 6]);
     /// Sets the stress servo's constants.
@@ -164,23 +165,23 @@ impl Default for ProtocolConfig {
 
 impl ProtocolConfig {
     /// Checks every field; errors name the field and its valid range.
-    pub fn validate(&self) -> Result<(), String> {
-        let pos = |name: &str, v: f64| if v > 0.0 && v.is_finite() { Ok(()) } else { Err(format!("{name} = {v}: valid range is 0 < {name} < inf")) };
+    pub fn validate(&self) -> Result<()> {
+        let pos = |name: &str, v: f64| if v > 0.0 && v.is_finite() { Ok(()) } else { Err(Error::range(name, v, format!("0 < {name} < inf"))) };
         pos("confining", self.confining)?;
         pos("initial_void_ratio", self.initial_void_ratio)?;
         pos("gas_wall_step", self.gas_wall_step)?;
         pos("gas_stress_cap", self.gas_stress_cap)?;
         if !(self.gas_friction >= 0.0 && self.gas_friction.is_finite()) {
-            return Err(format!("gas_friction = {}: valid range is 0 <= gas_friction < inf", self.gas_friction));
+            return Err(Error::range("gas_friction", self.gas_friction, "0 <= gas_friction < inf"));
         }
         if let Some(f) = self.prep_friction {
             if !(f >= 0.0 && f.is_finite()) {
-                return Err(format!("prep_friction = {f}: valid range is 0 <= prep_friction < inf"));
+                return Err(Error::range("prep_friction", f, "0 <= prep_friction < inf"));
             }
         }
         if let Some(f) = self.prep_overlap_limit {
             if !(f > 0.0 && f <= 1.0) {
-                return Err(format!("prep_overlap_limit = {f}: valid range is 0 < prep_overlap_limit <= 1"));
+                return Err(Error::range("prep_overlap_limit", f, "0 < prep_overlap_limit <= 1"));
             }
         }
         pos("max_wall_step", self.max_wall_step)?;
@@ -190,24 +191,24 @@ impl ProtocolConfig {
         pos("iso_tolerance", self.iso_tolerance)?;
         pos("iso_stress_agreement", self.iso_stress_agreement)?;
         if !(self.servo_alpha > 0.0 && self.servo_alpha <= 1.0) {
-            return Err(format!("servo_alpha = {}: valid range is 0 < servo_alpha <= 1", self.servo_alpha));
+            return Err(Error::range("servo_alpha", self.servo_alpha, "0 < servo_alpha <= 1"));
         }
         if !(self.servo_integral >= 0.0 && self.servo_integral <= 1.0) {
-            return Err(format!("servo_integral = {}: valid range is 0 <= servo_integral <= 1", self.servo_integral));
+            return Err(Error::range("servo_integral", self.servo_integral, "0 <= servo_integral <= 1"));
         }
         if !(self.final_strain > 0.0 && self.final_strain < 1.0) {
-            return Err(format!("final_strain = {}: valid range is 0 < final_strain < 1", self.final_strain));
+            return Err(Error::range("final_strain", self.final_strain, "0 < final_strain < 1"));
         }
         if !(0.0..=1.0).contains(&self.b) {
-            return Err(format!("b = {}: valid range is 0 <= b <= 1", self.b));
+            return Err(Error::range("b", self.b, "0 <= b <= 1"));
         }
         if !(self.fine_until >= 0.0) {
-            return Err(format!("fine_until = {}: valid range is 0 <= fine_until", self.fine_until));
+            return Err(Error::range("fine_until", self.fine_until, "0 <= fine_until"));
         }
         for (n, v) in [("zero_interval", self.zero_interval), ("control_interval", self.control_interval), ("iso_check_interval", self.iso_check_interval), ("iso_max_steps", self.iso_max_steps), ("max_shear_steps", self.max_shear_steps)] {
-            if v == 0 { return Err(format!("{n} = 0: valid range is 1 <= {n}")); }
+            if v == 0 { return Err(Error::range(n, 0, format!("1 <= {n}"))); }
         }
-        if self.iso_checks == 0 { return Err("iso_checks = 0: valid range is 1 <= iso_checks".into()); }
+        if self.iso_checks == 0 { return Err(Error::range("iso_checks", 0, "1 <= iso_checks")); }
         Ok(())
     }
 }
@@ -240,12 +241,12 @@ pub enum Loading {
 
 impl Loading {
     /// Parses `compression`, `extension`, `b` / `constant-b`.
-    pub fn parse(s: &str) -> Result<Loading, String> {
+    pub fn parse(s: &str) -> Result<Loading> {
         match s.to_ascii_lowercase().as_str() {
             "compression" | "tc" => Ok(Loading::Compression),
             "extension" | "te" => Ok(Loading::Extension),
             "b" | "constant-b" | "true-triaxial" => Ok(Loading::ConstantB),
-            _ => Err(format!("loading must be compression, extension or constant-b, got `{s}`")),
+            _ => Err(Error::input("loading", format!("must be compression, extension or constant-b, got `{s}`"))),
         }
     }
     /// A short name used in file names.
@@ -309,7 +310,7 @@ pub struct PhaseResult {
     pub last: Record,
 }
 
-fn advance<R: Rig>(rig: &mut R, ctl: [AxisControl; 3], n: u64) -> Result<(), String> {
+fn advance<R: Rig>(rig: &mut R, ctl: [AxisControl; 3], n: u64) -> Result<()> {
     rig.set_wall_controls(wall_controls(ctl));
     rig.step(n)
 }
@@ -317,7 +318,7 @@ fn advance<R: Rig>(rig: &mut R, ctl: [AxisControl; 3], n: u64) -> Result<(), Str
 /// Step (a), first half: with friction `gas_friction`, all six walls close at
 /// `gas_wall_step · d50` per step until the box void ratio reaches `initial_void_ratio` (or a
 /// wall stress exceeds `gas_stress_cap`); then the walls stop and `friction` is restored.
-pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, friction: f64, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
+pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, friction: f64, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult> {
     rig.set_friction(cfg.gas_friction);
     let s0 = rig.snapshot();
     let vs = s0.solid_volume();
@@ -339,7 +340,7 @@ pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, friction: f64, d5
         steps += n;
         let frac = ((v_start - v) / (v_start - target_v)).clamp(0.0, 1.0);
         progress(&Progress { phase: "gas", steps, fraction: Some(frac), status: format!("e = {:.3}", v / vs - 1.0) });
-        if steps > cfg.iso_max_steps { return Err(format!("gas compression exceeded iso_max_steps = {}", cfg.iso_max_steps)); }
+        if steps > cfg.iso_max_steps { return Err(Error::not_reached("gas compression", format!("exceeded iso_max_steps = {}", cfg.iso_max_steps))); }
     }
     rig.set_wall_controls([WallControl::Fixed; 6]);
     rig.set_friction(friction);
@@ -348,7 +349,7 @@ pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, friction: f64, d5
 }
 
 /// Step (a), second half: fixed walls, velocities zeroed every `zero_interval` steps.
-pub fn cycle<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
+pub fn cycle<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult> {
     rig.set_wall_controls([WallControl::Fixed; 6]);
     let mut steps = 0;
     while steps < cfg.cycle_steps {
@@ -365,7 +366,7 @@ pub fn cycle<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, progress: &mut dyn FnMut
 /// Steps (b)–(d): isotropic consolidation to σ0 by the servo with the given contact model.
 /// Ends when all wall stresses are within `iso_tolerance` of σ0 and the contact-stress p agrees
 /// with the wall p within `iso_stress_agreement`, at `iso_checks` consecutive checks.
-pub fn consolidate<R: Rig>(rig: &mut R, model: ContactLaw, name: &str, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult, String> {
+pub fn consolidate<R: Rig>(rig: &mut R, model: ContactLaw, name: &str, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult> {
     rig.set_contact_model(model);
     rig.set_servo(servo_params(rig, cfg, d50));
     let ctl = [AxisControl::Stress(cfg.confining); 3];
@@ -392,11 +393,14 @@ pub fn consolidate<R: Rig>(rig: &mut R, model: ContactLaw, name: &str, cfg: &Pro
             return Ok(PhaseResult { steps, last: make_record(name, steps, &s, None, 0.0, rig.kinetic_energy()) });
         }
         if steps >= cfg.iso_max_steps {
-            return Err(format!(
-                "{name}: consolidation did not settle within iso_max_steps = {} (worst wall stress error {:.2} %, p_contact/p_wall − 1 = {:.2} %)",
-                cfg.iso_max_steps,
-                100.0 * worst,
-                100.0 * agree
+            return Err(Error::not_reached(
+                name,
+                format!(
+                    "consolidation did not settle within iso_max_steps = {} (worst wall stress error {:.2} %, p_contact/p_wall − 1 = {:.2} %)",
+                    cfg.iso_max_steps,
+                    100.0 * worst,
+                    100.0 * agree
+                ),
             ));
         }
     }
@@ -455,9 +459,9 @@ pub fn shear<R: Rig>(
     d50: f64,
     density: f64,
     max_steps: u64,
-    record: &mut dyn FnMut(&Record) -> Result<(), String>,
+    record: &mut dyn FnMut(&Record) -> Result<()>,
     progress: &mut dyn FnMut(&Progress),
-) -> Result<(), String> {
+) -> Result<()> {
     let name = state.loading.name();
     rig.set_servo(servo_params(rig, cfg, d50));
     let mut done_here = 0u64;

@@ -234,7 +234,7 @@ impl Recorder {
 }
 
 /// Reads a record CSV back.
-pub fn read_records(path: &Path) -> Result<Vec<Record>, String> {
-    let mut r = csv::Reader::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    r.deserialize().map(|x| x.map_err(|e| format!("{}: {e}", path.display()))).collect()
+pub fn read_records(path: &Path) -> crate::Result<Vec<Record>> {
+    let mut r = csv::Reader::from_path(path).map_err(|e| crate::Error::parse_file(path, e))?;
+    r.deserialize().map(|x| x.map_err(|e| crate::Error::parse_file(path, e))).collect()
 }

@@ -58,6 +58,7 @@ use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::{Capsule, Shape, Superellipsoid};
 use curvdem_kernels::{Method, Quat, Vec3};
 
+use crate::error::{Error, Result};
 use crate::rng::SplitMix;
 
 /// A scene for `curvdem run`: one DEM world (walls, particles, model, damping) and how long
@@ -229,14 +230,14 @@ fn scene_key(name: &str) -> &str {
 
 /// A kernel error in the scene's terms: `section.key = value: valid range is …` with the
 /// kernel's parameter name replaced by the scene key (`model.poisson`, not `nu`).
-fn field(section: &str, e: curvdem_kernels::Error) -> String {
+fn field(section: &str, e: curvdem_kernels::Error) -> Error {
     match e {
         curvdem_kernels::Error::InvalidParameter { name, value, range } => {
             let key = scene_key(name);
             let range = if key != name { range.replace(name, key) } else { range.to_string() };
-            format!("{section}.{key} = {value}: valid range is {range}")
+            Error::range(format!("{section}.{key}"), value, range)
         }
-        other => format!("{section}: {other}"),
+        other => Error::kernel_at(section, other),
     }
 }
 
@@ -257,8 +258,8 @@ pub const PARTICLE_SIZE_RATIO_MAX: f64 = 1e3;
 
 /// Parses a wall control word. `stress:S` needs `0 <= S < inf` (Pa, compressive: a wall
 /// pushes and cannot pull; `S = 0` is a free wall).
-pub fn parse_control(s: &str) -> Result<WallControl, String> {
-    let bad = || format!("walls.control: `{s}` is not `fixed`, `velocity:V` or `stress:S` with a finite number");
+pub fn parse_control(s: &str) -> Result<WallControl> {
+    let bad = || Error::input("walls.control", format!("`{s}` is not `fixed`, `velocity:V` or `stress:S` with a finite number"));
     if s == "fixed" {
         return Ok(WallControl::Fixed);
     }
@@ -270,16 +271,16 @@ pub fn parse_control(s: &str) -> Result<WallControl, String> {
     match kind.trim() {
         "velocity" => Ok(WallControl::Velocity(v)),
         "stress" if v >= 0.0 => Ok(WallControl::Stress(v)),
-        "stress" => Err(format!("walls.control: `{s}`: valid range is stress:S with 0 <= S < inf Pa (compressive; a wall cannot pull)")),
+        "stress" => Err(Error::input("walls.control", format!("`{s}`: valid range is stress:S with 0 <= S < inf Pa (compressive; a wall cannot pull)"))),
         _ => Err(bad()),
     }
 }
 
 impl RunScene {
     /// Reads, parses and checks a scene file ([`RunScene::validate`]).
-    pub fn load(path: &Path) -> Result<RunScene, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
-        let scene: RunScene = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    pub fn load(path: &Path) -> Result<RunScene> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io("reading", path, e))?;
+        let scene: RunScene = toml::from_str(&text).map_err(|e| Error::parse_file(path, e))?;
         scene.validate()?;
         Ok(scene)
     }
@@ -287,7 +288,7 @@ impl RunScene {
     /// Checks every section without reading the particles: the loop parameters
     /// ([`RunScene::params`], which also refuses model and wall fields that do not apply), the
     /// wall controls, and the `[run]` fields that only apply together.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<()> {
         self.params()?;
         if let Some(c) = &self.walls.control {
             for w in c {
@@ -295,20 +296,20 @@ impl RunScene {
             }
         }
         if self.run.force_dt && self.run.dt.is_none() {
-            return Err("run.force_dt: applies only with run.dt (a dt_fraction <= 1 is never above the critical step); remove it".into());
+            return Err(Error::input("run.force_dt", "applies only with run.dt (a dt_fraction <= 1 is never above the critical step); remove it"));
         }
         if self.run.checkpoint_every.is_some() && self.run.checkpoint.is_none() {
-            return Err("run.checkpoint_every: applies only with run.checkpoint (no checkpoint file given); add run.checkpoint or remove it".into());
+            return Err(Error::input("run.checkpoint_every", "applies only with run.checkpoint (no checkpoint file given); add run.checkpoint or remove it"));
         }
         Ok(())
     }
 
     /// The loop parameters.
-    pub fn params(&self) -> Result<Params, String> {
+    pub fn params(&self) -> Result<Params> {
         let m = &self.model;
-        let unused = |kind: &str, fields: &[(&str, bool)], takes: &str| -> Result<(), String> {
+        let unused = |kind: &str, fields: &[(&str, bool)], takes: &str| -> Result<()> {
             let given: Vec<String> = fields.iter().filter(|f| f.1).map(|f| format!("model.{}", f.0)).collect();
-            if given.is_empty() { Ok(()) } else { Err(format!("{}: do not apply to kind = \"{kind}\" (it takes {takes}); remove them or change model.kind", given.join(", "))) }
+            if given.is_empty() { Ok(()) } else { Err(Error::input(given.join(", "), format!("do not apply to kind = \"{kind}\" (it takes {takes}); remove them or change model.kind"))) }
         };
         match m.kind.as_str() {
             "hm" => unused("hm", &[("kn", m.kn.is_some()), ("ks", m.ks.is_some())], "shear_modulus, poisson, method")?,
@@ -317,55 +318,55 @@ impl RunScene {
         }
         let model = match m.kind.as_str() {
             "ls" => {
-                let kn = m.kn.ok_or("model.kn: required for kind = \"ls\" (0 < kn < inf, N/m)")?;
+                let kn = m.kn.ok_or_else(|| Error::input("model.kn", "required for kind = \"ls\" (0 < kn < inf, N/m)"))?;
                 let ks = m.ks.unwrap_or(kn);
                 ContactLaw::LinearSpring(LinearSpring::new(kn, ks).map_err(|e| field("model", e))?)
             }
             "hm" => {
-                let g = m.shear_modulus.ok_or("model.shear_modulus: required for kind = \"hm\" (0 < G < inf, Pa)")?;
-                let nu = m.poisson.ok_or("model.poisson: required for kind = \"hm\" (0 <= nu <= 0.5)")?;
+                let g = m.shear_modulus.ok_or_else(|| Error::input("model.shear_modulus", "required for kind = \"hm\" (0 < G < inf, Pa)"))?;
+                let nu = m.poisson.ok_or_else(|| Error::input("model.poisson", "required for kind = \"hm\" (0 <= nu <= 0.5)"))?;
                 let method = match m.method.as_deref() {
                     None | Some("accurate") => Method::Accurate,
                     Some("paper") => Method::Paper,
-                    Some(x) => return Err(format!("model.method: `{x}` is not `accurate` or `paper`")),
+                    Some(x) => return Err(Error::input("model.method", format!("`{x}` is not `accurate` or `paper`"))),
                 };
                 ContactLaw::hertz_mindlin(ElasticMaterial::new(g, nu).map_err(|e| field("model", e))?).with_method(method)
             }
-            k => return Err(format!("model.kind: `{k}` is not `hm` or `ls`")),
+            k => return Err(Error::input("model.kind", format!("`{k}` is not `hm` or `ls`"))),
         };
         let history = match m.history.as_deref() {
             None | Some("force") => TangentialHistory::Force,
             Some("displacement") => TangentialHistory::Displacement,
-            Some(h) => return Err(format!("model.history: `{h}` is not `force` or `displacement`")),
+            Some(h) => return Err(Error::input("model.history", format!("`{h}` is not `force` or `displacement`"))),
         };
         let d = Params::default();
         let wall = match self.walls.law.as_deref() {
             None | Some("linear") => {
                 if self.walls.shear_modulus.is_some() || self.walls.poisson.is_some() || self.walls.friction.is_some() {
-                    return Err("walls: shear_modulus, poisson and friction need law = \"hm\"".into());
+                    return Err(Error::input("walls", "shear_modulus, poisson and friction need law = \"hm\""));
                 }
                 let WallLaw::LinearSpring { kn: kn0 } = d.wall else { unreachable!("the default wall is linear") };
                 WallLaw::LinearSpring { kn: self.walls.kn.unwrap_or(kn0) }
             }
             Some("hm") => {
                 if self.walls.kn.is_some() {
-                    return Err("walls.kn: only for law = \"linear\" (HM walls take shear_modulus, poisson)".into());
+                    return Err(Error::input("walls.kn", "only for law = \"linear\" (HM walls take shear_modulus, poisson)"));
                 }
                 let Some(pm) = model.material() else {
-                    return Err("walls.law: \"hm\" needs model.kind = \"hm\"".into());
+                    return Err(Error::input("walls.law", "\"hm\" needs model.kind = \"hm\""));
                 };
                 WallLaw::HertzMindlin {
                     wall: ElasticMaterial { shear_modulus: self.walls.shear_modulus.unwrap_or(pm.shear_modulus), poisson: self.walls.poisson.unwrap_or(pm.poisson) },
                     friction: self.walls.friction.unwrap_or(0.0),
                 }
             }
-            Some(l) => return Err(format!("walls.law: `{l}` is not `linear` or `hm`")),
+            Some(l) => return Err(Error::input("walls.law", format!("`{l}` is not `linear` or `hm`"))),
         };
         let servo_used = self.walls.control.as_ref().is_some_and(|c| c.iter().any(|w| w.trim_start().starts_with("stress")));
         if !servo_used {
             for (name, given) in [("servo_alpha", self.walls.servo_alpha.is_some()), ("servo_max_velocity", self.walls.servo_max_velocity.is_some()), ("servo_integral", self.walls.servo_integral.is_some())] {
                 if given {
-                    return Err(format!("walls.{name}: applies only to walls with control \"stress:S\" (none is stress-controlled); remove it or add a stress control"));
+                    return Err(Error::input(format!("walls.{name}"), "applies only to walls with control \"stress:S\" (none is stress-controlled); remove it or add a stress control"));
                 }
             }
         }
@@ -396,14 +397,14 @@ impl RunScene {
     }
 
     /// Builds the world (particles and walls; the time step is set by [`RunScene::set_dt`]).
-    pub fn build(&self, base: &Path) -> Result<World, String> {
+    pub fn build(&self, base: &Path) -> Result<World> {
         let p = self.params()?;
         let lo = Vec3::new(self.box_.lo[0], self.box_.lo[1], self.box_.lo[2]);
         let hi = Vec3::new(self.box_.hi[0], self.box_.hi[1], self.box_.hi[2]);
         let mut w = World::new(p, lo, hi).map_err(|e| field("box", e))?;
         let rho = self.particles.density;
         if !(rho > 0.0 && rho.is_finite()) {
-            return Err(format!("particles.density = {rho}: valid range is 0 < density < inf"));
+            return Err(Error::range("particles.density", rho, "0 < density < inf"));
         }
         let specs = match (&self.particles.csv, &self.particles.grid) {
             (Some(csv), None) => {
@@ -413,22 +414,22 @@ impl RunScene {
             }
             (None, Some(g)) => {
                 if !(g.r0 >= PARTICLE_SIZE_MIN && g.r0 <= PARTICLE_SIZE_MAX) {
-                    return Err(format!("particles.grid.r0 = {:e}: valid range is 1e-9 <= r0 <= 1e4 m", g.r0));
+                    return Err(Error::range("particles.grid.r0", format!("{:e}", g.r0), "1e-9 <= r0 <= 1e4 m"));
                 }
                 jittered_grid(*g, lo, rho)?
             }
-            _ => return Err("particles: give exactly one of `csv` or `grid`".into()),
+            _ => return Err(Error::input("particles", "give exactly one of `csv` or `grid`")),
         };
         for (row, s) in specs.into_iter().enumerate() {
             let inside = (0..3).all(|a| s.position[a] > lo[a] && s.position[a] < hi[a]);
             if !inside {
-                return Err(format!("particles row {}: centre outside the box", row + 1));
+                return Err(Error::input(format!("particles row {}", row + 1), "centre outside the box"));
             }
-            w.add_particle(s).map_err(|e| format!("particles row {}: {e}", row + 1))?;
+            w.add_particle(s).map_err(|e| Error::kernel_at(format!("particles row {}", row + 1), e))?;
         }
         if let Some(c) = &self.walls.control {
             if c.len() != 6 {
-                return Err(format!("walls.control: {} entries given, 6 required (x-min, x-max, y-min, y-max, z-min, z-max)", c.len()));
+                return Err(Error::input("walls.control", format!("{} entries given, 6 required (x-min, x-max, y-min, y-max, z-min, z-max)", c.len())));
             }
             for (k, s) in c.iter().enumerate() {
                 w.set_wall_control(k, parse_control(s)?).map_err(|e| field("walls", e))?;
@@ -439,14 +440,14 @@ impl RunScene {
 
     /// Sets the time step from `run.dt` or `run.dt_fraction`; returns the fraction of the
     /// critical step.
-    pub fn set_dt(&self, w: &mut World) -> Result<f64, String> {
+    pub fn set_dt(&self, w: &mut World) -> Result<f64> {
         match (self.run.dt, self.run.dt_fraction) {
             (Some(dt), None) => w.set_dt(dt, self.run.force_dt).map_err(|e| field("run", e)),
             (None, Some(f)) => {
                 w.set_dt_fraction(f).map_err(|e| field("run", e))?;
                 Ok(f)
             }
-            _ => Err("run: give exactly one of `dt` (0 < dt <= critical step, s) or `dt_fraction` (0 < f <= 1)".into()),
+            _ => Err(Error::input("run", "give exactly one of `dt` (0 < dt <= critical step, s) or `dt_fraction` (0 < f <= 1)")),
         }
     }
 }
@@ -456,7 +457,7 @@ impl RunScene {
 /// [`PARTICLE_SIZE_MIN`, `PARTICLE_SIZE_MAX`], the largest bounding radius at most
 /// [`PARTICLE_SIZE_RATIO_MAX`] times the smallest. Errors name the row (1-based data row)
 /// and column.
-pub fn check_particle_sizes(specs: &[ParticleSpec]) -> Result<(), String> {
+pub fn check_particle_sizes(specs: &[ParticleSpec]) -> Result<()> {
     let mut smallest = (f64::INFINITY, 0usize);
     let mut largest = (0.0f64, 0usize);
     for (row, s) in specs.iter().enumerate() {
@@ -470,7 +471,7 @@ pub fn check_particle_sizes(specs: &[ParticleSpec]) -> Result<(), String> {
         };
         for (&r, name) in axes.iter().zip(names) {
             if !(r >= PARTICLE_SIZE_MIN && r <= PARTICLE_SIZE_MAX) {
-                return Err(format!("particles.csv row {}, column `{name}`: {r:e} m: valid range is 1e-9 <= {name} <= 1e4 m", row + 1));
+                return Err(Error::input(format!("particles.csv row {}, column `{name}`", row + 1), format!("{r:e} m: valid range is 1e-9 <= {name} <= 1e4 m")));
             }
         }
         let bound = axes.iter().cloned().fold(0.0, f64::max);
@@ -478,9 +479,15 @@ pub fn check_particle_sizes(specs: &[ParticleSpec]) -> Result<(), String> {
         if bound > largest.0 { largest = (bound, row); }
     }
     if largest.0 > PARTICLE_SIZE_RATIO_MAX * smallest.0 {
-        return Err(format!(
-            "particles.csv row {}: size {:e} m is {:.3e} times smaller than row {} ({:e} m): valid range is largest/smallest size <= 1e3 (the time step follows the smallest grain)",
-            smallest.1 + 1, smallest.0, largest.0 / smallest.0, largest.1 + 1, largest.0
+        return Err(Error::input(
+            format!("particles.csv row {}", smallest.1 + 1),
+            format!(
+                "size {:e} m is {:.3e} times smaller than row {} ({:e} m): valid range is largest/smallest size <= 1e3 (the time step follows the smallest grain)",
+                smallest.0,
+                largest.0 / smallest.0,
+                largest.1 + 1,
+                largest.0
+            ),
         ));
     }
     Ok(())
@@ -492,11 +499,15 @@ pub fn check_particle_sizes(specs: &[ParticleSpec]) -> Result<(), String> {
 /// does not read (a `radius` next to the superellipsoid columns, part of them, velocities) is
 /// refused, naming it: it would be silently ignored. The layouts are this format's
 /// registration of the shape kinds: a kind without one cannot be read from CSV.
-pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>, String> {
-    let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).comment(Some(b'#')).from_path(path).map_err(|e| format!("particles.csv {}: {e}", path.display()))?;
-    let headers = rdr.headers().map_err(|e| format!("particles.csv header: {e}"))?.clone();
+pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>> {
+    let mut rdr = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .comment(Some(b'#'))
+        .from_path(path)
+        .map_err(|e| Error::parse(format!("particles.csv {}", path.display()), e))?;
+    let headers = rdr.headers().map_err(|e| Error::parse("particles.csv header", e))?.clone();
     let col = |name: &str| headers.iter().position(|h| h == name);
-    let need = |name: &str| col(name).ok_or_else(|| format!("particles.csv: missing column `{name}`"));
+    let need = |name: &str| col(name).ok_or_else(|| Error::input("particles.csv", format!("missing column `{name}`")));
     let (ix, iy, iz) = (need("x")?, need("y")?, need("z")?);
     let se_cols = ["rx", "ry", "rz", "eps1", "eps2", "qw", "qx", "qy", "qz"];
     let se: Option<Vec<usize>> = se_cols.iter().map(|c| col(c)).collect();
@@ -504,10 +515,10 @@ pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>
     let cap_cols = ["half_length", "radius", "qw", "qx", "qy", "qz"];
     let cap: Option<Vec<usize>> = if se.is_none() && col("half_length").is_some() { cap_cols.iter().map(|c| col(c)).collect() } else { None };
     if se.is_none() && col("half_length").is_some() && cap.is_none() {
-        return Err("particles.csv: column `half_length` (capsules) needs all of half_length,radius,qw,qx,qy,qz".into());
+        return Err(Error::input("particles.csv", "column `half_length` (capsules) needs all of half_length,radius,qw,qx,qy,qz"));
     }
     if se.is_none() && ir.is_none() {
-        return Err("particles.csv: need column `radius` (spheres) or rx,ry,rz,eps1,eps2,qw,qx,qy,qz (superellipsoids)".into());
+        return Err(Error::input("particles.csv", "need column `radius` (spheres) or rx,ry,rz,eps1,eps2,qw,qx,qy,qz (superellipsoids)"));
     }
     let used: &[&str] = if se.is_some() {
         &["x", "y", "z", "rx", "ry", "rz", "eps1", "eps2", "qw", "qx", "qy", "qz"]
@@ -524,37 +535,38 @@ pub fn read_particles_csv(path: &Path, density: f64) -> Result<Vec<ParticleSpec>
         } else {
             "sphere columns x,y,z,radius (superellipsoids need all of rx,ry,rz,eps1,eps2,qw,qx,qy,qz)"
         };
-        return Err(format!("particles.csv: column `{h}` is not read with the {layout}; remove it"));
+        return Err(Error::input("particles.csv", format!("column `{h}` is not read with the {layout}; remove it")));
     }
     let mut out = Vec::new();
     for (row, rec) in rdr.records().enumerate() {
-        let rec = rec.map_err(|e| format!("particles.csv row {}: {e}", row + 1))?;
-        let num = |i: usize, name: &str| -> Result<f64, String> {
+        let at = || format!("particles.csv row {}", row + 1);
+        let rec = rec.map_err(|e| Error::parse(at(), e))?;
+        let num = |i: usize, name: &str| -> Result<f64> {
             let f = rec.get(i).unwrap_or("");
-            f.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("particles.csv row {}, column `{name}`: `{f}` is not a finite number", row + 1))
+            f.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| Error::input(format!("{}, column `{name}`", at()), format!("`{f}` is not a finite number")))
         };
         let pos = Vec3::new(num(ix, "x")?, num(iy, "y")?, num(iz, "z")?);
-        let unit_quat = |v: &[f64]| -> Result<Quat, String> {
+        let unit_quat = |v: &[f64]| -> Result<Quat> {
             let q = Quat::new(v[0], v[1], v[2], v[3]);
             let n = q.norm();
             if !(n > 0.0 && n.is_finite()) {
-                return Err(format!("particles.csv row {}: quaternion (qw,qx,qy,qz) has norm {n}: valid range is 0 < norm < inf (it is normalised)", row + 1));
+                return Err(Error::input(at(), format!("quaternion (qw,qx,qy,qz) has norm {n}: valid range is 0 < norm < inf (it is normalised)")));
             }
             Ok(Quat::new(q.w / n, q.x / n, q.y / n, q.z / n))
         };
         let spec = if let Some(se) = &se {
             let v: Vec<f64> = se.iter().zip(se_cols).map(|(&i, n)| num(i, n)).collect::<Result<_, _>>()?;
-            let s = Superellipsoid::new(v[0], v[1], v[2], v[3], v[4]).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?;
+            let s = Superellipsoid::new(v[0], v[1], v[2], v[3], v[4]).map_err(|e| Error::kernel_at(at(), e))?;
             let q = unit_quat(&v[5..9])?;
-            ParticleSpec::superellipsoid(s, pos, q, density).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?
+            ParticleSpec::superellipsoid(s, pos, q, density).map_err(|e| Error::kernel_at(at(), e))?
         } else if let Some(cap) = &cap {
             let v: Vec<f64> = cap.iter().zip(cap_cols).map(|(&i, n)| num(i, n)).collect::<Result<_, _>>()?;
-            let s = Capsule::new(v[0], v[1]).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?;
+            let s = Capsule::new(v[0], v[1]).map_err(|e| Error::kernel_at(at(), e))?;
             let q = unit_quat(&v[2..6])?;
-            ParticleSpec::at_rest(Shape::Capsule(s), pos, q, density).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?
+            ParticleSpec::at_rest(Shape::Capsule(s), pos, q, density).map_err(|e| Error::kernel_at(at(), e))?
         } else {
             let r = num(ir.unwrap(), "radius")?;
-            ParticleSpec::sphere(r, pos, density).map_err(|e| format!("particles.csv row {}: {e}", row + 1))?
+            ParticleSpec::sphere(r, pos, density).map_err(|e| Error::kernel_at(at(), e))?
         };
         out.push(spec);
     }
@@ -566,13 +578,13 @@ pub const MAX_GRID_PARTICLES: usize = 10_000_000;
 
 /// A jittered grid of non-overlapping spheres starting at `lo`: radii uniform in
 /// [0.8, 1] r0, pitch 2.2 r0, centres jittered inside their cells; seeded, deterministic.
-pub fn jittered_grid(g: GridSpec, lo: Vec3, density: f64) -> Result<Vec<ParticleSpec>, String> {
+pub fn jittered_grid(g: GridSpec, lo: Vec3, density: f64) -> Result<Vec<ParticleSpec>> {
     if !(g.r0 > 0.0 && g.r0.is_finite()) {
-        return Err(format!("particles.grid.r0 = {}: valid range is 0 < r0 < inf", g.r0));
+        return Err(Error::range("particles.grid.r0", g.r0, "0 < r0 < inf"));
     }
     let count = g.n.iter().try_fold(1usize, |acc, &n| acc.checked_mul(n)).filter(|&c| c >= 1 && c <= MAX_GRID_PARTICLES);
     let Some(count) = count else {
-        return Err(format!("particles.grid.n = {:?}: each entry >= 1, product <= {MAX_GRID_PARTICLES}", g.n));
+        return Err(Error::value("particles.grid.n", format!("{:?}", g.n), format!("each entry >= 1, product <= {MAX_GRID_PARTICLES}")));
     };
     let mut rng = SplitMix::new(g.seed);
     let pitch = 2.2 * g.r0;
@@ -585,7 +597,7 @@ pub fn jittered_grid(g: GridSpec, lo: Vec3, density: f64) -> Result<Vec<Particle
                 let c = lo
                     + Vec3::new(i as f64 + 0.5, j as f64 + 0.5, k as f64 + 0.5) * pitch
                     + Vec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5) * (2.0 * slack * 0.99);
-                out.push(ParticleSpec::sphere(r, c, density).map_err(|e| format!("particles.grid: {e}"))?);
+                out.push(ParticleSpec::sphere(r, c, density).map_err(|e| Error::kernel_at("particles.grid", e))?);
             }
         }
     }
@@ -594,7 +606,7 @@ pub fn jittered_grid(g: GridSpec, lo: Vec3, density: f64) -> Result<Vec<Particle
 
 /// Writes the particle state as CSV (`x,y,z,radius,vx,vy,vz,wx,wy,wz,qw,qx,qy,qz`, 17
 /// significant digits) atomically.
-pub fn write_state_csv(w: &World, path: &Path) -> Result<(), String> {
+pub fn write_state_csv(w: &World, path: &Path) -> Result<()> {
     use crate::fmt17;
     let mut s = String::from("x,y,z,radius,vx,vy,vz,wx,wy,wz,qw,qx,qy,qz\n");
     for i in 0..w.len() {
@@ -603,7 +615,7 @@ pub fn write_state_csv(w: &World, path: &Path) -> Result<(), String> {
         s.push_str(&vals.iter().map(|&x| fmt17(x)).collect::<Vec<_>>().join(","));
         s.push('\n');
     }
-    crate::io_util::write_atomic(path, s.as_bytes()).map_err(|e| e.to_string())
+    crate::io_util::write_atomic(path, s.as_bytes()).map_err(Error::Write)
 }
 
 /// What `curvdem run` reports.
@@ -643,14 +655,14 @@ const PROGRESS_CHUNK: u64 = 200;
 
 /// The manifest of a scene: every key of the scene file as parsed (`section.key`), plus the
 /// FNV-1a hash of the particle CSV's content.
-pub fn manifest(path: &Path, scene: &RunScene) -> Result<crate::checkpoint::Manifest, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
-    let v: toml::Value = toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+pub fn manifest(path: &Path, scene: &RunScene) -> Result<crate::checkpoint::Manifest> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io("reading", path, e))?;
+    let v: toml::Value = toml::from_str(&text).map_err(|e| Error::parse_file(path, e))?;
     let mut inputs = std::collections::BTreeMap::new();
     crate::checkpoint::flatten_toml(&v, "", &mut inputs);
     if let Some(csv) = &scene.particles.csv {
         let p = path.parent().unwrap_or(Path::new(".")).join(csv);
-        let b = std::fs::read(&p).map_err(|e| format!("particles.csv {}: {e}", p.display()))?;
+        let b = std::fs::read(&p).map_err(|e| Error::io("reading particles.csv", &p, e))?;
         inputs.insert("particles.csv (content fnv1a64)".into(), format!("{:016x}", crate::checkpoint::fnv1a64(&b)));
     }
     Ok(crate::checkpoint::Manifest::new("run", inputs))
@@ -658,7 +670,7 @@ pub fn manifest(path: &Path, scene: &RunScene) -> Result<crate::checkpoint::Mani
 
 /// [`run_with`] as a library call: earlier outputs are replaced (the CLI refuses them unless
 /// `--force`), no progress line.
-pub fn run(path: &Path, resume: bool) -> Result<(World, RunReport), String> { run_with(path, RunFlags { resume, force: true, quiet: true }) }
+pub fn run(path: &Path, resume: bool) -> Result<(World, RunReport)> { run_with(path, RunFlags { resume, force: true, quiet: true }) }
 
 /// Runs a scene: builds (or resumes from the checkpoint when `flags.resume` and it exists),
 /// steps, checkpoints, writes the output.
@@ -670,7 +682,7 @@ pub fn run(path: &Path, resume: bool) -> Result<(World, RunReport), String> { ru
 ///   naming each differing field. A missing checkpoint starts from step 0, saying so.
 /// * The outputs are probed for writability before the first step.
 /// * Progress on stderr every [`PROGRESS_EVERY_S`] s: step, fraction, rate, ETA.
-pub fn run_with(path: &Path, flags: RunFlags) -> Result<(World, RunReport), String> {
+pub fn run_with(path: &Path, flags: RunFlags) -> Result<(World, RunReport)> {
     use crate::checkpoint::{self, Checkpoint};
     let scene = RunScene::load(path)?;
     let base = path.parent().unwrap_or(Path::new("."));
@@ -678,16 +690,16 @@ pub fn run_with(path: &Path, flags: RunFlags) -> Result<(World, RunReport), Stri
     let output = scene.run.output.as_ref().map(|o| base.join(o));
     let every = scene.run.checkpoint_every.unwrap_or(0);
     if ckpt.is_some() && every == 0 {
-        return Err("run.checkpoint_every: required with run.checkpoint (1 <= checkpoint_every)".into());
+        return Err(Error::input("run.checkpoint_every", "required with run.checkpoint (1 <= checkpoint_every)"));
     }
     if every > 0 && ckpt.is_none() {
-        return Err("run.checkpoint_every: needs run.checkpoint (the file to write)".into());
+        return Err(Error::input("run.checkpoint_every", "needs run.checkpoint (the file to write)"));
     }
     let now = manifest(path, &scene)?;
     if !flags.resume && !flags.force {
         for (what, p) in [("run.output", &output), ("run.checkpoint", &ckpt)] {
             if let Some(p) = p.as_ref().filter(|p| p.exists()) {
-                return Err(format!("{what} = {}: exists (an earlier run's result); continue that run with --resume or replace it with --force", p.display()));
+                return Err(Error::value(what, p.display(), "exists (an earlier run's result); continue that run with --resume or replace it with --force"));
             }
         }
     }
@@ -699,10 +711,10 @@ pub fn run_with(path: &Path, flags: RunFlags) -> Result<(World, RunReport), Stri
     let resumed = match (&ckpt, flags.resume) {
         (Some(c), true) if c.exists() => {
             let ck = checkpoint::load_checkpoint(c)?;
-            let m = ck.manifest.as_ref().ok_or_else(|| format!("{}: no manifest (not written by `curvdem run`); start afresh with --force", c.display()))?;
+            let m = ck.manifest.as_ref().ok_or_else(|| Error::resume(c, "no manifest (not written by `curvdem run`); start afresh with --force"))?;
             m.check_resume(&now, c, &["run.steps"])?;
             if ck.world.steps() > scene.run.steps {
-                return Err(format!("run.steps = {}: the checkpoint {} is at step {}; valid range is run.steps >= {}", scene.run.steps, c.display(), ck.world.steps(), ck.world.steps()));
+                return Err(Error::value("run.steps", scene.run.steps, format!("the checkpoint {} is at step {}; valid range is run.steps >= {}", c.display(), ck.world.steps(), ck.world.steps())));
             }
             Some(ck.world)
         }
@@ -710,7 +722,7 @@ pub fn run_with(path: &Path, flags: RunFlags) -> Result<(World, RunReport), Stri
             eprintln!("run: no checkpoint {} yet: starting from step 0", c.display());
             None
         }
-        (None, true) => return Err("--resume: the scene has no run.checkpoint to resume from".into()),
+        (None, true) => return Err(Error::input("--resume", "the scene has no run.checkpoint to resume from")),
         _ => None,
     };
     let mut w = match resumed {
@@ -738,7 +750,7 @@ pub fn run_with(path: &Path, flags: RunFlags) -> Result<(World, RunReport), Stri
         if let Some(a) = abort_at.filter(|&a| a > w.steps()) {
             n = n.min(a - w.steps());
         }
-        let st = w.step(n).map_err(|e| format!("run stopped: {e}"))?;
+        let st = w.step(n).map_err(|e| Error::Step(e).context("run stopped"))?;
         stats.particle_steps += st.particle_steps;
         stats.contact_steps += st.contact_steps;
         checkpoint::abort_point(w.steps());

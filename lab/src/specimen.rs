@@ -14,6 +14,7 @@
 //! [0.5, 1.4]. The paper gives the ranges, not the distributions inside them; uniform is our
 //! choice. Sizes: each grain's volume-equivalent diameter is drawn from the [`Gsd`].
 
+use crate::error::{Error, Result};
 use crate::gsd::Gsd;
 use crate::rng::Rng;
 use crate::shapes;
@@ -33,12 +34,12 @@ pub enum Group {
 
 impl Group {
     /// Parses `G1`, `G2`, `G3` (case-insensitive).
-    pub fn parse(s: &str) -> Result<Group, String> {
+    pub fn parse(s: &str) -> Result<Group> {
         match s.to_ascii_uppercase().as_str() {
             "G1" => Ok(Group::G1),
             "G2" => Ok(Group::G2),
             "G3" => Ok(Group::G3),
-            _ => Err(format!("group must be G1, G2 or G3, got `{s}`")),
+            _ => Err(Error::input("group", format!("must be G1, G2 or G3, got `{s}`"))),
         }
     }
     /// `G1`, `G2`, `G3`.
@@ -153,32 +154,32 @@ pub const MAX_GAS_FRACTION: f64 = 0.30;
 pub const MAX_ATTEMPTS_PER_GRAIN: usize = 100_000;
 
 /// Draws one grain shape of `group` with volume-equivalent diameter `d`.
-pub fn draw_shape(group: Group, d: f64, rng: &mut Rng) -> Result<Shape, String> {
+pub fn draw_shape(group: Group, d: f64, rng: &mut Rng) -> Result<Shape> {
     let ((eta_lo, eta_hi), (eps_lo, eps_hi)) = group.shape_ranges();
     match group {
-        Group::G1 => Ok(Shape::Sphere(Sphere::new(0.5 * d).map_err(|e| e.to_string())?)),
+        Group::G1 => Ok(Shape::Sphere(Sphere::new(0.5 * d)?)),
         _ => {
             let eta = if eta_hi > eta_lo { rng.range(eta_lo, eta_hi) } else { eta_lo };
             let eps = if eps_hi > eps_lo { rng.range(eps_lo, eps_hi) } else { eps_lo };
             // Volume scales with r³ at fixed (η, ε): find r from the unit-r volume.
-            let unit = Superellipsoid::paper_family(1.0, eta, eps).map_err(|e| e.to_string())?;
+            let unit = Superellipsoid::paper_family(1.0, eta, eps)?;
             let v1 = shapes::volume(&Shape::Superellipsoid(unit));
             let v = std::f64::consts::PI * d * d * d / 6.0;
             let r = (v / v1).cbrt();
-            Ok(Shape::Superellipsoid(Superellipsoid::paper_family(r, eta, eps).map_err(|e| e.to_string())?))
+            Ok(Shape::Superellipsoid(Superellipsoid::paper_family(r, eta, eps)?))
         }
     }
 }
 
 /// Generates a specimen: shapes and sizes first, then random sequential addition of the
 /// bounding spheres (largest first) in a cube sized for `gas_fraction`, random orientations.
-pub fn generate(cfg: &SpecimenConfig) -> Result<Specimen, String> {
+pub fn generate(cfg: &SpecimenConfig) -> Result<Specimen> {
     cfg.gsd.validate()?;
     if cfg.particles == 0 {
-        return Err("particles = 0: valid range is 1 <= particles".into());
+        return Err(Error::range("particles", 0, "1 <= particles"));
     }
     if !(cfg.gas_fraction > 0.0 && cfg.gas_fraction <= MAX_GAS_FRACTION) {
-        return Err(format!("gas_fraction = {}: valid range is 0 < gas_fraction <= {MAX_GAS_FRACTION}", cfg.gas_fraction));
+        return Err(Error::range("gas_fraction", cfg.gas_fraction, format!("0 < gas_fraction <= {MAX_GAS_FRACTION}")));
     }
     let mut rng = Rng::new(cfg.seed);
     let mut grains: Vec<Grain> = Vec::with_capacity(cfg.particles);
@@ -213,9 +214,9 @@ pub fn generate(cfg: &SpecimenConfig) -> Result<Specimen, String> {
             }
         }
         if !placed {
-            return Err(format!(
-                "could not place grain {i} without overlap after {MAX_ATTEMPTS_PER_GRAIN} attempts: lower gas_fraction (now {})",
-                cfg.gas_fraction
+            return Err(Error::not_reached(
+                "specimen",
+                format!("could not place grain {i} without overlap after {MAX_ATTEMPTS_PER_GRAIN} attempts: lower gas_fraction (now {})", cfg.gas_fraction),
             ));
         }
     }

@@ -18,6 +18,7 @@
 //! | `summary.csv`, `summary.txt` | the summary table |
 
 use crate::checkpoint;
+use crate::error::{Error, Result};
 use crate::io_util::write_atomic;
 use crate::gsd::Gsd;
 use crate::progress::ProgressBar;
@@ -46,12 +47,12 @@ pub enum ModelName {
 
 impl ModelName {
     /// Parses `HM`, `LS1`, `LS2` (case-insensitive).
-    pub fn parse(s: &str) -> Result<ModelName, String> {
+    pub fn parse(s: &str) -> Result<ModelName> {
         match s.to_ascii_uppercase().as_str() {
             "HM" => Ok(ModelName::HM),
             "LS1" => Ok(ModelName::LS1),
             "LS2" => Ok(ModelName::LS2),
-            _ => Err(format!("model must be HM, LS1 or LS2, got `{s}`")),
+            _ => Err(Error::input("model", format!("must be HM, LS1 or LS2, got `{s}`"))),
         }
     }
     /// `HM`, `LS1`, `LS2`.
@@ -190,8 +191,8 @@ impl TriaxialScene {
     }
 
     /// Parses a TOML scene (unknown keys are errors).
-    pub fn from_toml(text: &str) -> Result<TriaxialScene, String> {
-        let s: TriaxialScene = toml::from_str(text).map_err(|e| format!("scene: {e}"))?;
+    pub fn from_toml(text: &str) -> Result<TriaxialScene> {
+        let s: TriaxialScene = toml::from_str(text).map_err(|e| Error::parse("scene", e))?;
         s.validate()?;
         Ok(s)
     }
@@ -201,32 +202,37 @@ impl TriaxialScene {
 
     /// Checks every field; errors name it and its range. Also refuses a shear run whose
     /// projected steps ([`TriaxialScene::shear_projection`]) exceed `protocol.max_shear_steps`.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<()> {
         self.gsd.validate()?;
         self.protocol.validate()?;
         if self.particles < MIN_PARTICLES {
-            return Err(format!(
-                "particles = {}: valid range is {MIN_PARTICLES} <= particles (3 grains per box edge; with fewer the specimen has no interior grains, and with 1 no contacts: q/p = 0, inertial number inf)",
-                self.particles
+            return Err(Error::range(
+                "particles",
+                self.particles,
+                format!("{MIN_PARTICLES} <= particles (3 grains per box edge; with fewer the specimen has no interior grains, and with 1 no contacts: q/p = 0, inertial number inf)"),
             ));
         }
-        if self.models.is_empty() { return Err("models: give at least one of HM, LS1, LS2".into()); }
-        if self.loadings.is_empty() { return Err("loadings: give at least one of compression, extension, constant-b".into()); }
-        if !(self.dt_fraction > 0.0 && self.dt_fraction <= 1.0) { return Err(format!("dt_fraction = {}: valid range is 0 < dt_fraction <= 1", self.dt_fraction)); }
-        if self.checkpoint_every == 0 { return Err("checkpoint_every = 0: valid range is 1 <= checkpoint_every".into()); }
+        if self.models.is_empty() { return Err(Error::input("models", "give at least one of HM, LS1, LS2")); }
+        if self.loadings.is_empty() { return Err(Error::input("loadings", "give at least one of compression, extension, constant-b")); }
+        if !(self.dt_fraction > 0.0 && self.dt_fraction <= 1.0) { return Err(Error::range("dt_fraction", self.dt_fraction, "0 < dt_fraction <= 1")); }
+        if self.checkpoint_every == 0 { return Err(Error::range("checkpoint_every", 0, "1 <= checkpoint_every")); }
         let m = &self.material;
         for (n, v) in [("material.density", m.density), ("material.wall_kn", m.wall_kn), ("material.shear_modulus", m.shear_modulus), ("material.ls1", m.ls1), ("material.ls2", m.ls2)] {
-            if !(v > 0.0 && v.is_finite()) { return Err(format!("{n} = {v}: valid range is 0 < {n} < inf")); }
+            if !(v > 0.0 && v.is_finite()) { return Err(Error::range(n, v, format!("0 < {n} < inf"))); }
         }
-        if !(0.0..=0.5).contains(&m.poisson) { return Err(format!("material.poisson = {}: valid range is 0 <= poisson <= 0.5", m.poisson)); }
-        if !(m.friction >= 0.0 && m.friction.is_finite()) { return Err(format!("material.friction = {}: valid range is 0 <= friction < inf", m.friction)); }
-        if !(0.0..1.0).contains(&m.local_damping) { return Err(format!("material.local_damping = {}: valid range is 0 <= local_damping < 1", m.local_damping)); }
-        if m.prep_model == ModelName::HM { return Err("material.prep_model: step (b) uses an LS model (LS1 or LS2)".into()); }
+        if !(0.0..=0.5).contains(&m.poisson) { return Err(Error::range("material.poisson", m.poisson, "0 <= poisson <= 0.5")); }
+        if !(m.friction >= 0.0 && m.friction.is_finite()) { return Err(Error::range("material.friction", m.friction, "0 <= friction < inf")); }
+        if !(0.0..1.0).contains(&m.local_damping) { return Err(Error::range("material.local_damping", m.local_damping, "0 <= local_damping < 1")); }
+        if m.prep_model == ModelName::HM { return Err(Error::input("material.prep_model", "step (b) uses an LS model (LS1 or LS2)")); }
         let pr = self.shear_projection();
         if !(pr.steps <= self.protocol.max_shear_steps as f64) {
-            return Err(format!(
-                "protocol.strain_rate = {:e}: the shear to final_strain = {} would take ≈ {:.2e} steps per specimen and loading (dt ≈ {:.2e} s), above protocol.max_shear_steps = {}; raise the strain rate, or raise protocol.max_shear_steps (flag --max-steps) to run that long",
-                self.protocol.strain_rate, self.protocol.final_strain, pr.steps, pr.dt, self.protocol.max_shear_steps
+            return Err(Error::value(
+                "protocol.strain_rate",
+                format!("{:e}", self.protocol.strain_rate),
+                format!(
+                    "the shear to final_strain = {} would take ≈ {:.2e} steps per specimen and loading (dt ≈ {:.2e} s), above protocol.max_shear_steps = {}; raise the strain rate, or raise protocol.max_shear_steps (flag --max-steps) to run that long",
+                    self.protocol.final_strain, pr.steps, pr.dt, self.protocol.max_shear_steps
+                ),
             ));
         }
         Ok(())
@@ -461,42 +467,42 @@ pub fn result_files(dir: &Path) -> Vec<String> {
 }
 
 /// Removes the result files of an earlier run (only files a run writes; others are kept).
-fn clear_results(dir: &Path) -> Result<(), String> {
+fn clear_results(dir: &Path) -> Result<()> {
     for n in result_files(dir) {
         if n == "plots/" {
             for e in std::fs::read_dir(dir.join("plots")).into_iter().flatten().filter_map(|e| e.ok()) {
                 if e.file_name().to_string_lossy().ends_with(".svg") {
-                    std::fs::remove_file(e.path()).map_err(|x| format!("{}: {x}", e.path().display()))?;
+                    std::fs::remove_file(e.path()).map_err(|x| Error::io("removing", &e.path(), x))?;
                 }
             }
         } else {
             let p = dir.join(&n);
-            std::fs::remove_file(&p).map_err(|e| format!("removing {}: {e}", p.display()))?;
+            std::fs::remove_file(&p).map_err(|e| Error::io("removing", &p, e))?;
         }
     }
     Ok(())
 }
 
 /// The manifest of a scene: every field of the effective scene (`section.key`).
-pub fn manifest(scene: &TriaxialScene) -> Result<checkpoint::Manifest, String> {
-    let v = toml::Value::try_from(scene).map_err(|e| format!("scene: {e}"))?;
+pub fn manifest(scene: &TriaxialScene) -> Result<checkpoint::Manifest> {
+    let v = toml::Value::try_from(scene).map_err(|e| Error::parse("scene", e))?;
     let mut inputs = std::collections::BTreeMap::new();
     checkpoint::flatten_toml(&v, "", &mut inputs);
     Ok(checkpoint::Manifest::new("triaxial", inputs))
 }
 
 /// A checkpoint of the run: the world, the manifest, the marks of `outputs` (files in `out`).
-fn save_ckpt(rig: &DemRig, path: &Path, out: &Path, manifest: &checkpoint::Manifest, state: Option<&ShearState>, outputs: &[&str]) -> Result<(), String> {
+fn save_ckpt(rig: &DemRig, path: &Path, out: &Path, manifest: &checkpoint::Manifest, state: Option<&ShearState>, outputs: &[&str]) -> Result<()> {
     let outputs = outputs.iter().map(|f| checkpoint::OutputMark::of(out, f)).collect::<Result<Vec<_>, _>>()?;
-    let state = state.map(|s| serde_json::to_value(s).map_err(|e| format!("{}: {e}", path.display()))).transpose()?;
+    let state = state.map(|s| serde_json::to_value(s).map_err(|e| Error::parse_file(path, e))).transpose()?;
     let c = checkpoint::Checkpoint { manifest: Some(manifest.clone()), state, outputs, ..checkpoint::Checkpoint::bare(rig.world.clone()) };
     checkpoint::save_checkpoint(&c, path)
 }
 
 /// Loads a checkpoint of this run: validated, its manifest equal to `manifest`.
-fn load_ckpt(path: &Path, manifest: &checkpoint::Manifest) -> Result<checkpoint::Checkpoint, String> {
+fn load_ckpt(path: &Path, manifest: &checkpoint::Manifest) -> Result<checkpoint::Checkpoint> {
     let c = checkpoint::load_checkpoint(path)?;
-    let m = c.manifest.as_ref().ok_or_else(|| format!("{}: no manifest (written by an older curvdem); start afresh with --force", path.display()))?;
+    let m = c.manifest.as_ref().ok_or_else(|| Error::resume(path, "no manifest (written by an older curvdem); start afresh with --force"))?;
     m.check_resume(manifest, path, &[])?;
     Ok(c)
 }
@@ -509,10 +515,10 @@ fn load_ckpt(path: &Path, manifest: &checkpoint::Manifest) -> Result<checkpoint:
 /// checkpoint carries the marks of the record files, which are checked (missing or edited
 /// rows are an error naming the file) and truncated to the checkpoint, so the resumed
 /// outputs are byte-identical to an uninterrupted run.
-pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>, String> {
+pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>> {
     scene.validate()?;
     let out = &opt.out;
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    std::fs::create_dir_all(out).map_err(|e| Error::io("creating", out, e))?;
     let manifest = manifest(scene)?;
     let manifest_path = out.join(MANIFEST_FILE);
     let earlier = result_files(out);
@@ -520,22 +526,21 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>, S
         if manifest_path.exists() {
             checkpoint::Manifest::read(&manifest_path)?.check_resume(&manifest, &manifest_path, &[])?;
         } else if !earlier.is_empty() {
-            return Err(format!("{}: missing, so the results in {} cannot be checked against the scene; start afresh with --force", manifest_path.display(), out.display()));
+            return Err(Error::resume(&manifest_path, format!("missing, so the results in {} cannot be checked against the scene; start afresh with --force", out.display())));
         }
     } else if !earlier.is_empty() {
         if !opt.force {
-            return Err(format!(
-                "{} holds the results of an earlier run ({}{}): continue it with --resume or replace them with --force",
-                out.display(),
+            return Err(Error::resume(out, format!(
+                "holds the results of an earlier run ({}{}): continue it with --resume or replace them with --force",
                 earlier.iter().take(4).cloned().collect::<Vec<_>>().join(", "),
                 if earlier.len() > 4 { format!(" and {} more", earlier.len() - 4) } else { String::new() }
-            ));
+            )));
         }
         clear_results(out)?;
     }
     // The first write is the probe: an unwritable directory fails before any step.
-    manifest.write(&manifest_path).map_err(|e| format!("{e}; nothing was run"))?;
-    write_atomic(&out.join("scene.toml"), scene.to_toml().as_bytes()).map_err(|e| e.to_string())?;
+    manifest.write(&manifest_path).map_err(|e| Error::NothingRun(Box::new(e)))?;
+    write_atomic(&out.join("scene.toml"), scene.to_toml().as_bytes()).map_err(Error::Write)?;
     let mut bar = ProgressBar::new(opt.quiet);
     let g = scene.group.name();
     let cfg = &scene.protocol;
@@ -555,7 +560,7 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>, S
         (DemRig::from_world(c.world, scene.dt_fraction), mark)
     } else {
         let _ = std::fs::remove_file(&prep_csv);
-        let mut prep = Recorder::append(&prep_csv).map_err(|e| e.to_string())?;
+        let mut prep = Recorder::append(&prep_csv).map_err(|e| Error::io("appending to", &prep_csv, e))?;
         let sp = specimen::generate(&SpecimenConfig { group: scene.group, particles: scene.particles, gsd: scene.gsd.clone(), gas_fraction: scene.gas_fraction, seed: scene.seed })?;
         bar.message(&format!("{g}: {} grains generated, gas void ratio {:.3}, box {:.3} mm", sp.grains.len(), sp.void_ratio(), 1e3 * (sp.hi.x - sp.lo.x)));
         let mut rig = DemRig::new(&sp, scene.params(scene.material.prep_model), scene.material.density, scene.dt_fraction)?;
@@ -564,15 +569,15 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>, S
         let prep_friction = cfg.prep_friction.unwrap_or(scene.material.friction);
         if let Some(f) = cfg.prep_overlap_limit { rig.set_overlap_limit(f); }
         let r = protocol::compress_gas(&mut rig, cfg, prep_friction, d50, &mut pr)?;
-        prep.write(&r.last).map_err(|e| e.to_string())?;
+        prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
         let r = protocol::cycle(&mut rig, cfg, &mut pr)?;
-        prep.write(&r.last).map_err(|e| e.to_string())?;
+        prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
         let prep_name = format!("iso-{}", scene.material.prep_model.name());
         let r = protocol::consolidate(&mut rig, scene.material.model(scene.material.prep_model), &prep_name, cfg, d50, &mut pr)?;
-        prep.write(&r.last).map_err(|e| e.to_string())?;
+        prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
         if cfg.prep_overlap_limit.is_some() { rig.set_overlap_limit(Params::default().max_overlap_fraction); }
         let r = protocol::consolidate(&mut rig, scene.material.model(ModelName::HM), "iso-HM", cfg, d50, &mut pr)?;
-        prep.write(&r.last).map_err(|e| e.to_string())?;
+        prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
         bar.message(&format!("{g}-HM consolidated: e = {:.4}, Z = {:.3}, p_wall = {:.1} kPa, p (all contacts) = {:.1} kPa, p (particle contacts, eq. 6) = {:.1} kPa", r.last.e, r.last.z, r.last.p_wall / 1e3, r.last.p_full / 1e3, r.last.p / 1e3));
         save_ckpt(&rig, &hm_path, out, &manifest, None, &["prep.csv"])?;
         let mark = checkpoint::OutputMark::of(out, "prep.csv")?;
@@ -599,10 +604,10 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>, S
                 mk.reconcile(out, &hm_path)?;
             }
             let mut rig = hm.clone();
-            let mut prep = Recorder::append(&prep_csv).map_err(|e| e.to_string())?;
+            let mut prep = Recorder::append(&prep_csv).map_err(|e| Error::io("appending to", &prep_csv, e))?;
             let label = spec.clone();
             let r = protocol::consolidate(&mut rig, scene.material.model(m), &format!("iso-{}", m.name()), cfg, d50, &mut |p| bar.report(&label, p))?;
-            prep.write(&r.last).map_err(|e| e.to_string())?;
+            prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
             bar.message(&format!("{spec} consolidated: e = {:.4}, Z = {:.3}, p_wall = {:.1} kPa, p (all contacts) = {:.1} kPa, p (particle contacts, eq. 6) = {:.1} kPa", r.last.e, r.last.z, r.last.p_wall / 1e3, r.last.p_full / 1e3, r.last.p / 1e3));
             save_ckpt(&rig, &cons_path, out, &manifest, None, &["prep.csv"])?;
             prep_mark = Some(checkpoint::OutputMark::of(out, "prep.csv")?);
@@ -629,10 +634,10 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>, S
                     let c = load_ckpt(&ckpt, &manifest)?;
                     let st: ShearState = c.state_as(&ckpt)?;
                     if st.loading != loading {
-                        return Err(format!("{}: field state.loading = {}: valid is {} (the file's run)", ckpt.display(), st.loading.name(), loading.name()));
+                        return Err(Error::resume(&ckpt, format!("field state.loading = {}: valid is {} (the file's run)", st.loading.name(), loading.name())));
                     }
                     if !c.outputs.iter().any(|m| m.file == csv_name) {
-                        return Err(format!("{}: no mark of {csv_name}; start afresh with --force", ckpt.display()));
+                        return Err(Error::resume(&ckpt, format!("no mark of {csv_name}; start afresh with --force")));
                     }
                     c.reconcile_outputs(out, &ckpt)?;
                     bar.message(&format!("{run}: resuming at step {}", st.steps));
@@ -647,10 +652,10 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>, S
                     rig.set_friction(scene.material.friction);
                     let st = ShearState::start(&rig, loading);
                     let _ = std::fs::remove_file(&csv);
-                    vtk::write_snapshot(out, &format!("{run}_start"), &rig.snapshot()).map_err(|e| e.to_string())?;
+                    vtk::write_snapshot(out, &format!("{run}_start"), &rig.snapshot()).map_err(Error::Write)?;
                     (rig, st)
                 };
-                let mut rec = Recorder::append(&csv).map_err(|e| e.to_string())?;
+                let mut rec = Recorder::append(&csv).map_err(|e| Error::io("appending to", &csv, e))?;
                 loop {
                     let chunk = match budget {
                         Some(b) => scene.checkpoint_every.min(b),
@@ -658,7 +663,7 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>, S
                     };
                     let label = run.clone();
                     let mut record = |r: &Record| {
-                        rec.write(r).map_err(|e| format!("{}: {e}", csv.display()))?;
+                        rec.write(r).map_err(|e| Error::io("writing", &csv, e))?;
                         checkpoint::abort_point(r.step);
                         Ok(())
                     };
@@ -675,21 +680,22 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>, S
                         return Ok(rows);
                     }
                 }
-                vtk::write_snapshot(out, &format!("{run}_end"), &rig.snapshot()).map_err(|e| e.to_string())?;
+                vtk::write_snapshot(out, &format!("{run}_end"), &rig.snapshot()).map_err(Error::Write)?;
                 save_ckpt(&rig, &done_path, out, &manifest, Some(&state), &[&csv_name])?;
                 let _ = std::fs::remove_file(&ckpt);
             }
             let recs = read_records(&csv)?;
-            let row = summarise(&spec, loading, cfg.confining, &recs).ok_or_else(|| format!("{}: no records", csv.display()))?;
+            let row = summarise(&spec, loading, cfg.confining, &recs).ok_or_else(|| Error::input(csv.display().to_string(), "no records"))?;
             bar.message(&format!("{run}: peak q/p {:.3} at εz {:.4}, end q/p {:.3}, εv {:.4}", row.peak_qp, row.ez_at_peak, row.qp_end, row.ev_end));
             rows.push(row);
         }
     }
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in &rows {
-        w.serialize(r).map_err(|e| e.to_string())?;
+        w.serialize(r).map_err(|e| Error::parse("summary.csv", e))?;
     }
-    write_atomic(&out.join("summary.csv"), &w.into_inner().map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
-    write_atomic(&out.join("summary.txt"), summary_table(&rows).as_bytes()).map_err(|e| e.to_string())?;
+    let summary = w.into_inner().map_err(|e| Error::parse("summary.csv", e.into_error()))?;
+    write_atomic(&out.join("summary.csv"), &summary).map_err(Error::Write)?;
+    write_atomic(&out.join("summary.txt"), summary_table(&rows).as_bytes()).map_err(Error::Write)?;
     Ok(rows)
 }

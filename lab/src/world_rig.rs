@@ -4,6 +4,7 @@
 //! step evaluates; the snapshots carry the step's own contact records, particle–particle and
 //! particle–wall: nothing here recomputes a force.
 
+use crate::error::Result;
 use crate::protocol::Rig;
 use curvdem_kernels::law::ContactLaw;
 use crate::shapes;
@@ -25,23 +26,21 @@ pub struct DemRig {
 }
 
 /// Mass and principal inertia of a grain of density `rho`.
-pub fn mass_properties(shape: &Shape, rho: f64) -> Result<(f64, Vec3), String> {
-    shape.mass_properties(rho).map_err(|e| e.to_string())
+pub fn mass_properties(shape: &Shape, rho: f64) -> Result<(f64, Vec3)> {
+    Ok(shape.mass_properties(rho)?)
 }
 
 impl DemRig {
     /// Builds the world from a generated specimen.
-    pub fn new(specimen: &Specimen, params: Params, density: f64, dt_fraction: f64) -> Result<Self, String> {
-        let mut world = World::new(params, specimen.lo, specimen.hi).map_err(|e| e.to_string())?;
+    pub fn new(specimen: &Specimen, params: Params, density: f64, dt_fraction: f64) -> Result<Self> {
+        let mut world = World::new(params, specimen.lo, specimen.hi)?;
         let mut volumes = Vec::with_capacity(specimen.grains.len());
         for g in &specimen.grains {
             let (mass, inertia) = mass_properties(&g.shape, density)?;
-            world
-                .add_particle(ParticleSpec { shape: g.shape, position: g.position, orientation: g.orientation, velocity: Vec3::ZERO, angular_velocity: Vec3::ZERO, mass, inertia })
-                .map_err(|e| e.to_string())?;
+            world.add_particle(ParticleSpec { shape: g.shape, position: g.position, orientation: g.orientation, velocity: Vec3::ZERO, angular_velocity: Vec3::ZERO, mass, inertia })?;
             volumes.push(g.volume);
         }
-        world.set_dt_fraction(dt_fraction).map_err(|e| e.to_string())?;
+        world.set_dt_fraction(dt_fraction)?;
         Ok(DemRig { world, dt_fraction, volumes })
     }
 
@@ -54,7 +53,7 @@ impl DemRig {
 
 impl Rig for DemRig {
     fn dt(&self) -> f64 { self.world.dt() }
-    fn step(&mut self, n: u64) -> Result<(), String> { self.world.step(n).map(|_| ()).map_err(|e| e.to_string()) }
+    fn step(&mut self, n: u64) -> Result<()> { Ok(self.world.step(n).map(|_| ())?) }
     fn set_wall_controls(&mut self, c: [WallControl; 6]) {
         for (k, &ck) in c.iter().enumerate() {
             // The protocols build finite controls for walls 0..=5: the only error cases.

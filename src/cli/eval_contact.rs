@@ -9,6 +9,7 @@
 //! have `touching = 0` and zeros elsewhere; a failed solve has `status = 2`.
 
 use crate::cli::csv_eval::RowKernel;
+use crate::cli::error::{Error as CliError, Result};
 use curvdem_kernels::geom::{contact, contact_curvatures, ContactStatus, Pose, WarmStart};
 use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
 use curvdem_kernels::{Error, Quat, Vec3};
@@ -24,8 +25,8 @@ const OUTPUTS: &[&str] = &[
     "touching", "delta", "nx", "ny", "nz", "cx", "cy", "cz", "rho1_i", "rho2_i", "rho1_j", "rho2_j", "omega", "iterations", "status",
 ];
 
-fn body(v: &[f64], suffix: &str) -> Result<(Shape, Pose), String> {
-    let named = |e: Error| format!("body {suffix}: {e}");
+fn body(v: &[f64], suffix: &'static str) -> Result<(Shape, Pose)> {
+    let named = |source: Error| CliError::Body { suffix, source };
     let shape = if v[0] == v[1] && v[1] == v[2] && v[3] == 1.0 && v[4] == 1.0 {
         Shape::Sphere(Sphere::new(v[0]).map_err(named)?)
     } else {
@@ -33,14 +34,14 @@ fn body(v: &[f64], suffix: &str) -> Result<(Shape, Pose), String> {
     };
     let q = Quat::new(v[8], v[9], v[10], v[11])
         .try_normalize()
-        .ok_or_else(|| format!("columns qw{suffix},qx{suffix},qy{suffix},qz{suffix}: quaternion must be non-zero and finite"))?;
+        .ok_or(CliError::Quaternion { suffix })?;
     Ok((shape, Pose { position: Vec3::new(v[5], v[6], v[7]), orientation: q }))
 }
 
 impl RowKernel for ContactKernel {
     fn inputs(&self) -> &'static [&'static str] { INPUTS }
     fn outputs(&self) -> &'static [&'static str] { OUTPUTS }
-    fn eval(&self, x: &[f64], out: &mut Vec<f64>) -> Result<(), String> {
+    fn eval(&self, x: &[f64], out: &mut Vec<f64>) -> Result<()> {
         let (si, pi) = body(&x[0..12], "_i")?;
         let (sj, pj) = body(&x[12..24], "_j")?;
         match contact(&si, &pi, &sj, &pj, &mut WarmStart::default()) {
@@ -50,7 +51,7 @@ impl RowKernel for ContactKernel {
                         crate::cli::eval_shape::check_curvature_sizes(&[s.rx, s.ry, s.rz], [&format!("rx{sfx}") as &str, &format!("ry{sfx}"), &format!("rz{sfx}")])?;
                     }
                 }
-                let k = contact_curvatures(&si, &pi, &sj, &pj, &c).map_err(|e| e.to_string())?;
+                let k = contact_curvatures(&si, &pi, &sj, &pj, &c)?;
                 let status = match c.status { ContactStatus::Converged => 0.0, ContactStatus::Fallback => 1.0, ContactStatus::Failed => 2.0 };
                 out.extend_from_slice(&[
                     1.0, c.delta, c.normal.x, c.normal.y, c.normal.z, c.point.x, c.point.y, c.point.z,
@@ -62,7 +63,7 @@ impl RowKernel for ContactKernel {
                 out.extend_from_slice(&[0.0; 13]);
                 out.extend_from_slice(&[iterations as f64, 2.0]);
             }
-            Err(e) => return Err(e.to_string()),
+            Err(e) => return Err(e.into()),
         }
         Ok(())
     }

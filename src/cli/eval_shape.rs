@@ -12,15 +12,16 @@
 //! [1e-50, 1e50] m (`tol::CURVATURE_SIZE_MIN`, `MAX`: beyond 1e±80 the result is wrong).
 
 use crate::cli::csv_eval::RowKernel;
+use crate::cli::error::{Error, Result};
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::tol::{CURVATURE_SIZE_MAX, CURVATURE_SIZE_MIN};
 
 /// Semi-axes in the range where the curvature is accurate
 /// ([`curvdem_kernels::tol::CURVATURE_SIZE_MIN`] … `MAX`); the error names the column.
-pub fn check_curvature_sizes(axes: &[f64], names: [&str; 3]) -> Result<(), String> {
+pub fn check_curvature_sizes(axes: &[f64], names: [&str; 3]) -> Result<()> {
     for (&r, name) in axes.iter().zip(names) {
         if !(r >= CURVATURE_SIZE_MIN && r <= CURVATURE_SIZE_MAX) {
-            return Err(format!("column `{name}`: invalid {r:e}: valid range is 1e-50 <= {name} <= 1e50 m (outside, the curvature loses all accuracy)"));
+            return Err(Error::Column { column: name.to_string(), value: format!("{r:e}"), range: format!("1e-50 <= {name} <= 1e50 m (outside, the curvature loses all accuracy)") });
         }
     }
     Ok(())
@@ -32,12 +33,12 @@ pub struct Curvature;
 impl RowKernel for Curvature {
     fn inputs(&self) -> &'static [&'static str] { &["rx", "ry", "rz", "eps1", "eps2", "theta", "phi"] }
     fn outputs(&self) -> &'static [&'static str] { &["x", "y", "z", "nx", "ny", "nz", "rho1", "rho2", "d1x", "d1y", "d1z"] }
-    fn eval(&self, v: &[f64], out: &mut Vec<f64>) -> Result<(), String> {
-        let s = Superellipsoid::new(v[0], v[1], v[2], v[3], v[4]).map_err(|e| e.to_string())?;
+    fn eval(&self, v: &[f64], out: &mut Vec<f64>) -> Result<()> {
+        let s = Superellipsoid::new(v[0], v[1], v[2], v[3], v[4])?;
         check_curvature_sizes(&v[0..3], ["rx", "ry", "rz"])?;
         for (name, x) in [("theta", v[5]), ("phi", v[6])] {
             if !x.is_finite() {
-                return Err(format!("invalid {name} = {x}: valid range is a finite angle in radians"));
+                return Err(Error::Angle { name, value: x });
             }
         }
         let p = s.point(v[5], v[6]);

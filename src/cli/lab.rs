@@ -6,6 +6,8 @@ use curvdem_lab::specimen::Group;
 use curvdem_lab::triaxial::{self, ModelName, RunOptions, TriaxialScene};
 use std::path::{Path, PathBuf};
 
+use crate::cli::error::Result;
+
 /// Flags of `curvdem triaxial`.
 #[derive(clap::Args, Debug, Default)]
 pub struct TriaxialArgs {
@@ -64,9 +66,9 @@ impl TriaxialArgs {
 }
 
 /// Builds the scene from the flags.
-pub fn scene_from_args(a: &TriaxialArgs) -> Result<TriaxialScene, String> {
+pub fn scene_from_args(a: &TriaxialArgs) -> curvdem_lab::Result<TriaxialScene> {
     let mut s = match &a.scene {
-        Some(p) => TriaxialScene::from_toml(&std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?)?,
+        Some(p) => TriaxialScene::from_toml(&std::fs::read_to_string(p).map_err(|e| curvdem_lab::Error::io("reading", p, e))?)?,
         None => TriaxialScene::default(),
     };
     if let Some(g) = &a.group { s.group = Group::parse(g)?; }
@@ -98,7 +100,7 @@ pub fn projection_message(scene: &TriaxialScene) -> String {
     )
 }
 
-fn run_and_report(scene: &TriaxialScene, opt: RunOptions) -> Result<(), String> {
+fn run_and_report(scene: &TriaxialScene, opt: RunOptions) -> Result<()> {
     let t0 = std::time::Instant::now();
     let rows = triaxial::run(scene, &opt)?;
     if rows.is_empty() { return Ok(()); }
@@ -111,7 +113,7 @@ fn run_and_report(scene: &TriaxialScene, opt: RunOptions) -> Result<(), String> 
 }
 
 /// `curvdem triaxial`.
-pub fn triaxial(a: TriaxialArgs) -> Result<(), String> {
+pub fn triaxial(a: TriaxialArgs) -> Result<()> {
     if a.is_empty() { return demo(PathBuf::from("curvdem-demo"), false); }
     let scene = scene_from_args(&a)?;
     if a.print_scene {
@@ -124,14 +126,14 @@ pub fn triaxial(a: TriaxialArgs) -> Result<(), String> {
 }
 
 /// `curvdem demo`; `force` replaces the results of an earlier demo in `out`.
-pub fn demo(out: PathBuf, force: bool) -> Result<(), String> {
+pub fn demo(out: PathBuf, force: bool) -> Result<()> {
     eprintln!("curvdem demo: 500 spheres (G1), HM and LS1, axisymmetric compression to 10 % axial strain -> {}", out.display());
     eprintln!("{}", projection_message(&TriaxialScene::demo()));
     run_and_report(&TriaxialScene::demo(), RunOptions { out, resume: false, force, quiet: false, stop_after: None })
 }
 
 /// `curvdem plot DIR...`.
-pub fn plot(dirs: &[PathBuf], out: Option<PathBuf>) -> Result<(), String> {
+pub fn plot(dirs: &[PathBuf], out: Option<PathBuf>) -> Result<()> {
     let out = out.unwrap_or_else(|| dirs[0].join("plots"));
     let n = figures::write_all(dirs, Path::new(&out))?;
     println!("{n} figures written to {}", out.display());

@@ -1,20 +1,22 @@
 //! The command-line interface: one module per sub-command.
 
 pub mod csv_eval;
+pub mod error;
 pub mod lab;
 pub mod eval_special;
 pub mod eval_shape;
 pub mod eval_contact;
 
 use crate::cli::csv_eval::RowKernel;
+pub use crate::cli::error::{Error, Result};
 use curvdem_kernels::Method;
 
 /// Parses `--method`.
-pub fn parse_method(s: &str) -> Result<Method, String> {
+pub fn parse_method(s: &str) -> Result<Method> {
     match s {
         "accurate" => Ok(Method::Accurate),
         "paper" => Ok(Method::Paper),
-        _ => Err(format!("--method must be `accurate` or `paper`, got `{s}`")),
+        _ => Err(Error::Flag { flag: "--method", valid: "`accurate` or `paper`", given: s.to_string() }),
     }
 }
 
@@ -43,7 +45,7 @@ pub fn eval_help() -> String {
 }
 
 /// The kernels `curvdem eval` knows, by name. Each entry lives in its own module.
-pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>, String> {
+pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>> {
     let _ = method;
     match name {
         "contact" => Ok(Box::new(eval_contact::ContactKernel)),
@@ -53,6 +55,6 @@ pub fn eval_kernel(name: &str, method: Method) -> Result<Box<dyn RowKernel>, Str
         "hm" => Ok(Box::new(eval_special::Hm(method))),
         "hm-sphere" => Ok(Box::new(eval_special::HmSphere)),
         "curvature" => Ok(Box::new(eval_shape::Curvature)),
-        _ => Err(format!("unknown kernel `{name}` (known: {}; see `curvdem eval --help`)", EVAL_KERNELS.iter().map(|k| k.0).collect::<Vec<_>>().join(", "))),
+        _ => Err(Error::UnknownKernel { name: name.to_string(), known: EVAL_KERNELS.iter().map(|k| k.0).collect() }),
     }
 }

@@ -11,6 +11,7 @@ pub mod packing;
 pub mod rolling;
 pub mod two_sphere;
 
+use crate::error::{Error, Result};
 use crate::compare::{Check, Difference};
 use curvdem_kernels::phys::LinearSpring;
 use std::path::Path;
@@ -25,7 +26,7 @@ pub struct Outcome {
 }
 
 /// Runs all implemented cases into `out` and writes the report. `quick` is the CI variant.
-pub fn run_all(out: &Path, quick: bool) -> Result<Outcome, String> {
+pub fn run_all(out: &Path, quick: bool) -> Result<Outcome> {
     run_selected(out, quick, &[])
 }
 
@@ -33,18 +34,18 @@ pub fn run_all(out: &Path, quick: bool) -> Result<Outcome, String> {
 pub const CASES: [&str; 5] = ["two-sphere", "impact", "rolling", "cost", "packing"];
 
 /// Runs the case groups named in `only` (all when empty) into `out` and writes the report.
-pub fn run_selected(out: &Path, quick: bool, only: &[String]) -> Result<Outcome, String> {
+pub fn run_selected(out: &Path, quick: bool, only: &[String]) -> Result<Outcome> {
     for o in only {
         if !CASES.contains(&o.as_str()) {
-            return Err(format!("unknown case `{o}`; known: {}", CASES.join(", ")));
+            return Err(Error::UnknownCase { case: o.clone(), known: &CASES });
         }
     }
     let want = |c: &str| only.is_empty() || only.iter().any(|o| o == c);
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let mut errors = Vec::new();
     for require in [crate::codes::yade::require, crate::codes::liggghts::require] {
         if let Err(e) = require() {
-            errors.push(e);
+            errors.push(e.to_string());
         }
     }
     let models = [ContactLaw::HM_QUARTZ, ContactLaw::LinearSpring(LinearSpring::LS1)];

@@ -5,25 +5,26 @@
 //! SI; numbers are written as literals in Rust's shortest round-trip form (LIGGGHTS' variable
 //! substitution keeps only 15 digits); dumps are written with `%.17g`.
 
+use crate::error::{Error, Result};
 use std::path::Path;
 
 /// The program's name on PATH.
 pub const PROGRAM: &str = "liggghts";
 
 /// Finds LIGGGHTS on PATH, or an error naming it.
-pub fn require() -> Result<std::path::PathBuf, String> {
+pub fn require() -> Result<std::path::PathBuf> {
     crate::run::require(PROGRAM)
 }
 
 /// Writes `deck` to `<dir>/<file>` and runs it, screen output captured to `<dir>/<log>`.
 /// Returns the wall time, s.
-pub fn run_deck(dir: &Path, file: &str, deck: &str, log: &str) -> Result<f64, String> {
-    std::fs::write(dir.join(file), deck).map_err(|e| e.to_string())?;
+pub fn run_deck(dir: &Path, file: &str, deck: &str, log: &str) -> Result<f64> {
+    std::fs::write(dir.join(file), deck).map_err(|e| Error::io(&dir.join(file), e))?;
     run_written_deck(dir, file, log)
 }
 
 /// Runs a deck already written as `<dir>/<file>` (with its data files beside it).
-pub fn run_written_deck(dir: &Path, file: &str, log: &str) -> Result<f64, String> {
+pub fn run_written_deck(dir: &Path, file: &str, log: &str) -> Result<f64> {
     crate::run::run_logged(PROGRAM, &["-in", file, "-log", "none"], dir, log)
 }
 
@@ -40,7 +41,7 @@ pub struct DumpFrame {
 /// every frame in the file's order, with as many rows as its `NUMBER OF ATOMS`, each row of
 /// exactly as many numbers as `columns` names. Errors name the truncation, the columns found or
 /// the row.
-pub fn parse_dump(text: &str, columns: &str) -> Result<Vec<DumpFrame>, String> {
+pub fn parse_dump(text: &str, columns: &str) -> Result<Vec<DumpFrame>> {
     let want = format!("ITEM: ATOMS {columns}");
     let ncol = columns.split_whitespace().count();
     let mut frames = Vec::new();
@@ -49,22 +50,22 @@ pub fn parse_dump(text: &str, columns: &str) -> Result<Vec<DumpFrame>, String> {
         if !l.starts_with("ITEM: TIMESTEP") {
             continue;
         }
-        let step: u64 = lines.next().ok_or("dump: truncated after TIMESTEP")?.trim().parse().map_err(|e| format!("dump timestep: {e}"))?;
+        let step: u64 = lines.next().ok_or_else(|| Error::parse("dump", "truncated after TIMESTEP"))?.trim().parse().map_err(|e| Error::number("dump timestep", e))?;
         let _ = lines.next(); // ITEM: NUMBER OF ATOMS
-        let n: usize = lines.next().ok_or("dump: truncated")?.trim().parse().map_err(|e| format!("dump atom count: {e}"))?;
+        let n: usize = lines.next().ok_or_else(|| Error::parse("dump", "truncated"))?.trim().parse().map_err(|e| Error::number("dump atom count", e))?;
         for _ in 0..4 {
             lines.next(); // box bounds header + 3 lines
         }
-        let head = lines.next().ok_or("dump: truncated before ATOMS")?;
+        let head = lines.next().ok_or_else(|| Error::parse("dump", "truncated before ATOMS"))?;
         if !head.starts_with(&want) {
-            return Err(format!("dump: unexpected columns `{head}`"));
+            return Err(Error::parse("dump", format!("unexpected columns `{head}`")));
         }
         let mut rows = Vec::with_capacity(n);
         for _ in 0..n {
-            let row = lines.next().ok_or("dump: truncated frame")?;
-            let v: Vec<f64> = row.split_whitespace().map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("dump row `{row}`: {e}"))?;
+            let row = lines.next().ok_or_else(|| Error::parse("dump", "truncated frame"))?;
+            let v: Vec<f64> = row.split_whitespace().map(str::parse).collect::<Result<_, _>>().map_err(|e| Error::number(format!("dump row `{row}`"), e))?;
             if v.len() != ncol {
-                return Err(format!("dump row `{row}`: expected {ncol} columns"));
+                return Err(Error::parse(format!("dump row `{row}`"), format!("expected {ncol} columns")));
             }
             rows.push(v);
         }

@@ -1,6 +1,7 @@
 //! Case 2 in the curvdem DEM loop: the sphere–sphere impacts between two free spheres, the
 //! sphere–wall impacts on a Hertz–Mindlin box wall.
 
+use crate::error::Result;
 use super::spec::{damping_ratio, ImpactCase, ImpactSample, Kind};
 use curvdem_kernels::dem::{Params, ParticleSpec, World};
 use curvdem_kernels::law::tangential::TangentialHistory;
@@ -17,13 +18,13 @@ use curvdem_kernels::law::{ContactLaw, WallLaw};
 /// contact point on the wall plane (lever arm `r − δ`, `impact::wall_arm_k("curvdem") = 1`).
 /// Returns the wall time and the per-step samples (positions and velocities after the step,
 /// the normal force of the step on sphere 0).
-pub(crate) fn run_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSample>), String> {
+pub(crate) fn run_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSample>)> {
     if c.kind == Kind::SphereWall {
         return run_wall_impact(c, dt);
     }
     let t0 = Instant::now();
     let g = c.young / (2.0 * (1.0 + c.poisson));
-    let mat = curvdem_kernels::phys::ElasticMaterial::new(g, c.poisson).map_err(|e| e.to_string())?;
+    let mat = curvdem_kernels::phys::ElasticMaterial::new(g, c.poisson)?;
     let p = Params {
         model: ContactLaw::hertz_mindlin(mat),
         friction: 0.0,
@@ -34,17 +35,17 @@ pub(crate) fn run_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSamp
         ..Params::default()
     };
     let half = 4.0 * c.radius;
-    let mut w = World::new(p, Vec3::splat(-half), Vec3::splat(half)).map_err(|e| e.to_string())?;
+    let mut w = World::new(p, Vec3::splat(-half), Vec3::splat(half))?;
     let gap = 4.0 * c.v0 * dt;
-    let a = w.add_particle(ParticleSpec::sphere(c.radius, Vec3::new(-c.radius - gap / 2.0, 0.0, 0.0), c.density).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
-    let b = w.add_particle(ParticleSpec::sphere(c.radius, Vec3::new(c.radius + gap / 2.0, 0.0, 0.0), c.density).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
-    w.set_velocity(a, Vec3::new(c.v0 / 2.0, 0.0, 0.0), Vec3::ZERO).map_err(|e| e.to_string())?;
-    w.set_velocity(b, Vec3::new(-c.v0 / 2.0, 0.0, 0.0), Vec3::ZERO).map_err(|e| e.to_string())?;
-    w.set_dt(dt, false).map_err(|e| e.to_string())?;
+    let a = w.add_particle(ParticleSpec::sphere(c.radius, Vec3::new(-c.radius - gap / 2.0, 0.0, 0.0), c.density)?)?;
+    let b = w.add_particle(ParticleSpec::sphere(c.radius, Vec3::new(c.radius + gap / 2.0, 0.0, 0.0), c.density)?)?;
+    w.set_velocity(a, Vec3::new(c.v0 / 2.0, 0.0, 0.0), Vec3::ZERO)?;
+    w.set_velocity(b, Vec3::new(-c.v0 / 2.0, 0.0, 0.0), Vec3::ZERO)?;
+    w.set_dt(dt, false)?;
     let n = (1.5 * c.theory(false).t_c / dt) as usize + 12;
     let mut out = Vec::with_capacity(n);
     for _ in 0..n {
-        w.step(1).map_err(|e| e.to_string())?;
+        w.step(1)?;
         // force on sphere 0 = minus the force on sphere 1 (j) of the only contact
         let f0 = w.contacts().first().map_or(0.0, |k| -k.force().x);
         let (p, v, om) = (w.positions(), w.velocities(), w.angular_velocities());
@@ -54,10 +55,9 @@ pub(crate) fn run_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSamp
 }
 
 /// The sphere–wall impacts (see [`run_impact`]).
-fn run_wall_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSample>), String> {
+fn run_wall_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSample>)> {
     let t0 = Instant::now();
-    let e = |e: curvdem_kernels::Error| e.to_string();
-    let mat = |young: f64| curvdem_kernels::phys::ElasticMaterial::new(young / (2.0 * (1.0 + c.poisson)), c.poisson).map_err(e);
+    let mat = |young: f64| curvdem_kernels::phys::ElasticMaterial::new(young / (2.0 * (1.0 + c.poisson)), c.poisson);
     let p = Params {
         model: ContactLaw::hertz_mindlin(mat(c.young)?),
         wall: WallLaw::HertzMindlin { wall: mat(c.wall_young)?, friction: c.mu },
@@ -68,16 +68,16 @@ fn run_wall_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSample>), 
         ..Params::default()
     };
     let l = 4.0 * c.radius;
-    let mut w = World::new(p, Vec3::new(-l, -l, -l), Vec3::new(0.0, l, l)).map_err(e)?;
+    let mut w = World::new(p, Vec3::new(-l, -l, -l), Vec3::new(0.0, l, l))?;
     let (vn, vt) = (c.v0 * c.incidence.cos(), c.v0 * c.incidence.sin());
     let gap = 4.0 * vn * dt;
-    let a = w.add_particle(ParticleSpec::sphere(c.radius, Vec3::new(-c.radius - gap, 0.0, 0.0), c.density).map_err(e)?).map_err(e)?;
-    w.set_velocity(a, Vec3::new(vn, vt, 0.0), Vec3::ZERO).map_err(e)?;
-    w.set_dt(dt, false).map_err(e)?;
+    let a = w.add_particle(ParticleSpec::sphere(c.radius, Vec3::new(-c.radius - gap, 0.0, 0.0), c.density)?)?;
+    w.set_velocity(a, Vec3::new(vn, vt, 0.0), Vec3::ZERO)?;
+    w.set_dt(dt, false)?;
     let n = (1.5 * c.theory(false).t_c.max(c.theory(true).t_c) / dt) as usize + 12;
     let mut out = Vec::with_capacity(n);
     for _ in 0..n {
-        w.step(1).map_err(|e| e.to_string())?;
+        w.step(1)?;
         // wall 1 (x-max): its normal is −x, the force on the sphere −force along x
         let f0 = -w.walls()[1].force;
         let (p, v, om) = (w.positions(), w.velocities(), w.angular_velocities());

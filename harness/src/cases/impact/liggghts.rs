@@ -1,16 +1,17 @@
 //! Case 2 in LIGGGHTS: the deck of one impact (`model hertz`, sphere–wall impacts on a
 //! `wall/gran` plane; damping through `coefficientRestitution`) and the dump it writes.
 
+use crate::error::{Error, Result};
 use super::spec::{ImpactCase, ImpactSample, Kind};
 use std::fmt::Write as _;
 use std::path::Path;
 
 /// Runs one impact in LIGGGHTS (files `<stem>.in`, `<stem>.dump`, log `<stem>.log`); returns
 /// the wall time and the per-step samples.
-pub(super) fn run(dir: &Path, c: &ImpactCase, dt: f64, stem: &str) -> Result<(f64, Vec<ImpactSample>), String> {
+pub(super) fn run(dir: &Path, c: &ImpactCase, dt: f64, stem: &str) -> Result<(f64, Vec<ImpactSample>)> {
     let out = format!("{stem}.dump");
     let secs = crate::codes::liggghts::run_deck(dir, &format!("{stem}.in"), &deck(c, dt, &out), &format!("{stem}.log"))?;
-    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
+    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| Error::io(&dir.join(&out), e))?;
     Ok((secs, parse_dump(&text, if c.kind == Kind::SphereSphere { 2 } else { 1 })?))
 }
 
@@ -50,17 +51,17 @@ fn deck(c: &ImpactCase, dt: f64, out: &str) -> String {
 
 
 /// Parses the dump of [`deck`] with `n_atoms` atoms, one sample per time step after the first.
-fn parse_dump(text: &str, n_atoms: usize) -> Result<Vec<ImpactSample>, String> {
+fn parse_dump(text: &str, n_atoms: usize) -> Result<Vec<ImpactSample>> {
     let mut out: Vec<(u64, ImpactSample)> = Vec::new();
     for f in crate::codes::liggghts::parse_dump(text, "id x vx fx vy omegaz")? {
         if f.rows.len() != n_atoms {
-            return Err(format!("dump step {}: {} atoms, expected {n_atoms}", f.step, f.rows.len()));
+            return Err(Error::parse(format!("dump step {}", f.step), format!("{} atoms, expected {n_atoms}", f.rows.len())));
         }
         let mut rows = [[0.0; 5]; 2];
         for v in &f.rows {
             let id = v[0] as usize;
             if !(1..=2).contains(&id) {
-                return Err(format!("dump row {v:?}: bad atom id"));
+                return Err(Error::parse(format!("dump row {v:?}"), "bad atom id"));
             }
             rows[id - 1] = [v[1], v[2], v[3], v[4], v[5]];
         }

@@ -13,18 +13,19 @@ pub mod liggghts;
 pub mod spec;
 pub mod yade;
 
+use crate::error::Result;
 use crate::compare::{Check, Difference};
 use crate::svg::line_chart;
 use spec::*;
 use std::fmt::Write as _;
 use std::path::Path;
 
-fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64), String> {
+fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64)> {
     run_code_curve(dir, c, code, dt, tag).map(|(m, s, _)| (m, s))
 }
 
 /// As [`run_code`], also returning the normal force on sphere 0 against time, (s, N).
-fn run_code_curve(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64, Vec<(f64, f64)>), String> {
+fn run_code_curve(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64, Vec<(f64, f64)>)> {
     let stem = format!("{}_{code}_{tag}", c.name);
     let (secs, samples) = match code {
         "curvdem" => curvdem::run_impact(c, dt)?,
@@ -32,7 +33,7 @@ fn run_code_curve(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) ->
         _ => yade::run(dir, c, dt, code == "yade", &stem)?,
     };
     let curve = samples.iter().enumerate().map(|(k, p)| ((k + 1) as f64 * dt, -p.f0)).collect();
-    Ok((measure(c, dt, &samples).map_err(|e| format!("{stem}: {e}"))?, secs, curve))
+    Ok((measure(c, dt, &samples).map_err(|e| e.context(stem))?, secs, curve))
 }
 
 /// Results of case 2.

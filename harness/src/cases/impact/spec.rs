@@ -11,6 +11,7 @@
 //! twice the change from halving (the time-discretisation error, first or second order) plus
 //! a rounding floor.
 
+use crate::error::{Error, Result};
 use std::f64::consts::PI;
 
 /// Hertz's contact-duration factor `tc v0/δmax = (4/5) B(2/5, 1/2)` (30-digit value from
@@ -274,7 +275,7 @@ pub struct Measured {
     pub w_out: f64,
 }
 
-pub(crate) fn measure(c: &ImpactCase, dt: f64, s: &[ImpactSample]) -> Result<Measured, String> {
+pub(crate) fn measure(c: &ImpactCase, dt: f64, s: &[ImpactSample]) -> Result<Measured> {
     let overlap = |p: &ImpactSample| match c.kind {
         Kind::SphereSphere => 2.0 * c.radius - (p.x1 - p.x0),
         Kind::SphereWall => c.radius + p.x0,
@@ -282,10 +283,10 @@ pub(crate) fn measure(c: &ImpactCase, dt: f64, s: &[ImpactSample]) -> Result<Mea
     let d: Vec<f64> = s.iter().map(overlap).collect();
     let delta_max = d.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
     let f_max = s.iter().map(|p| -p.f0).fold(f64::NEG_INFINITY, f64::max);
-    let first = d.iter().position(|&x| x > 0.0).ok_or("no contact")?;
-    let last = d.iter().rposition(|&x| x > 0.0).ok_or("no contact")?;
+    let first = d.iter().position(|&x| x > 0.0).ok_or_else(|| Error::measure("no contact"))?;
+    let last = d.iter().rposition(|&x| x > 0.0).ok_or_else(|| Error::measure("no contact"))?;
     if first == 0 || last + 1 >= d.len() {
-        return Err("contact not bracketed by the run".into());
+        return Err(Error::measure("contact not bracketed by the run"));
     }
     let cross = |a: usize, b: usize| a as f64 + d[a] / (d[a] - d[b]);
     let t_c = (cross(last, last + 1) - cross(first - 1, first)) * dt;

@@ -1,16 +1,17 @@
 //! Case 2 in YADE: the script of one impact (`Ig2_Wall_Sphere_ScGeom`, hertzian or YADE's
 //! default wall geometry; damping through `betan`) and the per-step CSV it writes.
 
+use crate::error::{Error, Result};
 use super::spec::{damping_ratio, ImpactCase, ImpactSample, Kind};
 use std::fmt::Write as _;
 use std::path::Path;
 
 /// Runs one impact in YADE (files `<stem>.py`, `<stem>.csv`, log `<stem>.log`); returns the
 /// wall time and the per-step samples.
-pub(super) fn run(dir: &Path, c: &ImpactCase, dt: f64, hertzian: bool, stem: &str) -> Result<(f64, Vec<ImpactSample>), String> {
+pub(super) fn run(dir: &Path, c: &ImpactCase, dt: f64, hertzian: bool, stem: &str) -> Result<(f64, Vec<ImpactSample>)> {
     let out = format!("{stem}.csv");
     let secs = crate::codes::yade::run_script(dir, &format!("{stem}.py"), &script(c, dt, hertzian, &out), &format!("{stem}.log"), None)?;
-    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
+    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| Error::io(&dir.join(&out), e))?;
     Ok((secs, parse(&text)?))
 }
 
@@ -47,13 +48,13 @@ fn script(c: &ImpactCase, dt: f64, hertzian: bool, out: &str) -> String {
 
 
 /// Parses the CSV of [`script`].
-fn parse(text: &str) -> Result<Vec<ImpactSample>, String> {
+fn parse(text: &str) -> Result<Vec<ImpactSample>> {
     text.lines()
         .skip(1)
         .map(|l| {
-            let v: Vec<f64> = l.split(',').map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("yade impact row `{l}`: {e}"))?;
+            let v: Vec<f64> = l.split(',').map(str::parse).collect::<Result<_, _>>().map_err(|e| Error::number(format!("yade impact row `{l}`"), e))?;
             if v.len() != 8 {
-                return Err(format!("yade impact row `{l}`: expected 8 columns"));
+                return Err(Error::parse(format!("yade impact row `{l}`"), "expected 8 columns"));
             }
             Ok(ImpactSample { x0: v[1], x1: v[2], v0: v[3], v1: v[4], f0: v[5], vy0: v[6], wz0: v[7] })
         })

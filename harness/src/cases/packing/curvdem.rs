@@ -1,6 +1,7 @@
 //! Case 3 in the curvdem DEM loop: the packing in a box of six walls (the kernel's wall laws
 //! and stress servo), isotropic then axial compression.
 
+use crate::error::Result;
 use super::spec::{Packing, Phase, Row, RunSpec, CONFINING, DENSITY, DT_FRACTION, FRICTION, LOCAL_DAMPING, SERVO_ALPHA, SERVO_MAX_VELOCITY};
 use curvdem_kernels::dem::{Params, ParticleSpec, WallControl, World};
 use curvdem_kernels::law::tangential::TangentialHistory;
@@ -22,7 +23,7 @@ pub fn wall_law(model: &ContactLaw) -> WallLaw {
 }
 
 /// The packing world of case 3 (walls on the packing's box, friction, local damping, servo).
-fn world(p: &Packing, model: &ContactLaw) -> Result<World, String> {
+fn world(p: &Packing, model: &ContactLaw) -> Result<World> {
     let params = Params {
         model: *model,
         friction: FRICTION,
@@ -34,16 +35,16 @@ fn world(p: &Packing, model: &ContactLaw) -> Result<World, String> {
         record_contacts: true,
         ..Params::default()
     };
-    let mut w = World::new(params, Vec3::from_array(p.lo), Vec3::from_array(p.hi)).map_err(|e| e.to_string())?;
+    let mut w = World::new(params, Vec3::from_array(p.lo), Vec3::from_array(p.hi))?;
     for (c, &r) in p.centres.iter().zip(&p.radii) {
-        w.add_particle(ParticleSpec::sphere(r, Vec3::from_array(*c), DENSITY).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+        w.add_particle(ParticleSpec::sphere(r, Vec3::from_array(*c), DENSITY)?)?;
     }
     Ok(w)
 }
 
 /// The time step of case 3 for all codes: [`DT_FRACTION`] of curvdem's
 /// critical step of the packing with this model.
-pub fn time_step(p: &Packing, model: &ContactLaw) -> Result<f64, String> {
+pub fn time_step(p: &Packing, model: &ContactLaw) -> Result<f64> {
     let w = world(p, model)?;
     Ok(DT_FRACTION * w.critical_timestep())
 }
@@ -62,15 +63,15 @@ const AXIAL_UPDATE_STEPS: u64 = 10;
 
 /// Case 3 in the curvdem loop: isotropic kernel servo on all six walls, then the top and
 /// bottom walls at the true strain rate and the lateral walls on the servo.
-pub fn run(p: &Packing, spec: &RunSpec) -> Result<Vec<Row>, String> {
+pub fn run(p: &Packing, spec: &RunSpec) -> Result<Vec<Row>> {
     let mut w = world(p, &spec.model)?;
-    w.set_dt(spec.dt, false).map_err(|e| e.to_string())?;
-    w.set_isotropic_stress(CONFINING).map_err(|e| e.to_string())?;
+    w.set_dt(spec.dt, false)?;
+    w.set_isotropic_stress(CONFINING)?;
     let mut rows = Vec::new();
     let mut s = 0;
     while s < spec.iso_steps {
         let n = spec.record_every.min(spec.iso_steps - s);
-        w.step(n).map_err(|e| e.to_string())?;
+        w.step(n)?;
         s += n;
         rows.push(row(&w, Phase::Iso, s));
     }
@@ -79,10 +80,10 @@ pub fn run(p: &Packing, spec: &RunSpec) -> Result<Vec<Row>, String> {
     while s < spec.axial_steps {
         let (lo, hi) = w.box_extent();
         let v = 0.5 * spec.strain_rate * (hi.z - lo.z);
-        w.set_wall_control(4, WallControl::Velocity(v)).map_err(|e| e.to_string())?;
-        w.set_wall_control(5, WallControl::Velocity(v)).map_err(|e| e.to_string())?;
+        w.set_wall_control(4, WallControl::Velocity(v))?;
+        w.set_wall_control(5, WallControl::Velocity(v))?;
         let n = AXIAL_UPDATE_STEPS.min(spec.axial_steps - s);
-        w.step(n).map_err(|e| e.to_string())?;
+        w.step(n)?;
         s += n;
         if s % spec.record_every < n || s == spec.axial_steps {
             rows.push(row(&w, Phase::Axial, s));

@@ -19,6 +19,7 @@
 //! Contacts (Z, ⟨fn⟩): `compute pair/gran/local pos force` dumped at every record; the normal
 //! force is the force projected on the centre line.
 
+use crate::error::{Error, Result};
 use super::spec::{Packing, Phase, Row, RunSpec, CONFINING, DENSITY, FRICTION, LOCAL_DAMPING, SERVO_ALPHA, SERVO_MAX_VELOCITY};
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
@@ -203,29 +204,29 @@ pub fn deck(p: &Packing, spec: &RunSpec, stem: &str) -> String {
 }
 
 /// Particle–particle contacts per dump time step: (count, summed normal force).
-pub fn parse_contacts(text: &str) -> Result<BTreeMap<u64, (u64, f64)>, String> {
+pub fn parse_contacts(text: &str) -> Result<BTreeMap<u64, (u64, f64)>> {
     let mut out = BTreeMap::new();
     let mut lines = text.lines();
     while let Some(l) = lines.next() {
         if !l.starts_with("ITEM: TIMESTEP") {
             continue;
         }
-        let step: u64 = lines.next().ok_or("contacts: truncated")?.trim().parse().map_err(|e| format!("contacts timestep: {e}"))?;
+        let step: u64 = lines.next().ok_or_else(|| Error::parse("contacts", "truncated"))?.trim().parse().map_err(|e| Error::number("contacts timestep", e))?;
         let _ = lines.next();
-        let n: usize = lines.next().ok_or("contacts: truncated")?.trim().parse().map_err(|e| format!("contacts count: {e}"))?;
+        let n: usize = lines.next().ok_or_else(|| Error::parse("contacts", "truncated"))?.trim().parse().map_err(|e| Error::number("contacts count", e))?;
         for _ in 0..4 {
             lines.next();
         }
-        let head = lines.next().ok_or("contacts: truncated")?;
+        let head = lines.next().ok_or_else(|| Error::parse("contacts", "truncated"))?;
         if !head.starts_with("ITEM: ENTRIES") {
-            return Err(format!("contacts: unexpected `{head}`"));
+            return Err(Error::parse("contacts", format!("unexpected `{head}`")));
         }
         let (mut nc, mut sum) = (0u64, 0.0);
         for _ in 0..n {
-            let row = lines.next().ok_or("contacts: truncated frame")?;
-            let v: Vec<f64> = row.split_whitespace().map(str::parse).collect::<Result<_, _>>().map_err(|e| format!("contacts row `{row}`: {e}"))?;
+            let row = lines.next().ok_or_else(|| Error::parse("contacts", "truncated frame"))?;
+            let v: Vec<f64> = row.split_whitespace().map(str::parse).collect::<Result<_, _>>().map_err(|e| Error::number(format!("contacts row `{row}`"), e))?;
             if v.len() != 9 {
-                return Err(format!("contacts row `{row}`: expected 9 columns"));
+                return Err(Error::parse(format!("contacts row `{row}`"), "expected 9 columns"));
             }
             let d = [v[3] - v[0], v[4] - v[1], v[5] - v[2]];
             let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
@@ -243,7 +244,7 @@ pub fn parse_contacts(text: &str) -> Result<BTreeMap<u64, (u64, f64)>, String> {
 /// Parses the `fix print` rows (`phase,step,x0,…,z1,f0,…,f5`) and joins the contacts of the
 /// same time step; axial steps are counted from the end of the isotropic phase, whose last
 /// row is also the first axial row.
-pub fn parse_rows(rows: &str, contacts: &BTreeMap<u64, (u64, f64)>) -> Result<Vec<Row>, String> {
+pub fn parse_rows(rows: &str, contacts: &BTreeMap<u64, (u64, f64)>) -> Result<Vec<Row>> {
     let mut out = Vec::new();
     let mut iso_end = 0;
     for (n, line) in rows.lines().enumerate() {
@@ -253,12 +254,12 @@ pub fn parse_rows(rows: &str, contacts: &BTreeMap<u64, (u64, f64)>) -> Result<Ve
         }
         let f: Vec<&str> = line.split(',').collect();
         if f.len() != 14 {
-            return Err(format!("liggghts rows line {}: expected 14 columns: `{line}`", n + 1));
+            return Err(Error::parse(format!("liggghts rows line {}", n + 1), format!("expected 14 columns: `{line}`")));
         }
-        let v: Vec<f64> = f[1..].iter().map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| format!("liggghts rows line {}: {e}", n + 1))?;
+        let v: Vec<f64> = f[1..].iter().map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| Error::number(format!("liggghts rows line {}", n + 1), e))?;
         let step = v[0] as u64;
         let phase = if f[0] == "iso" { Phase::Iso } else { Phase::Axial };
-        let (nc, sum) = contacts.get(&step).copied().ok_or_else(|| format!("liggghts: no contact frame at step {step}"))?;
+        let (nc, sum) = contacts.get(&step).copied().ok_or_else(|| Error::parse("liggghts", format!("no contact frame at step {step}")))?;
         let row = Row { phase, step, walls: core::array::from_fn(|k| v[1 + k]), forces: core::array::from_fn(|k| v[7 + k]), contacts: nc, sum_fn: sum };
         if phase == Phase::Iso {
             iso_end = step;
@@ -274,8 +275,8 @@ pub fn parse_rows(rows: &str, contacts: &BTreeMap<u64, (u64, f64)>) -> Result<Ve
 }
 
 /// Runs case 3 in LIGGGHTS and returns the rows.
-pub fn run(dir: &Path, stem: &str, p: &Packing, spec: &RunSpec) -> Result<Vec<Row>, String> {
-    let w = |name: String, text: String| std::fs::write(dir.join(&name), text).map_err(|e| format!("{name}: {e}"));
+pub fn run(dir: &Path, stem: &str, p: &Packing, spec: &RunSpec) -> Result<Vec<Row>> {
+    let w = |name: String, text: String| std::fs::write(dir.join(&name), text).map_err(|e| Error::io(&dir.join(&name), e));
     w(format!("{stem}.data"), data_file(p))?;
     for k in 0..6 {
         w(format!("{stem}_{}.stl", MESH[k]), plate_stl(p, k / 2, wall_coord(p, k)))?;
@@ -283,7 +284,7 @@ pub fn run(dir: &Path, stem: &str, p: &Packing, spec: &RunSpec) -> Result<Vec<Ro
     let file = format!("{stem}.in");
     w(file.clone(), deck(p, spec, stem))?;
     crate::codes::liggghts::run_written_deck(dir, &file, &format!("{stem}.liggghts.log"))?;
-    let read = |name: String| std::fs::read_to_string(dir.join(&name)).map_err(|e| format!("{name}: {e}"));
+    let read = |name: String| std::fs::read_to_string(dir.join(&name)).map_err(|e| Error::io(&dir.join(&name), e));
     let contacts = parse_contacts(&read(format!("{stem}.contacts"))?)?;
     parse_rows(&read(format!("{stem}.rows"))?, &contacts)
 }

@@ -13,6 +13,7 @@
 //! the spread between statistically identical specimens (different seeds of the same
 //! generator) measured by the suite on the same case ([`spread`], [`cross_difference`]).
 
+use crate::error::{Error, Result};
 use curvdem_kernels::phys::LinearSpring;
 use std::fmt::Write as _;
 use curvdem_kernels::law::ContactLaw;
@@ -100,7 +101,7 @@ impl Packing {
         s
     }
     /// Parses [`Packing::to_csv`]; errors name the line.
-    pub fn from_csv(text: &str) -> Result<Packing, String> {
+    pub fn from_csv(text: &str) -> Result<Packing> {
         let mut lo = None;
         let mut hi = [0.0; 3];
         let (mut centres, mut radii) = (Vec::new(), Vec::new());
@@ -111,9 +112,9 @@ impl Packing {
             }
             let mut it = line.split(',');
             let kind = it.next().unwrap_or("");
-            let v: Vec<f64> = it.map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| format!("packing line {}: {e}: `{line}`", n + 1))?;
+            let v: Vec<f64> = it.map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| Error::number(format!("packing line {}", n + 1), format!("{e}: `{line}`")))?;
             if v.iter().any(|x| !x.is_finite()) {
-                return Err(format!("packing line {}: non-finite number", n + 1));
+                return Err(Error::parse(format!("packing line {}", n + 1), "non-finite number"));
             }
             match (kind, v.len()) {
                 ("box", 6) => {
@@ -122,17 +123,17 @@ impl Packing {
                 }
                 ("sphere", 4) => {
                     if !(v[3] > 0.0) {
-                        return Err(format!("packing line {}: radius {} (valid range: r > 0)", n + 1, v[3]));
+                        return Err(Error::parse(format!("packing line {}", n + 1), format!("radius {} (valid range: r > 0)", v[3])));
                     }
                     centres.push([v[0], v[1], v[2]]);
                     radii.push(v[3]);
                 }
-                _ => return Err(format!("packing line {}: expected `box` with 6 or `sphere` with 4 numbers: `{line}`", n + 1)),
+                _ => return Err(Error::parse(format!("packing line {}", n + 1), format!("expected `box` with 6 or `sphere` with 4 numbers: `{line}`"))),
             }
         }
-        let lo = lo.ok_or("packing: no `box` line")?;
+        let lo = lo.ok_or_else(|| Error::parse("packing", "no `box` line"))?;
         if (0..3).any(|k| !(hi[k] > lo[k])) {
-            return Err("packing: box must have hi > lo on every axis".into());
+            return Err(Error::parse("packing", "box must have hi > lo on every axis"));
         }
         Ok(Packing { lo, hi, centres, radii })
     }
@@ -255,7 +256,7 @@ impl Row {
 }
 
 /// Parses the rows of any code (header line first; `#` lines skipped).
-pub fn parse_rows(text: &str) -> Result<Vec<Row>, String> {
+pub fn parse_rows(text: &str) -> Result<Vec<Row>> {
     let mut out = Vec::new();
     for (n, line) in text.lines().enumerate() {
         let line = line.trim();
@@ -264,14 +265,14 @@ pub fn parse_rows(text: &str) -> Result<Vec<Row>, String> {
         }
         let f: Vec<&str> = line.split(',').map(str::trim).collect();
         if f.len() != 16 {
-            return Err(format!("rows line {}: expected 16 columns, got {}: `{line}`", n + 1, f.len()));
+            return Err(Error::parse(format!("rows line {}", n + 1), format!("expected 16 columns, got {}: `{line}`", f.len())));
         }
         let phase = match f[0] {
             "iso" => Phase::Iso,
             "axial" => Phase::Axial,
-            p => return Err(format!("rows line {}: phase `{p}`", n + 1)),
+            p => return Err(Error::parse(format!("rows line {}", n + 1), format!("phase `{p}`"))),
         };
-        let num = |s: &str| s.parse::<f64>().map_err(|e| format!("rows line {}: {e}: `{s}`", n + 1));
+        let num = |s: &str| s.parse::<f64>().map_err(|e| Error::number(format!("rows line {}", n + 1), format!("{e}: `{s}`")));
         let mut v = [0.0; 13];
         for (k, s) in f[2..15].iter().enumerate() {
             v[k] = num(s)?;
@@ -320,9 +321,9 @@ pub struct Point {
 }
 
 /// The axial curve from a code's rows: the reference state (H0, V0) is the first axial row.
-pub fn curve(rows: &[Row], particles: usize) -> Result<Vec<Point>, String> {
+pub fn curve(rows: &[Row], particles: usize) -> Result<Vec<Point>> {
     let ax: Vec<&Row> = rows.iter().filter(|r| r.phase == Phase::Axial).collect();
-    let first = ax.first().ok_or("no axial rows")?;
+    let first = ax.first().ok_or_else(|| Error::measure("no axial rows"))?;
     let (h0, v0) = (first.extent()[2], first.volume());
     Ok(ax
         .iter()
@@ -436,10 +437,10 @@ mod tests {
 
     #[test]
     fn exchange_file_rejects_bad_input() {
-        assert!(Packing::from_csv("sphere,0,0,0,1e-3\n").unwrap_err().contains("no `box`"));
-        assert!(Packing::from_csv("box,0,0,0,1,1,1\nsphere,0,0,0,-1\n").unwrap_err().contains("valid range"));
-        assert!(Packing::from_csv("box,0,0,0,1,1,0\n").unwrap_err().contains("hi > lo"));
-        assert!(Packing::from_csv("box,0,0,0,1,1,1\nsphere,0,0,x,1\n").unwrap_err().contains("line 2"));
+        assert!(Packing::from_csv("sphere,0,0,0,1e-3\n").unwrap_err().to_string().contains("no `box`"));
+        assert!(Packing::from_csv("box,0,0,0,1,1,1\nsphere,0,0,0,-1\n").unwrap_err().to_string().contains("valid range"));
+        assert!(Packing::from_csv("box,0,0,0,1,1,0\n").unwrap_err().to_string().contains("hi > lo"));
+        assert!(Packing::from_csv("box,0,0,0,1,1,1\nsphere,0,0,x,1\n").unwrap_err().to_string().contains("line 2"));
     }
 
     #[test]

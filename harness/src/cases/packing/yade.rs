@@ -15,6 +15,7 @@
 //! 1 − 0.2 α` gives the steady gain `(1 − stressDamping)/(1 − 0.8) = α` of the curvdem servo.
 //! `strainDamping = 0` (the strain-controlled walls take the rate at once).
 
+use crate::error::{Error, Result};
 use super::spec::{parse_rows, Packing, Row, RunSpec, CONFINING, DENSITY, FRICTION, LOCAL_DAMPING, ROW_HEADER, SERVO_ALPHA, SERVO_MAX_VELOCITY};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -70,10 +71,10 @@ pub fn script(p: &Packing, spec: &RunSpec, exchange: &str, out: &str) -> String 
 }
 
 /// Runs case 3 in YADE (files `<stem>.py`, `<stem>.yade.csv`, log) and returns the rows.
-pub fn run(dir: &Path, stem: &str, exchange: &str, p: &Packing, spec: &RunSpec) -> Result<Vec<Row>, String> {
+pub fn run(dir: &Path, stem: &str, exchange: &str, p: &Packing, spec: &RunSpec) -> Result<Vec<Row>> {
     let out = format!("{stem}.yade.csv");
     crate::codes::yade::run_script(dir, &format!("{stem}.py"), &script(p, spec, exchange, &out), &format!("{stem}.yade.log"), None)?;
-    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
+    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| Error::io(&dir.join(&out), e))?;
     parse_rows(&text)
 }
 

@@ -2,6 +2,7 @@
 //! (pair and wall), the initial spin through a data file's `Velocities`, and the dump it
 //! writes.
 
+use crate::error::{Error, Result};
 use super::spec::{RollingRun, Sample, DENSITY, DT, MU_R, POISSON, RADIUS, YOUNG};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -10,11 +11,11 @@ use std::path::Path;
 /// `model hertz tangential history rolling_friction epsd2`, restitution 1 (no damping), the
 /// floor's friction `run.friction`, `coefficientRollingFriction` μr. Returns the wall time and
 /// the samples.
-pub(super) fn run(dir: &Path, run: &RollingRun, stem: &str) -> Result<(f64, Vec<Sample>), String> {
+pub(super) fn run(dir: &Path, run: &RollingRun, stem: &str) -> Result<(f64, Vec<Sample>)> {
     let (data, out) = (format!("{stem}.data"), format!("{stem}.dump"));
-    std::fs::write(dir.join(&data), data_file(run)).map_err(|e| format!("{data}: {e}"))?;
+    std::fs::write(dir.join(&data), data_file(run)).map_err(|e| Error::io(&dir.join(&data), e))?;
     let secs = crate::codes::liggghts::run_deck(dir, &format!("{stem}.in"), &deck(run, &data, &out), &format!("{stem}.log"))?;
-    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
+    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| Error::io(&dir.join(&out), e))?;
     Ok((secs, parse_dump(&text)?))
 }
 
@@ -51,11 +52,11 @@ fn deck(run: &RollingRun, data: &str, out: &str) -> String {
 }
 
 /// Parses the dump of [`deck`]: one sample per frame after the first.
-fn parse_dump(text: &str) -> Result<Vec<Sample>, String> {
+fn parse_dump(text: &str) -> Result<Vec<Sample>> {
     let frames = crate::codes::liggghts::parse_dump(text, "id y vy omegax")?;
     let mut out = Vec::new();
     for f in frames.into_iter().filter(|f| f.step > 0) {
-        let v = f.rows.first().ok_or_else(|| format!("dump step {}: no atom", f.step))?;
+        let v = f.rows.first().ok_or_else(|| Error::parse(format!("dump step {}", f.step), "no atom"))?;
         out.push(Sample { t: f.step as f64 * DT, y: v[1], vy: v[2], wx: v[3] });
     }
     Ok(out)

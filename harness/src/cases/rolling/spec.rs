@@ -15,6 +15,7 @@
 //!   `kr = kt R²` with Mindlin's `kt = 8 G* √(R δ0)`: the period of a leapfrog / velocity-Verlet
 //!   oscillator of `2π √(I/kr)` at the step `h`, `π h / asin(π h/T)`.
 
+use crate::error::{Error, Result};
 use std::f64::consts::PI;
 
 /// Young's modulus, Pa.
@@ -179,10 +180,10 @@ pub fn slope(samples: &[(f64, f64)]) -> f64 {
 /// over the middle half of the run (floor), the acceleration over its second half (rolling
 /// incline), the largest creep `|y|` (holding incline), the mean period between the downward
 /// zero crossings of the spin (elastic).
-pub fn measure(run: &RollingRun, code: &str, s: &[Sample]) -> Result<f64, String> {
+pub fn measure(run: &RollingRun, code: &str, s: &[Sample]) -> Result<f64> {
     let n = s.len();
     if n < 8 {
-        return Err(format!("{} samples", n));
+        return Err(Error::measure(format!("{} samples", n)));
     }
     let fit = |a: usize, b: usize| slope(&s[a..b].iter().map(|p| (p.t, p.vy)).collect::<Vec<_>>());
     match run.kind {
@@ -197,7 +198,7 @@ pub fn measure(run: &RollingRun, code: &str, s: &[Sample]) -> Result<f64, String
                 }
             }
             if cross.len() < 3 {
-                return Err(format!("{} zero crossings of the spin", cross.len()));
+                return Err(Error::measure(format!("{} zero crossings of the spin", cross.len())));
             }
             Ok((cross[cross.len() - 1] - cross[0]) / (cross.len() - 1) as f64)
         }

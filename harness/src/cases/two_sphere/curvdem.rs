@@ -5,6 +5,7 @@
 //! velocities by < 1e-36 m/s per step, far below every compared digit, and the leapfrog moves
 //! them along the prescribed stages. Local and normal damping are off.
 
+use crate::error::Result;
 use super::spec::{PathCase, SweepCase};
 use crate::trace::{PairSample, Trace};
 use curvdem_kernels::dem::{Params, ParticleSpec, World};
@@ -28,15 +29,15 @@ fn params(model: &ContactLaw, mu: f64, history: TangentialHistory) -> Params {
     }
 }
 
-fn driven_sphere(r: f64, x: f64, y: f64) -> Result<ParticleSpec, String> {
-    let mut p = ParticleSpec::sphere(r, Vec3::new(x, y, 0.0), 1.0).map_err(|e| e.to_string())?;
+fn driven_sphere(r: f64, x: f64, y: f64) -> Result<ParticleSpec> {
+    let mut p = ParticleSpec::sphere(r, Vec3::new(x, y, 0.0), 1.0)?;
     p.mass = DRIVEN_MASS;
     p.inertia = Vec3::splat(DRIVEN_MASS);
     Ok(p)
 }
 
-fn world(model: &ContactLaw, mu: f64, history: TangentialHistory, half: f64) -> Result<World, String> {
-    World::new(params(model, mu, history), Vec3::splat(-half), Vec3::splat(half)).map_err(|e| e.to_string())
+fn world(model: &ContactLaw, mu: f64, history: TangentialHistory, half: f64) -> Result<World> {
+    Ok(World::new(params(model, mu, history), Vec3::splat(-half), Vec3::splat(half))?)
 }
 
 fn sample(w: &World) -> PairSample {
@@ -47,34 +48,34 @@ fn sample(w: &World) -> PairSample {
 }
 
 /// The sweep: one world per overlap, one step with the spin of [`SweepCase::omega`].
-pub fn run_sweep(c: &SweepCase, history: TangentialHistory) -> Result<Trace, String> {
+pub fn run_sweep(c: &SweepCase, history: TangentialHistory) -> Result<Trace> {
     let t0 = Instant::now();
     let mut samples = Vec::new();
     for (i, &d) in c.deltas.iter().enumerate() {
         let mut w = world(&c.model, c.mu, history, 0.01)?;
-        w.add_particle(driven_sphere(c.r1, 0.0, 0.0)?).map_err(|e| e.to_string())?;
-        let b = w.add_particle(driven_sphere(c.r2, c.r1 + c.r2 - d, 0.0)?).map_err(|e| e.to_string())?;
-        w.set_velocity(b, Vec3::ZERO, Vec3::new(0.0, 0.0, c.omega(i))).map_err(|e| e.to_string())?;
-        w.set_dt(c.dt, true).map_err(|e| e.to_string())?;
-        w.step(1).map_err(|e| e.to_string())?;
+        w.add_particle(driven_sphere(c.r1, 0.0, 0.0)?)?;
+        let b = w.add_particle(driven_sphere(c.r2, c.r1 + c.r2 - d, 0.0)?)?;
+        w.set_velocity(b, Vec3::ZERO, Vec3::new(0.0, 0.0, c.omega(i)))?;
+        w.set_dt(c.dt, true)?;
+        w.step(1)?;
         samples.push(sample(&w));
     }
     Ok(Trace { samples, wall_seconds: t0.elapsed().as_secs_f64() })
 }
 
 /// The tangential path with the given history mode; one sample per step.
-pub fn run_path(c: &PathCase, history: TangentialHistory) -> Result<Trace, String> {
+pub fn run_path(c: &PathCase, history: TangentialHistory) -> Result<Trace> {
     let t0 = Instant::now();
     let mut w = world(&c.model, c.mu, history, 0.01)?;
-    let a = w.add_particle(driven_sphere(c.r1, 0.0, 0.0)?).map_err(|e| e.to_string())?;
-    let b = w.add_particle(driven_sphere(c.r2, c.r1 + c.r2 - c.delta0, 0.0)?).map_err(|e| e.to_string())?;
-    w.set_dt(c.dt, true).map_err(|e| e.to_string())?;
+    let a = w.add_particle(driven_sphere(c.r1, 0.0, 0.0)?)?;
+    let b = w.add_particle(driven_sphere(c.r2, c.r1 + c.r2 - c.delta0, 0.0)?)?;
+    w.set_dt(c.dt, true)?;
     let mut samples = Vec::new();
     for st in &c.stages {
-        w.set_velocity(a, Vec3::new(st.v1, 0.0, 0.0), Vec3::ZERO).map_err(|e| e.to_string())?;
-        w.set_velocity(b, Vec3::ZERO, Vec3::new(0.0, 0.0, st.omega2)).map_err(|e| e.to_string())?;
+        w.set_velocity(a, Vec3::new(st.v1, 0.0, 0.0), Vec3::ZERO)?;
+        w.set_velocity(b, Vec3::ZERO, Vec3::new(0.0, 0.0, st.omega2))?;
         for _ in 0..st.steps {
-            w.step(1).map_err(|e| e.to_string())?;
+            w.step(1)?;
             samples.push(sample(&w));
         }
     }

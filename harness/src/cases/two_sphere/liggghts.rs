@@ -6,6 +6,7 @@
 //! (LIGGGHTS 3.8 has no `set … omega`, and `fix move linear` leaves ω unchanged), so a stage
 //! without spin uses a rotation period of 1e300 s (ω ≈ 6e-300 rad/s).
 
+use crate::error::{Error, Result};
 use super::spec::{PathCase, SweepCase};
 use crate::codes::young;
 use crate::trace::{PairSample, Trace};
@@ -110,7 +111,7 @@ pub struct AtomRow {
 
 /// Parses a `custom` dump with columns `id x y z fx fy fz` into frames by time step. A time
 /// step that appears twice (the set-up of each `run`) keeps its first frame.
-pub fn parse_dump(text: &str) -> Result<BTreeMap<u64, BTreeMap<u64, AtomRow>>, String> {
+pub fn parse_dump(text: &str) -> Result<BTreeMap<u64, BTreeMap<u64, AtomRow>>> {
     let mut frames = BTreeMap::new();
     for f in crate::codes::liggghts::parse_dump(text, "id x y z fx fy fz")? {
         let frame = f.rows.iter().map(|v| (v[0] as u64, AtomRow { x: [v[1], v[2], v[3]], f: [v[4], v[5], v[6]] })).collect();
@@ -133,35 +134,35 @@ fn sample(r1: f64, r2: f64, a: &AtomRow, b: &AtomRow) -> PairSample {
     PairSample { delta: d.max(0.0), fn_: b.f[0], ft: b.f[1], kn: None, ks: None }
 }
 
-fn run_deck(dir: &Path, stem: &str, deck: &str, out: &str) -> Result<(f64, BTreeMap<u64, BTreeMap<u64, AtomRow>>), String> {
+fn run_deck(dir: &Path, stem: &str, deck: &str, out: &str) -> Result<(f64, BTreeMap<u64, BTreeMap<u64, AtomRow>>)> {
     let secs = crate::codes::liggghts::run_deck(dir, &format!("{stem}.in"), deck, &format!("{stem}.liggghts.log"))?;
-    let text = std::fs::read_to_string(dir.join(out)).map_err(|e| format!("{out}: {e}"))?;
+    let text = std::fs::read_to_string(dir.join(out)).map_err(|e| Error::io(&dir.join(out), e))?;
     Ok((secs, parse_dump(&text)?))
 }
 
 /// Runs a sweep case and returns one sample per pair (the frame after the step).
-pub fn run_sweep(dir: &Path, c: &SweepCase, stem: &str) -> Result<Trace, String> {
+pub fn run_sweep(dir: &Path, c: &SweepCase, stem: &str) -> Result<Trace> {
     let out = format!("{stem}.liggghts.dump");
     let (secs, frames) = run_deck(dir, stem, &sweep_deck(c, &out), &out)?;
-    let frame = frames.get(&1).ok_or("liggghts sweep: no frame at step 1")?;
+    let frame = frames.get(&1).ok_or_else(|| Error::parse("liggghts sweep", "no frame at step 1"))?;
     let mut samples = Vec::new();
     for i in 0..c.deltas.len() {
-        let a = frame.get(&(2 * i as u64 + 1)).ok_or("liggghts sweep: atom missing")?;
-        let b = frame.get(&(2 * i as u64 + 2)).ok_or("liggghts sweep: atom missing")?;
+        let a = frame.get(&(2 * i as u64 + 1)).ok_or_else(|| Error::parse("liggghts sweep", "atom missing"))?;
+        let b = frame.get(&(2 * i as u64 + 2)).ok_or_else(|| Error::parse("liggghts sweep", "atom missing"))?;
         samples.push(sample(c.r1, c.r2, a, b));
     }
     Ok(Trace { samples, wall_seconds: secs })
 }
 
 /// Runs a path case and returns one sample per step (steps 1…N).
-pub fn run_path(dir: &Path, c: &PathCase, stem: &str) -> Result<Trace, String> {
+pub fn run_path(dir: &Path, c: &PathCase, stem: &str) -> Result<Trace> {
     let out = format!("{stem}.liggghts.dump");
     let (secs, frames) = run_deck(dir, stem, &path_deck(c, &out), &out)?;
     let n: usize = c.stages.iter().map(|s| s.steps).sum();
     let mut samples = Vec::with_capacity(n);
     for k in 1..=n as u64 {
-        let f = frames.get(&k).ok_or_else(|| format!("liggghts path: no frame at step {k}"))?;
-        let (a, b) = (f.get(&1).ok_or("atom 1 missing")?, f.get(&2).ok_or("atom 2 missing")?);
+        let f = frames.get(&k).ok_or_else(|| Error::parse("liggghts path", format!("no frame at step {k}")))?;
+        let (a, b) = (f.get(&1).ok_or_else(|| Error::parse("liggghts path", "atom 1 missing"))?, f.get(&2).ok_or_else(|| Error::parse("liggghts path", "atom 2 missing"))?);
         samples.push(sample(c.r1, c.r2, a, b));
     }
     Ok(Trace { samples, wall_seconds: secs })

@@ -11,6 +11,7 @@ pub mod liggghts;
 pub mod spec;
 pub mod yade;
 
+use crate::error::Result;
 use crate::compare::{max_rel_each, max_rel_peak, Check, Difference};
 use crate::svg::line_chart;
 use crate::tol::{CLOSED_FORM_REL, PATH_REL};
@@ -46,7 +47,7 @@ const ALL_DEFS: [TangentialDef; 4] = [
     TangentialDef { history: History::Displacement, arm: Arm::MidPlane },
 ];
 
-fn run_variant_sweep(dir: &Path, v: &Variant, c: &SweepCase) -> Result<Trace, String> {
+fn run_variant_sweep(dir: &Path, v: &Variant, c: &SweepCase) -> Result<Trace> {
     let stem = format!("{}_{}", c.name, v.code);
     match v.code {
         "yade" => yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
@@ -57,7 +58,7 @@ fn run_variant_sweep(dir: &Path, v: &Variant, c: &SweepCase) -> Result<Trace, St
     }
 }
 
-fn run_variant_path(dir: &Path, v: &Variant, c: &PathCase) -> Result<Trace, String> {
+fn run_variant_path(dir: &Path, v: &Variant, c: &PathCase) -> Result<Trace> {
     let stem = format!("{}_{}", c.name, v.code);
     match v.code {
         "yade" => yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
@@ -190,7 +191,7 @@ fn path(dir: &Path, model: &ContactLaw, steps: usize, res: &mut Case1) {
         let deltas: Vec<f64> = t.samples.iter().map(|s| s.delta).collect();
         let ft: Vec<f64> = t.samples.iter().map(|s| s.ft).collect();
         let fnc: Vec<f64> = t.samples.iter().map(|s| s.fn_).collect();
-        let fnr: Result<Vec<f64>, String> = deltas.iter().map(|&d| closed_form(model, c.r1, c.r2, d).map(|x| x.fn_)).collect();
+        let fnr: Result<Vec<f64>> = deltas.iter().map(|&d| closed_form(model, c.r1, c.r2, d).map(|x| x.fn_)).collect();
         let own = replay_tangential(model, c.r1, c.r2, c.mu, c.dt, v.def, &deltas, &omegas);
         let (fnr, own) = match (fnr, own) {
             (Ok(a), Ok(b)) => (a, b),

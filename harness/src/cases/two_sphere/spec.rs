@@ -8,6 +8,7 @@
 //! at the contact while the contact normal stays exactly along x. The reported tangential force
 //! is the y component of the force on sphere 2.
 
+use crate::error::{Error, Result};
 use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::ElasticMaterial;
 
@@ -151,7 +152,7 @@ pub struct ClosedForm {
 
 /// Closed-form force and stiffness of `model` for radii `r1`, `r2` at overlap `delta` (m).
 /// A non-positive overlap gives zero force and stiffness (no contact).
-pub fn closed_form(model: &ContactLaw, r1: f64, r2: f64, delta: f64) -> Result<ClosedForm, String> {
+pub fn closed_form(model: &ContactLaw, r1: f64, r2: f64, delta: f64) -> Result<ClosedForm> {
     if delta <= 0.0 {
         return Ok(ClosedForm { fn_: 0.0, kn: 0.0, ks: 0.0 });
     }
@@ -159,7 +160,7 @@ pub fn closed_form(model: &ContactLaw, r1: f64, r2: f64, delta: f64) -> Result<C
         ContactLaw::HertzMindlin { shear_modulus, poisson, .. } => {
             let mat = &ElasticMaterial { shear_modulus, poisson };
             if !(r1 > 0.0 && r2 > 0.0 && mat.shear_modulus > 0.0 && (0.0..=0.5).contains(&mat.poisson)) {
-                return Err(format!("closed form: radii {r1}, {r2} and G = {}, ν = {} out of range", mat.shear_modulus, mat.poisson));
+                return Err(Error::input("closed form", format!("radii {r1}, {r2} and G = {}, ν = {} out of range", mat.shear_modulus, mat.poisson)));
             }
             // Hertz (normal) and Mindlin no-slip (tangential) for two bodies of one material:
             // E* = E/(2(1 − ν²)) = G/(1 − ν), G* = G/(2(2 − ν)), R* = r1 r2/(r1 + r2),
@@ -236,9 +237,9 @@ pub fn replay_tangential(
     def: TangentialDef,
     deltas: &[f64],
     omegas: &[f64],
-) -> Result<Vec<f64>, String> {
+) -> Result<Vec<f64>> {
     if deltas.len() != omegas.len() {
-        return Err(format!("replay: {} overlaps but {} spins", deltas.len(), omegas.len()));
+        return Err(Error::input("replay", format!("{} overlaps but {} spins", deltas.len(), omegas.len())));
     }
     let mut out = Vec::with_capacity(deltas.len());
     let (mut force, mut disp) = (0.0_f64, 0.0_f64);

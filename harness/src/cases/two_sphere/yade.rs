@@ -1,6 +1,7 @@
 //! Case 1 in YADE: the scripts of the normal sweep and the tangential path, and the CSV they
 //! write (one row per pair or per step, numbers through Python's `repr`).
 
+use crate::error::{Error, Result};
 use super::spec::{PathCase, SweepCase};
 use crate::codes::young;
 use crate::trace::{PairSample, Trace};
@@ -98,21 +99,21 @@ pub fn path_script(c: &PathCase, opt: YadeOptions, out: &str) -> String {
 
 /// Runs a YADE script (written to `<dir>/<stem>.py`, log `<stem>.yade.log`) and returns the
 /// wall time, s.
-fn run_script(dir: &Path, stem: &str, script: &str) -> Result<f64, String> {
+fn run_script(dir: &Path, stem: &str, script: &str) -> Result<f64> {
     crate::codes::yade::run_script(dir, &format!("{stem}.py"), script, &format!("{stem}.yade.log"), None)
 }
 
 /// Parses the CSV of [`sweep_script`] or [`path_script`] (first column an index).
-pub fn parse_rows(text: &str) -> Result<Vec<PairSample>, String> {
+pub fn parse_rows(text: &str) -> Result<Vec<PairSample>> {
     let mut out = Vec::new();
     for (n, line) in text.lines().enumerate().skip(1) {
         let v: Vec<f64> = line
             .split(',')
             .map(|x| x.trim().parse::<f64>())
             .collect::<Result<_, _>>()
-            .map_err(|e| format!("yade output line {}: {e}: `{line}`", n + 1))?;
+            .map_err(|e| Error::number(format!("yade output line {}", n + 1), format!("{e}: `{line}`")))?;
         if v.len() != 6 {
-            return Err(format!("yade output line {}: expected 6 columns, got {}", n + 1, v.len()));
+            return Err(Error::parse(format!("yade output line {}", n + 1), format!("expected 6 columns, got {}", v.len())));
         }
         out.push(PairSample { delta: v[1], fn_: v[2], ft: v[3], kn: Some(v[4]), ks: Some(v[5]) });
     }
@@ -120,18 +121,18 @@ pub fn parse_rows(text: &str) -> Result<Vec<PairSample>, String> {
 }
 
 /// Runs a sweep case and returns one sample per pair.
-pub fn run_sweep(dir: &Path, c: &SweepCase, opt: YadeOptions, stem: &str) -> Result<Trace, String> {
+pub fn run_sweep(dir: &Path, c: &SweepCase, opt: YadeOptions, stem: &str) -> Result<Trace> {
     let out = format!("{stem}.yade.csv");
     let secs = run_script(dir, stem, &sweep_script(c, opt, &out))?;
-    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
+    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| Error::io(&dir.join(&out), e))?;
     Ok(Trace { samples: parse_rows(&text)?, wall_seconds: secs })
 }
 
 /// Runs a path case and returns one sample per step.
-pub fn run_path(dir: &Path, c: &PathCase, opt: YadeOptions, stem: &str) -> Result<Trace, String> {
+pub fn run_path(dir: &Path, c: &PathCase, opt: YadeOptions, stem: &str) -> Result<Trace> {
     let out = format!("{stem}.yade.csv");
     let secs = run_script(dir, stem, &path_script(c, opt, &out))?;
-    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| format!("{out}: {e}"))?;
+    let text = std::fs::read_to_string(dir.join(&out)).map_err(|e| Error::io(&dir.join(&out), e))?;
     Ok(Trace { samples: parse_rows(&text)?, wall_seconds: secs })
 }
 
@@ -149,6 +150,6 @@ mod tests {
 
     #[test]
     fn rejects_short_rows() {
-        assert!(parse_rows("h\n0,1,2\n").unwrap_err().contains("expected 6 columns"));
+        assert!(parse_rows("h\n0,1,2\n").unwrap_err().to_string().contains("expected 6 columns"));
     }
 }
