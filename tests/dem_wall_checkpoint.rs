@@ -29,16 +29,16 @@ fn checkpoint_round_trip_keeps_wall_histories_and_resumes_bit_identically() {
     // checkpoint while a wall contact is loaded tangentially
     for _ in 0..1000 {
         w.step(1).unwrap();
-        if w.wall_histories().iter().filter(|h| h.h.norm() > 0.0).count() == 3 {
+        if w.wall_states().histories().iter().filter(|h| h.h.norm() > 0.0).count() == 3 {
             break;
         }
     }
-    assert_eq!(w.wall_histories().len(), 18);
-    assert!(w.wall_histories().iter().any(|h| h.h.norm() > 0.0), "some wall history is loaded");
+    assert_eq!(w.wall_states().histories().len(), 18);
+    assert!(w.wall_states().histories().iter().any(|h| h.h.norm() > 0.0), "some wall history is loaded");
     let text = checkpoint::to_json(&w).unwrap();
     let mut back = checkpoint::from_json(&text).unwrap();
     assert_eq!(back, w);
-    assert_eq!(back.wall_histories(), w.wall_histories());
+    assert_eq!(back.wall_states().histories(), w.wall_states().histories());
     w.step(300).unwrap();
     back.step(300).unwrap();
     assert_eq!(back, w, "resumed run differs");
@@ -51,7 +51,7 @@ fn linear_wall_checkpoint_has_no_wall_history() {
     w.add_particle(ParticleSpec::sphere(1e-3, Vec3::new(0.005, 0.005, 0.00099), 2650e6).unwrap()).unwrap();
     w.set_dt_fraction(0.5).unwrap();
     w.step(10).unwrap();
-    assert!(w.wall_histories().is_empty());
+    assert!(w.wall_states().histories().is_empty());
     let back = checkpoint::from_json(&checkpoint::to_json(&w).unwrap()).unwrap();
     assert_eq!(back, w);
 }

@@ -38,7 +38,7 @@ fn loaded_world() -> World {
     let mut w = world(RollingResistance::Epsd2 { coefficient: 0.05 });
     for _ in 0..5000 {
         w.step(1).unwrap();
-        if w.pair_states().iter().any(|s| s.rolling.norm() > 0.0) {
+        if w.pair_states().iter().any(|s| s.law.rolling.norm() > 0.0) {
             break;
         }
     }
@@ -48,9 +48,9 @@ fn loaded_world() -> World {
 #[test]
 fn checkpoint_round_trip_keeps_rolling_torques_and_resumes_bit_identically() {
     let mut w = loaded_world();
-    assert_eq!(w.wall_rolling_torques().len(), 18);
-    assert!(w.wall_rolling_torques().iter().filter(|m| m.norm() > 0.0).count() == 3, "every floor contact carries a rolling torque");
-    assert!(w.pair_states().iter().any(|s| s.rolling.norm() > 0.0), "the touching pair carries a rolling torque");
+    assert_eq!(w.wall_states().rolling_torques().len(), 18);
+    assert!(w.wall_states().rolling_torques().iter().filter(|m| m.norm() > 0.0).count() == 3, "every floor contact carries a rolling torque");
+    assert!(w.pair_states().iter().any(|s| s.law.rolling.norm() > 0.0), "the touching pair carries a rolling torque");
     let text = checkpoint::to_json(&w).unwrap();
     let mut back = checkpoint::from_json(&text).unwrap();
     assert_eq!(back, w);
@@ -75,7 +75,7 @@ fn corrupt_rolling_torques_are_refused_on_restore() {
     let w = loaded_world();
     let v: serde_json::Value = serde_json::from_str(&checkpoint::to_json(&w).unwrap()).unwrap();
     // (JSON cannot carry a non-finite torque: `null` is refused by the reader itself)
-    let k = w.pair_states().iter().position(|s| s.rolling.norm() > 0.0).unwrap();
+    let k = w.pair_states().iter().position(|s| s.law.rolling.norm() > 0.0).unwrap();
     let mut bad = v.clone();
     bad["hist"][k]["rolling"]["x"] = serde_json::Value::Null;
     assert!(checkpoint::from_json(&bad.to_string()).is_err());

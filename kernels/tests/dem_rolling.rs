@@ -116,7 +116,7 @@ fn sphere_rolling_on_a_floor_decelerates_at_the_plastic_cap() {
     let (mut theta, mut cap_dev, mut energy_dev, mut samples) = (0.0f64, 0.0f64, 0.0f64, Vec::new());
     for k in 0..n2 {
         w.step(1).unwrap();
-        let m = w.wall_rolling_torques()[4];
+        let m = w.wall_states().rolling_torques()[4];
         let om = w.angular_velocities()[0];
         let fn_now = w.walls()[4].force;
         cap_dev = cap_dev.max((m.norm() / (MU_R * RADIUS * fn_now) - 1.0).abs());
@@ -289,16 +289,16 @@ fn sphere_pair_rolling_torque_acts_on_the_relative_rotation_with_the_pair_radius
 fn without_rolling_resistance_no_rolling_state_is_kept() {
     let mut w = sphere_on_floor(params(Vec3::new(0.0, 0.0, -G), FRICTION, RollingResistance::None), Vec3::new(0.0, 0.05, 0.0), Vec3::new(-10.0, 0.0, 0.0));
     w.step(100).unwrap();
-    assert!(w.wall_rolling_torques().is_empty());
+    assert!(w.wall_states().rolling_torques().is_empty());
     let mut w = sphere_on_floor(params(Vec3::new(0.0, 0.0, -G), FRICTION, RollingResistance::Epsd2 { coefficient: MU_R }), Vec3::new(0.0, 0.05, 0.0), Vec3::new(-10.0, 0.0, 0.0));
     w.step(100).unwrap();
-    assert_eq!(w.wall_rolling_torques().len(), 6);
-    assert!(w.wall_rolling_torques()[4].norm() > 0.0);
+    assert_eq!(w.wall_states().rolling_torques().len(), 6);
+    assert!(w.wall_states().rolling_torques()[4].norm() > 0.0);
     // the contact opens: the torque is reset
     let mut p = *w.params();
     p.gravity = Vec3::new(0.0, 0.0, 50.0 * G);
     w.set_params(p).unwrap();
     w.step(2000).unwrap();
     assert_eq!(w.walls()[4].contacts, 0, "lifted off the floor");
-    assert_eq!(w.wall_rolling_torques()[4], Vec3::ZERO);
+    assert_eq!(w.wall_states().rolling_torques()[4], Vec3::ZERO);
 }

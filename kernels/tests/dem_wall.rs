@@ -135,7 +135,7 @@ fn run_impact(c: &Impact, beta: f64, mu: f64, vn: f64, vt: f64, dt: f64) -> Meas
         d.push(c.radius - w.positions()[0].z);
         f_max = f_max.max(w.walls()[4].force);
         if mu > 0.0 && w.walls()[4].contacts > 0 {
-            sliding &= w.wall_histories()[4].sliding;
+            sliding &= w.wall_states().histories()[4].sliding;
         }
     }
     let first = d.iter().position(|&x| x > 0.0).unwrap();
@@ -144,7 +144,7 @@ fn run_impact(c: &Impact, beta: f64, mu: f64, vn: f64, vt: f64, dt: f64) -> Meas
     let cross = |a: usize, b: usize| a as f64 + d[a] / (d[a] - d[b]);
     let t_c = (cross(last, last + 1) - cross(first - 1, first)) * dt;
     let v = w.velocities()[0];
-    let wall_history_reset = w.wall_histories().iter().all(|h| *h == Default::default());
+    let wall_history_reset = w.wall_states().histories().iter().all(|h| *h == Default::default());
     Measured { wall_history_reset, delta_max: d.iter().cloned().fold(0.0, f64::max), f_max, t_c, e: v.z / vn, vt_out: v.y, wx_out: w.angular_velocities()[0].x, sliding_throughout: sliding }
 }
 
@@ -278,7 +278,7 @@ fn sphere_sliding_on_a_wall_obeys_coulomb_exactly_and_starts_rolling() {
     let n = (2.0 * ts / dt) as u64;
     for k in 0..n {
         w.step(1).unwrap();
-        let h = w.wall_histories()[4];
+        let h = w.wall_states().histories()[4];
         let fn_ = w.walls()[4].force;
         assert_eq!(w.walls()[4].contacts, 1, "the sphere stays on the floor");
         if h.sliding {
@@ -349,9 +349,9 @@ fn frictional_wall_runs_are_deterministic() {
         a.step(1).unwrap();
         b.step(1).unwrap();
         assert_eq!(a, b);
-        assert_eq!(a.wall_histories(), b.wall_histories());
+        assert_eq!(a.wall_states().histories(), b.wall_states().histories());
     }
-    assert_eq!(a.wall_histories().len(), 6, "one history per particle and wall");
+    assert_eq!(a.wall_states().histories().len(), 6, "one history per particle and wall");
 }
 
 /// Frame invariance: the same impact against each of the six box walls (normal speed `vn`,
@@ -439,7 +439,7 @@ fn ellipsoid_on_hm_wall_matches_the_elliptical_hertz_reference() {
         w.set_dt_fraction(0.1).unwrap();
         w.step(1).unwrap();
         let wall = w.walls()[4];
-        let h = w.wall_histories()[4];
+        let h = w.wall_states().histories()[4];
         let ks = h.h.norm() / (vt * w.dt());
         let rel = |x: f64, r: f64| ((x - r) / r).abs();
         eprintln!("ellipsoid on HM wall: Fn {:.2e}, kn {:.2e}, ks {:.2e} relative", rel(wall.force, fn_ref), rel(wall.stiffness, kn_ref), rel(ks, ks_ref));

@@ -5,12 +5,13 @@
 //!
 //! 1. rebuild the Verlet list if a particle moved more than half the skin ([`neighbour`]);
 //! 2. for each listed pair in `(i, j)` order: geometry ([`crate::geom`]) → law
-//!    ([`crate::law::ContactLaw`], prepared once per step: the stiffness from [`crate::phys`];
-//!    [`crate::law::contact_force`]: `Fn = Kn δ` (+ optional viscous normal damping),
-//!    tangential force with history and Coulomb slip) → accumulate, forces applied at the
-//!    contact point (torques); then each particle against the six walls ([`crate::law::WallLaw`]: the paper's
-//!    linear frictionless spring `Kn_wall`, or Hertz–Mindlin with Coulomb friction, the wall
-//!    an elastic half-space);
+//!    ([`crate::law::Interaction`], built from [`Params`] and prepared once per step: the
+//!    stiffness from [`crate::phys`], `Fn = Kn δ` (+ optional viscous normal damping),
+//!    tangential force with history and Coulomb slip, the law's own moments, updating the
+//!    pair's [`crate::law::ContactState`]) → accumulate, forces applied at the contact point
+//!    (torques); then each particle against the six walls ([`crate::law::WallLaw`]: the
+//!    paper's linear frictionless spring `Kn_wall`, or Hertz–Mindlin with Coulomb friction,
+//!    the wall an elastic half-space);
 //! 3. the watchdog (overlap limit, non-finite force);
 //! 4. Cundall local damping per degree of freedom, then leapfrog (second order):
 //!    `v(t+h/2) = v(t−h/2) + h F/m`, `x(t+h) = x(t) + h v(t+h/2)`; spheres: `ω += h T/I`;

@@ -1,7 +1,8 @@
-//! The loop's parameters: the contact laws and every other choice of a run.
+//! The loop's parameters: the contact laws (handed to the loop as one [`Interaction`]) and
+//! every other choice of a run.
 
 use crate::error::{check_closed, check_positive, Error};
-use crate::law::{ContactLaw, RollingResistance, TangentialHistory, WallLaw};
+use crate::law::{ContactLaw, Interaction, RollingResistance, TangentialHistory, WallLaw};
 use crate::linalg::Vec3;
 
 use super::wall::ServoParams;
@@ -71,25 +72,26 @@ impl Default for Params {
 }
 
 impl Params {
+    /// The law choices of the contacts, as one value for the loop (the fields of the same
+    /// names).
+    pub fn interaction(&self) -> Interaction {
+        Interaction {
+            model: self.model,
+            friction: self.friction,
+            normal_damping: self.normal_damping,
+            wall_normal_damping: self.wall_normal_damping,
+            history: self.history,
+            wall: self.wall,
+            rolling: self.rolling,
+        }
+    }
+
     /// Checks every field; the error names it and its range.
     pub fn validate(&self) -> Result<(), Error> {
-        self.model.validate()?;
-        if !(self.friction >= 0.0 && self.friction.is_finite()) {
-            return Err(Error::invalid("friction", self.friction, "0 <= friction < inf"));
-        }
+        self.interaction().validate()?;
         if !(self.local_damping >= 0.0 && self.local_damping < 1.0) {
             return Err(Error::invalid("local_damping", self.local_damping, "0 <= local_damping < 1"));
         }
-        if !(self.normal_damping >= 0.0 && self.normal_damping < 1.0) {
-            return Err(Error::invalid("normal_damping", self.normal_damping, "0 <= normal_damping < 1"));
-        }
-        if let Some(b) = self.wall_normal_damping {
-            if !(b >= 0.0 && b < 1.0) {
-                return Err(Error::invalid("wall_normal_damping", b, "0 <= wall_normal_damping < 1"));
-            }
-        }
-        self.wall.validate(&self.model)?;
-        self.rolling.validate()?;
         if !self.gravity.is_finite() {
             return Err(Error::invalid("gravity", f64::NAN, "finite components"));
         }

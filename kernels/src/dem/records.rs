@@ -1,8 +1,8 @@
 //! What a step records (its particle and wall contacts) and what a listed pair carries to
-//! the next step (history, warm start, separation certificate).
+//! the next step (the laws' state, warm start, separation certificate).
 
 use crate::geom::WarmStart;
-use crate::law::ContactHistory;
+use crate::law::ContactState;
 use crate::linalg::Vec3;
 
 /// One active particle–particle contact, as recorded by the last step.
@@ -71,17 +71,15 @@ pub struct WallContactRecord {
     pub sliding: bool,
 }
 
-/// What a listed pair carries from step to step: the force-law history, the contact
+/// What a listed pair carries from step to step: the contact laws' state, the contact
 /// solver's warm start and its separation certificate.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct PairState {
-    /// Tangential history and sliding flag.
-    pub hist: ContactHistory,
-    /// Rolling-resistance torque on `j`, N m ([`crate::law::rolling`]; zero without it, and
-    /// then left out of records).
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "is_positive_zero"))]
-    pub rolling: Vec3,
+    /// The laws' state ([`ContactState`]: tangential history, ...), owned by [`crate::law`];
+    /// its fields are this record's in the serialised form.
+    #[cfg_attr(feature = "serde", serde(flatten))]
+    pub law: ContactState,
     /// Warm start of the iterative contact detection (superellipsoids).
     pub warm: WarmStart,
     /// The pair is apart while `motion[i] + motion[j]` stays below this (m; 0: no
@@ -111,8 +109,3 @@ pub fn separation_certificate(gap: f64, moved: f64) -> f64 {
     let until = moved + 0.999 * gap - 1e-9 * moved;
     if gap > 0.0 && until > moved { until } else { 0.0 }
 }
-
-/// True when every component is `+0.0` (the bits of [`Vec3::ZERO`]): such a field is left out
-/// of records and reads back as the same bits.
-#[cfg(feature = "serde")]
-pub(super) fn is_positive_zero(v: &Vec3) -> bool { [v.x, v.y, v.z].iter().all(|c| c.to_bits() == 0) }

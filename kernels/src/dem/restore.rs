@@ -190,7 +190,7 @@ impl World {
             return Err(err("hist", None, Error::invalid("length", self.hist.len() as f64, "one entry per listed pair (the length of `nl.pairs`)")));
         }
         for (k, h) in self.hist.iter().enumerate() {
-            if !h.hist.h.is_finite() || !h.rolling.is_finite() || !h.warm.normal_body_i.is_finite() || !h.warm.previous_body_i.is_finite() {
+            if !h.law.is_finite() || !h.warm.normal_body_i.is_finite() || !h.warm.previous_body_i.is_finite() {
                 return Err(err("hist", Some(k), Error::invalid("hist", f64::NAN, "finite components")));
             }
             if !(h.clear_until >= 0.0 && h.clear_until.is_finite() && h.warm.gap >= 0.0 && h.warm.gap.is_finite()) {
@@ -209,18 +209,7 @@ impl World {
                 return Err(err("hist", Some(k), Error::invalid("clear_until", self.hist[k].clear_until, "0 when the checkpoint has no `motion`")));
             }
         }
-        if !(self.wall_hist.is_empty() || self.wall_hist.len() == 6 * n) {
-            return Err(err("wall_hist", None, Error::invalid("length", self.wall_hist.len() as f64, "0 or 6 entries per particle")));
-        }
-        for (k, h) in self.wall_hist.iter().enumerate() {
-            finite3("wall_hist", k, h.h)?;
-        }
-        if !(self.wall_rolling.is_empty() || self.wall_rolling.len() == 6 * n) {
-            return Err(err("wall_rolling", None, Error::invalid("length", self.wall_rolling.len() as f64, "0 or 6 entries per particle")));
-        }
-        for (k, m) in self.wall_rolling.iter().enumerate() {
-            finite3("wall_rolling", k, *m)?;
-        }
+        self.wall_state.validate(6 * n).map_err(|(field, index, e)| err(field, index, e))?;
         if self.active > nl.pairs.len() {
             return Err(err("active", None, Error::invalid("active", self.active as f64, "0 <= active <= the length of `nl.pairs`")));
         }

@@ -1,5 +1,6 @@
 //! One step of [`World`]: for every listed pair and every particle–wall pair, geometry
-//! ([`crate::geom`]) → law ([`crate::law`]: stiffness, forces, history) → accumulate; then
+//! ([`crate::geom`]) → law ([`crate::law::Interaction`], prepared once per step: stiffness,
+//! force, moment, energy, the contact's state) → accumulate; then
 //! the integration, the walls' motion, the energy watchdog and the commit. Each stage is one
 //! function below; the step writes only scratch buffers until the commit, so a tripped step
 //! leaves the last good state in place.
@@ -8,7 +9,7 @@ use alloc::boxed::Box;
 
 use crate::error::Error;
 use crate::geom::{contact_sphere_plane, contact_sphere_sphere, Contact, CurvatureFrame, Pose};
-use crate::law::{contact_force, local_damping_vec, rolling_energy, rolling_epsd2_update, rolling_stiffness, ContactHistory, ContactStiffness, NormalDamping, Tangential, WallPairLaw};
+use crate::law::{local_damping_vec, ContactState, ContactStiffness, PairGeometry, PairKinematics, WallGeometry, WallKinematics};
 use crate::linalg::{Quat, Vec3};
 use crate::math;
 use crate::phys::hertz_mindlin_elliptic::ContactCurvatures;
@@ -29,10 +30,6 @@ struct ContactSums {
     active: usize,
     /// Largest tangent stiffness of the Hertz–Mindlin wall contacts, N/m.
     wall_kmax: f64,
-    /// The wall law has friction: the particle–wall histories are kept.
-    wall_histories: bool,
-    /// Rolling resistance acts at the (Hertz–Mindlin) walls: their rolling torques are kept.
-    wall_rolling: bool,
 }
 
 impl World {
@@ -88,34 +85,32 @@ impl World {
         let h = self.dt;
         let step = self.steps;
         let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, motion, nl, hist, scratch: s, .. } = self;
-        let law = p.model.prepare();
-        let rolling = p.rolling.coefficient();
+        let law = p.interaction().pairs();
         let dt_mass = &s.dt_mass[..];
         for (k, pr) in nl.pairs.iter().enumerate() {
             let (i, j) = (pr[0] as usize, pr[1] as usize);
             let (ri, rj) = (radius[i], radius[j]);
             let mut ps = hist[k];
             let other = Some(Other::Particle { j: j as u32, pair: k as u32 });
-            let (c, stiffness) = if is_sphere[i] && is_sphere[j] {
+            let (c, curvatures) = if is_sphere[i] && is_sphere[j] {
                 let c = match contact_sphere_sphere(pos[i], ri, pos[j], rj) {
                     Ok(Some(c)) => c,
                     Ok(None) => continue,
                     Err(error) => return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: None }),
                 };
-                let stiffness = law.spheres(ri * rj / (ri + rj), c.delta);
-                (c, stiffness)
+                (c, None)
             } else {
                 // bounding spheres apart: no contact (skips the dispatcher's support-function
                 // broad phase, which costs powf calls)
                 let rs = ri + rj;
                 if (pos[j] - pos[i]).norm2() >= rs * rs {
-                    s.hist[k] = PairState { hist: ContactHistory::default(), rolling: Vec3::ZERO, ..ps };
+                    s.hist[k] = PairState { law: ContactState::default(), ..ps };
                     continue;
                 }
                 // apart at the last solve by more than both have moved since: still apart
                 let moved = motion[i] + motion[j];
                 if ps.clear_until > moved {
-                    s.hist[k] = PairState { hist: ContactHistory::default(), rolling: Vec3::ZERO, ..ps };
+                    s.hist[k] = PairState { law: ContactState::default(), ..ps };
                     continue;
                 }
                 ps.warm.gap = 0.0;
@@ -126,7 +121,7 @@ impl World {
                     Ok(Some(c)) => c,
                     Ok(None) => {
                         let clear_until = separation_certificate(ps.warm.gap, moved);
-                        s.hist[k] = PairState { hist: ContactHistory::default(), rolling: Vec3::ZERO, warm: ps.warm, clear_until };
+                        s.hist[k] = PairState { law: ContactState::default(), warm: ps.warm, clear_until };
                         continue;
                     }
                     Err(error) => {
@@ -134,91 +129,68 @@ impl World {
                         return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: Some(Box::new(pair)) });
                     }
                 };
-                let stiffness = if law.needs_curvatures() {
-                    let curv = pair_curvatures(&shape[i], &pi, &shape[j], &pj, &c).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?;
-                    law.curved(&curv, c.delta)
+                let curv = if law.needs_curvatures() {
+                    pair_curvatures(&shape[i], &pi, &shape[j], &pj, &c).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?
                 } else {
-                    law.curved(&ContactCurvatures::default(), c.delta)
+                    ContactCurvatures::default()
                 };
-                (c, stiffness)
+                (c, Some(curv))
             };
             check_overlap(c.delta, size[i].min(size[j]), p.max_overlap_fraction).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
-            check_time_step(&stiffness, h2, dt_mass[i].min(dt_mass[j])).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
             let nrm = c.normal;
             let ai = c.point - pos[i];
             let aj = c.point - pos[j];
-            let vrel = (vel[j] + omega[j].cross(aj)) - (vel[i] + omega[i].cross(ai));
-            let vn = nrm.dot(vrel);
-            let vt = vrel - nrm * vn;
-            let damping = NormalDamping { beta: p.normal_damping, m_eff: || mass[i] * mass[j] / (mass[i] + mass[j]) };
-            let tangential = Tangential { rule: p.history, friction: p.friction, history: &mut ps.hist };
-            let cf = contact_force(&stiffness, c.delta, nrm, vn, vt * h, damping, Some(tangential));
-            let f = nrm * cf.fn_total + cf.fs;
+            // R* of the bounding radii (the radii of spheres)
+            let r_eff = ri * rj / (ri + rj);
+            let geometry = PairGeometry { delta: c.delta, normal: nrm, r_eff, curvatures };
+            let v_rel = (vel[j] + omega[j].cross(aj)) - (vel[i] + omega[i].cross(ai));
+            let kinematics = PairKinematics { v_rel, omega_rel: omega[j] - omega[i], mass_i: mass[i], mass_j: mass[j], dt: h };
+            let cf = law.evaluate(&geometry, &kinematics, &mut ps.law);
+            check_time_step(&cf.stiffness, h2, dt_mass[i].min(dt_mass[j])).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
+            let f = cf.force;
             s.force[j] += f;
             s.force[i] -= f;
             s.torque[j] += aj.cross(f);
             s.torque[i] -= ai.cross(f);
-            if let Some(mu_r) = rolling {
-                // R* of the bounding radii (the radii of spheres)
-                let r_eff = ri * rj / (ri + rj);
-                let kr = rolling_stiffness(stiffness.ks, r_eff);
-                let m = rolling_epsd2_update(&mut ps.rolling, nrm, omega[j] - omega[i], h, kr, mu_r * r_eff * cf.fn_elastic);
-                s.torque[j] += m;
-                s.torque[i] -= m;
-                sums.elastic_energy += rolling_energy(m, kr);
-            } else {
-                ps.rolling = Vec3::ZERO;
+            // a zero moment or energy term leaves these sums' bits as they were: they start
+            // at +0 and never hold −0
+            s.torque[j] += cf.torque;
+            s.torque[i] -= cf.torque;
+            for e in cf.energy {
+                sums.elastic_energy += e;
             }
-            sums.elastic_energy += law.normal_energy(cf.fn_elastic, c.delta);
-            if stiffness.ks > 0.0 {
-                sums.elastic_energy += 0.5 * cf.fs.norm2() / stiffness.ks;
-            }
-            let sliding = ps.hist.sliding;
             ps.clear_until = 0.0;
             s.hist[k] = ps;
             sums.active += 1;
             if p.record_contacts {
-                s.contacts.push(ContactRecord { i: i as u32, j: j as u32, delta: c.delta, normal: nrm, point: c.point, branch: pos[j] - pos[i], fn_: cf.fn_elastic, fs: cf.fs, kn_secant: stiffness.kn_secant, ks: stiffness.ks, sliding });
+                let k = &cf.stiffness;
+                s.contacts.push(ContactRecord { i: i as u32, j: j as u32, delta: c.delta, normal: nrm, point: c.point, branch: pos[j] - pos[i], fn_: cf.fn_elastic, fs: cf.fs, kn_secant: k.kn_secant, ks: k.ks, sliding: cf.sliding });
             }
         }
         Ok(())
     }
 
-    /// Particle–wall contacts, in (particle, wall) order, into the walls of the next state
-    /// (`walls`: their force, stiffness and contact count).
+    /// 3. Particle–wall contacts, in (particle, wall) order, into the walls of the next state
+    /// (`walls`: their force, stiffness and contact count): geometry → law → forces and
+    /// torques.
     fn wall_contacts_into(&mut self, walls: &mut [Wall; 6], h2: f64, sums: &mut ContactSums) -> Result<(), StepError> {
         let n = self.len();
         let h = self.dt;
         let step = self.steps;
-        let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, wall_hist, wall_rolling, scratch: s, .. } = self;
+        let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, wall_state, scratch: s, .. } = self;
         for w in walls.iter_mut() {
             w.force = 0.0;
             w.stiffness = 0.0;
             w.contacts = 0;
         }
-        let law = p.wall.prepare(&p.model);
-        let friction = law.friction();
-        let frictional = friction > 0.0;
-        sums.wall_histories = frictional;
-        if frictional {
-            s.wall_hist.clear();
-            s.wall_hist.extend_from_slice(wall_hist);
-            s.wall_hist.resize(6 * n, ContactHistory::default());
-        }
-        // the linear wall has no tangential stiffness, hence no rolling stiffness
-        let rolling = p.rolling.coefficient().filter(|_| matches!(law, WallPairLaw::HertzMindlin { .. }));
-        sums.wall_rolling = rolling.is_some();
-        if rolling.is_some() {
-            s.wall_rolling.clear();
-            s.wall_rolling.extend_from_slice(wall_rolling);
-            s.wall_rolling.resize(6 * n, Vec3::ZERO);
-        }
+        let law = p.interaction().walls();
+        s.wall_state.begin(wall_state, 6 * n, &law);
         s.wall_contacts.clear();
-        let beta = p.wall_normal_damping.unwrap_or(p.normal_damping);
         let dt_mass = &s.dt_mass[..];
         for i in 0..n {
             for (wk, w) in walls.iter_mut().enumerate() {
                 let other = Some(Other::Wall(wk as u8));
+                let slot = 6 * i + wk;
                 let pose = Pose { position: pos[i], orientation: orient[i] };
                 let c = if is_sphere[i] {
                     contact_sphere_plane(pos[i], radius[i], &w.plane)
@@ -229,72 +201,43 @@ impl World {
                     crate::geom::contact_plane(&shape[i], &pose, &w.plane).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?
                 };
                 let Some(c) = c else {
-                    if frictional {
-                        s.wall_hist[6 * i + wk] = ContactHistory::default();
-                    }
-                    if rolling.is_some() {
-                        s.wall_rolling[6 * i + wk] = Vec3::ZERO;
-                    }
+                    s.wall_state.set(slot, ContactState::default());
                     continue;
                 };
                 check_overlap(c.delta, size[i], p.max_overlap_fraction).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
-                let stiffness = match law {
-                    WallPairLaw::LinearSpring { .. } => law.sphere(radius[i], c.delta),
-                    WallPairLaw::HertzMindlin { .. } if is_sphere[i] => law.sphere(radius[i], c.delta),
-                    WallPairLaw::HertzMindlin { .. } => {
-                        let fr = wall_curvature(&shape[i], &pose, c.point_i).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?;
-                        law.curved(fr.rho1, fr.rho2, c.delta)
-                    }
+                let curvatures = if !is_sphere[i] && law.needs_curvatures() {
+                    let fr = wall_curvature(&shape[i], &pose, c.point_i).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?;
+                    Some([fr.rho1, fr.rho2])
+                } else {
+                    None
                 };
                 let nrm = w.plane.normal;
-                // the linear wall's force acts midway through the overlap, the Hertz–Mindlin
-                // wall's at the contact point on the plane; `vn`: the particle's normal
-                // velocity relative to the wall (positive away from it)
-                let (arm, vn, vt) = match law {
-                    WallPairLaw::LinearSpring { .. } => {
-                        let arm = c.point - pos[i];
-                        let vp = vel[i] + omega[i].cross(arm);
-                        (arm, -(w.velocity - vp.dot(nrm)), Vec3::ZERO)
-                    }
-                    WallPairLaw::HertzMindlin { .. } => {
-                        let arm = c.point_j - pos[i];
-                        let vrel = vel[i] + omega[i].cross(arm) - nrm * w.velocity;
-                        let vn = nrm.dot(vrel);
-                        (arm, vn, vrel - nrm * vn)
-                    }
-                };
-                let damping = NormalDamping { beta, m_eff: || mass[i] };
-                let tangential = if frictional { Some(Tangential { rule: p.history, friction, history: &mut s.wall_hist[6 * i + wk] }) } else { None };
-                let cf = contact_force(&stiffness, c.delta, nrm, vn, vt * h, damping, tangential);
-                let sliding = frictional && s.wall_hist[6 * i + wk].sliding;
-                let f = if frictional { nrm * cf.fn_total + cf.fs } else { nrm * cf.fn_total };
+                let point = law.application_point(c.point, c.point_j);
+                let arm = point - pos[i];
+                let geometry = WallGeometry { delta: c.delta, normal: nrm, radius: radius[i], curvatures };
+                let kinematics = WallKinematics { v_point: vel[i] + omega[i].cross(arm), omega: omega[i], wall_velocity: w.velocity, mass: mass[i], dt: h };
+                let mut state = s.wall_state.get(slot);
+                let cf = law.evaluate(&geometry, &kinematics, &mut state);
+                s.wall_state.set(slot, state);
+                let f = cf.force;
                 s.force[i] += f;
-                if !is_sphere[i] || matches!(law, WallPairLaw::HertzMindlin { .. }) {
+                if law.has_moment(is_sphere[i]) {
                     s.torque[i] += arm.cross(f);
                 }
-                if let Some(mu_r) = rolling {
-                    // the wall is body i (normal from the wall to the particle) and does not
-                    // rotate; R* = the particle's (bounding) radius
-                    let r_eff = radius[i];
-                    let kr = rolling_stiffness(stiffness.ks, r_eff);
-                    let m = rolling_epsd2_update(&mut s.wall_rolling[6 * i + wk], nrm, omega[i], h, kr, mu_r * r_eff * cf.fn_elastic);
-                    s.torque[i] += m;
-                    sums.elastic_energy += rolling_energy(m, kr);
-                }
+                s.torque[i] += cf.torque;
                 w.force += cf.fn_total;
-                w.stiffness += stiffness.kn;
+                w.stiffness += cf.stiffness.kn;
                 w.contacts += 1;
-                if frictional && stiffness.ks > 0.0 {
-                    sums.elastic_energy += 0.5 * cf.fs.norm2() / stiffness.ks;
+                for e in cf.energy {
+                    sums.elastic_energy += e;
                 }
-                sums.elastic_energy += law.normal_energy(&stiffness, cf.fn_elastic, c.delta);
-                if let WallPairLaw::HertzMindlin { .. } = law {
-                    sums.wall_kmax = sums.wall_kmax.max(stiffness.max_tangent());
+                if let Some(k) = law.critical_stiffness(&cf.stiffness) {
+                    sums.wall_kmax = sums.wall_kmax.max(k);
                 }
-                check_time_step(&stiffness, h2, dt_mass[i]).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
+                check_time_step(&cf.stiffness, h2, dt_mass[i]).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
                 if p.record_contacts {
-                    let point = if let WallPairLaw::HertzMindlin { .. } = law { c.point_j } else { c.point };
-                    s.wall_contacts.push(WallContactRecord { particle: i as u32, wall: wk as u8, delta: c.delta, point, fn_: cf.fn_total, fn_elastic: cf.fn_elastic, fs: cf.fs, kn_secant: stiffness.kn_secant, ks: stiffness.ks, sliding });
+                    let k = &cf.stiffness;
+                    s.wall_contacts.push(WallContactRecord { particle: i as u32, wall: wk as u8, delta: c.delta, point, fn_: cf.fn_total, fn_elastic: cf.fn_elastic, fs: cf.fs, kn_secant: k.kn_secant, ks: k.ks, sliding: cf.sliding });
                 }
             }
         }
@@ -425,16 +368,7 @@ impl World {
         core::mem::swap(&mut self.angmom, &mut s.angmom);
         core::mem::swap(&mut self.motion, &mut s.motion);
         core::mem::swap(&mut self.hist, &mut s.hist);
-        if sums.wall_histories {
-            core::mem::swap(&mut self.wall_hist, &mut s.wall_hist);
-        } else {
-            self.wall_hist.clear();
-        }
-        if sums.wall_rolling {
-            core::mem::swap(&mut self.wall_rolling, &mut s.wall_rolling);
-        } else {
-            self.wall_rolling.clear();
-        }
+        core::mem::swap(&mut self.wall_state, &mut s.wall_state);
         self.walls = walls;
         if self.params.record_contacts {
             core::mem::swap(&mut self.contacts, &mut s.contacts);

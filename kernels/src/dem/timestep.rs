@@ -2,7 +2,6 @@
 
 use crate::error::{check_closed, check_positive, Error};
 use crate::linalg::Vec3;
-use crate::law::{PairLaw, WallPairLaw};
 use crate::math;
 
 use super::world::World;
@@ -23,33 +22,9 @@ impl World {
     /// radius) at an overlap of `DEM_HM_REFERENCE_OVERLAP` times its size, and the largest
     /// stiffness of the current wall contacts. `inf` for an empty world.
     pub fn critical_timestep(&self) -> f64 {
-        let wall_law = self.params.wall.prepare(&self.params.model);
-        let mut kmax = match wall_law {
-            WallPairLaw::LinearSpring { kn } => kn,
-            WallPairLaw::HertzMindlin { .. } => {
-                let mut k = self.wall_kmax;
-                for i in 0..self.len() {
-                    let a = math::sqrt(self.radius[i] * crate::tol::DEM_HM_REFERENCE_OVERLAP * self.size[i]);
-                    k = k.max(wall_law.max_tangent_at(a));
-                }
-                k
-            }
-        };
-        let law = self.params.model.prepare();
-        match law {
-            PairLaw::LinearSpring { .. } => kmax = kmax.max(law.max_tangent_at(0.0)),
-            PairLaw::HertzMindlin { .. } => {
-                let rmax = self.size.iter().cloned().fold(0.0, f64::max);
-                let rmin = self.size.iter().cloned().fold(f64::INFINITY, f64::min);
-                if rmin.is_finite() {
-                    let a = math::sqrt(0.5 * rmax * crate::tol::DEM_HM_REFERENCE_OVERLAP * rmin);
-                    kmax = kmax.max(law.max_tangent_at(a));
-                }
-                for c in &self.contacts {
-                    kmax = kmax.max(1.5 * c.kn_secant).max(c.ks);
-                }
-            }
-        }
+        let law = self.params.interaction();
+        let kmax = law.walls().max_stiffness(self.wall_kmax, self.radius.iter().copied().zip(self.size.iter().copied()));
+        let kmax = law.pairs().max_stiffness(kmax, &self.size, self.contacts.iter().map(|c| (c.kn_secant, c.ks)));
         let mut dt = f64::INFINITY;
         for i in 0..self.pos.len() {
             dt = dt.min(math::sqrt(timestep_mass(self.mass[i], self.inertia[i], self.radius[i]) / kmax));

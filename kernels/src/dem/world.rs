@@ -5,7 +5,7 @@
 use alloc::vec::Vec;
 
 use crate::error::{check_positive, Error};
-use crate::law::ContactHistory;
+use crate::law::WallStates;
 use crate::linalg::{Quat, Vec3};
 use crate::shape::Shape;
 
@@ -49,15 +49,11 @@ pub struct World {
     pub(super) motion: Vec<f64>,
     pub(super) nl: NeighbourList,
     pub(super) hist: Vec<PairState>,
-    /// Tangential history of particle `i` against wall `k` at `6 i + k` (frictional
-    /// Hertz–Mindlin walls only; empty otherwise).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub(super) wall_hist: Vec<ContactHistory>,
-    /// Rolling-resistance torque on particle `i` against wall `k` at `6 i + k`, N m
-    /// (Hertz–Mindlin walls with rolling resistance only; empty otherwise, and then left out
-    /// of records).
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "Vec::is_empty"))]
-    pub(super) wall_rolling: Vec<Vec3>,
+    /// The laws' state of particle `i` against wall `k` at `6 i + k`, owned by
+    /// [`crate::law`]; its fields are the world's in the serialised form (see
+    /// [`WallStates`]).
+    #[cfg_attr(feature = "serde", serde(flatten))]
+    pub(super) wall_state: WallStates,
     /// Largest tangent stiffness (normal or tangential) of the last step's Hertz–Mindlin
     /// wall contacts, N/m (0 for linear walls), for the critical step.
     #[cfg_attr(feature = "serde", serde(default))]
@@ -80,8 +76,7 @@ pub(super) struct Scratch {
     pub(super) torque: Vec<Vec3>,
     pub(super) hist: Vec<PairState>,
     pub(super) hist_swap: Vec<PairState>,
-    pub(super) wall_hist: Vec<ContactHistory>,
-    pub(super) wall_rolling: Vec<Vec3>,
+    pub(super) wall_state: WallStates,
     pub(super) contacts: Vec<ContactRecord>,
     pub(super) wall_contacts: Vec<WallContactRecord>,
     /// `min(m, I_min/r²)` per particle, for the per-contact time-step check (masses and
@@ -140,8 +135,7 @@ impl World {
             motion: Vec::new(),
             nl: NeighbourList::new(0.0),
             hist: Vec::new(),
-            wall_hist: Vec::new(),
-            wall_rolling: Vec::new(),
+            wall_state: WallStates::default(),
             wall_kmax: 0.0,
             contacts: Vec::new(),
             wall_contacts: Vec::new(),
@@ -313,13 +307,9 @@ impl World {
     /// Active particle–wall contacts of the last step, in (particle, wall) order (empty unless
     /// `record_contacts`): the forces the step applied.
     pub fn wall_contacts(&self) -> &[WallContactRecord] { &self.wall_contacts }
-    /// Tangential histories of the particle–wall contacts, particle `i` against wall `k` at
-    /// `6 i + k` (sliding flag included); empty unless the wall law has friction > 0.
-    pub fn wall_histories(&self) -> &[ContactHistory] { &self.wall_hist }
-    /// Rolling-resistance torques of the particle–wall contacts on the particles, N m,
-    /// particle `i` against wall `k` at `6 i + k`; empty unless rolling resistance is on with
-    /// a Hertz–Mindlin wall.
-    pub fn wall_rolling_torques(&self) -> &[Vec3] { &self.wall_rolling }
+    /// The laws' state of the particle–wall contacts, particle `i` against wall `k` at slot
+    /// `6 i + k` (each part empty unless the wall law keeps it).
+    pub fn wall_states(&self) -> &WallStates { &self.wall_state }
     /// Elastic energy stored in the contacts at the last step, J.
     pub fn elastic_energy(&self) -> f64 { self.elastic_energy }
     /// The neighbour list.

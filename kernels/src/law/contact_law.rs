@@ -9,8 +9,9 @@
 //! resolve; [`contact_force`] turns a stiffness into forces (normal `Fn = Kn δ`, eq. 1a, with
 //! viscous damping; tangential with history and Coulomb slip, eq. 1b).
 //!
-//! Adding a law: a variant here and its arms in [`ContactLaw::validate`],
-//! [`ContactLaw::prepare`] and the [`PairLaw`] methods; the loop calls only these.
+//! Adding a stiffness model: a variant here and its arms in [`ContactLaw::validate`],
+//! [`ContactLaw::prepare`] and the [`PairLaw`] methods; the loop reaches them only through
+//! [`crate::law::Interaction`].
 
 use crate::error::Error;
 use crate::law::tangential::{tangential_update, ContactHistory, TangentialHistory};
@@ -209,9 +210,11 @@ impl PairLaw {
     }
 }
 
-/// The forces of one contact (on body `j`, or on the particle against a wall).
+/// The forces of one contact's normal and tangential springs (on body `j`, or on the particle
+/// against a wall); the full result of a contact, with its moment and energy, is
+/// [`crate::law::ContactForce`].
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct ContactForce {
+pub struct SpringForce {
     /// Elastic normal force `Fn = Kn δ` (eq. 1a), N.
     pub fn_elastic: f64,
     /// Normal force applied: elastic minus viscous `c vn`, N.
@@ -246,7 +249,7 @@ pub struct Tangential<'a> {
 /// tangential force of [`tangential_update`] (eq. 1b, Coulomb cap on the elastic `Fn`) when a
 /// tangential law is given.
 #[inline(always)]
-pub fn contact_force<M: Fn() -> f64>(k: &ContactStiffness, delta: f64, n: Vec3, vn: f64, du: Vec3, damping: NormalDamping<M>, tangential: Option<Tangential<'_>>) -> ContactForce {
+pub fn contact_force<M: Fn() -> f64>(k: &ContactStiffness, delta: f64, n: Vec3, vn: f64, du: Vec3, damping: NormalDamping<M>, tangential: Option<Tangential<'_>>) -> SpringForce {
     let fn_elastic = normal_force(k.kn_secant, delta);
     let mut fn_total = fn_elastic;
     if damping.beta > 0.0 {
@@ -256,7 +259,7 @@ pub fn contact_force<M: Fn() -> f64>(k: &ContactStiffness, delta: f64, n: Vec3, 
         Some(t) => tangential_update(t.rule, t.history, n, du, k.ks, fn_elastic, t.friction),
         None => Vec3::ZERO,
     };
-    ContactForce { fn_elastic, fn_total, fs }
+    SpringForce { fn_elastic, fn_total, fs }
 }
 
 /// Normal force of paper eq. 1a, `Fn = Kn δ`, with `Kn` the secant stiffness (`Kn = kn` for
