@@ -53,6 +53,21 @@ fn model_fields_of_the_other_kind_are_refused() {
 }
 
 #[test]
+fn rolling_resistance_is_a_model_choice() {
+    // `[model] rolling` reaches the loop, and a bad coefficient is refused naming it.
+    for bad in ["-0.1", "inf", "nan"] {
+        refused(&format!("rolling_{bad}"), &format!("{BOX}{GRID}{HM}rolling = {bad}\n{WALLS}{RUN}"), None, &["model.rolling", "0 <= rolling < inf"]);
+    }
+    let d = dir("rolling_ok");
+    let p = d.join("s.toml");
+    std::fs::write(&p, format!("{BOX}{GRID}{HM}rolling = 0.1\n{WALLS}{RUN}")).unwrap();
+    let s = RunScene::load(&p).unwrap();
+    assert_eq!(s.params().unwrap().rolling, curvdem_kernels::law::RollingResistance::Epsd2 { coefficient: 0.1 });
+    std::fs::write(&p, format!("{BOX}{GRID}{LS}{WALLS}{RUN}")).unwrap();
+    assert_eq!(RunScene::load(&p).unwrap().params().unwrap().rolling, curvdem_kernels::law::RollingResistance::None);
+}
+
+#[test]
 fn settings_without_effect_are_refused() {
     let fixed = "[walls]\ncontrol = [\"fixed\", \"fixed\", \"fixed\", \"fixed\", \"velocity:0.01\", \"fixed\"]\n";
     // Was: servo parameters accepted with no stress-controlled wall.

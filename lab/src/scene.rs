@@ -18,6 +18,7 @@
 //! friction = 0.5
 //! history = "force"          # or "displacement"
 //! method = "accurate"        # HM elliptical kernel: or "paper" (the paper's approximations)
+//! # rolling = 0.1            # EPSD2 rolling resistance μr >= 0 (default: none)
 //!
 //! [damping]
 //! local = 0.3
@@ -53,7 +54,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, WallControl, World};
-use curvdem_kernels::law::{ContactLaw, TangentialHistory, WallLaw};
+use curvdem_kernels::law::{ContactLaw, RollingResistance, TangentialHistory, WallLaw};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::{Capsule, Shape, Superellipsoid};
 use curvdem_kernels::{Method, Quat, Vec3};
@@ -142,6 +143,10 @@ pub struct ModelSpec {
     /// approximations of K, E and the ellipse ratio).
     #[serde(default)]
     pub method: Option<String>,
+    /// Coefficient μr of the EPSD2 rolling resistance (`law::rolling`), in [0, inf);
+    /// absent: none.
+    #[serde(default)]
+    pub rolling: Option<f64>,
 }
 
 fn default_friction() -> f64 { Params::default().friction }
@@ -222,6 +227,7 @@ fn scene_key(name: &str) -> &str {
         "servo.max_velocity" => "servo_max_velocity",
         "servo.integral" => "servo_integral",
         "wall_normal_damping" => "damping",
+        "rolling.coefficient" => "rolling",
         "box" => "lo/hi",
         other => other,
     }
@@ -377,6 +383,7 @@ impl RunScene {
             normal_damping: self.damping.normal,
             wall_normal_damping: self.walls.damping,
             wall,
+            rolling: m.rolling.map_or(RollingResistance::None, |coefficient| RollingResistance::Epsd2 { coefficient }),
             servo: ServoParams {
                 alpha: self.walls.servo_alpha.unwrap_or(d.servo.alpha),
                 max_velocity: self.walls.servo_max_velocity.unwrap_or(d.servo.max_velocity),
