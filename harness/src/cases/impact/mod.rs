@@ -24,6 +24,22 @@ fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Resul
     run_code_curve(dir, c, code, dt, tag).map(|(m, s, _)| (m, s))
 }
 
+/// Runs `code` on case `c` at `dt` and at `dt / 2` (the halving check), logging both wall
+/// times in `res`; an error of either run goes to `res.errors` and gives `None`.
+fn run_at_dt_and_half(dir: &Path, c: &ImpactCase, code: &str, dt: f64, res: &mut Case2) -> Option<(Measured, Measured)> {
+    match (run_code(dir, c, code, dt, "dt"), run_code(dir, c, code, dt / 2.0, "dt2")) {
+        (Ok(a), Ok(b)) => {
+            res.wall.push((format!("{} {code} dt", c.name), a.1));
+            res.wall.push((format!("{} {code} dt/2", c.name), b.1));
+            Some((a.0, b.0))
+        }
+        (Err(e), _) | (_, Err(e)) => {
+            res.errors.push(format!("{} / {code}: {e}", c.name));
+            None
+        }
+    }
+}
+
 /// As [`run_code`], also returning the normal force on sphere 0 against time, (s, N).
 fn run_code_curve(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64, Vec<(f64, f64)>)> {
     let stem = format!("{}_{code}_{tag}", c.name);
@@ -149,17 +165,7 @@ fn oblique(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
         let sliding = vt / vn >= 3.5 * c.mu * 2.0;
         let mut ets = Vec::new();
         for (ci, code) in ["yade", "liggghts", "curvdem"].into_iter().enumerate() {
-            let (m1, m2) = match (run_code(dir, &c, code, dt, "dt"), run_code(dir, &c, code, dt / 2.0, "dt2")) {
-                (Ok(a), Ok(b)) => {
-                    res.wall.push((format!("{} {code} dt", c.name), a.1));
-                    res.wall.push((format!("{} {code} dt/2", c.name), b.1));
-                    (a.0, b.0)
-                }
-                (Err(e), _) | (_, Err(e)) => {
-                    res.errors.push(format!("{} / {code}: {e}", c.name));
-                    continue;
-                }
-            };
+            let Some((m1, m2)) = run_at_dt_and_half(dir, &c, code, dt, res) else { continue };
             let et = m2.vt_out / vt;
             let wr = m2.w_out.abs() * c.radius;
             ets.push(et);
@@ -219,17 +225,7 @@ fn restitution(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
         let rc = restitution_reference(b, true, RESTITUTION_REF_STEP / 2.0);
         let dt = c.theory(false).t_c / per_contact;
         for code in ["yade", "liggghts", "curvdem"] {
-            let (m1, m2) = match (run_code(dir, &c, code, dt, "dt"), run_code(dir, &c, code, dt / 2.0, "dt2")) {
-                (Ok(a), Ok(b)) => {
-                    res.wall.push((format!("{} {code} dt", c.name), a.1));
-                    res.wall.push((format!("{} {code} dt/2", c.name), b.1));
-                    (a.0, b.0)
-                }
-                (Err(e), _) | (_, Err(e)) => {
-                    res.errors.push(format!("{} / {code}: {e}", c.name));
-                    continue;
-                }
-            };
+            let Some((m1, m2)) = run_at_dt_and_half(dir, &c, code, dt, res) else { continue };
             // YADE's Mindlin law never lets the normal force become attractive (measured: it
             // matches the clamped reference); LIGGGHTS' `model hertz` does (no `limitForce`),
             // and so does curvdem (the total normal force is not clipped, `law::damping`).
