@@ -3,6 +3,9 @@
 use clap::{Parser, Subcommand};
 use curvdem::cli;
 
+#[path = "cli/stiffness.rs"]
+mod stiffness_cli;
+
 #[derive(Parser)]
 #[command(name = "curvdem", version, about = "DEM with curvature-related (Hertz–Mindlin) contact models")]
 struct Cli {
@@ -71,6 +74,8 @@ enum Command {
         #[arg(long)]
         out: Option<std::path::PathBuf>,
     },
+    /// Small-strain moduli (K, E, ν) of consolidated packings from their contact networks.
+    Stiffness(stiffness_cli::StiffnessArgs),
 }
 
 fn run(cli: Cli) -> Result<(), String> {
@@ -91,6 +96,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Triaxial(a) => curvdem::cli::lab::triaxial(a),
         Command::Demo { out, force } => curvdem::cli::lab::demo(out, force),
         Command::Plot { dirs, out } => curvdem::cli::lab::plot(&dirs, out),
+        Command::Stiffness(a) => stiffness_cli::run(a),
     }
 }
 

@@ -15,6 +15,7 @@
 //! | [`vtk`], [`figures`] | snapshots (CSV, VTK legacy) and the SVG figures |
 //! | [`triaxial`], [`progress`] | the triaxial scene (TOML), orchestration with checkpoints, progress bar |
 //! | [`scene`], [`checkpoint`] | `curvdem run` scenes (one DEM world); checkpoints and run manifests |
+//! | [`stiffness`] | small-strain moduli of a packing from its contact network (faer sparse Cholesky) |
 
 pub mod gsd;
 pub mod rng;
@@ -32,6 +33,7 @@ pub mod triaxial;
 pub mod figures;
 pub mod scene;
 pub mod checkpoint;
+pub mod stiffness;
 
 pub use curvdem_output::plot;
 
