@@ -124,7 +124,8 @@ pub struct Stiffness {
     pub dofs: usize,
     /// DOFs no spring reaches (dropped).
     pub decoupled_dofs: usize,
-    /// Free modes (zero-stiffness motions) of the isotropic and the triaxial problem, allowed
+    /// Free modes (zero-stiffness motions) of the isotropic (and oedometric) and the triaxial
+    /// problem, allowed
     /// by [`StiffnessOptions::allow_free_modes`] and not excited by the loading.
     pub free_modes: [usize; 2],
     /// Bulk modulus `K = Δp/Δε_v`, Pa.
@@ -198,32 +199,50 @@ struct Bvp {
     free_modes: usize,
 }
 
-fn solve_bvp(k: &solve::Csc, net: &network::Network, free: &[usize], walls: [Option<f64>; 6], problem: &'static str, allow_free_modes: bool) -> Result<Bvp, StiffnessError> {
-    let mut u = vec![0.0; k.n];
-    for (kk, w) in walls.iter().enumerate() {
-        if let Some(w) = w {
-            u[net.wall_dof(kk)] = *w;
-        }
-    }
-    let ku = k.mul(&u);
-    let b: Vec<f64> = free.iter().map(|&g| -ku[g]).collect();
-    let (x, info) = solve::solve_free(k, free, &b, FREE_MODE_PIVOT).map_err(StiffnessError::Solver)?;
+/// Solves the problems `walls` (each: the prescribed inward displacement of every wall, or
+/// `None` for a free wall) sharing the free DOFs `free`, with one factorisation.
+fn solve_bvps(k: &solve::Csc, net: &network::Network, free: &[usize], walls: &[[Option<f64>; 6]], problem: &'static str, allow_free_modes: bool) -> Result<Vec<Bvp>, StiffnessError> {
+    let us: Vec<Vec<f64>> = walls
+        .iter()
+        .map(|ws| {
+            let mut u = vec![0.0; k.n];
+            for (kk, w) in ws.iter().enumerate() {
+                if let Some(w) = w {
+                    u[net.wall_dof(kk)] = *w;
+                }
+            }
+            u
+        })
+        .collect();
+    let bs: Vec<Vec<f64>> = us
+        .iter()
+        .map(|u| {
+            let ku = k.mul(u);
+            free.iter().map(|&g| -ku[g]).collect()
+        })
+        .collect();
+    let (xs, info) = solve::solve_free(k, free, &bs, FREE_MODE_PIVOT).map_err(StiffnessError::Solver)?;
     if info.free_modes > 0 && !(allow_free_modes && info.residual <= FREE_MODE_RESIDUAL) {
-        let loaded = allow_free_modes;
-        return Err(StiffnessError::Floppy { problem, free_modes: info.free_modes, dofs: free.len(), loaded });
+        return Err(StiffnessError::Floppy { problem, free_modes: info.free_modes, dofs: free.len(), loaded: allow_free_modes });
     }
-    for (l, &g) in free.iter().enumerate() {
-        u[g] = x[l];
-    }
-    let f = k.mul(&u);
-    Ok(Bvp {
-        w: core::array::from_fn(|kk| u[net.wall_dof(kk)]),
-        df: core::array::from_fn(|kk| f[net.wall_dof(kk)]),
-        residual: info.residual,
-        min_pivot: info.min_pivot,
-        factor_nnz: info.factor_nnz,
-        free_modes: info.free_modes,
-    })
+    Ok(us
+        .into_iter()
+        .zip(xs)
+        .map(|(mut u, x)| {
+            for (l, &g) in free.iter().enumerate() {
+                u[g] = x[l];
+            }
+            let f = k.mul(&u);
+            Bvp {
+                w: core::array::from_fn(|kk| u[net.wall_dof(kk)]),
+                df: core::array::from_fn(|kk| f[net.wall_dof(kk)]),
+                residual: info.residual,
+                min_pivot: info.min_pivot,
+                factor_nnz: info.factor_nnz,
+                free_modes: info.free_modes,
+            }
+        })
+        .collect())
 }
 
 /// The small-strain moduli of `world`'s contact network (see the module documentation).
@@ -252,7 +271,13 @@ pub fn stiffness(world: &World, opt: &StiffnessOptions) -> Result<Stiffness, Sti
         len[(a + 1) % 3] * len[(a + 2) % 3]
     };
     // (a) isotropic, unit strain
-    let iso = solve_bvp(&k, &net, &live, core::array::from_fn(|kk| Some(0.5 * len[kk / 2])), "isotropic", opt.allow_free_modes)?;
+    // (c) oedometric: z walls moved, lateral walls held (the same free DOFs as (a))
+    let mut held = [Some(0.0); 6];
+    held[4] = Some(0.5 * len[2]);
+    held[5] = Some(0.5 * len[2]);
+    let mut both = solve_bvps(&k, &net, &live, &[core::array::from_fn(|kk| Some(0.5 * len[kk / 2])), held], "isotropic and oedometric", opt.allow_free_modes)?;
+    let oed = both.pop().expect("two problems");
+    let iso = both.pop().expect("two problems");
     let ds: [f64; 6] = core::array::from_fn(|kk| iso.df[kk] / area(kk));
     let axis: [f64; 3] = core::array::from_fn(|a| 0.5 * (ds[2 * a] + ds[2 * a + 1]));
     let bulk = (axis[0] + axis[1] + axis[2]) / 3.0 / 3.0;
@@ -272,12 +297,7 @@ pub fn stiffness(world: &World, opt: &StiffnessOptions) -> Result<Stiffness, Sti
             walls[kk] = Some(0.0); // a lateral wall without contacts carries nothing
         }
     }
-    let tri = solve_bvp(&k, &net, &free, walls, "triaxial", opt.allow_free_modes)?;
-    // (c) oedometric: z walls as in (b), lateral walls held
-    let mut held = [Some(0.0); 6];
-    held[4] = walls[4];
-    held[5] = walls[5];
-    let oed = solve_bvp(&k, &net, &live, held, "oedometric", opt.allow_free_modes)?;
+    let tri = solve_bvps(&k, &net, &free, &[walls], "triaxial", opt.allow_free_modes)?.pop().expect("one problem");
     let oz = 0.5 * (oed.df[4] / area(4) + oed.df[5] / area(5));
     let olat = (0..4).map(|kk| oed.df[kk] / area(kk)).sum::<f64>() / 4.0;
     let sz = 0.5 * (tri.df[4] / area(4) + tri.df[5] / area(5));

@@ -96,15 +96,16 @@ pub(crate) struct SolveInfo {
     pub factor_nnz: usize,
 }
 
-/// Solves `K_ff x = b` for the degrees of freedom `free` (indices into `k`), `b` given on
-/// `free` in the same order. Returns `x` on `free` and the factorisation's findings, or a
+/// Solves `K_ff x = b` for the degrees of freedom `free` (indices into `k`) and each load `b`
+/// of `bs` (given on `free` in the same order), with one factorisation. Returns the `x` on
+/// `free` and the factorisation's findings (the residual: the largest over the loads), or a
 /// message from the solver.
 ///
 /// A free-mode pivot is replaced by 1 (faer's dynamic regularisation): the factor is then of
 /// `K + Σ c_k e_k e_kᵀ`, and for a load `b` orthogonal to the null space (`vᵀ b = 0`) its
 /// solution has `x_k = 0` and solves `K x = b` exactly (multiply by `vᵀ`); a load that
 /// excites a free mode shows as a residual of the order of `b`.
-pub(crate) fn solve_free(k: &Csc, free: &[usize], b: &[f64], pivot_tol: f64) -> Result<(Vec<f64>, SolveInfo), String> {
+pub(crate) fn solve_free(k: &Csc, free: &[usize], bs: &[Vec<f64>], pivot_tol: f64) -> Result<(Vec<Vec<f64>>, SolveInfo), String> {
     let m = free.len();
     let mut local = vec![usize::MAX; k.n];
     for (l, &g) in free.iter().enumerate() {
@@ -176,21 +177,27 @@ pub(crate) fn solve_free(k: &Csc, free: &[usize], b: &[f64], pivot_tol: f64) -> 
     let cp = symbolic.col_ptr();
     let min_pivot = (0..m).map(|c| l_values[cp[c]] * l_values[cp[c]]).fold(f64::INFINITY, f64::min);
     let mut found = SolveInfo { free_modes: info.dynamic_regularization_count, min_pivot, residual: f64::NAN, factor_nnz: l_values.len() };
-    let mut y = vec![0.0f64; m];
-    for l in 0..m {
-        y[perm_inv[l]] = s[l] * b[l];
-    }
     let llt = simplicial::SimplicialLltRef::<'_, usize, f64>::new(&symbolic, &l_values);
-    llt.solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(&mut y, m, 1), Par::Seq, stack);
-    let x: Vec<f64> = (0..m).map(|l| s[l] * y[perm_inv[l]]).collect();
-    // residual on the unscaled system
-    let mut xf = vec![0.0; k.n];
-    for (l, &g) in free.iter().enumerate() {
-        xf[g] = x[l];
+    let mut xs = Vec::with_capacity(bs.len());
+    let mut residual = 0.0f64;
+    for b in bs {
+        let mut y = vec![0.0f64; m];
+        for l in 0..m {
+            y[perm_inv[l]] = s[l] * b[l];
+        }
+        llt.solve_in_place_with_conj(Conj::No, MatMut::from_column_major_slice_mut(&mut y, m, 1), Par::Seq, stack);
+        let x: Vec<f64> = (0..m).map(|l| s[l] * y[perm_inv[l]]).collect();
+        // residual on the unscaled system
+        let mut xf = vec![0.0; k.n];
+        for (l, &g) in free.iter().enumerate() {
+            xf[g] = x[l];
+        }
+        let kx = k.mul(&xf);
+        let bmax = b.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let rmax = free.iter().enumerate().fold(0.0f64, |a, (l, &g)| a.max((kx[g] - b[l]).abs()));
+        residual = residual.max(if bmax > 0.0 { rmax / bmax } else { rmax });
+        xs.push(x);
     }
-    let kx = k.mul(&xf);
-    let bmax = b.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    let rmax = free.iter().enumerate().fold(0.0f64, |a, (l, &g)| a.max((kx[g] - b[l]).abs()));
-    found.residual = if bmax > 0.0 { rmax / bmax } else { rmax };
-    Ok((x, found))
+    found.residual = residual;
+    Ok((xs, found))
 }
