@@ -52,8 +52,10 @@
 //! series-spring moduli, 6.2e-15 relative (its 12 gear modes counted); a consolidated
 //! 150-sphere G1 packing (HM) against a DEM increment ε = 1e-7 relaxed over 40 000 steps:
 //! K 6.2e-6, M 4.5e-4, Δσ_lat/Δσ_z 1.2e-3, E 0.76 % and ν 0.0065 (the DEM's lateral servo).
-//! Cost: 5000 spheres (≈ 28 600 DOFs, factor ≈ 1.1e7 non-zeros), 3 solves in ≈ 40–100 s on a
-//! loaded 2-core machine (simplicial factorisation, sequential).
+//! Cost: 5000 spheres (≈ 28 600 DOFs, factor 1.1e7–1.4e7 non-zeros), two factorisations
+//! (isotropic and oedometric share one) in 37–119 s per specimen on a loaded 2-core machine
+//! (simplicial factorisation, sequential: no rayon, so the output is bit-identical run to
+//! run).
 
 pub(crate) mod network;
 pub(crate) mod solve;
