@@ -71,6 +71,8 @@ enum Command {
         #[arg(long)]
         out: Option<std::path::PathBuf>,
     },
+    /// Small-strain moduli (K, E, ν) of consolidated packings from their contact networks.
+    Stiffness(curvdem::cli::stiffness::StiffnessArgs),
 }
 
 fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
@@ -91,6 +93,7 @@ fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
         Command::Triaxial(a) => curvdem::cli::lab::triaxial(a),
         Command::Demo { out, force } => curvdem::cli::lab::demo(out, force),
         Command::Plot { dirs, out } => curvdem::cli::lab::plot(&dirs, out),
+        Command::Stiffness(a) => curvdem::cli::stiffness::run(a),
     }
 }
 

@@ -16,6 +16,7 @@
 //! | [`triaxial`], [`progress`] | the triaxial scene (TOML), orchestration with checkpoints, progress bar |
 //! | [`scene`], [`checkpoint`] | `curvdem run` scenes (one DEM world); checkpoints and run manifests |
 //! | [`error`] | the crate's [`Error`]: the field, file or checkpoint refused, and the valid range |
+//! | [`stiffness`] | small-strain moduli of a packing from its contact network (faer sparse Cholesky) |
 
 pub mod error;
 pub mod gsd;
@@ -34,6 +35,7 @@ pub mod triaxial;
 pub mod figures;
 pub mod scene;
 pub mod checkpoint;
+pub mod stiffness;
 
 pub use curvdem_output::plot;
 pub use error::{Error, Result};

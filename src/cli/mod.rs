@@ -3,6 +3,7 @@
 pub mod csv_eval;
 pub mod error;
 pub mod lab;
+pub mod stiffness;
 pub mod eval_special;
 pub mod eval_shape;
 pub mod eval_contact;
