@@ -1,7 +1,9 @@
 //! Instruction-count driver for the superellipsoid contact (for `valgrind --tool=callgrind`,
 //! which is immune to machine load): the 64 warm-started cases of `benches/contact.rs` for one
 //! shape (paper family, r = 1, η = 1.5, ε from the first argument), repeated `reps` times.
-//! Per-contact cost = (Ir(reps) − Ir(0)) / (64 · reps).
+//! Per-contact cost = (Ir(reps) − Ir(0)) / (64 · reps). Also prints the largest error of the
+//! 64 solves against the constructed common normal and overlap (r = 1), and the wall time per
+//! pair of the repeated loop (indicative: use callgrind, or interleaved runs, for ratios).
 //!
 //! Run: `valgrind --tool=callgrind --callgrind-out-file=/dev/null target/release/examples/contact_cost 0.5 200 warm`
 
@@ -22,7 +24,7 @@ fn main() {
     let s = Superellipsoid::paper_family(1.0, 1.5, eps).unwrap();
     let shape = Shape::Superellipsoid(s);
     let mut rng = SplitMix::new(0xbe_4c4);
-    let cases: Vec<(Pose, Pose, WarmStart)> = (0..64)
+    let cases: Vec<(Pose, Pose, WarmStart, Vec3, f64)> = (0..64)
         .map(|_| {
             let pi = Pose { position: Vec3::ZERO, orientation: rng.quat() };
             let qj = rng.quat();
@@ -33,15 +35,26 @@ fn main() {
             let before = Pose { position: pj.position - n * 1e-4, orientation: Quat::from_axis_angle(rng.unit(), 1e-3).mul(qj) };
             let mut warm = WarmStart::default();
             let _ = contact(&shape, &pi, &shape, &before, &mut warm).unwrap();
-            (pi, pj, warm)
+            (pi, pj, warm, n, delta)
         })
         .collect();
+    // Accuracy of the warm solves against the constructed common normal and overlap (exact up
+    // to the rounding of the support points); outside the counted loop.
+    let (mut err_delta, mut err_normal) = (0.0f64, 0.0f64);
+    for (pi, pj, w, n, delta) in &cases {
+        let mut w = if warm_start { *w } else { WarmStart::default() };
+        let c = contact(&shape, pi, &shape, pj, &mut w).unwrap().expect("overlap");
+        err_delta = err_delta.max((c.delta - delta).abs());
+        err_normal = err_normal.max((c.normal - *n).norm());
+    }
     let mut iters = 0u64;
+    let start = std::time::Instant::now();
     for _ in 0..reps {
-        for (pi, pj, w) in &cases {
+        for (pi, pj, w, _, _) in &cases {
             let mut w = if warm_start { *w } else { WarmStart::default() };
             if let Some(c) = black_box(contact(&shape, pi, &shape, pj, &mut w).unwrap()) { iters += u64::from(c.iterations); }
         }
     }
-    println!("eps {eps} reps {reps} warm {warm_start} mean iterations {:.3}", iters as f64 / (64 * reps.max(1)) as f64);
+    let ns = start.elapsed().as_secs_f64() * 1e9 / (64 * reps.max(1)) as f64;
+    println!("eps {eps} reps {reps} warm {warm_start} {ns:.0} ns per pair; mean iterations {:.3}; against the construction: max |δ − δ0|/r {err_delta:.2e}, normal {err_normal:.2e} rad", iters as f64 / (64 * reps.max(1)) as f64);
 }

@@ -1,8 +1,14 @@
 //! The math backend, chosen in one place: the platform's libm through `std` when the `std`
 //! feature is on, the pure-Rust `libm` crate otherwise. Every kernel calls these functions,
 //! never `f64::sqrt` and friends directly, so that `no_std` builds stay identical in meaning.
+//! [`exp2`] and [`log2`] are the crate's own (table and polynomial, `math/exp2_log2.rs`),
+//! bit-identical in both builds.
 
 #![allow(missing_docs)]
+
+mod exp2_log2;
+mod exp2_log2_table;
+pub use exp2_log2::{exp2, log2};
 
 #[cfg(feature = "std")]
 mod backend {

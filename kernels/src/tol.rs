@@ -44,6 +44,25 @@ pub const PAPER_E_ABS: f64 = 4e-5;
 /// Published absolute error bound of the Antoine et al. (2006) fit for α (paper Appendix 3).
 pub const PAPER_ALPHA_ABS: f64 = 5.86e-6;
 
+/// The crate's `math::exp2` (table and polynomial, `math/exp2_log2.rs`): largest error in ulp
+/// of the result on the normal range against the 60-digit reference
+/// (`kernels/tests/math_exp2_log2.rs`). Two roundings (the table entry and the final sum)
+/// and a truncation of 5.4e-19: measured 1.45 ulp (1 570 rows).
+pub const EXP2_ULP: f64 = 2.0;
+
+/// The crate's `math::log2`: largest absolute error relative to `max(1, |log2 x|)`
+/// (the error that enters a power `2^(k log2 a)` as `k ln 2` times itself, relative), against
+/// the 60-digit reference. Rounding of the table entry, of `e + log2 c_j` and of the last sum:
+/// measured 2.5e-16 (1 521 rows).
+pub const LOG2_ABS: f64 = 2.0 * f64::EPSILON;
+
+/// The powers `exp2(k log2 a)` of the superellipsoid support map: relative error per unit of
+/// `1 + |k log2 a|` (the rounding of the exponent `y = k log2 a`, `|y| 2^-53`, is amplified to
+/// `ln 2 |y| 2^-53` relative by the exponential, on top of the errors of `log2` and `exp2`),
+/// against the 60-digit reference at `a ∈ [1e-12, 1]` and the shape exponents: measured
+/// 1.5e-16 (1 900 rows).
+pub const POW2_REL_PER_LOG: f64 = 2.0 * f64::EPSILON;
+
 /// Contact detection (geom): the common-normal Newton iteration stops when its predicted
 /// correction of the contact normal is below this angle (rad). The penetration depth is
 /// stationary in the normal, so its error is about `K |Δn|²/2` with `K` the summed radii of

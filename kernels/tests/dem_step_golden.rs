@@ -152,5 +152,9 @@ fn mixed_hm_frictional_hm_walls() {
     assert_eq!(d, GOLDEN[3], "digest {d:#018x}");
 }
 
-/// Recorded from the loop at commit 9041679.
-const GOLDEN: [u64; 4] = [0x7694_9937_87c9_d0cc, 0x71fc_332d_93c0_a74b, 0x45b2_8697_23e9_553e, 0x3659_dbd6_ae79_1f06];
+/// Recorded from the loop at commit 9041679; the three scenes with superellipsoids re-recorded
+/// when the contact solve's arithmetic was deliberately changed (the crate's own `exp2`/`log2`
+/// in the support map, squared step-length tests, one-division normalisations: issue 14).
+/// Against the previous loop, after the full runs: positions within 9.2e-17 m (9.2e-14 of the
+/// particle radius), normal forces within 1.3e-11 of the largest, the same contact sets.
+const GOLDEN: [u64; 4] = [0x7694_9937_87c9_d0cc, 0xdf9a_f319_35af_de3f, 0x8fc8_12c0_14df_6988, 0x69cc_d7a5_3b36_35b1];

@@ -114,9 +114,25 @@ struct Eval {
     g2: f64,
 }
 
-#[inline]
+/// `v/|v|` with one division, or `None` for a zero or non-finite `v`.
+#[inline(always)]
+fn unit(v: Vec3) -> Option<Vec3> {
+    let n2 = v.norm2();
+    if n2 > 0.0 && n2 <= f64::MAX { Some(v * (1.0 / math::sqrt(n2))) } else { None }
+}
+
+/// A unit vector ⊥ the unit `n` ([`Vec3::any_orthonormal`] with one division).
+#[inline(always)]
+fn tangent(n: Vec3) -> Vec3 {
+    let a = n.abs();
+    let helper = if a.x <= a.y && a.x <= a.z { Vec3::X } else if a.y <= a.z { Vec3::Y } else { Vec3::Z };
+    let t = n.cross(helper);
+    t * (1.0 / math::sqrt(t.norm2()))
+}
+
+#[inline(always)]
 fn evaluate<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3) -> Option<Eval> {
-    let t1 = n.any_orthonormal();
+    let t1 = tangent(n);
     let t2 = n.cross(t1);
     let sa = a.support_radii(n, t1, t2)?;
     let sb = b.support_radii(-n, t1, t2)?;
@@ -134,34 +150,45 @@ enum Run {
 #[allow(clippy::too_many_arguments)]
 fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, fallback: bool) -> Run {
     let round = tol::CONTACT_ROUNDOFF_REL * scale;
-    let mut cur = match n0.try_normalize().and_then(|n| evaluate(a, b, n)) {
+    let mut cur = match unit(n0).and_then(|n| evaluate(a, b, n)) {
         Some(e) => e,
         None => return Run::Stalled { iterations: 0, residual: f64::INFINITY },
     };
-    let mut residual = f64::INFINITY;
-    // Length of the last accepted step if it was a full Newton step, else ∞.
-    let mut prev_len = f64::INFINITY;
+    // The last predicted step length, squared (its square root is the reported residual).
+    let mut residual2 = f64::INFINITY;
+    // Squared length of the last accepted step if it was a full Newton step, else ∞.
+    let mut prev_len2 = f64::INFINITY;
+    // Step lengths are compared squared: no square root unless a step is capped.
+    let angle2 = tol::CONTACT_NORMAL_ANGLE * tol::CONTACT_NORMAL_ANGLE;
+    let predict_rate2 = (PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE) * (PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE);
     for it in 0..max_iter {
         if cur.delta < 0.0 {
             return Run::Done(Outcome::Separated { normal: cur.n, gap: -cur.delta, iterations: it + 1 });
         }
-        // Model Hessian K = R_a + R_b − δ I, eigenvalues floored.
+        // Model Hessian K = R_a + R_b − δ I, eigenvalues floored: no shift when K − floor·I is
+        // positive semi-definite (diagonal and determinant test, no eigenvalues); otherwise
+        // the shift that lifts the smaller eigenvalue to the floor.
         let k = cur.ra.plus(cur.rb).plus(Sym2::iso(-cur.delta));
-        let (lmax, lmin) = k.eigenvalues();
-        if !(lmax.is_finite() && lmin.is_finite()) {
-            return Run::Stalled { iterations: it, residual };
-        }
-        let shift = if lmin < floor { floor - lmin } else { 0.0 };
+        let (fa, fc) = (k.a - floor, k.c - floor);
+        let shift = if fa >= 0.0 && fc >= 0.0 && fa * fc >= k.b * k.b {
+            0.0
+        } else {
+            let (lmax, lmin) = k.eigenvalues();
+            if !(lmax.is_finite() && lmin.is_finite()) {
+                return Run::Stalled { iterations: it, residual: math::sqrt(residual2) };
+            }
+            if lmin < floor { floor - lmin } else { 0.0 }
+        };
         let (ka, kb, kc) = (k.a + shift, k.b, k.c + shift);
-        let det = ka * kc - kb * kb;
-        let mut s1 = -(kc * cur.g1 - kb * cur.g2) / det;
-        let mut s2 = -(ka * cur.g2 - kb * cur.g1) / det;
-        let len = math::sqrt(s1 * s1 + s2 * s2);
-        if !len.is_finite() {
-            return Run::Stalled { iterations: it, residual };
+        let inv_det = 1.0 / (ka * kc - kb * kb);
+        let mut s1 = -(kc * cur.g1 - kb * cur.g2) * inv_det;
+        let mut s2 = -(ka * cur.g2 - kb * cur.g1) * inv_det;
+        let len2 = s1 * s1 + s2 * s2;
+        if !(len2 <= f64::MAX) {
+            return Run::Stalled { iterations: it, residual: math::sqrt(residual2) };
         }
-        residual = len;
-        if len <= tol::CONTACT_NORMAL_ANGLE {
+        residual2 = len2;
+        if len2 <= angle2 {
             return Run::Done(Outcome::Overlap {
                 normal: cur.n, point_a: cur.pa, point_b: cur.pb, delta: cur.delta, iterations: it, fallback,
             });
@@ -169,18 +196,20 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
         // Quadratic convergence observed: the step after this one would be about
         // `len³/prev_len²`. When that is below the stopping angle (with a margin) and this step
         // is small, take it without evaluating the supports at its end (see `predicted_end`).
-        if shift == 0.0 && len <= PREDICT_MAX_STEP && len * len * len <= PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE * prev_len * prev_len {
+        if shift == 0.0 && len2 <= PREDICT_MAX_STEP * PREDICT_MAX_STEP && len2 * len2 * len2 <= predict_rate2 * prev_len2 * prev_len2 {
             if let Some(o) = predicted_end(&cur, s1, s2, PREDICT_MAX_MOVE * scale, it + 1, fallback) {
                 return Run::Done(o);
             }
         }
-        if len > max_step {
-            s1 *= max_step / len;
-            s2 *= max_step / len;
+        let capped = len2 > max_step * max_step;
+        if capped {
+            let c = max_step / math::sqrt(len2);
+            s1 *= c;
+            s2 *= c;
         }
         let mut accepted = false;
         for halvings in 0..MAX_HALVINGS {
-            let trial = (cur.n + cur.t1 * s1 + cur.t2 * s2).try_normalize().and_then(|n| evaluate(a, b, n));
+            let trial = unit(cur.n + cur.t1 * s1 + cur.t2 * s2).and_then(|n| evaluate(a, b, n));
             if let Some(e) = trial {
                 if e.delta < 0.0 {
                     return Run::Done(Outcome::Separated { normal: e.n, gap: -e.delta, iterations: it + 1 });
@@ -188,7 +217,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
                 let slope = cur.g1 * s1 + cur.g2 * s2;
                 if e.delta <= cur.delta + ARMIJO * slope + round {
                     let v = cur.t1 * s1 + cur.t2 * s2;
-                    let refined = directional_slope(&e, v, 1.0) > OVERSHOOT * -slope;
+                    let refined = overshoots(&e, v, slope);
                     cur = if refined {
                         match line_minimum(a, b, cur.n, v, slope, e) {
                             Ok(m) => m,
@@ -198,7 +227,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
                         e
                     };
                     // Only a full, unrefined Newton step counts for the convergence-rate test.
-                    prev_len = if refined || len > max_step || halvings > 0 { f64::INFINITY } else { len };
+                    prev_len2 = if refined || capped || halvings > 0 { f64::INFINITY } else { len2 };
                     accepted = true;
                     break;
                 }
@@ -207,10 +236,20 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
             s2 *= 0.5;
         }
         if !accepted {
-            return Run::Stalled { iterations: it + 1, residual };
+            return Run::Stalled { iterations: it + 1, residual: math::sqrt(residual2) };
         }
     }
-    Run::Stalled { iterations: max_iter, residual }
+    Run::Stalled { iterations: max_iter, residual: math::sqrt(residual2) }
+}
+
+/// The strong-Wolfe overshoot test `φ'(1) > OVERSHOOT · (−φ'(0))` of an accepted step
+/// (`slope = φ'(0) ≤ 0`), with [`directional_slope`] at `t = 1` compared squared: no square
+/// root or division.
+#[inline(always)]
+fn overshoots(e: &Eval, v: Vec3, slope: f64) -> bool {
+    let num = e.g1 * e.t1.dot(v) + e.g2 * e.t2.dot(v);
+    let rhs = OVERSHOOT * -slope;
+    num > 0.0 && num * num > rhs * rhs * (1.0 + v.dot(v))
 }
 
 /// Largest Newton step (rad) that may end a run without an evaluation at its end: the
@@ -242,7 +281,7 @@ const PREDICT_MARGIN: f64 = 1e-2;
 /// support point would move by more than `max_move` (see [`PREDICT_MAX_MOVE`]).
 #[inline]
 fn predicted_end(e: &Eval, s1: f64, s2: f64, max_move: f64, iterations: u32, fallback: bool) -> Option<Outcome> {
-    let n = (e.n + e.t1 * s1 + e.t2 * s2).try_normalize()?;
+    let n = unit(e.n + e.t1 * s1 + e.t2 * s2)?;
     let mv = |r: &Sym2| e.t1 * (r.a * s1 + r.b * s2) + e.t2 * (r.b * s1 + r.c * s2);
     let (move_a, move_b) = (mv(&e.ra), mv(&e.rb));
     if !(move_a.norm2() <= max_move * max_move && move_b.norm2() <= max_move * max_move) {

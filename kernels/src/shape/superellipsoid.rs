@@ -77,7 +77,17 @@ impl Superellipsoid {
 
 impl ConvexShape for Superellipsoid {
     type Posed<'a> = SuperellipsoidSupport<'a>;
-    fn validate(&self) -> Result<(), Error> { Superellipsoid::new(self.rx, self.ry, self.rz, self.eps1, self.eps2).map(|_| ()) }
+    #[inline]
+    fn validate(&self) -> Result<(), Error> {
+        // The common case in one pass of comparisons (every contact validates both shapes);
+        // the constructor names the failing field.
+        let axis = |v: f64| v > 0.0 && v < f64::INFINITY;
+        let eps = |v: f64| v > 0.0 && v < 2.0;
+        if axis(self.rx) && axis(self.ry) && axis(self.rz) && eps(self.eps1) && eps(self.eps2) {
+            return Ok(());
+        }
+        Superellipsoid::new(self.rx, self.ry, self.rz, self.eps1, self.eps2).map(|_| ())
+    }
     fn volume(&self) -> f64 { Superellipsoid::volume(self) }
     fn inertia_per_density(&self) -> Vec3 { Superellipsoid::inertia_per_density(self) }
     fn equivalent_diameter(&self) -> f64 { Superellipsoid::equivalent_diameter(self) }

@@ -14,11 +14,11 @@ use crate::shape::superellipsoid_surface::SINGULAR_FLOOR;
 use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
 
 /// The constants of the ε1 = ε2 support map and Hessian of one shape, computed once per pair
-/// by [`SuperellipsoidSupport::new`]: `k = 1/(2 − ε)`, the Hessian
+/// by [`SuperellipsoidSupport::new`]: `κ = ε/(2 − ε)`, the Hessian
 /// factors `p(p − 1)/r_i²` (`p = 2/ε`; ellipsoids: the Hessian `2/r_i²` itself).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EqualEpsForm {
-    k: f64,
+    kappa: f64,
     ellipsoid: bool,
     hess: Vec3,
     /// `p − 2`, for the floored value `SINGULAR_FLOOR^(p−2)` (computed only where needed).
@@ -33,11 +33,11 @@ impl EqualEpsForm {
         }
         let r2 = Vec3::new(s.rx * s.rx, s.ry * s.ry, s.rz * s.rz);
         if s.is_ellipsoid() {
-            return Some(EqualEpsForm { k: 1.0, ellipsoid: true, hess: Vec3::new(2.0 / r2.x, 2.0 / r2.y, 2.0 / r2.z), p_minus_2: 0.0 });
+            return Some(EqualEpsForm { kappa: 1.0, ellipsoid: true, hess: Vec3::new(2.0 / r2.x, 2.0 / r2.y, 2.0 / r2.z), p_minus_2: 0.0 });
         }
         let p = 2.0 / s.eps1;
         let c = p * (p - 1.0);
-        Some(EqualEpsForm { k: 1.0 / (2.0 - s.eps1), ellipsoid: false, hess: Vec3::new(c / r2.x, c / r2.y, c / r2.z), p_minus_2: p - 2.0 })
+        Some(EqualEpsForm { kappa: s.eps1 / (2.0 - s.eps1), ellipsoid: false, hess: Vec3::new(c / r2.x, c / r2.y, c / r2.z), p_minus_2: p - 2.0 })
     }
 }
 
@@ -78,7 +78,8 @@ impl Superellipsoid {
             return Vec3::new(self.rx * m.x / s, self.ry * m.y / s, self.rz * m.z / s);
         }
         if self.eps1 == self.eps2 {
-            return self.support_equal_eps(m).0;
+            // Scale-free (see `support_equal_eps`): `m` before the division by `mm`.
+            return self.support_equal_eps(Vec3::new(self.rx * d.x, self.ry * d.y, self.rz * d.z)).0;
         }
         let k1 = 1.0 / (2.0 - self.eps1);
         let k2 = 1.0 / (2.0 - self.eps2);
@@ -96,37 +97,44 @@ impl Superellipsoid {
     }
 
     /// The support point for ε1 = ε2 = ε (the paper's shapes) from `m = (rx dx, ry dy, rz dz)`
-    /// scaled to max-norm one, with the scaled coordinates `X_i = x_i / r_i` that the
+    /// (any non-zero finite scale), with the scaled coordinates `X_i = x_i / r_i` that the
     /// implicit function needs: returns `(x, (|X|^(2/ε))_i, (|X|)_i)`.
     ///
     /// With ε1 = ε2 the general closed form collapses (`Λ^((2−ε1)/(2−ε2)) = Λ`): with
-    /// `g_i = |m_i|^(1/(2−ε))` and `ρ = |g|`, `X_i = s(m_i) (g_i/ρ)^ε`, hence
-    /// `|X_i|^(2/ε) = g_i²/ρ²` without a further power: `l_i = ln|m_i| /(2 − ε)`,
-    /// `g_i = exp l_i`, `X_i = exp(ε (l_i − ½ ln ρ²))` (four `ln`, six `exp`, no square root);
-    /// `l_i = −∞` at `m_i = 0` gives exact zeros. `f = Σ|X_i|^(2/ε)` is then separable, so its
-    /// Hessian is diagonal (used by the contact support map). Branch-free polynomial
-    /// `log2`/`exp2` (1.5–1.9 ulp against mpmath, vectorisable over the three lanes) were
-    /// measured 7 % slower per warm contact than the platform's `ln`/`exp` in a baseline x86-64
-    /// build (no FMA), so the platform's are kept.
+    /// `m̂ = m / max|m|`, `g_i = |m̂_i|^(1/(2−ε))` and `ρ = |g|`, `X_i = s(m_i) (g_i/ρ)^ε`, hence
+    /// `|X_i|^(2/ε) = g_i²/ρ²`. Since `2/(2 − ε) = 1 + κ` with `κ = ε/(2 − ε)`, both follow from
+    /// one power per coordinate, `w_i = |m̂_i|^κ = g_i^ε`: `g_i² = |m̂_i| w_i` and
+    /// `|X_i| = w_i ρ^(−ε)`. In base 2 (the crate's table-driven [`math::log2`], [`math::exp2`],
+    /// inlined): `w_i = 2^(κ log2|m̂_i|)`, `ρ^(−ε) = 2^(−(ε/2) log2 ρ²)`: four `log2`, four
+    /// `exp2`, no square root; `m_i = 0` gives exact zeros (`log2 0 = −∞`). `f = Σ|X_i|^(2/ε)`
+    /// is then separable, so its Hessian is diagonal (used by the contact support map).
+    /// Accuracy: each power within `2^-52 (1 + |exponent|)` relative
+    /// ([`crate::tol::POW2_REL_PER_LOG`]); the support point's implicit residual and normal are
+    /// checked in `shape_surface::support_point_accuracy_measured`.
     #[inline]
     pub(crate) fn support_equal_eps(&self, m: Vec3) -> (Vec3, Vec3, Vec3) {
-        self.support_equal_eps_with(1.0 / (2.0 - self.eps1), m)
+        self.support_equal_eps_with(self.eps1 / (2.0 - self.eps1), m)
     }
 
-    /// [`Self::support_equal_eps`] with `k = 1/(2 − ε)` given.
+    /// [`Self::support_equal_eps`] with `κ = ε/(2 − ε)` given. For a zero or non-finite `m` the
+    /// result is not finite.
     #[inline(always)]
-    fn support_equal_eps_with(&self, k: f64, m: Vec3) -> (Vec3, Vec3, Vec3) {
-        let e = self.eps1;
-        let l = [math::ln(math::abs(m.x)) * k, math::ln(math::abs(m.y)) * k, math::ln(math::abs(m.z)) * k];
-        let g = [math::exp(l[0]), math::exp(l[1]), math::exp(l[2])];
-        // max g_i = 1 (m has max-norm one), so ρ² ∈ [1, 3]: no overflow or underflow.
-        let r2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
-        let lr = 0.5 * math::ln(r2);
-        let q = [math::exp(e * (l[0] - lr)), math::exp(e * (l[1] - lr)), math::exp(e * (l[2] - lr))];
+    fn support_equal_eps_with(&self, kappa: f64, m: Vec3) -> (Vec3, Vec3, Vec3) {
+        let a = m.abs();
+        let mm = if a.x > a.y { a.x } else { a.y };
+        let mm = if a.z > mm { a.z } else { mm };
+        let inv = 1.0 / mm;
+        let a = Vec3::new(a.x * inv, a.y * inv, a.z * inv);
+        let w = Vec3::new(math::exp2(kappa * math::log2(a.x)), math::exp2(kappa * math::log2(a.y)), math::exp2(kappa * math::log2(a.z)));
+        let g2 = Vec3::new(a.x * w.x, a.y * w.y, a.z * w.z);
+        // max |m̂_i| = 1, so ρ² ∈ [1, 3] (up to rounding): no overflow or underflow.
+        let r2 = g2.x + g2.y + g2.z;
+        let c = math::exp2(-0.5 * self.eps1 * math::log2(r2));
+        let q = Vec3::new(w.x * c, w.y * c, w.z * c);
         let inv_r2 = 1.0 / r2;
-        let sg = |v: f64, m: f64| if m < 0.0 { -v } else { v };
-        let x = Vec3::new(self.rx * sg(q[0], m.x), self.ry * sg(q[1], m.y), self.rz * sg(q[2], m.z));
-        (x, Vec3::new(g[0] * g[0] * inv_r2, g[1] * g[1] * inv_r2, g[2] * g[2] * inv_r2), Vec3::new(q[0], q[1], q[2]))
+        let sg = |v: f64, m: f64| f64::from_bits(v.to_bits() | (m.to_bits() & (1u64 << 63)));
+        let x = Vec3::new(self.rx * sg(q.x, m.x), self.ry * sg(q.y, m.y), self.rz * sg(q.z, m.z));
+        (x, Vec3::new(g2.x * inv_r2, g2.y * inv_r2, g2.z * inv_r2), q)
     }
 
     /// The support point with normal `n` (body frame, unit) and the diagonal of the implicit
@@ -138,15 +146,15 @@ impl Superellipsoid {
     #[inline(always)]
     pub(crate) fn support_hessian_with(&self, c: &EqualEpsForm, n: Vec3) -> Option<(Vec3, Vec3)> {
         let m = Vec3::new(self.rx * n.x, self.ry * n.y, self.rz * n.z);
-        let mm = m.abs().max_elem();
-        if !(mm > 0.0 && mm.is_finite()) { return None; }
-        let m = m * (1.0 / mm);
         if c.ellipsoid {
-            // x = D²n/|Dn|, ∇∇f = 2 D⁻².
-            let s = 1.0 / m.norm();
+            // x = D²n/|Dn|, ∇∇f = 2 D⁻²; |Dn| ∈ [min r, max r] for a unit n (no overflow).
+            let n2 = m.norm2();
+            if !(n2 > 0.0 && n2 <= f64::MAX) { return None; }
+            let s = 1.0 / math::sqrt(n2);
             return Some((Vec3::new(self.rx * m.x * s, self.ry * m.y * s, self.rz * m.z * s), c.hess));
         }
-        let (x, qp, q) = self.support_equal_eps_with(c.k, m);
+        // Non-finite or zero m: non-finite x, rejected by the caller's finiteness check.
+        let (x, qp, q) = self.support_equal_eps_with(c.kappa, m);
         let f = SINGULAR_FLOOR;
         let (qx, qy, qz) = (q.x.max(f), q.y.max(f), q.z.max(f));
         let inv = 1.0 / (qx * qy * qz);
@@ -284,13 +292,23 @@ impl SupportMap for SuperellipsoidSupport<'_> {
         // (−1.4e6 m), which stalled Newton restarted at a converged normal (fuzz regression
         // `warm_restart_at_a_sharp_ridge_of_a_boxy_body`). Floor the smaller at the curvature of
         // the largest radius used, then invert: R = adj(M + shift I) / det(M + shift I).
-        let (kmax, _) = m.eigenvalues();
+        // When det ≥ min_curvature · trace (and trace > 0), both curvatures are at least
+        // min_curvature (κmin ≥ det/trace), no shift applies and det M = det0: the inverse
+        // without the eigenvalues (the common case; the test only sends borderline cases to
+        // the general branch, which gives the same R there).
         let det0 = adj * (g_inv * g_inv);
-        let kmin = if kmax > 0.0 { det0 / kmax } else { kmax };
-        let shift = if kmin < self.min_curvature { self.min_curvature - kmin } else { 0.0 };
-        let (a, b, c) = (m.a + shift, m.b, m.c + shift);
-        let inv_det = 1.0 / ((kmax + shift) * (kmin + shift));
-        let radii = Sym2 { a: c * inv_det, b: -b * inv_det, c: a * inv_det };
+        let tr = m.a + m.c;
+        let radii = if tr > 0.0 && det0 >= self.min_curvature * tr && det0 <= f64::MAX {
+            let inv_det = 1.0 / det0;
+            Sym2 { a: m.c * inv_det, b: -m.b * inv_det, c: m.a * inv_det }
+        } else {
+            let (kmax, _) = m.eigenvalues();
+            let kmin = if kmax > 0.0 { det0 / kmax } else { kmax };
+            let shift = if kmin < self.min_curvature { self.min_curvature - kmin } else { 0.0 };
+            let (a, b, c) = (m.a + shift, m.b, m.c + shift);
+            let inv_det = 1.0 / ((kmax + shift) * (kmin + shift));
+            Sym2 { a: c * inv_det, b: -b * inv_det, c: a * inv_det }
+        };
         let point = self.c + self.rot.mul_vec(pb);
         if point.is_finite() && radii.a.is_finite() && radii.b.is_finite() && radii.c.is_finite() {
             Some(SupportPoint { point, radii })
