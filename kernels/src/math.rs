@@ -8,7 +8,7 @@
 
 mod exp2_log2;
 mod exp2_log2_table;
-pub use exp2_log2::{exp2, log2};
+pub use exp2_log2::{exp2, exp2_pair, log2, log2_pair};
 
 #[cfg(feature = "std")]
 mod backend {

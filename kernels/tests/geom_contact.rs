@@ -560,3 +560,42 @@ fn extrapolated_warm_start_follows_a_smooth_motion_in_fewer_iterations() {
         assert!(it_ex < it_plain, "ε={eps}: extrapolated start took {it_ex} iterations, the last normal alone {it_plain}");
     }
 }
+
+/// The joint evaluation of two ε1 = ε2 superellipsoids (`SupportMap::support_radii_pair`,
+/// powers of both bodies in paired lanes) gives bit for bit the two separate
+/// `support_radii` calls, for paper shapes, an ellipsoid and an ε1 ≠ ε2 body (which take the
+/// separate calls), over random poses and normals. A joint path with any changed operation
+/// (another order of the products, a different power) fails here.
+#[test]
+fn joint_support_evaluation_is_the_two_separate_ones_bit_for_bit() {
+    use curvdem_kernels::shape::superellipsoid_support::SuperellipsoidSupport;
+    use curvdem_kernels::shape::support_map::{SupportMap, SupportPoint};
+    let shapes = [
+        Superellipsoid::paper_family(1.0, 1.5, 0.5).unwrap(),
+        Superellipsoid::paper_family(0.8, 1.2, 1.4).unwrap(),
+        Superellipsoid::paper_family(1.1, 1.0, 0.3).unwrap(),
+        Superellipsoid::paper_family(1.0, 1.3, 1.0).unwrap(),
+        Superellipsoid::new(1.0, 0.9, 1.2, 0.6, 1.1).unwrap(),
+    ];
+    let bits = |p: &SupportPoint| [p.point.x, p.point.y, p.point.z, p.radii.a, p.radii.b, p.radii.c].map(f64::to_bits);
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = || { state ^= state << 13; state ^= state >> 7; state ^= state << 17; (state >> 11) as f64 / (1u64 << 53) as f64 };
+    let mut joint = 0;
+    for sa in &shapes {
+        for sb in &shapes {
+            for _ in 0..200 {
+                let mut q = || Quat::new(next() - 0.5, next() - 0.5, next() - 0.5, next() - 0.5).try_normalize().unwrap();
+                let (qa, qb) = (q(), q());
+                let n = Vec3::new(next() - 0.5, next() - 0.5, next() - 0.5).try_normalize().unwrap();
+                let (ma, mb) = (SuperellipsoidSupport::new(sa, Vec3::ZERO, qa, 0.8), SuperellipsoidSupport::new(sb, Vec3::new(1.5, 0.2, -0.3), qb, 0.8));
+                let t1 = n.any_orthonormal();
+                let t2 = n.cross(t1);
+                let (pa, pb) = ma.support_radii_pair(&mb, n, t1, t2).unwrap();
+                assert_eq!(bits(&pa), bits(&ma.support_radii(n, t1, t2).unwrap()), "{sa:?} / {sb:?}, n = {n:?}");
+                assert_eq!(bits(&pb), bits(&mb.support_radii(-n, t1, t2).unwrap()), "{sa:?} / {sb:?}, n = {n:?}");
+                joint += usize::from(ma.as_equal_eps_superellipsoid().is_some() && mb.as_equal_eps_superellipsoid().is_some());
+            }
+        }
+    }
+    assert_eq!(joint, 9 * 200, "pairs that took the joint path");
+}

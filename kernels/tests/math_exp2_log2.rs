@@ -112,3 +112,22 @@ fn the_reference_check_catches_the_naive_exp2() {
         .fold(0.0, f64::max);
     assert!(worst > 10.0 * tol::EXP2_ULP, "naive exp2: {worst:.2} ulp");
 }
+
+/// The paired forms (two lanes of one SIMD register in the support map) are the scalar ones bit
+/// for bit, on the reference arguments, on each other's lanes and across the fast-path limits.
+#[test]
+fn paired_forms_are_the_scalar_ones_bit_for_bit() {
+    use curvdem_kernels::math::{exp2_pair, log2_pair};
+    let rows = rows();
+    let xs: Vec<f64> = rows.iter().filter(|r| r.kind != "exp2").map(|r| r.x).chain([0.0, -1.0, f64::INFINITY, f64::NAN, 1e-310]).collect();
+    let ys: Vec<f64> = rows.iter().filter(|r| r.kind == "exp2").map(|r| r.x).chain([f64::NEG_INFINITY, -1019.9, 1019.9, -1021.0, 1500.0, f64::NAN]).collect();
+    let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+    for w in xs.windows(2) {
+        let (a, b) = log2_pair(w[0], w[1]);
+        assert!(same(a, log2(w[0])) && same(b, log2(w[1])), "log2_pair({:e}, {:e})", w[0], w[1]);
+    }
+    for w in ys.windows(2) {
+        let (a, b) = exp2_pair(w[0], w[1]);
+        assert!(same(a, exp2(w[0])) && same(b, exp2(w[1])), "exp2_pair({:e}, {:e})", w[0], w[1]);
+    }
+}

@@ -134,8 +134,7 @@ fn tangent(n: Vec3) -> Vec3 {
 fn evaluate<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3) -> Option<Eval> {
     let t1 = tangent(n);
     let t2 = n.cross(t1);
-    let sa = a.support_radii(n, t1, t2)?;
-    let sb = b.support_radii(-n, t1, t2)?;
+    let (sa, sb) = a.support_radii_pair(b, n, t1, t2)?;
     let w = sa.point - sb.point;
     let e = Eval { n, t1, t2, pa: sa.point, pb: sb.point, ra: sa.radii, rb: sb.radii, delta: n.dot(w), g1: t1.dot(w), g2: t2.dot(w) };
     if e.delta.is_finite() && e.g1.is_finite() && e.g2.is_finite() { Some(e) } else { None }

@@ -127,6 +127,49 @@ fn log2_cold(x: f64) -> f64 {
     }
 }
 
+/// [`exp2`] of two arguments, the same operations lane by lane (bit-identical results), written
+/// so that the compiler can keep both lanes in one SIMD register.
+#[inline(always)]
+pub fn exp2_pair(y0: f64, y1: f64) -> (f64, f64) {
+    let fast = |y: f64| f64::from_bits(y.to_bits() & !(1u64 << 63)) < 1020.0;
+    if !(fast(y0) & fast(y1)) {
+        return (exp2(y0), exp2(y1));
+    }
+    let (t0, t1) = (y0 + SHIFT, y1 + SHIFT);
+    let (n0, n1) = (t0.to_bits().wrapping_sub(SHIFT.to_bits()), t1.to_bits().wrapping_sub(SHIFT.to_bits()));
+    let (r0, r1) = (y0 - (t0 - SHIFT), y1 - (t1 - SHIFT));
+    let (j0, j1) = (f64::from_bits(EXP2[(n0 & 127) as usize]), f64::from_bits(EXP2[(n1 & 127) as usize]));
+    let (s0, s1) = (r0 * r0, r1 * r1);
+    let p0 = r0 * ((E1 + r0 * E2) + s0 * ((E3 + r0 * E4) + s0 * E5));
+    let p1 = r1 * ((E1 + r1 * E2) + s1 * ((E3 + r1 * E4) + s1 * E5));
+    let (v0, v1) = (j0 + j0 * p0, j1 + j1 * p1);
+    // Arithmetic shift of the two's-complement n by 7, then into the exponent field.
+    let (e0, e1) = ((((n0 as i64) >> 7) as u64) << 52, (((n1 as i64) >> 7) as u64) << 52);
+    (f64::from_bits(v0.to_bits().wrapping_add(e0)), f64::from_bits(v1.to_bits().wrapping_add(e1)))
+}
+
+/// [`log2`] of two arguments, the same operations lane by lane (bit-identical results; the
+/// exponent converted by the 2^52 bias trick instead of an integer conversion, exact).
+#[inline(always)]
+pub fn log2_pair(x0: f64, x1: f64) -> (f64, f64) {
+    let (b0, b1) = (x0.to_bits(), x1.to_bits());
+    let slow = |b: u64| b.wrapping_sub(0x0010_0000_0000_0000) >= 0x7fe0_0000_0000_0000;
+    if slow(b0) | slow(b1) {
+        return (log2(x0), log2(x1));
+    }
+    // e + 1023 + 2^52 as a double, minus 2^52 + 1023: exact.
+    const BIAS: f64 = 4_503_599_627_371_519.0; // 2^52 + 1023
+    let (e0, e1) = (f64::from_bits(0x4330_0000_0000_0000 | (b0 >> 52)) - BIAS, f64::from_bits(0x4330_0000_0000_0000 | (b1 >> 52)) - BIAS);
+    let (j0, j1) = ((((b0 >> 44) & 255) + 1) >> 1, (((b1 >> 44) & 255) + 1) >> 1);
+    let (m0, m1) = (f64::from_bits((b0 & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000), f64::from_bits((b1 & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000));
+    let (c0, c1) = (f64::from_bits(0x3ff0_0000_0000_0000 + (j0 << 45)), f64::from_bits(0x3ff0_0000_0000_0000 + (j1 << 45)));
+    let (r0, r1) = ((m0 - c0) * f64::from_bits(LOG2_INV[j0 as usize]), (m1 - c1) * f64::from_bits(LOG2_INV[j1 as usize]));
+    let (s0, s1) = (r0 * r0, r1 * r1);
+    let q0 = r0 * ((L1 + r0 * L2) + s0 * ((L3 + r0 * L4) + s0 * (L5 + r0 * L6)));
+    let q1 = r1 * ((L1 + r1 * L2) + s1 * ((L3 + r1 * L4) + s1 * (L5 + r1 * L6)));
+    ((e0 + f64::from_bits(LOG2_C[j0 as usize])) + q0, (e1 + f64::from_bits(LOG2_C[j1 as usize])) + q1)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -81,9 +81,10 @@ impl ConvexShape for Superellipsoid {
     fn validate(&self) -> Result<(), Error> {
         // The common case in one pass of comparisons (every contact validates both shapes);
         // the constructor names the failing field.
-        let axis = |v: f64| v > 0.0 && v < f64::INFINITY;
-        let eps = |v: f64| v > 0.0 && v < 2.0;
-        if axis(self.rx) && axis(self.ry) && axis(self.rz) && eps(self.eps1) && eps(self.eps2) {
+        // Non-short-circuit `&`: ten comparisons, one branch (NaN fails every comparison).
+        let axis = |v: f64| (v > 0.0) & (v < f64::INFINITY);
+        let eps = |v: f64| (v > 0.0) & (v < 2.0);
+        if axis(self.rx) & axis(self.ry) & axis(self.rz) & eps(self.eps1) & eps(self.eps2) {
             return Ok(());
         }
         Superellipsoid::new(self.rx, self.ry, self.rz, self.eps1, self.eps2).map(|_| ())

@@ -54,6 +54,30 @@ fn max_blend(a: f64, b: f64, eps: f64) -> f64 {
     }
 }
 
+/// `SINGULAR_FLOOR^k`, for the rare floored coordinate: out of line and opaque to the
+/// optimiser, which otherwise hoists the (pure) `powf` out of the branch and pays it on every
+/// contact.
+#[cold]
+#[inline(never)]
+fn floored_power(k: f64) -> f64 { math::powf(core::hint::black_box(SINGULAR_FLOOR), k) }
+
+/// `|m| / max|m|` (stage one of the ε1 = ε2 support point).
+#[inline(always)]
+fn equal_eps_scaled(m: Vec3) -> Vec3 {
+    let a = m.abs();
+    let mm = if a.x > a.y { a.x } else { a.y };
+    let mm = if a.z > mm { a.z } else { mm };
+    let inv = 1.0 / mm;
+    Vec3::new(a.x * inv, a.y * inv, a.z * inv)
+}
+
+/// `g_i² = |m̂_i| w_i` and `ρ² = Σ g_i²` (max |m̂_i| = 1, so ρ² ∈ [1, 3] up to rounding).
+#[inline(always)]
+fn equal_eps_rho2(a: Vec3, w: Vec3) -> (Vec3, f64) {
+    let g2 = Vec3::new(a.x * w.x, a.y * w.y, a.z * w.z);
+    (g2, g2.x + g2.y + g2.z)
+}
+
 impl Superellipsoid {
     /// The surface point whose outward normal is the unit vector `n` (body frame); the same as
     /// [`Self::support_point`]`(n)`.
@@ -120,21 +144,36 @@ impl Superellipsoid {
     /// result is not finite.
     #[inline(always)]
     fn support_equal_eps_with(&self, kappa: f64, m: Vec3) -> (Vec3, Vec3, Vec3) {
-        let a = m.abs();
-        let mm = if a.x > a.y { a.x } else { a.y };
-        let mm = if a.z > mm { a.z } else { mm };
-        let inv = 1.0 / mm;
-        let a = Vec3::new(a.x * inv, a.y * inv, a.z * inv);
-        let w = Vec3::new(math::exp2(kappa * math::log2(a.x)), math::exp2(kappa * math::log2(a.y)), math::exp2(kappa * math::log2(a.z)));
-        let g2 = Vec3::new(a.x * w.x, a.y * w.y, a.z * w.z);
-        // max |m̂_i| = 1, so ρ² ∈ [1, 3] (up to rounding): no overflow or underflow.
-        let r2 = g2.x + g2.y + g2.z;
+        let a = equal_eps_scaled(m);
+        let (lx, ly) = math::log2_pair(a.x, a.y);
+        let (wx, wy) = math::exp2_pair(kappa * lx, kappa * ly);
+        let w = Vec3::new(wx, wy, math::exp2(kappa * math::log2(a.z)));
+        let (g2, r2) = equal_eps_rho2(a, w);
         let c = math::exp2(-0.5 * self.eps1 * math::log2(r2));
+        self.equal_eps_point(m, w, g2, r2, c)
+    }
+
+    /// The last stage of [`Self::support_equal_eps_with`]: `x`, `|X|^(2/ε)`, `|X|` from `w`,
+    /// `g²`, `ρ²` and `c = ρ^(−ε)`.
+    #[inline(always)]
+    fn equal_eps_point(&self, m: Vec3, w: Vec3, g2: Vec3, r2: f64, c: f64) -> (Vec3, Vec3, Vec3) {
         let q = Vec3::new(w.x * c, w.y * c, w.z * c);
         let inv_r2 = 1.0 / r2;
         let sg = |v: f64, m: f64| f64::from_bits(v.to_bits() | (m.to_bits() & (1u64 << 63)));
         let x = Vec3::new(self.rx * sg(q.x, m.x), self.ry * sg(q.y, m.y), self.rz * sg(q.z, m.z));
         (x, Vec3::new(g2.x * inv_r2, g2.y * inv_r2, g2.z * inv_r2), q)
+    }
+
+    /// The diagonal of the implicit Hessian from `|X|^(2/ε)` and `|X|` (see
+    /// [`Self::support_hessian_with`]).
+    #[inline(always)]
+    fn equal_eps_hessian(&self, c: &EqualEpsForm, qp: Vec3, q: Vec3) -> Vec3 {
+        let f = SINGULAR_FLOOR;
+        let (qx, qy, qz) = (q.x.max(f), q.y.max(f), q.z.max(f));
+        let inv = 1.0 / (qx * qy * qz);
+        let (ix, iy, iz) = (inv * qy * qz, inv * qx * qz, inv * qx * qy);
+        let h = |qp: f64, q: f64, i: f64, hess: f64| if q > f { hess * qp * (i * i) } else { hess * floored_power(c.p_minus_2) };
+        Vec3::new(h(qp.x, q.x, ix, c.hess.x), h(qp.y, q.y, iy, c.hess.y), h(qp.z, q.z, iz, c.hess.z))
     }
 
     /// The support point with normal `n` (body frame, unit) and the diagonal of the implicit
@@ -155,12 +194,7 @@ impl Superellipsoid {
         }
         // Non-finite or zero m: non-finite x, rejected by the caller's finiteness check.
         let (x, qp, q) = self.support_equal_eps_with(c.kappa, m);
-        let f = SINGULAR_FLOOR;
-        let (qx, qy, qz) = (q.x.max(f), q.y.max(f), q.z.max(f));
-        let inv = 1.0 / (qx * qy * qz);
-        let (ix, iy, iz) = (inv * qy * qz, inv * qx * qz, inv * qx * qy);
-        let h = |qp: f64, q: f64, i: f64, hess: f64| if q > f { hess * qp * (i * i) } else { hess * math::powf(f, c.p_minus_2) };
-        Some((x, Vec3::new(h(qp.x, q.x, ix, c.hess.x), h(qp.y, q.y, iy, c.hess.y), h(qp.z, q.z, iz, c.hess.z))))
+        Some((x, self.equal_eps_hessian(c, qp, q)))
     }
 
     /// The support function `h(d) = max_x d·x` over the body.
@@ -254,32 +288,32 @@ fn cofactor_form(h: &crate::linalg::Mat3, n: Vec3) -> f64 {
     n.x * n.x * c00 + n.y * n.y * c11 + n.z * n.z * c22 + 2.0 * (n.x * n.y * c01 + n.x * n.z * c02 + n.y * n.z * c12)
 }
 
-impl SupportMap for SuperellipsoidSupport<'_> {
-    #[inline]
-    fn support(&self, n: Vec3) -> Option<Vec3> {
-        let p = self.c + self.rot.mul_vec(self.shape.point_with_normal(self.rot_t.mul_vec(n)));
-        if p.is_finite() { Some(p) } else { None }
+impl SuperellipsoidSupport<'_> {
+    /// The equal-ε form when the shape has ε1 = ε2 and is not an ellipsoid (the maps that the
+    /// joint evaluation [`SupportMap::support_radii_pair`] takes together).
+    #[inline(always)]
+    fn equal_form(&self) -> Option<&EqualEpsForm> {
+        match &self.form { Some(f) if !f.ellipsoid => Some(f), _ => None }
     }
-    #[inline]
-    fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint> {
-        let nb = self.rot_t.mul_vec(n);
-        let (u, v) = (self.rot_t.mul_vec(t1), self.rot_t.mul_vec(t2));
-        // ε1 = ε2: point and (diagonal) Hessian share their powers; otherwise the general
-        // closed-form support point and the implicit Hessian at it. `adj` is `nbᵀ adj(∇∇f) nb`,
-        // the determinant of the tangent block `Tᵀ ∇∇f T` (for an orthonormal frame (u, v, nb)
-        // the 2×2 block's determinant is the (nb, nb) cofactor), from products of the Hessian's
-        // entries without the cancellation of `ac − b²` (see below).
-        let equal = match &self.form { Some(f) => self.shape.support_hessian_with(f, nb), None => None };
-        let (pb, tu, adj) = if let Some((pb, d)) = equal {
-            let hu = Vec3::new(d.x * u.x, d.y * u.y, d.z * u.z);
-            let adj = nb.x * nb.x * (d.y * d.z) + nb.y * nb.y * (d.x * d.z) + nb.z * nb.z * (d.x * d.y);
-            (pb, Sym2 { a: u.dot(hu), b: v.dot(hu), c: v.dot(Vec3::new(d.x * v.x, d.y * v.y, d.z * v.z)) }, adj)
-        } else {
-            let pb = self.shape.point_with_normal(nb);
-            let h = self.shape.implicit_hessian(pb);
-            let (hu, hv) = (h.mul_vec(u), h.mul_vec(v));
-            (pb, Sym2 { a: u.dot(hu), b: 0.5 * (u.dot(hv) + v.dot(hu)), c: v.dot(hv) }, cofactor_form(&h, nb))
-        };
+
+    /// The body-frame normal and tangents of a world normal `n` and basis `(t1, t2)`.
+    #[inline(always)]
+    fn body_frame(&self, n: Vec3, t1: Vec3, t2: Vec3) -> (Vec3, Vec3, Vec3) {
+        (self.rot_t.mul_vec(n), self.rot_t.mul_vec(t1), self.rot_t.mul_vec(t2))
+    }
+
+    /// `(Tᵀ ∇∇f T, nbᵀ adj(∇∇f) nb)` for the diagonal Hessian `d` (ε1 = ε2).
+    #[inline(always)]
+    fn diagonal_blocks(nb: Vec3, u: Vec3, v: Vec3, d: Vec3) -> (Sym2, f64) {
+        let hu = Vec3::new(d.x * u.x, d.y * u.y, d.z * u.z);
+        let adj = nb.x * nb.x * (d.y * d.z) + nb.y * nb.y * (d.x * d.z) + nb.z * nb.z * (d.x * d.y);
+        (Sym2 { a: u.dot(hu), b: v.dot(hu), c: v.dot(Vec3::new(d.x * v.x, d.y * v.y, d.z * v.z)) }, adj)
+    }
+
+    /// The support point (solver frame) and radius-of-curvature tensor from the body-frame
+    /// point `pb` with normal `nb`, the tangent block `tu = Tᵀ ∇∇f T` and `adj = nbᵀ adj(∇∇f) nb`.
+    #[inline(always)]
+    fn finish_radii(&self, nb: Vec3, pb: Vec3, tu: Sym2, adj: f64) -> Option<SupportPoint> {
         // |∇f| by Euler's relation: f is homogeneous of degree 2/ε2 (both of its terms are), so
         // x·∇f = 2/ε2 on the surface, and ∇f = |∇f| nb there: |∇f| = 2 / (ε2 nb·x). Saves the
         // six `powf` of the gradient; nb·x > 0 is the support value (the centre is inside).
@@ -315,6 +349,69 @@ impl SupportMap for SuperellipsoidSupport<'_> {
         } else {
             None
         }
+    }
+}
+
+impl SupportMap for SuperellipsoidSupport<'_> {
+    #[inline]
+    fn support(&self, n: Vec3) -> Option<Vec3> {
+        let p = self.c + self.rot.mul_vec(self.shape.point_with_normal(self.rot_t.mul_vec(n)));
+        if p.is_finite() { Some(p) } else { None }
+    }
+    #[inline]
+    fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint> {
+        let (nb, u, v) = self.body_frame(n, t1, t2);
+        // ε1 = ε2: point and (diagonal) Hessian share their powers; otherwise the general
+        // closed-form support point and the implicit Hessian at it. `adj` is `nbᵀ adj(∇∇f) nb`,
+        // the determinant of the tangent block `Tᵀ ∇∇f T` (for an orthonormal frame (u, v, nb)
+        // the 2×2 block's determinant is the (nb, nb) cofactor), from products of the Hessian's
+        // entries without the cancellation of `ac − b²` (see below).
+        let equal = match &self.form { Some(f) => self.shape.support_hessian_with(f, nb), None => None };
+        let (pb, tu, adj) = if let Some((pb, d)) = equal {
+            let (tu, adj) = Self::diagonal_blocks(nb, u, v, d);
+            (pb, tu, adj)
+        } else {
+            let pb = self.shape.point_with_normal(nb);
+            let h = self.shape.implicit_hessian(pb);
+            let (hu, hv) = (h.mul_vec(u), h.mul_vec(v));
+            (pb, Sym2 { a: u.dot(hu), b: 0.5 * (u.dot(hv) + v.dot(hu)), c: v.dot(hv) }, cofactor_form(&h, nb))
+        };
+        self.finish_radii(nb, pb, tu, adj)
+    }
+    #[inline(always)]
+    fn as_equal_eps_superellipsoid(&self) -> Option<&SuperellipsoidSupport<'_>> {
+        if self.equal_form().is_some() { Some(self) } else { None }
+    }
+    /// Two ε1 = ε2 superellipsoids (neither an ellipsoid) together: the same operations as two
+    /// [`Self::support_radii`] calls, bit for bit, with the powers of both bodies paired
+    /// ([`math::log2_pair`], [`math::exp2_pair`]: two lanes of one SIMD register).
+    #[inline(always)]
+    fn support_radii_pair<B: SupportMap>(&self, other: &B, n: Vec3, t1: Vec3, t2: Vec3) -> Option<(SupportPoint, SupportPoint)> {
+        let (Some(fa), Some(b)) = (self.equal_form(), other.as_equal_eps_superellipsoid()) else {
+            return Some((self.support_radii(n, t1, t2)?, other.support_radii(-n, t1, t2)?));
+        };
+        let fb = b.equal_form()?;
+        let (sa, sb) = (self.shape, b.shape);
+        let (na, ua, va) = self.body_frame(n, t1, t2);
+        let (nb, ub, vb) = b.body_frame(-n, t1, t2);
+        let ma = Vec3::new(sa.rx * na.x, sa.ry * na.y, sa.rz * na.z);
+        let mb = Vec3::new(sb.rx * nb.x, sb.ry * nb.y, sb.rz * nb.z);
+        let (aa, ab) = (equal_eps_scaled(ma), equal_eps_scaled(mb));
+        let (l0, l1) = math::log2_pair(aa.x, aa.y);
+        let (l2, l3) = math::log2_pair(aa.z, ab.z);
+        let (l4, l5) = math::log2_pair(ab.x, ab.y);
+        let (w0, w1) = math::exp2_pair(fa.kappa * l0, fa.kappa * l1);
+        let (w2, w3) = math::exp2_pair(fa.kappa * l2, fb.kappa * l3);
+        let (w4, w5) = math::exp2_pair(fb.kappa * l4, fb.kappa * l5);
+        let (wa, wb) = (Vec3::new(w0, w1, w2), Vec3::new(w4, w5, w3));
+        let ((g2a, r2a), (g2b, r2b)) = (equal_eps_rho2(aa, wa), equal_eps_rho2(ab, wb));
+        let (lra, lrb) = math::log2_pair(r2a, r2b);
+        let (ca, cb) = math::exp2_pair(-0.5 * sa.eps1 * lra, -0.5 * sb.eps1 * lrb);
+        let (xa, qpa, qa) = sa.equal_eps_point(ma, wa, g2a, r2a, ca);
+        let (xb, qpb, qb) = sb.equal_eps_point(mb, wb, g2b, r2b, cb);
+        let (tua, adja) = Self::diagonal_blocks(na, ua, va, sa.equal_eps_hessian(fa, qpa, qa));
+        let (tub, adjb) = Self::diagonal_blocks(nb, ub, vb, sb.equal_eps_hessian(fb, qpb, qb));
+        Some((self.finish_radii(na, xa, tua, adja)?, b.finish_radii(nb, xb, tub, adjb)?))
     }
     #[inline]
     fn bounding_radius(&self) -> f64 { self.shape.bounding_radius() }

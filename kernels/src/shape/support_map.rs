@@ -55,6 +55,21 @@ pub trait SupportMap {
     /// Point with outward unit normal `n` and its radius-of-curvature tensor in the tangent
     /// basis `(t1, t2)` (orthonormal, both ⊥ `n`).
     fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint>;
+    /// `(self.support_radii(n, t1, t2), other.support_radii(−n, t1, t2))`, both or `None`: the
+    /// solver's evaluation of a pair. A map may override it to evaluate the two bodies together
+    /// (the superellipsoid pairs the powers of two ε1 = ε2 bodies); the results must be the
+    /// same as the two calls'.
+    #[inline(always)]
+    fn support_radii_pair<B: SupportMap>(&self, other: &B, n: Vec3, t1: Vec3, t2: Vec3) -> Option<(SupportPoint, SupportPoint)>
+    where
+        Self: Sized,
+    {
+        Some((self.support_radii(n, t1, t2)?, other.support_radii(-n, t1, t2)?))
+    }
+    /// The map as a posed ε1 = ε2 superellipsoid (not an ellipsoid), for
+    /// [`Self::support_radii_pair`]; `None` (the default) for every other map.
+    #[inline(always)]
+    fn as_equal_eps_superellipsoid(&self) -> Option<&crate::shape::superellipsoid_support::SuperellipsoidSupport<'_>> { None }
     /// Radius of a bounding sphere about the body centre, m.
     fn bounding_radius(&self) -> f64;
     /// The body centre, in the solver's frame.
