@@ -31,7 +31,13 @@
 //! of three: 5 970 callgrind instructions instead of 7 790 (ε = 0.5, `examples/contact_cost.rs`),
 //! with the reference accuracy unchanged (`kernels/tests/geom_reference.rs`). The cofactor
 //! determinant of the radius tensor (`shape/superellipsoid_support.rs`) and the pair routines' checks of centres
-//! and orientations brought it to 6 090 (ε = 1.4: 6 630; before 6 500).
+//! and orientations brought it to 6 090 (ε = 1.4: 6 630; before 6 500). The step lengths are
+//! compared squared and the floor test of the model Hessian is a determinant test (no square
+//! root unless a step is capped or the floor applies), normalisations take one division, and
+//! one evaluation takes both support maps together ([`SupportMap::support_radii_pair`]; for two
+//! ε1 = ε2 superellipsoids their powers in paired lanes of the crate's own `exp2`/`log2`):
+//! with the support map's changes 4 500 instructions at ε = 0.5 (ε = 1.4: 4 820; measured
+//! before them in the same build setup 6 320 / 6 870), the reference accuracy unchanged.
 //!
 //! A Newton run that stalls or exceeds its budget is followed by a fallback: `g` is sampled
 //! on a Fibonacci sphere of [`FALLBACK_DIRECTIONS`] directions, and a strongly damped Newton
