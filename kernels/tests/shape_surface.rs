@@ -276,3 +276,24 @@ fn support_point_accuracy_measured() {
     eprintln!("support: worst normal angle {worst_ang:.2e} rad, worst |F| {worst_res:.2e}");
     assert!(worst_ang < 1e-12 && worst_res < SURFACE_RESIDUAL);
 }
+
+/// `ConvexShape::validate` (a fast path on the bits, then the constructor) accepts exactly what
+/// the constructor accepts, field by field, at the edges of the ranges: zero of both signs,
+/// subnormals, the largest finite, infinities, NaN and the neighbours of 2 for the exponents.
+#[test]
+fn validate_agrees_with_the_constructor_at_the_range_edges() {
+    use curvdem_kernels::shape::ConvexShape;
+    let edges = [0.0, -0.0, f64::from_bits(1), 1e-300, 0.5, 1.0, 1.9999999999999998, 2.0, 2.0000000000000004, 3.0, f64::MAX, f64::INFINITY, -1.0, f64::NEG_INFINITY, f64::NAN];
+    let mut checked = 0;
+    for field in 0..5 {
+        for &v in &edges {
+            let mut p = [1.0, 0.9, 1.2, 0.7, 1.3];
+            p[field] = v;
+            let s = Superellipsoid { rx: p[0], ry: p[1], rz: p[2], eps1: p[3], eps2: p[4] };
+            let by_new = Superellipsoid::new(p[0], p[1], p[2], p[3], p[4]).map(|_| ());
+            assert_eq!(format!("{:?}", s.validate()), format!("{by_new:?}"), "field {field} = {v:e}");
+            checked += usize::from(by_new.is_err());
+        }
+    }
+    assert!(checked >= 30, "{checked} rejected cases");
+}

@@ -81,10 +81,12 @@ impl ConvexShape for Superellipsoid {
     fn validate(&self) -> Result<(), Error> {
         // The common case in one pass of comparisons (every contact validates both shapes);
         // the constructor names the failing field.
-        // Non-short-circuit `&`: ten comparisons, one branch (NaN fails every comparison).
-        let axis = |v: f64| (v > 0.0) & (v < f64::INFINITY);
-        let eps = |v: f64| (v > 0.0) & (v < 2.0);
-        if axis(self.rx) & axis(self.ry) & axis(self.rz) & eps(self.eps1) & eps(self.eps2) {
+        // On the bits: `0 < v < ∞` iff `bits − 1 < bits(∞) − 1` (unsigned; −0, negatives and NaN
+        // wrap or exceed), `0 < v < 2` iff `bits − 1 < bits(2) − 1`.
+        let b = |v: f64| v.to_bits().wrapping_sub(1);
+        let axes = b(self.rx).max(b(self.ry)).max(b(self.rz));
+        let eps = b(self.eps1).max(b(self.eps2));
+        if axes < f64::INFINITY.to_bits() - 1 && eps < 2f64.to_bits() - 1 {
             return Ok(());
         }
         Superellipsoid::new(self.rx, self.ry, self.rz, self.eps1, self.eps2).map(|_| ())
