@@ -285,7 +285,7 @@ const PREDICT_MARGIN: f64 = 1e-2;
 /// the overlap from the quadratic model, `δ + g·s + sᵀKs/2 = δ + g·s/2` (since `Ks = −g`),
 /// exact to `O(|s|³)`. `None` when the result would not be a plain overlap, or when either
 /// support point would move by more than `max_move` (see [`PREDICT_MAX_MOVE`]).
-#[inline]
+#[inline(always)]
 fn predicted_end(e: &Eval, s1: f64, s2: f64, max_move: f64, iterations: u32, fallback: bool) -> Option<Outcome> {
     let n = unit(e.n + e.t1 * s1 + e.t2 * s2)?;
     let mv = |r: &Sym2| e.t1 * (r.a * s1 + r.b * s2) + e.t2 * (r.b * s1 + r.c * s2);
