@@ -36,8 +36,8 @@
 //! root unless a step is capped or the floor applies), normalisations take one division, and
 //! one evaluation takes both support maps together ([`SupportMap::support_radii_pair`]; for two
 //! ε1 = ε2 superellipsoids their powers in paired lanes of the crate's own `exp2`/`log2`):
-//! with the support map's changes and the shape validation on the bits 4 400 instructions at
-//! ε = 0.5 (ε = 1.4: 4 730; measured before them in the same build setup 6 320 / 6 870), the
+//! with the support map's changes and the shape validation on the bits 4 330 instructions at
+//! ε = 0.5 (ε = 1.4: 4 650; measured before them in the same build setup 6 320 / 6 870), the
 //! reference accuracy unchanged.
 //!
 //! A Newton run that stalls or exceeds its budget is followed by a fallback: `g` is sampled
