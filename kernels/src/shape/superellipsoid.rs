@@ -77,7 +77,20 @@ impl Superellipsoid {
 
 impl ConvexShape for Superellipsoid {
     type Posed<'a> = SuperellipsoidSupport<'a>;
-    fn validate(&self) -> Result<(), Error> { Superellipsoid::new(self.rx, self.ry, self.rz, self.eps1, self.eps2).map(|_| ()) }
+    #[inline]
+    fn validate(&self) -> Result<(), Error> {
+        // The common case in one pass of comparisons (every contact validates both shapes);
+        // the constructor names the failing field.
+        // On the bits: `0 < v < ∞` iff `bits − 1 < bits(∞) − 1` (unsigned; −0, negatives and NaN
+        // wrap or exceed), `0 < v < 2` iff `bits − 1 < bits(2) − 1`.
+        let b = |v: f64| v.to_bits().wrapping_sub(1);
+        let axes = b(self.rx).max(b(self.ry)).max(b(self.rz));
+        let eps = b(self.eps1).max(b(self.eps2));
+        if axes < f64::INFINITY.to_bits() - 1 && eps < 2f64.to_bits() - 1 {
+            return Ok(());
+        }
+        Superellipsoid::new(self.rx, self.ry, self.rz, self.eps1, self.eps2).map(|_| ())
+    }
     fn volume(&self) -> f64 { Superellipsoid::volume(self) }
     fn inertia_per_density(&self) -> Vec3 { Superellipsoid::inertia_per_density(self) }
     fn equivalent_diameter(&self) -> f64 { Superellipsoid::equivalent_diameter(self) }

@@ -14,11 +14,11 @@ use crate::shape::superellipsoid_surface::SINGULAR_FLOOR;
 use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
 
 /// The constants of the ε1 = ε2 support map and Hessian of one shape, computed once per pair
-/// by [`SuperellipsoidSupport::new`]: `k = 1/(2 − ε)`, the Hessian
+/// by [`SuperellipsoidSupport::new`]: `κ = ε/(2 − ε)`, the Hessian
 /// factors `p(p − 1)/r_i²` (`p = 2/ε`; ellipsoids: the Hessian `2/r_i²` itself).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EqualEpsForm {
-    k: f64,
+    kappa: f64,
     ellipsoid: bool,
     hess: Vec3,
     /// `p − 2`, for the floored value `SINGULAR_FLOOR^(p−2)` (computed only where needed).
@@ -33,11 +33,11 @@ impl EqualEpsForm {
         }
         let r2 = Vec3::new(s.rx * s.rx, s.ry * s.ry, s.rz * s.rz);
         if s.is_ellipsoid() {
-            return Some(EqualEpsForm { k: 1.0, ellipsoid: true, hess: Vec3::new(2.0 / r2.x, 2.0 / r2.y, 2.0 / r2.z), p_minus_2: 0.0 });
+            return Some(EqualEpsForm { kappa: 1.0, ellipsoid: true, hess: Vec3::new(2.0 / r2.x, 2.0 / r2.y, 2.0 / r2.z), p_minus_2: 0.0 });
         }
         let p = 2.0 / s.eps1;
         let c = p * (p - 1.0);
-        Some(EqualEpsForm { k: 1.0 / (2.0 - s.eps1), ellipsoid: false, hess: Vec3::new(c / r2.x, c / r2.y, c / r2.z), p_minus_2: p - 2.0 })
+        Some(EqualEpsForm { kappa: s.eps1 / (2.0 - s.eps1), ellipsoid: false, hess: Vec3::new(c / r2.x, c / r2.y, c / r2.z), p_minus_2: p - 2.0 })
     }
 }
 
@@ -52,6 +52,30 @@ fn max_blend(a: f64, b: f64, eps: f64) -> f64 {
         let k = 1.0 / (1.0 - eps);
         m * math::powf(math::powf(a / m, k) + math::powf(b / m, k), 1.0 / k)
     }
+}
+
+/// `SINGULAR_FLOOR^k`, for the rare floored coordinate: out of line and opaque to the
+/// optimiser, which otherwise hoists the (pure) `powf` out of the branch and pays it on every
+/// contact.
+#[cold]
+#[inline(never)]
+fn floored_power(k: f64) -> f64 { math::powf(core::hint::black_box(SINGULAR_FLOOR), k) }
+
+/// `|m| / max|m|` (stage one of the ε1 = ε2 support point).
+#[inline(always)]
+fn equal_eps_scaled(m: Vec3) -> Vec3 {
+    let a = m.abs();
+    let mm = if a.x > a.y { a.x } else { a.y };
+    let mm = if a.z > mm { a.z } else { mm };
+    let inv = 1.0 / mm;
+    Vec3::new(a.x * inv, a.y * inv, a.z * inv)
+}
+
+/// `g_i² = |m̂_i| w_i` and `ρ² = Σ g_i²` (max |m̂_i| = 1, so ρ² ∈ [1, 3] up to rounding).
+#[inline(always)]
+fn equal_eps_rho2(a: Vec3, w: Vec3) -> (Vec3, f64) {
+    let g2 = Vec3::new(a.x * w.x, a.y * w.y, a.z * w.z);
+    (g2, g2.x + g2.y + g2.z)
 }
 
 impl Superellipsoid {
@@ -78,7 +102,8 @@ impl Superellipsoid {
             return Vec3::new(self.rx * m.x / s, self.ry * m.y / s, self.rz * m.z / s);
         }
         if self.eps1 == self.eps2 {
-            return self.support_equal_eps(m).0;
+            // Scale-free (see `support_equal_eps`): `m` before the division by `mm`.
+            return self.support_equal_eps(Vec3::new(self.rx * d.x, self.ry * d.y, self.rz * d.z)).0;
         }
         let k1 = 1.0 / (2.0 - self.eps1);
         let k2 = 1.0 / (2.0 - self.eps2);
@@ -96,37 +121,59 @@ impl Superellipsoid {
     }
 
     /// The support point for ε1 = ε2 = ε (the paper's shapes) from `m = (rx dx, ry dy, rz dz)`
-    /// scaled to max-norm one, with the scaled coordinates `X_i = x_i / r_i` that the
+    /// (any non-zero finite scale), with the scaled coordinates `X_i = x_i / r_i` that the
     /// implicit function needs: returns `(x, (|X|^(2/ε))_i, (|X|)_i)`.
     ///
     /// With ε1 = ε2 the general closed form collapses (`Λ^((2−ε1)/(2−ε2)) = Λ`): with
-    /// `g_i = |m_i|^(1/(2−ε))` and `ρ = |g|`, `X_i = s(m_i) (g_i/ρ)^ε`, hence
-    /// `|X_i|^(2/ε) = g_i²/ρ²` without a further power: `l_i = ln|m_i| /(2 − ε)`,
-    /// `g_i = exp l_i`, `X_i = exp(ε (l_i − ½ ln ρ²))` (four `ln`, six `exp`, no square root);
-    /// `l_i = −∞` at `m_i = 0` gives exact zeros. `f = Σ|X_i|^(2/ε)` is then separable, so its
-    /// Hessian is diagonal (used by the contact support map). Branch-free polynomial
-    /// `log2`/`exp2` (1.5–1.9 ulp against mpmath, vectorisable over the three lanes) were
-    /// measured 7 % slower per warm contact than the platform's `ln`/`exp` in a baseline x86-64
-    /// build (no FMA), so the platform's are kept.
+    /// `m̂ = m / max|m|`, `g_i = |m̂_i|^(1/(2−ε))` and `ρ = |g|`, `X_i = s(m_i) (g_i/ρ)^ε`, hence
+    /// `|X_i|^(2/ε) = g_i²/ρ²`. Since `2/(2 − ε) = 1 + κ` with `κ = ε/(2 − ε)`, both follow from
+    /// one power per coordinate, `w_i = |m̂_i|^κ = g_i^ε`: `g_i² = |m̂_i| w_i` and
+    /// `|X_i| = w_i ρ^(−ε)`. In base 2 (the crate's table-driven [`math::log2`], [`math::exp2`],
+    /// inlined): `w_i = 2^(κ log2|m̂_i|)`, `ρ^(−ε) = 2^(−(ε/2) log2 ρ²)`: four `log2`, four
+    /// `exp2`, no square root; `m_i = 0` gives exact zeros (`log2 0 = −∞`). `f = Σ|X_i|^(2/ε)`
+    /// is then separable, so its Hessian is diagonal (used by the contact support map).
+    /// Accuracy: each power within `2^-52 (1 + |exponent|)` relative
+    /// ([`crate::tol::POW2_REL_PER_LOG`]); the support point's implicit residual and normal are
+    /// checked in `shape_surface::support_point_accuracy_measured`.
     #[inline]
     pub(crate) fn support_equal_eps(&self, m: Vec3) -> (Vec3, Vec3, Vec3) {
-        self.support_equal_eps_with(1.0 / (2.0 - self.eps1), m)
+        self.support_equal_eps_with(self.eps1 / (2.0 - self.eps1), m)
     }
 
-    /// [`Self::support_equal_eps`] with `k = 1/(2 − ε)` given.
+    /// [`Self::support_equal_eps`] with `κ = ε/(2 − ε)` given. For a zero or non-finite `m` the
+    /// result is not finite.
     #[inline(always)]
-    fn support_equal_eps_with(&self, k: f64, m: Vec3) -> (Vec3, Vec3, Vec3) {
-        let e = self.eps1;
-        let l = [math::ln(math::abs(m.x)) * k, math::ln(math::abs(m.y)) * k, math::ln(math::abs(m.z)) * k];
-        let g = [math::exp(l[0]), math::exp(l[1]), math::exp(l[2])];
-        // max g_i = 1 (m has max-norm one), so ρ² ∈ [1, 3]: no overflow or underflow.
-        let r2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
-        let lr = 0.5 * math::ln(r2);
-        let q = [math::exp(e * (l[0] - lr)), math::exp(e * (l[1] - lr)), math::exp(e * (l[2] - lr))];
+    fn support_equal_eps_with(&self, kappa: f64, m: Vec3) -> (Vec3, Vec3, Vec3) {
+        let a = equal_eps_scaled(m);
+        let (lx, ly) = math::log2_pair(a.x, a.y);
+        let (wx, wy) = math::exp2_pair(kappa * lx, kappa * ly);
+        let w = Vec3::new(wx, wy, math::exp2(kappa * math::log2(a.z)));
+        let (g2, r2) = equal_eps_rho2(a, w);
+        let c = math::exp2(-0.5 * self.eps1 * math::log2(r2));
+        self.equal_eps_point(m, w, g2, r2, c)
+    }
+
+    /// The last stage of [`Self::support_equal_eps_with`]: `x`, `|X|^(2/ε)`, `|X|` from `w`,
+    /// `g²`, `ρ²` and `c = ρ^(−ε)`.
+    #[inline(always)]
+    fn equal_eps_point(&self, m: Vec3, w: Vec3, g2: Vec3, r2: f64, c: f64) -> (Vec3, Vec3, Vec3) {
+        let q = Vec3::new(w.x * c, w.y * c, w.z * c);
         let inv_r2 = 1.0 / r2;
-        let sg = |v: f64, m: f64| if m < 0.0 { -v } else { v };
-        let x = Vec3::new(self.rx * sg(q[0], m.x), self.ry * sg(q[1], m.y), self.rz * sg(q[2], m.z));
-        (x, Vec3::new(g[0] * g[0] * inv_r2, g[1] * g[1] * inv_r2, g[2] * g[2] * inv_r2), Vec3::new(q[0], q[1], q[2]))
+        let sg = |v: f64, m: f64| f64::from_bits(v.to_bits() | (m.to_bits() & (1u64 << 63)));
+        let x = Vec3::new(self.rx * sg(q.x, m.x), self.ry * sg(q.y, m.y), self.rz * sg(q.z, m.z));
+        (x, Vec3::new(g2.x * inv_r2, g2.y * inv_r2, g2.z * inv_r2), q)
+    }
+
+    /// The diagonal of the implicit Hessian from `|X|^(2/ε)` and `|X|` (see
+    /// [`Self::support_hessian_with`]).
+    #[inline(always)]
+    fn equal_eps_hessian(&self, c: &EqualEpsForm, qp: Vec3, q: Vec3) -> Vec3 {
+        let f = SINGULAR_FLOOR;
+        let (qx, qy, qz) = (q.x.max(f), q.y.max(f), q.z.max(f));
+        let inv = 1.0 / (qx * qy * qz);
+        let (ix, iy, iz) = (inv * qy * qz, inv * qx * qz, inv * qx * qy);
+        let h = |qp: f64, q: f64, i: f64, hess: f64| if q > f { hess * qp * (i * i) } else { hess * floored_power(c.p_minus_2) };
+        Vec3::new(h(qp.x, q.x, ix, c.hess.x), h(qp.y, q.y, iy, c.hess.y), h(qp.z, q.z, iz, c.hess.z))
     }
 
     /// The support point with normal `n` (body frame, unit) and the diagonal of the implicit
@@ -138,21 +185,16 @@ impl Superellipsoid {
     #[inline(always)]
     pub(crate) fn support_hessian_with(&self, c: &EqualEpsForm, n: Vec3) -> Option<(Vec3, Vec3)> {
         let m = Vec3::new(self.rx * n.x, self.ry * n.y, self.rz * n.z);
-        let mm = m.abs().max_elem();
-        if !(mm > 0.0 && mm.is_finite()) { return None; }
-        let m = m * (1.0 / mm);
         if c.ellipsoid {
-            // x = D²n/|Dn|, ∇∇f = 2 D⁻².
-            let s = 1.0 / m.norm();
+            // x = D²n/|Dn|, ∇∇f = 2 D⁻²; |Dn| ∈ [min r, max r] for a unit n (no overflow).
+            let n2 = m.norm2();
+            if !(n2 > 0.0 && n2 <= f64::MAX) { return None; }
+            let s = 1.0 / math::sqrt(n2);
             return Some((Vec3::new(self.rx * m.x * s, self.ry * m.y * s, self.rz * m.z * s), c.hess));
         }
-        let (x, qp, q) = self.support_equal_eps_with(c.k, m);
-        let f = SINGULAR_FLOOR;
-        let (qx, qy, qz) = (q.x.max(f), q.y.max(f), q.z.max(f));
-        let inv = 1.0 / (qx * qy * qz);
-        let (ix, iy, iz) = (inv * qy * qz, inv * qx * qz, inv * qx * qy);
-        let h = |qp: f64, q: f64, i: f64, hess: f64| if q > f { hess * qp * (i * i) } else { hess * math::powf(f, c.p_minus_2) };
-        Some((x, Vec3::new(h(qp.x, q.x, ix, c.hess.x), h(qp.y, q.y, iy, c.hess.y), h(qp.z, q.z, iz, c.hess.z))))
+        // Non-finite or zero m: non-finite x, rejected by the caller's finiteness check.
+        let (x, qp, q) = self.support_equal_eps_with(c.kappa, m);
+        Some((x, self.equal_eps_hessian(c, qp, q)))
     }
 
     /// The support function `h(d) = max_x d·x` over the body.
@@ -246,32 +288,32 @@ fn cofactor_form(h: &crate::linalg::Mat3, n: Vec3) -> f64 {
     n.x * n.x * c00 + n.y * n.y * c11 + n.z * n.z * c22 + 2.0 * (n.x * n.y * c01 + n.x * n.z * c02 + n.y * n.z * c12)
 }
 
-impl SupportMap for SuperellipsoidSupport<'_> {
-    #[inline]
-    fn support(&self, n: Vec3) -> Option<Vec3> {
-        let p = self.c + self.rot.mul_vec(self.shape.point_with_normal(self.rot_t.mul_vec(n)));
-        if p.is_finite() { Some(p) } else { None }
+impl SuperellipsoidSupport<'_> {
+    /// The equal-ε form when the shape has ε1 = ε2 and is not an ellipsoid (the maps that the
+    /// joint evaluation [`SupportMap::support_radii_pair`] takes together).
+    #[inline(always)]
+    fn equal_form(&self) -> Option<&EqualEpsForm> {
+        match &self.form { Some(f) if !f.ellipsoid => Some(f), _ => None }
     }
-    #[inline]
-    fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint> {
-        let nb = self.rot_t.mul_vec(n);
-        let (u, v) = (self.rot_t.mul_vec(t1), self.rot_t.mul_vec(t2));
-        // ε1 = ε2: point and (diagonal) Hessian share their powers; otherwise the general
-        // closed-form support point and the implicit Hessian at it. `adj` is `nbᵀ adj(∇∇f) nb`,
-        // the determinant of the tangent block `Tᵀ ∇∇f T` (for an orthonormal frame (u, v, nb)
-        // the 2×2 block's determinant is the (nb, nb) cofactor), from products of the Hessian's
-        // entries without the cancellation of `ac − b²` (see below).
-        let equal = match &self.form { Some(f) => self.shape.support_hessian_with(f, nb), None => None };
-        let (pb, tu, adj) = if let Some((pb, d)) = equal {
-            let hu = Vec3::new(d.x * u.x, d.y * u.y, d.z * u.z);
-            let adj = nb.x * nb.x * (d.y * d.z) + nb.y * nb.y * (d.x * d.z) + nb.z * nb.z * (d.x * d.y);
-            (pb, Sym2 { a: u.dot(hu), b: v.dot(hu), c: v.dot(Vec3::new(d.x * v.x, d.y * v.y, d.z * v.z)) }, adj)
-        } else {
-            let pb = self.shape.point_with_normal(nb);
-            let h = self.shape.implicit_hessian(pb);
-            let (hu, hv) = (h.mul_vec(u), h.mul_vec(v));
-            (pb, Sym2 { a: u.dot(hu), b: 0.5 * (u.dot(hv) + v.dot(hu)), c: v.dot(hv) }, cofactor_form(&h, nb))
-        };
+
+    /// The body-frame normal and tangents of a world normal `n` and basis `(t1, t2)`.
+    #[inline(always)]
+    fn body_frame(&self, n: Vec3, t1: Vec3, t2: Vec3) -> (Vec3, Vec3, Vec3) {
+        (self.rot_t.mul_vec(n), self.rot_t.mul_vec(t1), self.rot_t.mul_vec(t2))
+    }
+
+    /// `(Tᵀ ∇∇f T, nbᵀ adj(∇∇f) nb)` for the diagonal Hessian `d` (ε1 = ε2).
+    #[inline(always)]
+    fn diagonal_blocks(nb: Vec3, u: Vec3, v: Vec3, d: Vec3) -> (Sym2, f64) {
+        let hu = Vec3::new(d.x * u.x, d.y * u.y, d.z * u.z);
+        let adj = nb.x * nb.x * (d.y * d.z) + nb.y * nb.y * (d.x * d.z) + nb.z * nb.z * (d.x * d.y);
+        (Sym2 { a: u.dot(hu), b: v.dot(hu), c: v.dot(Vec3::new(d.x * v.x, d.y * v.y, d.z * v.z)) }, adj)
+    }
+
+    /// The support point (solver frame) and radius-of-curvature tensor from the body-frame
+    /// point `pb` with normal `nb`, the tangent block `tu = Tᵀ ∇∇f T` and `adj = nbᵀ adj(∇∇f) nb`.
+    #[inline(always)]
+    fn finish_radii(&self, nb: Vec3, pb: Vec3, tu: Sym2, adj: f64) -> Option<SupportPoint> {
         // |∇f| by Euler's relation: f is homogeneous of degree 2/ε2 (both of its terms are), so
         // x·∇f = 2/ε2 on the surface, and ∇f = |∇f| nb there: |∇f| = 2 / (ε2 nb·x). Saves the
         // six `powf` of the gradient; nb·x > 0 is the support value (the centre is inside).
@@ -284,19 +326,92 @@ impl SupportMap for SuperellipsoidSupport<'_> {
         // (−1.4e6 m), which stalled Newton restarted at a converged normal (fuzz regression
         // `warm_restart_at_a_sharp_ridge_of_a_boxy_body`). Floor the smaller at the curvature of
         // the largest radius used, then invert: R = adj(M + shift I) / det(M + shift I).
-        let (kmax, _) = m.eigenvalues();
+        // When det ≥ min_curvature · trace (and trace > 0), both curvatures are at least
+        // min_curvature (κmin ≥ det/trace), no shift applies and det M = det0: the inverse
+        // without the eigenvalues (the common case; the test only sends borderline cases to
+        // the general branch, which gives the same R there).
         let det0 = adj * (g_inv * g_inv);
-        let kmin = if kmax > 0.0 { det0 / kmax } else { kmax };
-        let shift = if kmin < self.min_curvature { self.min_curvature - kmin } else { 0.0 };
-        let (a, b, c) = (m.a + shift, m.b, m.c + shift);
-        let inv_det = 1.0 / ((kmax + shift) * (kmin + shift));
-        let radii = Sym2 { a: c * inv_det, b: -b * inv_det, c: a * inv_det };
+        let tr = m.a + m.c;
+        let radii = if tr > 0.0 && det0 >= self.min_curvature * tr && det0 <= f64::MAX {
+            let inv_det = 1.0 / det0;
+            Sym2 { a: m.c * inv_det, b: -m.b * inv_det, c: m.a * inv_det }
+        } else {
+            let (kmax, _) = m.eigenvalues();
+            let kmin = if kmax > 0.0 { det0 / kmax } else { kmax };
+            let shift = if kmin < self.min_curvature { self.min_curvature - kmin } else { 0.0 };
+            let (a, b, c) = (m.a + shift, m.b, m.c + shift);
+            let inv_det = 1.0 / ((kmax + shift) * (kmin + shift));
+            Sym2 { a: c * inv_det, b: -b * inv_det, c: a * inv_det }
+        };
         let point = self.c + self.rot.mul_vec(pb);
         if point.is_finite() && radii.a.is_finite() && radii.b.is_finite() && radii.c.is_finite() {
             Some(SupportPoint { point, radii })
         } else {
             None
         }
+    }
+}
+
+impl SupportMap for SuperellipsoidSupport<'_> {
+    #[inline]
+    fn support(&self, n: Vec3) -> Option<Vec3> {
+        let p = self.c + self.rot.mul_vec(self.shape.point_with_normal(self.rot_t.mul_vec(n)));
+        if p.is_finite() { Some(p) } else { None }
+    }
+    #[inline]
+    fn support_radii(&self, n: Vec3, t1: Vec3, t2: Vec3) -> Option<SupportPoint> {
+        let (nb, u, v) = self.body_frame(n, t1, t2);
+        // ε1 = ε2: point and (diagonal) Hessian share their powers; otherwise the general
+        // closed-form support point and the implicit Hessian at it. `adj` is `nbᵀ adj(∇∇f) nb`,
+        // the determinant of the tangent block `Tᵀ ∇∇f T` (for an orthonormal frame (u, v, nb)
+        // the 2×2 block's determinant is the (nb, nb) cofactor), from products of the Hessian's
+        // entries without the cancellation of `ac − b²` (see below).
+        let equal = match &self.form { Some(f) => self.shape.support_hessian_with(f, nb), None => None };
+        let (pb, tu, adj) = if let Some((pb, d)) = equal {
+            let (tu, adj) = Self::diagonal_blocks(nb, u, v, d);
+            (pb, tu, adj)
+        } else {
+            let pb = self.shape.point_with_normal(nb);
+            let h = self.shape.implicit_hessian(pb);
+            let (hu, hv) = (h.mul_vec(u), h.mul_vec(v));
+            (pb, Sym2 { a: u.dot(hu), b: 0.5 * (u.dot(hv) + v.dot(hu)), c: v.dot(hv) }, cofactor_form(&h, nb))
+        };
+        self.finish_radii(nb, pb, tu, adj)
+    }
+    #[inline(always)]
+    fn as_equal_eps_superellipsoid(&self) -> Option<&SuperellipsoidSupport<'_>> {
+        if self.equal_form().is_some() { Some(self) } else { None }
+    }
+    /// Two ε1 = ε2 superellipsoids (neither an ellipsoid) together: the same operations as two
+    /// [`Self::support_radii`] calls, bit for bit, with the powers of both bodies paired
+    /// ([`math::log2_pair`], [`math::exp2_pair`]: two lanes of one SIMD register).
+    #[inline(always)]
+    fn support_radii_pair<B: SupportMap>(&self, other: &B, n: Vec3, t1: Vec3, t2: Vec3) -> Option<(SupportPoint, SupportPoint)> {
+        let (Some(fa), Some(b)) = (self.equal_form(), other.as_equal_eps_superellipsoid()) else {
+            return Some((self.support_radii(n, t1, t2)?, other.support_radii(-n, t1, t2)?));
+        };
+        let fb = b.equal_form()?;
+        let (sa, sb) = (self.shape, b.shape);
+        let (na, ua, va) = self.body_frame(n, t1, t2);
+        let (nb, ub, vb) = b.body_frame(-n, t1, t2);
+        let ma = Vec3::new(sa.rx * na.x, sa.ry * na.y, sa.rz * na.z);
+        let mb = Vec3::new(sb.rx * nb.x, sb.ry * nb.y, sb.rz * nb.z);
+        let (aa, ab) = (equal_eps_scaled(ma), equal_eps_scaled(mb));
+        let (l0, l1) = math::log2_pair(aa.x, aa.y);
+        let (l2, l3) = math::log2_pair(aa.z, ab.z);
+        let (l4, l5) = math::log2_pair(ab.x, ab.y);
+        let (w0, w1) = math::exp2_pair(fa.kappa * l0, fa.kappa * l1);
+        let (w2, w3) = math::exp2_pair(fa.kappa * l2, fb.kappa * l3);
+        let (w4, w5) = math::exp2_pair(fb.kappa * l4, fb.kappa * l5);
+        let (wa, wb) = (Vec3::new(w0, w1, w2), Vec3::new(w4, w5, w3));
+        let ((g2a, r2a), (g2b, r2b)) = (equal_eps_rho2(aa, wa), equal_eps_rho2(ab, wb));
+        let (lra, lrb) = math::log2_pair(r2a, r2b);
+        let (ca, cb) = math::exp2_pair(-0.5 * sa.eps1 * lra, -0.5 * sb.eps1 * lrb);
+        let (xa, qpa, qa) = sa.equal_eps_point(ma, wa, g2a, r2a, ca);
+        let (xb, qpb, qb) = sb.equal_eps_point(mb, wb, g2b, r2b, cb);
+        let (tua, adja) = Self::diagonal_blocks(na, ua, va, sa.equal_eps_hessian(fa, qpa, qa));
+        let (tub, adjb) = Self::diagonal_blocks(nb, ub, vb, sb.equal_eps_hessian(fb, qpb, qb));
+        Some((self.finish_radii(na, xa, tua, adja)?, b.finish_radii(nb, xb, tub, adjb)?))
     }
     #[inline]
     fn bounding_radius(&self) -> f64 { self.shape.bounding_radius() }
