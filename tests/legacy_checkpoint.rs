@@ -3,15 +3,40 @@
 //! loop at commit d2f0013 (eight mixed spheres and superellipsoids, Hertz–Mindlin with
 //! displacement history and normal damping, Hertz–Mindlin walls under the stress servo; with
 //! and without rolling resistance, with frictional and smooth walls), at step 150 and 100
-//! steps later. Each must load, write back the same text, equal the world the current loop
-//! reaches from the same scene, and resume to the later state bit for bit.
+//! steps later. Each must load and write back the same text, and equal the world the current
+//! loop reaches from the same scene, and resume to the later state, within
+//! `tol::LEGACY_STATE_REL`: the loop after d2f0013 evaluates superellipsoid support points with
+//! its own exp2/log2 and paired powers, which moves their contacts at round-off (the format and
+//! the state's fields are what these fixtures pin; the loop's own bits are pinned by
+//! `kernels/tests/dem_step_golden.rs`).
 
 use curvdem_lab::checkpoint;
 use curvdem_kernels::dem::{ParticleSpec, Params, WallControl, World, PAPER_DENSITY};
 use curvdem_kernels::law::{ContactLaw, RollingResistance, TangentialHistory, WallLaw};
 use curvdem_kernels::phys::ElasticMaterial;
 use curvdem_kernels::shape::Superellipsoid;
+use curvdem_kernels::tol::LEGACY_STATE_REL;
 use curvdem_kernels::{Quat, Vec3};
+
+/// The largest difference between two worlds of the same particles: positions relative to the
+/// largest bounding radius, velocities and angular velocities relative to their largest
+/// magnitudes in `b`, and orientations; also the step counts, contact counts and wall positions.
+fn state_difference(a: &World, b: &World) -> f64 {
+    assert_eq!((a.len(), a.steps(), a.contacts().len(), a.wall_contacts().len()), (b.len(), b.steps(), b.contacts().len(), b.wall_contacts().len()), "same particles, steps and contacts");
+    let r = b.bounding_radii().iter().fold(0.0f64, |m, &x| m.max(x));
+    let vmax = b.velocities().iter().fold(0.0f64, |m, v| m.max(v.norm())).max(f64::MIN_POSITIVE);
+    let wmax = b.angular_velocities().iter().fold(0.0f64, |m, v| m.max(v.norm())).max(f64::MIN_POSITIVE);
+    let mut d = 0.0f64;
+    for i in 0..a.len() {
+        d = d.max((a.positions()[i] - b.positions()[i]).norm() / r);
+        d = d.max((a.velocities()[i] - b.velocities()[i]).norm() / vmax);
+        d = d.max((a.angular_velocities()[i] - b.angular_velocities()[i]).norm() / wmax);
+        let (qa, qb) = (a.orientations()[i], b.orientations()[i]);
+        d = d.max(((qa.w - qb.w).powi(2) + (qa.x - qb.x).powi(2) + (qa.y - qb.y).powi(2) + (qa.z - qb.z).powi(2)).sqrt());
+    }
+    for k in 0..6 { d = d.max((a.walls()[k].plane.offset - b.walls()[k].plane.offset).abs() / r); }
+    d
+}
 
 /// A deterministic low-discrepancy number in [0, 1).
 fn weyl(k: usize, a: f64) -> f64 { (k as f64 * a).fract() }
@@ -57,10 +82,13 @@ fn check(name: &str, rolling: RollingResistance, mu_w: f64) {
     assert_eq!(checkpoint::to_json(&back).unwrap(), text, "{name}: written back in another format");
     let mut w = mixed(rolling, mu_w);
     w.step(150).unwrap();
-    assert!(w == back, "{name}: the current loop reaches another state");
+    let d0 = state_difference(&w, &back);
+    assert!(d0 <= LEGACY_STATE_REL, "{name}: the current loop reaches another state (difference {d0:e})");
     back.step(100).unwrap();
     let later = checkpoint::from_json(&fixture(&format!("{name}.after100"))).unwrap();
-    assert!(back == later, "{name}: the resumed run differs from the one of the old loop");
+    let d1 = state_difference(&back, &later);
+    assert!(d1 <= LEGACY_STATE_REL, "{name}: the resumed run differs from the one of the old loop (difference {d1:e})");
+    eprintln!("{name}: state difference from the old loop {d0:e} at step 150, {d1:e} 100 steps after the resume");
     assert!(!back.contacts().is_empty() && !back.wall_contacts().is_empty(), "{name}: contacts active");
 }
 

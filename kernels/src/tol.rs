@@ -213,3 +213,12 @@ pub const ROLLING_PERIOD_REL: f64 = 2e-6;
 /// `ω h` relative (0.12 at 53 steps per period); measured 7.7e-2. Leaving the rolling spring's
 /// energy out would swing by 1.
 pub const ROLLING_ELASTIC_ENERGY_REL: f64 = 0.2;
+
+/// Checkpoints written by the loop at d2f0013 (`reference/checkpoints/`, `tests/legacy_checkpoint.rs`)
+/// against the current loop on the same scene: the largest difference of positions (relative to
+/// the bounding radius), velocities, angular velocities (relative to their largest magnitudes)
+/// and orientations. Since then the superellipsoid support points use the project's own
+/// exp2/log2 and paired powers, which move those contacts at round-off. Measured: 1.1e-12,
+/// 1.6e-13 and 1.3e-12 at step 150 (the three fixtures), ≤ 3e-13 after 100 more steps; 1e-11 is
+/// 7.5× the largest. A 1 % change of the normal damping (0.05 → 0.0505) gives 2.8e-2–3.4e-2.
+pub const LEGACY_STATE_REL: f64 = 1e-11;
