@@ -494,7 +494,7 @@ fn warm_restart_at_a_sharp_ridge_of_a_boxy_body() {
 /// below the tensor's round-off, so only `λmin ≥ −1e-15 λmax` is asserted).
 #[test]
 fn radius_tensor_at_a_sharp_ridge_matches_finite_differences() {
-    use curvdem_kernels::shape::superellipsoid_support::SuperellipsoidSupport;
+    use curvdem_kernels::shape::superellipsoid_posed::SuperellipsoidSupport;
     use curvdem_kernels::shape::support_map::SupportMap;
     let (si, pi, sj, pj) = sharp_ridge_pair();
     let c = contact(&se(si), &pi, &se(sj), &pj, &mut WarmStart::default()).unwrap().unwrap();
@@ -568,7 +568,7 @@ fn extrapolated_warm_start_follows_a_smooth_motion_in_fewer_iterations() {
 /// (another order of the products, a different power) fails here.
 #[test]
 fn joint_support_evaluation_is_the_two_separate_ones_bit_for_bit() {
-    use curvdem_kernels::shape::superellipsoid_support::SuperellipsoidSupport;
+    use curvdem_kernels::shape::superellipsoid_posed::SuperellipsoidSupport;
     use curvdem_kernels::shape::support_map::{SupportMap, SupportPoint};
     let shapes = [
         Superellipsoid::paper_family(1.0, 1.5, 0.5).unwrap(),

@@ -10,6 +10,7 @@ pub mod convex;
 pub mod curvature;
 pub mod superellipsoid_curvature;
 pub mod superellipsoid_mass;
+pub mod superellipsoid_posed;
 pub mod superellipsoid_support;
 pub mod superellipsoid_surface;
 pub mod support_map;

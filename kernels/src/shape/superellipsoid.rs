@@ -14,15 +14,12 @@
 //! | `implicit` (F = f − 1), `implicit_radial` (f^(ε2/2) − 1), `implicit_gradient`, `implicit_hessian` | `superellipsoid_surface.rs` |
 //! | `point(θ, φ)`, `param_derivatives(θ, φ)` → [`ParamDerivatives`](super::ParamDerivatives), `angles_of(p)` | `superellipsoid_surface.rs` |
 //! | `outward_normal(p)` | `superellipsoid_surface.rs` |
-//! | `support_point(d)`, `point_with_normal(n)`, `support_value(d)`, `bounding_radius()`, `bounding_radius_bound()`, `aabb_half_extents(q)`; the posed support map `SuperellipsoidSupport` | `superellipsoid_support.rs` |
-//! | the [`ConvexShape`] implementation (the shape's capabilities, delegating to the above) | this file |
+//! | `support_point(d)`, `point_with_normal(n)`, `support_value(d)`, `bounding_radius()`, `bounding_radius_bound()`, `aabb_half_extents(q)`; the support map of the posed body | `superellipsoid_support.rs` |
+//! | the posed body `SuperellipsoidSupport` (data, built once per pair) and the `ConvexShape` implementation (the shape's capabilities, delegating to the above) | `superellipsoid_posed.rs` |
 //! | `curvature(p)`, `curvature_at(θ, φ)`, `curvature_implicit(p)`, `curvature_parametric(θ, φ)`, `curvature_limits()`, `curvature_regularized(p)` | `superellipsoid_curvature.rs` |
 //! | `volume()`, `second_moments()`, `inertia_per_density()`, `inertia(ρ)`, `mass(ρ)`, `equivalent_diameter()`, `paper_family_with_diameter(d, η, ε)` | `superellipsoid_mass.rs` |
 
 use crate::error::{check_open, check_positive, Error};
-use crate::linalg::{Quat, Vec3};
-use crate::shape::superellipsoid_support::SuperellipsoidSupport;
-use crate::shape::{ConvexShape, CurvatureFrame, CurvatureLimits};
 
 /// A superellipsoid with semi-axes `rx, ry, rz` (m) and exponents `eps1` (x–y, θ direction)
 /// and `eps2` (φ direction), in the convex range `0 < ε < 2`.
@@ -73,40 +70,4 @@ impl Superellipsoid {
     /// True for a sphere in superellipsoid clothing (equal axes, ε1 = ε2 = 1).
     #[inline]
     pub fn is_sphere(&self) -> bool { self.is_ellipsoid() && self.rx == self.ry && self.ry == self.rz }
-}
-
-impl ConvexShape for Superellipsoid {
-    type Posed<'a> = SuperellipsoidSupport<'a>;
-    #[inline]
-    fn validate(&self) -> Result<(), Error> {
-        // The common case in one pass of comparisons (every contact validates both shapes);
-        // the constructor names the failing field.
-        // On the bits: `0 < v < ∞` iff `bits − 1 < bits(∞) − 1` (unsigned; −0, negatives and NaN
-        // wrap or exceed), `0 < v < 2` iff `bits − 1 < bits(2) − 1`.
-        let b = |v: f64| v.to_bits().wrapping_sub(1);
-        let axes = b(self.rx).max(b(self.ry)).max(b(self.rz));
-        let eps = b(self.eps1).max(b(self.eps2));
-        if axes < f64::INFINITY.to_bits() - 1 && eps < 2f64.to_bits() - 1 {
-            return Ok(());
-        }
-        Superellipsoid::new(self.rx, self.ry, self.rz, self.eps1, self.eps2).map(|_| ())
-    }
-    fn volume(&self) -> f64 { Superellipsoid::volume(self) }
-    fn inertia_per_density(&self) -> Vec3 { Superellipsoid::inertia_per_density(self) }
-    fn equivalent_diameter(&self) -> f64 { Superellipsoid::equivalent_diameter(self) }
-    fn contains(&self, p: Vec3) -> bool { self.implicit(p) <= 0.0 }
-    fn bounding_radius(&self) -> f64 { Superellipsoid::bounding_radius(self) }
-    fn aabb_half_extents(&self, q: Quat) -> Vec3 { Superellipsoid::aabb_half_extents(self, q) }
-    #[inline]
-    fn broad_phase_bounds(&self) -> (f64, Vec3) { (self.bounding_radius_bound(), Vec3::new(self.rx, self.ry, self.rz)) }
-    #[inline]
-    fn length_scale(&self) -> f64 { self.rx.min(self.ry).min(self.rz) }
-    #[inline]
-    fn support_point(&self, d: Vec3) -> Vec3 { Superellipsoid::support_point(self, d) }
-    #[inline]
-    fn posed(&self, centre: Vec3, q: Quat, scale: f64) -> Self::Posed<'_> {
-        SuperellipsoidSupport::new(self, centre, q, scale)
-    }
-    fn curvature(&self, p: Vec3) -> CurvatureFrame { Superellipsoid::curvature(self, p) }
-    fn curvature_limits(&self) -> CurvatureLimits { Superellipsoid::curvature_limits(self) }
 }

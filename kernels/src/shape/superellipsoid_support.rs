@@ -1,5 +1,6 @@
-//! Support mapping, bounding sphere and rotated bounding box of a superellipsoid, and its
-//! posed support map for the contact solver ([`SuperellipsoidSupport`]).
+//! Support mapping, bounding sphere and rotated bounding box of a superellipsoid, and the
+//! support map of the posed body for the contact solver (`SupportMap` for
+//! [`SuperellipsoidSupport`], whose data is in `superellipsoid_posed.rs`).
 //!
 //! The normal at `R(θ, φ)` is parallel to
 //! `m(θ, φ) = (s(cos θ, 2 − ε1) s(cos φ, 2 − ε2)/rx, s(sin θ, 2 − ε1) s(cos φ, 2 − ε2)/ry,
@@ -11,35 +12,8 @@ use crate::linalg::{Quat, Vec3};
 use crate::math::{self, signed_pow};
 use crate::shape::superellipsoid::Superellipsoid;
 use crate::shape::superellipsoid_surface::SINGULAR_FLOOR;
+use crate::shape::superellipsoid_posed::{EqualEpsForm, SuperellipsoidSupport};
 use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
-
-/// The constants of the ε1 = ε2 support map and Hessian of one shape, computed once per pair
-/// by [`SuperellipsoidSupport::new`]: `κ = ε/(2 − ε)`, the Hessian
-/// factors `p(p − 1)/r_i²` (`p = 2/ε`; ellipsoids: the Hessian `2/r_i²` itself).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct EqualEpsForm {
-    kappa: f64,
-    ellipsoid: bool,
-    hess: Vec3,
-    /// `p − 2`, for the floored value `SINGULAR_FLOOR^(p−2)` (computed only where needed).
-    p_minus_2: f64,
-}
-
-impl EqualEpsForm {
-    /// The constants of `s`, or `None` when ε1 ≠ ε2.
-    pub fn new(s: &Superellipsoid) -> Option<Self> {
-        if s.eps1 != s.eps2 {
-            return None;
-        }
-        let r2 = Vec3::new(s.rx * s.rx, s.ry * s.ry, s.rz * s.rz);
-        if s.is_ellipsoid() {
-            return Some(EqualEpsForm { kappa: 1.0, ellipsoid: true, hess: Vec3::new(2.0 / r2.x, 2.0 / r2.y, 2.0 / r2.z), p_minus_2: 0.0 });
-        }
-        let p = 2.0 / s.eps1;
-        let c = p * (p - 1.0);
-        Some(EqualEpsForm { kappa: s.eps1 / (2.0 - s.eps1), ellipsoid: false, hess: Vec3::new(c / r2.x, c / r2.y, c / r2.z), p_minus_2: p - 2.0 })
-    }
-}
 
 /// `max_{t ∈ [0,1]} A t^ε + B (1 − t)^ε` for `A, B >= 0`: `max(A, B)` for ε >= 1 (convex in
 /// t), `(A^k + B^k)^(1/k)` with `k = 1/(1 − ε)` for ε < 1 (stationary point; Hölder).
@@ -228,47 +202,6 @@ impl Superellipsoid {
     pub fn aabb_half_extents(&self, q: Quat) -> Vec3 {
         let r = q.to_mat3();
         Vec3::new(self.support_value(r.row(0)), self.support_value(r.row(1)), self.support_value(r.row(2)))
-    }
-}
-
-/// A posed superellipsoid seen through the shape's support point
-/// ([`Superellipsoid::point_with_normal`]) and its implicit gradient and Hessian.
-///
-/// The radius-of-curvature tensor is the inverse of the Weingarten map `M = Tᵀ ∇∇f T / |∇f|`
-/// (|∇f| from Euler's relation for the homogeneous `f`, see `support_radii`)
-/// (T the tangent basis in the body frame). Its smaller eigenvalue is taken as `det M / κmax`
-/// with `det M = nᵀ adj(∇∇f) n / |∇f|²` (no cancellation; the 2×2's own `ac − b²` loses it
-/// along sharp ridges, where κmax/κmin reaches 1e16), and both are floored at
-/// `1/(CONTACT_MAX_RADIUS_REL · scale)` before inversion, so flat face centres (ε < 1) give a
-/// large finite radius instead of a division by zero. Measured against central differences of
-/// the support point along a sharp ridge (radii to 1.4e7 m): 3.3e-5 relative, the differencing
-/// error (`kernels/tests/geom_contact.rs`, `radius_tensor_at_a_sharp_ridge_matches_finite_differences`).
-#[derive(Clone, Copy, Debug)]
-pub struct SuperellipsoidSupport<'a> {
-    /// The shape (body frame).
-    pub shape: &'a Superellipsoid,
-    /// Centre, in the solver's frame.
-    pub c: Vec3,
-    /// Orientation, body → world.
-    pub q: Quat,
-    /// Smallest curvature the Newton model uses, 1/m.
-    pub min_curvature: f64,
-    /// `q` as a rotation matrix (body → world), built once per pair: a matrix–vector product
-    /// is cheaper than a quaternion rotation, and each support evaluation does four.
-    pub rot: crate::linalg::Mat3,
-    /// Its transpose (world → body).
-    pub rot_t: crate::linalg::Mat3,
-    /// The shape's ε1 = ε2 constants (`None` for ε1 ≠ ε2), built once per pair.
-    pub form: Option<EqualEpsForm>,
-}
-
-impl<'a> SuperellipsoidSupport<'a> {
-    /// The support map of `shape` centred at `c` with orientation `q`; `scale` is the pair's
-    /// length scale.
-    #[inline]
-    pub fn new(shape: &'a Superellipsoid, c: Vec3, q: Quat, scale: f64) -> Self {
-        let rot = q.to_mat3();
-        SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale), rot, rot_t: rot.transpose(), form: EqualEpsForm::new(shape) }
     }
 }
 

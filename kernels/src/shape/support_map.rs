@@ -69,7 +69,7 @@ pub trait SupportMap {
     /// The map as a posed ε1 = ε2 superellipsoid (not an ellipsoid), for
     /// [`Self::support_radii_pair`]; `None` (the default) for every other map.
     #[inline(always)]
-    fn as_equal_eps_superellipsoid(&self) -> Option<&crate::shape::superellipsoid_support::SuperellipsoidSupport<'_>> { None }
+    fn as_equal_eps_superellipsoid(&self) -> Option<&crate::shape::superellipsoid_posed::SuperellipsoidSupport<'_>> { None }
     /// Radius of a bounding sphere about the body centre, m.
     fn bounding_radius(&self) -> f64;
     /// The body centre, in the solver's frame.
