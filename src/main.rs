@@ -33,6 +33,11 @@ enum Command {
         /// Run only these case groups (repeatable): two-sphere, impact, rolling, cost, packing. Default: all.
         #[arg(long = "case")]
         cases: Vec<String>,
+        /// The perturbation study: run curvdem deliberately wrong (a variant name, a
+        /// comma-separated list or `all`; YADE and LIGGGHTS run once) and write which checks
+        /// catch each variant to OUT/perturbation.md and .csv.
+        #[arg(long)]
+        perturb: Option<String>,
     },
     /// Run a DEM scene (TOML); prints the cost in ns per particle-step and per contact-step.
     Run {
@@ -79,7 +84,8 @@ fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
             let k = cli::eval_kernel(&kernel, cli::parse_method(&method)?)?;
             cli::csv_eval::run_csv(k.as_ref(), std::io::stdin().lock(), std::io::stdout().lock())
         }
-        Command::Crosscheck { out, quick, cases } => curvdem::crosscheck::run(&out, quick, &cases),
+        Command::Crosscheck { out, quick, cases, perturb: Some(v) } => curvdem::crosscheck::perturb(&out, quick, &cases, &v),
+        Command::Crosscheck { out, quick, cases, perturb: None } => curvdem::crosscheck::run(&out, quick, &cases),
         Command::Run { scene, resume, force, quiet } => {
             let (w, r) = curvdem_lab::scene::run_with(&scene, curvdem_lab::scene::RunFlags { resume, force, quiet })?;
             let m = curvdem_kernels::measure::stress_from_walls(&w);

@@ -6,13 +6,15 @@
 //! code (`yade`, `liggghts`, `curvdem`) and the orchestration (`mod`), and the suite that runs
 //! them ([`cases::run_selected`]); [`codes`] finds and starts YADE and LIGGGHTS; shared:
 //! [`compare`] (checks), [`report`] (markdown, CSV), [`svg`] (overlays), [`tol`] (named
-//! tolerances), [`trace`] (contact samples), [`run`] (running a program).
+//! tolerances), [`trace`] (contact samples), [`run`] (running a program); [`perturb`]: the
+//! perturbation study (wrong variants of curvdem, which checks catch them).
 
 pub mod cases;
 pub mod error;
 pub use error::{Error, Result};
 pub mod codes;
 pub mod compare;
+pub mod perturb;
 pub mod report;
 pub mod run;
 pub mod svg;

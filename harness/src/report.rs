@@ -8,10 +8,13 @@ use std::path::Path;
 
 /// Writes `report.md`, `checks.csv` and `differences.csv` into `out`: the header, the errors,
 /// every check, the cases' sections (`body`) and the wall times.
-pub fn write(out: &Path, quick: bool, checks: &[Check], diffs: &[Difference], errors: &[String], body: &str, wall: &[(String, f64)]) -> Result<()> {
+pub fn write(out: &Path, quick: bool, checks: &[Check], diffs: &[Difference], errors: &[String], body: &str, wall: &[(String, f64)], pert: crate::perturb::Perturbation) -> Result<()> {
     let mut md = String::new();
     let n_fail = checks.iter().filter(|c| !c.pass()).count();
     let _ = writeln!(md, "# curvdem cross-check against YADE and LIGGGHTS\n");
+    if pert != crate::perturb::Perturbation::None {
+        let _ = writeln!(md, "**Perturbed curvdem** (`{}`: {}): a deliberately wrong variant of the perturbation study (`perturbation.md`).\n", pert.name(), pert.description());
+    }
     let _ = writeln!(md, "Mode: {}. Checks: {}, failing: {}, errors: {}. Definitions: `reference/crosscheck/DEFINITIONS.md`.\n", if quick { "quick" } else { "full" }, checks.len(), n_fail, errors.len());
     if !errors.is_empty() {
         let _ = writeln!(md, "## Errors\n");

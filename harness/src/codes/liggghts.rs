@@ -25,7 +25,7 @@ pub fn run_deck(dir: &Path, file: &str, deck: &str, log: &str) -> Result<f64> {
 
 /// Runs a deck already written as `<dir>/<file>` (with its data files beside it).
 pub fn run_written_deck(dir: &Path, file: &str, log: &str) -> Result<f64> {
-    crate::run::run_logged(PROGRAM, &["-in", file, "-log", "none"], dir, log)
+    crate::run::memo(dir, file, || crate::run::run_logged(PROGRAM, &["-in", file, "-log", "none"], dir, log))
 }
 
 /// One frame of a `dump custom` file: its time step and one row of numbers per atom.

@@ -24,5 +24,5 @@ pub fn run_script(dir: &Path, file: &str, script: &str, log: &str, threads: Opti
         args.extend(["-j", j]);
     }
     args.extend(["-x", file]);
-    crate::run::run_logged(PROGRAM, &args, dir, log)
+    crate::run::memo(dir, file, || crate::run::run_logged(PROGRAM, &args, dir, log))
 }

@@ -14,6 +14,7 @@ use crate::compare::Check;
 use spec::{fcc, fcc_pairs, CONTACT_LOSS_REL, D, OVERLAP};
 use std::fmt::Write as _;
 use std::path::Path;
+use crate::perturb::Perturbation;
 
 /// Results of case 4.
 #[derive(Default)]
@@ -28,8 +29,8 @@ pub struct Case4 {
 
 const COUNT_REASON: &str = "packing stays dense: contacts at the end within 1 % of the lattice's pairs (cost::CONTACT_LOSS_REL)";
 
-/// Runs case 4 into `dir`.
-pub fn run(dir: &Path, quick: bool) -> Case4 {
+/// Runs case 4 into `dir`; curvdem's inputs are read through `pert` (the perturbation study).
+pub fn run(dir: &Path, quick: bool, pert: Perturbation) -> Case4 {
     let mut res = Case4::default();
     let p = fcc(6, 6, 7);
     let pairs = fcc_pairs(&p);
@@ -47,7 +48,7 @@ pub fn run(dir: &Path, quick: bool) -> Case4 {
     let mut costs = Vec::new();
     for code in ["curvdem", "yade", "liggghts"] {
         let r = match code {
-            "curvdem" => curvdem::run(&p, dt, steps),
+            "curvdem" => curvdem::run(&p, dt, steps, pert),
             "yade" => yade::run(dir, &p, dt, steps),
             _ => liggghts::run(dir, &p, dt, steps),
         };

@@ -8,6 +8,7 @@ use curvdem_kernels::law::tangential::TangentialHistory;
 use curvdem_kernels::linalg::Vec3;
 use std::time::Instant;
 use curvdem_kernels::law::{ContactLaw, WallLaw};
+use crate::perturb::Perturbation;
 /// An impact of case 2 in the curvdem loop: Hertz–Mindlin with `G = E/(2(1 + ν))`, local
 /// damping off, viscous normal damping `normal_damping = impact::damping_ratio(e)` (the
 /// documented `c_n = 2 β √(m* kn)` with the tangent `kn`, as YADE's `betan`; the total force
@@ -17,15 +18,16 @@ use curvdem_kernels::law::{ContactLaw, WallLaw};
 /// arriving along +x with the tangential speed along +y; the tangential force acts at the
 /// contact point on the wall plane (lever arm `r − δ`, `impact::wall_arm_k("curvdem") = 1`).
 /// Returns the wall time and the per-step samples (positions and velocities after the step,
-/// the normal force of the step on sphere 0).
-pub(crate) fn run_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSample>)> {
+/// the normal force of the step on sphere 0). curvdem's inputs are read through `pert` (the
+/// perturbation study).
+pub(crate) fn run_impact(c: &ImpactCase, dt: f64, pert: Perturbation) -> Result<(f64, Vec<ImpactSample>)> {
     if c.kind == Kind::SphereWall {
-        return run_wall_impact(c, dt);
+        return run_wall_impact(c, dt, pert);
     }
     let t0 = Instant::now();
     let g = c.young / (2.0 * (1.0 + c.poisson));
     let mat = curvdem_kernels::phys::ElasticMaterial::new(g, c.poisson)?;
-    let p = Params {
+    let p = pert.params(Params {
         model: ContactLaw::hertz_mindlin(mat),
         friction: 0.0,
         local_damping: 0.0,
@@ -33,7 +35,7 @@ pub(crate) fn run_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSamp
         history: TangentialHistory::Force,
         record_contacts: true,
         ..Params::default()
-    };
+    });
     let half = 4.0 * c.radius;
     let mut w = World::new(p, Vec3::splat(-half), Vec3::splat(half))?;
     let gap = 4.0 * c.v0 * dt;
@@ -55,10 +57,10 @@ pub(crate) fn run_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSamp
 }
 
 /// The sphere–wall impacts (see [`run_impact`]).
-fn run_wall_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSample>)> {
+fn run_wall_impact(c: &ImpactCase, dt: f64, pert: Perturbation) -> Result<(f64, Vec<ImpactSample>)> {
     let t0 = Instant::now();
     let mat = |young: f64| curvdem_kernels::phys::ElasticMaterial::new(young / (2.0 * (1.0 + c.poisson)), c.poisson);
-    let p = Params {
+    let p = pert.params(Params {
         model: ContactLaw::hertz_mindlin(mat(c.young)?),
         wall: WallLaw::HertzMindlin { wall: mat(c.wall_young)?, friction: c.mu },
         friction: 0.0,
@@ -66,7 +68,7 @@ fn run_wall_impact(c: &ImpactCase, dt: f64) -> Result<(f64, Vec<ImpactSample>)> 
         normal_damping: damping_ratio(c.restitution),
         record_contacts: false,
         ..Params::default()
-    };
+    });
     let l = 4.0 * c.radius;
     let mut w = World::new(p, Vec3::new(-l, -l, -l), Vec3::new(0.0, l, l))?;
     let (vn, vt) = (c.v0 * c.incidence.cos(), c.v0 * c.incidence.sin());
@@ -93,7 +95,7 @@ mod tests {
     use super::*;
 
     fn measured(c: &ImpactCase, dt: f64) -> Measured {
-        let (_, s) = run_impact(c, dt).unwrap();
+        let (_, s) = run_impact(c, dt, Perturbation::None).unwrap();
         measure(c, dt, &s).unwrap()
     }
 

@@ -19,15 +19,16 @@ use crate::svg::line_chart;
 use spec::*;
 use std::fmt::Write as _;
 use std::path::Path;
+use crate::perturb::Perturbation;
 
-fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64)> {
-    run_code_curve(dir, c, code, dt, tag).map(|(m, s, _)| (m, s))
+fn run_code(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str, pert: Perturbation) -> Result<(Measured, f64)> {
+    run_code_curve(dir, c, code, dt, tag, pert).map(|(m, s, _)| (m, s))
 }
 
 /// Runs `code` on case `c` at `dt` and at `dt / 2` (the halving check), logging both wall
 /// times in `res`; an error of either run goes to `res.errors` and gives `None`.
-fn run_at_dt_and_half(dir: &Path, c: &ImpactCase, code: &str, dt: f64, res: &mut Case2) -> Option<(Measured, Measured)> {
-    match (run_code(dir, c, code, dt, "dt"), run_code(dir, c, code, dt / 2.0, "dt2")) {
+fn run_at_dt_and_half(dir: &Path, c: &ImpactCase, code: &str, dt: f64, pert: Perturbation, res: &mut Case2) -> Option<(Measured, Measured)> {
+    match (run_code(dir, c, code, dt, "dt", pert), run_code(dir, c, code, dt / 2.0, "dt2", pert)) {
         (Ok(a), Ok(b)) => {
             res.wall.push((format!("{} {code} dt", c.name), a.1));
             res.wall.push((format!("{} {code} dt/2", c.name), b.1));
@@ -41,10 +42,10 @@ fn run_at_dt_and_half(dir: &Path, c: &ImpactCase, code: &str, dt: f64, res: &mut
 }
 
 /// As [`run_code`], also returning the normal force on sphere 0 against time, (s, N).
-fn run_code_curve(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str) -> Result<(Measured, f64, Vec<(f64, f64)>)> {
+fn run_code_curve(dir: &Path, c: &ImpactCase, code: &str, dt: f64, tag: &str, pert: Perturbation) -> Result<(Measured, f64, Vec<(f64, f64)>)> {
     let stem = format!("{}_{code}_{tag}", c.name);
     let (secs, samples) = match code {
-        "curvdem" => curvdem::run_impact(c, dt)?,
+        "curvdem" => curvdem::run_impact(c, dt, pert)?,
         "liggghts" => liggghts::run(dir, c, dt, &stem)?,
         _ => yade::run(dir, c, dt, code == "yade", &stem)?,
     };
@@ -69,8 +70,9 @@ pub struct Case2 {
 
 const DT_REASON: &str = "error at dt/2 within 2× the change from halving dt, plus 1e-11 rounding (impact::HALVING_FACTOR)";
 
-/// Runs case 2 into `dir`; `quick` uses ~100 steps per contact, the full run ~400.
-pub fn run(dir: &Path, quick: bool) -> Case2 {
+/// Runs case 2 into `dir`; `quick` uses ~100 steps per contact, the full run ~400; curvdem's
+/// inputs are read through `pert` (the perturbation study).
+pub fn run(dir: &Path, quick: bool, pert: Perturbation) -> Case2 {
     let mut res = Case2::default();
     let per_contact = if quick { 100.0 } else { 400.0 };
     let _ = writeln!(res.markdown, "## Case 2: elastic normal impacts (Chung & Ooi 2011, tests 1–2)\n");
@@ -88,7 +90,7 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
             let half_r = code == "yade-default";
             let th = c.theory(half_r);
             let dt = th.t_c / per_contact;
-            let runs = (run_code(dir, &c, code, dt, "dt"), run_code_curve(dir, &c, code, dt / 2.0, "dt2"));
+            let runs = (run_code(dir, &c, code, dt, "dt", pert), run_code_curve(dir, &c, code, dt / 2.0, "dt2", pert));
             let (m1, m2) = match runs {
                 (Ok(a), Ok(b)) => {
                     if c.name == "T1_glass" {
@@ -141,8 +143,8 @@ pub fn run(dir: &Path, quick: bool) -> Case2 {
     let series: Vec<(&str, Vec<(f64, f64)>)> = overlay.iter().map(|(l, p)| (l.as_str(), p.clone())).collect();
     let _ = std::fs::write(dir.join("impact_T1_glass.svg"), line_chart("Chung & Ooi test 1 (glass): normal force, dt/2", "t (s)", "Fn (N)", &series));
     let _ = writeln!(res.markdown, "\n![impact](impact_T1_glass.svg)\n");
-    restitution(dir, quick, per_contact, &mut res);
-    oblique(dir, quick, per_contact, &mut res);
+    restitution(dir, quick, per_contact, pert, &mut res);
+    oblique(dir, quick, per_contact, pert, &mut res);
     res
 }
 
@@ -151,7 +153,7 @@ const SLIDE_REASON: &str = "gross-sliding limit (closed form, measured e; spin w
 /// Chung & Ooi test 4: oblique impacts. Above the gross-sliding angle (tan θ ≥ 7μ) the codes
 /// are checked against [`gross_sliding`]; below it the result depends on the tangential model
 /// and the codes are compared with each other.
-fn oblique(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
+fn oblique(dir: &Path, quick: bool, per_contact: f64, pert: Perturbation, res: &mut Case2) {
     let angles: &[f64] = if quick { &[10.0, 45.0, 70.0] } else { &[2.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 45.0, 60.0, 70.0, 80.0] };
     let _ = writeln!(res.markdown, "### Oblique impacts (Chung & Ooi test 4)\n");
     let _ = writeln!(res.markdown, "Gross sliding for tan θ ≥ 7μ (θ ≥ {:.1}°): et = 1 − μ(1 + e)/tan θ, ω r = (5/2) μ (1 + e) vn (1 − k c δmax/r) with the code's lever arm r − kδ (YADE k = 1, LIGGGHTS k = 1/2, curvdem k = 1) and c = 0.8176 (`impact::force_weighted_overlap`).\n", (7.0f64 * 0.092).atan().to_degrees());
@@ -165,7 +167,7 @@ fn oblique(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
         let sliding = vt / vn >= 3.5 * c.mu * 2.0;
         let mut ets = Vec::new();
         for (ci, code) in ["yade", "liggghts", "curvdem"].into_iter().enumerate() {
-            let Some((m1, m2)) = run_at_dt_and_half(dir, &c, code, dt, res) else { continue };
+            let Some((m1, m2)) = run_at_dt_and_half(dir, &c, code, dt, pert, res) else { continue };
             let et = m2.vt_out / vt;
             let wr = m2.w_out.abs() * c.radius;
             ets.push(et);
@@ -212,7 +214,7 @@ const E_REASON: &str = "error at dt/2 within 2× the change from halving dt, plu
 
 /// Chung & Ooi test 3: restitution with damping, each code against the damped-Hertz reference
 /// for its documented damping force (the same force in all three codes, see `damping_ratio`).
-fn restitution(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
+fn restitution(dir: &Path, quick: bool, per_contact: f64, pert: Perturbation, res: &mut Case2) {
     let es: &[f64] = if quick { &[0.5, 0.9] } else { &[0.1, 0.3, 0.5, 0.7, 0.9] };
     let _ = writeln!(res.markdown, "### Restitution with damping (Chung & Ooi test 3)\n");
     let _ = writeln!(res.markdown, "Reference: RK4 of the dimensionless damped Hertz impact (`impact::restitution_reference`), step h and h/2 (difference = its error), without and with the no-attraction clamp.\n");
@@ -225,7 +227,7 @@ fn restitution(dir: &Path, quick: bool, per_contact: f64, res: &mut Case2) {
         let rc = restitution_reference(b, true, RESTITUTION_REF_STEP / 2.0);
         let dt = c.theory(false).t_c / per_contact;
         for code in ["yade", "liggghts", "curvdem"] {
-            let Some((m1, m2)) = run_at_dt_and_half(dir, &c, code, dt, res) else { continue };
+            let Some((m1, m2)) = run_at_dt_and_half(dir, &c, code, dt, pert, res) else { continue };
             // YADE's Mindlin law never lets the normal force become attractive (measured: it
             // matches the clamped reference); LIGGGHTS' `model hertz` does (no `limitForce`),
             // and so does curvdem (the total normal force is not clipped, `law::damping`).

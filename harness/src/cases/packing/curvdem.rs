@@ -9,6 +9,7 @@ use curvdem_kernels::linalg::Vec3;
 use curvdem_kernels::law::{ContactLaw, WallLaw};
 use curvdem_kernels::phys::ElasticMaterial;
 use super::spec::ls_wall_kn;
+use crate::perturb::Perturbation;
 
 /// The curvdem wall law of case 3, as in YADE and LIGGGHTS: LS1 linear frictionless walls
 /// `kn_wall = 2 kn`; HM frictionless Hertz walls of the particle material (R* = r).
@@ -22,9 +23,10 @@ pub fn wall_law(model: &ContactLaw) -> WallLaw {
     }
 }
 
-/// The packing world of case 3 (walls on the packing's box, friction, local damping, servo).
-fn world(p: &Packing, model: &ContactLaw) -> Result<World> {
-    let params = Params {
+/// The packing world of case 3 (walls on the packing's box, friction, local damping, servo),
+/// curvdem's inputs read through `pert`.
+fn world(p: &Packing, model: &ContactLaw, pert: Perturbation) -> Result<World> {
+    let params = pert.params(Params {
         model: *model,
         friction: FRICTION,
         local_damping: LOCAL_DAMPING,
@@ -34,7 +36,7 @@ fn world(p: &Packing, model: &ContactLaw) -> Result<World> {
         servo: curvdem_kernels::dem::ServoParams { alpha: SERVO_ALPHA, max_velocity: SERVO_MAX_VELOCITY, integral: 0.0 },
         record_contacts: true,
         ..Params::default()
-    };
+    });
     let mut w = World::new(params, Vec3::from_array(p.lo), Vec3::from_array(p.hi))?;
     for (c, &r) in p.centres.iter().zip(&p.radii) {
         w.add_particle(ParticleSpec::sphere(r, Vec3::from_array(*c), DENSITY)?)?;
@@ -43,9 +45,9 @@ fn world(p: &Packing, model: &ContactLaw) -> Result<World> {
 }
 
 /// The time step of case 3 for all codes: [`DT_FRACTION`] of curvdem's
-/// critical step of the packing with this model.
+/// critical step of the packing with this model (unperturbed: every code takes this step).
 pub fn time_step(p: &Packing, model: &ContactLaw) -> Result<f64> {
-    let w = world(p, model)?;
+    let w = world(p, model, Perturbation::None)?;
     Ok(DT_FRACTION * w.critical_timestep())
 }
 
@@ -64,9 +66,18 @@ const AXIAL_UPDATE_STEPS: u64 = 10;
 /// Case 3 in the curvdem loop: isotropic kernel servo on all six walls, then the top and
 /// bottom walls at the true strain rate and the lateral walls on the servo.
 pub fn run(p: &Packing, spec: &RunSpec) -> Result<Vec<Row>> {
-    let mut w = world(p, &spec.model)?;
+    run_with(p, spec, Perturbation::None)
+}
+
+/// [`run`] with curvdem's inputs read through `pert` (the perturbation study): the law, the
+/// wall law and the lateral walls' servo target ([`Perturbation::lateral_servo_target`]).
+pub fn run_with(p: &Packing, spec: &RunSpec, pert: Perturbation) -> Result<Vec<Row>> {
+    let mut w = world(p, &spec.model, pert)?;
     w.set_dt(spec.dt, false)?;
     w.set_isotropic_stress(CONFINING)?;
+    for k in 0..4 {
+        w.set_wall_control(k, WallControl::Stress(pert.lateral_servo_target(CONFINING)))?;
+    }
     let mut rows = Vec::new();
     let mut s = 0;
     while s < spec.iso_steps {

@@ -35,6 +35,7 @@ use spec::*;
 use std::fmt::Write as _;
 use std::path::Path;
 use curvdem_kernels::law::ContactLaw;
+use crate::perturb::Perturbation;
 
 /// Results of case 3.
 #[derive(Default)]
@@ -101,8 +102,9 @@ pub fn compare_model(tag: &str, curvdem: &[(u64, Vec<Point>)], others: &[(&str, 
     (checks, md)
 }
 
-/// Runs case 3: generates the initial states, runs the three codes for HM and LS1 and compares.
-pub fn run(dir: &Path, quick: bool) -> Case3 {
+/// Runs case 3: generates the initial states, runs the three codes for HM and LS1 and compares;
+/// curvdem's inputs are read through `pert` (the perturbation study).
+pub fn run(dir: &Path, quick: bool, pert: Perturbation) -> Case3 {
     let mut res = Case3::default();
     let case = if quick { PackingCase::quick() } else { PackingCase::full() };
     let _ = writeln!(res.markdown, "## Case 3: sphere packing, isotropic then axial compression\n");
@@ -166,7 +168,7 @@ pub fn run(dir: &Path, quick: bool) -> Case3 {
                 let stem = format!("packing_{}_{code}_s{seed}", spec::tag(&model));
                 let t0 = std::time::Instant::now();
                 let out = match code {
-                    "curvdem" => curvdem::run(p, &spec),
+                    "curvdem" => curvdem::run_with(p, &spec, pert),
                     "yade" => yade::run(&dir, &stem, &format!("packing_s{seed}.csv"), p, &spec),
                     _ => liggghts::run(&dir, &stem, p, &spec),
                 };

@@ -8,15 +8,17 @@ use curvdem_kernels::law::{ContactLaw, RollingResistance, WallLaw};
 use curvdem_kernels::linalg::Vec3;
 use curvdem_kernels::phys::ElasticMaterial;
 use std::time::Instant;
+use crate::perturb::Perturbation;
 
 /// Runs `run` in curvdem: Hertz–Mindlin of `G = E/(2(1 + ν))` for the sphere and the floor,
 /// the floor's friction `run.friction`, μr = [`MU_R`], local and viscous damping off, the
 /// sphere at its static overlap. Returns the wall time and a sample every `run.every` steps.
-pub(crate) fn run(run: &RollingRun) -> Result<(f64, Vec<Sample>)> {
+/// curvdem's inputs are read through `pert` (the perturbation study).
+pub(crate) fn run(run: &RollingRun, pert: Perturbation) -> Result<(f64, Vec<Sample>)> {
     let t0 = Instant::now();
     let mat = ElasticMaterial::new(YOUNG / (2.0 * (1.0 + POISSON)), POISSON)?;
     let [gx, gy, gz] = run.gravity();
-    let p = Params {
+    let p = pert.params(Params {
         model: ContactLaw::hertz_mindlin(mat),
         wall: WallLaw::HertzMindlin { wall: mat, friction: run.friction },
         rolling: RollingResistance::Epsd2 { coefficient: MU_R },
@@ -25,7 +27,7 @@ pub(crate) fn run(run: &RollingRun) -> Result<(f64, Vec<Sample>)> {
         gravity: Vec3::new(gx, gy, gz),
         record_contacts: false,
         ..Params::default()
-    };
+    });
     let l = 0.5;
     let mut w = World::new(p, Vec3::new(-l, -l, 0.0), Vec3::new(l, l, l))?;
     let mut s = ParticleSpec::sphere(RADIUS, Vec3::new(0.0, 0.0, RADIUS - run.overlap()), DENSITY)?;

@@ -15,6 +15,7 @@ use crate::compare::{Check, Difference};
 use spec::*;
 use std::fmt::Write as _;
 use std::path::Path;
+use crate::perturb::Perturbation;
 
 /// Results of case 5.
 #[derive(Default)]
@@ -35,8 +36,9 @@ const ACCELERATION_REASON: &str = "fit over thousands of steps of the undamped s
 const PERIOD_REASON: &str = "leapfrog's period of the rolling spring; kt modulated by the normal oscillation (rolling::PERIOD_REL)";
 const HOLD_REASON: &str = "creep within the elastic angles of the rolling and tangential springs (closed form)";
 
-/// Runs case 5 into `dir` (the quick suite runs it whole: a few seconds).
-pub fn run(dir: &Path, _quick: bool) -> Case5 {
+/// Runs case 5 into `dir` (the quick suite runs it whole: a few seconds); curvdem's inputs are
+/// read through `pert` (the perturbation study).
+pub fn run(dir: &Path, _quick: bool, pert: Perturbation) -> Case5 {
     let mut res = Case5::default();
     let _ = writeln!(res.markdown, "## Case 5: rolling resistance (EPSD2)\n");
     let _ = writeln!(res.markdown, "A sphere (E = {YOUNG:e} Pa, ν = {POISSON}, R = {RADIUS} m) on a floor of the same material, μ = {FRICTION}, μr = {MU_R}, dt = {DT:e} s, no damping. Closed forms with the code's lever arm R − kδ0 (curvdem k = 1, LIGGGHTS k = 1/2).\n");
@@ -47,7 +49,7 @@ pub fn run(dir: &Path, _quick: bool) -> Case5 {
             let stem = format!("rolling_{}_{code}", r.name);
             let got = match code {
                 "liggghts" => liggghts::run(dir, &r, &stem),
-                _ => curvdem::run(&r),
+                _ => curvdem::run(&r, pert),
             };
             let (secs, samples) = match got {
                 Ok(x) => x,

@@ -13,12 +13,13 @@ use curvdem_kernels::law::tangential::TangentialHistory;
 use curvdem_kernels::linalg::Vec3;
 use std::time::Instant;
 use curvdem_kernels::law::ContactLaw;
+use crate::perturb::Perturbation;
 
 /// Mass and inertia of a kinematically driven sphere.
 const DRIVEN_MASS: f64 = 1e30;
 
-fn params(model: &ContactLaw, mu: f64, history: TangentialHistory) -> Params {
-    Params {
+fn params(model: &ContactLaw, mu: f64, history: TangentialHistory, pert: Perturbation) -> Params {
+    pert.params(Params {
         model: *model,
         friction: mu,
         local_damping: 0.0,
@@ -26,7 +27,7 @@ fn params(model: &ContactLaw, mu: f64, history: TangentialHistory) -> Params {
         history,
         record_contacts: true,
         ..Params::default()
-    }
+    })
 }
 
 fn driven_sphere(r: f64, x: f64, y: f64) -> Result<ParticleSpec> {
@@ -36,8 +37,8 @@ fn driven_sphere(r: f64, x: f64, y: f64) -> Result<ParticleSpec> {
     Ok(p)
 }
 
-fn world(model: &ContactLaw, mu: f64, history: TangentialHistory, half: f64) -> Result<World> {
-    Ok(World::new(params(model, mu, history), Vec3::splat(-half), Vec3::splat(half))?)
+fn world(model: &ContactLaw, mu: f64, history: TangentialHistory, pert: Perturbation, half: f64) -> Result<World> {
+    Ok(World::new(params(model, mu, history, pert), Vec3::splat(-half), Vec3::splat(half))?)
 }
 
 fn sample(w: &World) -> PairSample {
@@ -49,10 +50,15 @@ fn sample(w: &World) -> PairSample {
 
 /// The sweep: one world per overlap, one step with the spin of [`SweepCase::omega`].
 pub fn run_sweep(c: &SweepCase, history: TangentialHistory) -> Result<Trace> {
+    run_sweep_with(c, history, Perturbation::None)
+}
+
+/// [`run_sweep`] with curvdem's inputs read through `pert` (the perturbation study).
+pub fn run_sweep_with(c: &SweepCase, history: TangentialHistory, pert: Perturbation) -> Result<Trace> {
     let t0 = Instant::now();
     let mut samples = Vec::new();
     for (i, &d) in c.deltas.iter().enumerate() {
-        let mut w = world(&c.model, c.mu, history, 0.01)?;
+        let mut w = world(&c.model, c.mu, history, pert, 0.01)?;
         w.add_particle(driven_sphere(c.r1, 0.0, 0.0)?)?;
         let b = w.add_particle(driven_sphere(c.r2, c.r1 + c.r2 - d, 0.0)?)?;
         w.set_velocity(b, Vec3::ZERO, Vec3::new(0.0, 0.0, c.omega(i)))?;
@@ -65,8 +71,13 @@ pub fn run_sweep(c: &SweepCase, history: TangentialHistory) -> Result<Trace> {
 
 /// The tangential path with the given history mode; one sample per step.
 pub fn run_path(c: &PathCase, history: TangentialHistory) -> Result<Trace> {
+    run_path_with(c, history, Perturbation::None)
+}
+
+/// [`run_path`] with curvdem's inputs read through `pert` (the perturbation study).
+pub fn run_path_with(c: &PathCase, history: TangentialHistory, pert: Perturbation) -> Result<Trace> {
     let t0 = Instant::now();
-    let mut w = world(&c.model, c.mu, history, 0.01)?;
+    let mut w = world(&c.model, c.mu, history, pert, 0.01)?;
     let a = w.add_particle(driven_sphere(c.r1, 0.0, 0.0)?)?;
     let b = w.add_particle(driven_sphere(c.r2, c.r1 + c.r2 - c.delta0, 0.0)?)?;
     w.set_dt(c.dt, true)?;

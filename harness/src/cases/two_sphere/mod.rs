@@ -22,6 +22,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 use yade::YadeOptions;
 use curvdem_kernels::law::ContactLaw;
+use crate::perturb::Perturbation;
 
 const CF_REASON: &str = "closed form in double precision on the code's own overlap (tol::CLOSED_FORM_REL)";
 const PATH_REASON: &str = "step-by-step replay of the documented history rule (tol::PATH_REL)";
@@ -47,24 +48,24 @@ const ALL_DEFS: [TangentialDef; 4] = [
     TangentialDef { history: History::Displacement, arm: Arm::MidPlane },
 ];
 
-fn run_variant_sweep(dir: &Path, v: &Variant, c: &SweepCase) -> Result<Trace> {
+fn run_variant_sweep(dir: &Path, v: &Variant, c: &SweepCase, pert: Perturbation) -> Result<Trace> {
     let stem = format!("{}_{}", c.name, v.code);
     match v.code {
         "yade" => yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
         "yade-noAGR" => yade::run_sweep(dir, c, YadeOptions { avoid_granular_ratcheting: false }, &stem),
-        "curvdem-force" => curvdem::run_sweep(c, TangentialHistory::Force),
-        "curvdem-displacement" => curvdem::run_sweep(c, TangentialHistory::Displacement),
+        "curvdem-force" => curvdem::run_sweep_with(c, TangentialHistory::Force, pert),
+        "curvdem-displacement" => curvdem::run_sweep_with(c, TangentialHistory::Displacement, pert),
         _ => liggghts::run_sweep(dir, c, &stem),
     }
 }
 
-fn run_variant_path(dir: &Path, v: &Variant, c: &PathCase) -> Result<Trace> {
+fn run_variant_path(dir: &Path, v: &Variant, c: &PathCase, pert: Perturbation) -> Result<Trace> {
     let stem = format!("{}_{}", c.name, v.code);
     match v.code {
         "yade" => yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: true }, &stem),
         "yade-noAGR" => yade::run_path(dir, c, YadeOptions { avoid_granular_ratcheting: false }, &stem),
-        "curvdem-force" => curvdem::run_path(c, TangentialHistory::Force),
-        "curvdem-displacement" => curvdem::run_path(c, TangentialHistory::Displacement),
+        "curvdem-force" => curvdem::run_path_with(c, TangentialHistory::Force, pert),
+        "curvdem-displacement" => curvdem::run_path_with(c, TangentialHistory::Displacement, pert),
         _ => liggghts::run_path(dir, c, &stem),
     }
 }
@@ -88,8 +89,9 @@ fn check(case: &str, code: &str, quantity: &str, value: f64, tol: f64, reason: &
     Check { case: case.into(), code: code.into(), quantity: quantity.into(), value, tol, reason }
 }
 
-/// Runs case 1 for both models into `dir`. `quick` shortens the path (fewer steps per stage).
-pub fn run(dir: &Path, models: &[ContactLaw], quick: bool) -> Case1 {
+/// Runs case 1 for both models into `dir`. `quick` shortens the path (fewer steps per stage);
+/// curvdem's inputs are read through `pert` (the perturbation study).
+pub fn run(dir: &Path, models: &[ContactLaw], quick: bool, pert: Perturbation) -> Case1 {
     let mut res = Case1::default();
     let n_sweep = if quick { 7 } else { 13 };
     let steps = if quick { 200 } else { 1000 };
@@ -102,18 +104,18 @@ pub fn run(dir: &Path, models: &[ContactLaw], quick: bool) -> Case1 {
         spec::R1, spec::R2, spec::MU
     );
     for model in models {
-        sweep(dir, model, n_sweep, &mut res);
-        path(dir, model, steps, &mut res);
+        sweep(dir, model, n_sweep, pert, &mut res);
+        path(dir, model, steps, pert, &mut res);
     }
     res
 }
 
-fn sweep(dir: &Path, model: &ContactLaw, n: usize, res: &mut Case1) {
+fn sweep(dir: &Path, model: &ContactLaw, n: usize, pert: Perturbation, res: &mut Case1) {
     let c = normal_sweep(*model, n);
     let _ = writeln!(res.markdown, "### {} ({})\n", c.name, model.family());
     let _ = writeln!(res.markdown, "| code | δ (m) | Fn (N) | rel err Fn | rel err kn | rel err ks (reported) | rel err ks (from Ft) |\n|---|---|---|---|---|---|---|");
     for v in &VARIANTS {
-        let t = match run_variant_sweep(dir, v, &c) {
+        let t = match run_variant_sweep(dir, v, &c, pert) {
             Ok(t) => t,
             Err(e) => {
                 res.errors.push(format!("{} / {}: {e}", c.name, v.code));
@@ -162,7 +164,7 @@ fn sweep(dir: &Path, model: &ContactLaw, n: usize, res: &mut Case1) {
     res.markdown.push('\n');
 }
 
-fn path(dir: &Path, model: &ContactLaw, steps: usize, res: &mut Case1) {
+fn path(dir: &Path, model: &ContactLaw, steps: usize, pert: Perturbation, res: &mut Case1) {
     let c = tangential_path(*model, steps);
     let omegas: Vec<f64> = c.stages.iter().flat_map(|s| std::iter::repeat(s.omega2).take(s.steps)).collect();
     let _ = writeln!(res.markdown, "### {} ({})\n", c.name, model.family());
@@ -176,7 +178,7 @@ fn path(dir: &Path, model: &ContactLaw, steps: usize, res: &mut Case1) {
     let mut series_data: Vec<(String, Vec<f64>)> = Vec::new();
     let mut csv = String::from("code,step,delta,fn,ft,ft_reference\n");
     for v in &VARIANTS {
-        let t = match run_variant_path(dir, v, &c) {
+        let t = match run_variant_path(dir, v, &c, pert) {
             Ok(t) => t,
             Err(e) => {
                 res.errors.push(format!("{} / {}: {e}", c.name, v.code));

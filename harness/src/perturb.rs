@@ -1,0 +1,375 @@
+//! The perturbation study: deliberately wrong variants of curvdem, applied only to curvdem's
+//! inputs in each case (the contact law, the wall law, the loop's [`Params`], the servo
+//! target), to show which checks of the cross-check catch each one (`curvdem crosscheck
+//! --perturb VARIANT|all`).
+//!
+//! The other codes' inputs do not change (every time step the cases derive from curvdem is
+//! taken from the unperturbed law), so their runs are done once and reused
+//! (`run::set_reuse_identical_runs`); only curvdem runs again per variant. The study itself
+//! is run by the suite (`cases::perturbation_study`); this module holds the variants and the
+//! comparison and writes the table. A check is
+//! counted as catching a variant when it passes in the unperturbed run and fails (or its run
+//! fails) with the variant.
+//!
+//! One variant of the issue cannot be expressed through curvdem's inputs and is left out
+//! rather than given a hook in the kernels: the curvature of each body taken at the *other*
+//! body's contact point (the seed code's error) happens inside contact detection
+//! (`curvdem_kernels::geom::contact_curvatures`); see [`NOT_EXPRESSIBLE`].
+
+use crate::compare::Check;
+use crate::error::{Error, Result};
+use curvdem_kernels::dem::Params;
+use curvdem_kernels::law::tangential::TangentialHistory;
+use curvdem_kernels::law::{ContactLaw, WallLaw};
+use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
+use curvdem_kernels::Method;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// A deliberately wrong variant of curvdem (or none).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Perturbation {
+    /// curvdem as it is.
+    #[default]
+    None,
+    /// Every friction coefficient (particle pairs and walls) × 1.2.
+    Friction,
+    /// Hertz–Mindlin tangential stiffness equal to the normal one: the material (G, ν) is
+    /// replaced by (G/(1 − ν), 0), which keeps `E* = G/(1 − ν)` and so `kn = 2 E* a` and makes
+    /// `ks = 8 G* a = 2 G a/(1 − ν) = kn`; linear springs get `ks = kn`.
+    KsEqualsKn,
+    /// Hertz–Mindlin shear modulus G × 1.5 (particles and Hertz–Mindlin walls).
+    ShearModulus,
+    /// The paper's printed approximations in the elliptical kernel (A&S 17.3.34/36 and the
+    /// Antoine et al. fit as printed, `Method::Paper`) instead of the accurate kernels.
+    PaperFit,
+    /// The tangential history in the other code's convention: force history ↔ displacement
+    /// history.
+    History,
+    /// The lateral walls' stress-servo target 5 % above σ0 (packing case, both phases).
+    LateralServo,
+}
+
+/// The wrong variants, in the order of the table.
+pub const VARIANTS: [Perturbation; 6] = [
+    Perturbation::Friction,
+    Perturbation::KsEqualsKn,
+    Perturbation::ShearModulus,
+    Perturbation::PaperFit,
+    Perturbation::History,
+    Perturbation::LateralServo,
+];
+
+/// Variants of the study that cannot be expressed through curvdem's inputs: (name, why).
+pub const NOT_EXPRESSIBLE: [(&str, &str); 1] = [(
+    "curvature-other-point",
+    "each body's curvature taken at the other body's contact point (the seed code's error): chosen inside contact detection (`geom::contact_curvatures`), which no input reaches; emulated outside the loop by `curvdem_lab::curvature_error` and checked by the HM chain reference (`kernels/tests`, README). Every cross-check case has spheres only, whose stiffness takes the closed form without curvatures, so no case could catch it",
+)];
+
+/// Friction factor of [`Perturbation::Friction`].
+pub const FRICTION_FACTOR: f64 = 1.2;
+/// Shear-modulus factor of [`Perturbation::ShearModulus`].
+pub const SHEAR_MODULUS_FACTOR: f64 = 1.5;
+/// Servo-target factor of [`Perturbation::LateralServo`].
+pub const LATERAL_SERVO_FACTOR: f64 = 1.05;
+
+impl Perturbation {
+    /// The name `--perturb` takes.
+    pub fn name(self) -> &'static str {
+        match self {
+            Perturbation::None => "none",
+            Perturbation::Friction => "friction-x1.2",
+            Perturbation::KsEqualsKn => "hm-ks-eq-kn",
+            Perturbation::ShearModulus => "shear-modulus-x1.5",
+            Perturbation::PaperFit => "paper-fit",
+            Perturbation::History => "history-swapped",
+            Perturbation::LateralServo => "lateral-servo-x1.05",
+        }
+    }
+
+    /// One line of description for the table.
+    pub fn description(self) -> &'static str {
+        match self {
+            Perturbation::None => "curvdem as it is",
+            Perturbation::Friction => "μ × 1.2 (pairs and walls)",
+            Perturbation::KsEqualsKn => "HM ks = kn ((G, ν) → (G/(1 − ν), 0): kn kept); LS ks = kn",
+            Perturbation::ShearModulus => "HM shear modulus G × 1.5 (pairs and HM walls)",
+            Perturbation::PaperFit => "the paper's printed elliptic integrals and Antoine fit (Method::Paper)",
+            Perturbation::History => "tangential history in the other code's convention (force ↔ displacement)",
+            Perturbation::LateralServo => "lateral walls' servo target σ0 × 1.05 (packing)",
+        }
+    }
+
+    /// Parses `--perturb`: a variant's [`name`](Self::name), `all` (every variant of
+    /// [`VARIANTS`]) or a comma-separated list. A name of [`NOT_EXPRESSIBLE`] is refused with
+    /// its reason.
+    pub fn parse_list(s: &str) -> Result<Vec<Perturbation>> {
+        let mut out = Vec::new();
+        for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+            if part == "all" {
+                out.extend(VARIANTS);
+                continue;
+            }
+            if let Some((_, why)) = NOT_EXPRESSIBLE.iter().find(|(n, _)| *n == part) {
+                return Err(Error::input("--perturb", format!("`{part}` cannot be expressed through curvdem's inputs: {why}")));
+            }
+            match VARIANTS.iter().find(|v| v.name() == part) {
+                Some(v) => out.push(*v),
+                None => {
+                    let names: Vec<&str> = VARIANTS.iter().map(|v| v.name()).collect();
+                    return Err(Error::input("--perturb", format!("unknown variant `{part}` (valid: all, {})", names.join(", "))));
+                }
+            }
+        }
+        if out.is_empty() {
+            return Err(Error::input("--perturb", "no variant given (valid: all or a variant name)"));
+        }
+        out.dedup();
+        Ok(out)
+    }
+
+    /// A Hertz–Mindlin material as the variant reads it.
+    pub fn material(self, m: ElasticMaterial) -> ElasticMaterial {
+        match self {
+            Perturbation::KsEqualsKn => ElasticMaterial { shear_modulus: m.shear_modulus / (1.0 - m.poisson), poisson: 0.0 },
+            Perturbation::ShearModulus => ElasticMaterial { shear_modulus: SHEAR_MODULUS_FACTOR * m.shear_modulus, poisson: m.poisson },
+            _ => m,
+        }
+    }
+
+    /// The particle–particle law as the variant reads it.
+    pub fn law(self, law: ContactLaw) -> ContactLaw {
+        match law {
+            ContactLaw::HertzMindlin { shear_modulus, poisson, method } => {
+                let m = self.material(ElasticMaterial { shear_modulus, poisson });
+                let method = if self == Perturbation::PaperFit { Method::Paper } else { method };
+                ContactLaw::HertzMindlin { shear_modulus: m.shear_modulus, poisson: m.poisson, method }
+            }
+            ContactLaw::LinearSpring(ls) if self == Perturbation::KsEqualsKn => ContactLaw::LinearSpring(LinearSpring { kn: ls.kn, ks: ls.kn }),
+            other => other,
+        }
+    }
+
+    /// The particle–wall law as the variant reads it.
+    pub fn wall_law(self, w: WallLaw) -> WallLaw {
+        match w {
+            WallLaw::HertzMindlin { wall, friction } => WallLaw::HertzMindlin { wall: self.material(wall), friction: self.friction(friction) },
+            other => other,
+        }
+    }
+
+    /// A friction coefficient as the variant reads it.
+    pub fn friction(self, mu: f64) -> f64 {
+        if self == Perturbation::Friction { FRICTION_FACTOR * mu } else { mu }
+    }
+
+    /// The tangential history rule as the variant reads it.
+    pub fn history(self, h: TangentialHistory) -> TangentialHistory {
+        match (self, h) {
+            (Perturbation::History, TangentialHistory::Force) => TangentialHistory::Displacement,
+            (Perturbation::History, TangentialHistory::Displacement) => TangentialHistory::Force,
+            (_, h) => h,
+        }
+    }
+
+    /// The loop's parameters as the variant reads them: law, wall law, friction, history.
+    pub fn params(self, p: Params) -> Params {
+        Params { model: self.law(p.model), wall: self.wall_law(p.wall), friction: self.friction(p.friction), history: self.history(p.history), ..p }
+    }
+
+    /// The lateral walls' servo target, Pa, for the case's σ0.
+    pub fn lateral_servo_target(self, sigma0: f64) -> f64 {
+        if self == Perturbation::LateralServo { LATERAL_SERVO_FACTOR * sigma0 } else { sigma0 }
+    }
+}
+
+/// What one variant did to one case group.
+#[derive(Clone, Debug)]
+pub struct CaseResult {
+    /// Case group (`two-sphere`, …).
+    pub case: &'static str,
+    /// Checks of the group in this run.
+    pub n_checks: usize,
+    /// Checks that pass unperturbed and fail with the variant (failure lines).
+    pub caught_by: Vec<String>,
+    /// Errors of the variant's runs that the unperturbed run did not have.
+    pub new_errors: Vec<String>,
+}
+
+impl CaseResult {
+    /// Whether a check (or a run) of this group failed because of the variant.
+    pub fn caught(&self) -> bool {
+        !self.caught_by.is_empty() || !self.new_errors.is_empty()
+    }
+}
+
+/// The study's result.
+#[derive(Clone, Debug)]
+pub struct Study {
+    /// Failing checks and errors of the unperturbed run (must be empty for a valid study).
+    pub baseline_failures: Vec<String>,
+    /// Per variant, per case group.
+    pub rows: Vec<(Perturbation, Vec<CaseResult>)>,
+}
+
+impl Study {
+    /// Variants that no check caught.
+    pub fn uncaught(&self) -> Vec<Perturbation> {
+        self.rows.iter().filter(|(_, r)| !r.iter().any(CaseResult::caught)).map(|(v, _)| *v).collect()
+    }
+}
+
+fn key(c: &Check) -> (String, String, String) {
+    (c.case.clone(), c.code.clone(), c.quantity.clone())
+}
+
+/// The checks and errors of one run of the suite, each with its case group.
+#[derive(Clone, Debug, Default)]
+pub struct RunRecord {
+    /// Every check, with its case group.
+    pub checks: Vec<(&'static str, Check)>,
+    /// Every error, with its case group.
+    pub errors: Vec<(&'static str, String)>,
+}
+
+/// Compares a variant's run with the unperturbed one, per case group.
+pub fn compare(groups: &[&'static str], base: &RunRecord, var: &RunRecord) -> Vec<CaseResult> {
+    groups
+        .iter()
+        .map(|&g| {
+            let passing: std::collections::BTreeSet<_> = base.checks.iter().filter(|(cg, c)| *cg == g && c.pass()).map(|(_, c)| key(c)).collect();
+            let base_err: std::collections::BTreeSet<&String> = base.errors.iter().filter(|(cg, _)| *cg == g).map(|(_, e)| e).collect();
+            let mine: Vec<&Check> = var.checks.iter().filter(|(cg, _)| *cg == g).map(|(_, c)| c).collect();
+            CaseResult {
+                case: g,
+                n_checks: mine.len(),
+                caught_by: mine.iter().filter(|c| !c.pass() && passing.contains(&key(c))).map(|c| c.failure_line()).collect(),
+                new_errors: var.errors.iter().filter(|(cg, e)| *cg == g && !base_err.contains(e)).map(|(_, e)| e.clone()).collect(),
+            }
+        })
+        .collect()
+}
+
+/// Writes `perturbation.md` and `perturbation.csv` into `out`.
+pub fn write_table(out: &Path, quick: bool, groups: &[&'static str], s: &Study) -> Result<()> {
+    let mut md = String::new();
+    let _ = writeln!(md, "# Perturbation study of the cross-check\n");
+    let _ = writeln!(
+        md,
+        "Generated by `curvdem crosscheck{} --perturb all`. Each variant is applied to curvdem's inputs only (the law, the wall law, the loop's parameters, the servo target; `harness/src/perturb.rs`); YADE and LIGGGHTS run once. A check *catches* a variant when it passes unperturbed and fails with the variant. Unperturbed run: {}.\n",
+        if quick { " --quick" } else { "" },
+        if s.baseline_failures.is_empty() { "every check passes".to_string() } else { format!("{} failures (the study is not valid for the checks concerned): {}", s.baseline_failures.len(), s.baseline_failures.join("; ")) }
+    );
+    let _ = write!(md, "| variant | what |");
+    for g in groups {
+        let _ = write!(md, " {g} |");
+    }
+    let _ = writeln!(md, " caught |\n|---|---|{}---|", "---|".repeat(groups.len()));
+    let mut csv = String::from("variant,case,checks,failed,caught,failing\n");
+    for (v, rs) in &s.rows {
+        let _ = write!(md, "| `{}` | {} |", v.name(), v.description());
+        for r in rs {
+            let n = r.caught_by.len() + r.new_errors.len();
+            let _ = write!(md, " {} |", if n > 0 { format!("**{n}**/{}", r.n_checks) } else { format!("0/{}", r.n_checks) });
+            let fl: Vec<String> = r.caught_by.iter().chain(&r.new_errors).map(|l| l.replace('"', "'")).collect();
+            let _ = writeln!(csv, "{},{},{},{},{},\"{}\"", v.name(), r.case, r.n_checks, n, r.caught(), fl.join("; "));
+        }
+        let caught = rs.iter().any(CaseResult::caught);
+        let _ = writeln!(md, " {} |", if caught { "yes" } else { "**NO**" });
+    }
+    for (n, _) in NOT_EXPRESSIBLE {
+        let _ = write!(md, "| `{n}` | not expressible through curvdem's inputs (below) |");
+        for g in groups {
+            let _ = write!(md, " - |");
+            let _ = writeln!(csv, "{n},{g},0,0,false,\"not run: not expressible through curvdem's inputs\"");
+        }
+        let _ = writeln!(md, " **NO** (not run) |");
+    }
+    let _ = writeln!(md, "\nCells: checks that catch the variant / checks of the case group.\n");
+    let uncaught = s.uncaught();
+    if !uncaught.is_empty() || !NOT_EXPRESSIBLE.is_empty() {
+        let _ = writeln!(md, "## Not caught\n");
+        for v in &uncaught {
+            let _ = writeln!(md, "- `{}` ({}): no check fails.{}", v.name(), v.description(), match v {
+                Perturbation::PaperFit => " The printed approximations enter only the elliptical kernel of curved (non-spherical) Hertz–Mindlin contacts; every cross-check case has spheres, whose stiffness is the closed form (eq. 3–4), so curvdem's outputs are bit-identical. A defect of the cross-check's coverage: no case has a non-spherical contact (the kernels' reference vectors catch it: `α(β), paper` in README's table).",
+                Perturbation::History => " Expected from case 1's HM tangential path (its hold stages change δ at a fixed tangential state).",
+                _ => "",
+            });
+        }
+        for (n, why) in NOT_EXPRESSIBLE {
+            let _ = writeln!(md, "- `{n}`: {why}.");
+        }
+        md.push('\n');
+    }
+    let _ = writeln!(md, "## Checks that catch each variant\n");
+    for (v, rs) in &s.rows {
+        let _ = writeln!(md, "### `{}`\n", v.name());
+        let mut any = false;
+        for r in rs {
+            for l in r.caught_by.iter().chain(&r.new_errors) {
+                let _ = writeln!(md, "- {}: {}", r.case, l.replace('\n', " "));
+                any = true;
+            }
+        }
+        if !any {
+            let _ = writeln!(md, "- none");
+        }
+        md.push('\n');
+    }
+    for (name, text) in [("perturbation.md", md), ("perturbation.csv", csv)] {
+        curvdem_output::write_atomic(&out.join(name), text.as_bytes()).map_err(|e| Error::io(&out.join(name), e))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use curvdem_kernels::phys::hertz_mindlin_sphere;
+
+    #[test]
+    fn ks_equals_kn_keeps_kn() {
+        let m = ElasticMaterial::QUARTZ;
+        let p = Perturbation::KsEqualsKn.material(m);
+        let a = hertz_mindlin_sphere(4e-4, 6e-4, 1e-6, &m, &m).unwrap();
+        let b = hertz_mindlin_sphere(4e-4, 6e-4, 1e-6, &p, &p).unwrap();
+        assert!(((b.kn - a.kn) / a.kn).abs() < 1e-14, "{} {}", a.kn, b.kn);
+        assert!(((b.ks - b.kn) / b.kn).abs() < 1e-14, "{} {}", b.ks, b.kn);
+        assert!(((a.ks - a.kn) / a.kn).abs() > 0.05);
+    }
+
+    #[test]
+    fn parses_names_and_refuses_the_inexpressible() {
+        assert_eq!(Perturbation::parse_list("all").unwrap(), VARIANTS.to_vec());
+        assert_eq!(Perturbation::parse_list("paper-fit, friction-x1.2").unwrap(), vec![Perturbation::PaperFit, Perturbation::Friction]);
+        assert!(Perturbation::parse_list("curvature-other-point").unwrap_err().to_string().contains("cannot be expressed"));
+        assert!(Perturbation::parse_list("mu").unwrap_err().to_string().contains("valid: all"));
+    }
+
+    fn outcome(checks: Vec<(&'static str, Check)>, errors: Vec<(&'static str, String)>) -> RunRecord {
+        RunRecord { checks, errors }
+    }
+
+    fn chk(q: &str, value: f64) -> Check {
+        Check { case: "c".into(), code: "curvdem".into(), quantity: q.into(), value, tol: 1.0, reason: "" }
+    }
+
+    #[test]
+    fn a_check_catches_only_when_it_passed_unperturbed() {
+        let base = outcome(vec![("two-sphere", chk("a", 0.5)), ("two-sphere", chk("b", 2.0)), ("impact", chk("c", 0.5))], vec![("impact", "old".into())]);
+        let var = outcome(vec![("two-sphere", chk("a", 3.0)), ("two-sphere", chk("b", 3.0)), ("impact", chk("c", 0.5))], vec![("impact", "old".into())]);
+        let r = compare(&["two-sphere", "impact"], &base, &var);
+        // `a` newly fails; `b` failed already and does not count
+        assert_eq!(r[0].caught_by.len(), 1);
+        assert!(r[0].caught() && !r[1].caught());
+        let var2 = outcome(vec![("impact", chk("c", 0.5))], vec![("impact", "old".into()), ("impact", "new run failed".into())]);
+        assert!(compare(&["impact"], &base, &var2)[0].caught());
+    }
+
+    #[test]
+    fn none_leaves_params_unchanged() {
+        let p = Params { friction: 0.5, wall: WallLaw::HertzMindlin { wall: ElasticMaterial::QUARTZ, friction: 0.3 }, ..Params::default() };
+        assert_eq!(Perturbation::None.params(p), p);
+        assert_eq!(Perturbation::None.lateral_servo_target(1e5), 1e5);
+    }
+}

@@ -1,0 +1,74 @@
+//! The perturbation study on curvdem's side of case 1 (needs no external program): the checks
+//! the cross-check makes on curvdem's two-sphere rows pass for curvdem as it is and fail for
+//! deliberately wrong variants (`curvdem_harness::perturb`). The whole study, with YADE and
+//! LIGGGHTS, is `curvdem crosscheck --quick --perturb all` (README, verification).
+
+use curvdem_harness::cases::two_sphere::curvdem::{run_path_with, run_sweep_with};
+use curvdem_harness::cases::two_sphere::spec::{closed_form, normal_sweep, replay_tangential, tangential_path, Arm, History, TangentialDef};
+use curvdem_harness::compare::{max_rel_each, max_rel_peak};
+use curvdem_harness::perturb::Perturbation;
+use curvdem_harness::tol::{CLOSED_FORM_REL, PATH_REL};
+use curvdem_kernels::law::tangential::TangentialHistory;
+use curvdem_kernels::law::ContactLaw;
+
+/// Case 1's sweep checks of the `curvdem-force` row: (Fn max rel err, ks-from-Ft max rel err)
+/// against the closed form of the unperturbed law.
+fn sweep_errors(pert: Perturbation) -> (f64, f64) {
+    let c = normal_sweep(ContactLaw::HM_QUARTZ, 7);
+    let t = run_sweep_with(&c, TangentialHistory::Force, pert).unwrap();
+    let (mut fc, mut fr, mut kc, mut kr) = (vec![], vec![], vec![], vec![]);
+    for (i, s) in t.samples.iter().enumerate() {
+        let cf = closed_form(&c.model, c.r1, c.r2, s.delta).unwrap();
+        fc.push(s.fn_);
+        fr.push(cf.fn_);
+        kc.push(s.ft / (c.omega(i) * c.dt * (c.r2 - 0.5 * s.delta)));
+        kr.push(cf.ks);
+    }
+    (max_rel_each(&fc, &fr), max_rel_each(&kc, &kr))
+}
+
+/// Case 1's path check of the `curvdem-force` row: Ft against the replay of the force-history
+/// rule (lever arm to the mid-plane) on curvdem's own overlaps.
+fn path_error(pert: Perturbation) -> f64 {
+    let c = tangential_path(ContactLaw::HM_QUARTZ, 100);
+    let omegas: Vec<f64> = c.stages.iter().flat_map(|s| std::iter::repeat(s.omega2).take(s.steps)).collect();
+    let t = run_path_with(&c, TangentialHistory::Force, pert).unwrap();
+    let deltas: Vec<f64> = t.samples.iter().map(|s| s.delta).collect();
+    let ft: Vec<f64> = t.samples.iter().map(|s| s.ft).collect();
+    let own = replay_tangential(&c.model, c.r1, c.r2, c.mu, c.dt, TangentialDef { history: History::Force, arm: Arm::MidPlane }, &deltas, &omegas).unwrap();
+    max_rel_peak(&ft, &own)
+}
+
+#[test]
+fn unperturbed_curvdem_passes_case_1_checks() {
+    let (e_fn, e_ks) = sweep_errors(Perturbation::None);
+    assert!(e_fn <= CLOSED_FORM_REL && e_ks <= CLOSED_FORM_REL, "Fn {e_fn:e}, ks {e_ks:e}");
+    let e = path_error(Perturbation::None);
+    assert!(e <= PATH_REL, "path {e:e}");
+}
+
+#[test]
+fn wrong_variants_fail_case_1_checks() {
+    // G × 1.5: Fn off by far more than the closed-form tolerance
+    let (e_fn, _) = sweep_errors(Perturbation::ShearModulus);
+    assert!(e_fn > 1e6 * CLOSED_FORM_REL, "G × 1.5 not caught: {e_fn:e}");
+    // ks = kn: Fn unchanged (kn kept), ks off by kn/ks − 1
+    let (e_fn, e_ks) = sweep_errors(Perturbation::KsEqualsKn);
+    assert!(e_fn <= 1e3 * CLOSED_FORM_REL, "ks = kn changed Fn: {e_fn:e}");
+    assert!(e_ks > 1e6 * CLOSED_FORM_REL, "ks = kn not caught: {e_ks:e}");
+    // μ × 1.2 and the other history rule: the path (it slides, and its hold stages change δ)
+    for p in [Perturbation::Friction, Perturbation::History] {
+        let e = path_error(p);
+        assert!(e > 1e3 * PATH_REL, "{} not caught by the path: {e:e}", p.name());
+    }
+}
+
+#[test]
+fn paper_fit_is_invisible_to_sphere_cases() {
+    // The printed approximations enter only curved contacts: sphere results are bit-identical,
+    // which is why the study reports this variant as not caught by the cross-check.
+    let c = normal_sweep(ContactLaw::HM_QUARTZ, 7);
+    let a = run_sweep_with(&c, TangentialHistory::Force, Perturbation::None).unwrap();
+    let b = run_sweep_with(&c, TangentialHistory::Force, Perturbation::PaperFit).unwrap();
+    assert_eq!(a.samples, b.samples);
+}
