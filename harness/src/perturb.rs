@@ -40,8 +40,9 @@ pub enum Perturbation {
     KsEqualsKn,
     /// Hertz–Mindlin shear modulus G × 1.5 (particles and Hertz–Mindlin walls).
     ShearModulus,
-    /// The paper's printed approximations in the elliptical kernel (A&S 17.3.34/36 and the
-    /// Antoine et al. fit as printed, `Method::Paper`) instead of the accurate kernels.
+    /// The paper's approximations in the elliptical kernel (`Method::Paper`: A&S 17.3.34/36
+    /// and the Antoine et al. fit, with the fit variable corrected by erratum 4) instead of the
+    /// accurate kernels.
     PaperFit,
     /// The tangential history in the other code's convention: force history ↔ displacement
     /// history.
@@ -61,10 +62,16 @@ pub const VARIANTS: [Perturbation; 6] = [
 ];
 
 /// Variants of the study that cannot be expressed through curvdem's inputs: (name, why).
-pub const NOT_EXPRESSIBLE: [(&str, &str); 1] = [(
-    "curvature-other-point",
-    "each body's curvature taken at the other body's contact point (the seed code's error): chosen inside contact detection (`geom::contact_curvatures`), which no input reaches; emulated outside the loop by `curvdem_lab::curvature_error` and checked by the HM chain reference (`kernels/tests`, README). Every cross-check case has spheres only, whose stiffness takes the closed form without curvatures, so no case could catch it",
-)];
+pub const NOT_EXPRESSIBLE: [(&str, &str); 2] = [
+    (
+        "curvature-other-point",
+        "each body's curvature taken at the other body's contact point (the seed code's error): chosen inside contact detection (`geom::contact_curvatures`), which no input reaches; emulated outside the loop by `curvdem_lab::curvature_error` and caught by the HM chain reference (README's table: kn off by up to 19×). Every cross-check case has spheres only, whose stiffness takes the closed form without curvatures, so no case could catch it",
+    ),
+    (
+        "antoine-fit-as-printed",
+        "the Antoine et al. fit with the variable as printed, x = log10 β instead of (log10 β)² (ERRATA 4: α off by up to 3.3e-3 absolute): inside `special::ellipse_ratio`, which no input selects (`Method::Paper` is the corrected fit, run as `paper-fit`); caught by the kernels' reference vectors (`special_ellipse_ratio.rs`). Like `paper-fit` it enters only curved contacts, which no cross-check case has",
+    ),
+];
 
 /// Friction factor of [`Perturbation::Friction`].
 pub const FRICTION_FACTOR: f64 = 1.2;
@@ -94,7 +101,7 @@ impl Perturbation {
             Perturbation::Friction => "μ × 1.2 (pairs and walls)",
             Perturbation::KsEqualsKn => "HM ks = kn ((G, ν) → (G/(1 − ν), 0): kn kept); LS ks = kn",
             Perturbation::ShearModulus => "HM shear modulus G × 1.5 (pairs and HM walls)",
-            Perturbation::PaperFit => "the paper's printed elliptic integrals and Antoine fit (Method::Paper)",
+            Perturbation::PaperFit => "the paper's approximations: A&S elliptic integrals, Antoine fit with erratum 4 (Method::Paper)",
             Perturbation::History => "tangential history in the other code's convention (force ↔ displacement)",
             Perturbation::LateralServo => "lateral walls' servo target σ0 × 1.05 (packing)",
         }
@@ -291,7 +298,7 @@ pub fn write_table(out: &Path, quick: bool, groups: &[&'static str], s: &Study) 
         let _ = writeln!(md, "## Not caught\n");
         for v in &uncaught {
             let _ = writeln!(md, "- `{}` ({}): no check fails.{}", v.name(), v.description(), match v {
-                Perturbation::PaperFit => " The printed approximations enter only the elliptical kernel of curved (non-spherical) Hertz–Mindlin contacts; every cross-check case has spheres, whose stiffness is the closed form (eq. 3–4), so curvdem's outputs are bit-identical. A defect of the cross-check's coverage: no case has a non-spherical contact (the kernels' reference vectors catch it: `α(β), paper` in README's table).",
+                Perturbation::PaperFit => " The approximations enter only the elliptical kernel of curved (non-spherical) Hertz–Mindlin contacts; every cross-check case has spheres, whose stiffness is the closed form (eq. 3–4), so curvdem's outputs are bit-identical. A defect of the cross-check's coverage: no case has a non-spherical contact. In the loop a curved contact's Kn moves by 1.2e-6 between the two methods (`kernels/tests/dem_contact_law.rs`), far below any cross-code tolerance of a packing.",
                 Perturbation::History => " Expected from case 1's HM tangential path (its hold stages change δ at a fixed tangential state).",
                 _ => "",
             });
