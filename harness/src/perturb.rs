@@ -49,16 +49,20 @@ pub enum Perturbation {
     History,
     /// The lateral walls' stress-servo target 5 % above σ0 (packing case, both phases).
     LateralServo,
+    /// The lateral walls' stress-servo target 5 % above σ0 in the axial phase only (packing
+    /// case): the isotropic state is right, the shear is not.
+    LateralServoAxial,
 }
 
 /// The wrong variants, in the order of the table.
-pub const VARIANTS: [Perturbation; 6] = [
+pub const VARIANTS: [Perturbation; 7] = [
     Perturbation::Friction,
     Perturbation::KsEqualsKn,
     Perturbation::ShearModulus,
     Perturbation::PaperFit,
     Perturbation::History,
     Perturbation::LateralServo,
+    Perturbation::LateralServoAxial,
 ];
 
 /// Variants of the study that cannot be expressed through curvdem's inputs: (name, why).
@@ -91,6 +95,7 @@ impl Perturbation {
             Perturbation::PaperFit => "paper-fit",
             Perturbation::History => "history-swapped",
             Perturbation::LateralServo => "lateral-servo-x1.05",
+            Perturbation::LateralServoAxial => "lateral-servo-axial-x1.05",
         }
     }
 
@@ -104,6 +109,7 @@ impl Perturbation {
             Perturbation::PaperFit => "the paper's approximations: A&S elliptic integrals, Antoine fit with erratum 4 (Method::Paper)",
             Perturbation::History => "tangential history in the other code's convention (force ↔ displacement)",
             Perturbation::LateralServo => "lateral walls' servo target σ0 × 1.05 (packing)",
+            Perturbation::LateralServoAxial => "lateral walls' servo target σ0 × 1.05 in the axial phase only (packing)",
         }
     }
 
@@ -184,9 +190,14 @@ impl Perturbation {
         Params { model: self.law(p.model), wall: self.wall_law(p.wall), friction: self.friction(p.friction), history: self.history(p.history), ..p }
     }
 
-    /// The lateral walls' servo target, Pa, for the case's σ0.
+    /// The lateral walls' servo target, Pa, for the case's σ0 in the isotropic phase.
     pub fn lateral_servo_target(self, sigma0: f64) -> f64 {
         if self == Perturbation::LateralServo { LATERAL_SERVO_FACTOR * sigma0 } else { sigma0 }
+    }
+
+    /// The lateral walls' servo target, Pa, for the case's σ0 in the axial phase.
+    pub fn lateral_servo_target_axial(self, sigma0: f64) -> f64 {
+        if matches!(self, Perturbation::LateralServo | Perturbation::LateralServoAxial) { LATERAL_SERVO_FACTOR * sigma0 } else { sigma0 }
     }
 }
 
@@ -300,6 +311,7 @@ pub fn write_table(out: &Path, quick: bool, groups: &[&'static str], s: &Study) 
             let _ = writeln!(md, "- `{}` ({}): no check fails.{}", v.name(), v.description(), match v {
                 Perturbation::PaperFit => " The approximations enter only the elliptical kernel of curved (non-spherical) Hertz–Mindlin contacts; every cross-check case has spheres, whose stiffness is the closed form (eq. 3–4), so curvdem's outputs are bit-identical. A defect of the cross-check's coverage: no case has a non-spherical contact. In the loop a curved contact's Kn moves by 1.2e-6 between the two methods (`kernels/tests/dem_contact_law.rs`), far below any cross-code tolerance of a packing.",
                 Perturbation::History => " Expected from case 1's HM tangential path (its hold stages change δ at a fixed tangential state).",
+                Perturbation::LateralServoAxial => " No check looks at the lateral stress during shear, and there every code's servo lags above σ0 by more than 5 % in the quick case (the packing rows, `packing/*.rows.csv`); the curves compared (q/p, εv, Z, ⟨fn⟩) move by less than their tolerance.",
                 _ => "",
             });
         }

@@ -70,7 +70,8 @@ pub fn run(p: &Packing, spec: &RunSpec) -> Result<Vec<Row>> {
 }
 
 /// [`run`] with curvdem's inputs read through `pert` (the perturbation study): the law, the
-/// wall law and the lateral walls' servo target ([`Perturbation::lateral_servo_target`]).
+/// wall law and the lateral walls' servo target ([`Perturbation::lateral_servo_target`],
+/// [`Perturbation::lateral_servo_target_axial`]).
 pub fn run_with(p: &Packing, spec: &RunSpec, pert: Perturbation) -> Result<Vec<Row>> {
     let mut w = world(p, &spec.model, pert)?;
     w.set_dt(spec.dt, false)?;
@@ -88,6 +89,9 @@ pub fn run_with(p: &Packing, spec: &RunSpec, pert: Perturbation) -> Result<Vec<R
     }
     let mut s = 0;
     rows.push(row(&w, Phase::Axial, 0));
+    for k in 0..4 {
+        w.set_wall_control(k, WallControl::Stress(pert.lateral_servo_target_axial(CONFINING)))?;
+    }
     while s < spec.axial_steps {
         let (lo, hi) = w.box_extent();
         let v = 0.5 * spec.strain_rate * (hi.z - lo.z);
