@@ -99,7 +99,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(dir.join("a.in"), "deck 1").unwrap();
         let mut runs = 0;
-        let mut go = |runs: &mut i32| memo(&dir, "a.in", || { *runs += 1; Ok(1.5) }).unwrap();
+        let go = |runs: &mut i32| memo(&dir, "a.in", || { *runs += 1; Ok(1.5) }).unwrap();
         go(&mut runs);
         go(&mut runs); // reuse off: runs again
         assert_eq!(runs, 2);
