@@ -253,6 +253,52 @@ fn triaxial_killed_at_random_steps_resumes_byte_identically() {
     }
 }
 
+/// Steps of the preparation of [`triaxial_scene`]: the sum of prep.csv's `step` column (each
+/// row is one phase's step count).
+fn prep_steps(out: &Path) -> u64 {
+    let mut r = csv::Reader::from_path(out.join("prep.csv")).unwrap();
+    let col = r.headers().unwrap().iter().position(|h| h == "step").unwrap();
+    r.records().map(|x| x.unwrap()[col].parse::<u64>().unwrap()).sum()
+}
+
+/// A preparation killed at seeded random steps (`CURVDEM_ABORT_AT_PREP_STEP`) and resumed
+/// from its `G1-prep.ckpt.json` gives a run byte-identical to an uninterrupted one, and more
+/// than one checkpoint was taken. Catches: a resumed phase that restarts its step count (the
+/// cycle runs longer) or its count of consecutive checks (the consolidation ends later), a
+/// prep.csv row lost or repeated, a checkpoint that is not written before the kill (the run
+/// restarts from the gas and cannot resume, so every kill would end at the same step).
+/// Run: resetting the resumed cursor's step and check counts makes the files differ.
+#[test]
+fn triaxial_killed_in_preparation_resumes_byte_identically() {
+    let base = dir("tx_prep");
+    let scene = triaxial_scene(&base);
+    let a = base.join("straight");
+    ok(&triaxial(&scene, &a, &[], None));
+    let total = prep_steps(&a);
+    assert!(total > 5000, "preparation of {total} steps: too short to kill");
+    let mut rng = SplitMix::new(0x0018_0001);
+    let b = base.join("killed");
+    let mut step = 0u64;
+    let (mut kills, mut resumed_from_checkpoint) = (0, 0u32);
+    loop {
+        step += 1 + (rng.next() * (total as f64 / 3.0)) as u64;
+        let mut c = Command::new(EXE);
+        c.args(["triaxial", "--scene", scene.to_str().unwrap(), "--out", b.to_str().unwrap(), "--quiet"]).env_remove("CURVDEM_ABORT_AT_STEP");
+        if kills > 0 { c.arg("--resume"); }
+        if step >= total {
+            ok(&c.env_remove("CURVDEM_ABORT_AT_PREP_STEP").output().unwrap());
+            break;
+        }
+        let o = c.env("CURVDEM_ABORT_AT_PREP_STEP", step.to_string()).output().unwrap();
+        assert!(!o.status.success(), "not killed at preparation step {step}");
+        resumed_from_checkpoint += b.join("G1-prep.ckpt.json").exists() as u32;
+        kills += 1;
+    }
+    assert!(kills >= 2 && resumed_from_checkpoint >= 2, "{kills} kills, {resumed_from_checkpoint} with a checkpoint");
+    assert!(!b.join("G1-prep.ckpt.json").exists(), "the preparation checkpoint is removed once the specimen is consolidated");
+    same_tree(&a, &b);
+}
+
 /// Catches the reproducers: a resume with a different particle count continuing with the old
 /// specimen, deleted or garbled records accepted with a wrong summary, an earlier run's
 /// results overwritten or mixed with a new one.

@@ -287,6 +287,21 @@ pub fn load_checkpoint(path: &Path) -> Result<Checkpoint> {
     Ok(c)
 }
 
+/// The preparation step of `CURVDEM_ABORT_AT_PREP_STEP`, if set (read once).
+pub fn abort_in_preparation_at() -> Option<u64> {
+    static AT: std::sync::OnceLock<Option<u64>> = std::sync::OnceLock::new();
+    *AT.get_or_init(|| std::env::var("CURVDEM_ABORT_AT_PREP_STEP").ok().and_then(|s| s.trim().parse().ok()))
+}
+
+/// The test hook behind `CURVDEM_ABORT_AT_PREP_STEP=N`: as [`abort_point`], counting the steps
+/// of the preparation (all its phases) instead of the shear's.
+pub fn abort_point_in_preparation(step: u64) {
+    if abort_in_preparation_at().is_some_and(|n| step >= n) {
+        eprintln!("CURVDEM_ABORT_AT_PREP_STEP: aborting at preparation step {step}");
+        std::process::abort();
+    }
+}
+
 /// The step of `CURVDEM_ABORT_AT_STEP`, if set (read once).
 pub fn abort_at() -> Option<u64> {
     static AT: std::sync::OnceLock<Option<u64>> = std::sync::OnceLock::new();

@@ -315,84 +315,147 @@ fn advance<R: Rig>(rig: &mut R, ctl: [AxisControl; 3], n: u64) -> Result<()> {
     rig.step(n)
 }
 
+/// Where a preparation phase stands: what an interrupted phase needs to continue bit for bit
+/// from a checkpoint of the rig (the rig itself carries the friction, contact law, servo and
+/// wall state a phase sets up).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PhaseCursor {
+    /// The phase's set-up (friction, contact law, servo) is done.
+    pub started: bool,
+    /// Steps done in the phase.
+    pub steps: u64,
+    /// Consolidation: consecutive checks within tolerance.
+    pub checks_ok: u32,
+    /// Gas compression: the box volume at the start, m³ (for the progress fraction).
+    pub v_start: f64,
+}
+
 /// Step (a), first half: with friction `gas_friction`, all six walls close at
 /// `gas_wall_step · d50` per step until the box void ratio reaches `initial_void_ratio` (or a
 /// wall stress exceeds `gas_stress_cap`); then the walls stop and `friction` is restored.
 pub fn compress_gas<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, friction: f64, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult> {
-    rig.set_friction(cfg.gas_friction);
-    let s0 = rig.snapshot();
-    let vs = s0.solid_volume();
+    let r = compress_gas_until(rig, cfg, friction, d50, &mut PhaseCursor::default(), u64::MAX, progress)?;
+    Ok(r.expect("a phase without a pause ends with its result"))
+}
+
+/// [`compress_gas`] from `cursor`, pausing (`Ok(None)`) at the first chunk boundary at or after
+/// `pause_at` steps of the phase; resumed with the same cursor and the rig as it was, it takes
+/// the same steps as an uninterrupted phase.
+pub fn compress_gas_until<R: Rig>(
+    rig: &mut R,
+    cfg: &ProtocolConfig,
+    friction: f64,
+    d50: f64,
+    cursor: &mut PhaseCursor,
+    pause_at: u64,
+    progress: &mut dyn FnMut(&Progress),
+) -> Result<Option<PhaseResult>> {
+    if !cursor.started {
+        rig.set_friction(cfg.gas_friction);
+        let (lo, hi) = rig.walls();
+        let e = hi - lo;
+        *cursor = PhaseCursor { started: true, v_start: e.x * e.y * e.z, ..PhaseCursor::default() };
+    }
+    let vs = rig.snapshot().solid_volume();
     let target_v = vs * (1.0 + cfg.initial_void_ratio);
-    let v_start = s0.box_volume();
     let speed = cfg.gas_wall_step * d50 / rig.dt();
-    let mut steps = 0u64;
     const CHUNK: u64 = 100;
     loop {
         let (lo, hi) = rig.walls();
         let e = hi - lo;
         let v = e.x * e.y * e.z;
         if v <= target_v || rig.snapshot_wall_stress().iter().any(|&x| x > cfg.gas_stress_cap) { break; }
+        if cursor.steps >= pause_at { return Ok(None); }
         // Final chunk: shorten so the walls stop at the target volume (cube: L³ = target).
         let l_target = target_v.cbrt();
         let gap = 0.5 * (e.x.min(e.y).min(e.z) - l_target).max(0.0);
         let n = ((gap / (speed * rig.dt())).ceil() as u64).clamp(1, CHUNK);
         advance(rig, [AxisControl::Close(speed); 3], n)?;
-        steps += n;
-        let frac = ((v_start - v) / (v_start - target_v)).clamp(0.0, 1.0);
-        progress(&Progress { phase: "gas", steps, fraction: Some(frac), status: format!("e = {:.3}", v / vs - 1.0) });
-        if steps > cfg.iso_max_steps { return Err(Error::not_reached("gas compression", format!("exceeded iso_max_steps = {}", cfg.iso_max_steps))); }
+        cursor.steps += n;
+        let frac = ((cursor.v_start - v) / (cursor.v_start - target_v)).clamp(0.0, 1.0);
+        progress(&Progress { phase: "gas", steps: cursor.steps, fraction: Some(frac), status: format!("e = {:.3}", v / vs - 1.0) });
+        if cursor.steps > cfg.iso_max_steps { return Err(Error::not_reached("gas compression", format!("exceeded iso_max_steps = {}", cfg.iso_max_steps))); }
     }
     rig.set_wall_controls([WallControl::Fixed; 6]);
     rig.set_friction(friction);
     let s = rig.snapshot();
-    Ok(PhaseResult { steps, last: make_record("gas", steps, &s, None, 0.0, rig.kinetic_energy()) })
+    Ok(Some(PhaseResult { steps: cursor.steps, last: make_record("gas", cursor.steps, &s, None, 0.0, rig.kinetic_energy()) }))
 }
 
 /// Step (a), second half: fixed walls, velocities zeroed every `zero_interval` steps.
 pub fn cycle<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult> {
-    rig.set_wall_controls([WallControl::Fixed; 6]);
-    let mut steps = 0;
-    while steps < cfg.cycle_steps {
-        let n = cfg.zero_interval.min(cfg.cycle_steps - steps);
+    let r = cycle_until(rig, cfg, &mut PhaseCursor::default(), u64::MAX, progress)?;
+    Ok(r.expect("a phase without a pause ends with its result"))
+}
+
+/// [`cycle`] from `cursor`, pausing (`Ok(None)`) at the first zeroing at or after `pause_at`
+/// steps of the phase (see [`compress_gas_until`]).
+pub fn cycle_until<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, cursor: &mut PhaseCursor, pause_at: u64, progress: &mut dyn FnMut(&Progress)) -> Result<Option<PhaseResult>> {
+    if !cursor.started {
+        rig.set_wall_controls([WallControl::Fixed; 6]);
+        *cursor = PhaseCursor { started: true, ..PhaseCursor::default() };
+    }
+    while cursor.steps < cfg.cycle_steps {
+        if cursor.steps >= pause_at { return Ok(None); }
+        let n = cfg.zero_interval.min(cfg.cycle_steps - cursor.steps);
         rig.step(n)?;
         rig.zero_velocities();
-        steps += n;
-        progress(&Progress { phase: "cycle", steps, fraction: Some(steps as f64 / cfg.cycle_steps as f64), status: String::new() });
+        cursor.steps += n;
+        progress(&Progress { phase: "cycle", steps: cursor.steps, fraction: Some(cursor.steps as f64 / cfg.cycle_steps as f64), status: String::new() });
     }
     let s = rig.snapshot();
-    Ok(PhaseResult { steps, last: make_record("cycle", steps, &s, None, 0.0, rig.kinetic_energy()) })
+    Ok(Some(PhaseResult { steps: cursor.steps, last: make_record("cycle", cursor.steps, &s, None, 0.0, rig.kinetic_energy()) }))
 }
 
 /// Steps (b)–(d): isotropic consolidation to σ0 by the servo with the given contact model.
 /// Ends when all wall stresses are within `iso_tolerance` of σ0 and the contact-stress p agrees
 /// with the wall p within `iso_stress_agreement`, at `iso_checks` consecutive checks.
 pub fn consolidate<R: Rig>(rig: &mut R, model: ContactLaw, name: &str, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult> {
-    rig.set_contact_model(model);
-    rig.set_servo(servo_params(rig, cfg, d50));
+    let r = consolidate_until(rig, model, name, cfg, d50, &mut PhaseCursor::default(), u64::MAX, progress)?;
+    Ok(r.expect("a phase without a pause ends with its result"))
+}
+
+/// [`consolidate`] from `cursor`, pausing (`Ok(None)`) at the first check at or after
+/// `pause_at` steps of the phase (see [`compress_gas_until`]).
+#[allow(clippy::too_many_arguments)]
+pub fn consolidate_until<R: Rig>(
+    rig: &mut R,
+    model: ContactLaw,
+    name: &str,
+    cfg: &ProtocolConfig,
+    d50: f64,
+    cursor: &mut PhaseCursor,
+    pause_at: u64,
+    progress: &mut dyn FnMut(&Progress),
+) -> Result<Option<PhaseResult>> {
+    if !cursor.started {
+        rig.set_contact_model(model);
+        rig.set_servo(servo_params(rig, cfg, d50));
+        *cursor = PhaseCursor { started: true, ..PhaseCursor::default() };
+    }
     let ctl = [AxisControl::Stress(cfg.confining); 3];
-    let mut steps = 0u64;
-    let mut ok = 0u32;
     loop {
+        if cursor.steps >= pause_at { return Ok(None); }
         advance(rig, ctl, cfg.iso_check_interval)?;
-        steps += cfg.iso_check_interval;
+        cursor.steps += cfg.iso_check_interval;
         let s = rig.snapshot();
         let w = s.wall_stress();
         let worst = w.iter().map(|x| (x / cfg.confining - 1.0).abs()).fold(0.0, f64::max);
         let (p, _) = measures::p_q(&measures::full_stress(&s));
         let pw = (w[0] + w[1] + w[2]) / 3.0;
         let agree = if pw > 0.0 { (p / pw - 1.0).abs() } else { f64::INFINITY };
-        ok = if worst < cfg.iso_tolerance && agree < cfg.iso_stress_agreement { ok + 1 } else { 0 };
+        cursor.checks_ok = if worst < cfg.iso_tolerance && agree < cfg.iso_stress_agreement { cursor.checks_ok + 1 } else { 0 };
         progress(&Progress {
             phase: name,
-            steps,
+            steps: cursor.steps,
             fraction: None,
             status: format!("p_wall = {:.1} kPa, p = {:.1} kPa, e = {:.4}", pw / 1e3, p / 1e3, s.box_volume() / s.solid_volume() - 1.0),
         });
-        if ok >= cfg.iso_checks {
+        if cursor.checks_ok >= cfg.iso_checks {
             rig.set_wall_controls([WallControl::Fixed; 6]);
-            return Ok(PhaseResult { steps, last: make_record(name, steps, &s, None, 0.0, rig.kinetic_energy()) });
+            return Ok(Some(PhaseResult { steps: cursor.steps, last: make_record(name, cursor.steps, &s, None, 0.0, rig.kinetic_energy()) }));
         }
-        if steps >= cfg.iso_max_steps {
+        if cursor.steps >= cfg.iso_max_steps {
             return Err(Error::not_reached(
                 name,
                 format!(

@@ -8,6 +8,7 @@
 //! |---|---|
 //! | `scene.toml` | the effective scene (every parameter, defaults filled in) |
 //! | `prep.csv` | one record at the end of each preparation phase |
+//! | `G1-prep.ckpt.json` | the preparation's running checkpoint: world, phase and its cursor, mark of prep.csv (removed when G1-HM is consolidated) |
 //! | `G1-HM.world.json` | the consolidated specimen G1-HM (checkpoint; LS1/LS2 start from it) |
 //! | `G1-LS1.world.json` | the re-consolidated G1-LS1, likewise for every model |
 //! | `G1-HM-compression.csv` | the shear records of one specimen and loading path |
@@ -492,7 +493,7 @@ pub fn manifest(scene: &TriaxialScene) -> Result<checkpoint::Manifest> {
 }
 
 /// A checkpoint of the run: the world, the manifest, the marks of `outputs` (files in `out`).
-fn save_ckpt(rig: &DemRig, path: &Path, out: &Path, manifest: &checkpoint::Manifest, state: Option<&ShearState>, outputs: &[&str]) -> Result<()> {
+fn save_ckpt<S: serde::Serialize>(rig: &DemRig, path: &Path, out: &Path, manifest: &checkpoint::Manifest, state: Option<&S>, outputs: &[&str]) -> Result<()> {
     let outputs = outputs.iter().map(|f| checkpoint::OutputMark::of(out, f)).collect::<Result<Vec<_>, _>>()?;
     let state = state.map(|s| serde_json::to_value(s).map_err(|e| Error::parse_file(path, e))).transpose()?;
     let c = checkpoint::Checkpoint { manifest: Some(manifest.clone()), state, outputs, ..checkpoint::Checkpoint::bare(rig.world.clone()) };
@@ -505,6 +506,95 @@ fn load_ckpt(path: &Path, manifest: &checkpoint::Manifest) -> Result<checkpoint:
     let m = c.manifest.as_ref().ok_or_else(|| Error::resume(path, "no manifest (written by an older curvdem); start afresh with --force"))?;
     m.check_resume(manifest, path, &[])?;
     Ok(c)
+}
+
+/// The preparation's phases, steps (a)–(c), in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+enum PrepPhase {
+    Gas,
+    Cycle,
+    ConsolidatePrep,
+    ConsolidateHm,
+}
+
+/// Where an interrupted preparation stands (the state of `{group}-prep.ckpt.json`).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+struct PrepState {
+    phase: PrepPhase,
+    cursor: protocol::PhaseCursor,
+    /// Steps of the earlier phases (for the abort hook's step count).
+    steps_before: u64,
+}
+
+/// Steps (a)–(c): generates the specimen and prepares the G-HM specimen, writing `prep.csv`
+/// (one row per phase) and `{group}-HM.world.json`. Every `checkpoint_every` steps of a phase
+/// (at its next chunk, zeroing or check) the rig, the phase's cursor and prep.csv's mark go to
+/// `{group}-prep.ckpt.json`, from which `resume` continues bit for bit; the file is removed once
+/// the specimen is consolidated.
+fn prepare(scene: &TriaxialScene, out: &Path, manifest: &checkpoint::Manifest, resume: bool, bar: &mut ProgressBar) -> Result<DemRig> {
+    let g = scene.group.name();
+    let cfg = &scene.protocol;
+    let d50 = scene.gsd.diameter_at(0.5);
+    let prep_csv = out.join("prep.csv");
+    let prep_ckpt = out.join(format!("{g}-prep.ckpt.json"));
+    let hm_path = out.join(format!("{g}-HM.world.json"));
+    let (mut rig, mut st) = if resume && prep_ckpt.exists() {
+        let c = load_ckpt(&prep_ckpt, manifest)?;
+        let st: PrepState = c.state_as(&prep_ckpt)?;
+        if !c.outputs.iter().any(|m| m.file == "prep.csv") {
+            return Err(Error::resume(&prep_ckpt, "no mark of prep.csv; start afresh with --force"));
+        }
+        c.reconcile_outputs(out, &prep_ckpt)?;
+        bar.message(&format!("{g}-prep: resuming in phase {:?} at step {}", st.phase, st.cursor.steps));
+        (DemRig::from_world(c.world, scene.dt_fraction), st)
+    } else {
+        let _ = std::fs::remove_file(&prep_csv);
+        let sp = specimen::generate(&SpecimenConfig { group: scene.group, particles: scene.particles, gsd: scene.gsd.clone(), gas_fraction: scene.gas_fraction, seed: scene.seed })?;
+        bar.message(&format!("{g}: {} grains generated, gas void ratio {:.3}, box {:.3} mm", sp.grains.len(), sp.void_ratio(), 1e3 * (sp.hi.x - sp.lo.x)));
+        let mut rig = DemRig::new(&sp, scene.params(scene.material.prep_model), scene.material.density, scene.dt_fraction)?;
+        if let Some(f) = cfg.prep_overlap_limit { rig.set_overlap_limit(f); }
+        (rig, PrepState { phase: PrepPhase::Gas, cursor: protocol::PhaseCursor::default(), steps_before: 0 })
+    };
+    // An empty prep.csv exists from the start, so that every checkpoint can mark it.
+    let mut prep = Recorder::append(&prep_csv).map_err(|e| Error::io("appending to", &prep_csv, e))?;
+    let label = format!("{g}-prep");
+    let prep_friction = cfg.prep_friction.unwrap_or(scene.material.friction);
+    let prep_name = format!("iso-{}", scene.material.prep_model.name());
+    loop {
+        let before = st.steps_before;
+        let mut pr = |p: &protocol::Progress| {
+            bar.report(&label, p);
+            checkpoint::abort_point_in_preparation(before + p.steps);
+        };
+        let pause_at = st.cursor.steps.saturating_add(scene.checkpoint_every);
+        let c = &mut st.cursor;
+        let done = match st.phase {
+            PrepPhase::Gas => protocol::compress_gas_until(&mut rig, cfg, prep_friction, d50, c, pause_at, &mut pr)?,
+            PrepPhase::Cycle => protocol::cycle_until(&mut rig, cfg, c, pause_at, &mut pr)?,
+            PrepPhase::ConsolidatePrep => protocol::consolidate_until(&mut rig, scene.material.model(scene.material.prep_model), &prep_name, cfg, d50, c, pause_at, &mut pr)?,
+            PrepPhase::ConsolidateHm => protocol::consolidate_until(&mut rig, scene.material.model(ModelName::HM), "iso-HM", cfg, d50, c, pause_at, &mut pr)?,
+        };
+        if let Some(r) = done {
+            prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
+            let next = match st.phase {
+                PrepPhase::Gas => PrepPhase::Cycle,
+                PrepPhase::Cycle => PrepPhase::ConsolidatePrep,
+                PrepPhase::ConsolidatePrep => {
+                    if cfg.prep_overlap_limit.is_some() { rig.set_overlap_limit(Params::default().max_overlap_fraction); }
+                    PrepPhase::ConsolidateHm
+                }
+                PrepPhase::ConsolidateHm => {
+                    bar.message(&format!("{g}-HM consolidated: e = {:.4}, Z = {:.3}, p_wall = {:.1} kPa, p (all contacts) = {:.1} kPa, p (particle contacts, eq. 6) = {:.1} kPa", r.last.e, r.last.z, r.last.p_wall / 1e3, r.last.p_full / 1e3, r.last.p / 1e3));
+                    break;
+                }
+            };
+            st = PrepState { phase: next, cursor: protocol::PhaseCursor::default(), steps_before: st.steps_before + r.steps };
+        }
+        save_ckpt(&rig, &prep_ckpt, out, manifest, Some(&st), &["prep.csv"])?;
+    }
+    save_ckpt(&rig, &hm_path, out, manifest, None::<&PrepState>, &["prep.csv"])?;
+    let _ = std::fs::remove_file(&prep_ckpt);
+    Ok(rig)
 }
 
 /// Runs a scene. Returns the summary rows (also written to `summary.csv` / `summary.txt`).
@@ -559,27 +649,7 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>> {
         }
         (DemRig::from_world(c.world, scene.dt_fraction), mark)
     } else {
-        let _ = std::fs::remove_file(&prep_csv);
-        let mut prep = Recorder::append(&prep_csv).map_err(|e| Error::io("appending to", &prep_csv, e))?;
-        let sp = specimen::generate(&SpecimenConfig { group: scene.group, particles: scene.particles, gsd: scene.gsd.clone(), gas_fraction: scene.gas_fraction, seed: scene.seed })?;
-        bar.message(&format!("{g}: {} grains generated, gas void ratio {:.3}, box {:.3} mm", sp.grains.len(), sp.void_ratio(), 1e3 * (sp.hi.x - sp.lo.x)));
-        let mut rig = DemRig::new(&sp, scene.params(scene.material.prep_model), scene.material.density, scene.dt_fraction)?;
-        let label = format!("{g}-prep");
-        let mut pr = |p: &protocol::Progress| bar.report(&label, p);
-        let prep_friction = cfg.prep_friction.unwrap_or(scene.material.friction);
-        if let Some(f) = cfg.prep_overlap_limit { rig.set_overlap_limit(f); }
-        let r = protocol::compress_gas(&mut rig, cfg, prep_friction, d50, &mut pr)?;
-        prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
-        let r = protocol::cycle(&mut rig, cfg, &mut pr)?;
-        prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
-        let prep_name = format!("iso-{}", scene.material.prep_model.name());
-        let r = protocol::consolidate(&mut rig, scene.material.model(scene.material.prep_model), &prep_name, cfg, d50, &mut pr)?;
-        prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
-        if cfg.prep_overlap_limit.is_some() { rig.set_overlap_limit(Params::default().max_overlap_fraction); }
-        let r = protocol::consolidate(&mut rig, scene.material.model(ModelName::HM), "iso-HM", cfg, d50, &mut pr)?;
-        prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
-        bar.message(&format!("{g}-HM consolidated: e = {:.4}, Z = {:.3}, p_wall = {:.1} kPa, p (all contacts) = {:.1} kPa, p (particle contacts, eq. 6) = {:.1} kPa", r.last.e, r.last.z, r.last.p_wall / 1e3, r.last.p_full / 1e3, r.last.p / 1e3));
-        save_ckpt(&rig, &hm_path, out, &manifest, None, &["prep.csv"])?;
+        let rig = prepare(scene, out, &manifest, opt.resume, &mut bar)?;
         let mark = checkpoint::OutputMark::of(out, "prep.csv")?;
         (rig, Some(mark))
     };
@@ -609,7 +679,7 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>> {
             let r = protocol::consolidate(&mut rig, scene.material.model(m), &format!("iso-{}", m.name()), cfg, d50, &mut |p| bar.report(&label, p))?;
             prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
             bar.message(&format!("{spec} consolidated: e = {:.4}, Z = {:.3}, p_wall = {:.1} kPa, p (all contacts) = {:.1} kPa, p (particle contacts, eq. 6) = {:.1} kPa", r.last.e, r.last.z, r.last.p_wall / 1e3, r.last.p_full / 1e3, r.last.p / 1e3));
-            save_ckpt(&rig, &cons_path, out, &manifest, None, &["prep.csv"])?;
+            save_ckpt(&rig, &cons_path, out, &manifest, None::<&ShearState>, &["prep.csv"])?;
             prep_mark = Some(checkpoint::OutputMark::of(out, "prep.csv")?);
             rig
         };
