@@ -78,6 +78,9 @@ enum Command {
     },
     /// Small-strain moduli (K, E, ν) of consolidated packings from their contact networks.
     Stiffness(curvdem::cli::stiffness::StiffnessArgs),
+    /// Accuracy against cost over a whole triaxial test (charts and their CSV).
+    #[command(subcommand)]
+    Study(curvdem::cli::study::StudyCommand),
 }
 
 fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
@@ -100,6 +103,7 @@ fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
         Command::Demo { out, force } => curvdem::cli::lab::demo(out, force),
         Command::Plot { dirs, out } => curvdem::cli::lab::plot(&dirs, out),
         Command::Stiffness(a) => curvdem::cli::stiffness::run(a),
+        Command::Study(c) => curvdem::cli::study::run(c),
     }
 }
 

@@ -222,3 +222,11 @@ pub const ROLLING_ELASTIC_ENERGY_REL: f64 = 0.2;
 /// 1.6e-13 and 1.3e-12 at step 150 (the three fixtures), ≤ 3e-13 after 100 more steps; 1e-11 is
 /// 7.5× the largest. A 1 % change of the normal damping (0.05 → 0.0505) gives 2.8e-2–3.4e-2.
 pub const LEGACY_STATE_REL: f64 = 1e-11;
+
+/// The curvature regularisation's factors (`kernels/tests/dem_curvature_regularisation.rs`):
+/// where both bodies' curvatures are clamped, a factor 4 must halve the HM normal force at a
+/// given overlap (`F ∝ sqrt(R*)`, `R* ∝ 1/factor`). Measured 0 for the pair and the wall
+/// contact (4 is a power of two: the clamped curvatures, `R*` and its square root scale
+/// exactly, and the overlap is the same bits); 1e-15 leaves a few ulps should a rounding enter.
+/// A factor that does not reach the contact gives a ratio of 1, one that enters `Kn` directly 0.25.
+pub const CURVATURE_FACTOR_FORCE_RATIO: f64 = 1e-15;

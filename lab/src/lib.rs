@@ -36,6 +36,7 @@ pub mod figures;
 pub mod scene;
 pub mod checkpoint;
 pub mod stiffness;
+pub mod study;
 
 pub use curvdem_output::plot;
 pub use error::{Error, Result};

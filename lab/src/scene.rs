@@ -19,6 +19,8 @@
 //! history = "force"          # or "displacement"
 //! method = "accurate"        # HM elliptical kernel: or "paper" (the paper's approximations)
 //! # rolling = 0.1            # EPSD2 rolling resistance μr >= 0 (default: none)
+//! # curvature_floor = 0.01   # HM curvature regularisation: floor factor in (0, 1] ...
+//! # curvature_ceiling = 100  # ... and ceiling factor in [1, inf) (defaults as shown)
 //!
 //! [damping]
 //! local = 0.3
@@ -56,7 +58,7 @@ use serde::Deserialize;
 use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, WallControl, World};
 use curvdem_kernels::law::{ContactLaw, RollingResistance, TangentialHistory, WallLaw};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
-use curvdem_kernels::shape::{Capsule, Shape, Superellipsoid};
+use curvdem_kernels::shape::{Capsule, CurvatureRegularisation, Shape, Superellipsoid};
 use curvdem_kernels::{Method, Quat, Vec3};
 
 use crate::error::{Error, Result};
@@ -148,6 +150,13 @@ pub struct ModelSpec {
     /// absent: none.
     #[serde(default)]
     pub rolling: Option<f64>,
+    /// Curvature floor factor of the HM stiffness (`shape::CurvatureRegularisation`), in
+    /// (0, 1]; absent: 0.01. `kind = "hm"` only.
+    #[serde(default)]
+    pub curvature_floor: Option<f64>,
+    /// Curvature ceiling factor, in [1, inf); absent: 100. `kind = "hm"` only.
+    #[serde(default)]
+    pub curvature_ceiling: Option<f64>,
 }
 
 fn default_friction() -> f64 { Params::default().friction }
@@ -229,6 +238,8 @@ fn scene_key(name: &str) -> &str {
         "servo.integral" => "servo_integral",
         "wall_normal_damping" => "damping",
         "rolling.coefficient" => "rolling",
+        "curvature.floor" => "curvature_floor",
+        "curvature.ceiling" => "curvature_ceiling",
         "box" => "lo/hi",
         other => other,
     }
@@ -318,8 +329,12 @@ impl RunScene {
             if given.is_empty() { Ok(()) } else { Err(Error::input(given.join(", "), format!("do not apply to kind = \"{kind}\" (it takes {takes}); remove them or change model.kind"))) }
         };
         match m.kind.as_str() {
-            "hm" => unused("hm", &[("kn", m.kn.is_some()), ("ks", m.ks.is_some())], "shear_modulus, poisson, method")?,
-            "ls" => unused("ls", &[("shear_modulus", m.shear_modulus.is_some()), ("poisson", m.poisson.is_some()), ("method", m.method.is_some())], "kn, ks")?,
+            "hm" => unused("hm", &[("kn", m.kn.is_some()), ("ks", m.ks.is_some())], "shear_modulus, poisson, method, curvature_floor, curvature_ceiling")?,
+            "ls" => unused(
+                "ls",
+                &[("shear_modulus", m.shear_modulus.is_some()), ("poisson", m.poisson.is_some()), ("method", m.method.is_some()), ("curvature_floor", m.curvature_floor.is_some()), ("curvature_ceiling", m.curvature_ceiling.is_some())],
+                "kn, ks",
+            )?,
             _ => {}
         }
         let model = match m.kind.as_str() {
@@ -385,6 +400,7 @@ impl RunScene {
             wall_normal_damping: self.walls.damping,
             wall,
             rolling: m.rolling.map_or(RollingResistance::None, |coefficient| RollingResistance::Epsd2 { coefficient }),
+            curvature: CurvatureRegularisation { floor: m.curvature_floor.unwrap_or(d.curvature.floor), ceiling: m.curvature_ceiling.unwrap_or(d.curvature.ceiling) },
             servo: ServoParams {
                 alpha: self.walls.servo_alpha.unwrap_or(d.servo.alpha),
                 max_velocity: self.walls.servo_max_velocity.unwrap_or(d.servo.max_velocity),

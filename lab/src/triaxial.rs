@@ -27,7 +27,8 @@ use crate::record::{read_records, Record, Recorder};
 use crate::specimen::{self, Group, SpecimenConfig, DEFAULT_GAS_FRACTION};
 use crate::vtk;
 use crate::world_rig::DemRig;
-use curvdem_kernels::law::ContactLaw;
+use curvdem_kernels::law::{ContactLaw, TangentialHistory};
+use curvdem_kernels::shape::CurvatureRegularisation;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::dem::Params;
 use curvdem_kernels::Method;
@@ -92,15 +93,36 @@ pub struct Material {
     /// only when not the default, so that runs made before it existed resume.
     #[serde(skip_serializing_if = "Method::is_accurate")]
     pub hm_method: Method,
+    /// The tangential history rule of every contact (`law::tangential`): `"force"` (default,
+    /// incremental, the paper's eq. 1b) or `"displacement"` (total, `Fs = −ks u`). Listed in
+    /// the manifest only when not the default.
+    #[serde(skip_serializing_if = "is_force_history")]
+    pub history: TangentialHistory,
+    /// Curvature floor factor of the HM stiffness (`shape::CurvatureRegularisation`), in
+    /// (0, 1] (default 0.01: no surface flatter than a sphere of 100 × the largest semi-axis).
+    /// Listed in the manifest only when not the default.
+    #[serde(skip_serializing_if = "is_default_floor")]
+    pub curvature_floor: f64,
+    /// Curvature ceiling factor, in [1, inf) (default 100: no radius of curvature below 1 % of
+    /// the smallest semi-axis). Listed in the manifest only when not the default.
+    #[serde(skip_serializing_if = "is_default_ceiling")]
+    pub curvature_ceiling: f64,
 }
+
+fn is_force_history(h: &TangentialHistory) -> bool { *h == TangentialHistory::Force }
+fn is_default_floor(f: &f64) -> bool { *f == CurvatureRegularisation::DEFAULT.floor }
+fn is_default_ceiling(f: &f64) -> bool { *f == CurvatureRegularisation::DEFAULT.ceiling }
 
 impl Default for Material {
     fn default() -> Self {
-        Material { density: 2650e6, friction: 0.3, local_damping: 0.3, wall_kn: 1e6, shear_modulus: 29e9, poisson: 0.31, ls1: 3e5, ls2: 3e4, prep_model: ModelName::LS1, hm_method: Method::Accurate }
+        Material { density: 2650e6, friction: 0.3, local_damping: 0.3, wall_kn: 1e6, shear_modulus: 29e9, poisson: 0.31, ls1: 3e5, ls2: 3e4, prep_model: ModelName::LS1, hm_method: Method::Accurate, history: TangentialHistory::Force, curvature_floor: CurvatureRegularisation::DEFAULT.floor, curvature_ceiling: CurvatureRegularisation::DEFAULT.ceiling }
     }
 }
 
 impl Material {
+    /// The curvature regularisation of [`Self::curvature_floor`], [`Self::curvature_ceiling`].
+    pub fn curvature(&self) -> CurvatureRegularisation { CurvatureRegularisation { floor: self.curvature_floor, ceiling: self.curvature_ceiling } }
+
     /// The contact law of a model name (paper Table 2, with this material's constants).
     pub fn model(&self, m: ModelName) -> ContactLaw {
         match m {
@@ -223,6 +245,13 @@ impl TriaxialScene {
         if !(0.0..=0.5).contains(&m.poisson) { return Err(Error::range("material.poisson", m.poisson, "0 <= poisson <= 0.5")); }
         if !(m.friction >= 0.0 && m.friction.is_finite()) { return Err(Error::range("material.friction", m.friction, "0 <= friction < inf")); }
         if !(0.0..1.0).contains(&m.local_damping) { return Err(Error::range("material.local_damping", m.local_damping, "0 <= local_damping < 1")); }
+        m.curvature().validate().map_err(|e| match e {
+            curvdem_kernels::Error::InvalidParameter { name, value, range } => {
+                let key = if name.ends_with("floor") { "material.curvature_floor" } else { "material.curvature_ceiling" };
+                Error::range(key, value, range.replace(name, key))
+            }
+            other => Error::from(other),
+        })?;
         if m.prep_model == ModelName::HM { return Err(Error::input("material.prep_model", "step (b) uses an LS model (LS1 or LS2)")); }
         let pr = self.shear_projection();
         if !(pr.steps <= self.protocol.max_shear_steps as f64) {
@@ -273,6 +302,8 @@ impl TriaxialScene {
             friction: self.material.friction,
             local_damping: self.material.local_damping,
             wall: curvdem_kernels::law::WallLaw::LinearSpring { kn: self.material.wall_kn },
+            history: self.material.history,
+            curvature: self.material.curvature(),
             ..Params::default()
         }
     }

@@ -4,6 +4,7 @@
 use crate::error::{check_closed, check_positive, Error};
 use crate::law::{ContactLaw, Interaction, RollingResistance, TangentialHistory, WallLaw};
 use crate::linalg::Vec3;
+use crate::shape::CurvatureRegularisation;
 
 use super::wall::ServoParams;
 
@@ -34,6 +35,11 @@ pub struct Params {
     /// paper's; left out of records when none, so that they read and write as before).
     #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "RollingResistance::is_none"))]
     pub rolling: RollingResistance,
+    /// Curvature regularisation: the floor and ceiling factors of every shape's curvature
+    /// bounds, applied before the HM stiffness (default: the project's 0.01 and 100; left out
+    /// of records when default, so that they read and write as before).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "CurvatureRegularisation::is_default"))]
+    pub curvature: CurvatureRegularisation,
     /// Body acceleration (gravity), m/s².
     pub gravity: Vec3,
     /// Verlet skin, as a fraction of the largest bounding radius, in (0, inf).
@@ -61,6 +67,7 @@ impl Default for Params {
             history: TangentialHistory::Force,
             wall: WallLaw::default(),
             rolling: RollingResistance::None,
+            curvature: CurvatureRegularisation::DEFAULT,
             gravity: Vec3::ZERO,
             skin_fraction: 0.2,
             max_overlap_fraction: crate::tol::DEM_MAX_OVERLAP_FRACTION,
@@ -89,6 +96,7 @@ impl Params {
     /// Checks every field; the error names it and its range.
     pub fn validate(&self) -> Result<(), Error> {
         self.interaction().validate()?;
+        self.curvature.validate()?;
         if !(self.local_damping >= 0.0 && self.local_damping < 1.0) {
             return Err(Error::invalid("local_damping", self.local_damping, "0 <= local_damping < 1"));
         }

@@ -13,7 +13,7 @@ use crate::law::{local_damping_vec, ContactState, ContactStiffness, PairGeometry
 use crate::linalg::{Quat, Vec3};
 use crate::math;
 use crate::phys::hertz_mindlin_elliptic::ContactCurvatures;
-use crate::shape::Shape;
+use crate::shape::{CurvatureRegularisation, Shape};
 
 use super::timestep::timestep_mass;
 use super::wall::{self, box_extent, wall_area, Wall, WallControl};
@@ -130,7 +130,7 @@ impl World {
                     }
                 };
                 let curv = if law.needs_curvatures() {
-                    pair_curvatures(&shape[i], &pi, &shape[j], &pj, &c).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?
+                    pair_curvatures(&shape[i], &pi, &shape[j], &pj, &c, p.curvature).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?
                 } else {
                     ContactCurvatures::default()
                 };
@@ -206,7 +206,7 @@ impl World {
                 };
                 check_overlap(c.delta, size[i], p.max_overlap_fraction).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
                 let curvatures = if !is_sphere[i] && law.needs_curvatures() {
-                    let fr = wall_curvature(&shape[i], &pose, c.point_i).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?;
+                    let fr = wall_curvature(&shape[i], &pose, c.point_i, p.curvature).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?;
                     Some([fr.rho1, fr.rho2])
                 } else {
                     None
@@ -403,17 +403,17 @@ fn check_time_step(k: &ContactStiffness, h2: f64, dt_mass: f64) -> Result<(), Tr
 }
 
 /// Principal curvatures of a curved pair at its contact points, with each shape's curvature
-/// bounds applied (tips and flat faces, see `CURVATURE_CEILING_FACTOR`).
+/// bounds applied with the run's factors `r` (tips and flat faces, see `CURVATURE_CEILING_FACTOR`).
 #[inline]
-fn pair_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, c: &Contact) -> Result<ContactCurvatures, Error> {
-    Ok(crate::geom::contact_curvatures(shape_i, pose_i, shape_j, pose_j, c)?.regularised(shape_i, shape_j))
+fn pair_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, c: &Contact, r: CurvatureRegularisation) -> Result<ContactCurvatures, Error> {
+    Ok(crate::geom::contact_curvatures(shape_i, pose_i, shape_j, pose_j, c)?.regularised_with(shape_i, shape_j, r))
 }
 
 /// Principal curvatures of a curved body at its deepest point `p` against a wall, bounded by
-/// the shape's curvature limits.
+/// the shape's curvature limits with the run's factors `r`.
 #[inline]
-fn wall_curvature(shape: &Shape, pose: &Pose, p: Vec3) -> Result<CurvatureFrame, Error> {
-    Ok(shape.curvature_limits().apply(crate::geom::curvature_frame(shape, pose, p)?))
+fn wall_curvature(shape: &Shape, pose: &Pose, p: Vec3, r: CurvatureRegularisation) -> Result<CurvatureFrame, Error> {
+    Ok(shape.curvature_limits_with(r).apply(crate::geom::curvature_frame(shape, pose, p)?))
 }
 
 /// `|q' − q|` for the sign of `q'` with `q·q' ≥ 0` (both unit): `2 sin(θ/4)` for the rotation

@@ -26,14 +26,17 @@ use crate::linalg::Vec3;
 use crate::math;
 use crate::tol;
 
-/// What the tangential history of a contact stores.
+/// What the tangential history of a contact stores. Serialised as `"Force"`, `"Displacement"`;
+/// read also as `"force"`, `"displacement"` (scene files).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum TangentialHistory {
     /// The tangential force (incremental, paper eq. 1b; YADE). The default.
     #[default]
+    #[cfg_attr(feature = "serde", serde(alias = "force"))]
     Force,
     /// The accumulated tangential displacement (total, `Fs = −ks u`; LIGGGHTS).
+    #[cfg_attr(feature = "serde", serde(alias = "displacement"))]
     Displacement,
 }
 

@@ -20,7 +20,7 @@
 
 use crate::error::{check_positive, Error};
 use crate::linalg::{Quat, Vec3};
-use crate::shape::superellipsoid_curvature::{CURVATURE_CEILING_FACTOR, CURVATURE_FLOOR_FACTOR};
+use crate::shape::superellipsoid_curvature::CurvatureRegularisation;
 use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
 use crate::shape::convex::SweptSegment;
 use crate::shape::{ConvexShape, CurvatureFrame, CurvatureLimits};
@@ -91,8 +91,10 @@ impl Capsule {
     /// `CURVATURE_FLOOR_FACTOR / (h + r)` (the flank's ρII = 0 needs it), at most
     /// `CURVATURE_CEILING_FACTOR / r` (`1/r` is inside).
     pub fn curvature_limits(&self) -> CurvatureLimits {
-        CurvatureLimits { rho_min: CURVATURE_FLOOR_FACTOR / (self.half_length + self.radius), rho_max: CURVATURE_CEILING_FACTOR / self.radius }
+        self.curvature_limits_with(CurvatureRegularisation::DEFAULT)
     }
+    /// The curvature bounds with the factors of `r` (`floor / (h + r)`, `ceiling / r`).
+    pub fn curvature_limits_with(&self, r: CurvatureRegularisation) -> CurvatureLimits { r.limits(self.half_length + self.radius, self.radius) }
 }
 
 /// A posed capsule: support `c + axis_end(n·a) a + r n` (`a` the world axis) and the
@@ -158,6 +160,6 @@ impl ConvexShape for Capsule {
         CapsuleSupport { c: centre, q, axis: q.rotate(Vec3::Z), h: self.half_length, r: self.radius }
     }
     fn curvature(&self, p: Vec3) -> CurvatureFrame { Capsule::curvature(self, p) }
-    fn curvature_limits(&self) -> CurvatureLimits { Capsule::curvature_limits(self) }
+    fn curvature_limits_with(&self, r: CurvatureRegularisation) -> CurvatureLimits { Capsule::curvature_limits_with(self, r) }
     fn swept_segment(&self) -> Option<SweptSegment> { Some(SweptSegment { half_length: self.half_length, radius: self.radius }) }
 }

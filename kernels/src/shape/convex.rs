@@ -10,7 +10,7 @@
 use crate::error::{check_positive, Error};
 use crate::linalg::{Quat, Vec3};
 use crate::shape::support_map::SupportMap;
-use crate::shape::{CurvatureFrame, CurvatureLimits};
+use crate::shape::{CurvatureFrame, CurvatureLimits, CurvatureRegularisation};
 
 /// A body that is the set of points within `radius` of the body-z segment from
 /// `(0, 0, −half_length)` to `(0, 0, half_length)`: a capsule, or a sphere (`half_length = 0`).
@@ -77,8 +77,11 @@ pub trait ConvexShape {
 
     /// Principal curvatures at the surface point `p` (`dir1` in the body frame).
     fn curvature(&self, p: Vec3) -> CurvatureFrame;
-    /// Bounds applied to the curvatures before they enter the HM stiffness.
-    fn curvature_limits(&self) -> CurvatureLimits;
+    /// Bounds applied to the curvatures before they enter the HM stiffness, with the factors
+    /// of `r` (see [`CurvatureRegularisation`]).
+    fn curvature_limits_with(&self, r: CurvatureRegularisation) -> CurvatureLimits;
+    /// [`Self::curvature_limits_with`] the default factors.
+    fn curvature_limits(&self) -> CurvatureLimits { self.curvature_limits_with(CurvatureRegularisation::DEFAULT) }
     /// The body as a sphere-swept segment, when it is one: the dispatcher then takes the
     /// closed-form contacts ([`crate::geom::contact_capsule_capsule()`],
     /// [`crate::geom::contact_capsule_plane()`]). `None` (the default): the generic routines.

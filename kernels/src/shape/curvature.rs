@@ -2,7 +2,7 @@
 //! principal curvatures of one surface at a point, and those of two surfaces at a contact.
 
 use crate::linalg::Vec3;
-use crate::shape::Shape;
+use crate::shape::{CurvatureRegularisation, Shape};
 
 /// Principal curvatures and the direction of the larger one at a surface point.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -56,8 +56,12 @@ impl ContactCurvatures {
     /// kept: what the HM stiffness uses. A sphere's `1/r` lies inside its bounds, so spheres
     /// pass unchanged.
     #[inline]
-    pub fn regularised(self, shape_i: &Shape, shape_j: &Shape) -> Self {
-        let (li, lj) = (shape_i.curvature_limits(), shape_j.curvature_limits());
+    pub fn regularised(self, shape_i: &Shape, shape_j: &Shape) -> Self { self.regularised_with(shape_i, shape_j, CurvatureRegularisation::DEFAULT) }
+
+    /// [`Self::regularised`] with the factors of `r` ([`Shape::curvature_limits_with`]).
+    #[inline]
+    pub fn regularised_with(self, shape_i: &Shape, shape_j: &Shape, r: CurvatureRegularisation) -> Self {
+        let (li, lj) = (shape_i.curvature_limits_with(r), shape_j.curvature_limits_with(r));
         ContactCurvatures { rho1_i: li.clamp(self.rho1_i), rho2_i: li.clamp(self.rho2_i), rho1_j: lj.clamp(self.rho1_j), rho2_j: lj.clamp(self.rho2_j), omega: self.omega }
     }
 }

@@ -17,7 +17,7 @@ pub mod support_map;
 
 pub use convex::{ConvexShape, SweptSegment};
 pub use curvature::{ContactCurvatures, CurvatureFrame};
-pub use superellipsoid_curvature::{curvature_from_gradient_hessian, CurvatureLimits};
+pub use superellipsoid_curvature::{curvature_from_gradient_hessian, CurvatureLimits, CurvatureRegularisation};
 pub use superellipsoid_surface::ParamDerivatives;
 
 use crate::error::Error;
@@ -95,6 +95,8 @@ impl Shape {
     pub fn swept_segment(&self) -> Option<SweptSegment> { each_shape!(self, s => s.swept_segment()) }
     /// Curvature bounds of the HM stiffness.
     pub fn curvature_limits(&self) -> CurvatureLimits { each_shape!(self, s => ConvexShape::curvature_limits(s)) }
+    /// Curvature bounds of the HM stiffness with the factors of `r`.
+    pub fn curvature_limits_with(&self, r: CurvatureRegularisation) -> CurvatureLimits { each_shape!(self, s => ConvexShape::curvature_limits_with(s, r)) }
     /// [`Self::curvature`] clamped by [`Self::curvature_limits`]: what the HM stiffness uses.
     pub fn curvature_regularized(&self, p: Vec3) -> CurvatureFrame { self.curvature_limits().apply(self.curvature(p)) }
 }

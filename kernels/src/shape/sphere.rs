@@ -2,7 +2,7 @@
 
 use crate::error::{check_positive, Error};
 use crate::linalg::{Quat, Vec3};
-use crate::shape::superellipsoid_curvature::{CURVATURE_CEILING_FACTOR, CURVATURE_FLOOR_FACTOR};
+use crate::shape::superellipsoid_curvature::CurvatureRegularisation;
 use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
 use crate::shape::convex::SweptSegment;
 use crate::shape::{ConvexShape, CurvatureFrame, CurvatureLimits};
@@ -31,8 +31,10 @@ impl Sphere {
     pub fn inertia_per_density(&self) -> Vec3 { Vec3::splat(8.0 / 15.0 * crate::math::PI * crate::math::powi(self.radius, 5)) }
     /// Curvature bounds of the HM stiffness (same factors as the superellipsoid; `1/r` is inside).
     pub fn curvature_limits(&self) -> CurvatureLimits {
-        CurvatureLimits { rho_min: CURVATURE_FLOOR_FACTOR / self.radius, rho_max: CURVATURE_CEILING_FACTOR / self.radius }
+        self.curvature_limits_with(CurvatureRegularisation::DEFAULT)
     }
+    /// The curvature bounds with the factors of `r` (`floor / r`, `ceiling / r`).
+    pub fn curvature_limits_with(&self, r: CurvatureRegularisation) -> CurvatureLimits { r.limits(self.radius, self.radius) }
     /// Curvature of a sphere at the surface point `p`: ρI = ρII = 1/r, `dir1` a deterministic
     /// unit tangent (umbilic). Exact.
     pub fn curvature(&self, p: Vec3) -> CurvatureFrame {
@@ -93,6 +95,6 @@ impl ConvexShape for Sphere {
     #[inline]
     fn posed(&self, centre: Vec3, _q: Quat, _scale: f64) -> SphereSupport { SphereSupport { c: centre, r: self.radius } }
     fn curvature(&self, p: Vec3) -> CurvatureFrame { Sphere::curvature(self, p) }
-    fn curvature_limits(&self) -> CurvatureLimits { Sphere::curvature_limits(self) }
+    fn curvature_limits_with(&self, r: CurvatureRegularisation) -> CurvatureLimits { Sphere::curvature_limits_with(self, r) }
     fn swept_segment(&self) -> Option<SweptSegment> { Some(SweptSegment { half_length: 0.0, radius: self.radius }) }
 }

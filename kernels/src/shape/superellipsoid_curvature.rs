@@ -79,6 +79,50 @@ pub const CURVATURE_FLOOR_FACTOR: f64 = 0.01;
 /// nowhere (on the grid) for ε ≤ 1.2.
 pub const CURVATURE_CEILING_FACTOR: f64 = 100.0;
 
+/// The curvature regularisation of a run: the floor and ceiling factors of every shape's
+/// [`CurvatureLimits`] (`rho_min = floor / L_flat`, `rho_max = ceiling / L_sharp`, with the
+/// shape's largest and smallest length: semi-axes, `h + r` and `r` for a capsule, `r` for a
+/// sphere). A loop choice (`dem::Params::curvature`); the default is
+/// ([`CURVATURE_FLOOR_FACTOR`], [`CURVATURE_CEILING_FACTOR`]). Valid range
+/// ([`Self::validate`]): `0 < floor <= 1 <= ceiling < inf`, so that a sphere's `1/r` is never
+/// changed and `A + B > 0` at every contact. Effect: where both bodies' curvatures are floored
+/// (flat faces pressed together) `R* ∝ 1/floor`, so the HM normal force at a given overlap
+/// scales as `floor^(-1/2)` (`kernels/tests/dem_curvature_regularisation.rs`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
+pub struct CurvatureRegularisation {
+    /// Floor factor, in (0, 1].
+    pub floor: f64,
+    /// Ceiling factor, in [1, inf).
+    pub ceiling: f64,
+}
+
+impl CurvatureRegularisation {
+    /// The project's default factors.
+    pub const DEFAULT: CurvatureRegularisation = CurvatureRegularisation { floor: CURVATURE_FLOOR_FACTOR, ceiling: CURVATURE_CEILING_FACTOR };
+    /// True for [`Self::DEFAULT`] (records leave it out, so that they read and write as before).
+    pub fn is_default(&self) -> bool { *self == Self::DEFAULT }
+    /// The limits for a shape whose flattest length is `l_flat` and sharpest `l_sharp`, m.
+    #[inline]
+    pub fn limits(&self, l_flat: f64, l_sharp: f64) -> CurvatureLimits { CurvatureLimits { rho_min: self.floor / l_flat, rho_max: self.ceiling / l_sharp } }
+    /// Checks `0 < floor <= 1` and `1 <= ceiling < inf`; the error names `curvature.floor` or
+    /// `curvature.ceiling`.
+    pub fn validate(&self) -> Result<(), crate::error::Error> {
+        if !(self.floor > 0.0 && self.floor <= 1.0) {
+            return Err(crate::error::Error::invalid("curvature.floor", self.floor, "0 < curvature.floor <= 1 (a sphere's 1/r stays inside)"));
+        }
+        if !(self.ceiling >= 1.0 && self.ceiling < f64::INFINITY) {
+            return Err(crate::error::Error::invalid("curvature.ceiling", self.ceiling, "1 <= curvature.ceiling < inf (a sphere's 1/r stays inside)"));
+        }
+        Ok(())
+    }
+}
+
+impl Default for CurvatureRegularisation {
+    fn default() -> Self { Self::DEFAULT }
+}
+
 /// Bounds applied to principal curvatures before they enter the HM stiffness.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -289,10 +333,14 @@ impl Superellipsoid {
     /// The curvature bounds of the HM stiffness for this shape:
     /// `rho_min = CURVATURE_FLOOR_FACTOR / max(rx, ry, rz)`,
     /// `rho_max = CURVATURE_CEILING_FACTOR / min(rx, ry, rz)`. For a sphere `1/r` is inside.
-    pub fn curvature_limits(&self) -> CurvatureLimits {
+    pub fn curvature_limits(&self) -> CurvatureLimits { self.curvature_limits_with(CurvatureRegularisation::DEFAULT) }
+
+    /// The curvature bounds with the factors of `r` (`floor / max(rx, ry, rz)`,
+    /// `ceiling / min(rx, ry, rz)`).
+    pub fn curvature_limits_with(&self, r: CurvatureRegularisation) -> CurvatureLimits {
         let rmax = self.rx.max(self.ry).max(self.rz);
         let rmin = self.rx.min(self.ry).min(self.rz);
-        CurvatureLimits { rho_min: CURVATURE_FLOOR_FACTOR / rmax, rho_max: CURVATURE_CEILING_FACTOR / rmin }
+        r.limits(rmax, rmin)
     }
 
     /// [`Self::curvature`] clamped by [`Self::curvature_limits`]: what the HM stiffness uses.

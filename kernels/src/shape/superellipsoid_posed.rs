@@ -7,7 +7,7 @@
 use crate::error::Error;
 use crate::linalg::{Quat, Vec3};
 use crate::shape::superellipsoid::Superellipsoid;
-use crate::shape::{ConvexShape, CurvatureFrame, CurvatureLimits};
+use crate::shape::{ConvexShape, CurvatureFrame, CurvatureLimits, CurvatureRegularisation};
 
 /// The constants of the ε1 = ε2 support map and Hessian of one shape, computed once per pair
 /// by [`SuperellipsoidSupport::new`]: `κ = ε/(2 − ε)`, the Hessian
@@ -111,5 +111,5 @@ impl ConvexShape for Superellipsoid {
         SuperellipsoidSupport::new(self, centre, q, scale)
     }
     fn curvature(&self, p: Vec3) -> CurvatureFrame { Superellipsoid::curvature(self, p) }
-    fn curvature_limits(&self) -> CurvatureLimits { Superellipsoid::curvature_limits(self) }
+    fn curvature_limits_with(&self, r: CurvatureRegularisation) -> CurvatureLimits { Superellipsoid::curvature_limits_with(self, r) }
 }

@@ -1,0 +1,360 @@
+//! `curvdem study dt`: the time step against the accuracy of a whole triaxial test, and the
+//! three contact models' cost against their deviation from HM.
+//!
+//! For each group, one specimen is prepared by the laboratory ([`triaxial::run`], paper
+//! steps (a)–(d), into `WORK/G*/`) and its consolidated HM configuration is sheared
+//! (compression, `σ3 = 100 kPa`) to `strain` once per time-step fraction `f` of the critical
+//! step (`World::critical_timestep` of the consolidated specimen; `f <= 1` through
+//! `set_dt_fraction`, with the loop's per-contact step check; `f > 1` forced, which turns that
+//! check off and leaves the energy and overlap watchdogs), and once at the reference fraction.
+//! The curve error of a run is the largest difference over the test of its q/p (eq. 6) and εv
+//! from the reference run's, record by record (the records are taken at the same axial strains:
+//! every 2e-4 below 1 %, every 2e-3 above). A run the loop stops reports the watchdog's message
+//! and the strain it reached. The cost is the thread's CPU time per 1 % of axial strain
+//! ([`super::CpuClock`]).
+//!
+//! The model comparison shears the HM, LS1 and LS2 specimens of the same group (LS from the HM
+//! configuration, step (d)) at one common step, `model_fraction` times the smallest of their
+//! critical steps, and reports each one's cost per 1 % and its largest deviation from HM in
+//! q/p and εv over the test.
+
+use std::path::{Path, PathBuf};
+
+use curvdem_output::plot::{Axis, Chart, Series, Style};
+
+use crate::checkpoint;
+use crate::error::{Error, Result};
+use crate::io_util::write_atomic;
+use crate::protocol::{self, Loading, ShearState};
+use crate::record::Record;
+use crate::specimen::Group;
+use crate::triaxial::{self, ModelName, RunOptions, TriaxialScene};
+use crate::world_rig::DemRig;
+use crate::protocol::Rig;
+
+use super::CpuClock;
+
+/// The study's inputs (the defaults are the committed charts').
+#[derive(Clone, Debug)]
+pub struct DtStudy {
+    /// Groups (default G1 and G3).
+    pub groups: Vec<Group>,
+    /// Grains per specimen (default 300).
+    pub particles: usize,
+    /// Specimen seed.
+    pub seed: u64,
+    /// Axial strain of each shear, in (0, 0.4] (default 0.005).
+    pub strain: f64,
+    /// The time-step fractions studied, each in (0, 10] (default 0.05 … 1, then 1.25 … 4
+    /// beyond the critical step).
+    pub fractions: Vec<f64>,
+    /// The fraction of the reference run, in (0, 10], below every studied fraction (default 0.025).
+    pub reference: f64,
+    /// Shear HM, LS1 and LS2 at one step for the model comparison (default true).
+    pub models: bool,
+    /// The common step of the model comparison as a fraction of the smallest of the models'
+    /// critical steps, in (0, 1] (default 0.2, the laboratory's).
+    pub model_fraction: f64,
+    /// Where the specimens are prepared (reused when present: `--resume` semantics).
+    pub work: PathBuf,
+    /// No progress lines.
+    pub quiet: bool,
+}
+
+impl Default for DtStudy {
+    fn default() -> Self {
+        DtStudy {
+            groups: vec![Group::G1, Group::G3],
+            particles: 300,
+            seed: 1,
+            strain: 0.005,
+            fractions: vec![0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.85, 1.0, 1.25, 1.5, 2.0, 3.0, 4.0],
+            reference: 0.025,
+            models: true,
+            model_fraction: 0.2,
+            work: PathBuf::from("study-work"),
+            quiet: false,
+        }
+    }
+}
+
+impl DtStudy {
+    /// Checks every field; errors name it and its range.
+    pub fn validate(&self) -> Result<()> {
+        if self.groups.is_empty() { return Err(Error::input("groups", "give at least one of G1, G2, G3")); }
+        if self.particles < triaxial::MIN_PARTICLES { return Err(Error::range("particles", self.particles, format!("{} <= particles", triaxial::MIN_PARTICLES))); }
+        if !(self.strain > 0.0 && self.strain <= 0.4) { return Err(Error::range("strain", self.strain, "0 < strain <= 0.4")); }
+        if self.fractions.is_empty() { return Err(Error::input("fractions", "give at least one time-step fraction")); }
+        for &f in &self.fractions {
+            if !(f > 0.0 && f <= 10.0) { return Err(Error::range("fractions", f, "0 < fraction <= 10")); }
+        }
+        if !(self.reference > 0.0 && self.reference <= 10.0) { return Err(Error::range("reference", self.reference, "0 < reference <= 10")); }
+        let smallest = self.fractions.iter().cloned().fold(f64::INFINITY, f64::min);
+        if self.reference >= smallest { return Err(Error::range("reference", self.reference, format!("0 < reference < {smallest} (the smallest studied fraction)"))); }
+        if !(self.model_fraction > 0.0 && self.model_fraction <= 1.0) { return Err(Error::range("model_fraction", self.model_fraction, "0 < model_fraction <= 1")); }
+        Ok(())
+    }
+}
+
+/// One shear of the time-step study.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct DtRow {
+    /// `G1`, `G2`, `G3`.
+    pub group: String,
+    /// `reference` or `study`.
+    pub role: String,
+    /// Time step over the critical step.
+    pub dt_fraction: f64,
+    /// Time step, s.
+    pub dt: f64,
+    /// Steps done.
+    pub steps: u64,
+    /// Axial strain reached.
+    pub strain: f64,
+    /// CPU time of the shear, s.
+    pub cpu_s: f64,
+    /// CPU time per 1 % of axial strain, s.
+    pub cpu_s_per_pct: f64,
+    /// Largest |q/p − q/p_ref| over the records both runs have.
+    pub qp_error: f64,
+    /// Largest |εv − εv_ref| over the records both runs have.
+    pub ev_error: f64,
+    /// `ok`, or `stopped` (the loop refused a step).
+    pub status: String,
+    /// The loop's message when stopped (the watchdog's trip), else empty.
+    pub watchdog: String,
+}
+
+/// One shear of the model comparison.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ModelRow {
+    /// `G1`, `G2`, `G3`.
+    pub group: String,
+    /// `HM`, `LS1`, `LS2`.
+    pub model: String,
+    /// The common time step, s.
+    pub dt: f64,
+    /// It over this model's own critical step.
+    pub dt_fraction_own: f64,
+    /// Steps done.
+    pub steps: u64,
+    /// Axial strain reached.
+    pub strain: f64,
+    /// CPU time per 1 % of axial strain, s.
+    pub cpu_s_per_pct: f64,
+    /// Cost over HM's.
+    pub cost_over_hm: f64,
+    /// Largest |q/p − q/p_HM| over the test.
+    pub qp_dev: f64,
+    /// Largest |εv − εv_HM| over the test.
+    pub ev_dev: f64,
+    /// `ok` or `stopped`.
+    pub status: String,
+    /// The loop's message when stopped.
+    pub watchdog: String,
+}
+
+/// What the study produced.
+#[derive(Clone, Debug, Default)]
+pub struct DtReport {
+    /// The time-step study.
+    pub dt: Vec<DtRow>,
+    /// The model comparison.
+    pub models: Vec<ModelRow>,
+}
+
+/// A finished or stopped shear.
+struct Shear {
+    records: Vec<Record>,
+    steps: u64,
+    strain: f64,
+    cpu: f64,
+    dt: f64,
+    stopped: Option<String>,
+}
+
+/// Largest |a − b| of q/p and of εv over the records both have.
+fn curve_difference(a: &[Record], b: &[Record]) -> (f64, f64) {
+    a.iter().zip(b).fold((0.0f64, 0.0f64), |(q, v), (x, y)| (q.max((x.qp - y.qp).abs()), v.max((x.ev - y.ev).abs())))
+}
+
+/// Shears a consolidated world to `scene.protocol.final_strain` at `dt`.
+fn shear(world: &curvdem_kernels::dem::World, scene: &TriaxialScene, dt: f64, force: bool) -> Result<Shear> {
+    let mut rig = DemRig::from_world(world.clone(), dt / world.critical_timestep());
+    rig.world.set_dt(dt, force)?;
+    rig.set_friction(scene.material.friction);
+    let mut state = ShearState::start(&rig, Loading::Compression);
+    let d50 = scene.gsd.diameter_at(0.5);
+    let mut records = Vec::new();
+    let clock = CpuClock::start();
+    let r = protocol::shear(&mut rig, &mut state, &scene.protocol, d50, scene.material.density, u64::MAX, &mut |r: &Record| { records.push(r.clone()); Ok(()) }, &mut |_| {});
+    let cpu = clock.seconds();
+    let strain = state.axial_strain(&rig).abs();
+    let stopped = match r {
+        Ok(()) => None,
+        Err(e @ (Error::Step(_) | Error::Kernel(_))) => Some(e.to_string()),
+        Err(e) => return Err(e),
+    };
+    Ok(Shear { records, steps: state.steps, strain, cpu, dt, stopped })
+}
+
+/// The laboratory scene of one group's specimens.
+fn scene_of(s: &DtStudy, group: Group) -> TriaxialScene {
+    // The three specimens always (one preparation serves both parts of the study).
+    TriaxialScene { group, particles: s.particles, seed: s.seed, models: vec![ModelName::HM, ModelName::LS1, ModelName::LS2], loadings: vec![Loading::Compression], ..TriaxialScene::default() }
+}
+
+/// Prepares (or finds) a group's consolidated specimens; returns the scene of the shears
+/// (`final_strain = strain`) and the consolidated worlds by model.
+fn prepare(s: &DtStudy, group: Group) -> Result<(TriaxialScene, Vec<(ModelName, curvdem_kernels::dem::World)>)> {
+    let mut prep = scene_of(s, group);
+    // The laboratory's own shear is a token 1e-4 (its records are not used).
+    prep.protocol.final_strain = 1e-4;
+    let dir = s.work.join(group.name());
+    triaxial::run(&prep, &RunOptions { out: dir.clone(), resume: true, force: false, quiet: s.quiet, stop_after: None })?;
+    let mut worlds = Vec::new();
+    for &m in prep.models.iter().take(if s.models { 3 } else { 1 }) {
+        let p = dir.join(format!("{}-{}.world.json", group.name(), m.name()));
+        worlds.push((m, checkpoint::load_checkpoint(&p)?.world));
+    }
+    let mut scene = prep;
+    scene.protocol.final_strain = s.strain;
+    Ok((scene, worlds))
+}
+
+fn say(quiet: bool, m: &str) {
+    if !quiet {
+        eprintln!("study: {m}");
+    }
+}
+
+/// Runs the study (see the module documentation).
+pub fn run(s: &DtStudy) -> Result<DtReport> {
+    s.validate()?;
+    let mut rep = DtReport::default();
+    for &g in &s.groups {
+        let (scene, worlds) = prepare(s, g)?;
+        let hm = &worlds[0].1;
+        let crit = hm.critical_timestep();
+        let mut fr: Vec<f64> = s.fractions.clone();
+        fr.sort_by(f64::total_cmp);
+        let reference = shear(hm, &scene, s.reference * crit, false)?;
+        if let Some(m) = &reference.stopped {
+            return Err(Error::input("reference", format!("the reference run of {} at {} of the critical step stopped: {m}", g.name(), s.reference)));
+        }
+        let row = |role: &str, f: f64, sh: &Shear| {
+            let (q, v) = curve_difference(&sh.records, &reference.records);
+            DtRow {
+                group: g.name().into(),
+                role: role.into(),
+                dt_fraction: f,
+                dt: sh.dt,
+                steps: sh.steps,
+                strain: sh.strain,
+                cpu_s: sh.cpu,
+                cpu_s_per_pct: if sh.strain > 0.0 { sh.cpu / (100.0 * sh.strain) } else { f64::NAN },
+                qp_error: q,
+                ev_error: v,
+                status: if sh.stopped.is_some() { "stopped".into() } else { "ok".into() },
+                watchdog: sh.stopped.clone().unwrap_or_default(),
+            }
+        };
+        rep.dt.push(row("reference", s.reference, &reference));
+        say(s.quiet, &format!("{} reference f = {}: {} steps, {:.1} s CPU", g.name(), s.reference, reference.steps, reference.cpu));
+        for &f in &fr {
+            let sh = shear(hm, &scene, f * crit, f > 1.0)?;
+            let r = row("study", f, &sh);
+            say(s.quiet, &format!("{} f = {f}: {} steps, {:.1} s CPU, |Δq/p| {:.2e}, |Δεv| {:.2e}, {} {}", g.name(), r.steps, r.cpu_s, r.qp_error, r.ev_error, r.status, r.watchdog));
+            rep.dt.push(r);
+        }
+        if s.models && worlds.len() > 1 {
+            let dt = s.model_fraction * worlds.iter().map(|(_, w)| w.critical_timestep()).fold(f64::INFINITY, f64::min);
+            let runs = worlds.iter().map(|(m, w)| Ok((*m, w.critical_timestep(), shear(w, &scene, dt, false)?))).collect::<Result<Vec<_>>>()?;
+            let hm_run = &runs[0].2;
+            let hm_cost = hm_run.cpu / (100.0 * hm_run.strain);
+            for (m, crit_m, sh) in &runs {
+                let (q, v) = curve_difference(&sh.records, &hm_run.records);
+                let cost = sh.cpu / (100.0 * sh.strain);
+                let r = ModelRow {
+                    group: g.name().into(),
+                    model: m.name().into(),
+                    dt,
+                    dt_fraction_own: dt / crit_m,
+                    steps: sh.steps,
+                    strain: sh.strain,
+                    cpu_s_per_pct: cost,
+                    cost_over_hm: cost / hm_cost,
+                    qp_dev: q,
+                    ev_dev: v,
+                    status: if sh.stopped.is_some() { "stopped".into() } else { "ok".into() },
+                    watchdog: sh.stopped.clone().unwrap_or_default(),
+                };
+                say(s.quiet, &format!("{} {} at dt {:.3e} s: {:.2} s CPU per 1 %, {:.2}× HM, |Δq/p| {:.3}, |Δεv| {:.2e}", r.group, r.model, dt, r.cpu_s_per_pct, r.cost_over_hm, r.qp_dev, r.ev_dev));
+                rep.models.push(r);
+            }
+        }
+    }
+    Ok(rep)
+}
+
+fn csv_bytes<T: serde::Serialize>(rows: &[T], name: &str) -> Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        w.serialize(r).map_err(|e| Error::parse(name, e))?;
+    }
+    w.into_inner().map_err(|e| Error::parse(name, e.into_error()))
+}
+
+/// The charts of a report: error against cost, error against the fraction, and (with the
+/// model comparison) the models' deviation from HM against their cost.
+pub fn charts(rep: &DtReport) -> Vec<(&'static str, Chart)> {
+    let groups: Vec<String> = {
+        let mut g: Vec<String> = rep.dt.iter().map(|r| r.group.clone()).collect();
+        g.dedup();
+        g
+    };
+    let ok = |r: &&DtRow| r.role == "study" && r.status == "ok";
+    let mut cost = Chart::new("Time step: curve error against cost (triaxial compression)", Axis::log("CPU time per 1 % axial strain, s"), Axis::log("largest error against the reference run"));
+    let mut frac = Chart::new("Time step: curve error against dt / dt_crit (stopped runs left out)", Axis::log("dt / critical step"), Axis::log("largest error against the reference run"));
+    for g in &groups {
+        let rows: Vec<&DtRow> = rep.dt.iter().filter(|r| &r.group == g).filter(ok).collect();
+        cost = cost
+            .with(Series::new(format!("{g} q/p"), rows.iter().map(|r| (r.cpu_s_per_pct, r.qp_error)).collect(), Style::LinePoints))
+            .with(Series::new(format!("{g} εv"), rows.iter().map(|r| (r.cpu_s_per_pct, r.ev_error)).collect(), Style::Dashed));
+        frac = frac
+            .with(Series::new(format!("{g} q/p"), rows.iter().map(|r| (r.dt_fraction, r.qp_error)).collect(), Style::LinePoints))
+            .with(Series::new(format!("{g} εv"), rows.iter().map(|r| (r.dt_fraction, r.ev_error)).collect(), Style::Dashed));
+    }
+    let mut out = vec![("dt_error_cost.svg", cost), ("dt_error_fraction.svg", frac)];
+    if !rep.models.is_empty() {
+        let mut m = Chart::new("Contact models at one time step: deviation from HM against cost", Axis::log("CPU time per 1 % axial strain, s"), Axis::linear("largest deviation from HM over the test"));
+        for g in &groups {
+            let rows: Vec<&ModelRow> = rep.models.iter().filter(|r| &r.group == g && r.model != "HM").collect();
+            let hm: Vec<&ModelRow> = rep.models.iter().filter(|r| &r.group == g && r.model == "HM").collect();
+            let pts = |f: fn(&ModelRow) -> f64| hm.iter().chain(rows.iter()).map(|r| (r.cpu_s_per_pct, f(r))).collect::<Vec<_>>();
+            m = m.with(Series::new(format!("{g} q/p (HM, LS1, LS2)"), pts(|r| r.qp_dev), Style::LinePoints)).with(Series::new(format!("{g} εv × 10 (HM, LS1, LS2)"), pts(|r| 10.0 * r.ev_dev), Style::Dashed));
+        }
+        out.push(("dt_models.svg", m));
+    }
+    out
+}
+
+/// Writes `dt_study.csv`, `dt_models.csv` (with the comparison) and the charts into `dir`.
+pub fn write(rep: &DtReport, dir: &Path) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io("creating", dir, e))?;
+    let mut written = Vec::new();
+    let p = dir.join("dt_study.csv");
+    write_atomic(&p, &csv_bytes(&rep.dt, "dt_study.csv")?).map_err(Error::Write)?;
+    written.push(p);
+    if !rep.models.is_empty() {
+        let p = dir.join("dt_models.csv");
+        write_atomic(&p, &csv_bytes(&rep.models, "dt_models.csv")?).map_err(Error::Write)?;
+        written.push(p);
+    }
+    for (name, c) in charts(rep) {
+        let p = dir.join(name);
+        write_atomic(&p, c.to_svg().as_bytes()).map_err(Error::Write)?;
+        written.push(p);
+    }
+    Ok(written)
+}

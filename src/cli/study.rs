@@ -1,0 +1,85 @@
+//! `curvdem study …`: accuracy against cost over a whole triaxial test (curvdem-lab's
+//! `study` module does the work; this is its front).
+
+use std::path::PathBuf;
+
+use curvdem_lab::specimen::Group;
+use curvdem_lab::study::dt::{self, DtStudy};
+
+use crate::cli::error::Result;
+
+/// The studies.
+#[derive(clap::Subcommand, Debug)]
+pub enum StudyCommand {
+    /// The time step from 0.05 to 1 of the critical step (and beyond, forced): each
+    /// triaxial curve's error against a small-step reference run, against CPU time; where the
+    /// loop stops and what its watchdog reports; and HM, LS1, LS2 at one step (cost per 1 %
+    /// of shear against their deviation from HM). Writes dt_study.csv, dt_models.csv and
+    /// dt_*.svg into --out.
+    Dt(DtArgs),
+}
+
+/// Flags of `curvdem study dt`.
+#[derive(clap::Args, Debug)]
+pub struct DtArgs {
+    /// Particle groups (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "G1,G3")]
+    pub groups: Vec<String>,
+    /// Grains per specimen.
+    #[arg(long, default_value_t = 300)]
+    pub particles: usize,
+    /// Specimen seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Axial strain of each shear.
+    #[arg(long, default_value_t = 0.005)]
+    pub strain: f64,
+    /// Time-step fractions of the critical step (comma-separated; above 1 forced).
+    #[arg(long, value_delimiter = ',', default_value = "0.05,0.1,0.2,0.35,0.5,0.7,0.85,1,1.25,1.5,2,3,4")]
+    pub fractions: Vec<f64>,
+    /// The reference run's fraction (below every studied one).
+    #[arg(long, default_value_t = 0.025)]
+    pub reference: f64,
+    /// Leave out the HM / LS1 / LS2 comparison.
+    #[arg(long)]
+    pub no_models: bool,
+    /// The comparison's common step, as a fraction of the smallest critical step of the models.
+    #[arg(long, default_value_t = 0.2)]
+    pub model_fraction: f64,
+    /// Where the specimens are prepared (reused when present).
+    #[arg(long, default_value = "study-work")]
+    pub work: PathBuf,
+    /// Where the CSV and SVG files go.
+    #[arg(long, default_value = "reference/charts")]
+    pub out: PathBuf,
+    /// No progress lines.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// `curvdem study`.
+pub fn run(c: StudyCommand) -> Result<()> {
+    match c {
+        StudyCommand::Dt(a) => {
+            let s = DtStudy {
+                groups: a.groups.iter().map(|g| Group::parse(g)).collect::<Result<_, _>>()?,
+                particles: a.particles,
+                seed: a.seed,
+                strain: a.strain,
+                fractions: a.fractions,
+                reference: a.reference,
+                models: !a.no_models,
+                model_fraction: a.model_fraction,
+                work: a.work,
+                quiet: a.quiet,
+            };
+            let t0 = std::time::Instant::now();
+            let rep = dt::run(&s)?;
+            for p in dt::write(&rep, &a.out)? {
+                println!("wrote {}", p.display());
+            }
+            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            Ok(())
+        }
+    }
+}

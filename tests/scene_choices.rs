@@ -1,0 +1,121 @@
+//! The loop choices of issue 16 as scene keys: the curvature regularisation (`[model]
+//! curvature_floor`, `curvature_ceiling` of `curvdem run`; `[material] curvature_floor`,
+//! `curvature_ceiling` of the laboratory) and the tangential history rule (`[model] history`;
+//! `[material] history`). Each reaches `dem::Params`, changes the run as expected, is recorded
+//! in the manifest when not the default, and a bad value is refused naming the key and its
+//! range. The curvature factors' effect on the forces is checked in
+//! `kernels/tests/dem_curvature_regularisation.rs` (a factor 4 halves the force of clamped
+//! contacts).
+
+use curvdem_kernels::law::TangentialHistory;
+use curvdem_kernels::shape::CurvatureRegularisation;
+use curvdem_lab::scene::RunScene;
+use curvdem_lab::triaxial::{ModelName, TriaxialScene};
+use std::path::PathBuf;
+
+const BOX: &str = "[box]\nlo = [0.0, 0.0, 0.0]\nhi = [2.0e-3, 2.0e-3, 2.0e-3]\n";
+const GRID: &str = "[particles]\ngrid = { n = [3, 3, 3], r0 = 3e-4, seed = 3 }\ndensity = 2650e6\n";
+const HM: &str = "[model]\nkind = \"hm\"\nshear_modulus = 29e9\npoisson = 0.31\n";
+const LS: &str = "[model]\nkind = \"ls\"\nkn = 3e5\nks = 3e5\n";
+const WALLS: &str = "[walls]\ncontrol = [\"fixed\", \"fixed\", \"fixed\", \"fixed\", \"fixed\", \"velocity:0.01\"]\n";
+const RUN: &str = "[run]\nsteps = 1000\ndt_fraction = 0.3\n";
+
+fn path(name: &str, text: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("scene_choices").join(name);
+    std::fs::create_dir_all(&d).unwrap();
+    let p = d.join("s.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn load(name: &str, text: &str) -> curvdem_lab::Result<RunScene> { RunScene::load(&path(name, text)) }
+
+fn err(name: &str, text: &str) -> String { load(name, text).and_then(|s| s.params().map(|_| ())).unwrap_err().to_string() }
+
+#[test]
+fn run_scene_curvature_factors_reach_the_params() {
+    let s = load("curv", &format!("{BOX}{GRID}{HM}curvature_floor = 0.05\ncurvature_ceiling = 400.0\n{WALLS}{RUN}")).unwrap();
+    assert_eq!(s.params().unwrap().curvature, CurvatureRegularisation { floor: 0.05, ceiling: 400.0 });
+    let d = load("curv-default", &format!("{BOX}{GRID}{HM}{WALLS}{RUN}")).unwrap();
+    assert_eq!(d.params().unwrap().curvature, CurvatureRegularisation::DEFAULT);
+    // recorded in the manifest (every key of the scene file)
+    let m = curvdem_lab::scene::manifest(&path("curv", &format!("{BOX}{GRID}{HM}curvature_floor = 0.05\ncurvature_ceiling = 400.0\n{WALLS}{RUN}")), &s).unwrap();
+    assert_eq!(m.inputs.get("model.curvature_floor").map(String::as_str), Some("0.05"));
+}
+
+/// Fails if a bad factor is accepted, or the message names the kernel's field (`curvature.floor`)
+/// instead of the scene key.
+#[test]
+fn run_scene_bad_curvature_factors_are_refused_naming_the_key() {
+    for (key, v, range) in [("curvature_floor", "0.0", "0 < curvature_floor <= 1"), ("curvature_floor", "2.0", "0 < curvature_floor <= 1"), ("curvature_ceiling", "0.5", "1 <= curvature_ceiling < inf")] {
+        let e = err(&format!("bad-{key}-{v}"), &format!("{BOX}{GRID}{HM}{key} = {v}\n{WALLS}{RUN}"));
+        assert!(e.contains(&format!("model.{key}")) && e.contains(range), "{key} = {v}: {e}");
+    }
+    let e = err("ls-curv", &format!("{BOX}{GRID}{LS}curvature_floor = 0.05\n{WALLS}{RUN}"));
+    assert!(e.contains("model.curvature_floor") && e.contains("kind = \"ls\""), "{e}");
+}
+
+/// `history = "displacement"` changes an HM run (the tangential stiffness varies with the
+/// overlap, so the incremental and total rules part), "force" is the default bit for bit, and
+/// the scene's choice is the loop's: the same world stepped with `Params::history` set
+/// directly is bit-identical. Fails if the key is parsed but not passed to `Params`.
+#[test]
+fn run_scene_history_rule_reaches_the_loop() {
+    let run = |name: &str, extra: &str| {
+        let p = path(name, &format!("{BOX}{GRID}{HM}{extra}{WALLS}{RUN}"));
+        let s = RunScene::load(&p).unwrap();
+        let mut w = s.build(p.parent().unwrap()).unwrap();
+        s.set_dt(&mut w).unwrap();
+        w.step(s.run.steps).unwrap();
+        assert!(!w.contacts().is_empty());
+        w.positions().iter().flat_map(|x| [x.x.to_bits(), x.y.to_bits(), x.z.to_bits()]).collect::<Vec<_>>()
+    };
+    let default = run("h-default", "");
+    let force = run("h-force", "history = \"force\"\n");
+    let disp = run("h-disp", "history = \"displacement\"\n");
+    assert_eq!(default, force);
+    assert_ne!(default, disp, "the displacement rule left the HM run unchanged");
+    // the same world with the rule set on the params directly
+    let p = path("h-default", &format!("{BOX}{GRID}{HM}{WALLS}{RUN}"));
+    let s = RunScene::load(&p).unwrap();
+    let mut w = s.build(p.parent().unwrap()).unwrap();
+    s.set_dt(&mut w).unwrap();
+    let mut prm = *w.params();
+    prm.history = TangentialHistory::Displacement;
+    w.set_params(prm).unwrap();
+    w.step(s.run.steps).unwrap();
+    let direct: Vec<u64> = w.positions().iter().flat_map(|x| [x.x.to_bits(), x.y.to_bits(), x.z.to_bits()]).collect();
+    assert_eq!(direct, disp);
+}
+
+#[test]
+fn triaxial_scene_history_and_curvature_reach_every_model() {
+    let s = TriaxialScene::from_toml("[material]\nhistory = \"displacement\"\ncurvature_floor = 0.05\ncurvature_ceiling = 400.0").unwrap();
+    for m in [ModelName::HM, ModelName::LS1, ModelName::LS2] {
+        let p = s.params(m);
+        assert_eq!(p.history, TangentialHistory::Displacement);
+        assert_eq!(p.curvature, CurvatureRegularisation { floor: 0.05, ceiling: 400.0 });
+    }
+    let d = TriaxialScene::default();
+    assert_eq!(d.params(ModelName::HM).history, TangentialHistory::Force);
+    assert_eq!(d.params(ModelName::HM).curvature, CurvatureRegularisation::DEFAULT);
+    // listed in the manifest when chosen, and not at their defaults (earlier runs resume)
+    let keys = |s: &TriaxialScene| curvdem_lab::triaxial::manifest(s).unwrap().inputs;
+    let k = keys(&s);
+    assert_eq!(k.get("material.history").map(String::as_str), Some("\"Displacement\""), "{k:?}");
+    assert!(k.contains_key("material.curvature_floor") && k.contains_key("material.curvature_ceiling"));
+    let kd = keys(&d);
+    assert!(!kd.keys().any(|k| k.contains("history") || k.contains("curvature")), "{kd:?}");
+    // the effective scene reads back as itself
+    assert_eq!(TriaxialScene::from_toml(&s.to_toml()).unwrap(), s);
+}
+
+#[test]
+fn triaxial_scene_bad_values_are_refused_naming_the_key() {
+    let e = TriaxialScene::from_toml("[material]\ncurvature_floor = 0.0").unwrap_err().to_string();
+    assert!(e.contains("material.curvature_floor") && e.contains("<= 1"), "{e}");
+    let e = TriaxialScene::from_toml("[material]\ncurvature_ceiling = 0.5").unwrap_err().to_string();
+    assert!(e.contains("material.curvature_ceiling") && e.contains("1 <="), "{e}");
+    let e = TriaxialScene::from_toml("[material]\nhistory = \"total\"").unwrap_err().to_string();
+    assert!(e.contains("history") && e.contains("total"), "{e}");
+}
