@@ -55,6 +55,9 @@ pub struct DtArgs {
     /// No progress lines.
     #[arg(long)]
     pub quiet: bool,
+    /// Worker threads for the shears of a group (each shear's cost is its own thread's CPU time).
+    #[arg(long, default_value_t = 2)]
+    pub threads: usize,
 }
 
 /// `curvdem study`.
@@ -72,6 +75,7 @@ pub fn run(c: StudyCommand) -> Result<()> {
                 model_fraction: a.model_fraction,
                 work: a.work,
                 quiet: a.quiet,
+                threads: a.threads,
             };
             let t0 = std::time::Instant::now();
             let rep = dt::run(&s)?;

@@ -59,6 +59,8 @@ pub struct DtStudy {
     pub work: PathBuf,
     /// No progress lines.
     pub quiet: bool,
+    /// Worker threads for the shears of a group, in [1, 64] (default 2).
+    pub threads: usize,
 }
 
 impl Default for DtStudy {
@@ -74,6 +76,7 @@ impl Default for DtStudy {
             model_fraction: 0.2,
             work: PathBuf::from("study-work"),
             quiet: false,
+            threads: 2,
         }
     }
 }
@@ -91,6 +94,8 @@ impl DtStudy {
         if !(self.reference > 0.0 && self.reference <= 10.0) { return Err(Error::range("reference", self.reference, "0 < reference <= 10")); }
         let smallest = self.fractions.iter().cloned().fold(f64::INFINITY, f64::min);
         if self.reference >= smallest { return Err(Error::range("reference", self.reference, format!("0 < reference < {smallest} (the smallest studied fraction)"))); }
+        if !(1..=64).contains(&self.threads) { return Err(Error::range("threads", self.threads, "1 <= threads <= 64")); }
+        if !(1..=64).contains(&self.threads) { return Err(Error::range("threads", self.threads, "1 <= threads <= 64")); }
         if !(self.model_fraction > 0.0 && self.model_fraction <= 1.0) { return Err(Error::range("model_fraction", self.model_fraction, "0 < model_fraction <= 1")); }
         Ok(())
     }
@@ -228,7 +233,28 @@ fn say(quiet: bool, m: &str) {
     }
 }
 
-/// Runs the study (see the module documentation).
+/// Runs independent jobs on `threads` worker threads; the results in the jobs' order (the
+/// same bits for any number of threads: every job works on its own copy of the world).
+fn parallel<J: Sync, T: Send>(jobs: &[J], threads: usize, f: impl Fn(&J) -> T + Sync) -> Vec<T> {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let out: Vec<std::sync::Mutex<Option<T>>> = jobs.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|sc| {
+        for _ in 0..threads.max(1) {
+            sc.spawn(|| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(j) = jobs.get(k) else { break };
+                let r = f(j);
+                if let Ok(mut slot) = out[k].lock() {
+                    *slot = Some(r);
+                }
+            });
+        }
+    });
+    out.into_iter().map(|m| m.into_inner().ok().flatten().expect("every job ran")).collect()
+}
+
+/// Runs the study (see the module documentation). The shears of a group are independent and
+/// run on `threads` workers, longest first; each one's cost is its own thread's CPU time.
 pub fn run(s: &DtStudy) -> Result<DtReport> {
     s.validate()?;
     let mut rep = DtReport::default();
@@ -238,7 +264,18 @@ pub fn run(s: &DtStudy) -> Result<DtReport> {
         let crit = hm.critical_timestep();
         let mut fr: Vec<f64> = s.fractions.clone();
         fr.sort_by(f64::total_cmp);
-        let reference = shear(hm, &scene, s.reference * crit, false)?;
+        // Jobs: (world index, dt, forced); the reference first, then the fractions, then the
+        // models at the common step.
+        let mut jobs: Vec<(usize, f64, bool)> = vec![(0, s.reference * crit, false)];
+        jobs.extend(fr.iter().map(|&f| (0, f * crit, f > 1.0)));
+        let common = s.model_fraction * worlds.iter().map(|(_, w)| w.critical_timestep()).fold(f64::INFINITY, f64::min);
+        if s.models && worlds.len() > 1 {
+            jobs.extend((0..worlds.len()).map(|k| (k, common, false)));
+        }
+        say(s.quiet, &format!("{}: {} shears on {} threads", g.name(), jobs.len(), s.threads));
+        let results = parallel(&jobs, s.threads, |&(k, dt, force)| shear(&worlds[k].1, &scene, dt, force));
+        let mut results = results.into_iter().collect::<Result<Vec<_>>>()?.into_iter();
+        let reference = results.next().ok_or_else(|| Error::input("reference", "no reference run"))?;
         if let Some(m) = &reference.stopped {
             return Err(Error::input("reference", format!("the reference run of {} at {} of the critical step stopped: {m}", g.name(), s.reference)));
         }
@@ -262,24 +299,23 @@ pub fn run(s: &DtStudy) -> Result<DtReport> {
         rep.dt.push(row("reference", s.reference, &reference));
         say(s.quiet, &format!("{} reference f = {}: {} steps, {:.1} s CPU", g.name(), s.reference, reference.steps, reference.cpu));
         for &f in &fr {
-            let sh = shear(hm, &scene, f * crit, f > 1.0)?;
+            let sh = results.next().ok_or_else(|| Error::input("fractions", "a run is missing"))?;
             let r = row("study", f, &sh);
             say(s.quiet, &format!("{} f = {f}: {} steps, {:.1} s CPU, |Δq/p| {:.2e}, |Δεv| {:.2e}, {} {}", g.name(), r.steps, r.cpu_s, r.qp_error, r.ev_error, r.status, r.watchdog));
             rep.dt.push(r);
         }
         if s.models && worlds.len() > 1 {
-            let dt = s.model_fraction * worlds.iter().map(|(_, w)| w.critical_timestep()).fold(f64::INFINITY, f64::min);
-            let runs = worlds.iter().map(|(m, w)| Ok((*m, w.critical_timestep(), shear(w, &scene, dt, false)?))).collect::<Result<Vec<_>>>()?;
-            let hm_run = &runs[0].2;
+            let runs: Vec<Shear> = results.collect();
+            let hm_run = &runs[0];
             let hm_cost = hm_run.cpu / (100.0 * hm_run.strain);
-            for (m, crit_m, sh) in &runs {
+            for ((m, w), sh) in worlds.iter().zip(&runs) {
                 let (q, v) = curve_difference(&sh.records, &hm_run.records);
                 let cost = sh.cpu / (100.0 * sh.strain);
                 let r = ModelRow {
                     group: g.name().into(),
                     model: m.name().into(),
-                    dt,
-                    dt_fraction_own: dt / crit_m,
+                    dt: common,
+                    dt_fraction_own: common / w.critical_timestep(),
                     steps: sh.steps,
                     strain: sh.strain,
                     cpu_s_per_pct: cost,
@@ -289,7 +325,7 @@ pub fn run(s: &DtStudy) -> Result<DtReport> {
                     status: if sh.stopped.is_some() { "stopped".into() } else { "ok".into() },
                     watchdog: sh.stopped.clone().unwrap_or_default(),
                 };
-                say(s.quiet, &format!("{} {} at dt {:.3e} s: {:.2} s CPU per 1 %, {:.2}× HM, |Δq/p| {:.3}, |Δεv| {:.2e}", r.group, r.model, dt, r.cpu_s_per_pct, r.cost_over_hm, r.qp_dev, r.ev_dev));
+                say(s.quiet, &format!("{} {} at dt {:.3e} s: {:.2} s CPU per 1 %, {:.2}× HM, |Δq/p| {:.3}, |Δεv| {:.2e}", r.group, r.model, common, r.cpu_s_per_pct, r.cost_over_hm, r.qp_dev, r.ev_dev));
                 rep.models.push(r);
             }
         }
@@ -315,7 +351,7 @@ pub fn charts(rep: &DtReport) -> Vec<(&'static str, Chart)> {
     };
     let ok = |r: &&DtRow| r.role == "study" && r.status == "ok";
     let mut cost = Chart::new("Time step: curve error against cost (triaxial compression)", Axis::log("CPU time per 1 % axial strain, s"), Axis::log("largest error against the reference run"));
-    let mut frac = Chart::new("Time step: curve error against dt / dt_crit (stopped runs left out)", Axis::log("dt / critical step"), Axis::log("largest error against the reference run"));
+    let mut frac = Chart::new("Time step: curve error against dt / dt_crit", Axis::log("dt / critical step"), Axis::log("largest error against the reference run"));
     for g in &groups {
         let rows: Vec<&DtRow> = rep.dt.iter().filter(|r| &r.group == g).filter(ok).collect();
         cost = cost
@@ -324,6 +360,10 @@ pub fn charts(rep: &DtReport) -> Vec<(&'static str, Chart)> {
         frac = frac
             .with(Series::new(format!("{g} q/p"), rows.iter().map(|r| (r.dt_fraction, r.qp_error)).collect(), Style::LinePoints))
             .with(Series::new(format!("{g} εv"), rows.iter().map(|r| (r.dt_fraction, r.ev_error)).collect(), Style::Dashed));
+        let stopped: Vec<(f64, f64)> = rep.dt.iter().filter(|r| &r.group == g && r.status != "ok").map(|r| (r.dt_fraction, 1.0)).collect();
+        if !stopped.is_empty() {
+            frac = frac.with(Series::new(format!("{g} stopped by the loop (drawn at 1)"), stopped, Style::Points));
+        }
     }
     let mut out = vec![("dt_error_cost.svg", cost), ("dt_error_fraction.svg", frac)];
     if !rep.models.is_empty() {
