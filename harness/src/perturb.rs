@@ -311,7 +311,7 @@ pub fn write_table(out: &Path, quick: bool, groups: &[&'static str], s: &Study) 
             let _ = writeln!(md, "- `{}` ({}): no check fails.{}", v.name(), v.description(), match v {
                 Perturbation::PaperFit => " The approximations enter only the elliptical kernel of curved (non-spherical) Hertz–Mindlin contacts; every cross-check case has spheres, whose stiffness is the closed form (eq. 3–4), so curvdem's outputs are bit-identical. A defect of the cross-check's coverage: no case has a non-spherical contact. In the loop a curved contact's Kn moves by 1.2e-6 between the two methods (`kernels/tests/dem_contact_law.rs`), far below any cross-code tolerance of a packing.",
                 Perturbation::History => " Expected from case 1's HM tangential path (its hold stages change δ at a fixed tangential state).",
-                Perturbation::LateralServoAxial => " No check looks at the lateral stress during shear, and there every code's servo lags above σ0 by more than 5 % in the quick case (the packing rows, `packing/*.rows.csv`); the curves compared (q/p, εv, Z, ⟨fn⟩) move by less than their tolerance.",
+                Perturbation::LateralServoAxial => " The packing's σlat/σ0 checks (curvdem's lateral stress in shear against YADE's and LIGGGHTS') did not fail.",
                 _ => "",
             });
         }

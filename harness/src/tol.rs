@@ -25,17 +25,62 @@ pub const REPLAY_SUM_ABS: f64 = 1e-15;
 /// function for the force-weighted overlap). 1e-7 bounds both.
 pub const RK4_REFERENCE_ABS: f64 = 1e-7;
 
-/// Case 3 (packing): the cross-code difference of a loading curve (mean |Δ| over the εz grid,
-/// same initial state in both codes) may reach this multiple of the spread between
-/// statistically identical specimens (different seeds, measured in curvdem on the same case).
-/// Reason: two codes started from the same state decorrelate within a few per cent of strain
-/// (the packing is chaotic and the codes round differently, use different servos and, in
-/// LIGGGHTS, viscous instead of local damping), so a code that agrees in distribution differs
-/// from curvdem by about the specimen spread itself; the spread is estimated from three pairs
-/// of specimens, whose mean scatters by tens of per cent, and the factor 2 covers that scatter.
-/// A systematic difference (stiffness, friction, wall law or strain definition wrong) larger
-/// than twice the natural scatter fails.
-pub const PACKING_SPREAD_MULTIPLE: f64 = 2.0;
+/// Case 3 (packing): the relative round-off perturbation of the initial state of curvdem's
+/// reruns (every centre coordinate × (1 ± 1e-12), a few thousand ulps): far above the last
+/// bit, so that the rerun is a different trajectory from the first step, and far below any
+/// physical scale, so that the rerun is the same specimen.
+pub const PACKING_ROUNDOFF_REL: f64 = 1e-12;
+
+/// Case 3: the early range of the cross-code comparison, in 1 % bins of εz: the first bin. The
+/// round-off rerun's q/p divergence there (quick case: 7.9e-4 HM, 4.7e-4 LS1) is 7 % / 4 % of its
+/// plateau over 0–10 % (1.1e-2), which it reaches by εz ≈ 2–3 %: in the first bin round-off
+/// does not yet dominate the cross-code difference (YADE 2.4e-3, 3.6e-3).
+pub const PACKING_EARLY_BINS: usize = 1;
+
+/// Case 3: the multiple of curvdem's round-off rerun divergence (mean |Δ| over the range's
+/// bins) in the cross-code tolerance. Another code from the same state differs from curvdem at
+/// least by what a rerun of curvdem with a 1e-12 perturbation does (it rounds differently from
+/// the first step); two reruns (two seeds) estimate it, so 2× covers the scatter of that
+/// estimate. Measured (quick): YADE Δ / rerun divergence 1.4–1.7 in q/p, 1.0–2.0 in εv,
+/// 1.1–1.6 in Z, 1.4 in ⟨fn⟩, 0.7–0.8 in σlat over 0–10 %.
+pub const PACKING_ROUNDOFF_MULTIPLE: f64 = 2.0;
+
+/// Case 3: the physical tolerance per code, range and quantity (`packing::spec::QUANTITIES`:
+/// q/p, εv, Z, ⟨fn⟩ in N, σlat/σ0), added to the round-off term: the systematic difference the
+/// codes' documented definitions leave (`reference/crosscheck/DEFINITIONS.md`, case 3). `early`:
+/// the first [`PACKING_EARLY_BINS`] bins, else 0–10 %.
+pub fn packing_physical(code: &str, early: bool, k: usize) -> f64 {
+    let k = k.min(4);
+    match (code, early) {
+        ("yade", true) => PACKING_PHYSICAL_YADE_EARLY[k],
+        ("yade", false) => PACKING_PHYSICAL_YADE[k],
+        (_, true) => PACKING_PHYSICAL_LIGGGHTS_EARLY[k],
+        (_, false) => PACKING_PHYSICAL_LIGGGHTS[k],
+    }
+}
+
+/// YADE over 0–10 %: the same local damping, force history, servo law and wall laws; what is
+/// left is the servo's different update (YADE moves a wall by 0.8 of its previous move plus the
+/// new one, and divides by its own wall stiffness) and the strain control's. Set to about the
+/// measured Δ less the round-off term, so that tol/Δ is 1.6–2.9 (quick: Δ q/p 0.016/0.018, εv
+/// 3.6e-4/3.5e-4, Z 0.028/0.031, ⟨fn⟩ 1.4e-3/1.3e-3 N, σlat/σ0 2.7e-3/5.3e-3, HM/LS1); μ × 1.2
+/// moved q/p to 0.043–0.048 in an earlier study.
+pub const PACKING_PHYSICAL_YADE: [f64; 5] = [0.01, 3e-4, 0.01, 5e-4, 3e-3];
+
+/// YADE in the first 1 % of εz (quick: Δ q/p 2.4e-3/3.6e-3, εv 2.4e-7/1.1e-6, Z 4.4e-3/5.6e-3,
+/// ⟨fn⟩ 8.8e-5/9.8e-5 N, σlat/σ0 8.3e-4/1.9e-3, HM/LS1): tol/Δ 1.4–8.
+pub const PACKING_PHYSICAL_YADE_EARLY: [f64; 5] = [4e-3, 1e-6, 2e-3, 5e-5, 1.5e-3];
+
+/// LIGGGHTS over 0–10 %: viscous contact damping instead of local damping (rate-dependent: q/p
+/// lower by ≈ 0.14–0.18 at 0.05/s), displacement history, and a P servo whose gain uses an
+/// estimated wall stiffness (its lateral walls lag further above σ0: +13–15 % HM, +34–38 % LS1
+/// against curvdem's +9 %, +22 %). Quick: Δ q/p 0.18/0.14, εv 2.9e-3/2.7e-3, Z 0.047/0.043,
+/// ⟨fn⟩ 4.7e-3/3.8e-3 N, σlat/σ0 0.045/0.136; tol/Δ 1.3–4.6.
+pub const PACKING_PHYSICAL_LIGGGHTS: [f64; 5] = [0.2, 4e-3, 0.03, 5e-3, 0.2];
+
+/// LIGGGHTS in the first 1 % (quick: Δ q/p 0.13/0.10, εv 1.1e-4/1.6e-4, Z 0.017/0.032,
+/// ⟨fn⟩ 3.0e-3/2.9e-3 N, σlat/σ0 0.037/0.109): tol/Δ 1.5–5.4.
+pub const PACKING_PHYSICAL_LIGGGHTS_EARLY: [f64; 5] = [0.2, 3e-4, 0.05, 5e-3, 0.2];
 
 /// Case 3: every wall stress at the end of the isotropic servo phase within this fraction of
 /// σ0. Each code's own servo keeps the stress of a quasi-static packing within ~1 % (wall-force

@@ -367,9 +367,22 @@ pub fn cycle<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, progress: &mut dyn FnMut
 /// Ends when all wall stresses are within `iso_tolerance` of σ0 and the contact-stress p agrees
 /// with the wall p within `iso_stress_agreement`, at `iso_checks` consecutive checks.
 pub fn consolidate<R: Rig>(rig: &mut R, model: ContactLaw, name: &str, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult> {
+    consolidate_to(rig, model, name, cfg, d50, [cfg.confining; 3], progress)
+}
+
+/// [`consolidate`] with a servo target per axis (x, y, z), Pa: the same servo, checks and
+/// criteria, each wall's stress judged against its own axis's target (`iso_tolerance`), the
+/// contact-stress p against the wall p. [`consolidate`] is `targets = [σ0; 3]`; another
+/// target serves the cross-code suite's perturbation study (a lateral target off by 5 %).
+pub fn consolidate_to<R: Rig>(rig: &mut R, model: ContactLaw, name: &str, cfg: &ProtocolConfig, d50: f64, targets: [f64; 3], progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult> {
+    for (a, t) in targets.iter().enumerate() {
+        if !(*t > 0.0 && t.is_finite()) {
+            return Err(Error::range(["targets[0]", "targets[1]", "targets[2]"][a], *t, "0 < target < inf"));
+        }
+    }
     rig.set_contact_model(model);
     rig.set_servo(servo_params(rig, cfg, d50));
-    let ctl = [AxisControl::Stress(cfg.confining); 3];
+    let ctl = targets.map(AxisControl::Stress);
     let mut steps = 0u64;
     let mut ok = 0u32;
     loop {
@@ -377,7 +390,7 @@ pub fn consolidate<R: Rig>(rig: &mut R, model: ContactLaw, name: &str, cfg: &Pro
         steps += cfg.iso_check_interval;
         let s = rig.snapshot();
         let w = s.wall_stress();
-        let worst = w.iter().map(|x| (x / cfg.confining - 1.0).abs()).fold(0.0, f64::max);
+        let worst = w.iter().zip(&targets).map(|(x, t)| (x / t - 1.0).abs()).fold(0.0, f64::max);
         let (p, _) = measures::p_q(&measures::full_stress(&s));
         let pw = (w[0] + w[1] + w[2]) / 3.0;
         let agree = if pw > 0.0 { (p / pw - 1.0).abs() } else { f64::INFINITY };

@@ -8,10 +8,8 @@
 //! εz = ln(H0/H), εv = −ln(V/V0), p, q (from the wall stresses, axisymmetric:
 //! q = σz − (σx + σy)/2), Z = 2 Nc/Np and ⟨fn⟩.
 //!
-//! Tolerance: the cross-code difference of each compared curve (mean |Δ| of its εz-bin means,
-//! same specimen in both codes) must be within [`crate::tol::PACKING_SPREAD_MULTIPLE`] times
-//! the spread between statistically identical specimens (different seeds of the same
-//! generator) measured by the suite on the same case ([`spread`], [`cross_difference`]).
+//! Tolerance: see the case's module (`cases::packing`): curvdem's round-off rerun divergence
+//! plus a physical tolerance per quantity; the specimen spread ([`spread`]) is reported.
 
 use crate::error::{Error, Result};
 use curvdem_kernels::phys::LinearSpring;
@@ -161,8 +159,6 @@ pub struct PackingCase {
     pub strain_rate: f64,
     /// Final axial strain.
     pub final_strain: f64,
-    /// Steps of the isotropic servo phase.
-    pub iso_steps: u64,
     /// Records of the axial phase (evenly spaced in steps).
     pub records: u64,
 }
@@ -172,11 +168,11 @@ impl PackingCase {
     /// specimens, two in YADE and LIGGGHTS. With 200 spheres the specimen spread of q/p
     /// (0.13) was so large that doubling YADE's friction moved q/p by only 1.5–1.8 spreads.
     pub fn quick() -> Self {
-        PackingCase { particles: 500, seeds_curvdem: vec![1, 2, 3], seeds_other: vec![1, 2], strain_rate: 0.05, final_strain: 0.10, iso_steps: 6000, records: 50 }
+        PackingCase { particles: 500, seeds_curvdem: vec![1, 2, 3], seeds_other: vec![1, 2], strain_rate: 0.05, final_strain: 0.10, records: 50 }
     }
     /// Full: 1000 spheres, the paper's 1 %/s (inertial number ≈ 1e-3), to 10 %.
     pub fn full() -> Self {
-        PackingCase { particles: 1000, seeds_curvdem: vec![1, 2, 3], seeds_other: vec![1, 2], strain_rate: 0.01, final_strain: 0.10, iso_steps: 10000, records: 100 }
+        PackingCase { particles: 1000, seeds_curvdem: vec![1, 2, 3], seeds_other: vec![1, 2], strain_rate: 0.01, final_strain: 0.10, records: 100 }
     }
     /// Axial steps for time step `dt`: the final strain at the true strain rate.
     pub fn axial_steps(&self, dt: f64) -> u64 {
@@ -195,7 +191,8 @@ pub struct RunSpec {
     pub model: ContactLaw,
     /// Time step, s.
     pub dt: f64,
-    /// Isotropic steps.
+    /// Isotropic steps (YADE, LIGGGHTS; curvdem's consolidation ends by the laboratory's
+    /// criterion, which took this many steps unperturbed, `curvdem::consolidation_steps`).
     pub iso_steps: u64,
     /// Axial steps.
     pub axial_steps: u64,
@@ -318,6 +315,8 @@ pub struct Point {
     pub z: f64,
     /// Mean normal contact force, N.
     pub fn_mean: f64,
+    /// Mean stress of the four lateral walls, Pa (the confining pressure the servo holds).
+    pub lat: f64,
 }
 
 /// The axial curve from a code's rows: the reference state (H0, V0) is the first axial row.
@@ -336,13 +335,15 @@ pub fn curve(rows: &[Row], particles: usize) -> Result<Vec<Point>> {
                 q: s[2] - 0.5 * (s[0] + s[1]),
                 z: 2.0 * r.contacts as f64 / particles as f64,
                 fn_mean: if r.contacts > 0 { r.sum_fn / r.contacts as f64 } else { 0.0 },
+                lat: 0.5 * (s[0] + s[1]),
             }
         })
         .collect())
 }
 
-/// The compared quantities, by name.
-pub const QUANTITIES: [&str; 4] = ["q/p", "εv", "Z", "⟨fn⟩"];
+/// The compared quantities, by name (σlat/σ0: the mean lateral wall stress over σ0, the
+/// confining pressure held in shear).
+pub const QUANTITIES: [&str; 5] = ["q/p", "εv", "Z", "⟨fn⟩", "σlat/σ0"];
 
 /// Value of compared quantity `k` ([`QUANTITIES`]) at a point.
 pub fn quantity(p: &Point, k: usize) -> f64 {
@@ -350,7 +351,8 @@ pub fn quantity(p: &Point, k: usize) -> f64 {
         0 => p.q / p.p,
         1 => p.ev,
         2 => p.z,
-        _ => p.fn_mean,
+        3 => p.fn_mean,
+        _ => p.lat / CONFINING,
     }
 }
 
@@ -461,6 +463,6 @@ mod tests {
         assert!((c[1].ev - (1.0f64 / 0.9).ln()).abs() < crate::tol::CLOSED_FORM_REL);
         assert!((c[1].q - 1.0).abs() < crate::tol::CLOSED_FORM_REL);
         assert!((c[1].p - 4.0 / 3.0).abs() < crate::tol::CLOSED_FORM_REL);
-        assert_eq!((c[1].z, c[1].fn_mean), (5.0, 2.0));
+        assert_eq!((c[1].z, c[1].fn_mean, c[1].lat), (5.0, 2.0, 1.0));
     }
 }
