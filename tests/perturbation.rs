@@ -72,3 +72,36 @@ fn paper_fit_is_invisible_to_sphere_cases() {
     let b = run_sweep_with(&c, TangentialHistory::Force, Perturbation::PaperFit).unwrap();
     assert_eq!(a.samples, b.samples);
 }
+
+/// Case 3 on curvdem's side (no external program): curvdem on the laboratory's protocol, on the
+/// committed 500-sphere state, LS1 to εz = 2 %. The packing's σlat/σ0 check passes for curvdem's
+/// round-off rerun in the place of another code and fails for the variant
+/// `lateral-servo-axial-x1.05` (the lateral target × 1.05 in shear only), whose isotropic state
+/// is unchanged; the rerun is not bit-identical (the divergence the tolerance is built on).
+#[test]
+fn packing_lateral_stress_check_catches_the_axial_servo_target() {
+    use curvdem_harness::cases::packing::spec::{curve, GenSpec, PackingCase, Phase, RunSpec};
+    use curvdem_harness::cases::packing::{compare_model, curvdem, state};
+    use curvdem_kernels::phys::LinearSpring;
+    let p = state::packing_state(&GenSpec { particles: 500, seed: 1 }).unwrap();
+    let model = ContactLaw::LinearSpring(LinearSpring::LS1);
+    let dt = curvdem::time_step(&p, &model).unwrap();
+    let rate = PackingCase::quick().strain_rate;
+    let axial = (0.02 / (rate * dt)).ceil() as u64;
+    let spec = RunSpec { model, dt, iso_steps: 0, axial_steps: axial, record_every: axial / 20, strain_rate: rate };
+    let base = curvdem::run(&p, &spec).unwrap();
+    let rerun = curvdem::run(&curvdem::perturbed_state(&p, curvdem_harness::tol::PACKING_ROUNDOFF_REL), &spec).unwrap();
+    let var = curvdem::run_with(&p, &spec, Perturbation::LateralServoAxial).unwrap();
+    let iso = |r: &[curvdem_harness::cases::packing::spec::Row]| *r.iter().find(|r| r.phase == Phase::Iso).unwrap();
+    assert_eq!(iso(&base), iso(&var), "the isotropic phase must not see the axial-only variant");
+    let (b, r) = (iso(&base), iso(&rerun));
+    assert!(b != r, "the rerun from the perturbed state is bit-identical: {b:?}");
+    let c = |rows: &[_]| curve(rows, p.len()).unwrap();
+    let cd = vec![(1, c(&base))];
+    let ro = vec![(1, c(&rerun))];
+    let lat = |checks: &[curvdem_harness::compare::Check]| checks.iter().find(|k| k.quantity.starts_with("σlat") && k.quantity.contains("full")).unwrap().clone();
+    let (ok, _) = compare_model("LS1", &cd, &ro, &[("yade", ro.clone())]);
+    let (bad, _) = compare_model("LS1", &cd, &ro, &[("yade", vec![(1, c(&var))])]);
+    assert!(lat(&ok).pass(), "{:?}", lat(&ok));
+    assert!(!lat(&bad).pass() && lat(&bad).value > 0.03, "{:?}", lat(&bad));
+}
