@@ -369,8 +369,11 @@ pub fn interp(c: &[Point], k: usize, ez: f64) -> f64 {
 }
 
 /// The εz bins of the comparison: `n` equal bins from 0 to `ez_max`, as (lower, upper).
+/// The last bin ends at `ez_max` itself: `ez_max · n / n` can round one ulp above it, past the
+/// end of the shortest curve (NaN bin means, met in a perturbation run).
 pub fn bins(ez_max: f64, n: usize) -> Vec<(f64, f64)> {
-    (0..n).map(|i| (ez_max * i as f64 / n as f64, ez_max * (i + 1) as f64 / n as f64)).collect()
+    let edge = |i: usize| if i == n { ez_max } else { ez_max * i as f64 / n as f64 };
+    (0..n).map(|i| (edge(i), edge(i + 1))).collect()
 }
 
 /// Points per bin of the bin average (trapezoid rule on the interpolated curve).
@@ -443,6 +446,15 @@ mod tests {
         assert!(Packing::from_csv("box,0,0,0,1,1,1\nsphere,0,0,0,-1\n").unwrap_err().to_string().contains("valid range"));
         assert!(Packing::from_csv("box,0,0,0,1,1,0\n").unwrap_err().to_string().contains("hi > lo"));
         assert!(Packing::from_csv("box,0,0,0,1,1,1\nsphere,0,0,x,1\n").unwrap_err().to_string().contains("line 2"));
+    }
+
+    /// Fails with the former edge `ez_max · n/n`, which rounds above 0.100000005 and
+    /// 0.100000013.
+    #[test]
+    fn last_bin_ends_at_the_curve_end() {
+        for ez in [0.100000005, 0.100000013, 0.100003, 0.07, 1.0 / 3.0] {
+            assert_eq!(bins(ez, 10)[9].1, ez);
+        }
     }
 
     #[test]
