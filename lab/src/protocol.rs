@@ -411,11 +411,19 @@ pub fn cycle_until<R: Rig>(rig: &mut R, cfg: &ProtocolConfig, cursor: &mut Phase
 /// Ends when all wall stresses are within `iso_tolerance` of σ0 and the contact-stress p agrees
 /// with the wall p within `iso_stress_agreement`, at `iso_checks` consecutive checks.
 pub fn consolidate<R: Rig>(rig: &mut R, model: ContactLaw, name: &str, cfg: &ProtocolConfig, d50: f64, progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult> {
-    let r = consolidate_until(rig, model, name, cfg, d50, &mut PhaseCursor::default(), u64::MAX, progress)?;
+    consolidate_to(rig, model, name, cfg, d50, [cfg.confining; 3], progress)
+}
+
+/// [`consolidate`] with a servo target per axis (x, y, z), Pa: the same servo, checks and
+/// criteria, each wall's stress judged against its own axis's target (`iso_tolerance`), the
+/// contact-stress p against the wall p. [`consolidate`] is `targets = [σ0; 3]`; another
+/// target serves the cross-code suite's perturbation study (a lateral target off by 5 %).
+pub fn consolidate_to<R: Rig>(rig: &mut R, model: ContactLaw, name: &str, cfg: &ProtocolConfig, d50: f64, targets: [f64; 3], progress: &mut dyn FnMut(&Progress)) -> Result<PhaseResult> {
+    let r = consolidate_until(rig, model, name, cfg, d50, targets, &mut PhaseCursor::default(), u64::MAX, progress)?;
     Ok(r.expect("a phase without a pause ends with its result"))
 }
 
-/// [`consolidate`] from `cursor`, pausing (`Ok(None)`) at the first check at or after
+/// [`consolidate_to`] from `cursor`, pausing (`Ok(None)`) at the first check at or after
 /// `pause_at` steps of the phase (see [`compress_gas_until`]).
 #[allow(clippy::too_many_arguments)]
 pub fn consolidate_until<R: Rig>(
@@ -424,23 +432,29 @@ pub fn consolidate_until<R: Rig>(
     name: &str,
     cfg: &ProtocolConfig,
     d50: f64,
+    targets: [f64; 3],
     cursor: &mut PhaseCursor,
     pause_at: u64,
     progress: &mut dyn FnMut(&Progress),
 ) -> Result<Option<PhaseResult>> {
+    for (a, t) in targets.iter().enumerate() {
+        if !(*t > 0.0 && t.is_finite()) {
+            return Err(Error::range(["targets[0]", "targets[1]", "targets[2]"][a], *t, "0 < target < inf"));
+        }
+    }
     if !cursor.started {
         rig.set_contact_model(model);
         rig.set_servo(servo_params(rig, cfg, d50));
         *cursor = PhaseCursor { started: true, ..PhaseCursor::default() };
     }
-    let ctl = [AxisControl::Stress(cfg.confining); 3];
+    let ctl = targets.map(AxisControl::Stress);
     loop {
         if cursor.steps >= pause_at { return Ok(None); }
         advance(rig, ctl, cfg.iso_check_interval)?;
         cursor.steps += cfg.iso_check_interval;
         let s = rig.snapshot();
         let w = s.wall_stress();
-        let worst = w.iter().map(|x| (x / cfg.confining - 1.0).abs()).fold(0.0, f64::max);
+        let worst = w.iter().zip(&targets).map(|(x, t)| (x / t - 1.0).abs()).fold(0.0, f64::max);
         let (p, _) = measures::p_q(&measures::full_stress(&s));
         let pw = (w[0] + w[1] + w[2]) / 3.0;
         let agree = if pw > 0.0 { (p / pw - 1.0).abs() } else { f64::INFINITY };

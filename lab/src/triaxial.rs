@@ -602,8 +602,8 @@ fn prepare(scene: &TriaxialScene, out: &Path, manifest: &checkpoint::Manifest, r
         let done = match st.phase {
             PrepPhase::Gas => protocol::compress_gas_until(&mut rig, cfg, prep_friction, d50, c, pause_at, &mut pr)?,
             PrepPhase::Cycle => protocol::cycle_until(&mut rig, cfg, c, pause_at, &mut pr)?,
-            PrepPhase::ConsolidatePrep => protocol::consolidate_until(&mut rig, scene.material.model(scene.material.prep_model), &prep_name, cfg, d50, c, pause_at, &mut pr)?,
-            PrepPhase::ConsolidateHm => protocol::consolidate_until(&mut rig, scene.material.model(ModelName::HM), "iso-HM", cfg, d50, c, pause_at, &mut pr)?,
+            PrepPhase::ConsolidatePrep => protocol::consolidate_until(&mut rig, scene.material.model(scene.material.prep_model), &prep_name, cfg, d50, [cfg.confining; 3], c, pause_at, &mut pr)?,
+            PrepPhase::ConsolidateHm => protocol::consolidate_until(&mut rig, scene.material.model(ModelName::HM), "iso-HM", cfg, d50, [cfg.confining; 3], c, pause_at, &mut pr)?,
         };
         if let Some(r) = done {
             prep.write(&r.last).map_err(|e| Error::io("writing", &prep_csv, e))?;
