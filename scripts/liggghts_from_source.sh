@@ -147,11 +147,16 @@ MK="$SRCDIR/src/MAKE/Makefile.user"
     echo 'USE_MFEM = "OFF"'
     echo 'BUILD_LIBRARIES = "NONE"'
     echo 'MAKEFILE_USER_VERSION = "1.4"'
+    # Without any -L, Makefile.auto's rpath rule links with an empty "-Wl," argument
+    # ("ld: cannot find : No such file"); name the MPI library directory.
+    echo "MPI_LIB_USR = $(mpicxx --showme:libdirs 2>/dev/null | awk '{print $1}')"
     if [ "${CURVDEM_NO_GLUE:-0}" != 1 ]; then
         # Makefile.auto has no EXTRA_*_USR hooks: LMP_INC is appended to the
         # compile flags, MPI_ADDLIBS_USR to the link line after the objects.
         echo "LMP_INC = -I$REPO/capi/include -I$GLUE_DIR"
-        echo "MPI_ADDLIBS_USR = $CAPI_LIB -lpthread -ldl -lm"
+        # -l:NAME.a, not the archive's path: Makefile.auto's link probe compiles with
+        # -xc++, which would read a bare .a path as C++ source.
+        echo "MPI_ADDLIBS_USR = -L$(dirname "$CAPI_LIB") -l:$(basename "$CAPI_LIB") -lpthread -ldl -lm"
     fi
 } > "$MK.new"
 if ! cmp -s "$MK.new" "$MK"; then mv "$MK.new" "$MK"; else rm -f "$MK.new"; fi
@@ -202,4 +207,22 @@ t1=$(date +%s)
 BIN="$SRCDIR/src/lmp_auto"
 [ -x "$BIN" ] || die "build finished without $BIN"
 log "build time: $((t1 - t0)) s (make -j$JOBS, nice -n $NICE)"
+
+# 8. smoke test: the upstream superquadric tutorial, two particles colliding,
+# without its VTK dump and shortened to 2000 steps, on 1 and 2 MPI ranks.
+if [ "${CURVDEM_NO_SMOKE:-0}" != 1 ]; then
+    SMOKE="$CACHE/smoke"
+    mkdir -p "$SMOKE"
+    sed -e '/custom\/vtk/d' -e '/^shell mkdir/d' \
+        -e 's|^variable nStepsRun .*|variable nStepsRun equal 2000|' \
+        "$SRCDIR/examples/LIGGGHTS/Tutorials_public/superquadric/in.particle_particle" > "$SMOKE/in.smoke"
+    MPIRUN=(mpirun -np)
+    if [ "$(id -u)" = 0 ]; then MPIRUN=(mpirun --allow-run-as-root --oversubscribe -np); fi
+    for np in 1 2; do
+        (cd "$SMOKE" && "${MPIRUN[@]}" "$np" "$BIN" -in in.smoke -var blockiness1 4 -var blockiness2 4 \
+            -var angle 30 -log "log.np$np" -screen none) || die "smoke test on $np rank(s) failed (see $SMOKE/log.np$np)"
+        grep -q '^Loop time' "$SMOKE/log.np$np" || die "smoke test on $np rank(s) did not finish"
+        log "smoke test ($np rank(s)): $(grep '^Loop time' "$SMOKE/log.np$np" | tail -1)"
+    done
+fi
 echo "$BIN"

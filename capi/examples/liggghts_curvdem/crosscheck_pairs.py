@@ -39,7 +39,7 @@ NU = 0.3
 G = E / (2.0 * (1.0 + NU))
 RHO = 2500.0
 DT = 1.0e-8
-VT = 1.0e-3     # tangential test speed, m/s
+VT = 1.0        # tangential test speed, m/s (shear v_t dt = 1e-8 m: Ft/Fn ~ 1e-2, below the Coulomb limit 0.5)
 
 # (name, semi-axes i, blockiness i (n1, n2), quaternion i, semi-axes j, blockiness j,
 #  quaternion j, direction of j's centre from i's, delta_target/size)
@@ -53,7 +53,9 @@ Q0 = (1.0, 0.0, 0.0, 0.0)
 CASES = [
     ("ellipsoid_tip_side", (1e-3, 1e-3, 2e-3), (2, 2), Q0, (1e-3, 1e-3, 2e-3), (2, 2), qaxis(1, 0, 0, 90), (0, 0, 1), 1e-3),
     ("ellipsoid_oblique", (1e-3, 1.5e-3, 2e-3), (2, 2), qaxis(1, 1, 0, 30), (1.2e-3, 1e-3, 1.8e-3), (2, 2), qaxis(0, 1, 1, 50), (1, 0.5, 0.3), 1e-3),
-    ("blocky4_face_face", (1e-3, 1e-3, 1e-3), (4, 4), qaxis(0, 0, 1, 10), (1e-3, 1e-3, 1e-3), (4, 4), qaxis(0, 0, 1, 35), (1, 0.1, 0), 1e-3),
+    # (a face-face contact of blocky bodies, qaxis(0, 0, 1, 10) vs qaxis(0, 0, 1, 35) along
+    #  (1, 0.1, 0), has A/B ~ 3e23 and is refused by curvdem_hm_elliptic: 1 <= A/B <= 1e8)
+    ("blocky4_face_edge", (1e-3, 1e-3, 1e-3), (4, 4), qaxis(0, 0, 1, 10), (1e-3, 1e-3, 1e-3), (4, 4), qaxis(1, 1, 0, 35), (1, 0.1, 0), 1e-3),
     ("blocky4_oblique", (1e-3, 1.2e-3, 1.6e-3), (4, 4), qaxis(1, 2, 3, 40), (1e-3, 1.2e-3, 1.6e-3), (4, 4), qaxis(3, -1, 2, 70), (0.3, 1, 0.6), 1e-3),
     ("mixed_3_6", (1e-3, 1e-3, 2e-3), (3, 6), qaxis(1, 0, 0, 20), (1.5e-3, 1e-3, 1e-3), (6, 3), qaxis(0, 1, 0, 60), (0.2, 0.4, 1), 1e-3),
     ("blocky8_small_overlap", (1e-3, 1e-3, 1.5e-3), (8, 8), qaxis(1, 1, 1, 25), (1e-3, 1e-3, 1.5e-3), (8, 8), qaxis(1, -1, 0, 45), (1, 1, 0.2), 2e-4),
@@ -91,35 +93,28 @@ def contact_rows(cases, dists):
 
 
 def place(curvdem):
-    """Centre distance giving curvdem's delta = target (relative 1e-6), by secant steps."""
+    """Centre distance giving curvdem's delta = target: bisection (60 halvings of a bracket of
+    ~3 mm, i.e. to ~1e-21 m, far below delta's round-off), all cases in one `eval` per step."""
     targets = [c[8] * min(min(c[1]), min(c[4])) for c in CASES]
-    d0 = [max(c[1]) + max(c[4]) for c in CASES]          # surely apart or barely touching
-    d1 = [min(c[1]) + min(c[4]) - t for c, t in zip(CASES, targets)]
+    lo = [0.5 * (min(c[1]) + min(c[4])) for c in CASES]     # deep overlap: delta > target
+    hi = [1.2 * (max(c[1]) + max(c[4])) for c in CASES]     # apart: delta = 0 < target
     def delta(ds):
         out = curvdem_eval(curvdem, "contact", contact_rows(CASES, ds), CONTACT_HDR)
-        # a gap counts as negative overlap: approximate by the distance past touching
-        return [float(r["delta"]) if r["touching"] == "1" else -1e-4 for r in out]
-    f0, f1 = delta(d0), delta(d1)
+        return [float(r["delta"]) if float(r["touching"]) != 0.0 else 0.0 for r in out]
+    if not all(f > t for f, t in zip(delta(lo), targets)) or any(f > 0.0 for f in delta(hi)):
+        sys.exit("placement: bracket does not hold the target overlap")
     for _ in range(60):
-        d2 = []
-        for a, b, fa, fb, t in zip(d0, d1, f0, f1, targets):
-            if abs(fb - t) <= 1e-6 * t or fb == fa:
-                d2.append(b)
-            else:
-                d2.append(b - (fb - t) * (b - a) / (fb - fa))
-        f2 = delta(d2)
-        d0, f0, d1, f1 = d1, f1, d2, f2
-        if all(abs(f - t) <= 1e-6 * t for f, t in zip(f1, targets)):
-            break
-    else:
-        sys.exit("placement did not converge")
-    return d1
+        mid = [0.5 * (a + b) for a, b in zip(lo, hi)]
+        fm = delta(mid)
+        lo = [m if f > t else a for m, f, t, a in zip(mid, fm, targets, lo)]
+        hi = [b if f > t else m for m, f, t, b in zip(mid, fm, targets, hi)]
+    return lo
 
 
 def deck(model, surface, atom_style, bodies, vel2, nrun, outdir):
     lines = [
         f"atom_style {atom_style}", "atom_modify map array", "boundary f f f", "newton off",
-        "communicate single vel yes", "units si", "hard_particles yes",
+        "communicate single vel yes", "units si",
         "region reg block -0.02 0.02 -0.02 0.02 -0.02 0.02 units box", "create_box 1 reg",
         "neighbor 0.0005 bin", "neigh_modify delay 0",
         f"fix m1 all property/global youngsModulus peratomtype {E!r}",
@@ -154,11 +149,14 @@ def run_lmp(lmp, text):
         path = os.path.join(d, "in.deck")
         with open(path, "w") as f:
             f.write(text.replace("OUTDIR", d))
-        p = subprocess.run([lmp, "-in", path, "-log", os.path.join(d, "log"), "-echo", "none", "-screen", "none"],
+        # stdbuf: an error->one (MPI_Abort) would otherwise lose LIGGGHTS' buffered message
+        p = subprocess.run(["stdbuf", "-o0", lmp, "-in", path, "-log", os.path.join(d, "log"), "-echo", "none"],
                            capture_output=True, text=True, cwd=d)
         log = open(os.path.join(d, "log")).read() if os.path.exists(os.path.join(d, "log")) else ""
         if p.returncode != 0 or "ERROR" in log:
-            sys.exit(f"LIGGGHTS failed:\n{log[-2000:]}\n{p.stderr[-2000:]}")
+            with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "failed_deck.in"), "w") as f:
+                f.write(text)
+            sys.exit(f"LIGGGHTS failed:\n{log[-1500:]}\n{p.stdout[-1500:]}\n{p.stderr[-800:]}")
         rows = []
         cur_step, in_items = None, False
         for line in open(os.path.join(d, "pairs.local")):
@@ -290,6 +288,19 @@ def main():
     print("spheres (curvdem / hertz - 1):")
     for row in srows:
         print(f"  {row['case']:8s} Fn {row['rel_Fn']:+.3e}  Ft {row['rel_Ft']:+.3e}")
+
+
+    # Tolerances (measured here: Fn 3.3e-4, ks 1.3e-3, spheres 2.2e-15): the LIGGGHTS contact
+    # definition (line-intersection overlap, not the common normal) moves Fn by O(1e-4) at
+    # delta/size <= 5e-3. A swapped exponent mapping (eps1 = 2/n1) changes mixed_3_6 by 4e2x.
+    FN_REL, KS_REL, SPHERE_REL = 1e-3, 5e-3, 1e-14
+    bad = [f"{r['case']}: Fn {r['rel_L_vs_C']:+.3e}" for r in table if abs(r["rel_L_vs_C"]) > FN_REL]
+    bad += [f"{r['case']}: ks {r['rel_ks']:+.3e}" for r in table if abs(r["rel_ks"]) > KS_REL]
+    bad += [f"sphere {r['case']}: Fn {r['rel_Fn']:+.3e} Ft {r['rel_Ft']:+.3e}" for r in srows
+            if abs(r["rel_Fn"]) > SPHERE_REL or abs(r["rel_Ft"]) > SPHERE_REL]
+    if bad:
+        sys.exit("outside tolerance (Fn 1e-3, ks 5e-3, spheres 1e-14): " + "; ".join(bad))
+    print("all within tolerance (Fn 1e-3, ks 5e-3 vs curvdem; spheres 1e-14 vs hertz)")
 
 
 if __name__ == "__main__":
