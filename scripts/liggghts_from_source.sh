@@ -14,14 +14,21 @@
 #  3. build deps from Debian: libopenmpi-dev, libboost-dev (superquadrics need
 #     a beta function: std::beta from C++17 is detected first, boost otherwise),
 #  4. curvdem's C ABI static library (cargo build -p curvdem-capi --release),
-#  5. src/MAKE/Makefile.user with USE_MPI=ON, USE_SUPERQUADRICS=ON (which
-#     defines SUPERQUADRIC_ACTIVE_FLAG and NONSPHERICAL_ACTIVE_FLAG), VTK off,
-#  6. copies capi/examples/liggghts_curvdem/normal_model_curvdem.h into src/,
-#  7. `make auto` -> src/lmp_auto, prints the wall-clock build time.
+#  5. fixes to the cached sources for GNU make >= 4.3, GCC >= 11 and VTK off
+#     (see there), src/MAKE/Makefile.user with USE_MPI=ON, USE_SUPERQUADRICS=ON
+#     (which defines SUPERQUADRIC_ACTIVE_FLAG and NONSPHERICAL_ACTIVE_FLAG), VTK off,
+#  6. copies capi/examples/liggghts_curvdem/normal_model_curvdem.h into src/ and
+#     writes a contact-model whitelist (only the combinations used),
+#  7. `make -k auto` -> src/lmp_auto, prints the wall-clock build time,
+#  8. smoke test: the upstream superquadric tutorial on 1 and 2 MPI ranks.
+#
+# Measured: ~44 min for a clean build on a loaded 2-core machine (make -j2,
+# nice -n 19); see reference/liggghts-source/README.md. Not part of .ci/run.
 #
 # Env: CURVDEM_LIGGGHTS_CACHE (cache dir), JOBS (make -j, default 2),
 #      NICE (nice level for the compile, default 19), CURVDEM_NO_GLUE=1 to build
-#      stock LIGGGHTS without curvdem's model.
+#      stock LIGGGHTS without curvdem's model, CURVDEM_FULL_MODELS=1 for the stock
+#      contact-model list, CURVDEM_NO_SMOKE=1 to skip the smoke test.
 set -euo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -96,7 +103,7 @@ fi
 # the probes contain '\#include', the MPI probe reports "MPICH" for OpenMPI and
 # the link test (with -lmpich) fails. All 28 '\#' in Makefile.auto are in
 # $(shell ...) calls; the cached copy (never the repository) gets plain '#'.
-# Two more fixes to the cached sources (never the repository) that Debian's own
+# Three more fixes to the cached sources (never the repository) that Debian's own
 # patch set (not downloadable) would otherwise supply:
 #  - utils.h int_to_string static_casts `std::ostringstream() << a` to
 #    std::ostringstream&; with libstdc++ >= 11 that expression is an rvalue
