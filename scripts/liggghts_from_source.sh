@@ -206,7 +206,7 @@ else
 fi
 
 # 7. build --------------------------------------------------------------------
-log "make auto -j$JOBS (nice -n $NICE) in $SRCDIR/src"
+log "make -k -j$JOBS auto (nice -n $NICE) in $SRCDIR/src"
 t0=$(date +%s)
 # -k: on a compile error, still build every other object and list all errors
 (cd "$SRCDIR/src" && nice -n "$NICE" make -k -j"$JOBS" auto)
