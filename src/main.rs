@@ -78,6 +78,9 @@ enum Command {
     },
     /// Small-strain moduli (K, E, ν) of consolidated packings from their contact networks.
     Stiffness(curvdem::cli::stiffness::StiffnessArgs),
+    /// Micro-structure figures from snapshots: Fig. 6 (Kn, ks histograms with Gaussian and
+    /// Weibull fits) and Fig. 8 (PDF of fn/⟨fn⟩ with the eq. 10 fits), SVG and CSV.
+    Analyse(curvdem::cli::analyse::AnalyseArgs),
 }
 
 fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
@@ -100,6 +103,7 @@ fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
         Command::Demo { out, force } => curvdem::cli::lab::demo(out, force),
         Command::Plot { dirs, out } => curvdem::cli::lab::plot(&dirs, out),
         Command::Stiffness(a) => curvdem::cli::stiffness::run(a),
+        Command::Analyse(a) => curvdem::cli::analyse::run(a),
     }
 }
 

@@ -17,6 +17,7 @@
 //! | [`scene`], [`checkpoint`] | `curvdem run` scenes (one DEM world); checkpoints and run manifests |
 //! | [`error`] | the crate's [`Error`]: the field, file or checkpoint refused, and the valid range |
 //! | [`stiffness`] | small-strain moduli of a packing from its contact network (faer sparse Cholesky) |
+//! | [`analyse`] | the micro-structure figures (Fig. 6 stiffness, Fig. 8 contact-force PDF) with their fits, from snapshots |
 
 pub mod error;
 pub mod gsd;
@@ -36,6 +37,7 @@ pub mod figures;
 pub mod scene;
 pub mod checkpoint;
 pub mod stiffness;
+pub mod analyse;
 
 pub use curvdem_output::plot;
 pub use error::{Error, Result};

@@ -4,6 +4,7 @@ pub mod csv_eval;
 pub mod error;
 pub mod lab;
 pub mod stiffness;
+pub mod analyse;
 pub mod eval_special;
 pub mod eval_shape;
 pub mod eval_contact;

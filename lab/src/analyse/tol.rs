@@ -1,0 +1,41 @@
+//! The named tolerances of the micro-structure analysis, each with its reason.
+
+/// Relative step of the Weibull shape's Newton solve at which it stops: the root is then
+/// known to ~1e-12 relative after one more (quadratically converging) step, far below the
+/// sampling error of k̂ (≈ 0.8 k/√n, 0.4 % for n = 40 000 contacts).
+pub const WEIBULL_SHAPE_REL: f64 = 1e-12;
+
+/// Iteration cap of the Weibull solve (bisection halves the bracket each step, so 200 steps
+/// reach any double-precision bracket); measured 5–7 iterations on the synthetic samples and
+/// on the laboratory's stiffness samples (see `fit::fit_weibull`).
+pub const WEIBULL_MAX_ITERATIONS: usize = 200;
+
+/// Synthetic sample size of the recovery tests: n = 20 000 (≈ 1.5 × the contacts of one
+/// 5000-sphere specimen), so a standard error is 0.7 % of σ for a Gaussian mean.
+pub const RECOVERY_N: usize = 20_000;
+
+/// A fitted parameter of a synthetic sample must lie within this many standard errors of the
+/// estimator (asymptotic: σ/√n, σ/√(2n) for the Gaussian; the inverse Fisher information for
+/// the Weibull; `λ/√n`, `(β1 + 1)/√n` for the eq. 10 branches) of its true value. A 4-σ bound
+/// fails by chance with probability 6e-5 per parameter; the samples are drawn from fixed seeds,
+/// so the test is deterministic. Measured |z| on the seeds of the tests: Gaussian μ 1.85,
+/// σ 1.40; Weibull (k, λ) = (1.5: 0.01, 1.11), (3.5: 0.25, 0.06), (8: 0.49, 0.95); eq. 10 β1
+/// 0.36, α1 0.56 (largest 1.85, 2.2× below the bound). The wrong variants of the tests give
+/// z from 20.6 (Weibull λ as the sample mean, k = 1.5) to 88.7.
+pub const RECOVERY_Z: f64 = 4.0;
+
+/// `√n D` of a sample against its own fitted distribution must stay below this: the 0.1 %
+/// critical value of the Kolmogorov distribution is 1.95 (and parameters fitted to the sample
+/// only lower D, Lilliefors 1967). Measured √n D: Gaussian 0.46, Weibull 0.59–0.66, eq. 10
+/// 0.75 and 0.62 (largest 0.75, 2.6× below).
+pub const KS_TRUE_SQRT_N: f64 = 1.95;
+
+/// Contacts rebuilt from particle positions against the step's own records of the same
+/// positions: overlap, normal, Kn, ks and fn agree to rounding (the same kernels on the same
+/// inputs; measured: bit-identical for spheres), relative.
+pub const REBUILD_REL: f64 = 1e-12;
+
+/// A snapshot's quaternion whose norm is within this of 1 is taken as written (the world's
+/// own orientation, unit to rounding after integration: measured |‖q‖ − 1| ≤ 4e-16), so
+/// that the rebuilt contacts see the step's orientation bit for bit; any other is normalised.
+pub const UNIT_QUATERNION: f64 = 1e-12;

@@ -1,0 +1,45 @@
+//! `curvdem analyse DIR… [--out DIR]`: the paper's Fig. 6 (contact stiffness histograms with
+//! Gaussian and Weibull fits) and Fig. 8 (PDF of fn/⟨fn⟩ with the eq. 10 fits) from the
+//! laboratory's snapshots (`curvdem_lab::analyse`): SVG figures and CSV values.
+
+use curvdem_lab::analyse::{analyse, AnalyseOptions};
+use std::path::PathBuf;
+
+/// Flags of `curvdem analyse`.
+#[derive(clap::Args, Debug)]
+pub struct AnalyseArgs {
+    /// Run directories of `curvdem triaxial`, or the campaign's packed runs
+    /// (`reference/lab/campaign/g1-5000-s1`): consolidated worlds `G?-MODEL.world.json[.gz]`,
+    /// snapshots `G?-MODEL-compression_{start,end}_{contacts,particles}.csv[.gz]`.
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// Where to write the SVG and CSV files.
+    #[arg(long, default_value = "analyse")]
+    pub out: PathBuf,
+    /// Histogram bins (2..=10000).
+    #[arg(long, default_value_t = 40)]
+    pub bins: usize,
+}
+
+/// Runs the command.
+pub fn run(a: AnalyseArgs) -> Result<(), super::Error> {
+    let r = analyse(&a.dirs, &a.out, &AnalyseOptions { bins: a.bins })?;
+    for i in &r.inputs {
+        println!("{i}");
+    }
+    for s in &r.stiffness {
+        let better = if s.weibull.ks_distance < s.gauss.ks_distance { "Weibull" } else { "Gaussian" };
+        println!(
+            "fig6 {}/{}-{} {} {}: n {}, mean {:.4e} N/m, sd {:.4e}; Gaussian μ {:.4e} σ {:.4e} D {:.4}; Weibull λ {:.4e} k {:.3} D {:.4} ({better} closer)",
+            s.dir, s.group, s.model, s.when.name(), s.quantity, s.n, s.mean, s.sd, s.gauss.mu, s.gauss.sigma, s.gauss.ks_distance, s.weibull.scale, s.weibull.shape, s.weibull.ks_distance
+        );
+    }
+    for f in &r.forces {
+        println!(
+            "fig8 {}/{}-{} {}: n {}, ⟨fn⟩ {:.4e} N; β1 {:.3} (D {:.4}), α1 {:.3} (D {:.4}); within 0.5–2⟨fn⟩ {:.1} %, below 0.1⟨fn⟩ {:.1} %, below ⟨fn⟩ {:.1} %",
+            f.dir, f.group, f.model, f.when.name(), f.n, f.mean_fn, f.eq10.beta1, f.eq10.ks_below, f.eq10.alpha1, f.eq10.ks_above, 100.0 * f.share_05_2, 100.0 * f.share_below_01, 100.0 * f.share_below_1
+        );
+    }
+    println!("wrote {} files to {}", r.written.len(), a.out.display());
+    Ok(())
+}
