@@ -9,7 +9,7 @@ use curvdem_kernels::phys::ElasticMaterial;
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::Vec3;
 use curvdem_lab::analyse::contacts::{read_particles_csv, rebuild_contacts};
-use curvdem_lab::analyse::{self, tol, AnalyseOptions, When};
+use curvdem_lab::analyse::{self, AnalyseOptions, When};
 use curvdem_lab::rng::SplitMix;
 use curvdem_lab::snapshot::{ParticleState, Snapshot};
 
@@ -48,8 +48,8 @@ fn states(w: &World) -> Vec<ParticleState> {
 fn rel(a: &[f64], b: &[f64]) -> f64 { a.iter().zip(b).map(|(x, y)| ((x - y) / y.abs().max(f64::MIN_POSITIVE)).abs()).fold(0.0, f64::max) }
 
 /// Rebuilt contacts against the first step's records (computed from the same positions):
-/// the same pairs, and δ, Kn, ks, fn within `tol::REBUILD_REL` (measured: identical bits for
-/// spheres, ≤ 3e-16 for superellipsoids). The positions go through the particle CSV of the
+/// the same pairs, and δ, Kn, ks, fn bit for bit (the same kernels on the same inputs; the
+/// superellipsoids' solver starts cold in both). The positions go through the particle CSV of the
 /// laboratory's snapshot (`vtk::particles_csv`), so its round trip is checked too. Wrong variant
 /// caught: the HM tangent stiffness `kn = 3/2 Kn` in place of the secant (off by 0.5).
 #[test]
@@ -84,10 +84,7 @@ fn rebuilt_contacts_equal_the_step_records() {
         let d_ks = f(&|k| (rebuilt[k].ks, rec[k].ks));
         let d_fn = f(&|k| (rebuilt[k].fn_, rec[k].fn_));
         eprintln!("{name}: {} contacts, δ {d_delta:e}, Kn {d_kn:e}, ks {d_ks:e}, fn {d_fn:e}", rec.len());
-        assert!(d_delta.max(d_kn).max(d_ks).max(d_fn) <= tol::REBUILD_REL, "{name}: δ {d_delta:e}, Kn {d_kn:e}, ks {d_ks:e}, fn {d_fn:e}");
-        if !se {
-            assert_eq!(d_delta.max(d_kn).max(d_ks).max(d_fn), 0.0, "{name}: spheres take the same closed forms");
-        }
+        assert_eq!(d_delta.max(d_kn).max(d_ks).max(d_fn), 0.0, "{name}: the same kernels on the same inputs");
         if matches!(law, ContactLaw::HertzMindlin { .. }) {
             let wrong = f(&|k| (1.5 * rebuilt[k].kn, rec[k].kn_secant));
             assert!(wrong > 0.4, "{name}: the tangent stiffness is caught ({wrong})");

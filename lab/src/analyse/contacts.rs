@@ -86,6 +86,28 @@ pub fn read_text(path: &Path) -> Result<String> {
     }
 }
 
+/// The world of a checkpoint or bare world file, gzip-compressed or not, validated as
+/// `checkpoint::load_checkpoint` validates it (which reads only uncompressed files).
+pub fn read_world(path: &Path) -> Result<curvdem_kernels::dem::World> {
+    if path.extension().is_none_or(|e| e != "gz") {
+        return crate::checkpoint::load(path);
+    }
+    #[derive(serde::Deserialize)]
+    struct Probe {
+        format: Option<String>,
+    }
+    let s = read_text(path)?;
+    let probe: Probe = serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))?;
+    let w = match probe.format.as_deref() {
+        None => serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))?,
+        Some(crate::checkpoint::CHECKPOINT_FORMAT) => serde_json::from_str::<crate::checkpoint::Checkpoint>(&s).map_err(|e| Error::parse_file(path, e))?.world,
+        Some(f) => return Err(Error::input(path.display().to_string(), format!("checkpoint format `{f}`: valid is `{}`", crate::checkpoint::CHECKPOINT_FORMAT))),
+    };
+    let w: curvdem_kernels::dem::World = w;
+    w.validate_restored().map_err(|source| Error::Restore { at: format!("{}: field {}", path.display(), if probe.format.is_some() { "world." } else { "" }), source })?;
+    Ok(w)
+}
+
 /// The header index of each of `names`, or an error naming the file and the missing column.
 fn columns(path: &Path, header: &csv::StringRecord, names: &[&str]) -> Result<Vec<usize>> {
     names.iter().map(|n| header.iter().position(|c| c == *n).ok_or_else(|| Error::input(path.display().to_string(), format!("no `{n}` column (need {})", names.join(","))))).collect()

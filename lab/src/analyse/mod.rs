@@ -144,8 +144,7 @@ pub fn load_state(f: &StateFile, material: &Material) -> Result<ContactValues> {
     match f.source {
         Source::ContactCsv => contacts::read_contacts_csv(&f.path),
         Source::WorldRecords => {
-            let text = contacts::read_text(&f.path)?;
-            let w = crate::checkpoint::from_json(&text).map_err(|e| e.context(f.path.display().to_string()))?;
+            let w = contacts::read_world(&f.path)?;
             Ok(ContactValues { fn_: w.contacts().iter().map(|c| c.fn_).collect(), kn: w.contacts().iter().map(|c| c.kn_secant).collect(), ks: w.contacts().iter().map(|c| c.ks).collect() })
         }
         Source::Rebuilt => {

@@ -30,11 +30,6 @@ pub const RECOVERY_Z: f64 = 4.0;
 /// 0.75 and 0.62 (largest 0.75, 2.6× below).
 pub const KS_TRUE_SQRT_N: f64 = 1.95;
 
-/// Contacts rebuilt from particle positions against the step's own records of the same
-/// positions: overlap, normal, Kn, ks and fn agree to rounding (the same kernels on the same
-/// inputs; measured: bit-identical for spheres), relative.
-pub const REBUILD_REL: f64 = 1e-12;
-
 /// A snapshot's quaternion whose norm is within this of 1 is taken as written (the world's
 /// own orientation, unit to rounding after integration: measured |‖q‖ − 1| ≤ 4e-16), so
 /// that the rebuilt contacts see the step's orientation bit for bit; any other is normalised.
