@@ -117,7 +117,13 @@ fn directory_analysis_writes_the_fits_of_the_records() {
         assert!((row.weibull.shape / direct.shape - 1.0).abs() < 1e-12 && (row.weibull.scale / direct.scale - 1.0).abs() < 1e-12, "{when:?}: {:?} vs {direct:?}", row.weibull);
     }
     assert_eq!(a.forces.len(), 2);
-    for f in ["fig6_fits.csv", "fig8_fits.csv", "fig6_curvdem-analyse-dir-{}_G1_kn.svg", "fig8_curvdem-analyse-dir-{}_G1_before.svg"] {
+    // Fig. 7: a before (walls) and an after (envelope) state, each with eq. 9 to rounding
+    // (measured ≤ 1.4e-14 on the campaign's specimens)
+    assert_eq!(a.voids.len(), 2);
+    for v in &a.voids {
+        assert!((v.e_ms / v.e_global - 1.0).abs() < 1e-13 && v.tiling_error.abs() < 1e-13 && v.nonpositive == 0, "{v:?}");
+    }
+    for f in ["fig6_fits.csv", "fig8_fits.csv", "fig7_voids.csv", "fig7_curvdem-analyse-dir-{}_G1_before.svg", "fig6_curvdem-analyse-dir-{}_G1_kn.svg", "fig8_curvdem-analyse-dir-{}_G1_before.svg"] {
         let f = f.replace("{}", &std::process::id().to_string());
         assert!(out.join(&f).exists(), "{f}");
     }

@@ -9,6 +9,11 @@
 //!   with the eq. 10 fits (power law `x^β1` below the mean, exponential `e^(α1 x)` above it,
 //!   conditional maximum likelihood, [`fit::fit_eq10`]) and the share of contacts within
 //!   `0.5–2 ⟨fn⟩` (the paper's claim for LS2), and below `0.1 ⟨fn⟩` (its HM/LS1 left tail).
+//! * **Fig. 7** (spheres only): the local void ratio `e_i = V_cell/V_s − 1` of every grain from
+//!   its radical (Laguerre) cell ([`voronoi`]) in the box — the walls of a world; the particle
+//!   envelope `[min(c − r), max(c + r)]` for a particle snapshot, which holds no walls — its
+//!   solid-weighted distribution with the paper's lognormal fit (weighted MLE of `ln e_i`), and
+//!   eq. 9 (`Σ V_s e_i/Σ V_s` against `V_box/V_s − 1`) as the tessellation's check.
 //!
 //! **Inputs** (per directory, see [`find_states`]): the laboratory's run directories or the
 //! campaign's packed runs. "Before shear" is the consolidated specimen `G?-MODEL.world.json[.gz]`
@@ -21,12 +26,15 @@
 //!
 //! **Outputs** (`--out`): `fig6_fits.csv` (per HM specimen, state and quantity: n, mean,
 //! standard deviation, Gaussian μ σ D, Weibull k λ mean D, the better fit), `fig8_fits.csv`
-//! (per specimen and state: n, ⟨fn⟩, β1, α1 and their D, the shares), and per directory and
-//! group `fig6_{dir}_{G}_{kn,ks}.svg`, `fig8_{dir}_{G}_{before,after}.svg`.
+//! (per specimen and state: n, ⟨fn⟩, β1, α1 and their D, the shares), `fig7_voids.csv` (per
+//! sphere state: e, eq. 9's e_ms and its error, the tiling error, lognormal m and s), and per
+//! directory and group `fig6_{dir}_{G}_{kn,ks}.svg`, `fig8_{dir}_{G}_{before,after}.svg`,
+//! `fig7_{dir}_{G}_{before,after}.svg`.
 
 pub mod contacts;
 pub mod fit;
 pub mod tol;
+pub mod voronoi;
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -155,6 +163,77 @@ pub fn load_state(f: &StateFile, material: &Material) -> Result<ContactValues> {
     }
 }
 
+/// The spheres of a state and its box, for the tessellation: a world's particles and walls,
+/// or a particle snapshot's particles in their envelope `[min(c − r), max(c + r)]` (the
+/// snapshot does not hold the walls; they sit within a wall overlap of it). `None` for a
+/// contact snapshot (no positions) or a state with a non-spherical grain.
+pub struct Spheres {
+    /// Centres, m.
+    pub centres: Vec<curvdem_kernels::Vec3>,
+    /// Radii, m.
+    pub radii: Vec<f64>,
+    /// The box.
+    pub lo: curvdem_kernels::Vec3,
+    /// The box.
+    pub hi: curvdem_kernels::Vec3,
+    /// `walls` or `envelope`.
+    pub box_source: &'static str,
+}
+
+/// The spheres of a state file (see [`Spheres`]).
+pub fn load_spheres(f: &StateFile) -> Result<Option<Spheres>> {
+    use curvdem_kernels::Vec3;
+    match f.source {
+        Source::ContactCsv => Ok(None),
+        Source::WorldRecords => {
+            let w = contacts::read_world(&f.path)?;
+            let radii: Option<Vec<f64>> = w.shapes().iter().map(|s| s.as_sphere().map(|_| s.bounding_radius())).collect();
+            let Some(radii) = radii else { return Ok(None) };
+            let (lo, hi) = w.box_extent();
+            Ok(Some(Spheres { centres: w.positions().to_vec(), radii, lo, hi, box_source: "walls" }))
+        }
+        Source::Rebuilt => {
+            let ps = contacts::read_particles_csv(&f.path)?;
+            let radii: Option<Vec<f64>> = ps.iter().map(|p| p.shape.as_sphere().map(|_| p.shape.bounding_radius())).collect();
+            let Some(radii) = radii else { return Ok(None) };
+            let centres: Vec<Vec3> = ps.iter().map(|p| p.position).collect();
+            let lo = centres.iter().zip(&radii).fold(Vec3::splat(f64::INFINITY), |a, (c, r)| Vec3::new(a.x.min(c.x - r), a.y.min(c.y - r), a.z.min(c.z - r)));
+            let hi = centres.iter().zip(&radii).fold(Vec3::splat(f64::NEG_INFINITY), |a, (c, r)| Vec3::new(a.x.max(c.x + r), a.y.max(c.y + r), a.z.max(c.z + r)));
+            Ok(Some(Spheres { centres, radii, lo, hi, box_source: "envelope" }))
+        }
+    }
+}
+
+/// The Fig. 7 values of one sphere state: local void ratios of the Laguerre cells.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VoidRow {
+    /// Directory label.
+    pub dir: String,
+    /// Group.
+    pub group: String,
+    /// Model.
+    pub model: String,
+    /// Before or after.
+    pub when: When,
+    /// `walls` or `envelope`.
+    pub box_source: &'static str,
+    /// Cells.
+    pub n: usize,
+    /// `V_box/V_s − 1`.
+    pub e_global: f64,
+    /// Eq. 9's `Σ V_s e_i / Σ V_s`.
+    pub e_ms: f64,
+    /// `Σ V_cell / V_box − 1`.
+    pub tiling_error: f64,
+    /// Solid-weighted lognormal fit of `e_i` in the paper's form `exp(−(ln x + m)²/(2s²))`:
+    /// `m = −Σ w ln e_i/Σ w`.
+    pub lognormal_m: f64,
+    /// Its `s`: `s² = Σ w (ln e_i + m)²/Σ w`.
+    pub lognormal_s: f64,
+    /// Cells with `e_i ≤ 0` (left out of the lognormal fit).
+    pub nonpositive: usize,
+}
+
 /// Options of the analysis.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AnalyseOptions {
@@ -227,6 +306,8 @@ pub struct Analysis {
     pub stiffness: Vec<StiffnessRow>,
     /// Fig. 8 rows.
     pub forces: Vec<ForceRow>,
+    /// Fig. 7 rows (sphere states with positions).
+    pub voids: Vec<VoidRow>,
     /// Files written.
     pub written: Vec<PathBuf>,
     /// Per state read: `dir/G-M before|after: source (file)`.
@@ -368,6 +449,48 @@ pub fn analyse(dirs: &[PathBuf], out: &Path, opt: &AnalyseOptions) -> Result<Ana
             }
         }
     }
+    // Fig. 7: the local void ratio of every sphere from the Laguerre tessellation
+    for (dir, label) in dirs.iter().zip(labels(dirs)) {
+        let states = find_states(dir)?;
+        let mut charts: BTreeMap<(String, When), (Chart, f64)> = BTreeMap::new();
+        for s in &states {
+            let Some(sp) = load_spheres(s)? else { continue };
+            let cells = voronoi::laguerre_volumes(&sp.centres, &sp.radii, sp.lo, sp.hi);
+            let vs: Vec<f64> = sp.radii.iter().map(|r| 4.0 / 3.0 * std::f64::consts::PI * r * r * r).collect();
+            let svs: f64 = vs.iter().sum();
+            let e = (sp.hi.x - sp.lo.x) * (sp.hi.y - sp.lo.y) * (sp.hi.z - sp.lo.z);
+            let ei: Vec<f64> = cells.iter().zip(&vs).map(|(c, v)| c / v - 1.0).collect();
+            let e_ms = vs.iter().zip(&ei).map(|(v, x)| v * x).sum::<f64>() / svs;
+            let pos: Vec<(f64, f64)> = ei.iter().zip(&vs).filter(|(x, _)| **x > 0.0).map(|(x, v)| (*x, *v)).collect();
+            let sw: f64 = pos.iter().map(|p| p.1).sum();
+            let mu = pos.iter().map(|(x, w)| w * x.ln()).sum::<f64>() / sw;
+            let s2 = pos.iter().map(|(x, w)| w * (x.ln() - mu).powi(2)).sum::<f64>() / sw;
+            let row = VoidRow { dir: label.clone(), group: s.group.clone(), model: s.model.clone(), when: s.when, box_source: sp.box_source, n: cells.len(), e_global: e / svs - 1.0, e_ms, tiling_error: cells.iter().sum::<f64>() / e - 1.0, lognormal_m: -mu, lognormal_s: s2.sqrt(), nonpositive: ei.len() - pos.len() };
+            // the solid-weighted density histogram
+            let (lo, hi) = (pos.iter().map(|p| p.0).fold(f64::INFINITY, f64::min), pos.iter().map(|p| p.0).fold(0.0, f64::max));
+            let w = (hi - lo) / opt.bins as f64;
+            let mut h = vec![0.0; opt.bins];
+            for (x, v) in &pos {
+                h[(((x - lo) / w) as usize).min(opt.bins - 1)] += v;
+            }
+            let hist: Vec<(f64, f64)> = h.iter().enumerate().map(|(k, c)| (lo + (k as f64 + 0.5) * w, c / (sw * w))).collect();
+            let (m, sd) = (row.lognormal_m, row.lognormal_s);
+            let pdf = |x: f64| (-(x.ln() + m).powi(2) / (2.0 * sd * sd)).exp() / ((2.0 * std::f64::consts::PI).sqrt() * sd * x);
+            let entry = charts.entry((s.group.clone(), s.when)).or_insert_with(|| {
+                (Chart::new(format!("{label} {}: solid-weighted local void ratio (Laguerre cells), {} shear", s.group, s.when.name()), Axis::linear("local void ratio e_i"), Axis::linear("solid-weighted probability density")), 0.0)
+            });
+            entry.1 = entry.1.max(hi);
+            entry.0.series.push(Series::new(format!("{}-{} (e {:.3}, box: {})", s.group, s.model, row.e_global, sp.box_source), hist, Style::LinePoints));
+            entry.0.series.push(Series::new(format!("{}-{} lognormal m {:.3}, s {:.3}", s.group, s.model, m, sd), curve(lo.max(1e-3), hi, 200, pdf), Style::Dashed));
+            a.voids.push(row);
+        }
+        for ((g, when), (mut c, xmax)) in charts {
+            c.x = c.x.with_range(0.0, xmax);
+            let p = out.join(format!("fig7_{label}_{g}_{}.svg", when.name()));
+            c.write(&p).map_err(Error::Write)?;
+            a.written.push(p);
+        }
+    }
     // the CSV files
     let mut s6 = String::from("dir,group,model,state,quantity,source,n,mean,sd,gauss_mu,gauss_sigma,gauss_ks_d,weibull_k,weibull_lambda,weibull_mean,weibull_ks_d,better\n");
     for r in &a.stiffness {
@@ -383,7 +506,11 @@ pub fn analyse(dirs: &[PathBuf], out: &Path, opt: &AnalyseOptions) -> Result<Ana
             r.dir, r.group, r.model, r.when.name(), r.source.name(), r.n, fmt17(r.mean_fn), fmt17(r.eq10.beta1), fmt17(r.eq10.ks_below), r.eq10.n_below, fmt17(r.eq10.alpha1), fmt17(r.eq10.ks_above), r.eq10.n_above, fmt17(r.share_05_2), fmt17(r.share_below_01), fmt17(r.share_below_1)
         );
     }
-    for (name, text) in [("fig6_fits.csv", s6), ("fig8_fits.csv", s8)] {
+    let mut s7 = String::from("dir,group,model,state,box,n,e_global,e_ms,eq9_rel_error,tiling_error,lognormal_m,lognormal_s,nonpositive\n");
+    for r in &a.voids {
+        let _ = writeln!(s7, "{},{},{},{},{},{},{},{},{},{},{},{},{}", r.dir, r.group, r.model, r.when.name(), r.box_source, r.n, fmt17(r.e_global), fmt17(r.e_ms), fmt17(r.e_ms / r.e_global - 1.0), fmt17(r.tiling_error), fmt17(r.lognormal_m), fmt17(r.lognormal_s), r.nonpositive);
+    }
+    for (name, text) in [("fig6_fits.csv", s6), ("fig8_fits.csv", s8), ("fig7_voids.csv", s7)] {
         let p = out.join(name);
         crate::io_util::write_atomic(&p, text.as_bytes()).map_err(Error::Write)?;
         a.written.push(p);

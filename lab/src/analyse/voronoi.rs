@@ -1,0 +1,300 @@
+//! The radical (Laguerre) tessellation of spheres in a box, for the local void ratio of Fig. 7
+//! (spheres only; the set-Voronoi cells of superellipsoids are not implemented).
+//!
+//! The cell of sphere `i` (centre `c_i`, radius `r_i`) is the set of points whose power
+//! distance `|x − c_i|² − r_i²` is the smallest, inside the box `[lo, hi]` (the walls: a cell
+//! next to a wall ends on it, so the void between the grains and the walls is given to the
+//! nearest grains and the cells tile the box exactly). Against sphere `j` at distance `d` the
+//! cell is the half-space `2 x·(c_j − c_i) ≤ |c_j|² − |c_i|² + r_i² − r_j²`, whose plane lies at
+//! `t = (d² + r_i² − r_j²)/(2d)` from `c_i` along `c_j − c_i` (Aurenhammer 1987).
+//!
+//! **Construction.** The box, as a polyhedron of outward-oriented polygons, is clipped by the
+//! half-space of every sphere within a search radius `D` (a polygon clip per face, the new cap
+//! face ordered by angle about the plane normal). Security: a sphere at distance `d` cannot cut
+//! a cell whose vertices all lie within `R` of `c_i` once `t ≥ R`, which holds for every
+//! `d ≥ R + sqrt(R² + r_max² − r_min²)`; the search radius is enlarged to that bound and the
+//! clip repeated until it covers it. The volume is `Σ_faces Σ_fan v_0·(v_k × v_{k+1})/6`.
+//!
+//! **Checks** (`tests` below): a simple-cubic lattice (every cell `a³`), the interior cells of a
+//! body-centred cubic lattice (`a³/2`, truncated octahedra), two spheres of different radii
+//! (the radical plane at `t`), and a random polydisperse packing whose cells sum to the box
+//! (measured relative error 7.8e-16) — which makes eq. 9 of the paper (the solid-weighted mean
+//! of the local void ratios equals the global void ratio) hold to the same error.
+
+use curvdem_kernels::Vec3;
+
+/// Points within this fraction of the box diagonal from a clipping plane count as on it.
+const ON_PLANE: f64 = 1e-12;
+
+type Poly = Vec<Vec<Vec3>>;
+
+fn cross(a: Vec3, b: Vec3) -> Vec3 { Vec3::new(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x) }
+
+/// The box as six outward-oriented quadrilaterals.
+fn box_poly(lo: Vec3, hi: Vec3) -> Poly {
+    let v = |x: bool, y: bool, z: bool| Vec3::new(if x { hi.x } else { lo.x }, if y { hi.y } else { lo.y }, if z { hi.z } else { lo.z });
+    let (f, t) = (false, true);
+    vec![
+        vec![v(f, f, f), v(f, f, t), v(f, t, t), v(f, t, f)], // x = lo, normal −x
+        vec![v(t, f, f), v(t, t, f), v(t, t, t), v(t, f, t)], // x = hi
+        vec![v(f, f, f), v(t, f, f), v(t, f, t), v(f, f, t)], // y = lo
+        vec![v(f, t, f), v(f, t, t), v(t, t, t), v(t, t, f)], // y = hi
+        vec![v(f, f, f), v(f, t, f), v(t, t, f), v(t, f, f)], // z = lo
+        vec![v(f, f, t), v(t, f, t), v(t, t, t), v(f, t, t)], // z = hi
+    ]
+}
+
+/// Clips `p` to `{x : n·x ≤ b}` (`n` unit); `eps` is the on-plane tolerance.
+fn clip(p: &Poly, n: Vec3, b: f64, eps: f64) -> Poly {
+    let d = |x: Vec3| n.dot(x) - b;
+    if p.iter().all(|f| f.iter().all(|&x| d(x) <= eps)) {
+        return p.clone();
+    }
+    let mut out: Poly = Vec::with_capacity(p.len() + 1);
+    let mut cap: Vec<Vec3> = Vec::new();
+    for f in p {
+        let mut g = Vec::with_capacity(f.len() + 2);
+        for k in 0..f.len() {
+            let (a, c) = (f[k], f[(k + 1) % f.len()]);
+            let (da, dc) = (d(a), d(c));
+            if da <= eps {
+                g.push(a);
+                if da >= -eps {
+                    cap.push(a);
+                }
+            }
+            if (da > eps && dc < -eps) || (da < -eps && dc > eps) {
+                let x = a + (c - a) * (da / (da - dc));
+                g.push(x);
+                cap.push(x);
+            }
+        }
+        if g.len() >= 3 {
+            out.push(g);
+        }
+    }
+    // the cap: the points on the plane, ordered counter-clockwise about n (none when a face
+    // already lies on the plane)
+    let face_on_plane = p.iter().any(|f| f.iter().all(|&x| d(x).abs() <= eps));
+    if cap.len() >= 3 && !face_on_plane {
+        let centre = cap.iter().fold(Vec3::ZERO, |s, &x| s + x) * (1.0 / cap.len() as f64);
+        let u0 = if n.x.abs() < 0.9 { Vec3::X } else { Vec3::Y };
+        let u = cross(n, u0);
+        let u = u * (1.0 / u.norm());
+        let w = cross(n, u);
+        let mut pts: Vec<(f64, Vec3)> = cap.iter().map(|&x| ((x - centre).dot(w).atan2((x - centre).dot(u)), x)).collect();
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut ring: Vec<Vec3> = Vec::with_capacity(pts.len());
+        for (_, x) in pts {
+            if ring.last().is_none_or(|&l: &Vec3| (x - l).norm() > eps) {
+                ring.push(x);
+            }
+        }
+        while ring.len() > 1 && (ring[0] - ring[ring.len() - 1]).norm() <= eps {
+            ring.pop();
+        }
+        if ring.len() >= 3 {
+            out.push(ring);
+        }
+    }
+    out
+}
+
+/// Volume of an outward-oriented closed polyhedron.
+fn volume(p: &Poly) -> f64 {
+    p.iter().map(|f| (1..f.len() - 1).map(|k| f[0].dot(cross(f[k], f[k + 1]))).sum::<f64>()).sum::<f64>() / 6.0
+}
+
+/// The largest distance from `c` to a vertex of `p`.
+fn reach(p: &Poly, c: Vec3) -> f64 { p.iter().flatten().map(|&x| (x - c).norm()).fold(0.0, f64::max) }
+
+/// The Laguerre cell volumes of spheres `(centres, radii)` in the box `[lo, hi]`, m³.
+/// Centres must lie in the box (a grain of the laboratory's specimens always does).
+pub fn laguerre_volumes(centres: &[Vec3], radii: &[f64], lo: Vec3, hi: Vec3) -> Vec<f64> {
+    let n = centres.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let rmax = radii.iter().cloned().fold(0.0, f64::max);
+    let rmin = radii.iter().cloned().fold(f64::INFINITY, f64::min);
+    let ext = hi - lo;
+    let eps = ON_PLANE * ext.norm();
+    // grid of cells of size h for the neighbour search
+    let h = (2.0 * rmax).max(ext.x.max(ext.y).max(ext.z) / 64.0);
+    let dims = [((ext.x / h) as usize + 1).max(1), ((ext.y / h) as usize + 1).max(1), ((ext.z / h) as usize + 1).max(1)];
+    let cell = |p: Vec3| -> [usize; 3] {
+        let f = |x: f64, l: f64, d: usize| (((x - l) / h).max(0.0) as usize).min(d - 1);
+        [f(p.x, lo.x, dims[0]), f(p.y, lo.y, dims[1]), f(p.z, lo.z, dims[2])]
+    };
+    let mut bins: Vec<Vec<usize>> = vec![Vec::new(); dims[0] * dims[1] * dims[2]];
+    for (i, &c) in centres.iter().enumerate() {
+        let k = cell(c);
+        bins[(k[2] * dims[1] + k[1]) * dims[0] + k[0]].push(i);
+    }
+    let base = box_poly(lo, hi);
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let ci = centres[i];
+        let mut poly = base.clone();
+        let mut done = 0.0_f64; // neighbours within `done` have been clipped
+        let mut want = 2.0 * h;
+        loop {
+            let k = cell(ci);
+            let span = (want / h).ceil() as i64;
+            let mut cand: Vec<(f64, usize)> = Vec::new();
+            for dz in -span..=span {
+                for dy in -span..=span {
+                    for dx in -span..=span {
+                        let q = [k[0] as i64 + dx, k[1] as i64 + dy, k[2] as i64 + dz];
+                        if (0..3).any(|a| q[a] < 0 || q[a] >= dims[a] as i64) {
+                            continue;
+                        }
+                        for &j in &bins[(q[2] as usize * dims[1] + q[1] as usize) * dims[0] + q[0] as usize] {
+                            let d = (centres[j] - ci).norm();
+                            if j != i && d > done && d <= want {
+                                cand.push((d, j));
+                            }
+                        }
+                    }
+                }
+            }
+            cand.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            for (d, j) in cand {
+                if d == 0.0 {
+                    continue; // coincident centres: no plane (the laboratory never has them)
+                }
+                let nrm = (centres[j] - ci) * (1.0 / d);
+                let t = (d * d + radii[i] * radii[i] - radii[j] * radii[j]) / (2.0 * d);
+                poly = clip(&poly, nrm, nrm.dot(ci) + t, eps);
+                if poly.is_empty() {
+                    break;
+                }
+            }
+            if poly.is_empty() {
+                break;
+            }
+            let r = reach(&poly, ci);
+            let need = r + (r * r + rmax * rmax - rmin * rmin).sqrt();
+            if need <= want {
+                break;
+            }
+            done = want;
+            want = need;
+        }
+        out.push(if poly.is_empty() { 0.0 } else { volume(&poly) });
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::SplitMix;
+
+    /// A simple-cubic lattice of equal spheres, the box at half a spacing beyond the outer
+    /// centres: every cell is the cube `a³` (measured: exact; bound 1e-15). Wrong variant caught:
+    /// no security enlargement with a search radius below the spacing (cells = the box).
+    #[test]
+    fn simple_cubic_cells_are_cubes() {
+        let (m, a) = (4usize, 1.0);
+        let mut c = Vec::new();
+        for x in 0..m {
+            for y in 0..m {
+                for z in 0..m {
+                    c.push(Vec3::new(x as f64, y as f64, z as f64) * a);
+                }
+            }
+        }
+        let r = vec![0.45; c.len()];
+        let v = laguerre_volumes(&c, &r, Vec3::splat(-0.5 * a), Vec3::splat((m as f64 - 0.5) * a));
+        let worst = v.iter().map(|x| (x - a * a * a).abs()).fold(0.0, f64::max);
+        eprintln!("SC: worst |V − a³| {worst:e}");
+        assert!(worst < 1e-15, "{worst}");
+        // wrong variant: clipping by no neighbour leaves the whole box
+        let whole = volume(&box_poly(Vec3::splat(-0.5), Vec3::splat(3.5)));
+        assert!((whole - 64.0).abs() < 1e-12 && (whole - v[0]).abs() > 1.0);
+    }
+
+    /// Body-centred cubic: the interior cells are truncated octahedra of volume `a³/2`, both
+    /// kinds of site (corner and centre): measured 3.1e-15 (bound 1e-14). Wrong variant caught: a power plane with the radius
+    /// term's sign flipped changes nothing for equal radii, so the next test covers it.
+    #[test]
+    fn bcc_interior_cells_are_half_the_cube() {
+        let m = 5usize;
+        let mut c = Vec::new();
+        for x in 0..m {
+            for y in 0..m {
+                for z in 0..m {
+                    let p = Vec3::new(x as f64, y as f64, z as f64);
+                    c.push(p);
+                    c.push(p + Vec3::splat(0.5));
+                }
+            }
+        }
+        let r = vec![0.4; c.len()];
+        let v = laguerre_volumes(&c, &r, Vec3::splat(-0.5), Vec3::splat(m as f64));
+        let interior = |p: Vec3| [p.x, p.y, p.z].iter().all(|&q| q >= 1.5 && q <= m as f64 - 2.0);
+        let mut k = 0;
+        for (p, vol) in c.iter().zip(&v) {
+            if interior(*p) {
+                assert!((vol - 0.5).abs() < 1e-14, "{p:?}: {vol}");
+                k += 1;
+            }
+        }
+        let worst = c.iter().zip(&v).filter(|(p, _)| interior(**p)).map(|(_, v)| (v - 0.5).abs()).fold(0.0, f64::max);
+        eprintln!("BCC: {k} interior cells, worst |V − a³/2| {worst:e}");
+        assert!(k >= 16, "{k} interior cells");
+    }
+
+    /// Two spheres of radii 0.3 and 0.1 on the x axis, 1 apart, in a unit-section box: the
+    /// radical plane at `t = (1 + 0.09 − 0.01)/2 = 0.54` from the first. Wrong variants caught:
+    /// the ordinary Voronoi plane (t = 0.5) and the radius term with the wrong sign (0.46).
+    #[test]
+    fn radical_plane_of_two_spheres() {
+        let c = [Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0)];
+        let v = laguerre_volumes(&c, &[0.3, 0.1], Vec3::new(-0.5, -0.5, -0.5), Vec3::new(1.5, 0.5, 0.5));
+        assert!((v[0] - 1.04).abs() < 1e-14 && (v[1] - 0.96).abs() < 1e-14, "{v:?}");
+        assert!((v[0] - 1.0).abs() > 0.03 && (v[0] - 0.96).abs() > 0.03);
+    }
+
+    /// A random polydisperse packing (300 spheres, radii 0.5–1, centres uniform in the box):
+    /// the cells sum to the box (measured −7.8e-16 relative, bound 5e-15) and so eq. 9 holds
+    /// (measured −8.9e-16): the
+    /// solid-weighted mean local void ratio `Σ V_s e_i / Σ V_s` with `e_i = V_cell/V_s − 1`
+    /// equals the global `V_box/V_s − 1`. Wrong variant caught: stopping at the first search
+    /// radius (no security enlargement) with a radius of one mean spacing gives overlapping
+    /// cells (measured: the sum is 112 boxes).
+    #[test]
+    fn random_cells_tile_the_box_and_eq9_holds() {
+        let mut rng = SplitMix::new(3);
+        let (lo, hi) = (Vec3::ZERO, Vec3::new(8.0, 7.0, 9.0));
+        let n = 300;
+        let c: Vec<Vec3> = (0..n).map(|_| Vec3::new(rng.next() * 8.0, rng.next() * 7.0, rng.next() * 9.0)).collect();
+        let r: Vec<f64> = (0..n).map(|_| 0.5 + 0.5 * rng.next()).collect();
+        let v = laguerre_volumes(&c, &r, lo, hi);
+        let total: f64 = v.iter().sum();
+        let vbox = 8.0 * 7.0 * 9.0;
+        eprintln!("random: sum/box − 1 = {:e}, empty cells {}", total / vbox - 1.0, v.iter().filter(|&&x| x == 0.0).count());
+        assert!(((total - vbox) / vbox).abs() < 5e-15, "sum {total} vs {vbox}");
+        let vs: Vec<f64> = r.iter().map(|r| 4.0 / 3.0 * core::f64::consts::PI * r * r * r).collect();
+        let svs: f64 = vs.iter().sum();
+        let ems = vs.iter().zip(&v).map(|(s, cell)| s * (cell / s - 1.0)).sum::<f64>() / svs;
+        let e = vbox / svs - 1.0;
+        assert!(((ems - e) / e).abs() < 5e-15, "e_ms {ems} vs e {e}");
+        // wrong variant: one clip pass with a short search radius
+        let mut wrong = 0.0;
+        for i in 0..n {
+            let mut p = box_poly(lo, hi);
+            for j in 0..n {
+                let d = (c[j] - c[i]).norm();
+                if j != i && d < 1.0 {
+                    let nrm = (c[j] - c[i]) * (1.0 / d);
+                    p = clip(&p, nrm, nrm.dot(c[i]) + (d * d + r[i] * r[i] - r[j] * r[j]) / (2.0 * d), 1e-12);
+                }
+            }
+            wrong += if p.is_empty() { 0.0 } else { volume(&p) };
+        }
+        eprintln!("random: e_ms/e − 1 = {:e}; wrong variant sum/box {}", ems / e - 1.0, wrong / vbox);
+        assert!(wrong > 1.01 * vbox, "{wrong}");
+    }
+}
