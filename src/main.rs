@@ -79,7 +79,8 @@ enum Command {
     /// Small-strain moduli (K, E, ν) of consolidated packings from their contact networks.
     Stiffness(curvdem::cli::stiffness::StiffnessArgs),
     /// Micro-structure figures from snapshots: Fig. 6 (Kn, ks histograms with Gaussian and
-    /// Weibull fits) and Fig. 8 (PDF of fn/⟨fn⟩ with the eq. 10 fits), SVG and CSV.
+    /// Weibull fits), Fig. 7 (local void ratio of spheres, radical Voronoi) and Fig. 8 (PDF of
+    /// fn/⟨fn⟩ with the eq. 10 fits), SVG and CSV.
     Analyse(curvdem::cli::analyse::AnalyseArgs),
 }
 

@@ -49,12 +49,13 @@ fn analyse_writes_the_figures_and_values() {
     let (d, o) = (data.to_str().unwrap(), out.to_str().unwrap());
     let (code, stdout, err) = common::curvdem_with_input(&["analyse", d, "--out", o], "");
     assert_eq!(code, 0, "{err}");
-    assert!(stdout.contains("fig6 g1-test/G1-HM before Kn") && stdout.contains("fig8 g1-test/G1-LS1 before") && stdout.contains("rebuilt"), "{stdout}");
+    assert!(stdout.contains("fig6 g1-test/G1-HM before Kn") && stdout.contains("fig8 g1-test/G1-LS1 before") && stdout.contains("fig7 g1-test/G1-HM after") && stdout.contains("rebuilt"), "{stdout}");
     let fig6 = std::fs::read_to_string(out.join("fig6_fits.csv")).unwrap();
     let fig8 = std::fs::read_to_string(out.join("fig8_fits.csv")).unwrap();
     assert_eq!(fig6.lines().count(), 1 + 4, "{fig6}");
     assert_eq!(fig8.lines().count(), 1 + 3, "{fig8}");
-    for f in ["fig6_g1-test_G1_kn.svg", "fig6_g1-test_G1_ks.svg", "fig8_g1-test_G1_before.svg", "fig8_g1-test_G1_after.svg"] {
+    assert_eq!(std::fs::read_to_string(out.join("fig7_voids.csv")).unwrap().lines().count(), 1 + 3);
+    for f in ["fig7_g1-test_G1_before.svg", "fig6_g1-test_G1_kn.svg", "fig6_g1-test_G1_ks.svg", "fig8_g1-test_G1_before.svg", "fig8_g1-test_G1_after.svg"] {
         assert!(out.join(f).exists(), "{f}");
     }
     let header: Vec<&str> = fig6.lines().next().unwrap().split(',').collect();
@@ -68,6 +69,7 @@ fn analyse_writes_the_figures_and_values() {
     assert_eq!(code, 0, "{err}");
     assert_eq!(std::fs::read_to_string(out.join("fig6_fits.csv")).unwrap(), fig6);
     assert_eq!(std::fs::read_to_string(out.join("fig8_fits.csv")).unwrap(), fig8);
+    assert_eq!(std::fs::read_to_string(out.join("fig7_voids.csv")).unwrap().lines().count(), 1 + 3);
     // wrong variant: constant stiffness under the HM name
     let bad = dir.join("bad");
     std::fs::create_dir_all(&bad).unwrap();

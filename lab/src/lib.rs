@@ -17,7 +17,7 @@
 //! | [`scene`], [`checkpoint`] | `curvdem run` scenes (one DEM world); checkpoints and run manifests |
 //! | [`error`] | the crate's [`Error`]: the field, file or checkpoint refused, and the valid range |
 //! | [`stiffness`] | small-strain moduli of a packing from its contact network (faer sparse Cholesky) |
-//! | [`analyse`] | the micro-structure figures (Fig. 6 stiffness, Fig. 8 contact-force PDF) with their fits, from snapshots |
+//! | [`analyse`] | the micro-structure figures (Fig. 6 stiffness, Fig. 7 local void ratio of spheres, Fig. 8 contact-force PDF) with their fits, from snapshots |
 
 pub mod error;
 pub mod gsd;

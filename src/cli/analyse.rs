@@ -40,6 +40,12 @@ pub fn run(a: AnalyseArgs) -> Result<(), super::Error> {
             f.dir, f.group, f.model, f.when.name(), f.n, f.mean_fn, f.eq10.beta1, f.eq10.ks_below, f.eq10.alpha1, f.eq10.ks_above, 100.0 * f.share_05_2, 100.0 * f.share_below_01, 100.0 * f.share_below_1
         );
     }
+    for v in &r.voids {
+        println!(
+            "fig7 {}/{}-{} {}: {} cells (box: {}), e {:.4}, eq. 9 e_ms/e − 1 = {:.1e}, cells/box − 1 = {:.1e}; lognormal m {:.4} s {:.4}",
+            v.dir, v.group, v.model, v.when.name(), v.n, v.box_source, v.e_global, v.e_ms / v.e_global - 1.0, v.tiling_error, v.lognormal_m, v.lognormal_s
+        );
+    }
     println!("wrote {} files to {}", r.written.len(), a.out.display());
     Ok(())
 }
