@@ -176,7 +176,7 @@ pub fn read_particles_csv(path: &Path) -> Result<Vec<ParticleState>> {
 /// that every pair whose bounding spheres overlap lies in the same or adjacent cells; each
 /// such pair goes to the sphere–sphere closed form (both spheres) or the kernels' dispatcher
 /// with a cold start. `R*` is that of the bounding radii (the step's rule). Cost: O(n) cells
-/// and pairs; 0.05 s for 5000 spheres.
+/// and pairs.
 pub fn rebuild_contacts(particles: &[ParticleState], law: &ContactLaw) -> Result<Vec<ContactState>> {
     law.validate().map_err(|e| Error::kernel_at("contact law", e))?;
     let pl = law.prepare();
