@@ -81,6 +81,10 @@ enum Command {
     /// Accuracy against cost over a whole triaxial test (charts and their CSV).
     #[command(subcommand)]
     Study(curvdem::cli::study::StudyCommand),
+    /// Micro-structure figures from snapshots: Fig. 6 (Kn, ks histograms with Gaussian and
+    /// Weibull fits), Fig. 7 (local void ratio of spheres, radical Voronoi) and Fig. 8 (PDF of
+    /// fn/⟨fn⟩ with the eq. 10 fits), SVG and CSV.
+    Analyse(curvdem::cli::analyse::AnalyseArgs),
 }
 
 fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
@@ -104,6 +108,7 @@ fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
         Command::Plot { dirs, out } => curvdem::cli::lab::plot(&dirs, out),
         Command::Stiffness(a) => curvdem::cli::stiffness::run(a),
         Command::Study(c) => curvdem::cli::study::run(c),
+        Command::Analyse(a) => curvdem::cli::analyse::run(a),
     }
 }
 

@@ -5,6 +5,7 @@ pub mod error;
 pub mod lab;
 pub mod stiffness;
 pub mod study;
+pub mod analyse;
 pub mod eval_special;
 pub mod eval_shape;
 pub mod eval_contact;
