@@ -95,6 +95,30 @@ pub const POSE_QUAT_NORM: f64 = 1e-9;
 /// changes F_ρ by less than 1e-10.
 pub const CONTACT_UMBILIC_REL: f64 = 1e-10;
 
+/// Curvatures of a superellipsoid pair from the contact solver
+/// ([`crate::geom::contact_and_curvatures`]) against the separate evaluation at the contact
+/// points ([`crate::geom::contact_curvatures`]), after the shapes' bounds: each body's ρI and
+/// ρII differ by at most this times its ρI. The solver's tensors are those of its last
+/// evaluation, at the contact normal (rounding) or — when the run ended on a predicted step,
+/// 88 374 of 89 206 contacts on the consolidated G3 specimen — at a normal ≤ 1e-6 rad from it,
+/// where ρ moves by `|dρ/dn|` · 1e-6 (largest near the edges of ε = 0.5 bodies). Measured
+/// (`kernels/tests/geom_contact_curvatures.rs`, 3 515 warm contacts over η ∈ [1, 1.5],
+/// ε ∈ [0.5, 1.4]): 1.1e-4, 9 % of curvatures above 1e-6. The Hertz theory takes the curvature
+/// as constant over the contact patch, whose angular size `~√(δ/R)` is ≥ 1e-3 rad for
+/// δ/R ≥ 1e-6: a 1e-6 rad offset is below what the model resolves.
+pub const SOLVER_CURVATURE_REL: f64 = 1e-3;
+
+/// The elliptical Hertz–Mindlin normal stiffness from the solver's curvatures against the
+/// separate evaluation (see [`SOLVER_CURVATURE_REL`]): relative difference at most this.
+/// Measured on the same 3 515 contacts: 1.7e-5 (the stiffness goes as `(A + B)^(−1/2)` and
+/// through the ellipse ratio, which damp the curvature differences).
+pub const SOLVER_CURVATURE_KN_REL: f64 = 1e-4;
+
+/// The angle ω between the bodies' ρI directions from the solver's curvatures against the
+/// separate evaluation, where neither body is within 1e3 × [`CONTACT_UMBILIC_REL`] of umbilic
+/// (elsewhere the direction is defined only to `~Δρ/(ρI − ρII)`), rad. Measured: 4.3e-5.
+pub const SOLVER_CURVATURE_OMEGA: f64 = 4e-4;
+
 /// Checked contact laws ([`crate::law::tangential::tangential_update_checked`], the C ABI):
 /// a contact normal must have `| |n| − 1 | ≤` this. A normal computed in f64 as `d/|d|` is
 /// within a few ulps (≤ 1e-15) of unit length; a normal off by `e` leaves a component

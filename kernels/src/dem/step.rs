@@ -8,7 +8,7 @@
 use alloc::boxed::Box;
 
 use crate::error::Error;
-use crate::geom::{contact_sphere_plane, contact_sphere_sphere, Contact, CurvatureFrame, Pose};
+use crate::geom::{contact_sphere_plane, contact_sphere_sphere, CurvatureFrame, Pose};
 use crate::law::{local_damping_vec, ContactState, ContactStiffness, PairGeometry, PairKinematics, WallGeometry, WallKinematics};
 use crate::linalg::{Quat, Vec3};
 use crate::math;
@@ -117,7 +117,13 @@ impl World {
                 let pi = Pose { position: pos[i], orientation: orient[i] };
                 let pj = Pose { position: pos[j], orientation: orient[j] };
                 let warm_before = ps.warm;
-                let c = match crate::geom::contact(&shape[i], &pi, &shape[j], &pj, &mut ps.warm) {
+                let curved = law.needs_curvatures();
+                let found = if curved {
+                    crate::geom::contact_and_curvatures(&shape[i], &pi, &shape[j], &pj, &mut ps.warm)
+                } else {
+                    crate::geom::contact(&shape[i], &pi, &shape[j], &pj, &mut ps.warm).map(|c| c.map(|c| (c, ContactCurvatures::default())))
+                };
+                let (c, curv) = match found {
                     Ok(Some(c)) => c,
                     Ok(None) => {
                         let clear_until = separation_certificate(ps.warm.gap, moved);
@@ -129,11 +135,9 @@ impl World {
                         return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: Some(Box::new(pair)) });
                     }
                 };
-                let curv = if law.needs_curvatures() {
-                    pair_curvatures(&shape[i], &pi, &shape[j], &pj, &c).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?
-                } else {
-                    ContactCurvatures::default()
-                };
+                // each body's curvature bounds (tips and flat faces, see
+                // `CURVATURE_CEILING_FACTOR`)
+                let curv = if curved { curv.regularised(&shape[i], &shape[j]) } else { curv };
                 (c, Some(curv))
             };
             check_overlap(c.delta, size[i].min(size[j]), p.max_overlap_fraction).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
@@ -400,13 +404,6 @@ fn check_overlap(delta: f64, size: f64, max_fraction: f64) -> Result<(), Trip> {
 fn check_time_step(k: &ContactStiffness, h2: f64, dt_mass: f64) -> Result<(), Trip> {
     let kc = k.max_tangent();
     if kc * h2 > dt_mass { Err(Trip::TimeStep { stiffness: kc, critical: math::sqrt(dt_mass / kc) }) } else { Ok(()) }
-}
-
-/// Principal curvatures of a curved pair at its contact points, with each shape's curvature
-/// bounds applied (tips and flat faces, see `CURVATURE_CEILING_FACTOR`).
-#[inline]
-fn pair_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, c: &Contact) -> Result<ContactCurvatures, Error> {
-    Ok(crate::geom::contact_curvatures(shape_i, pose_i, shape_j, pose_j, c)?.regularised(shape_i, shape_j))
 }
 
 /// Principal curvatures of a curved body at its deepest point `p` against a wall, bounded by

@@ -97,6 +97,9 @@ pub enum Outcome {
         iterations: u32,
         /// True when the fallback produced the result.
         fallback: bool,
+        /// Both bodies' curvature tensors at the last support evaluation (see
+        /// [`SolverCurvatures`]).
+        curvatures: SolverCurvatures,
     },
     /// Neither the Newton run nor the fallback converged.
     Failed {
@@ -105,6 +108,31 @@ pub enum Outcome {
         /// Last predicted normal correction, rad.
         residual: f64,
     },
+}
+
+/// The curvature tensors (Weingarten maps, unfloored, 1/m) of both bodies at the support
+/// points of the solve's last evaluation, in its tangent basis `(t1, t2)` (world frame, ⊥ the
+/// evaluated normal), with their determinants from the shapes' cofactors
+/// ([`crate::shape::support_map::SupportPoint::curvature`]). The last evaluation is at the
+/// returned normal, or — when the run ended on a predicted step (`predicted_end`) — at a
+/// normal at most `PREDICT_MAX_STEP` = 1e-6 rad from it, whose support points are at most
+/// `PREDICT_MAX_MOVE` = 1e-5 length scales from the returned ones.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct SolverCurvatures {
+    /// The evaluated normal (from `a` to `b`).
+    pub n: Vec3,
+    /// First tangent of the basis.
+    pub t1: Vec3,
+    /// Second tangent of the basis.
+    pub t2: Vec3,
+    /// Curvature tensor of body `a` (outward normal `n`), 1/m.
+    pub a: Sym2,
+    /// Its determinant, 1/m².
+    pub det_a: f64,
+    /// Curvature tensor of body `b` (outward normal `−n`), 1/m.
+    pub b: Sym2,
+    /// Its determinant, 1/m².
+    pub det_b: f64,
 }
 
 #[derive(Clone, Copy)]
@@ -116,9 +144,20 @@ struct Eval {
     pb: Vec3,
     ra: Sym2,
     rb: Sym2,
+    ma: Sym2,
+    mb: Sym2,
+    da: f64,
+    db: f64,
     delta: f64,
     g1: f64,
     g2: f64,
+}
+
+impl Eval {
+    #[inline(always)]
+    fn curvatures(&self) -> SolverCurvatures {
+        SolverCurvatures { n: self.n, t1: self.t1, t2: self.t2, a: self.ma, det_a: self.da, b: self.mb, det_b: self.db }
+    }
 }
 
 /// `v/|v|` with one division, or `None` for a zero or non-finite `v`.
@@ -143,7 +182,7 @@ fn evaluate<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3) -> Option<Eval>
     let t2 = n.cross(t1);
     let (sa, sb) = a.support_radii_pair(b, n, t1, t2)?;
     let w = sa.point - sb.point;
-    let e = Eval { n, t1, t2, pa: sa.point, pb: sb.point, ra: sa.radii, rb: sb.radii, delta: n.dot(w), g1: t1.dot(w), g2: t2.dot(w) };
+    let e = Eval { n, t1, t2, pa: sa.point, pb: sb.point, ra: sa.radii, rb: sb.radii, ma: sa.curvature, mb: sb.curvature, da: sa.curvature_det, db: sb.curvature_det, delta: n.dot(w), g1: t1.dot(w), g2: t2.dot(w) };
     if e.delta.is_finite() && e.g1.is_finite() && e.g2.is_finite() { Some(e) } else { None }
 }
 
@@ -196,7 +235,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
         residual2 = len2;
         if len2 <= angle2 {
             return Run::Done(Outcome::Overlap {
-                normal: cur.n, point_a: cur.pa, point_b: cur.pb, delta: cur.delta, iterations: it, fallback,
+                normal: cur.n, point_a: cur.pa, point_b: cur.pb, delta: cur.delta, iterations: it, fallback, curvatures: cur.curvatures(),
             });
         }
         // Quadratic convergence observed: the step after this one would be about
@@ -297,7 +336,7 @@ fn predicted_end(e: &Eval, s1: f64, s2: f64, max_move: f64, iterations: u32, fal
     if !(delta >= 0.0) {
         return None;
     }
-    Some(Outcome::Overlap { normal: n, point_a: e.pa + move_a, point_b: e.pb - move_b, delta, iterations, fallback })
+    Some(Outcome::Overlap { normal: n, point_a: e.pa + move_a, point_b: e.pb - move_b, delta, iterations, fallback, curvatures: e.curvatures() })
 }
 
 /// `φ'(t)` for `φ(t) = g(normalize(n + t v))` (`v ⊥ n`) at the evaluation `e` of
@@ -392,8 +431,8 @@ pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -
     }
     let base = used + FALLBACK_DIRECTIONS;
     match newton(a, b, best.1, scale, FALLBACK_ITERATIONS, FALLBACK_MAX_STEP, floor * 1e3, true) {
-        Run::Done(Outcome::Overlap { normal, point_a, point_b, delta, iterations, .. }) => {
-            Outcome::Overlap { normal, point_a, point_b, delta, iterations: base + iterations, fallback: true }
+        Run::Done(Outcome::Overlap { normal, point_a, point_b, delta, iterations, curvatures, .. }) => {
+            Outcome::Overlap { normal, point_a, point_b, delta, iterations: base + iterations, fallback: true, curvatures }
         }
         Run::Done(Outcome::Separated { normal, gap, iterations }) => Outcome::Separated { normal, gap, iterations: base + iterations },
         Run::Done(Outcome::Failed { iterations, residual }) | Run::Stalled { iterations, residual } => {
@@ -449,6 +488,7 @@ fn extrapolated_start(warm: &crate::geom::WarmStart) -> Vec3 {
 /// (world), with the warm start kept in the frame of body `i` (orientation `q_i`); `scale` is
 /// the pair's length scale (the smallest semi-axis). Shared by
 /// the sphere–superellipsoid and superellipsoid–superellipsoid routines.
+#[inline(always)]
 pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
     a: &A,
     b: &B,
@@ -457,6 +497,19 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
     scale: f64,
     warm: &mut crate::geom::WarmStart,
 ) -> Result<Option<crate::geom::Contact>, crate::Error> {
+    Ok(iterative_contact_curvatures(a, b, origin, q_i, scale, warm)?.map(|(c, _)| c))
+}
+
+/// [`iterative_contact`] with the solver's curvature tensors at the contact
+/// ([`SolverCurvatures`]).
+pub(crate) fn iterative_contact_curvatures<A: SupportMap, B: SupportMap>(
+    a: &A,
+    b: &B,
+    origin: Vec3,
+    q_i: crate::linalg::Quat,
+    scale: f64,
+    warm: &mut crate::geom::WarmStart,
+) -> Result<Option<(crate::geom::Contact, SolverCurvatures)>, crate::Error> {
     use crate::geom::{Contact, ContactStatus};
     let cold = !warm.valid;
     let n0 = if cold {
@@ -473,8 +526,8 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
             if g < delta - tol::CONTACT_ROUNDOFF_REL * scale {
                 out = match solve(a, b, n, scale) {
                     Outcome::Overlap { delta: d2, .. } if d2 > delta => out,
-                    Outcome::Overlap { normal, point_a, point_b, delta, iterations: k, fallback } => {
-                        Outcome::Overlap { normal, point_a, point_b, delta, iterations: iterations + k, fallback }
+                    Outcome::Overlap { normal, point_a, point_b, delta, iterations: k, fallback, curvatures } => {
+                        Outcome::Overlap { normal, point_a, point_b, delta, iterations: iterations + k, fallback, curvatures }
                     }
                     other => other,
                 };
@@ -486,22 +539,25 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
             *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true, previous_body_i: Vec3::ZERO, gap };
             Ok(None)
         }
-        Outcome::Overlap { normal, point_a, point_b, delta, iterations, fallback } => {
+        Outcome::Overlap { normal, point_a, point_b, delta, iterations, fallback, curvatures } => {
             let previous_body_i = if warm.valid { warm.normal_body_i } else { Vec3::ZERO };
             *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true, previous_body_i, gap: 0.0 };
             if !(delta > 0.0) {
                 return Ok(None);
             }
             let (pi, pj) = (origin + point_a, origin + point_b);
-            Ok(Some(Contact {
-                delta,
-                normal,
-                point: (pi + pj) * 0.5,
-                point_i: pi,
-                point_j: pj,
-                iterations,
-                status: if fallback { ContactStatus::Fallback } else { ContactStatus::Converged },
-            }))
+            Ok(Some((
+                Contact {
+                    delta,
+                    normal,
+                    point: (pi + pj) * 0.5,
+                    point_i: pi,
+                    point_j: pj,
+                    iterations,
+                    status: if fallback { ContactStatus::Fallback } else { ContactStatus::Converged },
+                },
+                curvatures,
+            )))
         }
         Outcome::Failed { iterations, residual } => {
             *warm = crate::geom::WarmStart::default();

@@ -4,7 +4,7 @@
 //! point with the plane's inward normal.
 
 use crate::error::Error;
-use crate::geom::common_normal::iterative_contact;
+use crate::geom::common_normal::{iterative_contact, iterative_contact_curvatures, SolverCurvatures};
 use crate::geom::{centre_offset, finite_orientation, Contact, ContactStatus, Plane, Pose, WarmStart};
 use crate::linalg::Vec3;
 use crate::shape::ConvexShape;
@@ -46,6 +46,19 @@ pub fn contact_convex<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &
     let sa = a.posed(Vec3::ZERO, pose_a.orientation, scale);
     let sb = b.posed(d, pose_b.orientation, scale);
     iterative_contact(&sa, &sb, o, pose_a.orientation, scale, warm)
+}
+
+/// [`contact_convex`] with both bodies' curvature tensors from the solver's last support
+/// evaluation ([`SolverCurvatures`]); the contact is the same, bit for bit.
+pub fn contact_convex_curvatures<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &B, pose_b: &Pose, warm: &mut WarmStart) -> Result<Option<(Contact, SolverCurvatures)>, Error> {
+    let o = pose_a.position;
+    let d = centre_offset(o, pose_b.position, "pose_a.position", "pose_b.position")?;
+    finite_orientation(pose_a.orientation, "pose_a.orientation")?;
+    finite_orientation(pose_b.orientation, "pose_b.orientation")?;
+    let scale = a.length_scale().min(b.length_scale());
+    let sa = a.posed(Vec3::ZERO, pose_a.orientation, scale);
+    let sb = b.posed(d, pose_b.orientation, scale);
+    iterative_contact_curvatures(&sa, &sb, o, pose_a.orientation, scale, warm)
 }
 
 /// Contact of shape `s` at `pose` (body `i`) with `plane` (body `j`), or `None` when

@@ -3,8 +3,8 @@
 
 use crate::error::Error;
 use crate::geom::broad_phase::{bounding_spheres_overlap, Aabb};
-use crate::geom::contact_convex::{contact_convex, contact_convex_plane};
-use crate::geom::curvature::curvature_frame;
+use crate::geom::contact_convex::{contact_convex, contact_convex_curvatures, contact_convex_plane};
+use crate::geom::curvature::{curvature_frame, curvature_from_tensor};
 use crate::geom::{contact_capsule_capsule, contact_capsule_plane, contact_sphere_plane, contact_sphere_sphere, Contact, Plane, Pose, WarmStart};
 use crate::linalg::Vec3;
 use crate::shape::{each_shape, ContactCurvatures, CurvatureFrame, Shape};
@@ -110,4 +110,47 @@ pub fn contact_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_
     let umbilic = |f: &CurvatureFrame| (f.rho1 - f.rho2) <= tol::CONTACT_UMBILIC_REL * f.rho1;
     let omega = if umbilic(&ci) || umbilic(&cj) { 0.0 } else { principal_angle(ci.dir1, cj.dir1, c.normal) };
     Ok(ContactCurvatures::from_frames(&ci, &cj, omega))
+}
+
+/// [`contact`] and, for a contact, [`contact_curvatures`] in one call. For two
+/// superellipsoids the curvatures come from the contact solver's own curvature tensors at its
+/// last support evaluation ([`crate::geom::common_normal::SolverCurvatures`]) instead of a
+/// separate evaluation of both shapes' curvature at the contact points (no powers, no
+/// rotations to the body frames: 2 400 → 230 instructions per contact on the consolidated G3
+/// specimen). The contact and the warm start are [`contact`]'s, bit for bit; the curvatures
+/// are those of [`contact_curvatures`] to rounding when the solve ended on an evaluated step,
+/// and otherwise (a predicted last step, see [`crate::geom::common_normal`]) those at a normal
+/// within 1e-6 rad of the contact normal: within [`tol::SOLVER_CURVATURE_REL`] of ρI, the
+/// stiffness within [`tol::SOLVER_CURVATURE_KN_REL`] (`kernels/tests/geom_contact_curvatures.rs`).
+/// Other pairs take [`contact`] then [`contact_curvatures`].
+pub fn contact_and_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, warm: &mut WarmStart) -> Result<Option<(Contact, ContactCurvatures)>, Error> {
+    let (Shape::Superellipsoid(a), Shape::Superellipsoid(b)) = (shape_i, shape_j) else {
+        return match contact(shape_i, pose_i, shape_j, pose_j, warm)? {
+            Some(c) => Ok(Some((c, contact_curvatures(shape_i, pose_i, shape_j, pose_j, &c)?))),
+            None => Ok(None),
+        };
+    };
+    validate_shape(shape_i)?;
+    validate_shape(shape_j)?;
+    validate_pose(pose_i, "pose_i.position", "pose_i.orientation")?;
+    validate_pose(pose_j, "pose_j.position", "pose_j.orientation")?;
+    let (bi, hi) = shape_i.broad_phase_bounds();
+    let (bj, hj) = shape_j.broad_phase_bounds();
+    if !bounding_spheres_overlap(pose_i.position, bi, pose_j.position, bj) {
+        return Ok(None);
+    }
+    if !Aabb::of_oriented_box(hi, pose_i).overlaps(&Aabb::of_oriented_box(hj, pose_j)) {
+        return Ok(None);
+    }
+    let Some((c, s)) = contact_convex_curvatures(a, pose_i, b, pose_j, warm)? else { return Ok(None) };
+    // as in `contact_curvatures`: the ρI directions projected onto the contact tangent plane
+    let tangent = |mut f: CurvatureFrame| {
+        f.dir1 = (f.dir1 - c.normal * c.normal.dot(f.dir1)).try_normalize().unwrap_or_else(|| c.normal.any_orthonormal());
+        f
+    };
+    let ci = tangent(curvature_from_tensor(s.t1, s.t2, s.a, s.det_a)?);
+    let cj = tangent(curvature_from_tensor(s.t1, s.t2, s.b, s.det_b)?);
+    let umbilic = |f: &CurvatureFrame| (f.rho1 - f.rho2) <= tol::CONTACT_UMBILIC_REL * f.rho1;
+    let omega = if umbilic(&ci) || umbilic(&cj) { 0.0 } else { principal_angle(ci.dir1, cj.dir1, c.normal) };
+    Ok(Some((c, ContactCurvatures::from_frames(&ci, &cj, omega))))
 }

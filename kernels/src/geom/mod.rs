@@ -162,8 +162,8 @@ pub use contact_capsule_plane::contact_capsule_plane;
 pub use contact_convex::{contact_convex, contact_convex_plane};
 pub use contact_sphere_plane::contact_sphere_plane;
 pub use contact_sphere_sphere::contact_sphere_sphere;
-pub use curvature::{curvature_frame, superellipsoid_curvature_frame};
-pub use dispatch::{contact, contact_curvatures, contact_plane};
+pub use curvature::{curvature_frame, curvature_from_tensor, superellipsoid_curvature_frame};
+pub use dispatch::{contact, contact_and_curvatures, contact_curvatures, contact_plane};
 
 /// The shape layer's curvature record, re-exported: [`superellipsoid_curvature_frame`] and
 /// [`curvature_frame`] return it.

@@ -125,7 +125,8 @@ impl SupportMap for CapsuleSupport {
     }
     #[inline]
     fn support_radii(&self, n: Vec3, _t1: Vec3, _t2: Vec3) -> Option<SupportPoint> {
-        Some(SupportPoint { point: self.support(n)?, radii: Sym2::iso(self.r) })
+        let k = 1.0 / self.r;
+        Some(SupportPoint { point: self.support(n)?, radii: Sym2::iso(self.r), curvature: Sym2::iso(k), curvature_det: k * k })
     }
     #[inline]
     fn bounding_radius(&self) -> f64 { self.h + self.r }

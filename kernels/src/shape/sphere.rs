@@ -55,7 +55,8 @@ impl SupportMap for SphereSupport {
     fn support(&self, n: Vec3) -> Option<Vec3> { Some(self.c + n * self.r) }
     #[inline]
     fn support_radii(&self, n: Vec3, _t1: Vec3, _t2: Vec3) -> Option<SupportPoint> {
-        Some(SupportPoint { point: self.c + n * self.r, radii: Sym2::iso(self.r) })
+        let k = 1.0 / self.r;
+        Some(SupportPoint { point: self.c + n * self.r, radii: Sym2::iso(self.r), curvature: Sym2::iso(k), curvature_det: k * k })
     }
     #[inline]
     fn bounding_radius(&self) -> f64 { self.r }

@@ -278,7 +278,7 @@ impl SuperellipsoidSupport<'_> {
         };
         let point = self.c + self.rot.mul_vec(pb);
         if point.is_finite() && radii.a.is_finite() && radii.b.is_finite() && radii.c.is_finite() {
-            Some(SupportPoint { point, radii })
+            Some(SupportPoint { point, radii, curvature: m, curvature_det: det0 })
         } else {
             None
         }

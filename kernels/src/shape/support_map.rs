@@ -45,6 +45,13 @@ pub struct SupportPoint {
     pub point: Vec3,
     /// Radius-of-curvature tensor in the caller's tangent basis, m.
     pub radii: Sym2,
+    /// The Weingarten map (curvature tensor) in the same basis before any floor, 1/m: the
+    /// principal curvatures at `point` are its eigenvalues. Capsules: `1/r` on both axes (a
+    /// model, as `radii`; the cylinder's zero curvature is not represented).
+    pub curvature: Sym2,
+    /// Its determinant, from the cofactors of the body's implicit Hessian where the shape
+    /// has them (no cancellation of `ac − b²` along sharp ridges), 1/m².
+    pub curvature_det: f64,
 }
 
 /// A convex body seen through its support map, for the common-normal solver.
