@@ -157,4 +157,10 @@ fn mixed_hm_frictional_hm_walls() {
 /// in the support map, squared step-length tests, one-division normalisations: issue 14).
 /// Against the previous loop, after the full runs: positions within 9.2e-17 m (9.2e-14 of the
 /// particle radius), normal forces within 1.3e-11 of the largest, the same contact sets.
-const GOLDEN: [u64; 4] = [0x7694_9937_87c9_d0cc, 0xdf9a_f319_35af_de3f, 0x8fc8_12c0_14df_6988, 0x69cc_d7a5_3b36_35b1];
+/// The two Hertz–Mindlin scenes with superellipsoid pairs (1 and 3) re-recorded when the
+/// loop took the pair curvatures from the contact solver's tensors
+/// (`geom::contact_and_curvatures`, per contact within `tol::SOLVER_CURVATURE_REL`): after
+/// the full runs, positions within 4.1e-9 m (4.1e-6 of the radius) and 3.3e-9 m, normal
+/// forces within 5.0e-4 and 6.8e-5 of the largest, secant stiffnesses within 8.1e-4 and
+/// 2.3e-5 (relative), the same contact sets; the LS scene (2) and the spheres (0) unchanged.
+const GOLDEN: [u64; 4] = [0x7694_9937_87c9_d0cc, 0x6beb_5b1b_245d_64ed, 0x8fc8_12c0_14df_6988, 0xf093_a639_e516_00c7];

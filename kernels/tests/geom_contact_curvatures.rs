@@ -52,14 +52,14 @@ fn stiffness(c: &ContactCurvatures, delta: f64) -> f64 {
     hertz_mindlin_elliptic_unchecked(c, delta, &ElasticMaterial::QUARTZ, &ElasticMaterial::QUARTZ, Method::Accurate).kn
 }
 
-fn run(seed: u64, swap: bool) -> Worst {
+fn run(seed: u64, swap: bool, general: bool) -> Worst {
     let mut rng = SplitMix64::new(seed);
     let mut w = Worst { rho: 0.0, kn: 0.0, omega: 0.0, contacts: 0, rho_rel: 0.0, over: 0 };
     for _ in 0..300 {
         let eta = 1.0 + 0.5 * rng.next();
         let (ea, eb) = (0.5 + 0.9 * rng.next(), 0.5 + 0.9 * rng.next());
         let sa = Shape::Superellipsoid(Superellipsoid::paper_family(1.0, eta, ea).unwrap());
-        let sb = Shape::Superellipsoid(Superellipsoid::paper_family(0.8 + 0.4 * rng.next(), 1.0 + 0.5 * rng.next(), eb).unwrap());
+        let sb = if general { let r = 0.8 + 0.4 * rng.next(); Shape::Superellipsoid(Superellipsoid::new(r, 0.96 * r, 0.93 * r * (1.0 + 0.5 * rng.next()), eb, 1.0 + 0.3 * (eb - 1.0)).unwrap()) } else { Shape::Superellipsoid(Superellipsoid::paper_family(0.8 + 0.4 * rng.next(), 1.0 + 0.5 * rng.next(), eb).unwrap()) };
         let mut qa = Quat::from_axis_angle(unit(&mut rng), 3.0 * rng.next());
         let mut qb = Quat::from_axis_angle(unit(&mut rng), 3.0 * rng.next());
         let d = unit(&mut rng);
@@ -128,7 +128,7 @@ fn run(seed: u64, swap: bool) -> Worst {
 /// The two routes over 300 pairs × 12 warm steps.
 #[test]
 fn solver_curvatures_match_the_separate_evaluation() {
-    let w = run(14, false);
+    let w = run(14, false, false);
     println!("contacts {}, worst rho/rhoI {:.2e} (rho/rho {:.2e}, {} of {} curvatures above 1e-6 rhoI), kn {:.2e}, omega {:.2e} rad", w.contacts, w.rho, w.rho_rel, w.over, 4 * w.contacts, w.kn, w.omega);
     assert!(w.contacts > 2000, "too few contacts compared: {}", w.contacts);
     assert!(w.rho <= SOLVER_CURVATURE_REL, "rho: {:.3e}", w.rho);
@@ -140,6 +140,18 @@ fn solver_curvatures_match_the_separate_evaluation() {
 /// The swapped-body variant is caught.
 #[test]
 fn wrong_variant_fails() {
-    let w = run(14, true);
+    let w = run(14, true, false);
     assert!(w.rho > SOLVER_CURVATURE_REL, "swapped tensors not caught: {:.3e}", w.rho);
+}
+
+/// Bodies `j` with ε1 ≠ ε2 (ε2 = 1 + 0.3 (ε1 − 1), three different semi-axes: the general
+/// support route with the full implicit Hessian), as in the step's golden scenes.
+#[test]
+fn solver_curvatures_match_for_unequal_exponents() {
+    let w = run(15, false, true);
+    println!("contacts {}, worst rho/rhoI {:.2e} (rho/rho {:.2e}, {} of {} curvatures above 1e-6 rhoI), kn {:.2e}, omega {:.2e} rad", w.contacts, w.rho, w.rho_rel, w.over, 4 * w.contacts, w.kn, w.omega);
+    assert!(w.contacts > 2000, "too few contacts compared: {}", w.contacts);
+    assert!(w.rho <= SOLVER_CURVATURE_REL, "rho: {:.3e}", w.rho);
+    assert!(w.kn <= SOLVER_CURVATURE_KN_REL, "kn: {:.3e}", w.kn);
+    assert!(w.omega <= SOLVER_CURVATURE_OMEGA, "omega: {:.3e}", w.omega);
 }

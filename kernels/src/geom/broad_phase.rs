@@ -26,14 +26,18 @@ impl Aabb {
     /// For a superellipsoid this is exact on the axes where the rotation is trivial and never
     /// smaller than the tight box.
     #[inline]
-    pub fn of_oriented_box(half: Vec3, pose: &Pose) -> Aabb {
-        let r = pose.orientation.to_mat3();
+    pub fn of_oriented_box(half: Vec3, pose: &Pose) -> Aabb { Aabb::of_rotated_box(half, pose.position, &pose.orientation.to_mat3()) }
+
+    /// [`Self::of_oriented_box`] with the orientation given as its rotation matrix `r` (body →
+    /// world) and the centre `c`: the same box, bit for bit, for `r = q.to_mat3()`.
+    #[inline]
+    pub fn of_rotated_box(half: Vec3, c: Vec3, r: &crate::linalg::Mat3) -> Aabb {
         let e = Vec3::new(
             math::abs(r.m[0][0]) * half.x + math::abs(r.m[0][1]) * half.y + math::abs(r.m[0][2]) * half.z,
             math::abs(r.m[1][0]) * half.x + math::abs(r.m[1][1]) * half.y + math::abs(r.m[1][2]) * half.z,
             math::abs(r.m[2][0]) * half.x + math::abs(r.m[2][1]) * half.y + math::abs(r.m[2][2]) * half.z,
         );
-        Aabb { min: pose.position - e, max: pose.position + e }
+        Aabb { min: c - e, max: c + e }
     }
 
     /// True when the boxes overlap (touching counts as overlap).

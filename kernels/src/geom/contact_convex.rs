@@ -7,7 +7,8 @@ use crate::error::Error;
 use crate::geom::common_normal::{iterative_contact, iterative_contact_curvatures, SolverCurvatures};
 use crate::geom::{centre_offset, finite_orientation, Contact, ContactStatus, Plane, Pose, WarmStart};
 use crate::linalg::Vec3;
-use crate::shape::ConvexShape;
+use crate::shape::superellipsoid_posed::SuperellipsoidSupport;
+use crate::shape::{ConvexShape, Superellipsoid};
 
 /// Contact of shape `a` at `pose_a` (body `i`) with `b` at `pose_b` (body `j`):
 /// `Ok(None)` when separated, [`Error::NotConverged`] when the solve and its fallback fail,
@@ -84,4 +85,19 @@ pub fn contact_convex_plane<S: ConvexShape>(s: &S, pose: &Pose, plane: &Plane) -
         iterations: 0,
         status: ContactStatus::Converged,
     })
+}
+
+/// [`contact_convex_curvatures`] of two superellipsoids whose rotation matrices
+/// `rot_a = pose_a.orientation.to_mat3()`, `rot_b` the caller has built (for its broad phase):
+/// the same result, bit for bit.
+#[allow(clippy::too_many_arguments)]
+pub fn contact_superellipsoids_curvatures(a: &Superellipsoid, pose_a: &Pose, rot_a: crate::linalg::Mat3, b: &Superellipsoid, pose_b: &Pose, rot_b: crate::linalg::Mat3, warm: &mut WarmStart) -> Result<Option<(Contact, SolverCurvatures)>, Error> {
+    let o = pose_a.position;
+    let d = centre_offset(o, pose_b.position, "pose_a.position", "pose_b.position")?;
+    finite_orientation(pose_a.orientation, "pose_a.orientation")?;
+    finite_orientation(pose_b.orientation, "pose_b.orientation")?;
+    let scale = a.length_scale().min(b.length_scale());
+    let sa = SuperellipsoidSupport::with_rotation(a, Vec3::ZERO, pose_a.orientation, rot_a, scale);
+    let sb = SuperellipsoidSupport::with_rotation(b, d, pose_b.orientation, rot_b, scale);
+    iterative_contact_curvatures(&sa, &sb, o, pose_a.orientation, scale, warm)
 }

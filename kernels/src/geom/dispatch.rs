@@ -3,7 +3,7 @@
 
 use crate::error::Error;
 use crate::geom::broad_phase::{bounding_spheres_overlap, Aabb};
-use crate::geom::contact_convex::{contact_convex, contact_convex_curvatures, contact_convex_plane};
+use crate::geom::contact_convex::{contact_convex, contact_convex_plane, contact_superellipsoids_curvatures};
 use crate::geom::curvature::{curvature_frame, curvature_from_tensor};
 use crate::geom::{contact_capsule_capsule, contact_capsule_plane, contact_sphere_plane, contact_sphere_sphere, Contact, Plane, Pose, WarmStart};
 use crate::linalg::Vec3;
@@ -139,10 +139,12 @@ pub fn contact_and_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, p
     if !bounding_spheres_overlap(pose_i.position, bi, pose_j.position, bj) {
         return Ok(None);
     }
-    if !Aabb::of_oriented_box(hi, pose_i).overlaps(&Aabb::of_oriented_box(hj, pose_j)) {
+    // one rotation matrix per body for the broad phase and the support maps
+    let (rot_i, rot_j) = (pose_i.orientation.to_mat3(), pose_j.orientation.to_mat3());
+    if !Aabb::of_rotated_box(hi, pose_i.position, &rot_i).overlaps(&Aabb::of_rotated_box(hj, pose_j.position, &rot_j)) {
         return Ok(None);
     }
-    let Some((c, s)) = contact_convex_curvatures(a, pose_i, b, pose_j, warm)? else { return Ok(None) };
+    let Some((c, s)) = contact_superellipsoids_curvatures(a, pose_i, rot_i, b, pose_j, rot_j, warm)? else { return Ok(None) };
     // as in `contact_curvatures`: the ρI directions projected onto the contact tangent plane
     let tangent = |mut f: CurvatureFrame| {
         f.dir1 = (f.dir1 - c.normal * c.normal.dot(f.dir1)).try_normalize().unwrap_or_else(|| c.normal.any_orthonormal());

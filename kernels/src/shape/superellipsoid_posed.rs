@@ -72,8 +72,11 @@ impl<'a> SuperellipsoidSupport<'a> {
     /// The support map of `shape` centred at `c` with orientation `q`; `scale` is the pair's
     /// length scale.
     #[inline]
-    pub fn new(shape: &'a Superellipsoid, c: Vec3, q: Quat, scale: f64) -> Self {
-        let rot = q.to_mat3();
+    pub fn new(shape: &'a Superellipsoid, c: Vec3, q: Quat, scale: f64) -> Self { Self::with_rotation(shape, c, q, q.to_mat3(), scale) }
+
+    /// [`Self::new`] with `rot = q.to_mat3()` already built (the same map, bit for bit).
+    #[inline]
+    pub fn with_rotation(shape: &'a Superellipsoid, c: Vec3, q: Quat, rot: crate::linalg::Mat3, scale: f64) -> Self {
         SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale), rot, rot_t: rot.transpose(), form: EqualEpsForm::new(shape) }
     }
 }
