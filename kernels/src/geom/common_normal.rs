@@ -44,7 +44,7 @@
 //! on a Fibonacci sphere of [`FALLBACK_DIRECTIONS`] directions, and a strongly damped Newton
 //! run starts from the best one. If that fails too, the solve is reported as failed.
 
-use crate::shape::support_map::{Sym2, SupportMap};
+use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
 use crate::linalg::Vec3;
 use crate::math;
 use crate::tol;
@@ -135,8 +135,40 @@ pub struct SolverCurvatures {
     pub det_b: f64,
 }
 
+/// What an evaluation keeps of the support points' curvature tensors: nothing (`()`, the
+/// plain contact: zero-sized, so the solve costs what it did without them) or both bodies'
+/// ([`Tensors`], for [`iterative_contact_curvatures`]).
+trait Keep: Copy {
+    fn of(a: &SupportPoint, b: &SupportPoint) -> Self;
+    fn curvatures(self, n: Vec3, t1: Vec3, t2: Vec3) -> SolverCurvatures;
+}
+
+impl Keep for () {
+    #[inline(always)]
+    fn of(_: &SupportPoint, _: &SupportPoint) -> Self {}
+    #[inline(always)]
+    fn curvatures(self, _: Vec3, _: Vec3, _: Vec3) -> SolverCurvatures { SolverCurvatures::default() }
+}
+
 #[derive(Clone, Copy)]
-struct Eval {
+struct Tensors {
+    ma: Sym2,
+    mb: Sym2,
+    da: f64,
+    db: f64,
+}
+
+impl Keep for Tensors {
+    #[inline(always)]
+    fn of(a: &SupportPoint, b: &SupportPoint) -> Self { Tensors { ma: a.curvature, mb: b.curvature, da: a.curvature_det, db: b.curvature_det } }
+    #[inline(always)]
+    fn curvatures(self, n: Vec3, t1: Vec3, t2: Vec3) -> SolverCurvatures {
+        SolverCurvatures { n, t1, t2, a: self.ma, det_a: self.da, b: self.mb, det_b: self.db }
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Eval<K: Keep> {
     n: Vec3,
     t1: Vec3,
     t2: Vec3,
@@ -144,20 +176,15 @@ struct Eval {
     pb: Vec3,
     ra: Sym2,
     rb: Sym2,
-    ma: Sym2,
-    mb: Sym2,
-    da: f64,
-    db: f64,
+    keep: K,
     delta: f64,
     g1: f64,
     g2: f64,
 }
 
-impl Eval {
+impl<K: Keep> Eval<K> {
     #[inline(always)]
-    fn curvatures(&self) -> SolverCurvatures {
-        SolverCurvatures { n: self.n, t1: self.t1, t2: self.t2, a: self.ma, det_a: self.da, b: self.mb, det_b: self.db }
-    }
+    fn curvatures(&self) -> SolverCurvatures { self.keep.curvatures(self.n, self.t1, self.t2) }
 }
 
 /// `v/|v|` with one division, or `None` for a zero or non-finite `v`.
@@ -177,12 +204,12 @@ fn tangent(n: Vec3) -> Vec3 {
 }
 
 #[inline(always)]
-fn evaluate<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3) -> Option<Eval> {
+fn evaluate<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3) -> Option<Eval<K>> {
     let t1 = tangent(n);
     let t2 = n.cross(t1);
     let (sa, sb) = a.support_radii_pair(b, n, t1, t2)?;
     let w = sa.point - sb.point;
-    let e = Eval { n, t1, t2, pa: sa.point, pb: sb.point, ra: sa.radii, rb: sb.radii, ma: sa.curvature, mb: sb.curvature, da: sa.curvature_det, db: sb.curvature_det, delta: n.dot(w), g1: t1.dot(w), g2: t2.dot(w) };
+    let e = Eval { n, t1, t2, pa: sa.point, pb: sb.point, ra: sa.radii, rb: sb.radii, keep: K::of(&sa, &sb), delta: n.dot(w), g1: t1.dot(w), g2: t2.dot(w) };
     if e.delta.is_finite() && e.g1.is_finite() && e.g2.is_finite() { Some(e) } else { None }
 }
 
@@ -193,9 +220,9 @@ enum Run {
 
 /// One damped Newton run from `n0`.
 #[allow(clippy::too_many_arguments)]
-fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, fallback: bool) -> Run {
+fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, fallback: bool) -> Run {
     let round = tol::CONTACT_ROUNDOFF_REL * scale;
-    let mut cur = match unit(n0).and_then(|n| evaluate(a, b, n)) {
+    let mut cur: Eval<K> = match unit(n0).and_then(|n| evaluate(a, b, n)) {
         Some(e) => e,
         None => return Run::Stalled { iterations: 0, residual: f64::INFINITY },
     };
@@ -291,7 +318,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
 /// (`slope = φ'(0) ≤ 0`), with [`directional_slope`] at `t = 1` compared squared: no square
 /// root or division.
 #[inline(always)]
-fn overshoots(e: &Eval, v: Vec3, slope: f64) -> bool {
+fn overshoots<K: Keep>(e: &Eval<K>, v: Vec3, slope: f64) -> bool {
     let num = e.g1 * e.t1.dot(v) + e.g2 * e.t2.dot(v);
     let rhs = OVERSHOOT * -slope;
     num > 0.0 && num * num > rhs * rhs * (1.0 + v.dot(v))
@@ -325,7 +352,7 @@ const PREDICT_MARGIN: f64 = 1e-2;
 /// exact to `O(|s|³)`. `None` when the result would not be a plain overlap, or when either
 /// support point would move by more than `max_move` (see [`PREDICT_MAX_MOVE`]).
 #[inline(always)]
-fn predicted_end(e: &Eval, s1: f64, s2: f64, max_move: f64, iterations: u32, fallback: bool) -> Option<Outcome> {
+fn predicted_end<K: Keep>(e: &Eval<K>, s1: f64, s2: f64, max_move: f64, iterations: u32, fallback: bool) -> Option<Outcome> {
     let n = unit(e.n + e.t1 * s1 + e.t2 * s2)?;
     let mv = |r: &Sym2| e.t1 * (r.a * s1 + r.b * s2) + e.t2 * (r.b * s1 + r.c * s2);
     let (move_a, move_b) = (mv(&e.ra), mv(&e.rb));
@@ -343,7 +370,7 @@ fn predicted_end(e: &Eval, s1: f64, s2: f64, max_move: f64, iterations: u32, fal
 /// `normalize(n + t v)`: the tangential gradient `p_a − p_b` projected on the path's tangent,
 /// `dn/dt = (v − (n_t·v) n_t) / |n + t v|`.
 #[inline]
-fn directional_slope(e: &Eval, v: Vec3, t: f64) -> f64 {
+fn directional_slope<K: Keep>(e: &Eval<K>, v: Vec3, t: f64) -> f64 {
     (e.g1 * e.t1.dot(v) + e.g2 * e.t2.dot(v)) / math::sqrt(1.0 + t * t * v.dot(v))
 }
 
@@ -359,7 +386,7 @@ fn directional_slope(e: &Eval, v: Vec3, t: f64) -> f64 {
 /// exceeds 1 for ε < 2/3: the plain iteration bounces across the plane without converging
 /// (the G3 specimens, ε ≈ 0.64). The 1-D minimum along the Newton direction removes the
 /// overshoot; a smooth minimum (where `φ'(1) ≈ 0`) never triggers the search.
-fn line_minimum<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3, v: Vec3, slope0: f64, end: Eval) -> Result<Eval, (Vec3, f64)> {
+fn line_minimum<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3, v: Vec3, slope0: f64, end: Eval<K>) -> Result<Eval<K>, (Vec3, f64)> {
     let (mut lo, mut flo) = (0.0, slope0);
     let (mut hi, mut fhi) = (1.0, directional_slope(&end, v, 1.0));
     let mut best = end;
@@ -404,9 +431,13 @@ pub fn fibonacci_direction(k: u32, count: u32) -> Vec3 {
 
 /// Solves for the common normal of `a` and `b`, starting from the direction `n0` (from `a`
 /// towards `b`). `scale` is the pair's length scale (the smaller bounding radius).
-pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome {
+pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome { solve_keeping::<(), A, B>(a, b, n0, scale) }
+
+/// [`solve`], keeping `K` of the support evaluations (the outcome's `curvatures` are the
+/// default unless `K` keeps the tensors).
+fn solve_keeping<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome {
     let floor = tol::CONTACT_MIN_RADIUS_REL * scale;
-    let used = match newton(a, b, n0, scale, MAX_ITERATIONS, MAX_STEP, floor, false) {
+    let used = match newton::<K, A, B>(a, b, n0, scale, MAX_ITERATIONS, MAX_STEP, floor, false) {
         Run::Done(o) => return o,
         Run::Stalled { iterations, .. } => iterations,
     };
@@ -430,7 +461,7 @@ pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -
         return Outcome::Failed { iterations: used + FALLBACK_DIRECTIONS, residual: f64::INFINITY };
     }
     let base = used + FALLBACK_DIRECTIONS;
-    match newton(a, b, best.1, scale, FALLBACK_ITERATIONS, FALLBACK_MAX_STEP, floor * 1e3, true) {
+    match newton::<K, A, B>(a, b, best.1, scale, FALLBACK_ITERATIONS, FALLBACK_MAX_STEP, floor * 1e3, true) {
         Run::Done(Outcome::Overlap { normal, point_a, point_b, delta, iterations, curvatures, .. }) => {
             Outcome::Overlap { normal, point_a, point_b, delta, iterations: base + iterations, fallback: true, curvatures }
         }
@@ -497,12 +528,24 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
     scale: f64,
     warm: &mut crate::geom::WarmStart,
 ) -> Result<Option<crate::geom::Contact>, crate::Error> {
-    Ok(iterative_contact_curvatures(a, b, origin, q_i, scale, warm)?.map(|(c, _)| c))
+    Ok(iterative_contact_keeping::<(), A, B>(a, b, origin, q_i, scale, warm)?.map(|(c, _)| c))
 }
 
 /// [`iterative_contact`] with the solver's curvature tensors at the contact
-/// ([`SolverCurvatures`]).
+/// ([`SolverCurvatures`]); the same contact and warm start, bit for bit.
+#[inline(always)]
 pub(crate) fn iterative_contact_curvatures<A: SupportMap, B: SupportMap>(
+    a: &A,
+    b: &B,
+    origin: Vec3,
+    q_i: crate::linalg::Quat,
+    scale: f64,
+    warm: &mut crate::geom::WarmStart,
+) -> Result<Option<(crate::geom::Contact, SolverCurvatures)>, crate::Error> {
+    iterative_contact_keeping::<Tensors, A, B>(a, b, origin, q_i, scale, warm)
+}
+
+fn iterative_contact_keeping<K: Keep, A: SupportMap, B: SupportMap>(
     a: &A,
     b: &B,
     origin: Vec3,
@@ -517,14 +560,14 @@ pub(crate) fn iterative_contact_curvatures<A: SupportMap, B: SupportMap>(
     } else {
         q_i.rotate(extrapolated_start(warm))
     };
-    let mut out = solve(a, b, n0, scale);
+    let mut out = solve_keeping::<K, A, B>(a, b, n0, scale);
     // Cold starts: a stationary point is accepted only if no candidate direction beats it;
     // otherwise Newton restarts from the best candidate and the smaller overlap wins.
     if cold {
         if let Outcome::Overlap { delta, iterations, .. } = out {
             let (g, n) = best_candidate(a, b, q_i);
             if g < delta - tol::CONTACT_ROUNDOFF_REL * scale {
-                out = match solve(a, b, n, scale) {
+                out = match solve_keeping::<K, A, B>(a, b, n, scale) {
                     Outcome::Overlap { delta: d2, .. } if d2 > delta => out,
                     Outcome::Overlap { normal, point_a, point_b, delta, iterations: k, fallback, curvatures } => {
                         Outcome::Overlap { normal, point_a, point_b, delta, iterations: iterations + k, fallback, curvatures }
