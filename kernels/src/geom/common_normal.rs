@@ -97,9 +97,6 @@ pub enum Outcome {
         iterations: u32,
         /// True when the fallback produced the result.
         fallback: bool,
-        /// Both bodies' curvature tensors at the last support evaluation (see
-        /// [`SolverCurvatures`]).
-        curvatures: SolverCurvatures,
     },
     /// Neither the Newton run nor the fallback converged.
     Failed {
@@ -139,15 +136,18 @@ pub struct SolverCurvatures {
 /// plain contact: zero-sized, so the solve costs what it did without them) or both bodies'
 /// ([`Tensors`], for [`iterative_contact_curvatures`]).
 trait Keep: Copy {
+    /// What a solve returns beside its [`Outcome`].
+    type Out: Copy + Default;
     fn of(a: &SupportPoint, b: &SupportPoint) -> Self;
-    fn curvatures(self, n: Vec3, t1: Vec3, t2: Vec3) -> SolverCurvatures;
+    fn out(self, n: Vec3, t1: Vec3, t2: Vec3) -> Self::Out;
 }
 
 impl Keep for () {
+    type Out = ();
     #[inline(always)]
     fn of(_: &SupportPoint, _: &SupportPoint) -> Self {}
     #[inline(always)]
-    fn curvatures(self, _: Vec3, _: Vec3, _: Vec3) -> SolverCurvatures { SolverCurvatures::default() }
+    fn out(self, _: Vec3, _: Vec3, _: Vec3) {}
 }
 
 #[derive(Clone, Copy)]
@@ -159,10 +159,11 @@ struct Tensors {
 }
 
 impl Keep for Tensors {
+    type Out = SolverCurvatures;
     #[inline(always)]
     fn of(a: &SupportPoint, b: &SupportPoint) -> Self { Tensors { ma: a.curvature, mb: b.curvature, da: a.curvature_det, db: b.curvature_det } }
     #[inline(always)]
-    fn curvatures(self, n: Vec3, t1: Vec3, t2: Vec3) -> SolverCurvatures {
+    fn out(self, n: Vec3, t1: Vec3, t2: Vec3) -> SolverCurvatures {
         SolverCurvatures { n, t1, t2, a: self.ma, det_a: self.da, b: self.mb, det_b: self.db }
     }
 }
@@ -184,7 +185,7 @@ struct Eval<K: Keep> {
 
 impl<K: Keep> Eval<K> {
     #[inline(always)]
-    fn curvatures(&self) -> SolverCurvatures { self.keep.curvatures(self.n, self.t1, self.t2) }
+    fn out(&self) -> K::Out { self.keep.out(self.n, self.t1, self.t2) }
 }
 
 /// `v/|v|` with one division, or `None` for a zero or non-finite `v`.
@@ -213,14 +214,15 @@ fn evaluate<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3) -> Opt
     if e.delta.is_finite() && e.g1.is_finite() && e.g2.is_finite() { Some(e) } else { None }
 }
 
-enum Run {
-    Done(Outcome),
+enum Run<O> {
+    /// The outcome and, for an overlap, what the run kept of its last evaluation.
+    Done(Outcome, O),
     Stalled { iterations: u32, residual: f64 },
 }
 
 /// One damped Newton run from `n0`.
 #[allow(clippy::too_many_arguments)]
-fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, fallback: bool) -> Run {
+fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, fallback: bool) -> Run<K::Out> {
     let round = tol::CONTACT_ROUNDOFF_REL * scale;
     let mut cur: Eval<K> = match unit(n0).and_then(|n| evaluate(a, b, n)) {
         Some(e) => e,
@@ -235,7 +237,7 @@ fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: 
     let predict_rate2 = (PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE) * (PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE);
     for it in 0..max_iter {
         if cur.delta < 0.0 {
-            return Run::Done(Outcome::Separated { normal: cur.n, gap: -cur.delta, iterations: it + 1 });
+            return Run::Done(Outcome::Separated { normal: cur.n, gap: -cur.delta, iterations: it + 1 }, K::Out::default());
         }
         // Model Hessian K = R_a + R_b − δ I, eigenvalues floored: no shift when K − floor·I is
         // positive semi-definite (diagonal and determinant test, no eigenvalues); otherwise
@@ -262,15 +264,15 @@ fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: 
         residual2 = len2;
         if len2 <= angle2 {
             return Run::Done(Outcome::Overlap {
-                normal: cur.n, point_a: cur.pa, point_b: cur.pb, delta: cur.delta, iterations: it, fallback, curvatures: cur.curvatures(),
-            });
+                normal: cur.n, point_a: cur.pa, point_b: cur.pb, delta: cur.delta, iterations: it, fallback,
+            }, cur.out());
         }
         // Quadratic convergence observed: the step after this one would be about
         // `len³/prev_len²`. When that is below the stopping angle (with a margin) and this step
         // is small, take it without evaluating the supports at its end (see `predicted_end`).
         if shift == 0.0 && len2 <= PREDICT_MAX_STEP * PREDICT_MAX_STEP && len2 * len2 * len2 <= predict_rate2 * prev_len2 * prev_len2 {
             if let Some(o) = predicted_end(&cur, s1, s2, PREDICT_MAX_MOVE * scale, it + 1, fallback) {
-                return Run::Done(o);
+                return Run::Done(o, cur.out());
             }
         }
         let capped = len2 > max_step * max_step;
@@ -284,7 +286,7 @@ fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: 
             let trial = unit(cur.n + cur.t1 * s1 + cur.t2 * s2).and_then(|n| evaluate(a, b, n));
             if let Some(e) = trial {
                 if e.delta < 0.0 {
-                    return Run::Done(Outcome::Separated { normal: e.n, gap: -e.delta, iterations: it + 1 });
+                    return Run::Done(Outcome::Separated { normal: e.n, gap: -e.delta, iterations: it + 1 }, K::Out::default());
                 }
                 let slope = cur.g1 * s1 + cur.g2 * s2;
                 if e.delta <= cur.delta + ARMIJO * slope + round {
@@ -293,7 +295,7 @@ fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: 
                     cur = if refined {
                         match line_minimum(a, b, cur.n, v, slope, e) {
                             Ok(m) => m,
-                            Err((normal, gap)) => return Run::Done(Outcome::Separated { normal, gap, iterations: it + 1 }),
+                            Err((normal, gap)) => return Run::Done(Outcome::Separated { normal, gap, iterations: it + 1 }, K::Out::default()),
                         }
                     } else {
                         e
@@ -363,7 +365,7 @@ fn predicted_end<K: Keep>(e: &Eval<K>, s1: f64, s2: f64, max_move: f64, iteratio
     if !(delta >= 0.0) {
         return None;
     }
-    Some(Outcome::Overlap { normal: n, point_a: e.pa + move_a, point_b: e.pb - move_b, delta, iterations, fallback, curvatures: e.curvatures() })
+    Some(Outcome::Overlap { normal: n, point_a: e.pa + move_a, point_b: e.pb - move_b, delta, iterations, fallback })
 }
 
 /// `φ'(t)` for `φ(t) = g(normalize(n + t v))` (`v ⊥ n`) at the evaluation `e` of
@@ -431,14 +433,14 @@ pub fn fibonacci_direction(k: u32, count: u32) -> Vec3 {
 
 /// Solves for the common normal of `a` and `b`, starting from the direction `n0` (from `a`
 /// towards `b`). `scale` is the pair's length scale (the smaller bounding radius).
-pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome { solve_keeping::<(), A, B>(a, b, n0, scale) }
+pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome { solve_keeping::<(), A, B>(a, b, n0, scale).0 }
 
-/// [`solve`], keeping `K` of the support evaluations (the outcome's `curvatures` are the
-/// default unless `K` keeps the tensors).
-fn solve_keeping<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome {
+/// [`solve`], with what `K` keeps of the last support evaluation of an overlap (the default
+/// otherwise).
+fn solve_keeping<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> (Outcome, K::Out) {
     let floor = tol::CONTACT_MIN_RADIUS_REL * scale;
     let used = match newton::<K, A, B>(a, b, n0, scale, MAX_ITERATIONS, MAX_STEP, floor, false) {
-        Run::Done(o) => return o,
+        Run::Done(o, k) => return (o, k),
         Run::Stalled { iterations, .. } => iterations,
     };
     // Fallback: global sampling of g, then a damped run from the best direction.
@@ -451,23 +453,23 @@ fn solve_keeping<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, 
         };
         let g = n.dot(pa - pb);
         if g < 0.0 {
-            return Outcome::Separated { normal: n, gap: -g, iterations: used + k + 1 };
+            return (Outcome::Separated { normal: n, gap: -g, iterations: used + k + 1 }, K::Out::default());
         }
         if g < best.0 {
             best = (g, n);
         }
     }
     if !best.0.is_finite() {
-        return Outcome::Failed { iterations: used + FALLBACK_DIRECTIONS, residual: f64::INFINITY };
+        return (Outcome::Failed { iterations: used + FALLBACK_DIRECTIONS, residual: f64::INFINITY }, K::Out::default());
     }
     let base = used + FALLBACK_DIRECTIONS;
     match newton::<K, A, B>(a, b, best.1, scale, FALLBACK_ITERATIONS, FALLBACK_MAX_STEP, floor * 1e3, true) {
-        Run::Done(Outcome::Overlap { normal, point_a, point_b, delta, iterations, curvatures, .. }) => {
-            Outcome::Overlap { normal, point_a, point_b, delta, iterations: base + iterations, fallback: true, curvatures }
+        Run::Done(Outcome::Overlap { normal, point_a, point_b, delta, iterations, .. }, k) => {
+            (Outcome::Overlap { normal, point_a, point_b, delta, iterations: base + iterations, fallback: true }, k)
         }
-        Run::Done(Outcome::Separated { normal, gap, iterations }) => Outcome::Separated { normal, gap, iterations: base + iterations },
-        Run::Done(Outcome::Failed { iterations, residual }) | Run::Stalled { iterations, residual } => {
-            Outcome::Failed { iterations: base + iterations, residual }
+        Run::Done(Outcome::Separated { normal, gap, iterations }, _) => (Outcome::Separated { normal, gap, iterations: base + iterations }, K::Out::default()),
+        Run::Done(Outcome::Failed { iterations, residual }, _) | Run::Stalled { iterations, residual } => {
+            (Outcome::Failed { iterations: base + iterations, residual }, K::Out::default())
         }
     }
 }
@@ -528,7 +530,7 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
     scale: f64,
     warm: &mut crate::geom::WarmStart,
 ) -> Result<Option<crate::geom::Contact>, crate::Error> {
-    Ok(iterative_contact_keeping::<(), A, B>(a, b, origin, q_i, scale, warm)?.map(|(c, _)| c))
+    Ok(iterative_contact_keeping::<(), A, B>(a, b, origin, q_i, scale, warm)?.map(|(c, ())| c))
 }
 
 /// [`iterative_contact`] with the solver's curvature tensors at the contact
@@ -552,7 +554,7 @@ fn iterative_contact_keeping<K: Keep, A: SupportMap, B: SupportMap>(
     q_i: crate::linalg::Quat,
     scale: f64,
     warm: &mut crate::geom::WarmStart,
-) -> Result<Option<(crate::geom::Contact, SolverCurvatures)>, crate::Error> {
+) -> Result<Option<(crate::geom::Contact, K::Out)>, crate::Error> {
     use crate::geom::{Contact, ContactStatus};
     let cold = !warm.valid;
     let n0 = if cold {
@@ -560,17 +562,17 @@ fn iterative_contact_keeping<K: Keep, A: SupportMap, B: SupportMap>(
     } else {
         q_i.rotate(extrapolated_start(warm))
     };
-    let mut out = solve_keeping::<K, A, B>(a, b, n0, scale);
+    let (mut out, mut kept) = solve_keeping::<K, A, B>(a, b, n0, scale);
     // Cold starts: a stationary point is accepted only if no candidate direction beats it;
     // otherwise Newton restarts from the best candidate and the smaller overlap wins.
     if cold {
         if let Outcome::Overlap { delta, iterations, .. } = out {
             let (g, n) = best_candidate(a, b, q_i);
             if g < delta - tol::CONTACT_ROUNDOFF_REL * scale {
-                out = match solve_keeping::<K, A, B>(a, b, n, scale) {
-                    Outcome::Overlap { delta: d2, .. } if d2 > delta => out,
-                    Outcome::Overlap { normal, point_a, point_b, delta, iterations: k, fallback, curvatures } => {
-                        Outcome::Overlap { normal, point_a, point_b, delta, iterations: iterations + k, fallback, curvatures }
+                (out, kept) = match solve_keeping::<K, A, B>(a, b, n, scale) {
+                    (Outcome::Overlap { delta: d2, .. }, _) if d2 > delta => (out, kept),
+                    (Outcome::Overlap { normal, point_a, point_b, delta, iterations: k, fallback }, k2) => {
+                        (Outcome::Overlap { normal, point_a, point_b, delta, iterations: iterations + k, fallback }, k2)
                     }
                     other => other,
                 };
@@ -582,7 +584,7 @@ fn iterative_contact_keeping<K: Keep, A: SupportMap, B: SupportMap>(
             *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true, previous_body_i: Vec3::ZERO, gap };
             Ok(None)
         }
-        Outcome::Overlap { normal, point_a, point_b, delta, iterations, fallback, curvatures } => {
+        Outcome::Overlap { normal, point_a, point_b, delta, iterations, fallback } => {
             let previous_body_i = if warm.valid { warm.normal_body_i } else { Vec3::ZERO };
             *warm = crate::geom::WarmStart { normal_body_i: q_i.inverse_rotate(normal), valid: true, previous_body_i, gap: 0.0 };
             if !(delta > 0.0) {
@@ -599,7 +601,7 @@ fn iterative_contact_keeping<K: Keep, A: SupportMap, B: SupportMap>(
                     iterations,
                     status: if fallback { ContactStatus::Fallback } else { ContactStatus::Converged },
                 },
-                curvatures,
+                kept,
             )))
         }
         Outcome::Failed { iterations, residual } => {
