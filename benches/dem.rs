@@ -30,6 +30,19 @@
 //! ratio moves by more than the kernel change between runs.
 //! 2026-12-18, the same machine with one other job: HM 2196 → 1634 ns and LS 1646 → 1007 ns
 //! per contact-step (1.34×, 1.63×) from extrapolated warm starts and separation certificates.
+//! 2026-12-23, the consolidated 5000-grain G3 specimen of the campaign
+//! (`reference/lab/campaign/g3-5000-s1/G3-HM.world.json.gz`, HM, Z = 7.1, stepped by
+//! `examples/dem_profile.rs` with its own parameters): HM 7 559 → 6 028 instructions per
+//! contact-step (callgrind, 5 steps), CPU time 1.50 → 1.21 µs per contact-step (three
+//! interleaved 40-step runs, load ≈ 14 on 2 cores: 1.24×), from the pair curvatures of the
+//! solver's own tensors (`geom::contact_and_curvatures`). On that specimen the neighbour
+//! list's non-spherical pairs reach the contact solve 90 644 times for 89 206 contacts
+//! (bounding spheres and separation certificates reject the rest): a finer broad phase has
+//! nothing left to gain there. Where the 6 028 instructions go: Newton 1 830; the rest of the
+//! contact call 1 880 (the dispatcher's checks, broad phase, curvatures and ω with its `atan2`
+//! 1 200; the posed maps, warm start and contact record 680); the elliptical HM stiffness 610;
+//! the rest of the step (law, integration with the DLM rotation's `sin_cos`, walls, records)
+//! 1 710.
 //! Neighbour-list build alone (loose jittered grid): 568, 577, 595 ns per particle at
 //! N = 512, 4913, 50 653: flat, i.e. O(N); a build happens every few hundred steps.
 

@@ -116,8 +116,8 @@ pub fn contact_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_
 /// superellipsoids the curvatures come from the contact solver's own curvature tensors at its
 /// last support evaluation ([`crate::geom::common_normal::SolverCurvatures`]) instead of a
 /// separate evaluation of both shapes' curvature at the contact points (no powers, no
-/// rotations to the body frames: 2 400 → 230 instructions per contact on the consolidated G3
-/// specimen). The contact and the warm start are [`contact`]'s, bit for bit; the curvatures
+/// rotations to the body frames: 2 400 → about 500 instructions per contact, ω included, on
+/// the consolidated G3 specimen). The contact and the warm start are [`contact`]'s, bit for bit; the curvatures
 /// are those of [`contact_curvatures`] to rounding when the solve ended on an evaluated step,
 /// and otherwise (a predicted last step, see [`crate::geom::common_normal`]) those at a normal
 /// within 1e-6 rad of the contact normal: within [`tol::SOLVER_CURVATURE_REL`] of ρI, the
