@@ -242,7 +242,10 @@ pub const ROLLING_ELASTIC_ENERGY_REL: f64 = 0.2;
 /// against the current loop on the same scene: the largest difference of positions (relative to
 /// the bounding radius), velocities, angular velocities (relative to their largest magnitudes)
 /// and orientations. Since then the superellipsoid support points use the project's own
-/// exp2/log2 and paired powers, which move those contacts at round-off. Measured: 1.1e-12,
-/// 1.6e-13 and 1.3e-12 at step 150 (the three fixtures), ≤ 3e-13 after 100 more steps; 1e-11 is
-/// 7.5× the largest. A 1 % change of the normal damping (0.05 → 0.0505) gives 2.8e-2–3.4e-2.
-pub const LEGACY_STATE_REL: f64 = 1e-11;
+/// exp2/log2 and paired powers, which move those contacts at round-off (then measured: 1.1e-12,
+/// 1.6e-13 and 1.3e-12 at step 150), and the HM loop takes superellipsoid pair curvatures from
+/// the contact solver's tensors, within [`SOLVER_CURVATURE_REL`] of the separate evaluation.
+/// Measured: 1.06e-6, 2.1e-7 and 4.3e-7 at step 150 (the three fixtures), ≤ 3.3e-9 after 100
+/// more steps; 1e-5 is 9.4× the largest. A 1 % change of the normal damping (0.05 → 0.0505)
+/// gives 2.8e-2–3.4e-2.
+pub const LEGACY_STATE_REL: f64 = 1e-5;
