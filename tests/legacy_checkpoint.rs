@@ -6,7 +6,8 @@
 //! steps later. Each must load and write back the same text, and equal the world the current
 //! loop reaches from the same scene, and resume to the later state, within
 //! `tol::LEGACY_STATE_REL`: the loop after d2f0013 evaluates superellipsoid support points with
-//! its own exp2/log2 and paired powers, which moves their contacts at round-off (the format and
+//! its own exp2/log2 and paired powers, which moves their contacts at round-off, and the HM loop
+//! takes superellipsoid pair curvatures from the contact solver's tensors (the format and
 //! the state's fields are what these fixtures pin; the loop's own bits are pinned by
 //! `kernels/tests/dem_step_golden.rs`).
 
