@@ -44,7 +44,7 @@
 //! on a Fibonacci sphere of [`FALLBACK_DIRECTIONS`] directions, and a strongly damped Newton
 //! run starts from the best one. If that fails too, the solve is reported as failed.
 
-use crate::shape::support_map::{Sym2, SupportMap};
+use crate::shape::support_map::{SupportMap, SupportPoint, Sym2};
 use crate::linalg::Vec3;
 use crate::math;
 use crate::tol;
@@ -107,8 +107,69 @@ pub enum Outcome {
     },
 }
 
+/// The curvature tensors (Weingarten maps, unfloored, 1/m) of both bodies at the support
+/// points of the solve's last evaluation, in its tangent basis `(t1, t2)` (world frame, ⊥ the
+/// evaluated normal), with their determinants from the shapes' cofactors
+/// ([`crate::shape::support_map::SupportPoint::curvature`]). The last evaluation is at the
+/// returned normal, or — when the run ended on a predicted step (`predicted_end`) — at a
+/// normal at most `PREDICT_MAX_STEP` = 1e-6 rad from it, whose support points are at most
+/// `PREDICT_MAX_MOVE` = 1e-5 length scales from the returned ones.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct SolverCurvatures {
+    /// The evaluated normal (from `a` to `b`).
+    pub n: Vec3,
+    /// First tangent of the basis.
+    pub t1: Vec3,
+    /// Second tangent of the basis.
+    pub t2: Vec3,
+    /// Curvature tensor of body `a` (outward normal `n`), 1/m.
+    pub a: Sym2,
+    /// Its determinant, 1/m².
+    pub det_a: f64,
+    /// Curvature tensor of body `b` (outward normal `−n`), 1/m.
+    pub b: Sym2,
+    /// Its determinant, 1/m².
+    pub det_b: f64,
+}
+
+/// What an evaluation keeps of the support points' curvature tensors: nothing (`()`, the
+/// plain contact: zero-sized, so the solve costs what it did without them) or both bodies'
+/// ([`Tensors`], for [`iterative_contact_curvatures`]).
+trait Keep: Copy {
+    /// What a solve returns beside its [`Outcome`].
+    type Out: Copy + Default;
+    fn of(a: &SupportPoint, b: &SupportPoint) -> Self;
+    fn out(self, n: Vec3, t1: Vec3, t2: Vec3) -> Self::Out;
+}
+
+impl Keep for () {
+    type Out = ();
+    #[inline(always)]
+    fn of(_: &SupportPoint, _: &SupportPoint) -> Self {}
+    #[inline(always)]
+    fn out(self, _: Vec3, _: Vec3, _: Vec3) {}
+}
+
 #[derive(Clone, Copy)]
-struct Eval {
+struct Tensors {
+    ma: Sym2,
+    mb: Sym2,
+    da: f64,
+    db: f64,
+}
+
+impl Keep for Tensors {
+    type Out = SolverCurvatures;
+    #[inline(always)]
+    fn of(a: &SupportPoint, b: &SupportPoint) -> Self { Tensors { ma: a.curvature, mb: b.curvature, da: a.curvature_det, db: b.curvature_det } }
+    #[inline(always)]
+    fn out(self, n: Vec3, t1: Vec3, t2: Vec3) -> SolverCurvatures {
+        SolverCurvatures { n, t1, t2, a: self.ma, det_a: self.da, b: self.mb, det_b: self.db }
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Eval<K: Keep> {
     n: Vec3,
     t1: Vec3,
     t2: Vec3,
@@ -116,9 +177,15 @@ struct Eval {
     pb: Vec3,
     ra: Sym2,
     rb: Sym2,
+    keep: K,
     delta: f64,
     g1: f64,
     g2: f64,
+}
+
+impl<K: Keep> Eval<K> {
+    #[inline(always)]
+    fn out(&self) -> K::Out { self.keep.out(self.n, self.t1, self.t2) }
 }
 
 /// `v/|v|` with one division, or `None` for a zero or non-finite `v`.
@@ -138,25 +205,26 @@ fn tangent(n: Vec3) -> Vec3 {
 }
 
 #[inline(always)]
-fn evaluate<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3) -> Option<Eval> {
+fn evaluate<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3) -> Option<Eval<K>> {
     let t1 = tangent(n);
     let t2 = n.cross(t1);
     let (sa, sb) = a.support_radii_pair(b, n, t1, t2)?;
     let w = sa.point - sb.point;
-    let e = Eval { n, t1, t2, pa: sa.point, pb: sb.point, ra: sa.radii, rb: sb.radii, delta: n.dot(w), g1: t1.dot(w), g2: t2.dot(w) };
+    let e = Eval { n, t1, t2, pa: sa.point, pb: sb.point, ra: sa.radii, rb: sb.radii, keep: K::of(&sa, &sb), delta: n.dot(w), g1: t1.dot(w), g2: t2.dot(w) };
     if e.delta.is_finite() && e.g1.is_finite() && e.g2.is_finite() { Some(e) } else { None }
 }
 
-enum Run {
-    Done(Outcome),
+enum Run<O> {
+    /// The outcome and, for an overlap, what the run kept of its last evaluation.
+    Done(Outcome, O),
     Stalled { iterations: u32, residual: f64 },
 }
 
 /// One damped Newton run from `n0`.
 #[allow(clippy::too_many_arguments)]
-fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, fallback: bool) -> Run {
+fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, fallback: bool) -> Run<K::Out> {
     let round = tol::CONTACT_ROUNDOFF_REL * scale;
-    let mut cur = match unit(n0).and_then(|n| evaluate(a, b, n)) {
+    let mut cur: Eval<K> = match unit(n0).and_then(|n| evaluate(a, b, n)) {
         Some(e) => e,
         None => return Run::Stalled { iterations: 0, residual: f64::INFINITY },
     };
@@ -169,7 +237,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
     let predict_rate2 = (PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE) * (PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE);
     for it in 0..max_iter {
         if cur.delta < 0.0 {
-            return Run::Done(Outcome::Separated { normal: cur.n, gap: -cur.delta, iterations: it + 1 });
+            return Run::Done(Outcome::Separated { normal: cur.n, gap: -cur.delta, iterations: it + 1 }, K::Out::default());
         }
         // Model Hessian K = R_a + R_b − δ I, eigenvalues floored: no shift when K − floor·I is
         // positive semi-definite (diagonal and determinant test, no eigenvalues); otherwise
@@ -197,14 +265,14 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
         if len2 <= angle2 {
             return Run::Done(Outcome::Overlap {
                 normal: cur.n, point_a: cur.pa, point_b: cur.pb, delta: cur.delta, iterations: it, fallback,
-            });
+            }, cur.out());
         }
         // Quadratic convergence observed: the step after this one would be about
         // `len³/prev_len²`. When that is below the stopping angle (with a margin) and this step
         // is small, take it without evaluating the supports at its end (see `predicted_end`).
         if shift == 0.0 && len2 <= PREDICT_MAX_STEP * PREDICT_MAX_STEP && len2 * len2 * len2 <= predict_rate2 * prev_len2 * prev_len2 {
             if let Some(o) = predicted_end(&cur, s1, s2, PREDICT_MAX_MOVE * scale, it + 1, fallback) {
-                return Run::Done(o);
+                return Run::Done(o, cur.out());
             }
         }
         let capped = len2 > max_step * max_step;
@@ -218,7 +286,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
             let trial = unit(cur.n + cur.t1 * s1 + cur.t2 * s2).and_then(|n| evaluate(a, b, n));
             if let Some(e) = trial {
                 if e.delta < 0.0 {
-                    return Run::Done(Outcome::Separated { normal: e.n, gap: -e.delta, iterations: it + 1 });
+                    return Run::Done(Outcome::Separated { normal: e.n, gap: -e.delta, iterations: it + 1 }, K::Out::default());
                 }
                 let slope = cur.g1 * s1 + cur.g2 * s2;
                 if e.delta <= cur.delta + ARMIJO * slope + round {
@@ -227,7 +295,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
                     cur = if refined {
                         match line_minimum(a, b, cur.n, v, slope, e) {
                             Ok(m) => m,
-                            Err((normal, gap)) => return Run::Done(Outcome::Separated { normal, gap, iterations: it + 1 }),
+                            Err((normal, gap)) => return Run::Done(Outcome::Separated { normal, gap, iterations: it + 1 }, K::Out::default()),
                         }
                     } else {
                         e
@@ -252,7 +320,7 @@ fn newton<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_
 /// (`slope = φ'(0) ≤ 0`), with [`directional_slope`] at `t = 1` compared squared: no square
 /// root or division.
 #[inline(always)]
-fn overshoots(e: &Eval, v: Vec3, slope: f64) -> bool {
+fn overshoots<K: Keep>(e: &Eval<K>, v: Vec3, slope: f64) -> bool {
     let num = e.g1 * e.t1.dot(v) + e.g2 * e.t2.dot(v);
     let rhs = OVERSHOOT * -slope;
     num > 0.0 && num * num > rhs * rhs * (1.0 + v.dot(v))
@@ -286,7 +354,7 @@ const PREDICT_MARGIN: f64 = 1e-2;
 /// exact to `O(|s|³)`. `None` when the result would not be a plain overlap, or when either
 /// support point would move by more than `max_move` (see [`PREDICT_MAX_MOVE`]).
 #[inline(always)]
-fn predicted_end(e: &Eval, s1: f64, s2: f64, max_move: f64, iterations: u32, fallback: bool) -> Option<Outcome> {
+fn predicted_end<K: Keep>(e: &Eval<K>, s1: f64, s2: f64, max_move: f64, iterations: u32, fallback: bool) -> Option<Outcome> {
     let n = unit(e.n + e.t1 * s1 + e.t2 * s2)?;
     let mv = |r: &Sym2| e.t1 * (r.a * s1 + r.b * s2) + e.t2 * (r.b * s1 + r.c * s2);
     let (move_a, move_b) = (mv(&e.ra), mv(&e.rb));
@@ -304,7 +372,7 @@ fn predicted_end(e: &Eval, s1: f64, s2: f64, max_move: f64, iterations: u32, fal
 /// `normalize(n + t v)`: the tangential gradient `p_a − p_b` projected on the path's tangent,
 /// `dn/dt = (v − (n_t·v) n_t) / |n + t v|`.
 #[inline]
-fn directional_slope(e: &Eval, v: Vec3, t: f64) -> f64 {
+fn directional_slope<K: Keep>(e: &Eval<K>, v: Vec3, t: f64) -> f64 {
     (e.g1 * e.t1.dot(v) + e.g2 * e.t2.dot(v)) / math::sqrt(1.0 + t * t * v.dot(v))
 }
 
@@ -320,7 +388,7 @@ fn directional_slope(e: &Eval, v: Vec3, t: f64) -> f64 {
 /// exceeds 1 for ε < 2/3: the plain iteration bounces across the plane without converging
 /// (the G3 specimens, ε ≈ 0.64). The 1-D minimum along the Newton direction removes the
 /// overshoot; a smooth minimum (where `φ'(1) ≈ 0`) never triggers the search.
-fn line_minimum<A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3, v: Vec3, slope0: f64, end: Eval) -> Result<Eval, (Vec3, f64)> {
+fn line_minimum<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n: Vec3, v: Vec3, slope0: f64, end: Eval<K>) -> Result<Eval<K>, (Vec3, f64)> {
     let (mut lo, mut flo) = (0.0, slope0);
     let (mut hi, mut fhi) = (1.0, directional_slope(&end, v, 1.0));
     let mut best = end;
@@ -365,10 +433,14 @@ pub fn fibonacci_direction(k: u32, count: u32) -> Vec3 {
 
 /// Solves for the common normal of `a` and `b`, starting from the direction `n0` (from `a`
 /// towards `b`). `scale` is the pair's length scale (the smaller bounding radius).
-pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome {
+pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome { solve_keeping::<(), A, B>(a, b, n0, scale).0 }
+
+/// [`solve`], with what `K` keeps of the last support evaluation of an overlap (the default
+/// otherwise).
+fn solve_keeping<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> (Outcome, K::Out) {
     let floor = tol::CONTACT_MIN_RADIUS_REL * scale;
-    let used = match newton(a, b, n0, scale, MAX_ITERATIONS, MAX_STEP, floor, false) {
-        Run::Done(o) => return o,
+    let used = match newton::<K, A, B>(a, b, n0, scale, MAX_ITERATIONS, MAX_STEP, floor, false) {
+        Run::Done(o, k) => return (o, k),
         Run::Stalled { iterations, .. } => iterations,
     };
     // Fallback: global sampling of g, then a damped run from the best direction.
@@ -381,23 +453,23 @@ pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -
         };
         let g = n.dot(pa - pb);
         if g < 0.0 {
-            return Outcome::Separated { normal: n, gap: -g, iterations: used + k + 1 };
+            return (Outcome::Separated { normal: n, gap: -g, iterations: used + k + 1 }, K::Out::default());
         }
         if g < best.0 {
             best = (g, n);
         }
     }
     if !best.0.is_finite() {
-        return Outcome::Failed { iterations: used + FALLBACK_DIRECTIONS, residual: f64::INFINITY };
+        return (Outcome::Failed { iterations: used + FALLBACK_DIRECTIONS, residual: f64::INFINITY }, K::Out::default());
     }
     let base = used + FALLBACK_DIRECTIONS;
-    match newton(a, b, best.1, scale, FALLBACK_ITERATIONS, FALLBACK_MAX_STEP, floor * 1e3, true) {
-        Run::Done(Outcome::Overlap { normal, point_a, point_b, delta, iterations, .. }) => {
-            Outcome::Overlap { normal, point_a, point_b, delta, iterations: base + iterations, fallback: true }
+    match newton::<K, A, B>(a, b, best.1, scale, FALLBACK_ITERATIONS, FALLBACK_MAX_STEP, floor * 1e3, true) {
+        Run::Done(Outcome::Overlap { normal, point_a, point_b, delta, iterations, .. }, k) => {
+            (Outcome::Overlap { normal, point_a, point_b, delta, iterations: base + iterations, fallback: true }, k)
         }
-        Run::Done(Outcome::Separated { normal, gap, iterations }) => Outcome::Separated { normal, gap, iterations: base + iterations },
-        Run::Done(Outcome::Failed { iterations, residual }) | Run::Stalled { iterations, residual } => {
-            Outcome::Failed { iterations: base + iterations, residual }
+        Run::Done(Outcome::Separated { normal, gap, iterations }, _) => (Outcome::Separated { normal, gap, iterations: base + iterations }, K::Out::default()),
+        Run::Done(Outcome::Failed { iterations, residual }, _) | Run::Stalled { iterations, residual } => {
+            (Outcome::Failed { iterations: base + iterations, residual }, K::Out::default())
         }
     }
 }
@@ -449,6 +521,7 @@ fn extrapolated_start(warm: &crate::geom::WarmStart) -> Vec3 {
 /// (world), with the warm start kept in the frame of body `i` (orientation `q_i`); `scale` is
 /// the pair's length scale (the smallest semi-axis). Shared by
 /// the sphere–superellipsoid and superellipsoid–superellipsoid routines.
+#[inline(always)]
 pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
     a: &A,
     b: &B,
@@ -457,6 +530,31 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
     scale: f64,
     warm: &mut crate::geom::WarmStart,
 ) -> Result<Option<crate::geom::Contact>, crate::Error> {
+    Ok(iterative_contact_keeping::<(), A, B>(a, b, origin, q_i, scale, warm)?.map(|(c, ())| c))
+}
+
+/// [`iterative_contact`] with the solver's curvature tensors at the contact
+/// ([`SolverCurvatures`]); the same contact and warm start, bit for bit.
+#[inline(always)]
+pub(crate) fn iterative_contact_curvatures<A: SupportMap, B: SupportMap>(
+    a: &A,
+    b: &B,
+    origin: Vec3,
+    q_i: crate::linalg::Quat,
+    scale: f64,
+    warm: &mut crate::geom::WarmStart,
+) -> Result<Option<(crate::geom::Contact, SolverCurvatures)>, crate::Error> {
+    iterative_contact_keeping::<Tensors, A, B>(a, b, origin, q_i, scale, warm)
+}
+
+fn iterative_contact_keeping<K: Keep, A: SupportMap, B: SupportMap>(
+    a: &A,
+    b: &B,
+    origin: Vec3,
+    q_i: crate::linalg::Quat,
+    scale: f64,
+    warm: &mut crate::geom::WarmStart,
+) -> Result<Option<(crate::geom::Contact, K::Out)>, crate::Error> {
     use crate::geom::{Contact, ContactStatus};
     let cold = !warm.valid;
     let n0 = if cold {
@@ -464,17 +562,17 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
     } else {
         q_i.rotate(extrapolated_start(warm))
     };
-    let mut out = solve(a, b, n0, scale);
+    let (mut out, mut kept) = solve_keeping::<K, A, B>(a, b, n0, scale);
     // Cold starts: a stationary point is accepted only if no candidate direction beats it;
     // otherwise Newton restarts from the best candidate and the smaller overlap wins.
     if cold {
         if let Outcome::Overlap { delta, iterations, .. } = out {
             let (g, n) = best_candidate(a, b, q_i);
             if g < delta - tol::CONTACT_ROUNDOFF_REL * scale {
-                out = match solve(a, b, n, scale) {
-                    Outcome::Overlap { delta: d2, .. } if d2 > delta => out,
-                    Outcome::Overlap { normal, point_a, point_b, delta, iterations: k, fallback } => {
-                        Outcome::Overlap { normal, point_a, point_b, delta, iterations: iterations + k, fallback }
+                (out, kept) = match solve_keeping::<K, A, B>(a, b, n, scale) {
+                    (Outcome::Overlap { delta: d2, .. }, _) if d2 > delta => (out, kept),
+                    (Outcome::Overlap { normal, point_a, point_b, delta, iterations: k, fallback }, k2) => {
+                        (Outcome::Overlap { normal, point_a, point_b, delta, iterations: iterations + k, fallback }, k2)
                     }
                     other => other,
                 };
@@ -493,15 +591,18 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
                 return Ok(None);
             }
             let (pi, pj) = (origin + point_a, origin + point_b);
-            Ok(Some(Contact {
-                delta,
-                normal,
-                point: (pi + pj) * 0.5,
-                point_i: pi,
-                point_j: pj,
-                iterations,
-                status: if fallback { ContactStatus::Fallback } else { ContactStatus::Converged },
-            }))
+            Ok(Some((
+                Contact {
+                    delta,
+                    normal,
+                    point: (pi + pj) * 0.5,
+                    point_i: pi,
+                    point_j: pj,
+                    iterations,
+                    status: if fallback { ContactStatus::Fallback } else { ContactStatus::Converged },
+                },
+                kept,
+            )))
         }
         Outcome::Failed { iterations, residual } => {
             *warm = crate::geom::WarmStart::default();
