@@ -39,27 +39,26 @@ use crate::shape::{ConvexShape, Superellipsoid};
 ///   Sharp tips are outside the validated region. No overlapping pair was ever reported as
 ///   separated (separation is certified by a direction with negative overlap).
 pub fn contact_convex<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &B, pose_b: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
+    let (o, d, scale) = pair_frame(a, pose_a, b, pose_b)?;
+    iterative_contact(&a.posed(Vec3::ZERO, pose_a.orientation, scale), &b.posed(d, pose_b.orientation, scale), o, pose_a.orientation, scale, warm)
+}
+
+/// The pair's frame: origin (body a's centre), b's centre in it, and the solver's length scale;
+/// errors name the non-finite pose field.
+#[inline(always)]
+fn pair_frame<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &B, pose_b: &Pose) -> Result<(Vec3, Vec3, f64), Error> {
     let o = pose_a.position;
     let d = centre_offset(o, pose_b.position, "pose_a.position", "pose_b.position")?;
     finite_orientation(pose_a.orientation, "pose_a.orientation")?;
     finite_orientation(pose_b.orientation, "pose_b.orientation")?;
-    let scale = a.length_scale().min(b.length_scale());
-    let sa = a.posed(Vec3::ZERO, pose_a.orientation, scale);
-    let sb = b.posed(d, pose_b.orientation, scale);
-    iterative_contact(&sa, &sb, o, pose_a.orientation, scale, warm)
+    Ok((o, d, a.length_scale().min(b.length_scale())))
 }
 
 /// [`contact_convex`] with both bodies' curvature tensors from the solver's last support
 /// evaluation ([`SolverCurvatures`]); the contact is the same, bit for bit.
 pub fn contact_convex_curvatures<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &B, pose_b: &Pose, warm: &mut WarmStart) -> Result<Option<(Contact, SolverCurvatures)>, Error> {
-    let o = pose_a.position;
-    let d = centre_offset(o, pose_b.position, "pose_a.position", "pose_b.position")?;
-    finite_orientation(pose_a.orientation, "pose_a.orientation")?;
-    finite_orientation(pose_b.orientation, "pose_b.orientation")?;
-    let scale = a.length_scale().min(b.length_scale());
-    let sa = a.posed(Vec3::ZERO, pose_a.orientation, scale);
-    let sb = b.posed(d, pose_b.orientation, scale);
-    iterative_contact_curvatures(&sa, &sb, o, pose_a.orientation, scale, warm)
+    let (o, d, scale) = pair_frame(a, pose_a, b, pose_b)?;
+    iterative_contact_curvatures(&a.posed(Vec3::ZERO, pose_a.orientation, scale), &b.posed(d, pose_b.orientation, scale), o, pose_a.orientation, scale, warm)
 }
 
 /// Contact of shape `s` at `pose` (body `i`) with `plane` (body `j`), or `None` when

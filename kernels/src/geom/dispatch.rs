@@ -38,15 +38,7 @@ pub fn validate_shape(shape: &Shape) -> Result<(), Error> { shape.validate() }
 /// centre return [`Error::Degenerate`] for every shape pair (the broad phase cannot separate
 /// them).
 pub fn contact(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
-    validate_shape(shape_i)?;
-    validate_shape(shape_j)?;
-    validate_pose(pose_i, "pose_i.position", "pose_i.orientation")?;
-    validate_pose(pose_j, "pose_j.position", "pose_j.orientation")?;
-    let (bi, hi) = shape_i.broad_phase_bounds();
-    let (bj, hj) = shape_j.broad_phase_bounds();
-    if !bounding_spheres_overlap(pose_i.position, bi, pose_j.position, bj) {
-        return Ok(None);
-    }
+    let Some((hi, hj)) = near_pair(shape_i, pose_i, shape_j, pose_j)? else { return Ok(None) };
     if !Aabb::of_oriented_box(hi, pose_i).overlaps(&Aabb::of_oriented_box(hj, pose_j)) {
         return Ok(None);
     }
@@ -99,17 +91,35 @@ pub fn principal_angle(d_i: Vec3, d_j: Vec3, n: Vec3) -> f64 {
 pub fn contact_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, c: &Contact) -> Result<ContactCurvatures, Error> {
     validate_shape(shape_i)?;
     validate_shape(shape_j)?;
-    // The ρI directions are projected onto the contact tangent plane: at edges of flat
-    // superellipsoids (ρI ~ 1e9/m) the shape's direction can lean out of it by a few 1e-2.
+    Ok(contact_curvatures_of_frames(c, curvature_frame(shape_i, pose_i, c.point_i)?, curvature_frame(shape_j, pose_j, c.point_j)?))
+}
+
+/// Both bodies' validated shapes and poses whose bounding spheres overlap: their broad-phase
+/// half extents; `None` when the bounding spheres are apart.
+#[inline(always)]
+fn near_pair(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose) -> Result<Option<(Vec3, Vec3)>, Error> {
+    validate_shape(shape_i)?;
+    validate_shape(shape_j)?;
+    validate_pose(pose_i, "pose_i.position", "pose_i.orientation")?;
+    validate_pose(pose_j, "pose_j.position", "pose_j.orientation")?;
+    let (bi, hi) = shape_i.broad_phase_bounds();
+    let (bj, hj) = shape_j.broad_phase_bounds();
+    Ok(bounding_spheres_overlap(pose_i.position, bi, pose_j.position, bj).then_some((hi, hj)))
+}
+
+/// The contact's curvatures from both bodies' frames at their contact points. The ρI
+/// directions are projected onto the contact tangent plane: at edges of flat superellipsoids
+/// (ρI ~ 1e9/m) the shape's direction can lean out of it by a few 1e-2.
+#[inline(always)]
+fn contact_curvatures_of_frames(c: &Contact, fi: CurvatureFrame, fj: CurvatureFrame) -> ContactCurvatures {
     let tangent = |mut f: CurvatureFrame| {
         f.dir1 = (f.dir1 - c.normal * c.normal.dot(f.dir1)).try_normalize().unwrap_or_else(|| c.normal.any_orthonormal());
         f
     };
-    let ci = tangent(curvature_frame(shape_i, pose_i, c.point_i)?);
-    let cj = tangent(curvature_frame(shape_j, pose_j, c.point_j)?);
+    let (ci, cj) = (tangent(fi), tangent(fj));
     let umbilic = |f: &CurvatureFrame| (f.rho1 - f.rho2) <= tol::CONTACT_UMBILIC_REL * f.rho1;
     let omega = if umbilic(&ci) || umbilic(&cj) { 0.0 } else { principal_angle(ci.dir1, cj.dir1, c.normal) };
-    Ok(ContactCurvatures::from_frames(&ci, &cj, omega))
+    ContactCurvatures::from_frames(&ci, &cj, omega)
 }
 
 /// [`contact`] and, for a contact, [`contact_curvatures`] in one call. For two
@@ -130,29 +140,13 @@ pub fn contact_and_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, p
             None => Ok(None),
         };
     };
-    validate_shape(shape_i)?;
-    validate_shape(shape_j)?;
-    validate_pose(pose_i, "pose_i.position", "pose_i.orientation")?;
-    validate_pose(pose_j, "pose_j.position", "pose_j.orientation")?;
-    let (bi, hi) = shape_i.broad_phase_bounds();
-    let (bj, hj) = shape_j.broad_phase_bounds();
-    if !bounding_spheres_overlap(pose_i.position, bi, pose_j.position, bj) {
-        return Ok(None);
-    }
+    let Some((hi, hj)) = near_pair(shape_i, pose_i, shape_j, pose_j)? else { return Ok(None) };
     // one rotation matrix per body for the broad phase and the support maps
     let (rot_i, rot_j) = (pose_i.orientation.to_mat3(), pose_j.orientation.to_mat3());
     if !Aabb::of_rotated_box(hi, pose_i.position, &rot_i).overlaps(&Aabb::of_rotated_box(hj, pose_j.position, &rot_j)) {
         return Ok(None);
     }
     let Some((c, s)) = contact_superellipsoids_curvatures(a, pose_i, rot_i, b, pose_j, rot_j, warm)? else { return Ok(None) };
-    // as in `contact_curvatures`: the ρI directions projected onto the contact tangent plane
-    let tangent = |mut f: CurvatureFrame| {
-        f.dir1 = (f.dir1 - c.normal * c.normal.dot(f.dir1)).try_normalize().unwrap_or_else(|| c.normal.any_orthonormal());
-        f
-    };
-    let ci = tangent(curvature_from_tensor(s.t1, s.t2, s.a, s.det_a)?);
-    let cj = tangent(curvature_from_tensor(s.t1, s.t2, s.b, s.det_b)?);
-    let umbilic = |f: &CurvatureFrame| (f.rho1 - f.rho2) <= tol::CONTACT_UMBILIC_REL * f.rho1;
-    let omega = if umbilic(&ci) || umbilic(&cj) { 0.0 } else { principal_angle(ci.dir1, cj.dir1, c.normal) };
-    Ok(Some((c, ContactCurvatures::from_frames(&ci, &cj, omega))))
+    let (fi, fj) = (curvature_from_tensor(s.t1, s.t2, s.a, s.det_a)?, curvature_from_tensor(s.t1, s.t2, s.b, s.det_b)?);
+    Ok(Some((c, contact_curvatures_of_frames(&c, fi, fj))))
 }
