@@ -248,14 +248,15 @@ pub fn rebuild_contacts(particles: &[ParticleState], law: &ContactLaw) -> Result
             _ => {
                 let pi = Pose { position: a.position, orientation: a.orientation };
                 let pj = Pose { position: b.position, orientation: b.orientation };
-                let Some(c) = geom::contact(&a.shape, &pi, &b.shape, &pj, &mut WarmStart::default()).map_err(kernel)? else { continue };
-                let s = if pl.needs_curvatures() {
-                    let curv = geom::contact_curvatures(&a.shape, &pi, &b.shape, &pj, &c).map_err(kernel)?.regularised(&a.shape, &b.shape);
-                    pl.curved(&curv, c.delta)
+                // as the step: for HM the contact and its curvatures in one call (for two
+                // superellipsoids from the solver's own curvature tensors)
+                if pl.needs_curvatures() {
+                    let Some((c, curv)) = geom::contact_and_curvatures(&a.shape, &pi, &b.shape, &pj, &mut WarmStart::default()).map_err(kernel)? else { continue };
+                    (c, pl.curved(&curv.regularised(&a.shape, &b.shape), c.delta))
                 } else {
-                    pl.spheres(ri * rj / (ri + rj), c.delta)
-                };
-                (c, s)
+                    let Some(c) = geom::contact(&a.shape, &pi, &b.shape, &pj, &mut WarmStart::default()).map_err(kernel)? else { continue };
+                    (c, pl.spheres(ri * rj / (ri + rj), c.delta))
+                }
             }
         };
         out.push(ContactState {
