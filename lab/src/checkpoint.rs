@@ -270,15 +270,20 @@ pub fn save_checkpoint(c: &Checkpoint, path: &Path) -> Result<()> {
 /// Loads a checkpoint (or a bare world, as a [`Checkpoint::bare`]) and validates its world;
 /// every error names the file and the field.
 pub fn load_checkpoint(path: &Path) -> Result<Checkpoint> {
+    let s = std::fs::read_to_string(path).map_err(|e| Error::io("reading", path, e))?;
+    parse_checkpoint(&s, path)
+}
+
+/// [`load_checkpoint`] from the text `s` of the file `path` (e.g. decompressed).
+pub fn parse_checkpoint(s: &str, path: &Path) -> Result<Checkpoint> {
     #[derive(serde::Deserialize)]
     struct Probe {
         format: Option<String>,
     }
-    let s = std::fs::read_to_string(path).map_err(|e| Error::io("reading", path, e))?;
-    let probe: Probe = serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))?;
+    let probe: Probe = serde_json::from_str(s).map_err(|e| Error::parse_file(path, e))?;
     let c = match probe.format.as_deref() {
-        None => Checkpoint::bare(serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))?),
-        Some(CHECKPOINT_FORMAT) => serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))?,
+        None => Checkpoint::bare(serde_json::from_str(s).map_err(|e| Error::parse_file(path, e))?),
+        Some(CHECKPOINT_FORMAT) => serde_json::from_str(s).map_err(|e| Error::parse_file(path, e))?,
         Some(f) => return Err(Error::resume(path, format!("checkpoint format `{f}`: valid is `{CHECKPOINT_FORMAT}`"))),
     };
     c.world

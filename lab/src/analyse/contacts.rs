@@ -92,20 +92,7 @@ pub fn read_world(path: &Path) -> Result<curvdem_kernels::dem::World> {
     if path.extension().is_none_or(|e| e != "gz") {
         return crate::checkpoint::load(path);
     }
-    #[derive(serde::Deserialize)]
-    struct Probe {
-        format: Option<String>,
-    }
-    let s = read_text(path)?;
-    let probe: Probe = serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))?;
-    let w = match probe.format.as_deref() {
-        None => serde_json::from_str(&s).map_err(|e| Error::parse_file(path, e))?,
-        Some(crate::checkpoint::CHECKPOINT_FORMAT) => serde_json::from_str::<crate::checkpoint::Checkpoint>(&s).map_err(|e| Error::parse_file(path, e))?.world,
-        Some(f) => return Err(Error::input(path.display().to_string(), format!("checkpoint format `{f}`: valid is `{}`", crate::checkpoint::CHECKPOINT_FORMAT))),
-    };
-    let w: curvdem_kernels::dem::World = w;
-    w.validate_restored().map_err(|source| Error::Restore { at: format!("{}: field {}", path.display(), if probe.format.is_some() { "world." } else { "" }), source })?;
-    Ok(w)
+    Ok(crate::checkpoint::parse_checkpoint(&read_text(path)?, path)?.world)
 }
 
 /// The header index of each of `names`, or an error naming the file and the missing column.
