@@ -2,6 +2,7 @@
 //! every other choice of a run.
 
 use crate::error::{check_closed, check_positive, Error};
+use crate::geom::SolverSettings;
 use crate::law::{ContactLaw, Interaction, RollingResistance, TangentialHistory, WallLaw};
 use crate::linalg::Vec3;
 use crate::shape::CurvatureRegularisation;
@@ -40,6 +41,11 @@ pub struct Params {
     /// of records when default, so that they read and write as before).
     #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "CurvatureRegularisation::is_default"))]
     pub curvature: CurvatureRegularisation,
+    /// The common-normal solver of the non-spherical pairs: stopping angle, iteration budget,
+    /// warm start (default: the validated 1e-9 rad, 40, on; left out of records when default,
+    /// so that they read and write as before).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "SolverSettings::is_default"))]
+    pub solver: SolverSettings,
     /// Body acceleration (gravity), m/s².
     pub gravity: Vec3,
     /// Verlet skin, as a fraction of the largest bounding radius, in (0, inf).
@@ -68,6 +74,7 @@ impl Default for Params {
             wall: WallLaw::default(),
             rolling: RollingResistance::None,
             curvature: CurvatureRegularisation::DEFAULT,
+            solver: SolverSettings::DEFAULT,
             gravity: Vec3::ZERO,
             skin_fraction: 0.2,
             max_overlap_fraction: crate::tol::DEM_MAX_OVERLAP_FRACTION,
@@ -97,6 +104,7 @@ impl Params {
     pub fn validate(&self) -> Result<(), Error> {
         self.interaction().validate()?;
         self.curvature.validate()?;
+        self.solver.validate()?;
         if !(self.local_damping >= 0.0 && self.local_damping < 1.0) {
             return Err(Error::invalid("local_damping", self.local_damping, "0 <= local_damping < 1"));
         }

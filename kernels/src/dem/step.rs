@@ -30,10 +30,17 @@ struct ContactSums {
     active: usize,
     /// Largest tangent stiffness of the Hertz–Mindlin wall contacts, N/m.
     wall_kmax: f64,
+    /// Contacts of non-spherical pairs (the dispatcher's path), their solver iterations (0 for
+    /// closed forms), and those of them the common-normal fallback produced.
+    solves: u64,
+    iterations: u64,
+    fallbacks: u64,
 }
 
 impl World {
-    pub(super) fn step_once(&mut self) -> Result<(), StepError> {
+    /// One step; returns the contact solver's counts of the step (solves that found a
+    /// contact, their iterations, fallbacks).
+    pub(super) fn step_once(&mut self) -> Result<[u64; 3], StepError> {
         self.refresh_neighbour_list();
         self.prepare_step();
         // per-contact time-step check: `k h² > m'` trips (never, when the step was forced)
@@ -45,8 +52,9 @@ impl World {
         let (kinetic, mut work) = self.integrate()?;
         work += self.move_walls(&mut walls)?;
         let budget = self.energy_watchdog(kinetic, sums.elastic_energy, work)?;
+        let counts = [sums.solves, sums.iterations, sums.fallbacks];
         self.commit(walls, sums, budget);
-        Ok(())
+        Ok(counts)
     }
 
     /// 1. Rebuilds the Verlet list when a particle moved more than half the skin.
@@ -119,9 +127,9 @@ impl World {
                 let warm_before = ps.warm;
                 let curved = law.needs_curvatures();
                 let found = if curved {
-                    crate::geom::contact_and_curvatures(&shape[i], &pi, &shape[j], &pj, &mut ps.warm)
+                    crate::geom::contact_and_curvatures_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver)
                 } else {
-                    crate::geom::contact(&shape[i], &pi, &shape[j], &pj, &mut ps.warm).map(|c| c.map(|c| (c, ContactCurvatures::default())))
+                    crate::geom::contact_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default())))
                 };
                 let (c, curv) = match found {
                     Ok(Some(c)) => c,
@@ -138,6 +146,9 @@ impl World {
                 // each body's curvature bounds with the run's factors (tips and flat faces, see
                 // `CURVATURE_CEILING_FACTOR`)
                 let curv = if curved { curv.regularised_with(&shape[i], &shape[j], p.curvature) } else { curv };
+                sums.solves += 1;
+                sums.iterations += c.iterations as u64;
+                sums.fallbacks += (c.status == crate::geom::ContactStatus::Fallback) as u64;
                 (c, Some(curv))
             };
             check_overlap(c.delta, size[i].min(size[j]), p.max_overlap_fraction).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;

@@ -102,6 +102,13 @@ pub struct StepStats {
     pub particle_steps: u64,
     /// Contact-steps done (active particle–particle contacts summed over steps).
     pub contact_steps: u64,
+    /// Contacts found on the dispatcher's path (pairs not both spheres), step by step.
+    pub solves: u64,
+    /// Their Newton iterations (the fallback's included).
+    pub solver_iterations: u64,
+    /// Those of them the solver's fallback produced (the primary run did not converge within
+    /// `Params::solver.max_iterations`).
+    pub solver_fallbacks: u64,
 }
 
 impl World {
@@ -391,7 +398,10 @@ impl World {
         }
         let mut st = StepStats::default();
         for _ in 0..n {
-            self.step_once()?;
+            let [solves, iterations, fallbacks] = self.step_once()?;
+            st.solves += solves;
+            st.solver_iterations += iterations;
+            st.solver_fallbacks += fallbacks;
             st.particle_steps += self.len() as u64;
             st.contact_steps += self.active as u64;
         }

@@ -49,8 +49,65 @@ use crate::linalg::Vec3;
 use crate::math;
 use crate::tol;
 
-/// Newton iterations before the fallback is tried.
+/// Newton iterations before the fallback is tried (the default of
+/// [`SolverSettings::max_iterations`]).
 pub const MAX_ITERATIONS: u32 = 40;
+
+/// The run's choices of the common-normal solver: its stopping angle, the iteration budget of
+/// the primary Newton run, and whether a solve starts from the pair's last normal. `Default`
+/// is the solver as validated (`kernels/tests/geom_reference.rs`,
+/// `reference/charts/contact_convergence.csv`): [`tol::CONTACT_NORMAL_ANGLE`], [`MAX_ITERATIONS`],
+/// warm start on. The costs and errors of other choices in a sheared packing are in
+/// `reference/charts/solver_*` (`curvdem study solver`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(default))]
+pub struct SolverSettings {
+    /// Stopping angle, rad: a run ends when its predicted normal correction is at most this,
+    /// in [`SolverSettings::TOLERANCE_MIN`, `SolverSettings::TOLERANCE_MAX`] (default 1e-9).
+    /// The overlap's error is second order in it (`δ` is stationary in `n`).
+    pub tolerance: f64,
+    /// Newton iterations of the primary run before the fallback (global sampling and a damped
+    /// run of [`FALLBACK_ITERATIONS`]) is tried, in [1, [`SolverSettings::MAX_ITERATIONS_MAX`]]
+    /// (default [`MAX_ITERATIONS`]).
+    pub max_iterations: u32,
+    /// Start each solve from the extrapolation of the pair's last two normals (default); when
+    /// false, every solve is a cold start (centre line, then the 14 candidate directions).
+    pub warm_start: bool,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self { SolverSettings::DEFAULT }
+}
+
+impl SolverSettings {
+    /// The validated solver: 1e-9 rad, 40 iterations, warm start.
+    pub const DEFAULT: SolverSettings = SolverSettings { tolerance: tol::CONTACT_NORMAL_ANGLE, max_iterations: MAX_ITERATIONS, warm_start: true };
+    /// Smallest stopping angle, rad: the tangential gradient of `g` is known to round-off,
+    /// ~1e-16 of the pair's size, so the Newton step cannot be resolved much below 1e-14 rad
+    /// (a run would end in the fallback, or fail).
+    pub const TOLERANCE_MIN: f64 = 1e-14;
+    /// Largest stopping angle, rad (0.01 rad: an overlap error of ~5e-5 of the radius of
+    /// curvature).
+    pub const TOLERANCE_MAX: f64 = 1e-2;
+    /// Largest iteration budget of the primary run.
+    pub const MAX_ITERATIONS_MAX: u32 = 10_000;
+
+    /// True for [`SolverSettings::DEFAULT`] (records leave the default out).
+    pub fn is_default(&self) -> bool { *self == SolverSettings::DEFAULT }
+
+    /// Checks both numbers; the error names `solver.tolerance` or `solver.max_iterations` and
+    /// the valid range.
+    pub fn validate(&self) -> Result<(), crate::Error> {
+        if !(self.tolerance >= Self::TOLERANCE_MIN && self.tolerance <= Self::TOLERANCE_MAX) {
+            return Err(crate::Error::invalid("solver.tolerance", self.tolerance, "1e-14 <= solver.tolerance <= 1e-2 (rad)"));
+        }
+        if !(self.max_iterations >= 1 && self.max_iterations <= Self::MAX_ITERATIONS_MAX) {
+            return Err(crate::Error::invalid("solver.max_iterations", self.max_iterations as f64, "1 <= solver.max_iterations <= 10000"));
+        }
+        Ok(())
+    }
+}
 /// Directions sampled by the fallback.
 pub const FALLBACK_DIRECTIONS: u32 = 256;
 /// Newton iterations of the fallback run.
@@ -222,7 +279,7 @@ enum Run<O> {
 
 /// One damped Newton run from `n0`.
 #[allow(clippy::too_many_arguments)]
-fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, fallback: bool) -> Run<K::Out> {
+fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, angle: f64, fallback: bool) -> Run<K::Out> {
     let round = tol::CONTACT_ROUNDOFF_REL * scale;
     let mut cur: Eval<K> = match unit(n0).and_then(|n| evaluate(a, b, n)) {
         Some(e) => e,
@@ -233,8 +290,8 @@ fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: 
     // Squared length of the last accepted step if it was a full Newton step, else ∞.
     let mut prev_len2 = f64::INFINITY;
     // Step lengths are compared squared: no square root unless a step is capped.
-    let angle2 = tol::CONTACT_NORMAL_ANGLE * tol::CONTACT_NORMAL_ANGLE;
-    let predict_rate2 = (PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE) * (PREDICT_MARGIN * tol::CONTACT_NORMAL_ANGLE);
+    let angle2 = angle * angle;
+    let predict_rate2 = (PREDICT_MARGIN * angle) * (PREDICT_MARGIN * angle);
     for it in 0..max_iter {
         if cur.delta < 0.0 {
             return Run::Done(Outcome::Separated { normal: cur.n, gap: -cur.delta, iterations: it + 1 }, K::Out::default());
@@ -433,13 +490,18 @@ pub fn fibonacci_direction(k: u32, count: u32) -> Vec3 {
 
 /// Solves for the common normal of `a` and `b`, starting from the direction `n0` (from `a`
 /// towards `b`). `scale` is the pair's length scale (the smaller bounding radius).
-pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome { solve_keeping::<(), A, B>(a, b, n0, scale).0 }
+pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> Outcome { solve_with(a, b, n0, scale, &SolverSettings::DEFAULT) }
 
-/// [`solve`], with what `K` keeps of the last support evaluation of an overlap (the default
-/// otherwise).
-fn solve_keeping<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -> (Outcome, K::Out) {
+/// [`solve`] with the stopping angle and iteration budget of `settings` (its `warm_start`
+/// concerns the caller's choice of `n0`, see [`crate::geom::contact_with`]).
+pub fn solve_with<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, settings: &SolverSettings) -> Outcome { solve_keeping::<(), A, B>(a, b, n0, scale, settings).0 }
+
+/// [`solve_with`], with what `K` keeps of the last support evaluation of an overlap (the
+/// default otherwise).
+fn solve_keeping<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, settings: &SolverSettings) -> (Outcome, K::Out) {
     let floor = tol::CONTACT_MIN_RADIUS_REL * scale;
-    let used = match newton::<K, A, B>(a, b, n0, scale, MAX_ITERATIONS, MAX_STEP, floor, false) {
+    let angle = settings.tolerance;
+    let used = match newton::<K, A, B>(a, b, n0, scale, settings.max_iterations, MAX_STEP, floor, angle, false) {
         Run::Done(o, k) => return (o, k),
         Run::Stalled { iterations, .. } => iterations,
     };
@@ -463,7 +525,7 @@ fn solve_keeping<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, 
         return (Outcome::Failed { iterations: used + FALLBACK_DIRECTIONS, residual: f64::INFINITY }, K::Out::default());
     }
     let base = used + FALLBACK_DIRECTIONS;
-    match newton::<K, A, B>(a, b, best.1, scale, FALLBACK_ITERATIONS, FALLBACK_MAX_STEP, floor * 1e3, true) {
+    match newton::<K, A, B>(a, b, best.1, scale, FALLBACK_ITERATIONS, FALLBACK_MAX_STEP, floor * 1e3, angle, true) {
         Run::Done(Outcome::Overlap { normal, point_a, point_b, delta, iterations, .. }, k) => {
             (Outcome::Overlap { normal, point_a, point_b, delta, iterations: base + iterations, fallback: true }, k)
         }
@@ -529,8 +591,9 @@ pub(crate) fn iterative_contact<A: SupportMap, B: SupportMap>(
     q_i: crate::linalg::Quat,
     scale: f64,
     warm: &mut crate::geom::WarmStart,
+    settings: &SolverSettings,
 ) -> Result<Option<crate::geom::Contact>, crate::Error> {
-    Ok(iterative_contact_keeping::<(), A, B>(a, b, origin, q_i, scale, warm)?.map(|(c, ())| c))
+    Ok(iterative_contact_keeping::<(), A, B>(a, b, origin, q_i, scale, warm, settings)?.map(|(c, ())| c))
 }
 
 /// [`iterative_contact`] with the solver's curvature tensors at the contact
@@ -543,8 +606,9 @@ pub(crate) fn iterative_contact_curvatures<A: SupportMap, B: SupportMap>(
     q_i: crate::linalg::Quat,
     scale: f64,
     warm: &mut crate::geom::WarmStart,
+    settings: &SolverSettings,
 ) -> Result<Option<(crate::geom::Contact, SolverCurvatures)>, crate::Error> {
-    iterative_contact_keeping::<Tensors, A, B>(a, b, origin, q_i, scale, warm)
+    iterative_contact_keeping::<Tensors, A, B>(a, b, origin, q_i, scale, warm, settings)
 }
 
 fn iterative_contact_keeping<K: Keep, A: SupportMap, B: SupportMap>(
@@ -554,22 +618,25 @@ fn iterative_contact_keeping<K: Keep, A: SupportMap, B: SupportMap>(
     q_i: crate::linalg::Quat,
     scale: f64,
     warm: &mut crate::geom::WarmStart,
+    settings: &SolverSettings,
 ) -> Result<Option<(crate::geom::Contact, K::Out)>, crate::Error> {
     use crate::geom::{Contact, ContactStatus};
-    let cold = !warm.valid;
+    // without warm starts every solve is a cold one (the history is still written: the
+    // separation certificate reads its gap)
+    let cold = !warm.valid || !settings.warm_start;
     let n0 = if cold {
         match (b.centre() - a.centre()).try_normalize() { Some(d) => d, None => q_i.rotate(Vec3::X) }
     } else {
         q_i.rotate(extrapolated_start(warm))
     };
-    let (mut out, mut kept) = solve_keeping::<K, A, B>(a, b, n0, scale);
+    let (mut out, mut kept) = solve_keeping::<K, A, B>(a, b, n0, scale, settings);
     // Cold starts: a stationary point is accepted only if no candidate direction beats it;
     // otherwise Newton restarts from the best candidate and the smaller overlap wins.
     if cold {
         if let Outcome::Overlap { delta, iterations, .. } = out {
             let (g, n) = best_candidate(a, b, q_i);
             if g < delta - tol::CONTACT_ROUNDOFF_REL * scale {
-                (out, kept) = match solve_keeping::<K, A, B>(a, b, n, scale) {
+                (out, kept) = match solve_keeping::<K, A, B>(a, b, n, scale, settings) {
                     (Outcome::Overlap { delta: d2, .. }, _) if d2 > delta => (out, kept),
                     (Outcome::Overlap { normal, point_a, point_b, delta, iterations: k, fallback }, k2) => {
                         (Outcome::Overlap { normal, point_a, point_b, delta, iterations: iterations + k, fallback }, k2)

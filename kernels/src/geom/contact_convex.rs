@@ -4,7 +4,7 @@
 //! point with the plane's inward normal.
 
 use crate::error::Error;
-use crate::geom::common_normal::{iterative_contact, iterative_contact_curvatures, SolverCurvatures};
+use crate::geom::common_normal::{iterative_contact, iterative_contact_curvatures, SolverCurvatures, SolverSettings};
 use crate::geom::{centre_offset, finite_orientation, Contact, ContactStatus, Plane, Pose, WarmStart};
 use crate::linalg::Vec3;
 use crate::shape::superellipsoid_posed::SuperellipsoidSupport;
@@ -39,8 +39,13 @@ use crate::shape::{ConvexShape, Superellipsoid};
 ///   Sharp tips are outside the validated region. No overlapping pair was ever reported as
 ///   separated (separation is certified by a direction with negative overlap).
 pub fn contact_convex<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &B, pose_b: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
+    contact_convex_with(a, pose_a, b, pose_b, warm, &SolverSettings::DEFAULT)
+}
+
+/// [`contact_convex`] with the solver's `settings` (the accuracy above is the default's).
+pub fn contact_convex_with<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &B, pose_b: &Pose, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<Contact>, Error> {
     let (o, d, scale) = pair_frame(a, pose_a, b, pose_b)?;
-    iterative_contact(&a.posed(Vec3::ZERO, pose_a.orientation, scale), &b.posed(d, pose_b.orientation, scale), o, pose_a.orientation, scale, warm)
+    iterative_contact(&a.posed(Vec3::ZERO, pose_a.orientation, scale), &b.posed(d, pose_b.orientation, scale), o, pose_a.orientation, scale, warm, settings)
 }
 
 /// The pair's frame: origin (body a's centre), b's centre in it, and the solver's length scale;
@@ -55,10 +60,11 @@ fn pair_frame<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &B, pose_
 }
 
 /// [`contact_convex`] with both bodies' curvature tensors from the solver's last support
-/// evaluation ([`SolverCurvatures`]); the contact is the same, bit for bit.
-pub fn contact_convex_curvatures<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &B, pose_b: &Pose, warm: &mut WarmStart) -> Result<Option<(Contact, SolverCurvatures)>, Error> {
+/// evaluation ([`SolverCurvatures`]); the contact is the same, bit for bit (for the same
+/// `settings`).
+pub fn contact_convex_curvatures<A: ConvexShape, B: ConvexShape>(a: &A, pose_a: &Pose, b: &B, pose_b: &Pose, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<(Contact, SolverCurvatures)>, Error> {
     let (o, d, scale) = pair_frame(a, pose_a, b, pose_b)?;
-    iterative_contact_curvatures(&a.posed(Vec3::ZERO, pose_a.orientation, scale), &b.posed(d, pose_b.orientation, scale), o, pose_a.orientation, scale, warm)
+    iterative_contact_curvatures(&a.posed(Vec3::ZERO, pose_a.orientation, scale), &b.posed(d, pose_b.orientation, scale), o, pose_a.orientation, scale, warm, settings)
 }
 
 /// Contact of shape `s` at `pose` (body `i`) with `plane` (body `j`), or `None` when
@@ -90,7 +96,7 @@ pub fn contact_convex_plane<S: ConvexShape>(s: &S, pose: &Pose, plane: &Plane) -
 /// `rot_a = pose_a.orientation.to_mat3()`, `rot_b` the caller has built (for its broad phase):
 /// the same result, bit for bit.
 #[allow(clippy::too_many_arguments)]
-pub fn contact_superellipsoids_curvatures(a: &Superellipsoid, pose_a: &Pose, rot_a: crate::linalg::Mat3, b: &Superellipsoid, pose_b: &Pose, rot_b: crate::linalg::Mat3, warm: &mut WarmStart) -> Result<Option<(Contact, SolverCurvatures)>, Error> {
+pub fn contact_superellipsoids_curvatures(a: &Superellipsoid, pose_a: &Pose, rot_a: crate::linalg::Mat3, b: &Superellipsoid, pose_b: &Pose, rot_b: crate::linalg::Mat3, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<(Contact, SolverCurvatures)>, Error> {
     let o = pose_a.position;
     let d = centre_offset(o, pose_b.position, "pose_a.position", "pose_b.position")?;
     finite_orientation(pose_a.orientation, "pose_a.orientation")?;
@@ -98,5 +104,5 @@ pub fn contact_superellipsoids_curvatures(a: &Superellipsoid, pose_a: &Pose, rot
     let scale = a.length_scale().min(b.length_scale());
     let sa = SuperellipsoidSupport::with_rotation(a, Vec3::ZERO, pose_a.orientation, rot_a, scale);
     let sb = SuperellipsoidSupport::with_rotation(b, d, pose_b.orientation, rot_b, scale);
-    iterative_contact_curvatures(&sa, &sb, o, pose_a.orientation, scale, warm)
+    iterative_contact_curvatures(&sa, &sb, o, pose_a.orientation, scale, warm, settings)
 }

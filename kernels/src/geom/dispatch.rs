@@ -3,7 +3,8 @@
 
 use crate::error::Error;
 use crate::geom::broad_phase::{bounding_spheres_overlap, Aabb};
-use crate::geom::contact_convex::{contact_convex, contact_convex_plane, contact_superellipsoids_curvatures};
+use crate::geom::common_normal::SolverSettings;
+use crate::geom::contact_convex::{contact_convex_plane, contact_convex_with, contact_superellipsoids_curvatures};
 use crate::geom::curvature::{curvature_frame, curvature_from_tensor};
 use crate::geom::{contact_capsule_capsule, contact_capsule_plane, contact_sphere_plane, contact_sphere_sphere, Contact, Plane, Pose, WarmStart};
 use crate::linalg::Vec3;
@@ -38,6 +39,13 @@ pub fn validate_shape(shape: &Shape) -> Result<(), Error> { shape.validate() }
 /// centre return [`Error::Degenerate`] for every shape pair (the broad phase cannot separate
 /// them).
 pub fn contact(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, warm: &mut WarmStart) -> Result<Option<Contact>, Error> {
+    contact_with(shape_i, pose_i, shape_j, pose_j, warm, &SolverSettings::DEFAULT)
+}
+
+/// [`contact`] with the common-normal solver's `settings` (stopping angle, iteration budget,
+/// warm start); closed-form pairs do not read them. `SolverSettings::DEFAULT` is [`contact`],
+/// bit for bit.
+pub fn contact_with(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<Contact>, Error> {
     let Some((hi, hj)) = near_pair(shape_i, pose_i, shape_j, pose_j)? else { return Ok(None) };
     if !Aabb::of_oriented_box(hi, pose_i).overlaps(&Aabb::of_oriented_box(hj, pose_j)) {
         return Ok(None);
@@ -50,7 +58,7 @@ pub fn contact(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, w
         let axis = |p: &Pose| p.orientation.rotate(Vec3::Z);
         return contact_capsule_capsule(pose_i.position, axis(pose_i), a, pose_j.position, axis(pose_j), b);
     }
-    each_shape!(shape_i, a => each_shape!(shape_j, b => contact_convex(a, pose_i, b, pose_j, warm)))
+    each_shape!(shape_i, a => each_shape!(shape_j, b => contact_convex_with(a, pose_i, b, pose_j, warm, settings)))
 }
 
 /// Contact between a posed shape (body `i`) and a plane (body `j`); the normal is
@@ -134,8 +142,14 @@ fn contact_curvatures_of_frames(c: &Contact, fi: CurvatureFrame, fj: CurvatureFr
 /// stiffness within [`tol::SOLVER_CURVATURE_KN_REL`] (`kernels/tests/geom_contact_curvatures.rs`).
 /// Other pairs take [`contact`] then [`contact_curvatures`].
 pub fn contact_and_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, warm: &mut WarmStart) -> Result<Option<(Contact, ContactCurvatures)>, Error> {
+    contact_and_curvatures_with(shape_i, pose_i, shape_j, pose_j, warm, &SolverSettings::DEFAULT)
+}
+
+/// [`contact_and_curvatures`] with the common-normal solver's `settings` (see
+/// [`contact_with`]).
+pub fn contact_and_curvatures_with(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<(Contact, ContactCurvatures)>, Error> {
     let (Shape::Superellipsoid(a), Shape::Superellipsoid(b)) = (shape_i, shape_j) else {
-        return match contact(shape_i, pose_i, shape_j, pose_j, warm)? {
+        return match contact_with(shape_i, pose_i, shape_j, pose_j, warm, settings)? {
             Some(c) => Ok(Some((c, contact_curvatures(shape_i, pose_i, shape_j, pose_j, &c)?))),
             None => Ok(None),
         };
@@ -146,7 +160,7 @@ pub fn contact_and_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, p
     if !Aabb::of_rotated_box(hi, pose_i.position, &rot_i).overlaps(&Aabb::of_rotated_box(hj, pose_j.position, &rot_j)) {
         return Ok(None);
     }
-    let Some((c, s)) = contact_superellipsoids_curvatures(a, pose_i, rot_i, b, pose_j, rot_j, warm)? else { return Ok(None) };
+    let Some((c, s)) = contact_superellipsoids_curvatures(a, pose_i, rot_i, b, pose_j, rot_j, warm, settings)? else { return Ok(None) };
     let (fi, fj) = (curvature_from_tensor(s.t1, s.t2, s.a, s.det_a)?, curvature_from_tensor(s.t1, s.t2, s.b, s.det_b)?);
     Ok(Some((c, contact_curvatures_of_frames(&c, fi, fj))))
 }

@@ -163,7 +163,9 @@ pub use contact_convex::{contact_convex, contact_convex_plane};
 pub use contact_sphere_plane::contact_sphere_plane;
 pub use contact_sphere_sphere::contact_sphere_sphere;
 pub use curvature::{curvature_frame, curvature_from_tensor, superellipsoid_curvature_frame};
-pub use dispatch::{contact, contact_and_curvatures, contact_curvatures, contact_plane};
+pub use common_normal::SolverSettings;
+pub use contact_convex::contact_convex_with;
+pub use dispatch::{contact, contact_and_curvatures, contact_and_curvatures_with, contact_curvatures, contact_plane, contact_with};
 
 /// The shape layer's curvature record, re-exported: [`superellipsoid_curvature_frame`] and
 /// [`curvature_frame`] return it.
