@@ -257,3 +257,16 @@ pub const LEGACY_STATE_REL: f64 = 1e-5;
 /// exactly, and the overlap is the same bits); 1e-15 leaves a few ulps should a rounding enter.
 /// A factor that does not reach the contact gives a ratio of 1, one that enters `Kn` directly 0.25.
 pub const CURVATURE_FACTOR_FORCE_RATIO: f64 = 1e-15;
+
+/// The contact solver's settings in the loop (`kernels/tests/dem_solver_settings.rs`): the
+/// overlaps of one step of a packed 64-superellipsoid HM scene from cold starts against the
+/// warm-started default solve, largest relative difference (also bounds the fallback of a
+/// one-iteration budget against the default on one pair: measured 0). Both stop at the
+/// 1e-9 rad angle, so δ differs by `~K |Δn|²/2` and round-off. Measured: 1.5e-13 (143
+/// contacts, δ ~ 1e-2 of the semi-axes).
+pub const SOLVER_COLD_DELTA_REL: f64 = 1e-12;
+
+/// The same scene's overlaps with a stopping angle of 1e-4 rad against 1e-9 rad (both cold):
+/// the largest relative difference is at least this. Measured: 7.0e-6 (the overlap's error is
+/// second order in the angle: `K θ²/2` with `K` ~ the semi-axes and δ ~ 1e-2 of them).
+pub const SOLVER_LOOSE_DELTA_REL_MIN: f64 = 1e-6;
