@@ -3,7 +3,9 @@
 //! `curvature_ceiling` of the laboratory) and the tangential history rule (`[model] history`;
 //! `[material] history`). Each reaches `dem::Params`, changes the run as expected, is recorded
 //! in the manifest when not the default, and a bad value is refused naming the key and its
-//! range. The curvature factors' effect on the forces is checked in
+//! range. The same for the contact solver's settings (`[solver] tolerance, max_iterations,
+//! warm_start` of both scenes; their effect on single solves is checked in
+//! `kernels/tests/dem_solver_settings.rs`). The curvature factors' effect on the forces is checked in
 //! `kernels/tests/dem_curvature_regularisation.rs` (a factor 4 halves the force of clamped
 //! contacts).
 
@@ -118,4 +120,108 @@ fn triaxial_scene_bad_values_are_refused_naming_the_key() {
     assert!(e.contains("material.curvature_ceiling") && e.contains("1 <="), "{e}");
     let e = TriaxialScene::from_toml("[material]\nhistory = \"total\"").unwrap_err().to_string();
     assert!(e.contains("history") && e.contains("total"), "{e}");
+}
+
+/// 27 superellipsoids (ε1 from 0.6 to 1.4) on a grid pressing neighbours into each other by
+/// ~1e-5 m, walls 2e-4 m away: the pairs go through the common-normal solver.
+const SE_CSV: &str = "x,y,z,rx,ry,rz,eps1,eps2,qw,qx,qy,qz\n";
+const SE_BOX: &str = "[box]\nlo = [0.0, 0.0, 0.0]\nhi = [2.17e-3, 2.11e-3, 2.05e-3]\n";
+const SE_PARTICLES: &str = "[particles]\ncsv = \"se.csv\"\ndensity = 2650e6\n";
+const SE_RUN: &str = "[run]\nsteps = 20\ndt_fraction = 0.3\n";
+
+fn se_scene(name: &str, solver: &str) -> PathBuf {
+    let p = path(name, &format!("{SE_BOX}{SE_PARTICLES}{HM}{solver}{SE_RUN}"));
+    let mut csv = String::from(SE_CSV);
+    let mut k = 0;
+    for i in 0..3 {
+        for j in 0..3 {
+            for l in 0..3 {
+                let eps = 0.6 + 0.1 * (k % 9) as f64;
+                let c = [5e-4 + 5.9e-4 * i as f64, 5e-4 + 5.7e-4 * j as f64, 5e-4 + 5.5e-4 * l as f64];
+                csv.push_str(&format!("{},{},{},3e-4,2.88e-4,2.79e-4,{eps},1.0,1.0,0.0,0.0,0.0\n", c[0], c[1], c[2]));
+                k += 1;
+            }
+        }
+    }
+    std::fs::write(p.parent().unwrap().join("se.csv"), csv).unwrap();
+    p
+}
+
+/// Steps a superellipsoid scene: positions' bits and the solver's counts.
+fn se_run(p: &std::path::Path, direct: Option<curvdem_kernels::geom::SolverSettings>) -> (Vec<u64>, curvdem_kernels::dem::StepStats) {
+    let s = RunScene::load(p).unwrap();
+    let mut w = s.build(p.parent().unwrap()).unwrap();
+    if let Some(solver) = direct {
+        let prm = *w.params();
+        w.set_params(curvdem_kernels::dem::Params { solver, ..prm }).unwrap();
+    }
+    s.set_dt(&mut w).unwrap();
+    let st = w.step(s.run.steps).unwrap();
+    assert!(st.solves > 0, "no contact went through the solver");
+    (w.positions().iter().flat_map(|x| [x.x.to_bits(), x.y.to_bits(), x.z.to_bits()]).collect(), st)
+}
+
+/// The `[solver]` keys of `curvdem run` reach the loop: `max_iterations = 1` sends solves to
+/// the fallback (none by default), `warm_start = false` costs iterations, `tolerance = 1e-4`
+/// moves the run; an absent section is the default bit for bit, and each scene equals the same
+/// world with `Params::solver` set directly. Catches a key parsed but not passed to `Params`
+/// (the counts and bits would equal the default's), or one passed to the wrong field.
+#[test]
+fn run_scene_solver_settings_reach_the_loop() {
+    use curvdem_kernels::geom::SolverSettings;
+    let (d_bits, d) = se_run(&se_scene("solver-default", ""), None);
+    let (e_bits, _) = se_run(&se_scene("solver-explicit", "[solver]\ntolerance = 1e-9\nmax_iterations = 40\nwarm_start = true\n"), None);
+    assert_eq!(d_bits, e_bits);
+    assert_eq!(d.solver_fallbacks, 0);
+    let cap = SolverSettings { max_iterations: 1, ..SolverSettings::DEFAULT };
+    let (c_bits, c) = se_run(&se_scene("solver-cap", "[solver]\nmax_iterations = 1\n"), None);
+    assert!(c.solver_fallbacks > 0, "{c:?}");
+    assert_eq!(se_run(&se_scene("solver-cap-direct", ""), Some(cap)).0, c_bits);
+    let (w_bits, cold) = se_run(&se_scene("solver-cold", "[solver]\nwarm_start = false\n"), None);
+    assert!(cold.solver_iterations > d.solver_iterations, "{cold:?} against {d:?}");
+    assert_eq!(se_run(&se_scene("solver-cold-direct", ""), Some(SolverSettings { warm_start: false, ..SolverSettings::DEFAULT })).0, w_bits);
+    let (t_bits, loose) = se_run(&se_scene("solver-loose", "[solver]\ntolerance = 1e-4\n"), None);
+    assert_ne!(t_bits, d_bits, "tolerance = 1e-4 left the run unchanged");
+    assert!(loose.solver_iterations < d.solver_iterations, "{loose:?} against {d:?}");
+    assert_eq!(se_run(&se_scene("solver-loose-direct", ""), Some(SolverSettings { tolerance: 1e-4, ..SolverSettings::DEFAULT })).0, t_bits);
+    // recorded in the manifest (every key of the scene file)
+    let p = se_scene("solver-cap", "[solver]\nmax_iterations = 1\n");
+    let m = curvdem_lab::scene::manifest(&p, &RunScene::load(&p).unwrap()).unwrap();
+    assert_eq!(m.inputs.get("solver.max_iterations").map(String::as_str), Some("1"));
+}
+
+/// Fails if an out-of-range solver key is accepted, or the message does not name
+/// `solver.<key>` and its range.
+#[test]
+fn run_scene_bad_solver_settings_are_refused_naming_the_key() {
+    for (key, v, range) in [("tolerance", "0.0", "1e-14 <= tolerance <= 1e-2"), ("tolerance", "0.5", "1e-14 <= tolerance <= 1e-2"), ("max_iterations", "0", "1 <= max_iterations <= 10000")] {
+        let e = err(&format!("bad-solver-{key}-{v}"), &format!("{BOX}{GRID}{HM}[solver]\n{key} = {v}\n{WALLS}{RUN}"));
+        assert!(e.contains(&format!("solver.{key}")) && e.contains(range), "{key} = {v}: {e}");
+    }
+    let e = err("bad-solver-unknown", &format!("{BOX}{GRID}{HM}[solver]\niterations = 5\n{WALLS}{RUN}"));
+    assert!(e.contains("iterations"), "{e}");
+}
+
+/// The laboratory's `[solver]` reaches every model's params, is listed in the manifest only
+/// when not the default, and a bad value is refused naming it. Catches the section parsed but
+/// left out of `TriaxialScene::params`, and a default that changes the manifest (earlier
+/// runs would no longer resume).
+#[test]
+fn triaxial_scene_solver_settings_reach_every_model() {
+    use curvdem_kernels::geom::SolverSettings;
+    let s = TriaxialScene::from_toml("[solver]\ntolerance = 1e-6\nmax_iterations = 5\nwarm_start = false").unwrap();
+    let want = SolverSettings { tolerance: 1e-6, max_iterations: 5, warm_start: false };
+    for m in [ModelName::HM, ModelName::LS1, ModelName::LS2] {
+        assert_eq!(s.params(m).solver, want);
+    }
+    assert_eq!(TriaxialScene::default().params(ModelName::HM).solver, SolverSettings::DEFAULT);
+    let keys = |s: &TriaxialScene| curvdem_lab::triaxial::manifest(s).unwrap().inputs;
+    let k = keys(&s);
+    assert_eq!(k.get("solver.max_iterations").map(String::as_str), Some("5"), "{k:?}");
+    assert!(!keys(&TriaxialScene::default()).keys().any(|k| k.starts_with("solver")));
+    assert_eq!(TriaxialScene::from_toml(&s.to_toml()).unwrap(), s);
+    let e = TriaxialScene::from_toml("[solver]\ntolerance = 1.0").unwrap_err().to_string();
+    assert!(e.contains("solver.tolerance") && e.contains("1e-14 <= solver.tolerance <= 1e-2"), "{e}");
+    let e = TriaxialScene::from_toml("[solver]\nmax_iterations = 0").unwrap_err().to_string();
+    assert!(e.contains("solver.max_iterations") && e.contains("1 <= solver.max_iterations"), "{e}");
 }

@@ -22,6 +22,11 @@
 //! # curvature_floor = 0.01   # HM curvature regularisation: floor factor in (0, 1] ...
 //! # curvature_ceiling = 100  # ... and ceiling factor in [1, inf) (defaults as shown)
 //!
+//! [solver]                   # the common-normal contact solver (non-spherical pairs)
+//! # tolerance = 1e-9         # stopping angle, rad, in [1e-14, 1e-2]
+//! # max_iterations = 40      # Newton iterations before the fallback, in [1, 10000]
+//! # warm_start = true        # false: every solve from a cold start (defaults as shown)
+//!
 //! [damping]
 //! local = 0.3
 //! normal = 0.0
@@ -57,6 +62,7 @@ use serde::Deserialize;
 
 use curvdem_kernels::dem::{ParticleSpec, Params, ServoParams, WallControl, World};
 use curvdem_kernels::law::{ContactLaw, RollingResistance, TangentialHistory, WallLaw};
+use curvdem_kernels::geom::SolverSettings;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::{Capsule, CurvatureRegularisation, Shape, Superellipsoid};
 use curvdem_kernels::{Method, Quat, Vec3};
@@ -84,8 +90,24 @@ pub struct RunScene {
     /// Walls.
     #[serde(default)]
     pub walls: WallsSpec,
+    /// The contact solver (absent: the validated default).
+    #[serde(default)]
+    pub solver: SolverSpec,
     /// Run control.
     pub run: RunSpec,
+}
+
+/// `[solver]`: the common-normal contact solver of the non-spherical pairs
+/// (`geom::SolverSettings`); every key absent takes the default.
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct SolverSpec {
+    /// Stopping angle, rad, in [1e-14, 1e-2] (default 1e-9).
+    pub tolerance: Option<f64>,
+    /// Newton iterations before the fallback, in [1, 10000] (default 40).
+    pub max_iterations: Option<u32>,
+    /// Start each solve from the pair's last normal (default true).
+    pub warm_start: Option<bool>,
 }
 
 /// `[box]`.
@@ -240,6 +262,8 @@ fn scene_key(name: &str) -> &str {
         "rolling.coefficient" => "rolling",
         "curvature.floor" => "curvature_floor",
         "curvature.ceiling" => "curvature_ceiling",
+        "solver.tolerance" => "tolerance",
+        "solver.max_iterations" => "max_iterations",
         "box" => "lo/hi",
         other => other,
     }
@@ -401,6 +425,11 @@ impl RunScene {
             wall,
             rolling: m.rolling.map_or(RollingResistance::None, |coefficient| RollingResistance::Epsd2 { coefficient }),
             curvature: CurvatureRegularisation { floor: m.curvature_floor.unwrap_or(d.curvature.floor), ceiling: m.curvature_ceiling.unwrap_or(d.curvature.ceiling) },
+            solver: SolverSettings {
+                tolerance: self.solver.tolerance.unwrap_or(d.solver.tolerance),
+                max_iterations: self.solver.max_iterations.unwrap_or(d.solver.max_iterations),
+                warm_start: self.solver.warm_start.unwrap_or(d.solver.warm_start),
+            },
             servo: ServoParams {
                 alpha: self.walls.servo_alpha.unwrap_or(d.servo.alpha),
                 max_velocity: self.walls.servo_max_velocity.unwrap_or(d.servo.max_velocity),
@@ -412,6 +441,7 @@ impl RunScene {
             let sec = match &e {
                 curvdem_kernels::Error::InvalidParameter { name, .. } if name.contains("damping") && !name.starts_with("wall") => "damping",
                 curvdem_kernels::Error::InvalidParameter { name, .. } if name.starts_with("servo") || name.starts_with("wall") => "walls",
+                curvdem_kernels::Error::InvalidParameter { name, .. } if name.starts_with("solver") => "solver",
                 _ => "model",
             };
             field(sec, e)

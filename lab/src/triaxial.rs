@@ -32,6 +32,7 @@ use curvdem_kernels::law::{ContactLaw, TangentialHistory};
 use curvdem_kernels::shape::CurvatureRegularisation;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::dem::Params;
+use curvdem_kernels::geom::SolverSettings;
 use curvdem_kernels::Method;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -185,6 +186,11 @@ pub struct TriaxialScene {
     pub dt_fraction: f64,
     /// Steps between checkpoints during shear.
     pub checkpoint_every: u64,
+    /// The common-normal contact solver (`[solver] tolerance, max_iterations, warm_start`,
+    /// `geom::SolverSettings`) of every stage. Listed in the manifest only when not the
+    /// default, so that runs made before it existed resume.
+    #[serde(skip_serializing_if = "SolverSettings::is_default")]
+    pub solver: SolverSettings,
 }
 
 impl Default for TriaxialScene {
@@ -201,6 +207,7 @@ impl Default for TriaxialScene {
             protocol: ProtocolConfig::default(),
             dt_fraction: 0.2,
             checkpoint_every: 20_000,
+            solver: SolverSettings::DEFAULT,
         }
     }
 }
@@ -251,6 +258,10 @@ impl TriaxialScene {
                 let key = if name.ends_with("floor") { "material.curvature_floor" } else { "material.curvature_ceiling" };
                 Error::range(key, value, range.replace(name, key))
             }
+            other => Error::from(other),
+        })?;
+        self.solver.validate().map_err(|e| match e {
+            curvdem_kernels::Error::InvalidParameter { name, value, range } => Error::range(name, value, range),
             other => Error::from(other),
         })?;
         if m.prep_model == ModelName::HM { return Err(Error::input("material.prep_model", "step (b) uses an LS model (LS1 or LS2)")); }
@@ -305,6 +316,7 @@ impl TriaxialScene {
             wall: curvdem_kernels::law::WallLaw::LinearSpring { kn: self.material.wall_kn },
             history: self.material.history,
             curvature: self.material.curvature(),
+            solver: self.solver,
             ..Params::default()
         }
     }

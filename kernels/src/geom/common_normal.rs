@@ -61,7 +61,7 @@ pub const MAX_ITERATIONS: u32 = 40;
 /// `reference/charts/solver_*` (`curvdem study solver`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(default))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct SolverSettings {
     /// Stopping angle, rad: a run ends when its predicted normal correction is at most this,
     /// in [`SolverSettings::TOLERANCE_MIN`, `SolverSettings::TOLERANCE_MAX`] (default 1e-9).
