@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use curvdem_lab::specimen::Group;
 use curvdem_lab::study::dt::{self, DtStudy};
+use curvdem_lab::study::solver::{self, SolverStudy};
 
 use crate::cli::error::Result;
 
@@ -17,6 +18,56 @@ pub enum StudyCommand {
     /// of shear against their deviation from HM). Writes dt_study.csv, dt_models.csv and
     /// dt_*.svg into --out.
     Dt(DtArgs),
+    /// The common-normal contact solver: a grid of stopping angle × iteration cap × warm
+    /// start on a short shear of the consolidated specimen, each run's overlaps and normal
+    /// forces against a tight-tolerance reference (and the round-off rerun's divergence), the
+    /// fallbacks and iterations per contact, and the CPU time per step. Writes
+    /// solver_study.csv and solver_*.svg into --out.
+    Solver(SolverArgs),
+}
+
+/// Flags of `curvdem study solver`.
+#[derive(clap::Args, Debug)]
+pub struct SolverArgs {
+    /// Particle group.
+    #[arg(long, default_value = "G3")]
+    pub group: String,
+    /// Grains.
+    #[arg(long, default_value_t = 300)]
+    pub particles: usize,
+    /// Specimen seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Steps of the shear segment.
+    #[arg(long, default_value_t = 300)]
+    pub steps: u64,
+    /// Time step over the critical step.
+    #[arg(long, default_value_t = 0.2)]
+    pub dt_fraction: f64,
+    /// Stopping angles, rad (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "1e-3,1e-4,1e-5,1e-6,1e-7,1e-9")]
+    pub tolerances: Vec<f64>,
+    /// Iteration caps (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "1,2,3,5,40")]
+    pub caps: Vec<u32>,
+    /// Warm start settings (comma-separated true/false).
+    #[arg(long, value_delimiter = ',', default_value = "true,false")]
+    pub warm: Vec<bool>,
+    /// The reference run's stopping angle, rad.
+    #[arg(long, default_value_t = 1e-12)]
+    pub reference_tolerance: f64,
+    /// Where the specimen is prepared (reused when present).
+    #[arg(long, default_value = "study-work")]
+    pub work: PathBuf,
+    /// Where the CSV and SVG files go.
+    #[arg(long, default_value = "reference/charts")]
+    pub out: PathBuf,
+    /// No progress lines.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Worker threads (each segment's cost is its own thread's CPU time).
+    #[arg(long, default_value_t = 2)]
+    pub threads: usize,
 }
 
 /// Flags of `curvdem study dt`.
@@ -80,6 +131,29 @@ pub fn run(c: StudyCommand) -> Result<()> {
             let t0 = std::time::Instant::now();
             let rep = dt::run(&s)?;
             for p in dt::write(&rep, &a.out)? {
+                println!("wrote {}", p.display());
+            }
+            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            Ok(())
+        }
+        StudyCommand::Solver(a) => {
+            let s = SolverStudy {
+                group: Group::parse(&a.group)?,
+                particles: a.particles,
+                seed: a.seed,
+                steps: a.steps,
+                dt_fraction: a.dt_fraction,
+                tolerances: a.tolerances,
+                caps: a.caps,
+                warm: a.warm,
+                reference_tolerance: a.reference_tolerance,
+                work: a.work,
+                quiet: a.quiet,
+                threads: a.threads,
+            };
+            let t0 = std::time::Instant::now();
+            let rows = solver::run(&s)?;
+            for p in solver::write(&rows, &a.out)? {
                 println!("wrote {}", p.display());
             }
             println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());

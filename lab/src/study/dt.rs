@@ -204,27 +204,34 @@ fn shear(world: &curvdem_kernels::dem::World, scene: &TriaxialScene, dt: f64, fo
 }
 
 /// The laboratory scene of one group's specimens.
-fn scene_of(s: &DtStudy, group: Group) -> TriaxialScene {
-    // The three specimens always (one preparation serves both parts of the study).
-    TriaxialScene { group, particles: s.particles, seed: s.seed, models: vec![ModelName::HM, ModelName::LS1, ModelName::LS2], loadings: vec![Loading::Compression], ..TriaxialScene::default() }
+fn scene_of(group: Group, particles: usize, seed: u64) -> TriaxialScene {
+    // The three specimens always (one preparation serves every study).
+    TriaxialScene { group, particles, seed, models: vec![ModelName::HM, ModelName::LS1, ModelName::LS2], loadings: vec![Loading::Compression], ..TriaxialScene::default() }
 }
 
 /// Prepares (or finds) a group's consolidated specimens; returns the scene of the shears
 /// (`final_strain = strain`) and the consolidated worlds by model.
 fn prepare(s: &DtStudy, group: Group) -> Result<(TriaxialScene, Vec<(ModelName, curvdem_kernels::dem::World)>)> {
-    let mut prep = scene_of(s, group);
+    let (mut scene, worlds) = prepare_specimens(&s.work, group, s.particles, s.seed, s.quiet, s.models)?;
+    scene.protocol.final_strain = s.strain;
+    Ok((scene, worlds))
+}
+
+/// Prepares (or finds, under `work/G*/`) a group's consolidated specimens (paper steps
+/// (a)–(d), the laboratory's scene with `particles` grains and `seed`): the scene and the
+/// consolidated worlds, HM first, and LS1 and LS2 when `all_models`. Shared by the studies.
+pub(super) fn prepare_specimens(work: &Path, group: Group, particles: usize, seed: u64, quiet: bool, all_models: bool) -> Result<(TriaxialScene, Vec<(ModelName, curvdem_kernels::dem::World)>)> {
+    let mut prep = scene_of(group, particles, seed);
     // The laboratory's own shear is a token 1e-4 (its records are not used).
     prep.protocol.final_strain = 1e-4;
-    let dir = s.work.join(group.name());
-    triaxial::run(&prep, &RunOptions { out: dir.clone(), resume: true, force: false, quiet: s.quiet, stop_after: None })?;
+    let dir = work.join(group.name());
+    triaxial::run(&prep, &RunOptions { out: dir.clone(), resume: true, force: false, quiet, stop_after: None })?;
     let mut worlds = Vec::new();
-    for &m in prep.models.iter().take(if s.models { 3 } else { 1 }) {
+    for &m in prep.models.iter().take(if all_models { 3 } else { 1 }) {
         let p = dir.join(format!("{}-{}.world.json", group.name(), m.name()));
         worlds.push((m, checkpoint::load_checkpoint(&p)?.world));
     }
-    let mut scene = prep;
-    scene.protocol.final_strain = s.strain;
-    Ok((scene, worlds))
+    Ok((prep, worlds))
 }
 
 fn say(quiet: bool, m: &str) {
@@ -235,7 +242,7 @@ fn say(quiet: bool, m: &str) {
 
 /// Runs independent jobs on `threads` worker threads; the results in the jobs' order (the
 /// same bits for any number of threads: every job works on its own copy of the world).
-fn parallel<J: Sync, T: Send>(jobs: &[J], threads: usize, f: impl Fn(&J) -> T + Sync) -> Vec<T> {
+pub(super) fn parallel<J: Sync, T: Send>(jobs: &[J], threads: usize, f: impl Fn(&J) -> T + Sync) -> Vec<T> {
     let next = std::sync::atomic::AtomicUsize::new(0);
     let out: Vec<std::sync::Mutex<Option<T>>> = jobs.iter().map(|_| std::sync::Mutex::new(None)).collect();
     std::thread::scope(|sc| {
@@ -333,7 +340,7 @@ pub fn run(s: &DtStudy) -> Result<DtReport> {
     Ok(rep)
 }
 
-fn csv_bytes<T: serde::Serialize>(rows: &[T], name: &str) -> Result<Vec<u8>> {
+pub(super) fn csv_bytes<T: serde::Serialize>(rows: &[T], name: &str) -> Result<Vec<u8>> {
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in rows {
         w.serialize(r).map_err(|e| Error::parse(name, e))?;
