@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use curvdem_lab::specimen::Group;
 use curvdem_lab::study::dt::{self, DtStudy};
+use curvdem_lab::study::method::{self, MethodStudy};
 use curvdem_lab::study::solver::{self, SolverStudy};
 
 use crate::cli::error::Result;
@@ -24,6 +25,44 @@ pub enum StudyCommand {
     /// fallbacks and iterations per contact, and the CPU time per step. Writes
     /// solver_study.csv and solver_*.svg into --out.
     Solver(SolverArgs),
+    /// The HM elliptical kernels, Paper against Accurate, over a whole triaxial curve from
+    /// one consolidated state: the deviation of q/p, εv, Z and ⟨fn⟩ between the two, beside
+    /// the Accurate run's own round-off divergence (centres × (1 ± 1e-12)), and the CPU time
+    /// per 1 % of axial strain of each. Writes method_study.csv, method_curves.csv and
+    /// method_*.svg into --out.
+    Method(MethodArgs),
+}
+
+/// Flags of `curvdem study method`.
+#[derive(clap::Args, Debug)]
+pub struct MethodArgs {
+    /// Particle groups (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "G3,G2")]
+    pub groups: Vec<String>,
+    /// Grains per specimen.
+    #[arg(long, default_value_t = 300)]
+    pub particles: usize,
+    /// Specimen seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Axial strain of each shear.
+    #[arg(long, default_value_t = 0.03)]
+    pub strain: f64,
+    /// Time step over the critical step.
+    #[arg(long, default_value_t = 0.2)]
+    pub dt_fraction: f64,
+    /// Where the specimens are prepared (reused when present).
+    #[arg(long, default_value = "study-work")]
+    pub work: PathBuf,
+    /// Where the CSV and SVG files go.
+    #[arg(long, default_value = "reference/charts")]
+    pub out: PathBuf,
+    /// No progress lines.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Worker threads (each shear's cost is its own thread's CPU time).
+    #[arg(long, default_value_t = 2)]
+    pub threads: usize,
 }
 
 /// Flags of `curvdem study solver`.
@@ -154,6 +193,25 @@ pub fn run(c: StudyCommand) -> Result<()> {
             let t0 = std::time::Instant::now();
             let rows = solver::run(&s)?;
             for p in solver::write(&rows, &a.out)? {
+                println!("wrote {}", p.display());
+            }
+            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            Ok(())
+        }
+        StudyCommand::Method(a) => {
+            let s = MethodStudy {
+                groups: a.groups.iter().map(|g| Group::parse(g)).collect::<Result<_, _>>()?,
+                particles: a.particles,
+                seed: a.seed,
+                strain: a.strain,
+                dt_fraction: a.dt_fraction,
+                work: a.work,
+                quiet: a.quiet,
+                threads: a.threads,
+            };
+            let t0 = std::time::Instant::now();
+            let rep = method::run(&s)?;
+            for p in method::write(&rep, &a.out)? {
                 println!("wrote {}", p.display());
             }
             println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());

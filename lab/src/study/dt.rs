@@ -169,13 +169,13 @@ pub struct DtReport {
 }
 
 /// A finished or stopped shear.
-struct Shear {
-    records: Vec<Record>,
-    steps: u64,
-    strain: f64,
-    cpu: f64,
-    dt: f64,
-    stopped: Option<String>,
+pub(super) struct Shear {
+    pub(super) records: Vec<Record>,
+    pub(super) steps: u64,
+    pub(super) strain: f64,
+    pub(super) cpu: f64,
+    pub(super) dt: f64,
+    pub(super) stopped: Option<String>,
 }
 
 /// Largest |a − b| of q/p and of εv over the records both have.
@@ -184,7 +184,7 @@ fn curve_difference(a: &[Record], b: &[Record]) -> (f64, f64) {
 }
 
 /// Shears a consolidated world to `scene.protocol.final_strain` at `dt`.
-fn shear(world: &curvdem_kernels::dem::World, scene: &TriaxialScene, dt: f64, force: bool) -> Result<Shear> {
+pub(super) fn shear(world: &curvdem_kernels::dem::World, scene: &TriaxialScene, dt: f64, force: bool) -> Result<Shear> {
     let mut rig = DemRig::from_world(world.clone(), dt / world.critical_timestep());
     rig.world.set_dt(dt, force)?;
     rig.set_friction(scene.material.friction);

@@ -4,6 +4,7 @@
 //! thread's CPU time ([`cpu_seconds`]), so that other processes on the machine do not enter.
 
 pub mod dt;
+pub mod method;
 pub mod solver;
 
 /// CPU time of the calling thread, s: the first field of `/proc/thread-self/schedstat` (ns on
