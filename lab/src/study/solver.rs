@@ -391,3 +391,67 @@ pub fn write(rows: &[SolverRow], dir: &Path) -> Result<Vec<PathBuf>> {
     }
     Ok(written)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every coordinate moves by exactly `rel` relative (to rounding), with both signs, and
+    /// nothing else changes. Fails for a perturbation that is not applied (the round-off
+    /// floor would be zero) or that touches other fields.
+    #[test]
+    fn perturbed_centres_move_every_coordinate_by_rel() {
+        let mut w = World::new(curvdem_kernels::dem::Params::default(), curvdem_kernels::Vec3::ZERO, curvdem_kernels::Vec3::splat(1e-2)).unwrap();
+        for k in 0..4 {
+            let c = curvdem_kernels::Vec3::new(1e-3 + 2e-3 * k as f64, 2e-3, 3e-3 + 1e-3 * k as f64);
+            w.add_particle(curvdem_kernels::dem::ParticleSpec::sphere(4e-4, c, 2650e6).unwrap()).unwrap();
+        }
+        let q = perturbed_centres(&w, ROUNDOFF_REL).unwrap();
+        let mut signs = Vec::new();
+        for (a, b) in w.positions().iter().zip(q.positions()) {
+            for k in 0..3 {
+                let r = b[k] / a[k] - 1.0;
+                assert!((r.abs() - ROUNDOFF_REL).abs() < 1e-15, "{r}");
+                signs.push(r > 0.0);
+            }
+        }
+        assert!(signs.iter().any(|&s| s) && signs.iter().any(|&s| !s));
+        assert_eq!(q.orientations(), w.orientations());
+        assert_eq!(q.velocities(), w.velocities());
+    }
+
+    /// The three studies on a 27-grain G3 specimen (a few steps each): the solver study's rows
+    /// (reference, round-off rerun, the grid in order), the reference's errors zero and the
+    /// round-off rerun's not; the method study's three runs; and both deterministic: a second
+    /// run gives the same rows apart from the `timing_*` columns. Catches a grid that loses or
+    /// reorders settings, a reference compared with another run, and thread-dependent rows.
+    #[test]
+    fn studies_smoke() {
+        let work = std::env::temp_dir().join(format!("curvdem-study-smoke-{}", std::process::id()));
+        let s = SolverStudy { particles: 27, steps: 3, tolerances: vec![1e-4, 1e-9], caps: vec![40], warm: vec![true, false], work: work.clone(), quiet: true, threads: 2, ..SolverStudy::default() };
+        let a = run(&s).unwrap();
+        assert_eq!(a.len(), 6);
+        assert_eq!((a[0].role.as_str(), a[1].role.as_str()), ("reference", "roundoff"));
+        assert_eq!(a[0].delta_err_max, 0.0);
+        assert!(a[0].contacts > 0);
+        assert!(a[1].delta_err_max_first > 0.0, "the round-off rerun equals the reference");
+        let grid: Vec<(f64, bool)> = a[2..].iter().map(|r| (r.tolerance, r.warm_start)).collect();
+        assert_eq!(grid, vec![(1e-4, true), (1e-9, true), (1e-4, false), (1e-9, false)]);
+        let untimed = |r: &SolverRow| SolverRow { timing_cpu_s: 0.0, timing_ms_per_step: 0.0, timing_cost_over_default: 0.0, ..r.clone() };
+        let b = run(&SolverStudy { threads: 1, ..s }).unwrap();
+        assert_eq!(a.iter().map(untimed).collect::<Vec<_>>(), b.iter().map(untimed).collect::<Vec<_>>());
+        assert_eq!(charts(&a).len(), 3);
+
+        let m = super::super::method::MethodStudy { groups: vec![Group::G3], particles: 27, strain: 4e-4, work: work.clone(), quiet: true, ..Default::default() };
+        let r = super::super::method::run(&m).unwrap();
+        let runs: Vec<&str> = r.rows.iter().map(|x| x.run.as_str()).collect();
+        assert_eq!(runs, ["accurate", "paper", "roundoff"]);
+        assert_eq!(r.rows[0].qp_dev_max, 0.0);
+        assert!(r.rows[0].records >= 2 && r.curves.len() == 2 * r.rows[0].records);
+        let untimed = |x: &super::super::method::MethodRow| super::super::method::MethodRow { timing_cpu_s: 0.0, timing_cpu_s_per_pct: 0.0, timing_cost_over_accurate: 0.0, ..x.clone() };
+        let r2 = super::super::method::run(&super::super::method::MethodStudy { threads: 1, ..m }).unwrap();
+        assert_eq!(r.rows.iter().map(untimed).collect::<Vec<_>>(), r2.rows.iter().map(untimed).collect::<Vec<_>>());
+        assert_eq!(r.curves, r2.curves);
+        let _ = std::fs::remove_dir_all(&work);
+    }
+}
