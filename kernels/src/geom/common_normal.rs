@@ -58,7 +58,12 @@ pub const MAX_ITERATIONS: u32 = 40;
 /// is the solver as validated (`kernels/tests/geom_reference.rs`,
 /// `reference/charts/contact_convergence.csv`): [`tol::CONTACT_NORMAL_ANGLE`], [`MAX_ITERATIONS`],
 /// warm start on. The costs and errors of other choices in a sheared packing are in
-/// `reference/charts/solver_*` (`curvdem study solver`).
+/// `reference/charts/solver_*` (`curvdem study solver`; 300-grain G3 shear against a 1e-12 rad
+/// reference): overlaps of one step within 6.7e-14 (relative, largest) warm and 8.7e-12 cold at
+/// 1e-9 rad, 2.7e-7 warm and 1.1e-3 cold at 1e-4 rad; cold starts cost 4.9× the warm step
+/// (4.07 against 1.00 iterations per contact); with warm starts a stopping angle of 1e-4 rad
+/// lets the normals lag (0.16 iterations per contact) and the overlaps drift by 0.16 within
+/// 300 steps. Without warm start no extrapolated start is taken either.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
