@@ -1,8 +1,10 @@
-//! `curvdem analyse DIR… [--out DIR]`: the paper's Fig. 6 (contact stiffness histograms with
-//! Gaussian and Weibull fits) and Fig. 8 (PDF of fn/⟨fn⟩ with the eq. 10 fits) from the
-//! laboratory's snapshots (`curvdem_lab::analyse`): SVG figures and CSV values.
+//! `curvdem analyse DIR… [--out DIR] [--points-per-particle N]`: the paper's Fig. 6 (contact
+//! stiffness histograms with Gaussian and Weibull fits), Fig. 7 (local void ratios of the
+//! Laguerre cells of spheres, the set-Voronoi cells of superellipsoids, with lognormal fits)
+//! and Fig. 8 (PDF of fn/⟨fn⟩ with the eq. 10 fits) from the laboratory's snapshots
+//! (`curvdem_lab::analyse`): SVG figures and CSV values.
 
-use curvdem_lab::analyse::{analyse, AnalyseOptions};
+use curvdem_lab::analyse::{analyse, AnalyseOptions, DEFAULT_POINTS};
 use std::path::PathBuf;
 
 /// Flags of `curvdem analyse`.
@@ -19,11 +21,15 @@ pub struct AnalyseArgs {
     /// Histogram bins (2..=10000).
     #[arg(long, default_value_t = 40)]
     pub bins: usize,
+    /// Surface points per grain of the set-Voronoi cells of non-spherical grains (Fig. 7),
+    /// 10..=2000; spheres take their exact Laguerre cells.
+    #[arg(long, default_value_t = DEFAULT_POINTS)]
+    pub points_per_particle: usize,
 }
 
 /// Runs the command.
 pub fn run(a: AnalyseArgs) -> Result<(), super::Error> {
-    let r = analyse(&a.dirs, &a.out, &AnalyseOptions { bins: a.bins })?;
+    let r = analyse(&a.dirs, &a.out, &AnalyseOptions { bins: a.bins, points_per_particle: a.points_per_particle })?;
     for i in &r.inputs {
         println!("{i}");
     }
@@ -42,8 +48,8 @@ pub fn run(a: AnalyseArgs) -> Result<(), super::Error> {
     }
     for v in &r.voids {
         println!(
-            "fig7 {}/{}-{} {}: {} cells (box: {}), e {:.4}, eq. 9 e_ms/e − 1 = {:.1e}, cells/box − 1 = {:.1e}; lognormal m {:.4} s {:.4}",
-            v.dir, v.group, v.model, v.when.name(), v.n, v.box_source, v.e_global, v.e_ms / v.e_global - 1.0, v.tiling_error, v.lognormal_m, v.lognormal_s
+            "fig7 {}/{}-{} {}: {} {} cells{} (box: {}), e {:.4}, eq. 9 e_ms/e − 1 = {:.1e}, cells/box − 1 = {:.1e}; lognormal m {:.4} s {:.4}",
+            v.dir, v.group, v.model, v.when.name(), v.n, v.method, if v.points_per_particle > 0 { format!(", {} points per grain", v.points_per_particle) } else { String::new() }, v.box_source, v.e_global, v.e_ms / v.e_global - 1.0, v.tiling_error, v.lognormal_m, v.lognormal_s
         );
     }
     println!("wrote {} files to {}", r.written.len(), a.out.display());

@@ -33,6 +33,7 @@
 
 pub mod contacts;
 pub mod fit;
+pub mod set_voronoi;
 pub mod tol;
 pub mod voronoi;
 
@@ -163,15 +164,13 @@ pub fn load_state(f: &StateFile, material: &Material) -> Result<ContactValues> {
     }
 }
 
-/// The spheres of a state and its box, for the tessellation: a world's particles and walls,
-/// or a particle snapshot's particles in their envelope `[min(c − r), max(c + r)]` (the
-/// snapshot does not hold the walls; they sit within a wall overlap of it). `None` for a
-/// contact snapshot (no positions) or a state with a non-spherical grain.
-pub struct Spheres {
-    /// Centres, m.
-    pub centres: Vec<curvdem_kernels::Vec3>,
-    /// Radii, m.
-    pub radii: Vec<f64>,
+/// The grains of a state and its box, for the tessellation: a world's particles and walls,
+/// or a particle snapshot's particles in their envelope (the union of their bounding boxes
+/// `c ± aabb_half_extents(q)`; the snapshot does not hold the walls, which sit within a wall
+/// overlap of it). `None` for a contact snapshot (no positions).
+pub struct Grains {
+    /// Shape, centre (m) and orientation (body → world) of every grain.
+    pub grains: Vec<(curvdem_kernels::shape::Shape, curvdem_kernels::Vec3, curvdem_kernels::Quat)>,
     /// The box.
     pub lo: curvdem_kernels::Vec3,
     /// The box.
@@ -180,31 +179,41 @@ pub struct Spheres {
     pub box_source: &'static str,
 }
 
-/// The spheres of a state file (see [`Spheres`]).
-pub fn load_spheres(f: &StateFile) -> Result<Option<Spheres>> {
+/// The grains of a state file (see [`Grains`]).
+pub fn load_grains(f: &StateFile) -> Result<Option<Grains>> {
     use curvdem_kernels::Vec3;
     match f.source {
         Source::ContactCsv => Ok(None),
         Source::WorldRecords => {
             let w = contacts::read_world(&f.path)?;
-            let radii: Option<Vec<f64>> = w.shapes().iter().map(|s| s.as_sphere().map(|_| s.bounding_radius())).collect();
-            let Some(radii) = radii else { return Ok(None) };
             let (lo, hi) = w.box_extent();
-            Ok(Some(Spheres { centres: w.positions().to_vec(), radii, lo, hi, box_source: "walls" }))
+            let grains = (0..w.len()).map(|i| (w.shapes()[i], w.positions()[i], w.orientations()[i])).collect();
+            Ok(Some(Grains { grains, lo, hi, box_source: "walls" }))
         }
         Source::Rebuilt => {
             let ps = contacts::read_particles_csv(&f.path)?;
-            let radii: Option<Vec<f64>> = ps.iter().map(|p| p.shape.as_sphere().map(|_| p.shape.bounding_radius())).collect();
-            let Some(radii) = radii else { return Ok(None) };
-            let centres: Vec<Vec3> = ps.iter().map(|p| p.position).collect();
-            let lo = centres.iter().zip(&radii).fold(Vec3::splat(f64::INFINITY), |a, (c, r)| Vec3::new(a.x.min(c.x - r), a.y.min(c.y - r), a.z.min(c.z - r)));
-            let hi = centres.iter().zip(&radii).fold(Vec3::splat(f64::NEG_INFINITY), |a, (c, r)| Vec3::new(a.x.max(c.x + r), a.y.max(c.y + r), a.z.max(c.z + r)));
-            Ok(Some(Spheres { centres, radii, lo, hi, box_source: "envelope" }))
+            let half: Vec<Vec3> = ps.iter().map(|p| p.shape.aabb_half_extents(p.orientation)).collect();
+            let lo = ps.iter().zip(&half).fold(Vec3::splat(f64::INFINITY), |a, (p, h)| a.min(p.position - *h));
+            let hi = ps.iter().zip(&half).fold(Vec3::splat(f64::NEG_INFINITY), |a, (p, h)| a.max(p.position + *h));
+            Ok(Some(Grains { grains: ps.iter().map(|p| (p.shape, p.position, p.orientation)).collect(), lo, hi, box_source: "envelope" }))
         }
     }
 }
 
-/// The Fig. 7 values of one sphere state: local void ratios of the Laguerre cells.
+/// The cell volumes of a state's grains and the method used: the Laguerre cells
+/// ([`voronoi`]) when every grain is a sphere (`"laguerre"`, no sampling: 0 points), the
+/// set-Voronoi cells ([`set_voronoi`]) with `points` surface points per grain otherwise;
+/// `None` when a grain is neither a sphere nor a superellipsoid (a capsule).
+pub fn cell_volumes(g: &Grains, points: usize) -> Option<(Vec<f64>, &'static str, usize)> {
+    let radii: Option<Vec<f64>> = g.grains.iter().map(|(s, _, _)| s.as_sphere().map(|sp| sp.radius)).collect();
+    if let Some(radii) = radii {
+        let centres: Vec<curvdem_kernels::Vec3> = g.grains.iter().map(|x| x.1).collect();
+        return Some((voronoi::laguerre_volumes(&centres, &radii, g.lo, g.hi), voronoi::METHOD, 0));
+    }
+    set_voronoi::set_voronoi_volumes(&g.grains, points, g.lo, g.hi).map(|v| (v, set_voronoi::METHOD, points))
+}
+
+/// The Fig. 7 values of one state: local void ratios of the grains' cells.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VoidRow {
     /// Directory label.
@@ -232,6 +241,10 @@ pub struct VoidRow {
     pub lognormal_s: f64,
     /// Cells with `e_i ≤ 0` (left out of the lognormal fit).
     pub nonpositive: usize,
+    /// `laguerre` (spheres) or `set-voronoi` (other grains).
+    pub method: &'static str,
+    /// Surface points per grain of the set-Voronoi cells (0 for the exact Laguerre cells).
+    pub points_per_particle: usize,
 }
 
 /// Options of the analysis.
@@ -239,10 +252,21 @@ pub struct VoidRow {
 pub struct AnalyseOptions {
     /// Histogram bins, in [2, 10 000].
     pub bins: usize,
+    /// Surface points per grain of the set-Voronoi cells (non-spherical grains, Fig. 7), in
+    /// [`POINTS_RANGE`].
+    pub points_per_particle: usize,
 }
 
+/// The valid range of [`AnalyseOptions::points_per_particle`]: below 10 a grain's points do not
+/// resolve its shape; above 2000 a 5000-grain specimen takes hours.
+pub const POINTS_RANGE: (usize, usize) = (10, 2000);
+
+/// The default points per grain, from the convergence study of `set_voronoi` (README of
+/// `reference/lab/analyse/`).
+pub const DEFAULT_POINTS: usize = 100;
+
 impl Default for AnalyseOptions {
-    fn default() -> Self { AnalyseOptions { bins: 40 } }
+    fn default() -> Self { AnalyseOptions { bins: 40, points_per_particle: DEFAULT_POINTS } }
 }
 
 /// The Fig. 6 values of one HM specimen state and quantity.
@@ -334,6 +358,9 @@ fn curve(lo: f64, hi: f64, n: usize, f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> 
 pub fn analyse(dirs: &[PathBuf], out: &Path, opt: &AnalyseOptions) -> Result<Analysis> {
     if !(2..=10_000).contains(&opt.bins) {
         return Err(Error::range("bins", opt.bins, "2 <= bins <= 10000"));
+    }
+    if !(POINTS_RANGE.0..=POINTS_RANGE.1).contains(&opt.points_per_particle) {
+        return Err(Error::range("points_per_particle", opt.points_per_particle, format!("{} <= points_per_particle <= {}", POINTS_RANGE.0, POINTS_RANGE.1)));
     }
     if dirs.is_empty() {
         return Err(Error::input("DIR", "give at least one directory"));
@@ -449,23 +476,23 @@ pub fn analyse(dirs: &[PathBuf], out: &Path, opt: &AnalyseOptions) -> Result<Ana
             }
         }
     }
-    // Fig. 7: the local void ratio of every sphere from the Laguerre tessellation
+    // Fig. 7: the local void ratio of every grain from its Laguerre or set-Voronoi cell
     for (dir, label) in dirs.iter().zip(labels(dirs)) {
         let states = find_states(dir)?;
         let mut charts: BTreeMap<(String, When), (Chart, f64)> = BTreeMap::new();
         for s in &states {
-            let Some(sp) = load_spheres(s)? else { continue };
-            let cells = voronoi::laguerre_volumes(&sp.centres, &sp.radii, sp.lo, sp.hi);
-            let vs: Vec<f64> = sp.radii.iter().map(|r| 4.0 / 3.0 * std::f64::consts::PI * r * r * r).collect();
+            let Some(gr) = load_grains(s)? else { continue };
+            let Some((cells, method, points)) = cell_volumes(&gr, opt.points_per_particle) else { continue };
+            let vs: Vec<f64> = gr.grains.iter().map(|g| g.0.volume()).collect();
             let svs: f64 = vs.iter().sum();
-            let e = (sp.hi.x - sp.lo.x) * (sp.hi.y - sp.lo.y) * (sp.hi.z - sp.lo.z);
+            let e = (gr.hi.x - gr.lo.x) * (gr.hi.y - gr.lo.y) * (gr.hi.z - gr.lo.z);
             let ei: Vec<f64> = cells.iter().zip(&vs).map(|(c, v)| c / v - 1.0).collect();
             let e_ms = vs.iter().zip(&ei).map(|(v, x)| v * x).sum::<f64>() / svs;
             let pos: Vec<(f64, f64)> = ei.iter().zip(&vs).filter(|(x, _)| **x > 0.0).map(|(x, v)| (*x, *v)).collect();
             let sw: f64 = pos.iter().map(|p| p.1).sum();
             let mu = pos.iter().map(|(x, w)| w * x.ln()).sum::<f64>() / sw;
             let s2 = pos.iter().map(|(x, w)| w * (x.ln() - mu).powi(2)).sum::<f64>() / sw;
-            let row = VoidRow { dir: label.clone(), group: s.group.clone(), model: s.model.clone(), when: s.when, box_source: sp.box_source, n: cells.len(), e_global: e / svs - 1.0, e_ms, tiling_error: cells.iter().sum::<f64>() / e - 1.0, lognormal_m: -mu, lognormal_s: s2.sqrt(), nonpositive: ei.len() - pos.len() };
+            let row = VoidRow { dir: label.clone(), group: s.group.clone(), model: s.model.clone(), when: s.when, box_source: gr.box_source, n: cells.len(), e_global: e / svs - 1.0, e_ms, tiling_error: cells.iter().sum::<f64>() / e - 1.0, lognormal_m: -mu, lognormal_s: s2.sqrt(), nonpositive: ei.len() - pos.len(), method, points_per_particle: points };
             // the solid-weighted density histogram
             let (lo, hi) = (pos.iter().map(|p| p.0).fold(f64::INFINITY, f64::min), pos.iter().map(|p| p.0).fold(0.0, f64::max));
             let w = (hi - lo) / opt.bins as f64;
@@ -477,10 +504,10 @@ pub fn analyse(dirs: &[PathBuf], out: &Path, opt: &AnalyseOptions) -> Result<Ana
             let (m, sd) = (row.lognormal_m, row.lognormal_s);
             let pdf = |x: f64| (-(x.ln() + m).powi(2) / (2.0 * sd * sd)).exp() / ((2.0 * std::f64::consts::PI).sqrt() * sd * x);
             let entry = charts.entry((s.group.clone(), s.when)).or_insert_with(|| {
-                (Chart::new(format!("{label} {}: solid-weighted local void ratio (Laguerre cells), {} shear", s.group, s.when.name()), Axis::linear("local void ratio e_i"), Axis::linear("solid-weighted probability density")), 0.0)
+                (Chart::new(format!("{label} {}: solid-weighted local void ratio ({}), {} shear", s.group, if points == 0 { "Laguerre cells".to_string() } else { format!("set-Voronoi cells, {points} points per grain") }, s.when.name()), Axis::linear("local void ratio e_i"), Axis::linear("solid-weighted probability density")), 0.0)
             });
             entry.1 = entry.1.max(hi);
-            entry.0.series.push(Series::new(format!("{}-{} (e {:.3}, box: {})", s.group, s.model, row.e_global, sp.box_source), hist, Style::LinePoints));
+            entry.0.series.push(Series::new(format!("{}-{} (e {:.3}, box: {})", s.group, s.model, row.e_global, gr.box_source), hist, Style::LinePoints));
             entry.0.series.push(Series::new(format!("{}-{} lognormal m {:.3}, s {:.3}", s.group, s.model, m, sd), curve(lo.max(1e-3), hi, 200, pdf), Style::Dashed));
             a.voids.push(row);
         }
@@ -506,9 +533,9 @@ pub fn analyse(dirs: &[PathBuf], out: &Path, opt: &AnalyseOptions) -> Result<Ana
             r.dir, r.group, r.model, r.when.name(), r.source.name(), r.n, fmt17(r.mean_fn), fmt17(r.eq10.beta1), fmt17(r.eq10.ks_below), r.eq10.n_below, fmt17(r.eq10.alpha1), fmt17(r.eq10.ks_above), r.eq10.n_above, fmt17(r.share_05_2), fmt17(r.share_below_01), fmt17(r.share_below_1)
         );
     }
-    let mut s7 = String::from("dir,group,model,state,box,n,e_global,e_ms,eq9_rel_error,tiling_error,lognormal_m,lognormal_s,nonpositive\n");
+    let mut s7 = String::from("dir,group,model,state,box,n,e_global,e_ms,eq9_rel_error,tiling_error,lognormal_m,lognormal_s,nonpositive,method,points_per_particle\n");
     for r in &a.voids {
-        let _ = writeln!(s7, "{},{},{},{},{},{},{},{},{},{},{},{},{}", r.dir, r.group, r.model, r.when.name(), r.box_source, r.n, fmt17(r.e_global), fmt17(r.e_ms), fmt17(r.e_ms / r.e_global - 1.0), fmt17(r.tiling_error), fmt17(r.lognormal_m), fmt17(r.lognormal_s), r.nonpositive);
+        let _ = writeln!(s7, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.dir, r.group, r.model, r.when.name(), r.box_source, r.n, fmt17(r.e_global), fmt17(r.e_ms), fmt17(r.e_ms / r.e_global - 1.0), fmt17(r.tiling_error), fmt17(r.lognormal_m), fmt17(r.lognormal_s), r.nonpositive, r.method, r.points_per_particle);
     }
     for (name, text) in [("fig6_fits.csv", s6), ("fig8_fits.csv", s8), ("fig7_voids.csv", s7)] {
         let p = out.join(name);

@@ -34,3 +34,8 @@ pub const KS_TRUE_SQRT_N: f64 = 1.95;
 /// own orientation, unit to rounding after integration: measured |‖q‖ − 1| ≤ 4e-16), so
 /// that the rebuilt contacts see the step's orientation bit for bit; any other is normalised.
 pub const UNIT_QUATERNION: f64 = 1e-12;
+
+/// Largest deviation of the sphere's sampled heights from the spherical Fibonacci lattice's
+/// `z_k/r = 2(k + ½)/n − 1`: the marginal `cos φ` is inverted piecewise linearly on cells of
+/// `π/64`, whose interpolation error within a cell is `≈ Δ²/8 |sin''|`, 3e-4 at most.
+pub const FIBONACCI_Z: f64 = 1e-3;

@@ -23,6 +23,9 @@
 
 use curvdem_kernels::Vec3;
 
+/// The method's name in the Fig. 7 outputs.
+pub const METHOD: &str = "laguerre";
+
 /// Points within this fraction of the box diagonal from a clipping plane count as on it.
 const ON_PLANE: f64 = 1e-12;
 
@@ -44,15 +47,17 @@ fn box_poly(lo: Vec3, hi: Vec3) -> Poly {
     ]
 }
 
-/// Clips `p` to `{x : n·x ≤ b}` (`n` unit); `eps` is the on-plane tolerance.
-fn clip(p: &Poly, n: Vec3, b: f64, eps: f64) -> Poly {
+/// Clips `p` to `{x : n·x ≤ b}` (`n` unit) in place; `eps` is the on-plane tolerance. Returns
+/// whether anything changed (a plane with every vertex within `eps` of its inside leaves `p`
+/// as it is).
+fn clip(p: &mut Poly, n: Vec3, b: f64, eps: f64) -> bool {
     let d = |x: Vec3| n.dot(x) - b;
     if p.iter().all(|f| f.iter().all(|&x| d(x) <= eps)) {
-        return p.clone();
+        return false;
     }
     let mut out: Poly = Vec::with_capacity(p.len() + 1);
     let mut cap: Vec<Vec3> = Vec::new();
-    for f in p {
+    for f in p.iter() {
         let mut g = Vec::with_capacity(f.len() + 2);
         for k in 0..f.len() {
             let (a, c) = (f[k], f[(k + 1) % f.len()]);
@@ -97,7 +102,8 @@ fn clip(p: &Poly, n: Vec3, b: f64, eps: f64) -> Poly {
             out.push(ring);
         }
     }
-    out
+    *p = out;
+    true
 }
 
 /// Volume of an outward-oriented closed polyhedron.
@@ -108,82 +114,127 @@ fn volume(p: &Poly) -> f64 {
 /// The largest distance from `c` to a vertex of `p`.
 fn reach(p: &Poly, c: Vec3) -> f64 { p.iter().flatten().map(|&x| (x - c).norm()).fold(0.0, f64::max) }
 
-/// The Laguerre cell volumes of spheres `(centres, radii)` in the box `[lo, hi]`, m³.
-/// Centres must lie in the box (a grain of the laboratory's specimens always does).
-pub fn laguerre_volumes(centres: &[Vec3], radii: &[f64], lo: Vec3, hi: Vec3) -> Vec<f64> {
-    let n = centres.len();
+/// The sites binned on a uniform grid of spacing `h` over the box (compressed rows: the sites
+/// of bin `k` are `order[start[k]..start[k + 1]]`, in index order). A site outside the box
+/// falls in the nearest bin; the clamp only brings sites closer, so a scan of the bins within
+/// `⌈D/h⌉` of a site still finds every site within `D` of it.
+struct Grid {
+    lo: Vec3,
+    h: f64,
+    dims: [usize; 3],
+    start: Vec<usize>,
+    order: Vec<u32>,
+}
+
+impl Grid {
+    fn new(sites: &[Vec3], lo: Vec3, ext: Vec3, h: f64) -> Grid {
+        let dims = [((ext.x / h) as usize + 1).max(1), ((ext.y / h) as usize + 1).max(1), ((ext.z / h) as usize + 1).max(1)];
+        let mut g = Grid { lo, h, dims, start: vec![0; dims[0] * dims[1] * dims[2] + 1], order: vec![0; sites.len()] };
+        let keys: Vec<usize> = sites.iter().map(|&p| g.key(g.bin(p))).collect();
+        for &k in &keys {
+            g.start[k + 1] += 1;
+        }
+        for k in 0..g.start.len() - 1 {
+            g.start[k + 1] += g.start[k];
+        }
+        let mut fill = g.start.clone();
+        for (i, &k) in keys.iter().enumerate() {
+            g.order[fill[k]] = i as u32;
+            fill[k] += 1;
+        }
+        g
+    }
+    fn bin(&self, p: Vec3) -> [usize; 3] {
+        let f = |x: f64, l: f64, d: usize| (((x - l) / self.h).max(0.0) as usize).min(d - 1);
+        [f(p.x, self.lo.x, self.dims[0]), f(p.y, self.lo.y, self.dims[1]), f(p.z, self.lo.z, self.dims[2])]
+    }
+    fn key(&self, k: [usize; 3]) -> usize { (k[2] * self.dims[1] + k[1]) * self.dims[0] + k[0] }
+}
+
+/// The power (Laguerre) cell volumes of weighted sites in the box `[lo, hi]`, m³: the cell of
+/// site `i` is the set of points of the box whose power distance `|x − c_i|² − w_i` is the
+/// smallest (`w = r²` for spheres; `w = 0` everywhere gives the ordinary Voronoi diagram of
+/// points). The cells tile the box; a site outside the box gets its cell's part inside it
+/// (possibly empty).
+///
+/// Construction (module documentation): the box clipped by the half-space of every other site
+/// in order of distance `d` (ties by index), stopping at the first site with
+/// `d ≥ R + sqrt(R² + w_max − w_min)`, `R` the cell's current reach: no site at or beyond that
+/// distance can cut the cell, and `R` only shrinks as clipping proceeds. The candidates come
+/// from a grid of about four sites per bin, gathered in shells of growing radius.
+pub(crate) fn power_cell_volumes(sites: &[Vec3], weights: &[f64], lo: Vec3, hi: Vec3) -> Vec<f64> {
+    let n = sites.len();
     if n == 0 {
         return Vec::new();
     }
-    let rmax = radii.iter().cloned().fold(0.0, f64::max);
-    let rmin = radii.iter().cloned().fold(f64::INFINITY, f64::min);
+    let wmax = weights.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let wmin = weights.iter().cloned().fold(f64::INFINITY, f64::min);
     let ext = hi - lo;
     let eps = ON_PLANE * ext.norm();
-    // grid of cells of size h for the neighbour search
-    let h = (2.0 * rmax).max(ext.x.max(ext.y).max(ext.z) / 64.0);
-    let dims = [((ext.x / h) as usize + 1).max(1), ((ext.y / h) as usize + 1).max(1), ((ext.z / h) as usize + 1).max(1)];
-    let cell = |p: Vec3| -> [usize; 3] {
-        let f = |x: f64, l: f64, d: usize| (((x - l) / h).max(0.0) as usize).min(d - 1);
-        [f(p.x, lo.x, dims[0]), f(p.y, lo.y, dims[1]), f(p.z, lo.z, dims[2])]
-    };
-    let mut bins: Vec<Vec<usize>> = vec![Vec::new(); dims[0] * dims[1] * dims[2]];
-    for (i, &c) in centres.iter().enumerate() {
-        let k = cell(c);
-        bins[(k[2] * dims[1] + k[1]) * dims[0] + k[0]].push(i);
-    }
+    let h = (4.0 * ext.x * ext.y * ext.z / n as f64).cbrt().max(ext.max_elem() / 1024.0);
+    let grid = Grid::new(sites, lo, ext, h);
     let base = box_poly(lo, hi);
+    let need = |r: f64| r + (r * r + wmax - wmin).sqrt();
     let mut out = Vec::with_capacity(n);
+    let mut cand: Vec<(f64, u32)> = Vec::new();
     for i in 0..n {
-        let ci = centres[i];
+        let ci = sites[i];
+        let k = grid.bin(ci);
         let mut poly = base.clone();
-        let mut done = 0.0_f64; // neighbours within `done` have been clipped
+        let mut r = reach(&poly, ci);
+        let mut done = 0.0_f64; // sites within `done` have been taken
         let mut want = 2.0 * h;
-        loop {
-            let k = cell(ci);
+        'shells: loop {
             let span = (want / h).ceil() as i64;
-            let mut cand: Vec<(f64, usize)> = Vec::new();
-            for dz in -span..=span {
-                for dy in -span..=span {
-                    for dx in -span..=span {
-                        let q = [k[0] as i64 + dx, k[1] as i64 + dy, k[2] as i64 + dz];
-                        if (0..3).any(|a| q[a] < 0 || q[a] >= dims[a] as i64) {
-                            continue;
-                        }
-                        for &j in &bins[(q[2] as usize * dims[1] + q[1] as usize) * dims[0] + q[0] as usize] {
-                            let d = (centres[j] - ci).norm();
-                            if j != i && d > done && d <= want {
-                                cand.push((d, j));
-                            }
+            cand.clear();
+            let range = |a: usize| ((k[a] as i64 - span).max(0) as usize, ((k[a] as i64 + span).min(grid.dims[a] as i64 - 1)) as usize);
+            let ((x0, x1), (y0, y1), (z0, z1)) = (range(0), range(1), range(2));
+            for qz in z0..=z1 {
+                for qy in y0..=y1 {
+                    let row = (qz * grid.dims[1] + qy) * grid.dims[0];
+                    for &j in &grid.order[grid.start[row + x0]..grid.start[row + x1 + 1]] {
+                        let d = (sites[j as usize] - ci).norm();
+                        if j as usize != i && d > done && d <= want {
+                            cand.push((d, j));
                         }
                     }
                 }
             }
-            cand.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            for (d, j) in cand {
+            cand.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            for &(d, j) in &cand {
+                if d >= need(r) {
+                    break 'shells;
+                }
                 if d == 0.0 {
-                    continue; // coincident centres: no plane (the laboratory never has them)
+                    continue; // coincident sites: no plane (the laboratory never has them)
                 }
-                let nrm = (centres[j] - ci) * (1.0 / d);
-                let t = (d * d + radii[i] * radii[i] - radii[j] * radii[j]) / (2.0 * d);
-                poly = clip(&poly, nrm, nrm.dot(ci) + t, eps);
-                if poly.is_empty() {
-                    break;
+                let cj = sites[j as usize];
+                let nrm = (cj - ci) * (1.0 / d);
+                let t = (d * d + weights[i] - weights[j as usize]) / (2.0 * d);
+                if clip(&mut poly, nrm, nrm.dot(ci) + t, eps) {
+                    if poly.is_empty() {
+                        break 'shells;
+                    }
+                    r = reach(&poly, ci);
                 }
             }
-            if poly.is_empty() {
-                break;
-            }
-            let r = reach(&poly, ci);
-            let need = r + (r * r + rmax * rmax - rmin * rmin).sqrt();
-            if need <= want {
+            if need(r) <= want {
                 break;
             }
             done = want;
-            want = need;
+            want = need(r);
         }
         out.push(if poly.is_empty() { 0.0 } else { volume(&poly) });
     }
     out
+}
+
+/// The Laguerre cell volumes of spheres `(centres, radii)` in the box `[lo, hi]`, m³ (weights
+/// `r²` in [`power_cell_volumes`]). Centres must lie in the box (a grain of the laboratory's
+/// specimens always does).
+pub fn laguerre_volumes(centres: &[Vec3], radii: &[f64], lo: Vec3, hi: Vec3) -> Vec<f64> {
+    let w: Vec<f64> = radii.iter().map(|r| r * r).collect();
+    power_cell_volumes(centres, &w, lo, hi)
 }
 
 #[cfg(test)]
@@ -289,7 +340,7 @@ mod tests {
                 let d = (c[j] - c[i]).norm();
                 if j != i && d < 1.0 {
                     let nrm = (c[j] - c[i]) * (1.0 / d);
-                    p = clip(&p, nrm, nrm.dot(c[i]) + (d * d + r[i] * r[i] - r[j] * r[j]) / (2.0 * d), 1e-12);
+                    clip(&mut p, nrm, nrm.dot(c[i]) + (d * d + r[i] * r[i] - r[j] * r[j]) / (2.0 * d), 1e-12);
                 }
             }
             wrong += if p.is_empty() { 0.0 } else { volume(&p) };
