@@ -120,15 +120,21 @@ pub fn surface_points(s: &Superellipsoid, n: usize) -> Vec<Vec3> {
 /// `[lo, hi]` with `n` surface points per grain, m³; `None` when a grain is not a
 /// superellipsoid or sphere ([`as_superellipsoid`]). The volumes sum to the box.
 pub fn set_voronoi_volumes(grains: &[(Shape, Vec3, Quat)], n: usize, lo: Vec3, hi: Vec3) -> Option<Vec<f64>> {
+    let sites = grain_sites(grains, n)?;
+    let cells = power_cell_volumes(&sites, &vec![0.0; sites.len()], lo, hi);
+    Some(cells.chunks(n + 1).map(|c| c.iter().sum()).collect())
+}
+
+/// The sites of [`set_voronoi_volumes`], world frame: per grain its centre, then its `n`
+/// surface points (`centre + q.rotate(p)`); `None` as there.
+pub fn grain_sites(grains: &[(Shape, Vec3, Quat)], n: usize) -> Option<Vec<Vec3>> {
     let shapes: Option<Vec<Superellipsoid>> = grains.iter().map(|g| as_superellipsoid(&g.0)).collect();
-    let shapes = shapes?;
     let mut sites = Vec::with_capacity(grains.len() * (n + 1));
-    for ((_, c, q), s) in grains.iter().zip(&shapes) {
+    for ((_, c, q), s) in grains.iter().zip(&shapes?) {
         sites.push(*c);
         sites.extend(surface_points(s, n).into_iter().map(|p| *c + q.rotate(p)));
     }
-    let cells = power_cell_volumes(&sites, &vec![0.0; sites.len()], lo, hi);
-    Some(cells.chunks(n + 1).map(|c| c.iter().sum()).collect())
+    Some(sites)
 }
 
 #[cfg(test)]
@@ -155,5 +161,159 @@ mod tests {
         assert!(worst < super::super::tol::FIBONACCI_Z, "{worst}");
         let wrong = (0..n).map(|k| (-std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * (k as f64 + 0.5) / n as f64).sin()).zip(0..n).map(|(z, k)| (z + (1.0 - 2.0 * (k as f64 + 0.5) / n as f64)).abs()).fold(0.0, f64::max);
         assert!(wrong > 0.1, "{wrong}");
+    }
+
+    use super::super::tol;
+    use super::super::voronoi::{laguerre_volumes, power_cell_volumes_with};
+    use crate::rng::SplitMix;
+    use curvdem_kernels::shape::Sphere;
+
+    fn sphere(r: f64) -> Shape { Shape::Sphere(Sphere::new(r).unwrap()) }
+
+    /// 64 G3-like superellipsoids (η ∈ [1, 1.3], ε ∈ [0.5, 1.4], equivalent diameters 0.7–0.85) on
+    /// a jittered 4³ lattice of spacing 0.9 with random orientations (a few overlap), and their box.
+    fn superellipsoid_packing(seed: u64) -> (Vec<(Shape, Vec3, Quat)>, Vec3, Vec3) {
+        let mut rng = SplitMix::new(seed);
+        let mut g = Vec::new();
+        for x in 0..4 {
+            for y in 0..4 {
+                for z in 0..4 {
+                    let (eta, eps) = (1.0 + 0.3 * rng.next(), 0.5 + 0.9 * rng.next());
+                    let s = Superellipsoid::paper_family_with_diameter(0.7 + 0.15 * rng.next(), eta, eps).unwrap();
+                    let c = Vec3::new(x as f64, y as f64, z as f64) * 0.9 + Vec3::new(rng.next(), rng.next(), rng.next()) * 0.03;
+                    g.push((Shape::Superellipsoid(s), c, rng.quat()));
+                }
+            }
+        }
+        (g, Vec3::splat(-0.5), Vec3::splat(3.2))
+    }
+
+    /// Every surface site lies on its grain's posed surface (`F(q⁻¹(p − c)) = 0` to rounding:
+    /// measured 4e-15) and each grain's sites start with its centre. Wrong variant caught: the
+    /// points posed with the inverse rotation (`q.inverse_rotate`): off the surface by O(1).
+    #[test]
+    fn posed_sites_lie_on_the_surfaces() {
+        let (g, _, _) = superellipsoid_packing(4);
+        let n = 40;
+        let sites = grain_sites(&g, n).unwrap();
+        let (mut worst, mut wrong): (f64, f64) = (0.0, 0.0);
+        for (k, (s, c, q)) in g.iter().enumerate() {
+            let Shape::Superellipsoid(se) = s else { unreachable!() };
+            assert_eq!(sites[k * (n + 1)], *c);
+            for p in &sites[k * (n + 1) + 1..(k + 1) * (n + 1)] {
+                worst = worst.max(se.implicit(q.inverse_rotate(*p - *c)).abs());
+                let body = q.inverse_rotate(*p - *c);
+                wrong = wrong.max(se.implicit(q.inverse_rotate(q.inverse_rotate(body))).abs());
+            }
+        }
+        eprintln!("posed sites: worst |F| {worst:e}; inverse rotation {wrong:e}");
+        assert!(worst < tol::SURFACE_RESIDUAL, "{worst}");
+        assert!(wrong > 0.1, "{wrong}");
+    }
+
+    /// A simple-cubic lattice of 3³ equal spheres (r = 0.49 a), the box half a spacing beyond
+    /// the outer centres: the exact cells are cubes `a³`. The sampled cells converge to them as
+    /// `n^(-p)`: measured rms relative error 2.1e-3, 7.9e-4, 2.2e-4 at n = 50, 100, 200 (p = 1.6;
+    /// 1.7 from 25 to 400). Wrong variant caught: merging `n` sites per grain instead of
+    /// `n + 1` (the centre forgotten in the bookkeeping): cells off by 0.4 % to 2.6 a³.
+    #[test]
+    fn lattice_cells_converge_to_the_cube() {
+        let mut rng = SplitMix::new(1);
+        let mut g = Vec::new();
+        for x in 0..3 {
+            for y in 0..3 {
+                for z in 0..3 {
+                    g.push((sphere(0.49), Vec3::new(x as f64, y as f64, z as f64), rng.quat()));
+                }
+            }
+        }
+        let (lo, hi) = (Vec3::splat(-0.5), Vec3::splat(2.5));
+        let rms = |v: &[f64]| (v.iter().map(|x| (x - 1.0) * (x - 1.0)).sum::<f64>() / v.len() as f64).sqrt();
+        let e: Vec<f64> = [50, 100, 200].iter().map(|&n| rms(&set_voronoi_volumes(&g, n, lo, hi).unwrap())).collect();
+        let order = (e[0] / e[2]).log2() / 2.0;
+        eprintln!("SC lattice: rms error {e:?}, order {order:.2}");
+        assert!(e[1] < tol::LATTICE_RMS_100, "{e:?}");
+        assert!(order > tol::LATTICE_ORDER_MIN, "{order}");
+        // wrong variant: chunks of n
+        let n = 100;
+        let sites = grain_sites(&g, n).unwrap();
+        let cells = power_cell_volumes(&sites, &vec![0.0; sites.len()], lo, hi);
+        let wrong: Vec<f64> = cells.chunks(n).take(g.len()).map(|c| c.iter().sum()).collect();
+        eprintln!("SC lattice, wrong merging: rms error {:e}", rms(&wrong));
+        assert!(rms(&wrong) > 10.0 * e[1]);
+    }
+
+    /// A random monodisperse packing (40 spheres of r = 0.4 by random sequential addition in a
+    /// 4³ box): set-Voronoi cells are the ordinary Voronoi cells of the centres, i.e. the
+    /// Laguerre cells of [`laguerre_volumes`]; at n = 100 the largest relative difference per
+    /// grain is measured 1.1e-3 (rms 3.5e-4). Wrong variant caught: a security distance of
+    /// `R` instead of `2R` (stopping too early): cells overlap, off by up to 30 %.
+    #[test]
+    fn random_monodisperse_cells_converge_to_laguerre() {
+        let mut rng = SplitMix::new(3);
+        let (lo, hi, r) = (Vec3::ZERO, Vec3::splat(4.0), 0.4);
+        let mut c: Vec<Vec3> = Vec::new();
+        while c.len() < 40 {
+            let p = Vec3::new(r + rng.next() * (4.0 - 2.0 * r), r + rng.next() * (4.0 - 2.0 * r), r + rng.next() * (4.0 - 2.0 * r));
+            if c.iter().all(|q| (*q - p).norm() > 2.0 * r) {
+                c.push(p);
+            }
+        }
+        let lag = laguerre_volumes(&c, &vec![r; c.len()], lo, hi);
+        let g: Vec<_> = c.iter().map(|&p| (sphere(r), p, rng.quat())).collect();
+        let n = 100;
+        let v = set_voronoi_volumes(&g, n, lo, hi).unwrap();
+        let worst = v.iter().zip(&lag).map(|(a, b)| (a / b - 1.0).abs()).fold(0.0, f64::max);
+        eprintln!("random monodisperse: worst |V/V_laguerre − 1| {worst:e}");
+        assert!(worst < tol::LAGUERRE_LIMIT_100, "{worst}");
+        let sites = grain_sites(&g, n).unwrap();
+        let cells = power_cell_volumes_with(&sites, &vec![0.0; sites.len()], lo, hi, |r| r);
+        let wrong: Vec<f64> = cells.chunks(n + 1).map(|c| c.iter().sum()).collect();
+        let wworst = wrong.iter().zip(&lag).map(|(a, b)| (a / b - 1.0).abs()).fold(0.0, f64::max);
+        eprintln!("random monodisperse, security R: worst {wworst:e}");
+        assert!(wworst > 10.0 * tol::LAGUERRE_LIMIT_100, "{wworst}");
+    }
+
+    /// A superellipsoid packing (`superellipsoid_packing`): the cells tile the box (measured
+    /// ≤ 3e-15 relative) and eq. 9 holds to the same error, the solid-weighted mean of
+    /// `e_i = V_cell/V_s − 1` being the global void ratio. The distribution converges in the
+    /// points per grain: the solid-weighted sd of `e_i` is 0.4264, 0.4173, 0.4132 at n = 50,
+    /// 100, 200 (the mean is eq. 9's, fixed); per-grain rms Δe_i 7.5e-3 from 100 to 200.
+    /// Wrong variants caught: the unweighted mean of `e_i` for eq. 9 (off by 3 %); the grains
+    /// posed with the inverse rotation (rms Δe_i 4.7e-2, 6× the 100 → 200 difference).
+    #[test]
+    fn superellipsoid_cells_tile_the_box_eq9_and_converge() {
+        let (g, lo, hi) = superellipsoid_packing(7);
+        let vbox = (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z);
+        let vs: Vec<f64> = g.iter().map(|x| x.0.volume()).collect();
+        let svs: f64 = vs.iter().sum();
+        let e = vbox / svs - 1.0;
+        let stats = |v: &[f64]| {
+            let ei: Vec<f64> = v.iter().zip(&vs).map(|(c, s)| c / s - 1.0).collect();
+            let mean = ei.iter().zip(&vs).map(|(x, s)| x * s).sum::<f64>() / svs;
+            let sd = (ei.iter().zip(&vs).map(|(x, s)| s * (x - mean) * (x - mean)).sum::<f64>() / svs).sqrt();
+            (mean, sd, ei)
+        };
+        let runs: Vec<Vec<f64>> = [50, 100, 200].iter().map(|&n| set_voronoi_volumes(&g, n, lo, hi).unwrap()).collect();
+        for (k, v) in runs.iter().enumerate() {
+            let tiling = v.iter().sum::<f64>() / vbox - 1.0;
+            let (mean, sd, _) = stats(v);
+            eprintln!("superellipsoids n {}: tiling {tiling:e}, eq. 9 {:e}, mean {mean:.6}, sd {sd:.6}", [50, 100, 200][k], mean / e - 1.0);
+            assert!(tiling.abs() < tol::TILING && (mean / e - 1.0).abs() < tol::TILING, "{tiling} {mean} {e}");
+        }
+        let (m200, s200, e200) = stats(&runs[2]);
+        let (m100, s100, e100) = stats(&runs[1]);
+        let (_, s50, _) = stats(&runs[0]);
+        let rms = |a: &[f64], b: &[f64]| (a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>() / a.len() as f64).sqrt();
+        eprintln!("convergence: |Δsd| 50→200 {:e}, 100→200 {:e}; rms Δe_i 100→200 {:e}; Δmean 100→200 {:e}", (s50 - s200).abs(), (s100 - s200).abs(), rms(&e100, &e200), (m100 - m200).abs());
+        assert!((s100 - s200).abs() < tol::SD_CONVERGENCE_100 && rms(&e100, &e200) < tol::EI_CONVERGENCE_100);
+        // wrong variants: the unweighted mean; the inverse rotation
+        let unweighted = e200.iter().sum::<f64>() / e200.len() as f64;
+        eprintln!("unweighted mean {unweighted} vs e {e}");
+        assert!((unweighted / e - 1.0).abs() > 1e-3);
+        let inv: Vec<_> = g.iter().map(|(s, c, q)| (*s, *c, q.conj())).collect();
+        let (_, _, ewrong) = stats(&set_voronoi_volumes(&inv, 100, lo, hi).unwrap());
+        eprintln!("inverse rotation: rms Δe_i {:e}", rms(&ewrong, &e200));
+        assert!(rms(&ewrong, &e200) > 4.0 * rms(&e100, &e200));
     }
 }

@@ -39,3 +39,32 @@ pub const UNIT_QUATERNION: f64 = 1e-12;
 /// `z_k/r = 2(k + ½)/n − 1`: the marginal `cos φ` is inverted piecewise linearly on cells of
 /// `π/64`, whose interpolation error within a cell is `≈ Δ²/8 |sin''|`, 3e-4 at most.
 pub const FIBONACCI_Z: f64 = 1e-3;
+
+/// Residual `|F|` of the implicit function at a posed surface sample: the parametric point and
+/// a rotation there and back, each a few ulp; measured 4e-15.
+pub const SURFACE_RESIDUAL: f64 = 1e-13;
+
+/// rms relative error of the set-Voronoi cells of a simple-cubic lattice of spheres against
+/// `a³` at 100 points per grain: measured 7.9e-4.
+pub const LATTICE_RMS_100: f64 = 2e-3;
+
+/// Smallest accepted convergence order `p` (error ∝ n^(−p)) from 50 to 200 points: measured 1.6.
+pub const LATTICE_ORDER_MIN: f64 = 1.2;
+
+/// Largest relative difference of the set-Voronoi cells of a random monodisperse packing from
+/// its Laguerre cells at 100 points per grain: measured 1.1e-3.
+pub const LAGUERRE_LIMIT_100: f64 = 4e-3;
+
+/// Tiling error of the point cells and eq. 9's relative error (an identity once they tile):
+/// a sum of ≈ 10⁴ cell volumes, each to rounding; measured ≤ 2e-15 on the test packing,
+/// ≤ 3e-14 on the 5000-grain specimens (a million cells).
+pub const TILING: f64 = 1e-13;
+
+/// |Δ sd| of the solid-weighted `e_i` between 100 and 200 points per grain on the test
+/// superellipsoid packing (e = 2.17, sd 0.413 at 200 points): measured 4.1e-3 (1.3e-2 from 50
+/// to 200: about first order in n on these loose, partly sharp-edged grains).
+pub const SD_CONVERGENCE_100: f64 = 1e-2;
+
+/// rms of the per-grain `Δe_i` between 100 and 200 points per grain, same packing: measured
+/// 7.5e-3.
+pub const EI_CONVERGENCE_100: f64 = 2e-2;

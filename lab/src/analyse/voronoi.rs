@@ -163,18 +163,23 @@ impl Grid {
 /// distance can cut the cell, and `R` only shrinks as clipping proceeds. The candidates come
 /// from a grid of about four sites per bin, gathered in shells of growing radius.
 pub(crate) fn power_cell_volumes(sites: &[Vec3], weights: &[f64], lo: Vec3, hi: Vec3) -> Vec<f64> {
+    let wmax = weights.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let wmin = weights.iter().cloned().fold(f64::INFINITY, f64::min);
+    power_cell_volumes_with(sites, weights, lo, hi, |r: f64| r + (r * r + wmax - wmin).sqrt())
+}
+
+/// [`power_cell_volumes`] with the security distance `need(R)` beyond which no site can cut a
+/// cell of reach `R` given by the caller (the tests run wrong bounds through it).
+pub(crate) fn power_cell_volumes_with(sites: &[Vec3], weights: &[f64], lo: Vec3, hi: Vec3, need: impl Fn(f64) -> f64) -> Vec<f64> {
     let n = sites.len();
     if n == 0 {
         return Vec::new();
     }
-    let wmax = weights.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-    let wmin = weights.iter().cloned().fold(f64::INFINITY, f64::min);
     let ext = hi - lo;
     let eps = ON_PLANE * ext.norm();
     let h = (4.0 * ext.x * ext.y * ext.z / n as f64).cbrt().max(ext.max_elem() / 1024.0);
     let grid = Grid::new(sites, lo, ext, h);
     let base = box_poly(lo, hi);
-    let need = |r: f64| r + (r * r + wmax - wmin).sqrt();
     let mut out = Vec::with_capacity(n);
     let mut cand: Vec<(f64, u32)> = Vec::new();
     for i in 0..n {
