@@ -135,3 +135,35 @@ fn directory_analysis_writes_the_fits_of_the_records() {
     assert!(analyse::fit::fit_weibull(&ls.iter().map(|c| c.kn).collect::<Vec<_>>()).is_err());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Fig. 7 of a superellipsoid world: the state gets its row from the set-Voronoi cells with
+/// the points per grain asked for, tiling the world's box (measured 0) and so eq. 9 (2e-16) (the
+/// laboratory's worlds: `reference/lab/analyse/fig7_voids.csv`), plus its figure. Wrong
+/// variant caught: skipping the non-spherical state as the sphere-only analysis did (no row).
+/// A points-per-grain setting out of range is an error naming the field and its range.
+#[test]
+fn superellipsoid_world_gets_set_voronoi_cells() {
+    let hm = ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ);
+    let mut w = lattice(4, hm, true, 11);
+    w.step(1).unwrap();
+    let dir = std::env::temp_dir().join(format!("curvdem-analyse-se-{}", std::process::id()));
+    let out = dir.join("out");
+    std::fs::create_dir_all(&dir).unwrap();
+    curvdem_lab::checkpoint::save(&w, &dir.join("G3-HM.world.json")).unwrap();
+    let opt = AnalyseOptions { points_per_particle: 30, ..AnalyseOptions::default() };
+    let a = analyse::analyse(std::slice::from_ref(&dir), &out, &opt).unwrap();
+    assert_eq!(a.voids.len(), 1, "the non-spherical state has no Fig. 7 row");
+    let v = &a.voids[0];
+    eprintln!("set-Voronoi world: tiling {:e}, eq. 9 {:e}, m {}, s {}", v.tiling_error, v.e_ms / v.e_global - 1.0, v.lognormal_m, v.lognormal_s);
+    assert!(v.method == "set-voronoi" && v.points_per_particle == 30 && v.n == 64 && v.box_source == "walls", "{v:?}");
+    assert!(v.tiling_error.abs() < 1e-13 && (v.e_ms / v.e_global - 1.0).abs() < 1e-13 && v.nonpositive == 0, "{v:?}");
+    let csv = std::fs::read_to_string(out.join("fig7_voids.csv")).unwrap();
+    assert!(csv.lines().next().unwrap().ends_with(",method,points_per_particle") && csv.lines().nth(1).unwrap().ends_with(",set-voronoi,30"), "{csv}");
+    let svg = format!("fig7_curvdem-analyse-se-{}_G3_before.svg", std::process::id());
+    assert!(out.join(&svg).exists(), "{svg}");
+    for bad in [9, 2001] {
+        let e = analyse::analyse(std::slice::from_ref(&dir), &out, &AnalyseOptions { points_per_particle: bad, ..AnalyseOptions::default() }).unwrap_err().to_string();
+        assert!(e.contains("points_per_particle") && e.contains("10 <= points_per_particle <= 2000"), "{e}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -9,11 +9,14 @@
 //!   with the eq. 10 fits (power law `x^β1` below the mean, exponential `e^(α1 x)` above it,
 //!   conditional maximum likelihood, [`fit::fit_eq10`]) and the share of contacts within
 //!   `0.5–2 ⟨fn⟩` (the paper's claim for LS2), and below `0.1 ⟨fn⟩` (its HM/LS1 left tail).
-//! * **Fig. 7** (spheres only): the local void ratio `e_i = V_cell/V_s − 1` of every grain from
-//!   its radical (Laguerre) cell ([`voronoi`]) in the box — the walls of a world; the particle
-//!   envelope `[min(c − r), max(c + r)]` for a particle snapshot, which holds no walls — its
-//!   solid-weighted distribution with the paper's lognormal fit (weighted MLE of `ln e_i`), and
-//!   eq. 9 (`Σ V_s e_i/Σ V_s` against `V_box/V_s − 1`) as the tessellation's check.
+//! * **Fig. 7**: the local void ratio `e_i = V_cell/V_s − 1` of every grain from its cell in
+//!   the box — the walls of a world; the grains' envelope (the union of their bounding boxes)
+//!   for a particle snapshot, which holds no walls: the radical (Laguerre) cell of a sphere
+//!   ([`voronoi`], exact) when every grain is a sphere, the set-Voronoi cell (Schaller et al.
+//!   2013; [`set_voronoi`], sampled with [`AnalyseOptions::points_per_particle`] surface points
+//!   per grain) for superellipsoids and ellipsoids (a state with capsules is left out) — its
+//!   solid-weighted distribution with the paper's lognormal fit (weighted MLE of `ln e_i`),
+//!   and eq. 9 (`Σ V_s e_i/Σ V_s` against `V_box/V_s − 1`) as the tessellation's check.
 //!
 //! **Inputs** (per directory, see [`find_states`]): the laboratory's run directories or the
 //! campaign's packed runs. "Before shear" is the consolidated specimen `G?-MODEL.world.json[.gz]`
@@ -27,7 +30,8 @@
 //! **Outputs** (`--out`): `fig6_fits.csv` (per HM specimen, state and quantity: n, mean,
 //! standard deviation, Gaussian μ σ D, Weibull k λ mean D, the better fit), `fig8_fits.csv`
 //! (per specimen and state: n, ⟨fn⟩, β1, α1 and their D, the shares), `fig7_voids.csv` (per
-//! sphere state: e, eq. 9's e_ms and its error, the tiling error, lognormal m and s), and per
+//! state with positions: e, eq. 9's e_ms and its error, the tiling error, lognormal m and s,
+//! the method `laguerre` or `set-voronoi` and the points per grain, 0 for Laguerre), and per
 //! directory and group `fig6_{dir}_{G}_{kn,ks}.svg`, `fig8_{dir}_{G}_{before,after}.svg`,
 //! `fig7_{dir}_{G}_{before,after}.svg`.
 
@@ -330,7 +334,7 @@ pub struct Analysis {
     pub stiffness: Vec<StiffnessRow>,
     /// Fig. 8 rows.
     pub forces: Vec<ForceRow>,
-    /// Fig. 7 rows (sphere states with positions).
+    /// Fig. 7 rows (states with positions).
     pub voids: Vec<VoidRow>,
     /// Files written.
     pub written: Vec<PathBuf>,

@@ -120,21 +120,60 @@ pub fn surface_points(s: &Superellipsoid, n: usize) -> Vec<Vec3> {
 /// `[lo, hi]` with `n` surface points per grain, m³; `None` when a grain is not a
 /// superellipsoid or sphere ([`as_superellipsoid`]). The volumes sum to the box.
 pub fn set_voronoi_volumes(grains: &[(Shape, Vec3, Quat)], n: usize, lo: Vec3, hi: Vec3) -> Option<Vec<f64>> {
-    let sites = grain_sites(grains, n)?;
+    let (sites, owner) = grain_sites(grains, n)?;
     let cells = power_cell_volumes(&sites, &vec![0.0; sites.len()], lo, hi);
-    Some(cells.chunks(n + 1).map(|c| c.iter().sum()).collect())
+    let mut v = vec![0.0; grains.len()];
+    for (c, &o) in cells.iter().zip(&owner) {
+        v[o as usize] += c;
+    }
+    Some(v)
 }
 
-/// The sites of [`set_voronoi_volumes`], world frame: per grain its centre, then its `n`
-/// surface points (`centre + q.rotate(p)`); `None` as there.
-pub fn grain_sites(grains: &[(Shape, Vec3, Quat)], n: usize) -> Option<Vec<Vec3>> {
+/// The sites of [`set_voronoi_volumes`], world frame, and the grain of each: per grain its
+/// centre, then those of its `n` surface points (`centre + q.rotate(p)`) that lie outside every
+/// other grain. A point inside another grain (the overlap lens of a contact, the DEM's
+/// overlaps) is left out: kept, it would claim a cone of the other grain's interior down to
+/// its centre (it is nearer to those points than the other grain's own surface), an artefact
+/// that only vanishes once the spacing resolves the lens (measured on the G2 specimen: the sd
+/// of `e_i` 13 % high at 100 points with them, see the README of `reference/lab/analyse/`);
+/// without them the cells of two overlapping grains meet through the lens' rim, as the radical
+/// plane of two overlapping spheres does. `None` as in [`set_voronoi_volumes`].
+pub fn grain_sites(grains: &[(Shape, Vec3, Quat)], n: usize) -> Option<(Vec<Vec3>, Vec<u32>)> {
     let shapes: Option<Vec<Superellipsoid>> = grains.iter().map(|g| as_superellipsoid(&g.0)).collect();
-    let mut sites = Vec::with_capacity(grains.len() * (n + 1));
-    for ((_, c, q), s) in grains.iter().zip(&shapes?) {
-        sites.push(*c);
-        sites.extend(surface_points(s, n).into_iter().map(|p| *c + q.rotate(p)));
+    let shapes = shapes?;
+    // the grains binned by centre, bins of the largest bounding diameter
+    let rmax = grains.iter().map(|g| g.0.bounding_radius()).fold(0.0, f64::max);
+    let h = 2.0 * rmax;
+    let key = |p: Vec3| ((p.x / h).floor() as i64, (p.y / h).floor() as i64, (p.z / h).floor() as i64);
+    let mut bins: std::collections::BTreeMap<(i64, i64, i64), Vec<usize>> = std::collections::BTreeMap::new();
+    for (j, g) in grains.iter().enumerate() {
+        bins.entry(key(g.1)).or_default().push(j);
     }
-    Some(sites)
+    let mut sites = Vec::with_capacity(grains.len() * (n + 1));
+    let mut owner = Vec::with_capacity(grains.len() * (n + 1));
+    for (i, ((_, c, q), s)) in grains.iter().zip(&shapes).enumerate() {
+        sites.push(*c);
+        owner.push(i as u32);
+        let (kx, ky, kz) = key(*c);
+        let mut near: Vec<usize> = Vec::new();
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    if let Some(b) = bins.get(&(kx + dx, ky + dy, kz + dz)) {
+                        near.extend(b.iter().copied().filter(|&j| j != i && (grains[j].1 - *c).norm() <= grains[j].0.bounding_radius() + grains[i].0.bounding_radius()));
+                    }
+                }
+            }
+        }
+        for p in surface_points(s, n) {
+            let x = *c + q.rotate(p);
+            if near.iter().all(|&j| !grains[j].0.contains_world(grains[j].1, grains[j].2, x)) {
+                sites.push(x);
+                owner.push(i as u32);
+            }
+        }
+    }
+    Some((sites, owner))
 }
 
 #[cfg(test)]
@@ -189,23 +228,31 @@ mod tests {
     }
 
     /// Every surface site lies on its grain's posed surface (`F(q⁻¹(p − c)) = 0` to rounding:
-    /// measured 4e-15) and each grain's sites start with its centre. Wrong variant caught: the
+    /// measured 5e-15) and outside every other grain, and each grain's sites start with its
+    /// centre. Wrong variant caught: the
     /// points posed with the inverse rotation (`q.inverse_rotate`): off the surface by O(1).
     #[test]
     fn posed_sites_lie_on_the_surfaces() {
         let (g, _, _) = superellipsoid_packing(4);
         let n = 40;
-        let sites = grain_sites(&g, n).unwrap();
+        let (sites, owner) = grain_sites(&g, n).unwrap();
         let (mut worst, mut wrong): (f64, f64) = (0.0, 0.0);
+        let mut dropped = 0;
         for (k, (s, c, q)) in g.iter().enumerate() {
             let Shape::Superellipsoid(se) = s else { unreachable!() };
-            assert_eq!(sites[k * (n + 1)], *c);
-            for p in &sites[k * (n + 1) + 1..(k + 1) * (n + 1)] {
+            let mine: Vec<Vec3> = sites.iter().zip(&owner).filter(|(_, &o)| o as usize == k).map(|(p, _)| *p).collect();
+            assert_eq!(mine[0], *c);
+            dropped += n + 1 - mine.len();
+            for p in &mine[1..] {
                 worst = worst.max(se.implicit(q.inverse_rotate(*p - *c)).abs());
                 let body = q.inverse_rotate(*p - *c);
                 wrong = wrong.max(se.implicit(q.inverse_rotate(q.inverse_rotate(body))).abs());
+                for (j, (sj, cj, qj)) in g.iter().enumerate() {
+                    assert!(j == k || !sj.contains_world(*cj, *qj, *p), "a site of grain {k} inside grain {j}");
+                }
             }
         }
+        eprintln!("posed sites: {dropped} of {} points inside other grains left out", n * g.len());
         eprintln!("posed sites: worst |F| {worst:e}; inverse rotation {wrong:e}");
         assert!(worst < tol::SURFACE_RESIDUAL, "{worst}");
         assert!(wrong > 0.1, "{wrong}");
@@ -236,7 +283,7 @@ mod tests {
         assert!(order > tol::LATTICE_ORDER_MIN, "{order}");
         // wrong variant: chunks of n
         let n = 100;
-        let sites = grain_sites(&g, n).unwrap();
+        let (sites, _) = grain_sites(&g, n).unwrap();
         let cells = power_cell_volumes(&sites, &vec![0.0; sites.len()], lo, hi);
         let wrong: Vec<f64> = cells.chunks(n).take(g.len()).map(|c| c.iter().sum()).collect();
         eprintln!("SC lattice, wrong merging: rms error {:e}", rms(&wrong));
@@ -266,7 +313,7 @@ mod tests {
         let worst = v.iter().zip(&lag).map(|(a, b)| (a / b - 1.0).abs()).fold(0.0, f64::max);
         eprintln!("random monodisperse: worst |V/V_laguerre − 1| {worst:e}");
         assert!(worst < tol::LAGUERRE_LIMIT_100, "{worst}");
-        let sites = grain_sites(&g, n).unwrap();
+        let (sites, _) = grain_sites(&g, n).unwrap();
         let cells = power_cell_volumes_with(&sites, &vec![0.0; sites.len()], lo, hi, |r| r);
         let wrong: Vec<f64> = cells.chunks(n + 1).map(|c| c.iter().sum()).collect();
         let wworst = wrong.iter().zip(&lag).map(|(a, b)| (a / b - 1.0).abs()).fold(0.0, f64::max);

@@ -1,5 +1,6 @@
-//! The radical (Laguerre) tessellation of spheres in a box, for the local void ratio of Fig. 7
-//! (spheres only; the set-Voronoi cells of superellipsoids are not implemented).
+//! The radical (Laguerre) tessellation of spheres in a box, for the local void ratio of Fig. 7,
+//! and the power-cell clipping it is built on, which [`super::set_voronoi`] runs with zero
+//! weights (the ordinary Voronoi diagram of the surface points of non-spherical grains).
 //!
 //! The cell of sphere `i` (centre `c_i`, radius `r_i`) is the set of points whose power
 //! distance `|x − c_i|² − r_i²` is the smallest, inside the box `[lo, hi]` (the walls: a cell
@@ -8,12 +9,17 @@
 //! cell is the half-space `2 x·(c_j − c_i) ≤ |c_j|² − |c_i|² + r_i² − r_j²`, whose plane lies at
 //! `t = (d² + r_i² − r_j²)/(2d)` from `c_i` along `c_j − c_i` (Aurenhammer 1987).
 //!
-//! **Construction.** The box, as a polyhedron of outward-oriented polygons, is clipped by the
-//! half-space of every sphere within a search radius `D` (a polygon clip per face, the new cap
-//! face ordered by angle about the plane normal). Security: a sphere at distance `d` cannot cut
-//! a cell whose vertices all lie within `R` of `c_i` once `t ≥ R`, which holds for every
-//! `d ≥ R + sqrt(R² + r_max² − r_min²)`; the search radius is enlarged to that bound and the
-//! clip repeated until it covers it. The volume is `Σ_faces Σ_fan v_0·(v_k × v_{k+1})/6`.
+//! **Construction** ([`power_cell_volumes`]). The box, as a polyhedron of outward-oriented
+//! polygons, is clipped by the half-space of the other spheres in order of distance (a
+//! polygon clip per face, the new cap face ordered by angle about the plane normal; a plane
+//! that misses every vertex leaves the cell as it is). Security: a sphere at distance `d`
+//! cannot cut a cell whose vertices all lie within `R` of `c_i` once `t ≥ R`, which holds for
+//! every `d ≥ R + sqrt(R² + r_max² − r_min²)`; the clipping stops at the first sphere that far
+//! (`R` only shrinks as the cell is clipped), and the candidates are gathered from a grid of
+//! about four sites per bin in shells of growing radius until one covers that bound. The
+//! volume is `Σ_faces Σ_fan v_0·(v_k × v_{k+1})/6`. Stopping at the bound skips only planes
+//! that would leave the cell unchanged, so the volumes are the same bits as clipping by every
+//! sphere within it (checked: the committed G1-5000 Fig. 7 values, 16 states, unchanged).
 //!
 //! **Checks** (`tests` below): a simple-cubic lattice (every cell `a³`), the interior cells of a
 //! body-centred cubic lattice (`a³/2`, truncated octahedra), two spheres of different radii
@@ -182,15 +188,19 @@ pub(crate) fn power_cell_volumes_with(sites: &[Vec3], weights: &[f64], lo: Vec3,
     let base = box_poly(lo, hi);
     let mut out = Vec::with_capacity(n);
     let mut cand: Vec<(f64, u32)> = Vec::new();
+    let mut flat: Vec<Vec3> = Vec::new(); // the cell's vertices, face by face
     for i in 0..n {
         let ci = sites[i];
         let k = grid.bin(ci);
         let mut poly = base.clone();
+        flat.clear();
+        flat.extend(poly.iter().flatten());
         let mut r = reach(&poly, ci);
         let mut done = 0.0_f64; // sites within `done` have been taken
         let mut want = 2.0 * h;
         'shells: loop {
             let span = (want / h).ceil() as i64;
+            let want2 = want * want * (1.0 + 1e-9); // a superset of d <= want, refined below
             cand.clear();
             let range = |a: usize| ((k[a] as i64 - span).max(0) as usize, ((k[a] as i64 + span).min(grid.dims[a] as i64 - 1)) as usize);
             let ((x0, x1), (y0, y1), (z0, z1)) = (range(0), range(1), range(2));
@@ -198,8 +208,12 @@ pub(crate) fn power_cell_volumes_with(sites: &[Vec3], weights: &[f64], lo: Vec3,
                 for qy in y0..=y1 {
                     let row = (qz * grid.dims[1] + qy) * grid.dims[0];
                     for &j in &grid.order[grid.start[row + x0]..grid.start[row + x1 + 1]] {
-                        let d = (sites[j as usize] - ci).norm();
-                        if j as usize != i && d > done && d <= want {
+                        let d2 = (sites[j as usize] - ci).norm2();
+                        if d2 > want2 || j as usize == i {
+                            continue;
+                        }
+                        let d = d2.sqrt();
+                        if d > done && d <= want {
                             cand.push((d, j));
                         }
                     }
@@ -216,10 +230,17 @@ pub(crate) fn power_cell_volumes_with(sites: &[Vec3], weights: &[f64], lo: Vec3,
                 let cj = sites[j as usize];
                 let nrm = (cj - ci) * (1.0 / d);
                 let t = (d * d + weights[i] - weights[j as usize]) / (2.0 * d);
-                if clip(&mut poly, nrm, nrm.dot(ci) + t, eps) {
+                let b = nrm.dot(ci) + t;
+                // the test of `clip` on the contiguous vertex list first: most planes miss
+                if flat.iter().all(|&x| nrm.dot(x) - b <= eps) {
+                    continue;
+                }
+                if clip(&mut poly, nrm, b, eps) {
                     if poly.is_empty() {
                         break 'shells;
                     }
+                    flat.clear();
+                    flat.extend(poly.iter().flatten());
                     r = reach(&poly, ci);
                 }
             }
