@@ -30,12 +30,17 @@
 //! points that the sampling lets reach into a grain at a contact, which it shortens (the exact
 //! set-Voronoi cell contains the grain). Its reason is cost: without it the cell of each
 //! surface point is a cone to the centre, of reach one grain radius, and the security radius
-//! two radii; with it half of that (measured: see [`super::tol`], the convergence checks).
+//! two radii; with it about half of that (the search volume an eighth).
+//!
+//! **Overlaps.** A surface point inside another grain (the DEM's contact overlaps) is left
+//! out ([`grain_sites`]).
 //!
 //! **Accuracy** (tests below; `tol.rs`): on a simple-cubic lattice of equal spheres the cells
-//! converge to the cube `a³` with an error falling as `n^(-1)` (the square of the sample
-//! spacing); on a random monodisperse packing to the Laguerre cells of [`super::voronoi`]; the
-//! cells tile the box to rounding and eq. 9 holds to the same error on a superellipsoid packing.
+//! converge to the cube `a³` with an rms error falling as `n^(-1.6)` (measured from 50 to 200
+//! points; 7.9e-4 at 100); on a random monodisperse packing to the Laguerre cells of
+//! [`super::voronoi`] (1.3e-3 at 100); the cells tile the box to rounding and eq. 9 holds to
+//! the same error on a superellipsoid packing, whose `e_i` distribution converges about as
+//! `n^(-1)` (sd 3 % above its 200-point value at 50 points, 1 % at 100).
 //!
 //! **Cost**: one cell per sample point, ≈ 30 µs each at `n = 200` on the laboratory's packings
 //! (see the README of `reference/lab/analyse/` for the 5000-grain timings); single-threaded, so

@@ -56,8 +56,9 @@ pub const LATTICE_ORDER_MIN: f64 = 1.2;
 pub const LAGUERRE_LIMIT_100: f64 = 4e-3;
 
 /// Tiling error of the point cells and eq. 9's relative error (an identity once they tile):
-/// a sum of ≈ 10⁴ cell volumes, each to rounding; measured ≤ 2e-15 on the test packing,
-/// ≤ 3e-14 on the 5000-grain specimens (a million cells).
+/// a sum of ≈ 10⁴ cell volumes, each to rounding; measured ≤ 4e-15 on the test packing. (On
+/// the 5000-grain specimens, 0.25–1 million cells: tiling ≤ 6e-14, and eq. 9's relative error,
+/// the tiling error times `(1 + e)/e`, ≤ 1.7e-13; `reference/lab/analyse/fig7_voids.csv`.)
 pub const TILING: f64 = 1e-13;
 
 /// |Δ sd| of the solid-weighted `e_i` between 100 and 200 points per grain on the test
