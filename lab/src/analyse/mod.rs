@@ -265,9 +265,12 @@ pub struct AnalyseOptions {
 /// resolve its shape; above 2000 a 5000-grain specimen takes hours.
 pub const POINTS_RANGE: (usize, usize) = (10, 2000);
 
-/// The default points per grain, from the convergence study of `set_voronoi` (README of
-/// `reference/lab/analyse/`).
-pub const DEFAULT_POINTS: usize = 100;
+/// The default points per grain, from the convergence study on the G2 and G3 specimens (README
+/// of `reference/lab/analyse/`): the lognormal `s` of the local void ratios converges about as
+/// `1/n` (G2: 0.330, 0.284, 0.259 at 50, 100, 200 points), `m` within 0.01 from 100 points on;
+/// 200 points cost ≈ 3 CPU minutes per 5000-grain specimen and leave `s` ≈ 0.03 (G2) and
+/// ≈ 0.06 (G3) above its extrapolated limit, `m` ≈ 0.01.
+pub const DEFAULT_POINTS: usize = 200;
 
 impl Default for AnalyseOptions {
     fn default() -> Self { AnalyseOptions { bins: 40, points_per_particle: DEFAULT_POINTS } }

@@ -42,9 +42,14 @@
 //! the same error on a superellipsoid packing, whose `e_i` distribution converges about as
 //! `n^(-1)` (sd 3 % above its 200-point value at 50 points, 1 % at 100).
 //!
-//! **Cost**: one cell per sample point, ≈ 30 µs each at `n = 200` on the laboratory's packings
-//! (see the README of `reference/lab/analyse/` for the 5000-grain timings); single-threaded, so
-//! the volumes are the same bits on every machine with the same floating point.
+//! On the laboratory's 5000-grain G2/G3 specimens the lognormal `m` of the `e_i` converges as
+//! ≈ `1/n` and `s` more slowly (order 0.7–0.85: the cells of a grain's points reach into its
+//! neighbour near each contact as thin spikes, which widen the distribution): at 200 points
+//! `s` is ≈ 0.03–0.06 above its extrapolated limit (README of `reference/lab/analyse/`).
+//!
+//! **Cost** (5000 grains, one core): ≈ 13 s at 50 points per grain, ≈ 32 s at 100, ≈ 180 s at
+//! 200 (one cell per point; the cost grows as `n²`–`n^2.5`); memory ≈ 40 MB at 50 points.
+//! Single-threaded, so the volumes are the same bits on every run.
 
 use curvdem_kernels::shape::{Shape, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
@@ -139,10 +144,9 @@ pub fn set_voronoi_volumes(grains: &[(Shape, Vec3, Quat)], n: usize, lo: Vec3, h
 /// other grain. A point inside another grain (the overlap lens of a contact, the DEM's
 /// overlaps) is left out: kept, it would claim a cone of the other grain's interior down to
 /// its centre (it is nearer to those points than the other grain's own surface), an artefact
-/// that only vanishes once the spacing resolves the lens (measured on the G2 specimen: the sd
-/// of `e_i` 13 % high at 100 points with them, see the README of `reference/lab/analyse/`);
-/// without them the cells of two overlapping grains meet through the lens' rim, as the radical
-/// plane of two overlapping spheres does. `None` as in [`set_voronoi_volumes`].
+/// that only shrinks once the spacing resolves the lens; without them the cells of two
+/// overlapping grains meet through the lens' rim, as the radical plane of two overlapping
+/// spheres does. `None` as in [`set_voronoi_volumes`].
 pub fn grain_sites(grains: &[(Shape, Vec3, Quat)], n: usize) -> Option<(Vec<Vec3>, Vec<u32>)> {
     let shapes: Option<Vec<Superellipsoid>> = grains.iter().map(|g| as_superellipsoid(&g.0)).collect();
     let shapes = shapes?;
