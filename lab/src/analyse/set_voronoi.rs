@@ -43,8 +43,8 @@
 //! `n^(-1)` (sd 3 % above its 200-point value at 50 points, 1 % at 100).
 //!
 //! On the laboratory's 5000-grain G2/G3 specimens the lognormal `m` of the `e_i` converges as
-//! ≈ `1/n` and `s` more slowly (order 0.7–0.85: the cells of a grain's points reach into its
-//! neighbour near each contact as thin spikes, which widen the distribution): at 200 points
+//! ≈ `1/n` and `s` more slowly (order 0.7–0.85; likely from the cells of a grain's points that
+//! reach into its neighbour near each contact as thin spikes, widening the distribution): at 200 points
 //! `s` is ≈ 0.03–0.06 above its extrapolated limit (README of `reference/lab/analyse/`).
 //!
 //! **Cost** (5000 grains, one core): ≈ 13 s at 50 points per grain, ≈ 32 s at 100, ≈ 180 s at
@@ -271,7 +271,7 @@ mod tests {
     /// the outer centres: the exact cells are cubes `a³`. The sampled cells converge to them as
     /// `n^(-p)`: measured rms relative error 2.1e-3, 7.9e-4, 2.2e-4 at n = 50, 100, 200 (p = 1.6;
     /// 1.7 from 25 to 400). Wrong variant caught: merging `n` sites per grain instead of
-    /// `n + 1` (the centre forgotten in the bookkeeping): cells off by 0.4 % to 2.6 a³.
+    /// `n + 1` (the centre forgotten in the bookkeeping): rms error 1.5e-2, 19× the right one.
     #[test]
     fn lattice_cells_converge_to_the_cube() {
         let mut rng = SplitMix::new(1);
@@ -302,8 +302,8 @@ mod tests {
     /// A random monodisperse packing (40 spheres of r = 0.4 by random sequential addition in a
     /// 4³ box): set-Voronoi cells are the ordinary Voronoi cells of the centres, i.e. the
     /// Laguerre cells of [`laguerre_volumes`]; at n = 100 the largest relative difference per
-    /// grain is measured 1.1e-3 (rms 3.5e-4). Wrong variant caught: a security distance of
-    /// `R` instead of `2R` (stopping too early): cells overlap, off by up to 30 %.
+    /// grain is measured 1.3e-3. Wrong variant caught: a security distance of `R` instead of
+    /// `2R` (stopping too early): cells overlap, off by up to 9.6 %.
     #[test]
     fn random_monodisperse_cells_converge_to_laguerre() {
         let mut rng = SplitMix::new(3);

@@ -52,7 +52,7 @@ pub const LATTICE_RMS_100: f64 = 2e-3;
 pub const LATTICE_ORDER_MIN: f64 = 1.2;
 
 /// Largest relative difference of the set-Voronoi cells of a random monodisperse packing from
-/// its Laguerre cells at 100 points per grain: measured 1.1e-3.
+/// its Laguerre cells at 100 points per grain: measured 1.3e-3.
 pub const LAGUERRE_LIMIT_100: f64 = 4e-3;
 
 /// Tiling error of the point cells and eq. 9's relative error (an identity once they tile):
