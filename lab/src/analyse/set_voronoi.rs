@@ -190,8 +190,8 @@ mod tests {
     use super::*;
 
     /// The sampling of a sphere is the spherical Fibonacci lattice: every point on the sphere
-    /// (|p| = r to rounding), and `z_k = r (1 − 2(k + ½)/n)` to the grid's piecewise-linear
-    /// inversion of the exact marginal (`sin φ` uniform; measured 4e-16 relative). Wrong
+    /// (|p| = r to rounding), and `z_k = r (2(k + ½)/n − 1)` to the grid's piecewise-linear
+    /// inversion of the exact marginal (`sin φ` uniform; measured 2.9e-4 r). Wrong
     /// variant caught: `φ` uniform (the parametric grid without the area element) puts z_k
     /// 0.2 r away near the equator.
     #[test]
