@@ -105,3 +105,4 @@ fn packing_lateral_stress_check_catches_the_axial_servo_target() {
     assert!(lat(&ok).pass(), "{:?}", lat(&ok));
     assert!(!lat(&bad).pass() && lat(&bad).value > 0.03, "{:?}", lat(&bad));
 }
+

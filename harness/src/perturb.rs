@@ -1,7 +1,9 @@
 //! The perturbation study: deliberately wrong variants of curvdem, applied only to curvdem's
-//! inputs in each case (the contact law, the wall law, the loop's [`Params`], the servo
-//! target), to show which checks of the cross-check catch each one (`curvdem crosscheck
-//! --perturb VARIANT|all`).
+//! side of each case — its inputs (the contact law, the wall law, the loop's [`Params`], the
+//! servo target) or, for the two variants that no input can select, the step in case 6's
+//! assembly of curvdem's contact chain where the variant acts (the point at which each body's
+//! curvature is taken, the ellipse ratio) — to show which checks of the cross-check catch each
+//! one (`curvdem crosscheck --perturb VARIANT|all`).
 //!
 //! The other codes' inputs do not change (every time step the cases derive from curvdem is
 //! taken from the unperturbed law), so their runs are done once and reused
@@ -11,18 +13,20 @@
 //! counted as catching a variant when it passes in the unperturbed run and fails (or its run
 //! fails) with the variant.
 //!
-//! One variant of the issue cannot be expressed through curvdem's inputs and is left out
-//! rather than given a hook in the kernels: the curvature of each body taken at the *other*
-//! body's contact point (the seed code's error) happens inside contact detection
-//! (`curvdem_kernels::geom::contact_curvatures`); see [`NOT_EXPRESSIBLE`].
+//! The two chain variants are implemented here, labelled as wrong, and not in the kernels:
+//! [`Perturbation::curvature_points`] swaps the points (the seed code's error; emulated on
+//! a whole packing by `curvdem_lab::curvature_error`), and [`antoine_fit_as_printed`] is the
+//! Antoine et al. fit with its variable as printed (ERRATA 4), which
+//! [`Perturbation::curvatures_for_ratio`] hands to curvdem's own elliptical kernel.
 
 use crate::compare::Check;
 use crate::error::{Error, Result};
 use curvdem_kernels::dem::Params;
 use curvdem_kernels::law::tangential::TangentialHistory;
 use curvdem_kernels::law::{ContactLaw, WallLaw};
-use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
-use curvdem_kernels::Method;
+use curvdem_kernels::phys::{relative_curvatures, ContactCurvatures, ElasticMaterial, LinearSpring};
+use curvdem_kernels::special::elliptic_ke;
+use curvdem_kernels::{Method, Vec3};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -52,10 +56,17 @@ pub enum Perturbation {
     /// The lateral walls' stress-servo target 5 % above σ0 in the axial phase only (packing
     /// case): the isotropic state is right, the shear is not.
     LateralServoAxial,
+    /// Each body's principal curvatures taken at the *other* body's contact point (which lies
+    /// inside the body, by δ): the error of the seed paper's own code (case 6).
+    CurvatureOtherPoint,
+    /// The contact-ellipse ratio α from the Antoine et al. fit with its variable as printed,
+    /// `x = log10 β` instead of `(log10 β)²` (ERRATA 4; [`antoine_fit_as_printed`]), the rest
+    /// of the elliptical kernel accurate (case 6).
+    AntoineFitAsPrinted,
 }
 
 /// The wrong variants, in the order of the table.
-pub const VARIANTS: [Perturbation; 7] = [
+pub const VARIANTS: [Perturbation; 9] = [
     Perturbation::Friction,
     Perturbation::KsEqualsKn,
     Perturbation::ShearModulus,
@@ -63,18 +74,8 @@ pub const VARIANTS: [Perturbation; 7] = [
     Perturbation::History,
     Perturbation::LateralServo,
     Perturbation::LateralServoAxial,
-];
-
-/// Variants of the study that cannot be expressed through curvdem's inputs: (name, why).
-pub const NOT_EXPRESSIBLE: [(&str, &str); 2] = [
-    (
-        "curvature-other-point",
-        "each body's curvature taken at the other body's contact point (the seed code's error): chosen inside contact detection (`geom::contact_curvatures`), which no input reaches; emulated outside the loop by `curvdem_lab::curvature_error` and caught by the HM chain reference (README's table: kn off by up to 19×). Every cross-check case has spheres only, whose stiffness takes the closed form without curvatures, so no case could catch it",
-    ),
-    (
-        "antoine-fit-as-printed",
-        "the Antoine et al. fit with the variable as printed, x = log10 β instead of (log10 β)² (ERRATA 4: α off by up to 3.3e-3 absolute): inside `special::ellipse_ratio`, which no input selects (`Method::Paper` is the corrected fit, run as `paper-fit`); caught by the kernels' reference vectors (`special_ellipse_ratio.rs`). Like `paper-fit` it enters only curved contacts, which no cross-check case has",
-    ),
+    Perturbation::CurvatureOtherPoint,
+    Perturbation::AntoineFitAsPrinted,
 ];
 
 /// Friction factor of [`Perturbation::Friction`].
@@ -96,6 +97,8 @@ impl Perturbation {
             Perturbation::History => "history-swapped",
             Perturbation::LateralServo => "lateral-servo-x1.05",
             Perturbation::LateralServoAxial => "lateral-servo-axial-x1.05",
+            Perturbation::CurvatureOtherPoint => "curvature-other-point",
+            Perturbation::AntoineFitAsPrinted => "antoine-fit-as-printed",
         }
     }
 
@@ -110,21 +113,19 @@ impl Perturbation {
             Perturbation::History => "tangential history in the other code's convention (force ↔ displacement)",
             Perturbation::LateralServo => "lateral walls' servo target σ0 × 1.05 (packing)",
             Perturbation::LateralServoAxial => "lateral walls' servo target σ0 × 1.05 in the axial phase only (packing)",
+            Perturbation::CurvatureOtherPoint => "each body's curvature at the other body's contact point (the seed code's error; curved chain)",
+            Perturbation::AntoineFitAsPrinted => "ellipse ratio from the Antoine fit with x = log10 β as printed (ERRATA 4; curved chain)",
         }
     }
 
     /// Parses `--perturb`: a variant's [`name`](Self::name), `all` (every variant of
-    /// [`VARIANTS`]) or a comma-separated list. A name of [`NOT_EXPRESSIBLE`] is refused with
-    /// its reason.
+    /// [`VARIANTS`]) or a comma-separated list.
     pub fn parse_list(s: &str) -> Result<Vec<Perturbation>> {
         let mut out = Vec::new();
         for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
             if part == "all" {
                 out.extend(VARIANTS);
                 continue;
-            }
-            if let Some((_, why)) = NOT_EXPRESSIBLE.iter().find(|(n, _)| *n == part) {
-                return Err(Error::input("--perturb", format!("`{part}` cannot be expressed through curvdem's inputs: {why}")));
             }
             match VARIANTS.iter().find(|v| v.name() == part) {
                 Some(v) => out.push(*v),
@@ -195,10 +196,59 @@ impl Perturbation {
         if self == Perturbation::LateralServo { LATERAL_SERVO_FACTOR * sigma0 } else { sigma0 }
     }
 
+    /// The points at which body `i`'s and body `j`'s curvatures are evaluated, given their
+    /// contact points: as they are, or — [`Perturbation::CurvatureOtherPoint`], wrong on
+    /// purpose — swapped.
+    pub fn curvature_points(self, point_i: Vec3, point_j: Vec3) -> (Vec3, Vec3) {
+        if self == Perturbation::CurvatureOtherPoint { (point_j, point_i) } else { (point_i, point_j) }
+    }
+
+    /// The curvatures handed to the elliptical kernel: `curv` as it is, or — for
+    /// [`Perturbation::AntoineFitAsPrinted`], wrong on purpose — those of an equivalent gap
+    /// whose kernel ratio is the as-printed fit's. The kernel reads the curvatures only through
+    /// `A + B` and `β = A/B` (eq. 17–25), so the gap `(ρI_i, ρII_i) = (2A', 2B')`, body `j` flat,
+    /// `ω = 0`, with `A' + B' = A + B` and `β'` the exact eq. 18 of `α = `
+    /// [`antoine_fit_as_printed`]`(β)` (`β' = −D2/(α² D1)` at `m = 1 − α²`, curvdem's accurate
+    /// `K, E`), makes curvdem's own kernel evaluate eq. 17–25 with the wrong `α`. Errors: the
+    /// curvatures out of the kernel's range (field named).
+    pub fn curvatures_for_ratio(self, curv: &ContactCurvatures) -> Result<ContactCurvatures> {
+        if self != Perturbation::AntoineFitAsPrinted {
+            return Ok(*curv);
+        }
+        let (a, b) = relative_curvatures(curv)?;
+        let alpha = antoine_fit_as_printed(a / b);
+        let m1 = alpha * alpha;
+        let m = 1.0 - m1;
+        let beta = if m > 0.0 {
+            let ke = elliptic_ke(m, Method::Accurate)?;
+            -ke.d2 / (m1 * ke.d1)
+        } else {
+            1.0
+        };
+        let b_eq = (a + b) / (1.0 + beta);
+        Ok(ContactCurvatures { rho1_i: 2.0 * beta * b_eq, rho2_i: 2.0 * b_eq, rho1_j: 0.0, rho2_j: 0.0, omega: 0.0 })
+    }
+
     /// The lateral walls' servo target, Pa, for the case's σ0 in the axial phase.
     pub fn lateral_servo_target_axial(self, sigma0: f64) -> f64 {
         if matches!(self, Perturbation::LateralServo | Perturbation::LateralServoAxial) { LATERAL_SERVO_FACTOR * sigma0 } else { sigma0 }
     }
+}
+
+/// Antoine et al. (2006) fit coefficients γ1…γ8 (paper Table 4).
+const ANTOINE_GAMMA: [f64; 8] = [0.40227436, 3.7491752e-2, 7.4855761e-4, 2.1667028e-6, 0.42678878, 4.2605401e-2, 9.0786922e-4, 2.7868927e-6];
+
+/// WRONG ON PURPOSE (the variant [`Perturbation::AntoineFitAsPrinted`]): the contact-ellipse
+/// ratio `α = β^γ(x)` of the Antoine et al. fit (paper eq. 28–29, Table 4) with
+/// `x = log10 β` as the paper prints it; the fit was made for `x = (log10 β)²` (ERRATA 4,
+/// applied in `curvdem_kernels::special::ellipse_ratio`): with the printed variable α is off by
+/// up to 3.3e-3 absolute (59 % relative) over `1 ≤ β ≤ 1e8`. Exact at `β = 1`.
+pub fn antoine_fit_as_printed(beta: f64) -> f64 {
+    let x = beta.log10();
+    let g = &ANTOINE_GAMMA;
+    let num = 1.0 + x * (g[0] + x * (g[1] + x * (g[2] + x * g[3])));
+    let den = 1.0 + x * (g[4] + x * (g[5] + x * (g[6] + x * g[7])));
+    beta.powf(-2.0 * num / (3.0 * den))
 }
 
 /// What one variant did to one case group.
@@ -274,7 +324,7 @@ pub fn write_table(out: &Path, quick: bool, groups: &[&'static str], s: &Study) 
     let _ = writeln!(md, "# Perturbation study of the cross-check\n");
     let _ = writeln!(
         md,
-        "Generated by `curvdem crosscheck{} --perturb all`. Each variant is applied to curvdem's inputs only (the law, the wall law, the loop's parameters, the servo target; `harness/src/perturb.rs`); YADE and LIGGGHTS run once. A check *catches* a variant when it passes unperturbed and fails with the variant. Unperturbed run: {}.\n",
+        "Generated by `curvdem crosscheck{} --perturb all`. Each variant is applied to curvdem's side only: its inputs (the law, the wall law, the loop's parameters, the servo target) or, for `curvature-other-point` and `antoine-fit-as-printed`, the step of the curved case's assembly of curvdem's contact chain where it acts (`harness/src/perturb.rs`); YADE and LIGGGHTS run once. A check *catches* a variant when it passes unperturbed and fails with the variant. Unperturbed run: {}.\n",
         if quick { " --quick" } else { "" },
         if s.baseline_failures.is_empty() { "every check passes".to_string() } else { format!("{} failures (the study is not valid for the checks concerned): {}", s.baseline_failures.len(), s.baseline_failures.join("; ")) }
     );
@@ -295,28 +345,17 @@ pub fn write_table(out: &Path, quick: bool, groups: &[&'static str], s: &Study) 
         let caught = rs.iter().any(CaseResult::caught);
         let _ = writeln!(md, " {} |", if caught { "yes" } else { "**NO**" });
     }
-    for (n, _) in NOT_EXPRESSIBLE {
-        let _ = write!(md, "| `{n}` | not expressible through curvdem's inputs (below) |");
-        for g in groups {
-            let _ = write!(md, " - |");
-            let _ = writeln!(csv, "{n},{g},0,0,false,\"not run: not expressible through curvdem's inputs\"");
-        }
-        let _ = writeln!(md, " **NO** (not run) |");
-    }
     let _ = writeln!(md, "\nCells: checks that catch the variant / checks of the case group.\n");
     let uncaught = s.uncaught();
-    if !uncaught.is_empty() || !NOT_EXPRESSIBLE.is_empty() {
+    if !uncaught.is_empty() {
         let _ = writeln!(md, "## Not caught\n");
         for v in &uncaught {
             let _ = writeln!(md, "- `{}` ({}): no check fails.{}", v.name(), v.description(), match v {
-                Perturbation::PaperFit => " The approximations enter only the elliptical kernel of curved (non-spherical) Hertz–Mindlin contacts; every cross-check case has spheres, whose stiffness is the closed form (eq. 3–4), so curvdem's outputs are bit-identical. A defect of the cross-check's coverage: no case has a non-spherical contact. In the loop a curved contact's Kn moves by 1.2e-6 between the two methods (`kernels/tests/dem_contact_law.rs`), far below any cross-code tolerance of a packing.",
+                Perturbation::PaperFit | Perturbation::CurvatureOtherPoint | Perturbation::AntoineFitAsPrinted => " The variant acts only in curved (non-spherical) Hertz–Mindlin contacts, which only the curved case has; its chain checks did not fail.",
                 Perturbation::History => " Expected from case 1's HM tangential path (its hold stages change δ at a fixed tangential state).",
                 Perturbation::LateralServoAxial => " The packing's σlat/σ0 checks (curvdem's lateral stress in shear against YADE's and LIGGGHTS') did not fail.",
                 _ => "",
             });
-        }
-        for (n, why) in NOT_EXPRESSIBLE {
-            let _ = writeln!(md, "- `{n}`: {why}.");
         }
         md.push('\n');
     }
@@ -358,10 +397,11 @@ mod tests {
     }
 
     #[test]
-    fn parses_names_and_refuses_the_inexpressible() {
+    fn parses_names() {
         assert_eq!(Perturbation::parse_list("all").unwrap(), VARIANTS.to_vec());
         assert_eq!(Perturbation::parse_list("paper-fit, friction-x1.2").unwrap(), vec![Perturbation::PaperFit, Perturbation::Friction]);
-        assert!(Perturbation::parse_list("curvature-other-point").unwrap_err().to_string().contains("cannot be expressed"));
+        assert_eq!(Perturbation::parse_list("curvature-other-point,antoine-fit-as-printed").unwrap(), vec![Perturbation::CurvatureOtherPoint, Perturbation::AntoineFitAsPrinted]);
+        assert!(Perturbation::parse_list("").unwrap_err().to_string().contains("no variant"));
         assert!(Perturbation::parse_list("mu").unwrap_err().to_string().contains("valid: all"));
     }
 

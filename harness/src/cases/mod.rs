@@ -6,6 +6,7 @@
 //! one way: `mod.rs` → the code files → `spec.rs` → `crate::codes` and the shared modules.
 
 pub mod cost;
+pub mod curved;
 pub mod impact;
 pub mod packing;
 pub mod rolling;
@@ -35,7 +36,7 @@ pub fn run_all(out: &Path, quick: bool) -> Result<Outcome> {
 }
 
 /// The case groups, by the name `--case` takes.
-pub const CASES: [&str; 5] = ["two-sphere", "impact", "rolling", "cost", "packing"];
+pub const CASES: [&str; 6] = ["two-sphere", "impact", "rolling", "curved", "cost", "packing"];
 
 /// Runs the case groups named in `only` (all when empty) into `out` and writes the report.
 pub fn run_selected(out: &Path, quick: bool, only: &[String]) -> Result<Outcome> {
@@ -86,6 +87,10 @@ pub fn run_selected_with(out: &Path, report_dir: &Path, quick: bool, only: &[Str
     let c5 = if want("rolling") { rolling::run(out, quick, pert) } else { Default::default() };
     done("rolling", t, c5.checks.len(), c5.errors.len());
     errors.extend(c5.errors.iter().map(|e| ("rolling", e.clone())));
+    let t = case("curved");
+    let c6 = if want("curved") { curved::run(out, quick, pert) } else { Default::default() };
+    done("curved", t, c6.checks.len(), c6.errors.len());
+    errors.extend(c6.errors.iter().map(|e| ("curved", e.clone())));
     let t = case("cost");
     let c4 = if want("cost") { cost::run(out, quick, pert) } else { Default::default() };
     done("cost", t, c4.checks.len(), c4.errors.len());
@@ -94,14 +99,14 @@ pub fn run_selected_with(out: &Path, report_dir: &Path, quick: bool, only: &[Str
     let c3 = if want("packing") { packing::run(out, quick, pert) } else { Default::default() };
     done("packing", t, c3.checks.len(), c3.errors.len());
     errors.extend(c3.errors.iter().map(|e| ("packing", e.clone())));
-    let tagged: Vec<(&'static str, Check)> = [("two-sphere", &c1.checks), ("impact", &c2.checks), ("rolling", &c5.checks), ("packing", &c3.checks), ("cost", &c4.checks)]
+    let tagged: Vec<(&'static str, Check)> = [("two-sphere", &c1.checks), ("impact", &c2.checks), ("rolling", &c5.checks), ("curved", &c6.checks), ("packing", &c3.checks), ("cost", &c4.checks)]
         .into_iter()
         .flat_map(|(g, cs)| cs.iter().map(move |c| (g, c.clone())))
         .collect();
     let checks: Vec<Check> = tagged.iter().map(|(_, c)| c.clone()).collect();
     let diffs: Vec<Difference> = c1.differences.iter().chain(&c2.differences).chain(&c5.differences).cloned().collect();
-    let wall: Vec<(String, f64)> = c1.wall.iter().chain(&c2.wall).chain(&c5.wall).chain(&c3.wall).cloned().collect();
-    let body = format!("{}{}{}{}{}", c1.markdown, c2.markdown, c5.markdown, c3.markdown, c4.markdown);
+    let wall: Vec<(String, f64)> = c1.wall.iter().chain(&c2.wall).chain(&c5.wall).chain(&c6.wall).chain(&c3.wall).cloned().collect();
+    let body = format!("{}{}{}{}{}{}", c1.markdown, c2.markdown, c5.markdown, c6.markdown, c3.markdown, c4.markdown);
     let error_lines: Vec<String> = errors.iter().map(|(_, e)| e.clone()).collect();
     crate::report::write(report_dir, quick, &checks, &diffs, &error_lines, &body, &wall, pert)?;
     let mut failures = error_lines;
