@@ -66,7 +66,7 @@ fn wrong_variants_fail_case_1_checks() {
 #[test]
 fn paper_fit_is_invisible_to_sphere_cases() {
     // The printed approximations enter only curved contacts: sphere results are bit-identical,
-    // which is why the study reports this variant as not caught by the cross-check.
+    // which is why only case 6 (the curved chain, below) can catch this variant.
     let c = normal_sweep(ContactLaw::HM_QUARTZ, 7);
     let a = run_sweep_with(&c, TangentialHistory::Force, Perturbation::None).unwrap();
     let b = run_sweep_with(&c, TangentialHistory::Force, Perturbation::PaperFit).unwrap();
@@ -106,3 +106,31 @@ fn packing_lateral_stress_check_catches_the_axial_servo_target() {
     assert!(!lat(&bad).pass() && lat(&bad).value > 0.03, "{:?}", lat(&bad));
 }
 
+/// Case 6 (the Hertz–Mindlin chain of curved contacts; curvdem only, no external program):
+/// every chain check passes for curvdem as it is, and fails for each of the three variants that
+/// act only in curved contacts — `paper-fit` (`Method::Paper`: kn off by 1.1e-5–1.5e-5 against
+/// tolerances 1.5e-7–5e-6), `curvature-other-point` (each body's curvature at the other body's
+/// contact point: ρ off by 9e-3–2.8, kn by 4e-3–0.12) and `antoine-fit-as-printed` (ERRATA 4:
+/// kn off by 1.1e-4–4.5e-3 outside the near-circular group). Contact detection is the same in
+/// all four runs.
+#[test]
+fn curved_chain_checks_catch_the_curved_variants() {
+    use curvdem_harness::cases::curved::{checks, measure, spec};
+    let pairs = spec::pairs().unwrap();
+    assert_eq!(pairs.len(), spec::UNIT_KEPT + spec::DEM_ROWS);
+    let run = |p: Perturbation| checks(&pairs, &measure(&pairs, p));
+    let base = run(Perturbation::None);
+    assert_eq!(base.len(), 4 * 9);
+    let failing: Vec<String> = base.iter().filter(|c| !c.pass()).map(|c| c.failure_line()).collect();
+    assert!(failing.is_empty(), "unperturbed: {failing:?}");
+    for (p, quantity) in [(Perturbation::PaperFit, "kn"), (Perturbation::CurvatureOtherPoint, "ρI"), (Perturbation::AntoineFitAsPrinted, "kn")] {
+        let var = run(p);
+        let caught: Vec<&str> = var.iter().filter(|c| !c.pass()).map(|c| c.case.as_str()).collect();
+        assert!(!caught.is_empty(), "{} caught by no chain check", p.name());
+        let by_quantity = var.iter().filter(|c| c.quantity.starts_with(quantity) && !c.pass()).count();
+        assert!(by_quantity >= 3, "{}: only {by_quantity} groups fail {quantity}: {var:?}", p.name());
+        for (b, v) in base.iter().zip(&var).filter(|(b, _)| b.quantity.starts_with('δ') || b.quantity.starts_with("normal") || b.quantity.starts_with("surface")) {
+            assert_eq!(b.value, v.value, "{} changed contact detection: {}", p.name(), b.quantity);
+        }
+    }
+}

@@ -405,6 +405,43 @@ mod tests {
         assert!(Perturbation::parse_list("mu").unwrap_err().to_string().contains("valid: all"));
     }
 
+    /// The as-printed fit agrees with the kernels' corrected one at β = 1 and departs from it
+    /// by ERRATA 4's 3.3e-3 at most over 1 ≤ β ≤ 1e8 (so the variant is the printed formula,
+    /// not another error).
+    #[test]
+    fn as_printed_fit_departs_as_erratum_4_says() {
+        use curvdem_kernels::special::ellipse_ratio;
+        assert_eq!(antoine_fit_as_printed(1.0), 1.0);
+        let mut worst = 0.0f64;
+        for k in 0..=800 {
+            let beta = 10f64.powf(k as f64 / 100.0);
+            let good = ellipse_ratio(beta, Method::Paper).unwrap().alpha;
+            worst = worst.max((antoine_fit_as_printed(beta) - good).abs());
+        }
+        assert!(worst > 3.0e-3 && worst < 3.5e-3, "{worst:e}");
+    }
+
+    /// The equivalent gap of `antoine-fit-as-printed` makes curvdem's own elliptical kernel
+    /// use the as-printed α, with A + B kept; every other variant hands the curvatures on.
+    #[test]
+    fn equivalent_gap_carries_the_as_printed_ratio() {
+        use curvdem_kernels::phys::hertz_mindlin_elliptic;
+        let q = ElasticMaterial::QUARTZ;
+        for c in [
+            ContactCurvatures { rho1_i: 3000.0, rho2_i: 1000.0, rho1_j: 2500.0, rho2_j: 500.0, omega: 0.7 },
+            ContactCurvatures { rho1_i: 5000.0, rho2_i: 10.0, rho1_j: 0.0, rho2_j: 0.0, omega: 0.0 },
+            ContactCurvatures { rho1_i: 2000.0, rho2_i: 1999.0, rho1_j: 2000.0, rho2_j: 2000.0, omega: 0.3 },
+        ] {
+            let (a, b) = relative_curvatures(&c).unwrap();
+            let e = Perturbation::AntoineFitAsPrinted.curvatures_for_ratio(&c).unwrap();
+            let (ae, be) = relative_curvatures(&e).unwrap();
+            assert!(((ae + be) / (a + b) - 1.0).abs() < 1e-14);
+            let alpha = hertz_mindlin_elliptic(&e, 1e-6, &q, &q, Method::Accurate).unwrap().alpha;
+            assert!((alpha - antoine_fit_as_printed(a / b)).abs() < 1e-13, "{alpha} {}", antoine_fit_as_printed(a / b));
+            assert_eq!(Perturbation::PaperFit.curvatures_for_ratio(&c).unwrap(), c);
+        }
+    }
+
     fn outcome(checks: Vec<(&'static str, Check)>, errors: Vec<(&'static str, String)>) -> RunRecord {
         RunRecord { checks, errors }
     }
