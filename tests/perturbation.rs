@@ -109,7 +109,7 @@ fn packing_lateral_stress_check_catches_the_axial_servo_target() {
 /// Case 6 (the Hertz–Mindlin chain of curved contacts; curvdem only, no external program):
 /// every chain check passes for curvdem as it is, and fails for each of the three variants that
 /// act only in curved contacts — `paper-fit` (`Method::Paper`: kn off by 1.1e-5–1.5e-5 against
-/// tolerances 1.5e-7–5e-6), `curvature-other-point` (each body's curvature at the other body's
+/// tolerances 2e-7–5e-6), `curvature-other-point` (each body's curvature at the other body's
 /// contact point: ρ off by 9e-3–2.8, kn by 4e-3–0.12) and `antoine-fit-as-printed` (ERRATA 4:
 /// kn off by 1.1e-4–4.5e-3 outside the near-circular group). Contact detection is the same in
 /// all four runs.

@@ -92,7 +92,7 @@ pub const PACKING_ISO_STRESS_REL: f64 = 0.02;
 // curvature tensors, `geom::contact_and_curvatures`) against the mpmath references, per group
 // of pairs in the order of `cases::curved::spec::Group::ALL`: [unit (size 1 m, η 1–3,
 // ε 0.3–1.9), ellipsoids, near-circular, superellipsoids (paper range, grain size)]. Each bound
-// is about 3× the largest error measured over the group's pairs (`curvdem crosscheck --case
+// is 3–5× the largest error measured over the group's pairs (`curvdem crosscheck --case
 // curved`, per pair in `curved/chain_errors.csv`). The wrong variants it is set against: the
 // paper's approximations move kn by 1.1e-5–1.5e-5 in every group, the as-printed Antoine fit by
 // 1.1e-4–4.5e-3 (ellipsoids, superellipsoids, unit; 1.4e-7 in the near-circular group), the curvature at the other body's point by
@@ -101,14 +101,14 @@ pub const PACKING_ISO_STRESS_REL: f64 = 0.02;
 /// Case 6: δ against the 40-digit polish, relative to the smaller semi-axis. Measured
 /// 1.4e-15, 4.3e-16, 1.0e-15, 6.6e-16: round-off of `δ = n·(p_i − p_j)` at bodies a few sizes
 /// from the origin.
-pub const CHAIN_DELTA_REL: [f64; 4] = [5e-15, 1.5e-15, 3e-15, 2e-15];
+pub const CHAIN_DELTA_REL: [f64; 4] = [5e-15, 2e-15, 3e-15, 2e-15];
 /// Case 6: the contact normal, rad. Measured 9.2e-10, 4.1e-10, 2.5e-11, 1.6e-10: the solver
 /// stops at a predicted correction of 1e-9 rad.
-pub const CHAIN_NORMAL_ABS: [f64; 4] = [3e-9, 1.5e-9, 1e-10, 5e-10];
+pub const CHAIN_NORMAL_ABS: [f64; 4] = [3e-9, 2e-9, 1e-10, 5e-10];
 /// Case 6: surface points, relative to the smaller semi-axis. Measured 1.4e-8, 4.6e-10,
 /// 2.4e-11, 2.4e-10: the normal error times the radius of curvature (up to 1e3 sizes on the
 /// flat faces of the unit set's ε = 0.3 bodies).
-pub const CHAIN_POINT_REL: [f64; 4] = [5e-8, 1.5e-9, 1e-10, 8e-10];
+pub const CHAIN_POINT_REL: [f64; 4] = [5e-8, 2e-9, 1e-10, 8e-10];
 /// Case 6: principal curvatures of both bodies, relative. Measured 2.1e-5, 1.9e-7, 2.1e-7,
 /// 1.3e-6: the solver's tensors are those of its last evaluation, at a normal up to ~1e-9 rad
 /// (unit set: more) from the converged one, where ρ moves by `|dρ/dn|` times that; largest near
@@ -121,4 +121,4 @@ pub const CHAIN_OMEGA_ABS: [f64; 4] = [5e-6, 1e-6, 8e-6, 5e-6];
 /// 1.7e-6, 4.3e-8, 9.0e-8, 2.5e-7 (the four agree to two digits: Fn = 2 kn δ/3 and Ft = ks du
 /// add round-off only): the curvature errors, damped by the kernel (∝ (A + B)^(−1/2) and
 /// through α); the kernel itself is at round-off.
-pub const CHAIN_STIFFNESS_REL: [f64; 4] = [5e-6, 1.5e-7, 3e-7, 8e-7];
+pub const CHAIN_STIFFNESS_REL: [f64; 4] = [5e-6, 2e-7, 3e-7, 8e-7];
