@@ -30,7 +30,7 @@ enum Command {
         /// The CI variant (shorter paths, fewer points).
         #[arg(long)]
         quick: bool,
-        /// Run only these case groups (repeatable): two-sphere, impact, rolling, cost, packing. Default: all.
+        /// Run only these case groups (repeatable): two-sphere, impact, rolling, curved, cost, packing. Default: all.
         #[arg(long = "case")]
         cases: Vec<String>,
         /// The perturbation study: run curvdem deliberately wrong (a variant name, a
