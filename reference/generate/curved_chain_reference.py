@@ -2,7 +2,7 @@
 """Reference contacts and their whole Hertz-Mindlin chain for ellipsoid and superellipsoid
 pairs of the paper's shape range (aspect ratio eta 1-1.5, blockiness eps 0.5-1.4) at DEM
 grain size (r ~ 0.35 mm) and DEM overlaps (delta/r 3e-4 - 1e-2): ellipsoids, near-spherical
-bodies with near-circular contacts (beta - 1 from ~1e-16 to 1e-2, both branches of the
+bodies with near-circular contacts (beta - 1 from ~5e-17 to 4e-2, both branches of the
 kernels' ellipse ratio), blocky and pointed superellipsoids, a sphere against each kind.
 Complements contact_reference.csv / contact_chain.csv (bodies of size 1 m, eps 0.3-1.9,
 eta 1-3), which have no near-circular contact and no ellipsoid with three distinct axes.

@@ -11,7 +11,7 @@
 //!   `Fn = 2 kn δ/3`, Hertz's `Fn ∝ δ^{3/2}` at fixed curvatures.
 //! * `dem`: the 32 pairs of `reference/vectors/curved_chain.csv` (the paper's range, η 1–1.5,
 //!   ε 0.5–1.4, at grain size r ≈ 0.35 mm and δ/r 3e-4–1e-2: ellipsoids with three distinct
-//!   axes, near-spherical bodies with near-circular contacts, β − 1 from 5e-17 to 2.5e-2,
+//!   axes, near-spherical bodies with near-circular contacts, β − 1 from 5e-17 to 4.4e-2,
 //!   blocky and pointed superellipsoids, spheres against each; contact by construction and
 //!   40-digit polish, curvatures, ω, α, Fn, kn, ks at 34–40 digits,
 //!   `reference/generate/curved_chain_reference.py`).
@@ -93,7 +93,7 @@ impl Group {
         match self {
             Group::Unit => "`contact_chain.csv`: size 1 m, η 1–3, ε 0.3–1.9",
             Group::Ellipsoids => "`curved_chain.csv`: ellipsoids (three axes, spheroids, a sphere), r ≈ 0.35 mm",
-            Group::NearCircular => "`curved_chain.csv`: near-spherical bodies, β − 1 from 5e-17 to 2.5e-2",
+            Group::NearCircular => "`curved_chain.csv`: near-spherical bodies, β − 1 from 5e-17 to 4.4e-2",
             Group::Superellipsoids => "`curved_chain.csv`: blocky (ε ≥ 0.5) and pointed (ε ≤ 1.4) superellipsoids, η ≤ 1.5",
         }
     }
