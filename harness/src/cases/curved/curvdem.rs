@@ -36,7 +36,9 @@ pub struct Chain {
 }
 
 /// curvdem's chain for `pair`, Hertz–Mindlin quartz with the accurate kernels, the project's
-/// default curvature regularisation, read through `pert`.
+/// default curvature regularisation, read through `pert`; a cold solve (`WarmStart::default()`,
+/// as for a pair's first contact in the step). Errors: a kernel's error (field named), or no
+/// contact found.
 pub fn run(pair: &Pair, pert: Perturbation) -> Result<Chain> {
     let params = pert.params(Params { model: ContactLaw::hertz_mindlin(MATERIAL), friction: FRICTION, normal_damping: 0.0, ..Params::default() });
     let (si, pi, sj, pj) = (&pair.shape_i, &pair.pose_i, &pair.shape_j, &pair.pose_j);
