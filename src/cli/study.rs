@@ -6,7 +6,9 @@ use std::path::PathBuf;
 use curvdem_lab::specimen::Group;
 use curvdem_lab::study::dt::{self, DtStudy};
 use curvdem_lab::study::method::{self, MethodStudy};
+use curvdem_lab::study::scaling::{self, ScalingStudy};
 use curvdem_lab::study::solver::{self, SolverStudy};
+use curvdem_lab::triaxial::ModelName;
 
 use crate::cli::error::Result;
 
@@ -31,6 +33,47 @@ pub enum StudyCommand {
     /// per 1 % of axial strain of each. Writes method_study.csv, method_curves.csv and
     /// method_*.svg into --out.
     Method(MethodArgs),
+    /// Cost and memory against the number of particles: a dense lattice state built directly
+    /// (no preparation) for each N, stepped with each model; CPU per step, per particle-step
+    /// and per contact-step, contacts and neighbour pairs, the world's heap bytes and the
+    /// resident-set change per particle, and the fitted exponent of the cost in N. Writes
+    /// scaling_study.csv, scaling_fit.csv and scaling_*.svg into --out.
+    Scaling(ScalingArgs),
+}
+
+/// Flags of `curvdem study scaling`.
+#[derive(clap::Args, Debug)]
+pub struct ScalingArgs {
+    /// Particle groups (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "G1,G3")]
+    pub groups: Vec<String>,
+    /// Contact models (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "HM,LS1")]
+    pub models: Vec<String>,
+    /// Particle counts (comma-separated, each in [8, 200000]).
+    #[arg(long, value_delimiter = ',', default_value = "500,1000,2000,5000,10000,20000,50000")]
+    pub sizes: Vec<usize>,
+    /// Particle-steps timed per run (steps = particle_steps / N within [min_steps, max_steps]).
+    #[arg(long, default_value_t = 2_000_000)]
+    pub particle_steps: u64,
+    /// Fewest timed steps per run.
+    #[arg(long, default_value_t = 20)]
+    pub min_steps: u64,
+    /// Most timed steps per run.
+    #[arg(long, default_value_t = 2000)]
+    pub max_steps: u64,
+    /// Untimed steps before the timed ones.
+    #[arg(long, default_value_t = 3)]
+    pub warmup: u64,
+    /// Seed of the shapes, orientations and jitter.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Where the CSV and SVG files go.
+    #[arg(long, default_value = "reference/charts")]
+    pub out: PathBuf,
+    /// No progress lines.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// Flags of `curvdem study method`.
@@ -212,6 +255,29 @@ pub fn run(c: StudyCommand) -> Result<()> {
             let t0 = std::time::Instant::now();
             let rep = method::run(&s)?;
             for p in method::write(&rep, &a.out)? {
+                println!("wrote {}", p.display());
+            }
+            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            Ok(())
+        }
+        StudyCommand::Scaling(a) => {
+            let s = ScalingStudy {
+                groups: a.groups.iter().map(|g| Group::parse(g)).collect::<Result<_, _>>()?,
+                models: a.models.iter().map(|m| ModelName::parse(m)).collect::<Result<_, _>>()?,
+                sizes: a.sizes,
+                particle_steps: a.particle_steps,
+                min_steps: a.min_steps,
+                max_steps: a.max_steps,
+                warmup: a.warmup,
+                seed: a.seed,
+                quiet: a.quiet,
+            };
+            let t0 = std::time::Instant::now();
+            let rep = scaling::run(&s)?;
+            for f in &rep.fits {
+                println!("{} {}: CPU per step ∝ N^{:.3} (least squares on log–log, {} points)", f.group, f.model, f.timing_exponent_step, f.points);
+            }
+            for p in scaling::write(&rep, &a.out)? {
                 println!("wrote {}", p.display());
             }
             println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());

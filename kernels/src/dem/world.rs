@@ -327,6 +327,29 @@ impl World {
     /// [`separation_certificate`]; empty before the first step).
     pub fn motion(&self) -> &[f64] { &self.motion }
 
+    /// Bytes of heap the world holds, from the vectors' capacities × their element sizes (no
+    /// allocator hooks, so allocator overhead and padding between blocks are not counted):
+    /// the per-particle arrays, the motion bounds, the neighbour list's pairs and reference
+    /// positions, the pair states, the contact and wall-contact records, the step's scratch
+    /// buffers, and the wall states (by length: their vectors are the law module's). Not
+    /// counted: the neighbour list's private build buffers (cell index, ordering and rows, of
+    /// the order of 4 bytes × (particles + cells + pairs)), and the `World` struct itself.
+    pub fn heap_bytes(&self) -> usize {
+        use core::mem::size_of;
+        fn cap<T>(v: &Vec<T>) -> usize { v.capacity() * size_of::<T>() }
+        fn ws(w: &WallStates) -> usize {
+            core::mem::size_of_val(w.histories()) + core::mem::size_of_val(w.rolling_torques())
+        }
+        let s = &self.scratch;
+        cap(&self.shape) + cap(&self.is_sphere) + cap(&self.radius) + cap(&self.size) + cap(&self.mass)
+            + cap(&self.inertia) + cap(&self.pos) + cap(&self.vel) + cap(&self.omega) + cap(&self.orient)
+            + cap(&self.angmom) + cap(&self.motion) + cap(&self.nl.pairs) + cap(&self.nl.ref_pos)
+            + cap(&self.hist) + ws(&self.wall_state) + cap(&self.contacts) + cap(&self.wall_contacts)
+            + cap(&s.force) + cap(&s.torque) + cap(&s.hist) + cap(&s.hist_swap) + ws(&s.wall_state)
+            + cap(&s.contacts) + cap(&s.wall_contacts) + cap(&s.dt_mass) + cap(&s.pos) + cap(&s.vel)
+            + cap(&s.omega) + cap(&s.orient) + cap(&s.angmom) + cap(&s.motion)
+    }
+
     /// Sets every particle's velocity and angular velocity to zero (the paper's energy
     /// dissipation during specimen generation).
     pub fn zero_velocities(&mut self) {

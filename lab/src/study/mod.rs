@@ -5,6 +5,7 @@
 
 pub mod dt;
 pub mod method;
+pub mod scaling;
 pub mod solver;
 
 /// CPU time of the calling thread, s: the first field of `/proc/thread-self/schedstat` (ns on
