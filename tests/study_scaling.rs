@@ -13,7 +13,7 @@ use curvdem_lab::study::scaling::{self, ScalingRow, ScalingStudy};
 use curvdem_lab::triaxial::ModelName;
 
 fn tiny() -> ScalingStudy {
-    ScalingStudy { sizes: vec![27, 64], particle_steps: 640, min_steps: 5, max_steps: 20, warmup: 2, quiet: true, ..ScalingStudy::default() }
+    ScalingStudy { sizes: vec![27, 64], steps: 5, particle_steps: 640, max_repeats: 3, warmup: 2, quiet: true, ..ScalingStudy::default() }
 }
 
 /// The row without its measured columns.
@@ -130,8 +130,10 @@ fn bad_inputs_are_refused_naming_the_field() {
     assert!(e.contains("sizes") && e.contains("8 <= N <= 200000"), "{e}");
     let e = ScalingStudy { sizes: vec![300_000], ..d.clone() }.validate().unwrap_err().to_string();
     assert!(e.contains("sizes") && e.contains("300000"), "{e}");
-    let e = ScalingStudy { min_steps: 3000, ..d.clone() }.validate().unwrap_err().to_string();
-    assert!(e.contains("min_steps"), "{e}");
+    let e = ScalingStudy { max_repeats: 0, ..d.clone() }.validate().unwrap_err().to_string();
+    assert!(e.contains("max_repeats") && e.contains("1 <= max_repeats <= 10000"), "{e}");
+    let e = ScalingStudy { steps: 0, ..d.clone() }.validate().unwrap_err().to_string();
+    assert!(e.contains("steps") && e.contains("1 <= steps"), "{e}");
     let e = ScalingStudy { warmup: 0, ..d.clone() }.validate().unwrap_err().to_string();
     assert!(e.contains("warmup"), "{e}");
     let e = ScalingStudy { sizes: vec![], ..d }.validate().unwrap_err().to_string();

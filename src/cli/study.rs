@@ -53,15 +53,15 @@ pub struct ScalingArgs {
     /// Particle counts (comma-separated, each in [8, 200000]).
     #[arg(long, value_delimiter = ',', default_value = "500,1000,2000,5000,10000,20000,50000")]
     pub sizes: Vec<usize>,
-    /// Particle-steps timed per run (steps = particle_steps / N within [min_steps, max_steps]).
+    /// Timed steps of one repeat (the same at every N).
+    #[arg(long, default_value_t = 20)]
+    pub steps: u64,
+    /// Particle-steps timed per N (repeats = particle_steps / (N steps), at least 1).
     #[arg(long, default_value_t = 2_000_000)]
     pub particle_steps: u64,
-    /// Fewest timed steps per run.
-    #[arg(long, default_value_t = 20)]
-    pub min_steps: u64,
-    /// Most timed steps per run.
-    #[arg(long, default_value_t = 2000)]
-    pub max_steps: u64,
+    /// Most repeats per N.
+    #[arg(long, default_value_t = 1000)]
+    pub max_repeats: u64,
     /// Untimed steps before the timed ones.
     #[arg(long, default_value_t = 3)]
     pub warmup: u64,
@@ -265,9 +265,9 @@ pub fn run(c: StudyCommand) -> Result<()> {
                 groups: a.groups.iter().map(|g| Group::parse(g)).collect::<Result<_, _>>()?,
                 models: a.models.iter().map(|m| ModelName::parse(m)).collect::<Result<_, _>>()?,
                 sizes: a.sizes,
+                steps: a.steps,
                 particle_steps: a.particle_steps,
-                min_steps: a.min_steps,
-                max_steps: a.max_steps,
+                max_repeats: a.max_repeats,
                 warmup: a.warmup,
                 seed: a.seed,
                 quiet: a.quiet,

@@ -13,10 +13,11 @@
 //! `o + 2√3 JITTER a` (≈ 2.7 % of r), below the loop's overlap watchdog. Seconds at N = 50 000.
 //!
 //! The world is stepped `warmup` steps (the neighbour list and the contacts are built, the
-//! histories started), then `steps(N)` steps timed with the thread's CPU time
-//! ([`super::CpuClock`]); per step, per particle-step and per contact-step (`dem::StepStats`).
-//! The counts of contacts, wall contacts and neighbour-list pairs are those after the timed
-//! steps. The memory is [`curvdem_kernels::dem::World::heap_bytes`] (capacity-based, the
+//! histories started), then `steps` steps (the same at every N: the built state relaxes, and
+//! every N is timed at the same age) timed with the thread's CPU time ([`super::CpuClock`]);
+//! at small N the whole is repeated from the build until about `particle_steps` are timed.
+//! Per step, per particle-step and per contact-step (`dem::StepStats`). The counts of contacts,
+//! wall contacts and neighbour-list pairs are those after the timed steps. The memory is [`curvdem_kernels::dem::World::heap_bytes`] (capacity-based, the
 //! deterministic column) and, measured, the change of the process's resident set (VmRSS of
 //! `/proc/self/status`) from before the build to after the timed steps, and the peak (VmHWM).
 //! The exponent of the cost is the least-squares slope of log(CPU per step) on log N.
@@ -58,13 +59,15 @@ pub struct ScalingStudy {
     pub models: Vec<ModelName>,
     /// Particle counts, each in [`N_RANGE`] (default 500 … 50 000).
     pub sizes: Vec<usize>,
-    /// Particle-steps timed per run: `steps(N) = clamp(⌈particle_steps / N⌉, min_steps,
-    /// max_steps)`, in [1, 1e9] (default 2 000 000).
+    /// Timed steps of one repeat, in [1, 1e6] (default 20: the same at every N, so that every
+    /// N is timed on a state of the same age).
+    pub steps: u64,
+    /// Particle-steps timed per run, in [1, 1e10] (default 2 000 000): the run repeats the
+    /// build, warm-up and timed steps `repeats(N) = clamp(⌈particle_steps / (N steps)⌉, 1,
+    /// max_repeats)` times.
     pub particle_steps: u64,
-    /// Fewest timed steps, in [1, max_steps] (default 20).
-    pub min_steps: u64,
-    /// Most timed steps, in [min_steps, 1e6] (default 2000).
-    pub max_steps: u64,
+    /// Most repeats, in [1, 10 000] (default 1000).
+    pub max_repeats: u64,
     /// Untimed steps before, in [1, 1000] (default 3).
     pub warmup: u64,
     /// Seed of the shapes, orientations and jitter.
@@ -79,9 +82,9 @@ impl Default for ScalingStudy {
             groups: vec![Group::G1, Group::G3],
             models: vec![ModelName::HM, ModelName::LS1],
             sizes: vec![500, 1000, 2000, 5000, 10_000, 20_000, 50_000],
+            steps: 20,
             particle_steps: 2_000_000,
-            min_steps: 20,
-            max_steps: 2000,
+            max_repeats: 1000,
             warmup: 3,
             seed: 1,
             quiet: false,
@@ -99,15 +102,15 @@ impl ScalingStudy {
         for &n in &self.sizes {
             if !(lo..=hi).contains(&n) { return Err(Error::range("sizes", n, format!("{lo} <= N <= {hi}"))); }
         }
-        if !(1..=1_000_000_000).contains(&self.particle_steps) { return Err(Error::range("particle_steps", self.particle_steps, "1 <= particle_steps <= 1e9")); }
-        if !(1..=1_000_000).contains(&self.max_steps) { return Err(Error::range("max_steps", self.max_steps, "1 <= max_steps <= 1e6")); }
-        if !(1..=self.max_steps).contains(&self.min_steps) { return Err(Error::range("min_steps", self.min_steps, format!("1 <= min_steps <= max_steps ({})", self.max_steps))); }
+        if !(1..=1_000_000).contains(&self.steps) { return Err(Error::range("steps", self.steps, "1 <= steps <= 1e6")); }
+        if !(1..=10_000_000_000).contains(&self.particle_steps) { return Err(Error::range("particle_steps", self.particle_steps, "1 <= particle_steps <= 1e10")); }
+        if !(1..=10_000).contains(&self.max_repeats) { return Err(Error::range("max_repeats", self.max_repeats, "1 <= max_repeats <= 10000")); }
         if !(1..=1000).contains(&self.warmup) { return Err(Error::range("warmup", self.warmup, "1 <= warmup <= 1000")); }
         Ok(())
     }
 
-    /// Timed steps at `n` particles.
-    pub fn steps(&self, n: usize) -> u64 { self.particle_steps.div_ceil(n as u64).clamp(self.min_steps, self.max_steps) }
+    /// Repeats at `n` particles.
+    pub fn repeats(&self, n: usize) -> u64 { self.particle_steps.div_ceil(n as u64 * self.steps).clamp(1, self.max_repeats) }
 }
 
 /// One run. The columns up to `heap_bytes_per_particle` are deterministic; the `timing_*`
@@ -124,8 +127,10 @@ pub struct ScalingRow {
     pub dt: f64,
     /// Untimed steps before.
     pub warmup: u64,
-    /// Timed steps.
+    /// Timed steps of one repeat.
     pub steps: u64,
+    /// Repeats (each from the build; the counts are the same bits in every repeat).
+    pub repeats: u64,
     /// Particle–particle contacts after the timed steps.
     pub contacts: usize,
     /// Mean coordination 2 contacts / N.
@@ -134,7 +139,7 @@ pub struct ScalingRow {
     pub wall_contacts: usize,
     /// Neighbour-list pairs after the timed steps.
     pub pairs: usize,
-    /// Contact-steps over the timed steps.
+    /// Contact-steps over the timed steps of one repeat.
     pub contact_steps: u64,
     /// Contacts solved on the dispatcher's path (not both spheres) over the timed steps.
     pub solves: u64,
@@ -144,7 +149,7 @@ pub struct ScalingRow {
     pub heap_bytes: usize,
     /// Per particle.
     pub heap_bytes_per_particle: f64,
-    /// Measured: CPU time of the timed steps, s.
+    /// Measured: CPU time of the timed steps, all repeats, s.
     pub timing_cpu_s: f64,
     /// Measured: per step, s.
     pub timing_s_per_step: f64,
@@ -152,8 +157,8 @@ pub struct ScalingRow {
     pub timing_ns_per_particle_step: f64,
     /// Measured: per contact-step, ns.
     pub timing_ns_per_contact_step: f64,
-    /// Measured: resident set after the timed steps minus before the build, bytes per particle
-    /// (0 when `/proc/self/status` is missing).
+    /// Measured: resident set after the first repeat's timed steps minus before its build,
+    /// bytes per particle (0 when `/proc/self/status` is missing).
     pub timing_rss_delta_bytes_per_particle: f64,
     /// Measured: the process's peak resident set after the run, bytes.
     pub timing_vmhwm_bytes: u64,
@@ -251,25 +256,42 @@ pub fn slope(pts: &[(f64, f64)]) -> f64 {
     sxy / sxx
 }
 
-/// One run: build, warm up, time.
+/// One run: `repeats(n)` times build, warm up, time `steps` steps.
 pub fn run_one(s: &ScalingStudy, group: Group, model: ModelName, n: usize) -> Result<ScalingRow> {
-    let rss0 = proc_status_bytes("VmRSS");
-    let mut w = build(group, model, n, s.seed)?;
-    w.step(s.warmup)?;
-    let steps = s.steps(n);
-    let clock = CpuClock::start();
-    let st = w.step(steps)?;
-    let cpu = clock.seconds();
-    let rss1 = proc_status_bytes("VmRSS");
+    let repeats = s.repeats(n);
+    let mut cpu = 0.0;
+    let mut first = None;
+    let mut last = None;
+    for _ in 0..repeats {
+        drop(last.take());
+        let rss0 = proc_status_bytes("VmRSS");
+        let mut w = build(group, model, n, s.seed)?;
+        w.step(s.warmup)?;
+        let clock = CpuClock::start();
+        let st = w.step(s.steps)?;
+        cpu += clock.seconds();
+        if first.is_none() {
+            let rss1 = proc_status_bytes("VmRSS");
+            first = Some(match (rss0, rss1) {
+                (Some(a), Some(b)) => (b as f64 - a as f64) / n as f64,
+                _ => 0.0,
+            });
+        }
+        last = Some((w, st));
+    }
+    let (w, st) = last.ok_or_else(|| Error::range("repeats", 0, "1 <= repeats"))?;
     let heap = w.heap_bytes();
     let contacts = w.contacts().len();
+    let particle_steps = (st.particle_steps * repeats).max(1) as f64;
+    let contact_steps = (st.contact_steps * repeats).max(1) as f64;
     Ok(ScalingRow {
         group: group.name().into(),
         model: model.name().into(),
         n,
         dt: w.dt(),
         warmup: s.warmup,
-        steps,
+        steps: s.steps,
+        repeats,
         contacts,
         z: 2.0 * contacts as f64 / n as f64,
         wall_contacts: w.wall_contacts().len(),
@@ -280,13 +302,10 @@ pub fn run_one(s: &ScalingStudy, group: Group, model: ModelName, n: usize) -> Re
         heap_bytes: heap,
         heap_bytes_per_particle: heap as f64 / n as f64,
         timing_cpu_s: cpu,
-        timing_s_per_step: cpu / steps as f64,
-        timing_ns_per_particle_step: 1e9 * cpu / st.particle_steps.max(1) as f64,
-        timing_ns_per_contact_step: 1e9 * cpu / st.contact_steps.max(1) as f64,
-        timing_rss_delta_bytes_per_particle: match (rss0, rss1) {
-            (Some(a), Some(b)) => (b as f64 - a as f64) / n as f64,
-            _ => 0.0,
-        },
+        timing_s_per_step: cpu / (s.steps * repeats) as f64,
+        timing_ns_per_particle_step: 1e9 * cpu / particle_steps,
+        timing_ns_per_contact_step: 1e9 * cpu / contact_steps,
+        timing_rss_delta_bytes_per_particle: first.unwrap_or(0.0),
         timing_vmhwm_bytes: proc_status_bytes("VmHWM").unwrap_or(0),
     })
 }
@@ -300,7 +319,7 @@ pub fn run(s: &ScalingStudy) -> Result<ScalingReport> {
             let mut pts = Vec::new();
             for &n in &s.sizes {
                 let r = run_one(s, g, m, n)?;
-                say(s.quiet, &format!("{} {} N={n}: {} steps, Z={:.2}, {:.0} ns/particle-step, {:.0} B/particle", g.name(), m.name(), r.steps, r.z, r.timing_ns_per_particle_step, r.heap_bytes_per_particle));
+                say(s.quiet, &format!("{} {} N={n}: {} × {} steps, Z={:.2}, {:.0} ns/particle-step, {:.0} B/particle", g.name(), m.name(), r.repeats, r.steps, r.z, r.timing_ns_per_particle_step, r.heap_bytes_per_particle));
                 pts.push(((n as f64).ln(), r.timing_s_per_step.ln()));
                 rep.rows.push(r);
             }
