@@ -332,8 +332,8 @@ impl World {
     /// the per-particle arrays, the motion bounds, the neighbour list's pairs and reference
     /// positions, the pair states, the contact and wall-contact records, the step's scratch
     /// buffers, and the wall states (by length: their vectors are the law module's). Not
-    /// counted: the neighbour list's private build buffers (cell index, ordering and rows, of
-    /// the order of 4 bytes × (particles + cells + pairs)), and the `World` struct itself.
+    /// counted: the neighbour list's private build buffers (cell index, ordering, rows and the
+    /// new pair list: 4–8 bytes per particle, cell and pair), and the `World` struct itself.
     pub fn heap_bytes(&self) -> usize {
         use core::mem::size_of;
         fn cap<T>(v: &Vec<T>) -> usize { v.capacity() * size_of::<T>() }

@@ -10,7 +10,8 @@
 //! neighbours and the walls by about `o` (Z ≈ 6 inside); superellipsoids (the group's η = rz/r
 //! and ε drawn uniform, the axis tilted from z by up to `TILT`) stack on their poles and touch
 //! their side neighbours where their heights meet (Z lower). The overlaps are at most about
-//! `o + 2√3 JITTER a` (≈ 2.7 % of r), below the loop's overlap watchdog. Seconds at N = 50 000.
+//! `o + 2√3 JITTER a` (3.4 % of r), plus `2 TILT η r` for superellipsoids (6.4 % of r in all),
+//! below the loop's overlap watchdog (10 %). Under a second at N = 50 000.
 //!
 //! The world is stepped `warmup` steps (the neighbour list and the contacts are built, the
 //! histories started), then `steps` steps (the same at every N: the built state relaxes, and
