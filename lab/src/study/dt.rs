@@ -24,7 +24,6 @@ use curvdem_output::plot::{Axis, Chart, Series, Style};
 
 use crate::checkpoint;
 use crate::error::{Error, Result};
-use crate::io_util::write_atomic;
 use crate::protocol::{self, Loading, ShearState};
 use crate::record::Record;
 use crate::specimen::Group;
@@ -388,20 +387,9 @@ pub fn charts(rep: &DtReport) -> Vec<(&'static str, Chart)> {
 
 /// Writes `dt_study.csv`, `dt_models.csv` (with the comparison) and the charts into `dir`.
 pub fn write(rep: &DtReport, dir: &Path) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::io("creating", dir, e))?;
-    let mut written = Vec::new();
-    let p = dir.join("dt_study.csv");
-    write_atomic(&p, &csv_bytes(&rep.dt, "dt_study.csv")?).map_err(Error::Write)?;
-    written.push(p);
+    let mut tables = vec![("dt_study.csv", csv_bytes(&rep.dt, "dt_study.csv")?)];
     if !rep.models.is_empty() {
-        let p = dir.join("dt_models.csv");
-        write_atomic(&p, &csv_bytes(&rep.models, "dt_models.csv")?).map_err(Error::Write)?;
-        written.push(p);
+        tables.push(("dt_models.csv", csv_bytes(&rep.models, "dt_models.csv")?));
     }
-    for (name, c) in charts(rep) {
-        let p = dir.join(name);
-        write_atomic(&p, c.to_svg().as_bytes()).map_err(Error::Write)?;
-        written.push(p);
-    }
-    Ok(written)
+    super::write_outputs(dir, tables, charts(rep))
 }

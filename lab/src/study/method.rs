@@ -19,7 +19,6 @@ use curvdem_kernels::Method;
 use curvdem_output::plot::{Axis, Chart, Series, Style};
 
 use crate::error::{Error, Result};
-use crate::io_util::write_atomic;
 use crate::record::Record;
 use crate::specimen::Group;
 
@@ -238,18 +237,9 @@ pub fn charts(rep: &MethodReport) -> Vec<(&'static str, Chart)> {
 
 /// Writes `method_study.csv`, `method_curves.csv` and the charts into `dir`.
 pub fn write(rep: &MethodReport, dir: &Path) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::io("creating", dir, e))?;
-    let mut written = Vec::new();
-    let p = dir.join("method_study.csv");
-    write_atomic(&p, &super::dt::csv_bytes(&rep.rows, "method_study.csv")?).map_err(Error::Write)?;
-    written.push(p);
-    let p = dir.join("method_curves.csv");
-    write_atomic(&p, &super::dt::csv_bytes(&rep.curves, "method_curves.csv")?).map_err(Error::Write)?;
-    written.push(p);
-    for (name, c) in charts(rep) {
-        let p = dir.join(name);
-        write_atomic(&p, c.to_svg().as_bytes()).map_err(Error::Write)?;
-        written.push(p);
-    }
-    Ok(written)
+    let tables = vec![
+        ("method_study.csv", super::dt::csv_bytes(&rep.rows, "method_study.csv")?),
+        ("method_curves.csv", super::dt::csv_bytes(&rep.curves, "method_curves.csv")?),
+    ];
+    super::write_outputs(dir, tables, charts(rep))
 }

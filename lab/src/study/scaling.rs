@@ -31,7 +31,6 @@ use curvdem_kernels::Vec3;
 use curvdem_output::plot::{Axis, Chart, Series, Style};
 
 use crate::error::{Error, Result};
-use crate::io_util::write_atomic;
 use crate::rng::Rng;
 use crate::specimen::Group;
 use crate::triaxial::{ModelName, TriaxialScene};
@@ -352,18 +351,9 @@ pub fn charts(rep: &ScalingReport) -> Vec<(&'static str, Chart)> {
 
 /// Writes `scaling_study.csv`, `scaling_fit.csv` and the charts into `dir`.
 pub fn write(rep: &ScalingReport, dir: &Path) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::io("creating", dir, e))?;
-    let mut written = Vec::new();
-    let p = dir.join("scaling_study.csv");
-    write_atomic(&p, &super::dt::csv_bytes(&rep.rows, "scaling_study.csv")?).map_err(Error::Write)?;
-    written.push(p);
-    let p = dir.join("scaling_fit.csv");
-    write_atomic(&p, &super::dt::csv_bytes(&rep.fits, "scaling_fit.csv")?).map_err(Error::Write)?;
-    written.push(p);
-    for (name, c) in charts(rep) {
-        let p = dir.join(name);
-        write_atomic(&p, c.to_svg().as_bytes()).map_err(Error::Write)?;
-        written.push(p);
-    }
-    Ok(written)
+    let tables = vec![
+        ("scaling_study.csv", super::dt::csv_bytes(&rep.rows, "scaling_study.csv")?),
+        ("scaling_fit.csv", super::dt::csv_bytes(&rep.fits, "scaling_fit.csv")?),
+    ];
+    super::write_outputs(dir, tables, charts(rep))
 }

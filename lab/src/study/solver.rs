@@ -25,7 +25,6 @@ use curvdem_kernels::geom::SolverSettings;
 use curvdem_output::plot::{Axis, Chart, Series, Style};
 
 use crate::error::{Error, Result};
-use crate::io_util::write_atomic;
 use crate::protocol::{self, Loading, WallStress};
 use crate::specimen::Group;
 use crate::triaxial::TriaxialScene;
@@ -380,16 +379,7 @@ pub fn charts(rows: &[SolverRow]) -> Vec<(&'static str, Chart)> {
 
 /// Writes `solver_study.csv` and the charts into `dir`.
 pub fn write(rows: &[SolverRow], dir: &Path) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::io("creating", dir, e))?;
-    let p = dir.join("solver_study.csv");
-    write_atomic(&p, &super::dt::csv_bytes(rows, "solver_study.csv")?).map_err(Error::Write)?;
-    let mut written = vec![p];
-    for (name, c) in charts(rows) {
-        let p = dir.join(name);
-        write_atomic(&p, c.to_svg().as_bytes()).map_err(Error::Write)?;
-        written.push(p);
-    }
-    Ok(written)
+    super::write_outputs(dir, vec![("solver_study.csv", super::dt::csv_bytes(rows, "solver_study.csv")?)], charts(rows))
 }
 
 #[cfg(test)]
