@@ -1,6 +1,6 @@
 //! `curvdem stiffness WORLD.json…`: a lattice world written as the laboratory writes worlds,
 //! its moduli printed and in the CSV (bit-identical on a second run), a floppy world reported
-//! with its free-mode count and a non-zero exit.
+//! with its free-mode count and a non-zero exit, a gzip-compressed world read like a plain one.
 
 mod common;
 
@@ -63,5 +63,14 @@ fn stiffness_command_prints_and_writes_the_moduli() {
     let (code, _, _) = common::curvdem_with_input(&["stiffness", w, "--csv", again.to_str().unwrap(), "--allow-free-modes"], "");
     assert_eq!(code, 0);
     assert_eq!(std::fs::read(&again).unwrap(), text.as_bytes());
+    // a gzip-compressed world (as the campaign stores them) gives the same moduli
+    let gz = dir.join("lattice.world.json.gz");
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+    std::io::Write::write_all(&mut enc, &std::fs::read(&world).unwrap()).unwrap();
+    std::fs::write(&gz, enc.finish().unwrap()).unwrap();
+    let (code, out_gz, err) = common::curvdem_with_input(&["stiffness", gz.to_str().unwrap(), "--allow-free-modes"], "");
+    assert_eq!(code, 0, "{err}");
+    let moduli = |s: &str| s.lines().filter(|l| l.contains(" = ")).map(String::from).collect::<Vec<_>>();
+    assert_eq!(moduli(&out_gz), moduli(&out), "{out_gz}");
     let _ = std::fs::remove_dir_all(&dir);
 }

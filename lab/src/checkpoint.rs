@@ -64,8 +64,8 @@ pub fn probe_writable(path: &Path, what: &str) -> Result<()> {
 /// Saves a bare world at `path` (atomically).
 pub fn save(world: &World, path: &Path) -> Result<()> { write_atomic(path, to_json(world)?.as_bytes()).map_err(Error::Write) }
 
-/// Loads the world of a checkpoint at `path` — a [`Checkpoint`] file or a bare world — and
-/// validates it; errors name the file.
+/// Loads the world of a checkpoint at `path` — a [`Checkpoint`] file or a bare world, either
+/// gzip-compressed (`.gz`) or not — and validates it; errors name the file.
 pub fn load(path: &Path) -> Result<World> { Ok(load_checkpoint(path)?.world) }
 
 /// 64-bit FNV-1a of `bytes` (a content fingerprint, not a cryptographic hash).
@@ -267,11 +267,10 @@ pub fn save_checkpoint(c: &Checkpoint, path: &Path) -> Result<()> {
     write_atomic(path, s.as_bytes()).map_err(Error::Write)
 }
 
-/// Loads a checkpoint (or a bare world, as a [`Checkpoint::bare`]) and validates its world;
-/// every error names the file and the field.
+/// Loads a checkpoint (or a bare world, as a [`Checkpoint::bare`]), gzip-compressed when its
+/// name ends in `.gz`, and validates its world; every error names the file and the field.
 pub fn load_checkpoint(path: &Path) -> Result<Checkpoint> {
-    let s = std::fs::read_to_string(path).map_err(|e| Error::io("reading", path, e))?;
-    parse_checkpoint(&s, path)
+    parse_checkpoint(&crate::io_util::read_text(path)?, path)
 }
 
 /// [`load_checkpoint`] from the text `s` of the file `path` (e.g. decompressed).

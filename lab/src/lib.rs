@@ -43,9 +43,25 @@ pub mod analyse;
 pub use curvdem_output::plot;
 pub use error::{Error, Result};
 
-/// Atomic file writes (curvdem-output's).
+/// Atomic file writes (curvdem-output's) and reading text files, gzip-compressed or not.
 pub mod io_util {
+    use std::io::Read;
+    use std::path::Path;
+
+    use crate::error::{Error, Result};
     pub use curvdem_output::write_atomic;
+
+    /// A file's text, gunzipped when its name ends in `.gz`; errors name the path.
+    pub fn read_text(path: &Path) -> Result<String> {
+        let bytes = std::fs::read(path).map_err(|e| Error::io("reading", path, e))?;
+        if path.extension().is_some_and(|e| e == "gz") {
+            let mut s = String::new();
+            flate2::read::GzDecoder::new(&bytes[..]).read_to_string(&mut s).map_err(|e| Error::io("decompressing (gzip)", path, e))?;
+            Ok(s)
+        } else {
+            String::from_utf8(bytes).map_err(|e| Error::parse_file(path, e))
+        }
+    }
 }
 
 /// Formats a float with 17 significant digits (round-trip exact); NaN and inf as words.

@@ -17,7 +17,6 @@
 //!
 //! Only particle–particle contacts enter (the paper's figures); wall contacts are left out.
 
-use std::io::Read;
 use std::path::Path;
 
 use curvdem_kernels::geom::{self, Pose, WarmStart};
@@ -74,27 +73,6 @@ impl ContactValues {
     pub fn is_empty(&self) -> bool { self.fn_.is_empty() }
 }
 
-/// A file's text, gunzipped when its name ends in `.gz`.
-pub fn read_text(path: &Path) -> Result<String> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io("reading", path, e))?;
-    if path.extension().is_some_and(|e| e == "gz") {
-        let mut s = String::new();
-        flate2::read::GzDecoder::new(&bytes[..]).read_to_string(&mut s).map_err(|e| Error::io("decompressing (gzip)", path, e))?;
-        Ok(s)
-    } else {
-        String::from_utf8(bytes).map_err(|e| Error::parse_file(path, e))
-    }
-}
-
-/// The world of a checkpoint or bare world file, gzip-compressed or not, validated as
-/// `checkpoint::load_checkpoint` validates it (which reads only uncompressed files).
-pub fn read_world(path: &Path) -> Result<curvdem_kernels::dem::World> {
-    if path.extension().is_none_or(|e| e != "gz") {
-        return crate::checkpoint::load(path);
-    }
-    Ok(crate::checkpoint::parse_checkpoint(&read_text(path)?, path)?.world)
-}
-
 /// The header index of each of `names`, or an error naming the file and the missing column.
 fn columns(path: &Path, header: &csv::StringRecord, names: &[&str]) -> Result<Vec<usize>> {
     names.iter().map(|n| header.iter().position(|c| c == *n).ok_or_else(|| Error::input(path.display().to_string(), format!("no `{n}` column (need {})", names.join(","))))).collect()
@@ -108,7 +86,7 @@ fn number(path: &Path, rec: &csv::StringRecord, i: usize, row: usize, name: &str
 
 /// The `fn`, `kn`, `ks` columns of a contact snapshot (`vtk::contacts_csv`).
 pub fn read_contacts_csv(path: &Path) -> Result<ContactValues> {
-    let text = read_text(path)?;
+    let text = crate::io_util::read_text(path)?;
     let mut r = csv::Reader::from_reader(text.as_bytes());
     let h = r.headers().map_err(|e| Error::parse_file(path, e))?.clone();
     let idx = columns(path, &h, &["fn", "kn", "ks"])?;
@@ -127,7 +105,7 @@ pub fn read_contacts_csv(path: &Path) -> Result<ContactValues> {
 /// a superellipsoid (the laboratory's specimens hold only these two kinds; a capsule's row
 /// cannot be told from an ellipsoid's and is not accepted by the laboratory's generator).
 pub fn read_particles_csv(path: &Path) -> Result<Vec<ParticleState>> {
-    let text = read_text(path)?;
+    let text = crate::io_util::read_text(path)?;
     let mut r = csv::Reader::from_reader(text.as_bytes());
     let h = r.headers().map_err(|e| Error::parse_file(path, e))?.clone();
     const COLS: [&str; 13] = ["x", "y", "z", "qw", "qx", "qy", "qz", "rx", "ry", "rz", "eps1", "eps2", "volume"];

@@ -157,7 +157,7 @@ pub fn load_state(f: &StateFile, material: &Material) -> Result<ContactValues> {
     match f.source {
         Source::ContactCsv => contacts::read_contacts_csv(&f.path),
         Source::WorldRecords => {
-            let w = contacts::read_world(&f.path)?;
+            let w = crate::checkpoint::load(&f.path)?;
             Ok(ContactValues { fn_: w.contacts().iter().map(|c| c.fn_).collect(), kn: w.contacts().iter().map(|c| c.kn_secant).collect(), ks: w.contacts().iter().map(|c| c.ks).collect() })
         }
         Source::Rebuilt => {
@@ -189,7 +189,7 @@ pub fn load_grains(f: &StateFile) -> Result<Option<Grains>> {
     match f.source {
         Source::ContactCsv => Ok(None),
         Source::WorldRecords => {
-            let w = contacts::read_world(&f.path)?;
+            let w = crate::checkpoint::load(&f.path)?;
             let (lo, hi) = w.box_extent();
             let grains = (0..w.len()).map(|i| (w.shapes()[i], w.positions()[i], w.orientations()[i])).collect();
             Ok(Some(Grains { grains, lo, hi, box_source: "walls" }))
