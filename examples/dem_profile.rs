@@ -27,8 +27,8 @@ fn main() {
     let (el, cpu) = (t.elapsed().as_secs_f64(), (thread_cpu_ns() - c0) as f64 * 1e-9);
     let cs = st.contact_steps;
     println!(
-        "{} steps in {:.3} s wall, {:.3} s CPU, Z = {:.2}, {:.0} ns CPU per contact-step ({} contact-steps), state digest {:016x}",
-        steps, el, cpu, curvdem_kernels::measure::coordination_number(&w), cpu * 1e9 / cs as f64, cs, digest(&w)
+        "{} steps in {:.3} s wall, {:.3} s CPU, Z = {:.2}, {:.0} ns CPU per contact-step ({} contact-steps, {:.3} solver iterations per solve), state digest {:016x}",
+        steps, el, cpu, curvdem_kernels::measure::coordination_number(&w), cpu * 1e9 / cs as f64, cs, st.solver_iterations as f64 / st.solves.max(1) as f64, digest(&w)
     );
 }
 

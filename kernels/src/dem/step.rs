@@ -8,7 +8,7 @@
 use alloc::boxed::Box;
 
 use crate::error::Error;
-use crate::geom::{contact_sphere_plane, contact_sphere_sphere, CurvatureFrame, Pose};
+use crate::geom::{contact_sphere_plane, contact_sphere_sphere, CurvatureFrame, Pose, PreparedSuperellipsoid};
 use crate::law::{local_damping_vec, ContactState, ContactStiffness, PairGeometry, PairKinematics, WallGeometry, WallKinematics};
 use crate::linalg::{Quat, Vec3};
 use crate::math;
@@ -94,6 +94,12 @@ impl World {
         let step = self.steps;
         let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, motion, nl, hist, scratch: s, .. } = self;
         let law = p.interaction().pairs();
+        // each superellipsoid's rotation matrix and shape constants once per step for all its
+        // pairs (`None`: a sphere, another shape, or a shape or pose that fails validation,
+        // whose pairs take the dispatcher's path and its error)
+        s.prepared.clear();
+        s.prepared.extend((0..pos.len()).map(|i| if is_sphere[i] { None } else { PreparedSuperellipsoid::new(&shape[i], &Pose { position: pos[i], orientation: orient[i] }) }));
+        let prepared = &s.prepared[..];
         let dt_mass = &s.dt_mass[..];
         for (k, pr) in nl.pairs.iter().enumerate() {
             let (i, j) = (pr[0] as usize, pr[1] as usize);
@@ -126,10 +132,11 @@ impl World {
                 let pj = Pose { position: pos[j], orientation: orient[j] };
                 let warm_before = ps.warm;
                 let curved = law.needs_curvatures();
-                let found = if curved {
-                    crate::geom::contact_and_curvatures_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver)
-                } else {
-                    crate::geom::contact_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default())))
+                let found = match (&prepared[i], &prepared[j]) {
+                    (Some(a), Some(b)) if curved => crate::geom::contact_and_curvatures_prepared(a, b, &mut ps.warm, &p.solver),
+                    (Some(a), Some(b)) => crate::geom::contact_prepared(a, b, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default()))),
+                    _ if curved => crate::geom::contact_and_curvatures_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver),
+                    _ => crate::geom::contact_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default()))),
                 };
                 let (c, curv) = match found {
                     Ok(Some(c)) => c,

@@ -88,6 +88,8 @@ pub(super) struct Scratch {
     pub(super) orient: Vec<Quat>,
     pub(super) angmom: Vec<Vec3>,
     pub(super) motion: Vec<f64>,
+    /// Per particle, its prepared superellipsoid of this step (see `particle_contacts`).
+    pub(super) prepared: Vec<Option<crate::geom::PreparedSuperellipsoid>>,
 }
 
 /// Scratch buffers carry no state between steps: they never make two worlds differ.
@@ -331,7 +333,8 @@ impl World {
     /// allocator hooks, so allocator overhead and padding between blocks are not counted):
     /// the per-particle arrays, the motion bounds, the neighbour list's pairs and reference
     /// positions, the pair states, the contact and wall-contact records, the step's scratch
-    /// buffers, and the wall states (by length: their vectors are the law module's). Not
+    /// buffers (the prepared superellipsoids among them), and the wall states (by length:
+    /// their vectors are the law module's). Not
     /// counted: the neighbour list's private build buffers (cell index, ordering, rows and the
     /// new pair list: 4–8 bytes per particle, cell and pair), and the `World` struct itself.
     pub fn heap_bytes(&self) -> usize {
@@ -347,7 +350,7 @@ impl World {
             + cap(&self.hist) + ws(&self.wall_state) + cap(&self.contacts) + cap(&self.wall_contacts)
             + cap(&s.force) + cap(&s.torque) + cap(&s.hist) + cap(&s.hist_swap) + ws(&s.wall_state)
             + cap(&s.contacts) + cap(&s.wall_contacts) + cap(&s.dt_mass) + cap(&s.pos) + cap(&s.vel)
-            + cap(&s.omega) + cap(&s.orient) + cap(&s.angmom) + cap(&s.motion)
+            + cap(&s.omega) + cap(&s.orient) + cap(&s.angmom) + cap(&s.motion) + cap(&s.prepared)
     }
 
     /// Sets every particle's velocity and angular velocity to zero (the paper's energy

@@ -502,7 +502,9 @@ pub fn solve<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64) -
 pub fn solve_with<A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, settings: &SolverSettings) -> Outcome { solve_keeping::<(), A, B>(a, b, n0, scale, settings).0 }
 
 /// [`solve_with`], with what `K` keeps of the last support evaluation of an overlap (the
-/// default otherwise).
+/// default otherwise). Inlined into its callers: returned by value, its outcome and tensors
+/// (≈ 200 bytes) were copied by `memcpy` twice per contact.
+#[inline(always)]
 fn solve_keeping<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, settings: &SolverSettings) -> (Outcome, K::Out) {
     let floor = tol::CONTACT_MIN_RADIUS_REL * scale;
     let angle = settings.tolerance;

@@ -5,10 +5,10 @@
 
 use crate::error::Error;
 use crate::geom::common_normal::{iterative_contact, iterative_contact_curvatures, SolverCurvatures, SolverSettings};
-use crate::geom::{centre_offset, finite_orientation, Contact, ContactStatus, Plane, Pose, WarmStart};
+use crate::geom::{centre_offset, finite_orientation, Contact, ContactStatus, Plane, Pose, PreparedSuperellipsoid, WarmStart};
 use crate::linalg::Vec3;
 use crate::shape::superellipsoid_posed::SuperellipsoidSupport;
-use crate::shape::{ConvexShape, Superellipsoid};
+use crate::shape::ConvexShape;
 
 /// Contact of shape `a` at `pose_a` (body `i`) with `b` at `pose_b` (body `j`):
 /// `Ok(None)` when separated, [`Error::NotConverged`] when the solve and its fallback fail,
@@ -92,17 +92,31 @@ pub fn contact_convex_plane<S: ConvexShape>(s: &S, pose: &Pose, plane: &Plane) -
     })
 }
 
-/// [`contact_convex_curvatures`] of two superellipsoids whose rotation matrices
-/// `rot_a = pose_a.orientation.to_mat3()`, `rot_b` the caller has built (for its broad phase):
-/// the same result, bit for bit.
-#[allow(clippy::too_many_arguments)]
-pub fn contact_superellipsoids_curvatures(a: &Superellipsoid, pose_a: &Pose, rot_a: crate::linalg::Mat3, b: &Superellipsoid, pose_b: &Pose, rot_b: crate::linalg::Mat3, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<(Contact, SolverCurvatures)>, Error> {
-    let o = pose_a.position;
-    let d = centre_offset(o, pose_b.position, "pose_a.position", "pose_b.position")?;
-    finite_orientation(pose_a.orientation, "pose_a.orientation")?;
-    finite_orientation(pose_b.orientation, "pose_b.orientation")?;
-    let scale = a.length_scale().min(b.length_scale());
-    let sa = SuperellipsoidSupport::with_rotation(a, Vec3::ZERO, pose_a.orientation, rot_a, scale);
-    let sb = SuperellipsoidSupport::with_rotation(b, d, pose_b.orientation, rot_b, scale);
-    iterative_contact_curvatures(&sa, &sb, o, pose_a.orientation, scale, warm, settings)
+/// The support maps of two prepared superellipsoids (body `a` = `i`) in the pair's frame
+/// (origin `a`'s centre), the origin and the pair's length scale: what
+/// [`contact_convex_with`] builds for them, bit for bit, from the bodies' own rotation matrices
+/// and constants. Errors name `pose_a.position` / `pose_b.position` (coincident or too distant
+/// centres; the poses themselves were validated by [`PreparedSuperellipsoid::new`]).
+#[inline(always)]
+fn superellipsoid_pair<'a>(a: &'a PreparedSuperellipsoid, b: &'a PreparedSuperellipsoid) -> Result<(SuperellipsoidSupport<'a>, SuperellipsoidSupport<'a>, Vec3, f64), Error> {
+    let o = a.pose.position;
+    let d = centre_offset(o, b.pose.position, "pose_a.position", "pose_b.position")?;
+    let scale = a.shape.length_scale().min(b.shape.length_scale());
+    let sa = SuperellipsoidSupport::with_rotation_form(&a.shape, Vec3::ZERO, a.pose.orientation, a.rot, a.form, scale);
+    let sb = SuperellipsoidSupport::with_rotation_form(&b.shape, d, b.pose.orientation, b.rot, b.form, scale);
+    Ok((sa, sb, o, scale))
+}
+
+/// [`contact_convex_with`] of two prepared superellipsoids: the same contact and warm start,
+/// bit for bit.
+pub fn contact_superellipsoids(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<Contact>, Error> {
+    let (sa, sb, o, scale) = superellipsoid_pair(a, b)?;
+    iterative_contact(&sa, &sb, o, a.pose.orientation, scale, warm, settings)
+}
+
+/// [`contact_convex_curvatures`] of two prepared superellipsoids: the same result, bit for
+/// bit.
+pub fn contact_superellipsoids_curvatures(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<(Contact, SolverCurvatures)>, Error> {
+    let (sa, sb, o, scale) = superellipsoid_pair(a, b)?;
+    iterative_contact_curvatures(&sa, &sb, o, a.pose.orientation, scale, warm, settings)
 }

@@ -4,11 +4,12 @@
 use crate::error::Error;
 use crate::geom::broad_phase::{bounding_spheres_overlap, Aabb};
 use crate::geom::common_normal::SolverSettings;
-use crate::geom::contact_convex::{contact_convex_plane, contact_convex_with, contact_superellipsoids_curvatures};
+use crate::geom::contact_convex::{contact_convex_plane, contact_convex_with, contact_superellipsoids, contact_superellipsoids_curvatures};
 use crate::geom::curvature::{curvature_frame, curvature_from_tensor};
 use crate::geom::{contact_capsule_capsule, contact_capsule_plane, contact_sphere_plane, contact_sphere_sphere, Contact, Plane, Pose, WarmStart};
-use crate::linalg::Vec3;
-use crate::shape::{each_shape, ContactCurvatures, CurvatureFrame, Shape};
+use crate::linalg::{Mat3, Vec3};
+use crate::shape::superellipsoid_posed::EqualEpsForm;
+use crate::shape::{each_shape, ContactCurvatures, CurvatureFrame, Shape, Superellipsoid};
 use crate::tol;
 
 /// Checks a pose: finite position, finite unit quaternion (within [`tol::POSE_QUAT_NORM`]).
@@ -154,13 +155,79 @@ pub fn contact_and_curvatures_with(shape_i: &Shape, pose_i: &Pose, shape_j: &Sha
             None => Ok(None),
         };
     };
-    let Some((hi, hj)) = near_pair(shape_i, pose_i, shape_j, pose_j)? else { return Ok(None) };
-    // one rotation matrix per body for the broad phase and the support maps
-    let (rot_i, rot_j) = (pose_i.orientation.to_mat3(), pose_j.orientation.to_mat3());
-    if !Aabb::of_rotated_box(hi, pose_i.position, &rot_i).overlaps(&Aabb::of_rotated_box(hj, pose_j.position, &rot_j)) {
+    validate_shape(shape_i)?;
+    validate_shape(shape_j)?;
+    validate_pose(pose_i, "pose_i.position", "pose_i.orientation")?;
+    validate_pose(pose_j, "pose_j.position", "pose_j.orientation")?;
+    contact_and_curvatures_prepared(&PreparedSuperellipsoid::of_valid(a, pose_i), &PreparedSuperellipsoid::of_valid(b, pose_j), warm, settings)
+}
+
+/// A validated superellipsoid at a validated pose with what every contact solve of the body
+/// needs of it alone: its rotation matrix (body → world), its ε1 = ε2 constants
+/// ([`EqualEpsForm`]) and its broad-phase radius ([`Superellipsoid::bounding_radius_bound`]).
+/// A DEM step builds one per body and hands it to every pair the body is in
+/// ([`contact_prepared`], [`contact_and_curvatures_prepared`]) instead of rebuilding them per
+/// pair: on the consolidated 5000-grain G3 specimen (HM) about 250 instructions per
+/// contact-step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PreparedSuperellipsoid {
+    /// The shape (body frame).
+    pub shape: Superellipsoid,
+    /// Its pose.
+    pub pose: Pose,
+    /// `pose.orientation.to_mat3()`.
+    pub rot: Mat3,
+    /// `EqualEpsForm::new(&shape)`.
+    pub form: Option<EqualEpsForm>,
+    /// `shape.bounding_radius_bound()`.
+    pub bound: f64,
+}
+
+impl PreparedSuperellipsoid {
+    /// `shape` at `pose` prepared, or `None` when `shape` is not a superellipsoid or the shape
+    /// or the pose fails [`validate_shape`] / [`validate_pose`] (the unprepared routines, which
+    /// name the failing field, are then the caller's path).
+    #[inline]
+    pub fn new(shape: &Shape, pose: &Pose) -> Option<Self> {
+        let Shape::Superellipsoid(s) = shape else { return None };
+        if validate_shape(shape).is_err() || validate_pose(pose, "pose.position", "pose.orientation").is_err() {
+            return None;
+        }
+        Some(Self::of_valid(s, pose))
+    }
+
+    /// The prepared body of a shape and pose already validated.
+    #[inline(always)]
+    fn of_valid(s: &Superellipsoid, pose: &Pose) -> Self {
+        PreparedSuperellipsoid { shape: *s, pose: *pose, rot: pose.orientation.to_mat3(), form: EqualEpsForm::new(s), bound: s.bounding_radius_bound() }
+    }
+
+    /// True when the bounding spheres and then the world boxes of the semi-axes of both
+    /// bodies overlap (the broad phase of [`contact_with`], bit for bit).
+    #[inline(always)]
+    fn near(&self, o: &Self) -> bool {
+        let half = |s: &Superellipsoid| Vec3::new(s.rx, s.ry, s.rz);
+        bounding_spheres_overlap(self.pose.position, self.bound, o.pose.position, o.bound)
+            && Aabb::of_rotated_box(half(&self.shape), self.pose.position, &self.rot).overlaps(&Aabb::of_rotated_box(half(&o.shape), o.pose.position, &o.rot))
+    }
+}
+
+/// [`contact_with`] of two prepared superellipsoids: the same contact and warm start, bit for
+/// bit.
+pub fn contact_prepared(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<Contact>, Error> {
+    if !a.near(b) {
         return Ok(None);
     }
-    let Some((c, s)) = contact_superellipsoids_curvatures(a, pose_i, rot_i, b, pose_j, rot_j, warm, settings)? else { return Ok(None) };
+    contact_superellipsoids(a, b, warm, settings)
+}
+
+/// [`contact_and_curvatures_with`] of two prepared superellipsoids: the same result, bit for
+/// bit.
+pub fn contact_and_curvatures_prepared(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<(Contact, ContactCurvatures)>, Error> {
+    if !a.near(b) {
+        return Ok(None);
+    }
+    let Some((c, s)) = contact_superellipsoids_curvatures(a, b, warm, settings)? else { return Ok(None) };
     let (fi, fj) = (curvature_from_tensor(s.t1, s.t2, s.a, s.det_a)?, curvature_from_tensor(s.t1, s.t2, s.b, s.det_b)?);
     Ok(Some((c, contact_curvatures_of_frames(&c, fi, fj))))
 }

@@ -165,7 +165,7 @@ pub use contact_sphere_sphere::contact_sphere_sphere;
 pub use curvature::{curvature_frame, curvature_from_tensor, superellipsoid_curvature_frame};
 pub use common_normal::SolverSettings;
 pub use contact_convex::contact_convex_with;
-pub use dispatch::{contact, contact_and_curvatures, contact_and_curvatures_with, contact_curvatures, contact_plane, contact_with};
+pub use dispatch::{contact, contact_and_curvatures, contact_and_curvatures_prepared, contact_and_curvatures_with, contact_curvatures, contact_plane, contact_prepared, contact_with, PreparedSuperellipsoid};
 
 /// The shape layer's curvature record, re-exported: [`superellipsoid_curvature_frame`] and
 /// [`curvature_frame`] return it.

@@ -77,7 +77,15 @@ impl<'a> SuperellipsoidSupport<'a> {
     /// [`Self::new`] with `rot = q.to_mat3()` already built (the same map, bit for bit).
     #[inline]
     pub fn with_rotation(shape: &'a Superellipsoid, c: Vec3, q: Quat, rot: crate::linalg::Mat3, scale: f64) -> Self {
-        SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale), rot, rot_t: rot.transpose(), form: EqualEpsForm::new(shape) }
+        Self::with_rotation_form(shape, c, q, rot, EqualEpsForm::new(shape), scale)
+    }
+
+    /// [`Self::with_rotation`] with `form = EqualEpsForm::new(shape)` already built (the same
+    /// map, bit for bit): a body in many pairs builds both once
+    /// ([`crate::geom::PreparedSuperellipsoid`]).
+    #[inline]
+    pub fn with_rotation_form(shape: &'a Superellipsoid, c: Vec3, q: Quat, rot: crate::linalg::Mat3, form: Option<EqualEpsForm>, scale: f64) -> Self {
+        SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale), rot, rot_t: rot.transpose(), form }
     }
 }
 
