@@ -282,8 +282,10 @@ enum Run<O> {
     Stalled { iterations: u32, residual: f64 },
 }
 
-/// One damped Newton run from `n0`.
+/// One damped Newton run from `n0`. Inlined (into the primary run and the fallback): its
+/// returned run and kept tensors were copied by `memcpy` once per contact.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn newton<K: Keep, A: SupportMap, B: SupportMap>(a: &A, b: &B, n0: Vec3, scale: f64, max_iter: u32, max_step: f64, floor: f64, angle: f64, fallback: bool) -> Run<K::Out> {
     let round = tol::CONTACT_ROUNDOFF_REL * scale;
     let mut cur: Eval<K> = match unit(n0).and_then(|n| evaluate(a, b, n)) {
@@ -618,6 +620,7 @@ pub(crate) fn iterative_contact_curvatures<A: SupportMap, B: SupportMap>(
     iterative_contact_keeping::<Tensors, A, B>(a, b, origin, q_i, scale, warm, settings)
 }
 
+#[inline(always)]
 fn iterative_contact_keeping<K: Keep, A: SupportMap, B: SupportMap>(
     a: &A,
     b: &B,
