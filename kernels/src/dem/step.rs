@@ -213,14 +213,15 @@ impl World {
             for (wk, w) in walls.iter_mut().enumerate() {
                 let other = Some(Other::Wall(wk as u8));
                 let slot = 6 * i + wk;
-                let pose = Pose { position: pos[i], orientation: orient[i] };
+                // built only for a particle near the wall (not six times per particle)
+                let pose = || Pose { position: pos[i], orientation: orient[i] };
                 let c = if is_sphere[i] {
                     contact_sphere_plane(pos[i], radius[i], &w.plane)
                 } else if w.plane.normal.dot(pos[i]) - w.plane.offset >= radius[i] {
                     // bounding sphere clear of the wall
                     None
                 } else {
-                    crate::geom::contact_plane(&shape[i], &pose, &w.plane).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?
+                    crate::geom::contact_plane(&shape[i], &pose(), &w.plane).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?
                 };
                 let Some(c) = c else {
                     s.wall_state.set(slot, ContactState::default());
@@ -228,7 +229,7 @@ impl World {
                 };
                 check_overlap(c.delta, size[i], p.max_overlap_fraction).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
                 let curvatures = if !is_sphere[i] && law.needs_curvatures() {
-                    let fr = wall_curvature(&shape[i], &pose, c.point_i, p.curvature).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?;
+                    let fr = wall_curvature(&shape[i], &pose(), c.point_i, p.curvature).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?;
                     Some([fr.rho1, fr.rho2])
                 } else {
                     None
