@@ -167,8 +167,9 @@ pub fn contact_and_curvatures_with(shape_i: &Shape, pose_i: &Pose, shape_j: &Sha
 /// ([`EqualEpsForm`]) and its broad-phase radius ([`Superellipsoid::bounding_radius_bound`]).
 /// A DEM step builds one per body and hands it to every pair the body is in
 /// ([`contact_prepared`], [`contact_and_curvatures_prepared`]) instead of rebuilding them per
-/// pair: on the consolidated 5000-grain G3 specimen (HM) about 250 instructions per
-/// contact-step.
+/// pair: on the consolidated 5000-grain G3 specimen (HM, callgrind over 5 steps of
+/// `examples/dem_profile.rs`) 6 244 → 5 778 instructions per contact-step, the state digest
+/// unchanged.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PreparedSuperellipsoid {
     /// The shape (body frame).

@@ -22,7 +22,10 @@
 //! generic routine, monomorphised for the pair of shape kinds
 //! ([`crate::shape::ConvexShape`], [`each_shape!`](crate::shape)). Curvatures at the contact
 //! (the inputs of the elliptical Hertz–Mindlin stiffness) are computed only on request by
-//! [`dispatch::contact_curvatures`].
+//! [`dispatch::contact_curvatures`]. A DEM step prepares each superellipsoid once
+//! ([`PreparedSuperellipsoid`]: validation, rotation matrix, shape constants, broad-phase
+//! radius) and solves its pairs with [`contact_prepared`] / [`contact_and_curvatures_prepared`],
+//! the dispatcher's results bit for bit.
 
 // `!(x > 0.0)` is deliberate throughout geom: NaN must fail the test and take the safe branch.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
