@@ -22,7 +22,10 @@
 //! generic routine, monomorphised for the pair of shape kinds
 //! ([`crate::shape::ConvexShape`], [`each_shape!`](crate::shape)). Curvatures at the contact
 //! (the inputs of the elliptical Hertz–Mindlin stiffness) are computed only on request by
-//! [`dispatch::contact_curvatures`].
+//! [`dispatch::contact_curvatures`]. A DEM step prepares each superellipsoid once
+//! ([`PreparedSuperellipsoid`]: validation, rotation matrix, shape constants, broad-phase
+//! radius) and solves its pairs with [`contact_prepared`] / [`contact_and_curvatures_prepared`],
+//! the dispatcher's results bit for bit.
 
 // `!(x > 0.0)` is deliberate throughout geom: NaN must fail the test and take the safe branch.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -165,7 +168,7 @@ pub use contact_sphere_sphere::contact_sphere_sphere;
 pub use curvature::{curvature_frame, curvature_from_tensor, superellipsoid_curvature_frame};
 pub use common_normal::SolverSettings;
 pub use contact_convex::contact_convex_with;
-pub use dispatch::{contact, contact_and_curvatures, contact_and_curvatures_with, contact_curvatures, contact_plane, contact_with};
+pub use dispatch::{contact, contact_and_curvatures, contact_and_curvatures_prepared, contact_and_curvatures_with, contact_curvatures, contact_plane, contact_prepared, contact_with, PreparedSuperellipsoid};
 
 /// The shape layer's curvature record, re-exported: [`superellipsoid_curvature_frame`] and
 /// [`curvature_frame`] return it.
