@@ -85,6 +85,10 @@ enum Command {
     /// Weibull fits), Fig. 7 (local void ratio of spheres, radical Voronoi) and Fig. 8 (PDF of
     /// fn/⟨fn⟩ with the eq. 10 fits), SVG and CSV.
     Analyse(curvdem::cli::analyse::AnalyseArgs),
+    /// The cheapest contact model, HM kernel method and time-step fraction whose measured
+    /// deviation from HM stays within a tolerance for a laboratory scene, from the committed
+    /// study tables, with a warning for every way the scene lies outside them.
+    Recommend(curvdem::cli::recommend::RecommendArgs),
 }
 
 fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
@@ -109,6 +113,7 @@ fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
         Command::Stiffness(a) => curvdem::cli::stiffness::run(a),
         Command::Study(c) => curvdem::cli::study::run(c),
         Command::Analyse(a) => curvdem::cli::analyse::run(a),
+        Command::Recommend(a) => curvdem::cli::recommend::run(a),
     }
 }
 

@@ -17,6 +17,7 @@
 //! | [`scene`], [`checkpoint`] | `curvdem run` scenes (one DEM world); checkpoints and run manifests |
 //! | [`error`] | the crate's [`Error`]: the field, file or checkpoint refused, and the valid range |
 //! | [`stiffness`] | small-strain moduli of a packing from its contact network (faer sparse Cholesky) |
+//! | [`study`], [`recommend`] | accuracy against cost over a triaxial test (`curvdem study`); the cheapest model, method and step within a tolerance from the committed study tables |
 //! | [`analyse`] | the micro-structure figures (Fig. 6 stiffness, Fig. 7 local void ratio of spheres, Fig. 8 contact-force PDF) with their fits, from snapshots |
 
 pub mod error;
@@ -38,6 +39,7 @@ pub mod scene;
 pub mod checkpoint;
 pub mod stiffness;
 pub mod study;
+pub mod recommend;
 pub mod analyse;
 
 pub use curvdem_output::plot;

@@ -3,6 +3,7 @@
 pub mod csv_eval;
 pub mod error;
 pub mod lab;
+pub mod recommend;
 pub mod stiffness;
 pub mod study;
 pub mod analyse;

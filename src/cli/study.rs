@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use curvdem_lab::specimen::Group;
 use curvdem_lab::study::dt::{self, DtStudy};
 use curvdem_lab::study::method::{self, MethodStudy};
+use curvdem_lab::study::models::{self, ModelsStudy};
 use curvdem_lab::study::scaling::{self, ScalingStudy};
 use curvdem_lab::study::solver::{self, SolverStudy};
 use curvdem_lab::triaxial::ModelName;
@@ -39,6 +40,51 @@ pub enum StudyCommand {
     /// resident-set change per particle, and the fitted exponent of the cost in N. Writes
     /// scaling_study.csv, scaling_fit.csv and scaling_*.svg into --out.
     Scaling(ScalingArgs),
+    /// HM, LS1 and LS2 from the same specimens, several seeds per group, sheared to a small
+    /// strain at one common step and at each model's own fraction of its critical step: each
+    /// model's deviation of q/p, εv, Z and ⟨fn⟩ from the same seed's HM against its CPU per 1 %
+    /// and per contact-step, with HM's seed-to-seed spread for scale; and the same deviations
+    /// from the committed 5000-grain G1 campaign. Writes models_study.csv,
+    /// models_campaign_g1_5000.csv and models_*.svg into --out.
+    Models(ModelsArgs),
+}
+
+/// Flags of `curvdem study models`.
+#[derive(clap::Args, Debug)]
+pub struct ModelsArgs {
+    /// Particle groups (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "G1,G2,G3")]
+    pub groups: Vec<String>,
+    /// Grains per specimen.
+    #[arg(long, default_value_t = 300)]
+    pub particles: usize,
+    /// Specimens per group (seeds 1..=K).
+    #[arg(long, default_value_t = 3)]
+    pub seeds: u64,
+    /// Axial strain of each shear.
+    #[arg(long, default_value_t = 0.005)]
+    pub strain: f64,
+    /// Time step over the critical step (the smallest of the three, or each model's own).
+    #[arg(long, default_value_t = 0.2)]
+    pub dt_fraction: f64,
+    /// The campaign folder whose g1-5000-s1..s3 runs are read (no runs are made).
+    #[arg(long, default_value = "reference/lab/campaign")]
+    pub campaign: PathBuf,
+    /// Leave out the campaign table.
+    #[arg(long)]
+    pub no_campaign: bool,
+    /// Where the specimens are prepared, WORK/s<seed>/G* (reused when present).
+    #[arg(long, default_value = "study-work")]
+    pub work: PathBuf,
+    /// Where the CSV and SVG files go.
+    #[arg(long, default_value = "reference/charts")]
+    pub out: PathBuf,
+    /// No progress lines.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Worker threads (each shear's cost is its own thread's CPU time).
+    #[arg(long, default_value_t = 2)]
+    pub threads: usize,
 }
 
 /// Flags of `curvdem study scaling`.
@@ -255,6 +301,28 @@ pub fn run(c: StudyCommand) -> Result<()> {
             let t0 = std::time::Instant::now();
             let rep = method::run(&s)?;
             for p in method::write(&rep, &a.out)? {
+                println!("wrote {}", p.display());
+            }
+            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            Ok(())
+        }
+        StudyCommand::Models(a) => {
+            let s = ModelsStudy {
+                groups: a.groups.iter().map(|g| Group::parse(g)).collect::<Result<_, _>>()?,
+                particles: a.particles,
+                seeds: a.seeds,
+                strain: a.strain,
+                dt_fraction: a.dt_fraction,
+                work: a.work,
+                quiet: a.quiet,
+                threads: a.threads,
+            };
+            let t0 = std::time::Instant::now();
+            let mut rep = models::run(&s)?;
+            if !a.no_campaign {
+                rep.campaign = models::campaign_g1(&a.campaign, s.strain)?;
+            }
+            for p in models::write(&rep, &a.out)? {
                 println!("wrote {}", p.display());
             }
             println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());

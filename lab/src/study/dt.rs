@@ -274,7 +274,7 @@ pub fn run(s: &DtStudy) -> Result<DtReport> {
         // models at the common step.
         let mut jobs: Vec<(usize, f64, bool)> = vec![(0, s.reference * crit, false)];
         jobs.extend(fr.iter().map(|&f| (0, f * crit, f > 1.0)));
-        let common = s.model_fraction * worlds.iter().map(|(_, w)| w.critical_timestep()).fold(f64::INFINITY, f64::min);
+        let common = super::models::common_dt(worlds.iter().map(|(_, w)| w), s.model_fraction);
         if s.models && worlds.len() > 1 {
             jobs.extend((0..worlds.len()).map(|k| (k, common, false)));
         }

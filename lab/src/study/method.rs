@@ -129,7 +129,7 @@ pub struct MethodReport {
     pub curves: Vec<MethodCurveRow>,
 }
 
-fn deviations(group: &str, run: &str, a: &[Record], r: &[Record]) -> Vec<MethodCurveRow> {
+pub(super) fn deviations(group: &str, run: &str, a: &[Record], r: &[Record]) -> Vec<MethodCurveRow> {
     a.iter()
         .zip(r)
         .map(|(x, y)| MethodCurveRow {

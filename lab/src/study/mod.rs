@@ -12,6 +12,7 @@ use crate::io_util::write_atomic;
 
 pub mod dt;
 pub mod method;
+pub mod models;
 pub mod scaling;
 pub mod solver;
 
