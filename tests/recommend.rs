@@ -55,7 +55,8 @@ fn coordination_number_answers_are_the_models() {
 }
 
 /// The paper's scene (5000 grains to εz = 40 %) lies outside the measured region: a warning for
-/// the particle count and one for the strain. Fails if either check is removed.
+/// the particle count and one for the strain. Fails with the strain check removed (run); the
+/// particle-count check removed fails `curvdem_lab::recommend`'s unit test.
 #[test]
 fn a_scene_outside_the_measured_region_is_warned_about() {
     let path = format!("{}/reference/lab/campaign/g1-5000-s1/scene.toml", env!("CARGO_MANIFEST_DIR"));
