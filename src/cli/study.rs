@@ -8,6 +8,7 @@ use curvdem_lab::study::dt::{self, DtStudy};
 use curvdem_lab::study::method::{self, MethodStudy};
 use curvdem_lab::study::scaling::{self, ScalingStudy};
 use curvdem_lab::study::solver::{self, SolverStudy};
+use curvdem_lab::study::stability::{self, StabilityStudy};
 use curvdem_lab::triaxial::ModelName;
 
 use crate::cli::error::Result;
@@ -39,6 +40,53 @@ pub enum StudyCommand {
     /// resident-set change per particle, and the fitted exponent of the cost in N. Writes
     /// scaling_study.csv, scaling_fit.csv and scaling_*.svg into --out.
     Scaling(ScalingArgs),
+    /// Stability maps: where each method is accurate, degrades and fails, each failure named
+    /// as the code reports it: the lateral servo's gains (G1-HM), LS2's overlaps against the
+    /// confining stress (G3), the curvature floor on flat faces, the rotation step of a free
+    /// elongated body, and the committed D1/D2 and contact-convergence maps read back. Writes
+    /// stability_map.csv, stability_*.csv and stability_*.svg into --out.
+    Stability(StabilityArgs),
+}
+
+/// Flags of `curvdem study stability` (the defaults are the committed maps').
+#[derive(clap::Args, Debug)]
+pub struct StabilityArgs {
+    /// Grains per specimen.
+    #[arg(long, default_value_t = 300)]
+    pub particles: usize,
+    /// Specimen seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Servo relaxation factors α (comma-separated; above 1 the kernel refuses, as mapped).
+    #[arg(long, value_delimiter = ',', default_value = "0.1,0.25,0.5,1,1.5")]
+    pub servo_alphas: Vec<f64>,
+    /// Servo integral gains γ per step (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "0,0.002,0.02,0.1,0.3,1")]
+    pub servo_integrals: Vec<f64>,
+    /// Axial strain of each servo run.
+    #[arg(long, default_value_t = 0.002)]
+    pub servo_strain: f64,
+    /// Confining stresses of the overlap map, Pa (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "1e5,2e5,3e5,5e5,7e5,1e6,2e6,4e6,8e6")]
+    pub overlap_stresses: Vec<f64>,
+    /// Steps of each overlap run.
+    #[arg(long, default_value_t = 20000)]
+    pub overlap_steps: u64,
+    /// Where the specimens are prepared (reused when present).
+    #[arg(long, default_value = "study-work")]
+    pub work: PathBuf,
+    /// Where the committed special_naive_d.csv and contact_convergence.csv are read.
+    #[arg(long, default_value = "reference/charts")]
+    pub charts: PathBuf,
+    /// Where the CSV and SVG files go.
+    #[arg(long, default_value = "reference/charts")]
+    pub out: PathBuf,
+    /// No progress lines.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Worker threads for the DEM runs.
+    #[arg(long, default_value_t = 2)]
+    pub threads: usize,
 }
 
 /// Flags of `curvdem study scaling`.
@@ -255,6 +303,32 @@ pub fn run(c: StudyCommand) -> Result<()> {
             let t0 = std::time::Instant::now();
             let rep = method::run(&s)?;
             for p in method::write(&rep, &a.out)? {
+                println!("wrote {}", p.display());
+            }
+            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            Ok(())
+        }
+        StudyCommand::Stability(a) => {
+            let s = StabilityStudy {
+                particles: a.particles,
+                seed: a.seed,
+                work: a.work,
+                charts: a.charts,
+                servo_alphas: a.servo_alphas,
+                servo_integrals: a.servo_integrals,
+                servo_strain: a.servo_strain,
+                overlap_stresses: a.overlap_stresses,
+                overlap_steps: a.overlap_steps,
+                quiet: a.quiet,
+                threads: a.threads,
+                ..StabilityStudy::default()
+            };
+            let t0 = std::time::Instant::now();
+            let rep = stability::run(&s)?;
+            for r in &rep.map {
+                println!("{}: failed at {}", r.failure, r.failed);
+            }
+            for p in stability::write(&rep, &a.out)? {
                 println!("wrote {}", p.display());
             }
             println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());

@@ -219,7 +219,7 @@ fn prepare(s: &DtStudy, group: Group) -> Result<(TriaxialScene, Vec<(ModelName, 
 /// Prepares (or finds, under `work/G*/`) a group's consolidated specimens (paper steps
 /// (a)–(d), the laboratory's scene with `particles` grains and `seed`): the scene and the
 /// consolidated worlds, HM first, and LS1 and LS2 when `all_models`. Shared by the studies.
-pub(super) fn prepare_specimens(work: &Path, group: Group, particles: usize, seed: u64, quiet: bool, all_models: bool) -> Result<(TriaxialScene, Vec<(ModelName, curvdem_kernels::dem::World)>)> {
+pub fn prepare_specimens(work: &Path, group: Group, particles: usize, seed: u64, quiet: bool, all_models: bool) -> Result<(TriaxialScene, Vec<(ModelName, curvdem_kernels::dem::World)>)> {
     let mut prep = scene_of(group, particles, seed);
     // The laboratory's own shear is a token 1e-4 (its records are not used).
     prep.protocol.final_strain = 1e-4;

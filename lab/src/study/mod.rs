@@ -14,6 +14,7 @@ pub mod dt;
 pub mod method;
 pub mod scaling;
 pub mod solver;
+pub mod stability;
 
 /// CPU time of the calling thread, s: the first field of `/proc/thread-self/schedstat` (ns on
 /// the CPU, Linux); where that file is missing, `None` (the caller falls back to wall time).
