@@ -8,7 +8,8 @@
 //! `Class::of` call fails `servo_map_*`; the overlap watchdog's trip not classified as a failure
 //! (class from the largest overlap alone) fails `overlap_map_*`; the precession term of the
 //! exact symmetric top with the opposite sign fails `spin_map_*` (no second-order
-//! convergence); the flat-face bounds swapped fails `flat_map_*`.
+//! convergence); the flat-face bounds swapped fails `flat_map_*`; the rotation map's bounds
+//! swapped fails `spin_map_*`.
 
 use curvdem_lab::specimen::Group;
 use curvdem_lab::study::dt::prepare_specimens;
@@ -17,9 +18,9 @@ use curvdem_lab::triaxial::ModelName;
 
 fn work(name: &str) -> std::path::PathBuf { std::env::temp_dir().join(format!("curvdem-stability-{name}-{}", std::process::id())) }
 
-/// 40 G1 spheres (preparation < 1 s): the proportional servo (γ = 0) at α = 0.5 holds the
-/// lateral walls off σ0 by more than the accurate bound, the laboratory's integral servo
-/// (γ = 0.002) within it, and α = 1.5 is refused by the kernel with its `servo.alpha` error.
+/// 40 G1 spheres (preparation < 1 s): the proportional servo (γ = 0) at α = 0.5 keeps a bias
+/// the integral term removes, at α = 0.1 one of several per cent (degraded), the laboratory's
+/// integral servo (γ = 0.002, α = 0.5) holds the lateral walls within the accurate bound, and α = 1.5 is refused by the kernel with its `servo.alpha` error.
 #[test]
 fn servo_map_classifies_the_integral_servo_accurate_and_alpha_above_one_failed() {
     let dir = work("servo");
@@ -28,8 +29,11 @@ fn servo_map_classifies_the_integral_servo_accurate_and_alpha_above_one_failed()
     scene.dt_fraction = w.dt() / w.critical_timestep();
     let good = stability::servo_run(w, &scene, 0.5, 0.002, 0.002);
     let prop = stability::servo_run(w, &scene, 0.5, 0.0, 0.002);
+    let slow = stability::servo_run(w, &scene, 0.1, 0.0, 0.002);
     let bad = stability::servo_run(w, &scene, 1.5, 0.002, 0.002);
     std::fs::remove_dir_all(&dir).ok();
+    // The proportional servo at a tenth of the relaxation: a bias of several per cent.
+    assert_eq!(slow.class, Class::Degraded, "{slow:?}");
     assert_eq!(good.class, Class::Accurate, "{good:?}");
     assert!(good.diagnostic.is_empty(), "{good:?}");
     // The integral term removes most of the proportional servo's bias.
@@ -81,8 +85,8 @@ fn flat_map_classifies_a_sphere_accurate_and_a_block_face_failed_without_the_flo
     }
 }
 
-/// A prolate body (η = 3): 1 mrad per step over 10 rad is accurate, 1 rad per step over 100 rad
-/// has lost its orientation; between 4e-3 and 2e-3 rad per step the error falls by 4 ± 0.1
+/// A prolate body (η = 3): 1 mrad per step over 10 rad is accurate, 0.03 rad per step over
+/// 100 rad degraded, 1 rad per step over 100 rad has lost its orientation; between 4e-3 and 2e-3 rad per step the error falls by 4 ± 0.1
 /// (second order: the integrator converges to the exact top, so the reference is right).
 #[test]
 fn spin_map_classifies_small_steps_accurate_and_a_radian_per_step_failed() {
@@ -90,6 +94,8 @@ fn spin_map_classifies_small_steps_accurate_and_a_radian_per_step_failed() {
     assert_eq!(good.class, Class::Accurate, "{good:?}");
     let bad = stability::spin_run(3.0, 1.0, 100.0).unwrap();
     assert_eq!(bad.class, Class::Failed, "{bad:?}");
+    let mid = stability::spin_run(3.0, 0.03, 100.0).unwrap();
+    assert_eq!(mid.class, Class::Degraded, "{mid:?}");
     let a = stability::spin_run(3.0, 4e-3, 20.0).unwrap().orientation_error;
     let b = stability::spin_run(3.0, 2e-3, 20.0).unwrap().orientation_error;
     assert!((a / b - 4.0).abs() < 0.1, "ratio {} ({a:e} / {b:e})", a / b);

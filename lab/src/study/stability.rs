@@ -632,8 +632,9 @@ pub fn naive_d_points(charts: &Path) -> Result<Vec<Point>> {
 }
 
 /// The contact-solver points from `contact_convergence.csv`: per (ε, η) over the overlap
-/// decades, the fraction of cold solves not right (1 − converged, weighted by cases) and the
-/// largest relative error; any wrong solve is a failure.
+/// decades, the largest relative overlap error (the point's error) and the fraction of cold
+/// solves not right (1 − converged, weighted by cases, in the label); any wrong solve is a
+/// failure.
 pub fn newton_points(charts: &Path) -> Result<Vec<Point>> {
     let f = "contact_convergence.csv";
     let mut cells: Vec<((String, String), f64, f64, f64)> = Vec::new();
@@ -656,7 +657,7 @@ pub fn newton_points(charts: &Path) -> Result<Vec<Point>> {
         .map(|((eps, eta), cases, wrong, rel)| {
             let wrong_fraction = wrong / cases;
             let class = if wrong_fraction > 1e-12 { Class::Failed } else { Class::of(rel, NEWTON_ACCURATE, NEWTON_DEGRADED) };
-            Point { label: format!("eps={eps} eta={eta} (wrong {:.2} %, rel {rel:.1e})", 100.0 * wrong_fraction), error: if class == Class::Failed { wrong_fraction } else { rel }, class }
+            Point { label: format!("eps={eps} eta={eta} (wrong {:.2} %, rel {rel:.1e})", 100.0 * wrong_fraction), error: rel, class }
         })
         .collect())
 }
@@ -722,9 +723,9 @@ pub fn summary(rep: &StabilityReport, charts: &Path) -> Result<Vec<MapRow>> {
             "Newton failure on blocky or pointed shapes",
             "common-normal contact solver, cold start",
             "eps x eta of a superellipsoid pair, overlap decades 1e-8 ... 1e-1",
-            &format!("wrong cold solves (failed if any), else largest relative overlap error; accurate <= {NEWTON_ACCURATE:e}, degraded <= {NEWTON_DEGRADED:e}"),
+            &format!("largest relative overlap error; accurate <= {NEWTON_ACCURATE:e}, degraded <= {NEWTON_DEGRADED:e}; any wrong cold solve: failed"),
             &newton_points(charts)?,
-            "non_global / failed counts of the convergence map (a solve that fails in the loop stops the step with the solver's NotConverged error)",
+            "none for a wrong solve: it returns a contact (the map's non_global / missed / false_contact counts); a solve that does not converge stops the step (StepError::Kernel: '... did not converge in N iterations (residual r)', with the pair for replay)",
             "contact_convergence.csv",
         ),
     ];
