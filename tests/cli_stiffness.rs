@@ -68,7 +68,7 @@ fn stiffness_command_prints_and_writes_the_moduli() {
     let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
     std::io::Write::write_all(&mut enc, &std::fs::read(&world).unwrap()).unwrap();
     std::fs::write(&gz, enc.finish().unwrap()).unwrap();
-    let (code, out_gz, err) = common::curvdem_with_input(&["stiffness", gz.to_str().unwrap(), "--allow-free-modes"], "");
+    let (code, out_gz, err) = common::curvdem_with_input(&["stiffness", gz.to_str().unwrap(), "--csv", dir.join("gz.csv").to_str().unwrap(), "--allow-free-modes"], "");
     assert_eq!(code, 0, "{err}");
     let moduli = |s: &str| s.lines().filter(|l| l.contains(" = ")).map(String::from).collect::<Vec<_>>();
     assert_eq!(moduli(&out_gz), moduli(&out), "{out_gz}");
