@@ -65,7 +65,11 @@ pub const PARAM_FALLBACK_BAND: f64 = 1e-6;
 ///
 /// Measured effect (`shape_curvature::regularisation_*`, 200×200 area-weighted grid, paper
 /// family): the floor acts on 2.0 % of the surface for (η, ε) = (1, 0.5), 0.63 % for
-/// (1.5, 0.5), nowhere for ε ≥ 0.8. (A factor 0.1 would act on 35 % of the ε = 0.5 surface.)
+/// (1.5, 0.5), nowhere on the grid for ε ≥ 0.8. (A factor 0.1 would act on 35 % of the ε = 0.5
+/// surface.) Off the grid it still acts for ε < 1 on a set of zero area: exactly at face
+/// centres and along the x = 0, y = 0 meridians, where one principal curvature vanishes (at
+/// a face centre of ε = 0.9 the computed ρII is 2.6e-3 / r, round-off in |x|^(2/ε − 2) where the
+/// exact value is 0); `reference/charts/stability_flat.csv` maps it.
 pub const CURVATURE_FLOOR_FACTOR: f64 = 0.01;
 
 /// Curvature ceiling, in units of 1/(smallest semi-axis): the regularised curvature is at most
