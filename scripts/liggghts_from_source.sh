@@ -196,6 +196,8 @@ else
         done
         # the upstream superquadric tutorial (examples/LIGGGHTS/Tutorials_public/superquadric)
         echo "GRAN_MODEL(HERTZ, TANGENTIAL_HISTORY, COHESION_OFF, ROLLING_EPSD2, SURFACE_SUPERQUADRIC)"
+        # linear frictionless walls of the packing cross-check (curvdem's `law = "linear"`)
+        echo "GRAN_MODEL(HOOKE_STIFFNESS, TANGENTIAL_NO_HISTORY, COHESION_OFF, ROLLING_OFF, SURFACE_SUPERQUADRIC)"
         if [ "$GLUE" = 1 ]; then
             for surf in SURFACE_DEFAULT SURFACE_SUPERQUADRIC; do
                 echo "GRAN_MODEL(CURVDEM, TANGENTIAL_HISTORY, COHESION_OFF, ROLLING_OFF, $surf)"
