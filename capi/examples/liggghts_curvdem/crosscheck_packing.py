@@ -49,13 +49,13 @@ Tolerances (measured values in brackets; the script exits non-zero naming each o
               growth is not chaotic amplification but the two codes' different steps: the
               record-0 contact differences above, LIGGGHTS' nve/superquadric integrator against
               curvdem's, LIGGGHTS' history projection against curvdem's rotation of it;
-  TOL_MPI     2 ranks against 1, every record, walls and <f>: <= 1e-6 [see README].
-LIGGGHTS' own `hertz` (H) exceeds TOL_F0 and TOL_F by a factor of ~100 (see README).
+  TOL_MPI     2 ranks against 1, every record, walls and <f>: <= 5e-9 [4.7e-10].
+LIGGGHTS' own `hertz` (H) is 100x outside TOL_F0 at record 0 and 5x outside TOL_F later.
 
 Usage: crosscheck_packing.py LMP_BINARY CURVDEM_BINARY OUT_DIR [--variant NAME]
   --variant g_wrong: LIGGGHTS grains with youngsModulus from G * 1.1 (a wrong shear modulus);
   writes OUT_DIR/packing_g_wrong.csv and must fail.
-Writes OUT_DIR/packing.csv, OUT_DIR/packing_state.csv (the initial state).
+Writes OUT_DIR/packing.csv, OUT_DIR/packing_mpi.csv, OUT_DIR/packing_state.csv (the initial state).
 """
 import csv
 import json
@@ -71,10 +71,12 @@ G, NU, RHO, MU = 29e9, 0.31, 2650e6, 0.3
 E = 2.0 * G * (1.0 + NU)
 N_STEPS, REC = 2000, 100
 STRAIN = 0.002
-TOL_PAIR90, TOL_PAIRMAX, TOL_F0, TOL_W0, TOL_F, TOL_W, TOL_MPI = 2e-4, 3e-2, 1e-3, 2e-8, 2e-2, 1e-2, 1e-6
+TOL_PAIR90, TOL_PAIRMAX, TOL_F0, TOL_W0, TOL_F, TOL_W, TOL_MPI = 2e-4, 3e-2, 1e-3, 2e-8, 2e-2, 1e-2, 5e-9
 WALLS = ["xlo", "xhi", "ylo", "yhi", "zlo", "zhi"]
 WALL_KN = 1e6        # N/m, the paper's wall stiffness (linear walls)
 WALL_LAW = os.environ.get("CROSSCHECK_WALLS", "linear")   # or "hertz" (see the header)
+if WALL_LAW not in ("linear", "hertz"):
+    sys.exit(f"CROSSCHECK_WALLS: `{WALL_LAW}` is not linear or hertz")
 
 
 def wall_spec():
