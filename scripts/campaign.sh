@@ -3,6 +3,11 @@
 #
 #   scripts/campaign.sh status  [CAMPAIGN]                 strain reached, CPU spent, CPU left
 #   scripts/campaign.sh advance [CAMPAIGN] --budget SECONDS [--jobs N] [--only NAME]
+#   scripts/campaign.sh advance [CAMPAIGN] --budget SECONDS --jobs N --only NAME --by-model
+#                                 continues the models of one run at once, one per core
+#                                 (`curvdem triaxial --only-model`): the HM part first (it
+#                                 prepares), an LS part once the parts before it have
+#                                 consolidated; the files are those of one process
 #   scripts/campaign.sh pack    [CAMPAIGN] --only NAME [--cpu SECONDS]
 #                                 packs target/campaign/NAME (a run continued by hand with
 #                                 `curvdem triaxial ... --out target/campaign/NAME --resume`,
@@ -25,13 +30,14 @@ root=$(pwd)
 cmd=${1:-status}; shift || true
 campaign=reference/lab/campaign/runs.txt
 if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then campaign=$1; shift; fi
-budget=0; jobs=1; only=""; cpu_given=0
+budget=0; jobs=1; only=""; cpu_given=0; by_model=0
 while [ $# -gt 0 ]; do
   case $1 in
     --budget) budget=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
     --cpu) cpu_given=$2; shift 2 ;;
+    --by-model) by_model=1; shift ;;
     *) echo "campaign: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -90,6 +96,63 @@ pack() {
   return 0
 }
 
+# The models of one run (its --model list, or the default), in order.
+run_models() {
+  local m; m=$(echo "$1" | sed -n 's/.*--model \([^ ]*\).*/\1/p')
+  echo "${m:-HM,LS1,LS2}" | tr ',' ' '
+}
+
+# advance --by-model: the run's model parts on up to $jobs cores, then its summary.
+advance_by_model() {
+  local name=$1 work=target/campaign/$1 args deadline start m i k part ok
+  args=$(runs | awk -v n="$name" '$1==n {$1=""; print substr($0,2)}')
+  local models=($(run_models "$args"))
+  deadline=$(( $(date +%s) + budget )); start=$(date +%s)
+  unpack "$name"
+  rm -f "$work".*.time
+  local pids=() started=()
+  # part i may start once the specimen is prepared and every LS model before it has
+  # consolidated (their worlds exist), so that prep.csv gains its rows in order
+  ready() {
+    local i=$1 k
+    [ "$i" -eq 0 ] && return 0
+    ls "$work"/*-HM.world.json >/dev/null 2>&1 || return 1
+    for ((k = 1; k < i; k++)); do ls "$work"/*-"${models[$k]}".world.json >/dev/null 2>&1 || return 1; done
+    return 0
+  }
+  i=0
+  while :; do
+    local now left; now=$(date +%s); left=$(( deadline - now ))
+    # reap finished parts
+    local alive=()
+    for part in "${pids[@]}"; do kill -0 "$part" 2>/dev/null && alive+=("$part"); done
+    pids=("${alive[@]}")
+    if [ $i -lt ${#models[@]} ] && [ ${#pids[@]} -lt "$jobs" ] && [ $left -gt 60 ] && ready $i; then
+      m=${models[$i]}
+      resume=""; [ -f "$work/manifest.json" ] && resume=--resume
+      # shellcheck disable=SC2086
+      /usr/bin/time -f "%U %S" -o "$work.$m.time" timeout -s TERM -k 30 "$left" nice -n 10 "$bin" triaxial $args --out "$work" $resume --only-model "$m" --quiet > "$work.$m.log" 2>&1 &
+      pids+=($!); i=$((i + 1))
+      [ "$i" -eq 1 ] && sleep 2   # the HM part writes the manifest first
+      continue
+    fi
+    [ ${#pids[@]} -eq 0 ] && break
+    sleep 5
+  done
+  # every part done: one run without --only-model writes the summary
+  local all_done=1
+  for m in "${models[@]}"; do ls "$work"/*-"$m"-*.done.json >/dev/null 2>&1 || all_done=0; done
+  ls "$work"/*.ckpt.json >/dev/null 2>&1 && all_done=0
+  if [ $all_done = 1 ] && [ $(( deadline - $(date +%s) )) -gt 30 ]; then
+    # shellcheck disable=SC2086
+    /usr/bin/time -f "%U %S" -o "$work.summary.time" timeout -s TERM -k 30 $(( deadline - $(date +%s) )) nice -n 10 "$bin" triaxial $args --out "$work" --resume --quiet > "$work.summary.log" 2>&1 || true
+  fi
+  local cpu; cpu=$(cat "$work".*.time 2>/dev/null | awk 'NF==2 {s+=$1+$2} END{printf "%.2f", s+0}')
+  pack "$name"
+  echo "$(date -u +%FT%TZ) $cpu $(( $(date +%s) - start ))" >> "$store/$name/cpu.log"
+  echo "campaign: $name: $(progress "$work" "$args"); CPU $cpu s (by model)"
+}
+
 case $cmd in
   status)
     printf '%-16s %-12s %s\n' run cpu_s progress
@@ -113,6 +176,12 @@ case $cmd in
       if [ -f "$store/$name/summary.csv" ] && ! ls "$store/$name"/*.ckpt.json.gz >/dev/null 2>&1; then continue; fi
       pending+=("$name")
     done < <(runs)
+    if [ $by_model = 1 ]; then
+      [ -n "$only" ] || { echo "campaign: --by-model needs --only NAME" >&2; exit 2; }
+      [ ${#pending[@]} -gt 0 ] || exit 0
+      advance_by_model "$only"
+      exit 0
+    fi
     running=0
     for name in "${pending[@]}"; do
       args=$(runs | awk -v n="$name" '$1==n {$1=""; print substr($0,2)}')

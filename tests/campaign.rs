@@ -10,9 +10,11 @@ const ARGS: &str = "--group G1 --particles 40 --model HM --strain 0.01 --strain-
 
 fn root() -> PathBuf { PathBuf::from(env!("CARGO_MANIFEST_DIR")) }
 
-fn advance(campaign: &Path, abort_at: Option<u64>) -> String {
+fn advance(campaign: &Path, abort_at: Option<u64>) -> String { advance_with(campaign, abort_at, &[]) }
+
+fn advance_with(campaign: &Path, abort_at: Option<u64>, extra: &[&str]) -> String {
     let mut c = Command::new("bash");
-    c.arg(root().join("scripts/campaign.sh")).arg("advance").arg(campaign).args(["--budget", "600"]).env("CURVDEM", env!("CARGO_BIN_EXE_curvdem"));
+    c.arg(root().join("scripts/campaign.sh")).arg("advance").arg(campaign).args(["--budget", "600"]).args(extra).env("CURVDEM", env!("CARGO_BIN_EXE_curvdem"));
     match abort_at {
         Some(n) => c.env("CURVDEM_ABORT_AT_STEP", n.to_string()),
         None => c.env_remove("CURVDEM_ABORT_AT_STEP"),
@@ -63,6 +65,48 @@ fn a_campaign_run_advanced_in_pieces_equals_an_uninterrupted_run() {
     let st = Command::new("bash").arg(root().join("scripts/campaign.sh")).arg("status").arg(&campaign).output().unwrap();
     let st = String::from_utf8_lossy(&st.stdout);
     assert!(st.contains("finished"), "{st}");
+    let _ = std::fs::remove_dir_all(&base);
+    let _ = std::fs::remove_dir_all(root().join("target/campaign").join(&name));
+}
+
+/// `advance --by-model`: the three models of one run on two cores at once, killed mid-shear and
+/// advanced again, give the files of one uninterrupted process. Caught: a part started before the
+/// LS model ahead of it has consolidated (refused by `--only-model`, a core wasted), parts whose
+/// CPU is not logged; `curvdem triaxial --only-model` itself is tested in tests/lab_triaxial.rs.
+#[test]
+fn a_run_advanced_by_model_equals_one_process() {
+    let base = std::env::temp_dir().join(format!("curvdem-campaign-parts-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    std::fs::create_dir_all(&base).unwrap();
+    std::fs::write(base.join("small.toml"), "checkpoint_every = 300\n").unwrap();
+    let name = format!("parts-{}", std::process::id());
+    let args = format!("--scene {} --group G1 --particles 40 --model HM,LS1,LS2 --strain 0.006 --strain-rate 0.02 --seed 5", base.join("small.toml").display());
+    let campaign = base.join("runs.txt");
+    std::fs::write(&campaign, format!("{name} {args}\n")).unwrap();
+    let straight = base.join("straight");
+    let o = Command::new(env!("CARGO_BIN_EXE_curvdem")).arg("triaxial").args(args.split(' ')).arg("--out").arg(&straight).arg("--quiet").output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+
+    let by_model = ["--only", name.as_str(), "--jobs", "2", "--by-model"];
+    let parts_refused = || {
+        ["HM", "LS1", "LS2"].iter().filter_map(|m| std::fs::read_to_string(root().join(format!("target/campaign/{name}.{m}.log"))).ok()).filter(|l| l.contains("--only-model")).collect::<Vec<_>>()
+    };
+    advance_with(&campaign, Some(750), &by_model);
+    assert!(parts_refused().is_empty(), "{:?}", parts_refused());
+    let store = base.join(&name);
+    assert!(!store.join("summary.csv").exists(), "not finished yet");
+    assert!(store.join("G1-HM-compression.ckpt.json.gz").exists());
+    advance_with(&campaign, None, &by_model);
+    assert!(parts_refused().is_empty(), "{:?}", parts_refused());
+    for f in ["prep.csv", "G1-HM-compression.csv", "G1-LS1-compression.csv", "G1-LS2-compression.csv", "summary.csv", "manifest.json"] {
+        let a = std::fs::read(straight.join(f)).unwrap();
+        let b = std::fs::read(store.join(f)).unwrap();
+        assert!(a == b, "{f} differs from one uninterrupted process");
+    }
+    assert!(!std::fs::read_dir(&store).unwrap().any(|e| e.unwrap().file_name().to_string_lossy().ends_with(".ckpt.json.gz")), "finished: no checkpoint");
+    let log = std::fs::read_to_string(store.join("cpu.log")).unwrap();
+    assert_eq!(log.lines().count(), 2, "{log}");
+    assert!(log.lines().all(|l| l.split(' ').nth(1).and_then(|c| c.parse::<f64>().ok()).is_some_and(|c| c > 0.0)), "{log}");
     let _ = std::fs::remove_dir_all(&base);
     let _ = std::fs::remove_dir_all(root().join("target/campaign").join(&name));
 }

@@ -101,11 +101,11 @@ fn interrupted_run_resumes_to_the_same_records() {
     scene.checkpoint_every = 2000;
     let base = std::env::temp_dir().join(format!("curvdem-lab-resume-{}", std::process::id()));
     let (a, b) = (base.join("straight"), base.join("resumed"));
-    let rows_a = triaxial::run(&scene, &RunOptions { out: a.clone(), resume: false, force: false, quiet: true, stop_after: None }).unwrap();
-    let partial = triaxial::run(&scene, &RunOptions { out: b.clone(), resume: false, force: false, quiet: true, stop_after: Some(3000) }).unwrap();
+    let rows_a = triaxial::run(&scene, &RunOptions { out: a.clone(), resume: false, force: false, quiet: true, stop_after: None, only_model: None }).unwrap();
+    let partial = triaxial::run(&scene, &RunOptions { out: b.clone(), resume: false, force: false, quiet: true, stop_after: Some(3000), only_model: None }).unwrap();
     assert!(partial.is_empty(), "the interrupted run stops before its summary");
     assert!(b.join("G1-HM-compression.ckpt.json").exists());
-    let rows_b = triaxial::run(&scene, &RunOptions { out: b.clone(), resume: true, force: false, quiet: true, stop_after: None }).unwrap();
+    let rows_b = triaxial::run(&scene, &RunOptions { out: b.clone(), resume: true, force: false, quiet: true, stop_after: None, only_model: None }).unwrap();
     assert_eq!(rows_a, rows_b);
     let ra = std::fs::read_to_string(a.join("G1-HM-compression.csv")).unwrap();
     let rb = std::fs::read_to_string(b.join("G1-HM-compression.csv")).unwrap();
@@ -117,5 +117,49 @@ fn interrupted_run_resumes_to_the_same_records() {
     // The figures come from the CSV.
     let n = curvdem_lab::figures::write_all(&[b.clone()], &b.join("plots")).unwrap();
     assert!(n >= 9 && b.join("plots/fig4_G1_compression_qp.svg").exists());
+    std::fs::remove_dir_all(&base).unwrap();
+}
+
+/// The files of a run directory, by name (VTK and CSV alike), for byte comparison.
+fn run_files(dir: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8>> {
+    std::fs::read_dir(dir).unwrap().filter_map(|e| e.ok()).filter(|e| e.path().is_file()).map(|e| (e.file_name().to_string_lossy().into_owned(), std::fs::read(e.path()).unwrap())).collect()
+}
+
+#[test]
+fn a_run_split_by_model_writes_the_files_of_one_process() {
+    let mut scene = TriaxialScene { particles: 60, models: vec![ModelName::HM, ModelName::LS1, ModelName::LS2], ..TriaxialScene::default() };
+    scene.protocol.final_strain = 0.003;
+    scene.protocol.strain_rate = STRAIN_RATE;
+    scene.checkpoint_every = 1000;
+    let base = std::env::temp_dir().join(format!("curvdem-lab-parts-{}", std::process::id()));
+    let (a, b) = (base.join("one"), base.join("parts"));
+    let opt = |out: &std::path::Path, resume: bool, stop_after: Option<u64>, only_model: Option<ModelName>| RunOptions { out: out.to_path_buf(), resume, force: false, quiet: true, stop_after, only_model };
+    let rows_a = triaxial::run(&scene, &opt(&a, false, None, None)).unwrap();
+    assert_eq!(rows_a.len(), 3);
+    // An LS part needs the prepared specimen.
+    let e = triaxial::run(&scene, &opt(&b, false, None, Some(ModelName::LS1))).unwrap_err().to_string();
+    assert!(e.contains("--only-model") && e.contains("G1-HM.world.json"), "{e}");
+    // The HM part prepares and starts its shear.
+    let rows = triaxial::run(&scene, &opt(&b, false, Some(1000), Some(ModelName::HM))).unwrap();
+    assert!(rows.is_empty());
+    // LS2 before LS1 has consolidated is refused: prep.csv would get its rows out of order.
+    let e = triaxial::run(&scene, &opt(&b, true, None, Some(ModelName::LS2))).unwrap_err().to_string();
+    assert!(e.contains("G1-LS1"), "{e}");
+    // The HM and LS1 parts at once, in one directory.
+    std::thread::scope(|s| {
+        let hm = s.spawn(|| triaxial::run(&scene, &opt(&b, true, None, Some(ModelName::HM))).unwrap());
+        let ls1 = s.spawn(|| triaxial::run(&scene, &opt(&b, true, None, Some(ModelName::LS1))).unwrap());
+        assert_eq!(hm.join().unwrap().len(), 1);
+        assert_eq!(ls1.join().unwrap().len(), 1);
+    });
+    assert!(!b.join("summary.csv").exists(), "a part writes no summary");
+    assert_eq!(triaxial::run(&scene, &opt(&b, true, None, Some(ModelName::LS2))).unwrap().len(), 1);
+    let rows_b = triaxial::run(&scene, &opt(&b, true, None, None)).unwrap();
+    assert_eq!(rows_a, rows_b);
+    let (fa, fb) = (run_files(&a), run_files(&b));
+    assert_eq!(fa.keys().collect::<Vec<_>>(), fb.keys().collect::<Vec<_>>());
+    for (name, bytes) in &fa {
+        assert!(bytes == &fb[name], "{name} differs between one process and the parts");
+    }
     std::fs::remove_dir_all(&base).unwrap();
 }

@@ -486,6 +486,14 @@ pub struct RunOptions {
     /// Stop (with checkpoints written) after this many shear steps in this invocation; for
     /// tests of `--resume`.
     pub stop_after: Option<u64>,
+    /// Run only this model's part of the run (its step (d) and shears), so that the models of
+    /// one run can go on at once in the same directory, each in its own process. Scheduling
+    /// only: the files written are those of the whole run. The preparation (steps (a)–(c))
+    /// must be done (`{group}-HM.world.json`), and an LS model needs the consolidated worlds
+    /// of the LS models before it in `models`, so that `prep.csv` gains its rows in the same
+    /// order as in one process. `summary.csv` is written by a run without this option once
+    /// every part is done.
+    pub only_model: Option<ModelName>,
 }
 
 /// The run directory's manifest file.
@@ -655,6 +663,15 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>> {
     let manifest = manifest(scene)?;
     let manifest_path = out.join(MANIFEST_FILE);
     let earlier = result_files(out);
+    let hm_path = out.join(format!("{}-HM.world.json", scene.group.name()));
+    if let Some(only) = opt.only_model {
+        if !scene.models.contains(&only) {
+            return Err(Error::input("--only-model", format!("{}: valid is one of the run's models ({})", only.name(), scene.models.iter().map(|m| m.name()).collect::<Vec<_>>().join(", "))));
+        }
+        if only != ModelName::HM && !(opt.resume && hm_path.exists()) {
+            return Err(Error::input("--only-model", format!("{}: needs --resume and the prepared specimen {} (the HM part prepares it)", only.name(), hm_path.display())));
+        }
+    }
     if opt.resume {
         if manifest_path.exists() {
             checkpoint::Manifest::read(&manifest_path)?.check_resume(&manifest, &manifest_path, &[])?;
@@ -678,7 +695,6 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>> {
     let g = scene.group.name();
     let cfg = &scene.protocol;
     let d50 = scene.gsd.diameter_at(0.5);
-    let hm_path = out.join(format!("{g}-HM.world.json"));
     let prep_csv = out.join("prep.csv");
 
     // Steps (a)–(c): the G-HM specimen. `prep_mark` is prep.csv at the last consolidated
@@ -703,6 +719,24 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>> {
         let spec = format!("{g}-{}", m.name());
         // Step (d): LS1 / LS2 from the G-HM configuration.
         let cons_path = out.join(format!("{spec}.world.json"));
+        if let Some(only) = opt.only_model {
+            if m != only {
+                // Another part's model: an LS model before `only` must be consolidated already
+                // (its row in prep.csv comes first); its mark is the one to reconcile against.
+                let before = scene.models.iter().position(|&x| x == m) < scene.models.iter().position(|&x| x == only);
+                if m != ModelName::HM && before {
+                    if !cons_path.exists() {
+                        return Err(Error::input("--only-model", format!("{}: the consolidated {} comes first ({} missing; run --only-model {} until it is written)", only.name(), spec, cons_path.display(), m.name())));
+                    }
+                    let c = load_ckpt(&cons_path, &manifest)?;
+                    prep_mark = c.outputs.iter().find(|m| m.file == "prep.csv").cloned();
+                    if let Some(mk) = &prep_mark {
+                        mk.check(out, &cons_path)?;
+                    }
+                }
+                continue;
+            }
+        }
         let consolidated = if m == ModelName::HM {
             hm.clone()
         } else if opt.resume && cons_path.exists() {
@@ -802,6 +836,10 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>> {
             bar.message(&format!("{run}: peak q/p {:.3} at εz {:.4}, end q/p {:.3}, εv {:.4}", row.peak_qp, row.ez_at_peak, row.qp_end, row.ev_end));
             rows.push(row);
         }
+    }
+    if let Some(only) = opt.only_model {
+        bar.message(&format!("{g}-{}: part done; run again without --only-model for summary.csv", only.name()));
+        return Ok(rows);
     }
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in &rows {

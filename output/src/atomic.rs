@@ -10,7 +10,10 @@ use std::path::Path;
 /// kind of the underlying error.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let file_name = path.file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{file_name}.tmp{}", std::process::id()));
+    // Unique per process and per call, so that threads writing the same path do not share one.
+    static CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let tmp = path.with_file_name(format!(".{file_name}.tmp{}-{call}", std::process::id()));
     let named = |step: &str, e: std::io::Error| std::io::Error::new(e.kind(), format!("{step} {}: {e}", path.display()));
     if let Some(dir) = path.parent() {
         if !dir.as_os_str().is_empty() {

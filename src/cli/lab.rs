@@ -54,6 +54,12 @@ pub struct TriaxialArgs {
     /// Stop after this many shear steps (checkpoint written), to test `--resume`.
     #[arg(long, hide = true)]
     pub stop_after: Option<u64>,
+    /// Run only this model's part of the run (HM: the preparation and HM's shears; LS1, LS2:
+    /// their consolidation and shears, once the earlier parts have consolidated), so that the
+    /// models of one run can go on at once in the same directory. Then run once more without
+    /// it for the summary.
+    #[arg(long)]
+    pub only_model: Option<String>,
     /// Print the effective scene as TOML and exit.
     #[arg(long)]
     pub print_scene: bool,
@@ -61,7 +67,7 @@ pub struct TriaxialArgs {
 
 impl TriaxialArgs {
     fn is_empty(&self) -> bool {
-        self.scene.is_none() && self.group.is_none() && self.model.is_empty() && self.loading.is_empty() && self.particles.is_none() && self.strain.is_none() && self.strain_rate.is_none() && self.seed.is_none() && self.max_steps.is_none() && self.out.is_none() && !self.resume && !self.force && !self.print_scene && self.stop_after.is_none()
+        self.scene.is_none() && self.group.is_none() && self.model.is_empty() && self.loading.is_empty() && self.particles.is_none() && self.strain.is_none() && self.strain_rate.is_none() && self.seed.is_none() && self.max_steps.is_none() && self.out.is_none() && !self.resume && !self.force && !self.print_scene && self.stop_after.is_none() && self.only_model.is_none()
     }
 }
 
@@ -116,20 +122,21 @@ fn run_and_report(scene: &TriaxialScene, opt: RunOptions) -> Result<()> {
 pub fn triaxial(a: TriaxialArgs) -> Result<()> {
     if a.is_empty() { return demo(PathBuf::from("curvdem-demo"), false); }
     let scene = scene_from_args(&a)?;
+    let only_model = a.only_model.as_deref().map(|m| ModelName::parse(m).map_err(|_| curvdem_lab::Error::input("--only-model", format!("`{m}`: valid is HM, LS1 or LS2")))).transpose()?;
     if a.print_scene {
         print!("{}", scene.to_toml());
         return Ok(());
     }
     let out = a.out.clone().unwrap_or_else(|| PathBuf::from(format!("curvdem-{}", scene.group.name())));
     eprintln!("{}", projection_message(&scene));
-    run_and_report(&scene, RunOptions { out, resume: a.resume, force: a.force, quiet: a.quiet, stop_after: a.stop_after })
+    run_and_report(&scene, RunOptions { out, resume: a.resume, force: a.force, quiet: a.quiet, stop_after: a.stop_after, only_model })
 }
 
 /// `curvdem demo`; `force` replaces the results of an earlier demo in `out`.
 pub fn demo(out: PathBuf, force: bool) -> Result<()> {
     eprintln!("curvdem demo: 500 spheres (G1), HM and LS1, axisymmetric compression to 10 % axial strain -> {}", out.display());
     eprintln!("{}", projection_message(&TriaxialScene::demo()));
-    run_and_report(&TriaxialScene::demo(), RunOptions { out, resume: false, force, quiet: false, stop_after: None })
+    run_and_report(&TriaxialScene::demo(), RunOptions { out, resume: false, force, quiet: false, stop_after: None, only_model: None })
 }
 
 /// `curvdem plot DIR...`.

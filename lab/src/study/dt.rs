@@ -224,7 +224,7 @@ pub fn prepare_specimens(work: &Path, group: Group, particles: usize, seed: u64,
     // The laboratory's own shear is a token 1e-4 (its records are not used).
     prep.protocol.final_strain = 1e-4;
     let dir = work.join(group.name());
-    triaxial::run(&prep, &RunOptions { out: dir.clone(), resume: true, force: false, quiet, stop_after: None })?;
+    triaxial::run(&prep, &RunOptions { out: dir.clone(), resume: true, force: false, quiet, stop_after: None, only_model: None })?;
     let mut worlds = Vec::new();
     for &m in prep.models.iter().take(if all_models { 3 } else { 1 }) {
         let p = dir.join(format!("{}-{}.world.json", group.name(), m.name()));
