@@ -80,3 +80,13 @@ fn bad_flags_are_refused_naming_the_field() {
     assert_ne!(c, 0);
     assert!(err.contains("quantity") && err.contains("qp, ev, z or fn"), "{err}");
 }
+
+/// A `curvdem run` scene is refused with what recommend answers for, not a parse error about
+/// its first table (the error before: "unknown field `box`").
+#[test]
+fn a_run_scene_is_refused_saying_what_is_measured() {
+    let path = format!("{}/reference/scenes/superellipsoids_8.toml", env!("CARGO_MANIFEST_DIR"));
+    let (c, _, err) = curvdem_with_input(&["recommend", path.as_str(), "--tolerance", "0.1"], "");
+    assert_ne!(c, 0);
+    assert!(err.contains("superellipsoids_8.toml") && err.contains("`curvdem run` scene") && err.contains("G1–G3") && !err.contains("unknown field"), "{err}");
+}
