@@ -94,7 +94,6 @@ impl DtStudy {
         let smallest = self.fractions.iter().cloned().fold(f64::INFINITY, f64::min);
         if self.reference >= smallest { return Err(Error::range("reference", self.reference, format!("0 < reference < {smallest} (the smallest studied fraction)"))); }
         if !(1..=64).contains(&self.threads) { return Err(Error::range("threads", self.threads, "1 <= threads <= 64")); }
-        if !(1..=64).contains(&self.threads) { return Err(Error::range("threads", self.threads, "1 <= threads <= 64")); }
         if !(self.model_fraction > 0.0 && self.model_fraction <= 1.0) { return Err(Error::range("model_fraction", self.model_fraction, "0 < model_fraction <= 1")); }
         Ok(())
     }
