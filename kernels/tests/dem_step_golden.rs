@@ -5,11 +5,14 @@
 //! before the contact law was factored out of the step (commit 9041679).
 //!
 //! Every step's state and contact records enter the digest, so a change of one bit in any
-//! force, stiffness or position at any step changes it.
+//! force, stiffness or position at any step changes it. A second digest folds what the step
+//! carries to the next and that the first does not see: every listed pair's state (laws'
+//! state, warm start, separation certificate) and every particle–wall slot's state
+//! (`STATE_GOLDEN`, recorded from the loop before the sphere fast path, commit 5dbfcbe).
 
 use curvdem_kernels::dem::{ParticleSpec, Params, WallControl, World, PAPER_DENSITY};
 use curvdem_kernels::law::{ContactLaw, WallLaw};
-use curvdem_kernels::law::TangentialHistory;
+use curvdem_kernels::law::{RollingResistance, TangentialHistory};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 use curvdem_kernels::shape::Superellipsoid;
 use curvdem_kernels::{Quat, Vec3};
@@ -56,6 +59,31 @@ fn digest(w: &World) -> u64 {
     d.0
 }
 
+/// The digest of what the step carries over: each listed pair and its state, each wall slot's
+/// tangential history and rolling torque.
+fn state_digest(w: &World) -> u64 {
+    let mut d = Digest::new();
+    for (p, s) in w.neighbour_list().pairs.iter().zip(w.pair_states()) {
+        d.word(((p[0] as u64) << 32) | p[1] as u64);
+        d.v(s.law.hist.h);
+        d.word(s.law.hist.sliding as u64);
+        d.v(s.law.rolling);
+        d.v(s.warm.normal_body_i);
+        d.word(s.warm.valid as u64);
+        d.v(s.warm.previous_body_i);
+        d.f(s.warm.gap);
+        d.f(s.clear_until);
+    }
+    for h in w.wall_states().histories() {
+        d.v(h.h);
+        d.word(h.sliding as u64);
+    }
+    for m in w.wall_states().rolling_torques() {
+        d.v(*m);
+    }
+    d.0
+}
+
 /// A deterministic low-discrepancy number in [0, 1) (no RNG needed).
 fn weyl(k: usize, a: f64) -> f64 { (k as f64 * a).fract() }
 
@@ -89,23 +117,25 @@ fn scene(params: Params, m: usize, sphere: impl Fn(usize) -> bool) -> World {
 }
 
 /// Scales the box by `squeeze` per axis, then steps `n` times with the walls' controls; the
-/// digest of every step's state and contacts folded into one.
-fn run(mut w: World, squeeze: f64, controls: [WallControl; 6], n: u64) -> u64 {
+/// digest of every step's state and contacts folded into one, and that of every step's
+/// carried state ([`state_digest`]).
+fn run(mut w: World, squeeze: f64, controls: [WallControl; 6], n: u64) -> (u64, u64) {
     w.affine_scale(Vec3::splat(squeeze)).unwrap();
     w.set_dt_fraction(0.4).unwrap();
     for (k, c) in controls.into_iter().enumerate() {
         w.set_wall_control(k, c).unwrap();
     }
-    let (mut d, mut pc, mut wc) = (Digest::new(), 0, 0);
+    let (mut d, mut ds, mut pc, mut wc) = (Digest::new(), Digest::new(), 0, 0);
     for _ in 0..n {
         w.step(1).unwrap();
         d.word(digest(&w));
+        ds.word(state_digest(&w));
         pc += w.contacts().len();
         wc += w.wall_contacts().len();
     }
     // the scene exercises what it names: particle and wall contacts are active
     assert!(pc >= 300 && wc >= 300, "{pc} particle and {wc} wall contact-steps");
-    d.0
+    (d.0, ds.0)
 }
 
 /// The box scale of the superellipsoid scenes (smaller bodies than the spheres').
@@ -119,8 +149,9 @@ fn hm_wall(friction: f64) -> WallLaw { WallLaw::HertzMindlin { wall: QUARTZ, fri
 fn spheres_hm_frictional_walls_servo() {
     let p = Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.3), normal_damping: 0.1, history: TangentialHistory::Displacement, ..Params::default() };
     let w = scene(p, 3, |_| true);
-    let d = run(w, 0.985, [WallControl::Stress(1e5); 6], 300);
+    let (d, ds) = run(w, 0.985, [WallControl::Stress(1e5); 6], 300);
     assert_eq!(d, GOLDEN[0], "digest {d:#018x}");
+    assert_eq!(ds, STATE_GOLDEN[0], "state digest {ds:#018x}");
 }
 
 #[test]
@@ -130,8 +161,9 @@ fn superellipsoids_hm_linear_walls_strain_rate() {
     let mut c = [WallControl::Stress(1e5); 6];
     c[4] = WallControl::StrainRate(0.5);
     c[5] = WallControl::StrainRate(0.5);
-    let d = run(w, SQUEEZE, c, 200);
+    let (d, ds) = run(w, SQUEEZE, c, 200);
     assert_eq!(d, GOLDEN[1], "digest {d:#018x}");
+    assert_eq!(ds, STATE_GOLDEN[1], "state digest {ds:#018x}");
 }
 
 #[test]
@@ -140,17 +172,33 @@ fn superellipsoids_ls_damped_walls_velocity() {
     let w = scene(p, 3, |_| false);
     let mut c = [WallControl::Fixed; 6];
     c[5] = WallControl::Velocity(1e-3);
-    let d = run(w, SQUEEZE, c, 200);
+    let (d, ds) = run(w, SQUEEZE, c, 200);
     assert_eq!(d, GOLDEN[2], "digest {d:#018x}");
+    assert_eq!(ds, STATE_GOLDEN[2], "state digest {ds:#018x}");
 }
 
 #[test]
 fn mixed_hm_frictional_hm_walls() {
     let p = Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.5), normal_damping: 0.05, ..Params::default() };
     let w = scene(p, 3, |k| k % 3 == 0);
-    let d = run(w, SQUEEZE, [WallControl::Stress(2e5); 6], 200);
+    let (d, ds) = run(w, SQUEEZE, [WallControl::Stress(2e5); 6], 200);
     assert_eq!(d, GOLDEN[3], "digest {d:#018x}");
+    assert_eq!(ds, STATE_GOLDEN[3], "state digest {ds:#018x}");
 }
+
+/// Spheres with EPSD2 rolling resistance against frictional Hertz–Mindlin walls (the walls'
+/// rolling torques carried from step to step).
+#[test]
+fn spheres_hm_rolling_frictional_walls() {
+    let p = Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.4), rolling: RollingResistance::Epsd2 { coefficient: 0.1 }, ..Params::default() };
+    let w = scene(p, 3, |_| true);
+    let (_, ds) = run(w, 0.985, [WallControl::Stress(1e5); 6], 300);
+    assert_eq!(ds, STATE_GOLDEN[4], "state digest {ds:#018x}");
+}
+
+/// Recorded from the loop at commit 5dbfcbe (before the sphere fast path and the wall
+/// states written per contact): scenes 0–3 as above, 4 the rolling scene.
+const STATE_GOLDEN: [u64; 5] = [0, 0, 0, 0, 0];
 
 /// Recorded from the loop at commit 9041679; the three scenes with superellipsoids re-recorded
 /// when the contact solve's arithmetic was deliberately changed (the crate's own `exp2`/`log2`

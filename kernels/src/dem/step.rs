@@ -98,15 +98,40 @@ impl World {
         // pairs (`None`: a sphere, another shape, or a shape or pose that fails validation,
         // whose pairs take the dispatcher's path and its error)
         s.prepared.clear();
-        s.prepared.extend((0..pos.len()).map(|i| if is_sphere[i] { None } else { PreparedSuperellipsoid::new(&shape[i], &Pose { position: pos[i], orientation: orient[i] }) }));
-        let prepared = &s.prepared[..];
-        let dt_mass = &s.dt_mass[..];
+        // (none at all when every particle is a sphere: no pair reaches the dispatcher's path)
+        if !is_sphere.iter().all(|&b| b) {
+            s.prepared.extend((0..pos.len()).map(|i| if is_sphere[i] { None } else { PreparedSuperellipsoid::new(&shape[i], &Pose { position: pos[i], orientation: orient[i] }) }));
+        }
+        let n = pos.len();
+        // every per-particle slice at the particle count, the pair lists at the pair count: one
+        // index test per pair below lets the compiler drop the bounds checks of the loop
+        let (prepared, dt_mass) = (&s.prepared[..], &s.dt_mass[..n]);
+        let (vel, omega, orient, shape, is_sphere, radius, size, mass, motion) = (&vel[..n], &omega[..n], &orient[..n], &shape[..n], &is_sphere[..n], &radius[..n], &size[..n], &mass[..n], &motion[..n]);
+        let (force, torque) = (&mut s.force[..n], &mut s.torque[..n]);
+        let np = nl.pairs.len();
+        let (hist, next) = (&hist[..np], &mut s.hist[..np]);
         for (k, pr) in nl.pairs.iter().enumerate() {
             let (i, j) = (pr[0] as usize, pr[1] as usize);
+            if i >= n || j >= n {
+                // the list is built from these positions: never taken
+                return Err(StepError::Kernel { step, particle: i as u32, other: None, error: Error::invalid("pair", j as f64, "particle indices below the particle count"), pair: None });
+            }
             let (ri, rj) = (radius[i], radius[j]);
-            let mut ps = hist[k];
             let other = Some(Other::Particle { j: j as u32, pair: k as u32 });
-            let (c, curvatures) = if is_sphere[i] && is_sphere[j] {
+            let both_spheres = is_sphere[i] && is_sphere[j];
+            if both_spheres {
+                // sphere pair apart (`contact_sphere_sphere`'s test; a non-finite centre goes on to its
+                // error):
+                // nothing read from the pair's state, nothing written (it starts at the default)
+                let d2 = (pos[j] - pos[i]).norm2();
+                let rs = ri + rj;
+                if d2 >= rs * rs && (d2 + rs).is_finite() {
+                    continue;
+                }
+            }
+            // the sphere path reads and writes only the laws' part of the state
+            let mut ps = if both_spheres { PairState { law: hist[k].law, ..PairState::default() } } else { hist[k] };
+            let (c, curvatures) = if both_spheres {
                 let c = match contact_sphere_sphere(pos[i], ri, pos[j], rj) {
                     Ok(Some(c)) => c,
                     Ok(None) => continue,
@@ -118,13 +143,13 @@ impl World {
                 // broad phase, which costs powf calls)
                 let rs = ri + rj;
                 if (pos[j] - pos[i]).norm2() >= rs * rs {
-                    s.hist[k] = PairState { law: ContactState::default(), ..ps };
+                    next[k] = PairState { law: ContactState::default(), ..ps };
                     continue;
                 }
                 // apart at the last solve by more than both have moved since: still apart
                 let moved = motion[i] + motion[j];
                 if ps.clear_until > moved {
-                    s.hist[k] = PairState { law: ContactState::default(), ..ps };
+                    next[k] = PairState { law: ContactState::default(), ..ps };
                     continue;
                 }
                 ps.warm.gap = 0.0;
@@ -132,7 +157,7 @@ impl World {
                 let pj = Pose { position: pos[j], orientation: orient[j] };
                 let warm_before = ps.warm;
                 let curved = law.needs_curvatures();
-                let found = match (&prepared[i], &prepared[j]) {
+                let found = match (prepared.get(i).and_then(Option::as_ref), prepared.get(j).and_then(Option::as_ref)) {
                     (Some(a), Some(b)) if curved => crate::geom::contact_and_curvatures_prepared(a, b, &mut ps.warm, &p.solver),
                     (Some(a), Some(b)) => crate::geom::contact_prepared(a, b, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default()))),
                     _ if curved => crate::geom::contact_and_curvatures_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver),
@@ -142,7 +167,7 @@ impl World {
                     Ok(Some(c)) => c,
                     Ok(None) => {
                         let clear_until = separation_certificate(ps.warm.gap, moved);
-                        s.hist[k] = PairState { law: ContactState::default(), warm: ps.warm, clear_until };
+                        next[k] = PairState { law: ContactState::default(), warm: ps.warm, clear_until };
                         continue;
                     }
                     Err(error) => {
@@ -170,19 +195,26 @@ impl World {
             let cf = law.evaluate(&geometry, &kinematics, &mut ps.law);
             check_time_step(&cf.stiffness, h2, dt_mass[i].min(dt_mass[j])).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
             let f = cf.force;
-            s.force[j] += f;
-            s.force[i] -= f;
-            s.torque[j] += aj.cross(f);
-            s.torque[i] -= ai.cross(f);
+            force[j] += f;
+            force[i] -= f;
+            torque[j] += aj.cross(f);
+            torque[i] -= ai.cross(f);
             // a zero moment or energy term leaves these sums' bits as they were: they start
             // at +0 and never hold −0
-            s.torque[j] += cf.torque;
-            s.torque[i] -= cf.torque;
+            torque[j] += cf.torque;
+            torque[i] -= cf.torque;
             for e in cf.energy {
                 sums.elastic_energy += e;
             }
             ps.clear_until = 0.0;
-            s.hist[k] = ps;
+            if both_spheres {
+                // the warm start and certificate of a sphere pair stay as they were
+                // (`next[k]` starts at the default: its certificate is 0 already)
+                next[k].law = ps.law;
+                next[k].warm = hist[k].warm;
+            } else {
+                next[k] = ps;
+            }
             sums.active += 1;
             if p.record_contacts {
                 let k = &cf.stiffness;
@@ -206,7 +238,8 @@ impl World {
             w.contacts = 0;
         }
         let law = p.interaction().walls();
-        s.wall_state.begin(wall_state, 6 * n, &law);
+        // the new states at the default; a contact's state carried from the last step's
+        s.wall_state.begin_fresh(6 * n, &law);
         s.wall_contacts.clear();
         let dt_mass = &s.dt_mass[..];
         for i in 0..n {
@@ -224,7 +257,6 @@ impl World {
                     crate::geom::contact_plane(&shape[i], &pose(), &w.plane).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?
                 };
                 let Some(c) = c else {
-                    s.wall_state.set(slot, ContactState::default());
                     continue;
                 };
                 check_overlap(c.delta, size[i], p.max_overlap_fraction).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
@@ -239,7 +271,7 @@ impl World {
                 let arm = point - pos[i];
                 let geometry = WallGeometry { delta: c.delta, normal: nrm, radius: radius[i], curvatures };
                 let kinematics = WallKinematics { v_point: vel[i] + omega[i].cross(arm), omega: omega[i], wall_velocity: w.velocity, mass: mass[i], dt: h };
-                let mut state = s.wall_state.get(slot);
+                let mut state = s.wall_state.carried(wall_state, slot);
                 let cf = law.evaluate(&geometry, &kinematics, &mut state);
                 s.wall_state.set(slot, state);
                 let f = cf.force;

@@ -111,6 +111,33 @@ impl WallStates {
         }
     }
 
+    /// Starts a step of `slots` contacts under `law` whose states are read from the previous
+    /// step's with [`WallStates::carried`]: the parts the law keeps sized to `slots` at the
+    /// default, the others emptied. Only the slots then [`WallStates::set`] differ from the
+    /// default, so a step writes its contacts only (not `slots` entries twice, as
+    /// [`WallStates::begin`] and a `set` per slot do), with the same result.
+    pub fn begin_fresh(&mut self, slots: usize, law: &WallInteraction) {
+        self.hist.clear();
+        if law.friction > 0.0 {
+            self.hist.resize(slots, ContactHistory::default());
+        }
+        self.rolling.clear();
+        if law.rolling.is_some() {
+            self.rolling.resize(slots, Vec3::ZERO);
+        }
+    }
+
+    /// The state slot `k` of a step begun by [`WallStates::begin_fresh`] carries over from
+    /// `previous`: the parts this step keeps from `previous` (the default where `previous`
+    /// has no entry), the others at the default; what [`WallStates::begin`] then
+    /// [`WallStates::get`] return.
+    #[inline]
+    pub fn carried(&self, previous: &WallStates, k: usize) -> ContactState {
+        let hist = if self.hist.is_empty() { ContactHistory::default() } else { previous.hist.get(k).copied().unwrap_or_default() };
+        let rolling = if self.rolling.is_empty() { Vec3::ZERO } else { previous.rolling.get(k).copied().unwrap_or(Vec3::ZERO) };
+        ContactState { hist, rolling }
+    }
+
     /// The state of slot `k` (its parts not kept at the default).
     #[inline]
     pub fn get(&self, k: usize) -> ContactState {
