@@ -198,7 +198,7 @@ fn spheres_hm_rolling_frictional_walls() {
 
 /// Recorded from the loop at commit 5dbfcbe (before the sphere fast path and the wall
 /// states written per contact): scenes 0–3 as above, 4 the rolling scene.
-const STATE_GOLDEN: [u64; 5] = [0, 0, 0, 0, 0];
+const STATE_GOLDEN: [u64; 5] = [0x9049_7500_6492_85b8, 0xc2c8_bb9b_79dc_f700, 0x793f_d0ec_bba4_4f70, 0x7207_f6c3_b462_4330, 0x3503_dcd0_65cc_426e];
 
 /// Recorded from the loop at commit 9041679; the three scenes with superellipsoids re-recorded
 /// when the contact solve's arithmetic was deliberately changed (the crate's own `exp2`/`log2`
