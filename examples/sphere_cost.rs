@@ -4,7 +4,8 @@
 //! The packing: a jittered grid of ≈ N quartz spheres (radii uniform in [0.8, 1] · 0.3 mm, the
 //! paper's scaled density) compressed in curvdem (HM, μ = 0.1, frictionless walls, local
 //! damping 0.3) affinely until the contacts carry 20 kPa, then by the six-wall servo to 100 kPa
-//! (N = 5184: Z = 4.7); cached as `DIR/packing_N.json`. The scene both codes step:
+//! (N = 5184: Z = 4.7 in 65 s; N = 50 653: Z = 3.2, the servo not settled after 24 200 steps, in
+//! 13 min); cached as `DIR/packing_N.json`. The scene both codes step:
 //! those positions and radii at rest, no contact history, Hertz–Mindlin quartz with μ = 0.5,
 //! no damping, six fixed Hertz–Mindlin walls (quartz, μ = 0.5) at the packing's box, no
 //! gravity, dt = ¼ of curvdem's critical step, Verlet skin 0.2 r_max checked every step (the
@@ -17,6 +18,10 @@
 //! process on one core. Printed: CPU ns per particle-step of each, their ratio, the contact
 //! counts at the end, and curvdem's heap per particle (particles, pairs with their states,
 //! contact records, wall states, scratch), against LIGGGHTS' own "Memory usage per processor".
+//!
+//! Measured 2026-12-24 on the shared 2-core machine (load 8–10), curvdem / LIGGGHTS per
+//! particle-step: 1.23–1.40 at N = 5184 (1000 steps, four runs), 1.19 at 50 653 (200 steps);
+//! the table row and the run before the sphere fast path are in README's Speed section.
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
