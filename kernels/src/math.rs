@@ -2,13 +2,19 @@
 //! feature is on, the pure-Rust `libm` crate otherwise. Every kernel calls these functions,
 //! never `f64::sqrt` and friends directly, so that `no_std` builds stay identical in meaning.
 //! [`exp2`] and [`log2`] are the crate's own (table and polynomial, `math/exp2_log2.rs`),
-//! bit-identical in both builds.
+//! bit-identical in both builds, and so are [`sin_cos_small`] and [`sin_cos_half`] (Taylor
+//! polynomials for small angles, `math/sin_cos.rs`; the DEM rotation step's) and
+//! [`atan2_first_quadrant`] (table and polynomial, `math/atan.rs`; the contact's angle ω).
 
 #![allow(missing_docs)]
 
 mod exp2_log2;
 mod exp2_log2_table;
+mod sin_cos;
+mod atan;
+pub use atan::atan2_first_quadrant;
 pub use exp2_log2::{exp2, exp2_pair, log2, log2_pair};
+pub use sin_cos::{sin_cos_half, sin_cos_small, SIN_COS_POLY_MAX};
 
 #[cfg(feature = "std")]
 mod backend {

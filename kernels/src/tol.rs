@@ -63,6 +63,30 @@ pub const LOG2_ABS: f64 = 2.0 * f64::EPSILON;
 /// 1.5e-16 (1 900 rows).
 pub const POW2_REL_PER_LOG: f64 = 2.0 * f64::EPSILON;
 
+/// The crate's `math::sin_cos_small` (`math/sin_cos.rs`) at `x = θ/2` of `math::sin_cos_half`:
+/// largest error in ulp of `sin(θ/2)` and of `cos(θ/2)` against the 60-digit reference
+/// (`kernels/tests/math_sin_cos.rs`), the polynomial's range and the backend beyond. One
+/// rounding of the last sum dominates: measured 0.503 ulp (3 911 angles).
+pub const SIN_COS_HALF_ULP: f64 = 1.0;
+
+/// `math::sin_cos_half`'s double angle, `sin θ = 2 s c` (error in ulp of `sin θ`) and
+/// `cos θ = 1 − 2 s²` (absolute error in units of 2^-53, the ulp of 1/2..1): the half
+/// angle's errors and two more roundings; measured 1.36 ulp and 2.31 (the latter at θ ≈ −2,
+/// on the backend's range, where `1 − 2 s²` sums three half-ulp errors of size 1/2).
+pub const SIN_COS_DOUBLE_ULP: f64 = 3.0;
+
+/// `math::sin_cos_half` on its polynomial range `|θ| ≤ 1/8` (the DEM's rotation sub-steps):
+/// all four outputs, in the units of [`SIN_COS_HALF_ULP`] and [`SIN_COS_DOUBLE_ULP`];
+/// measured 0.503, 1.26 and 0.507 (3 809 angles).
+pub const SIN_COS_POLY_ULP: f64 = 1.5;
+
+/// The crate's `math::atan2_first_quadrant` (`math/atan.rs`, the contact's principal angle
+/// ω): largest error in ulp of the result against the 60-digit reference
+/// (`kernels/tests/math_atan2.rs`); the division `u` (≈ 1.5 ulp of `u`, which is at most the
+/// size of the result), the table's two-double sum and the `π/2 −` reflection, about 2 ulp
+/// by that count: measured 1.70 ulp (5 561 pairs, worst at a segment end `t = 1/16`).
+pub const ATAN2_ULP: f64 = 2.5;
+
 /// Contact detection (geom): the common-normal Newton iteration stops when its predicted
 /// correction of the contact normal is below this angle (rad). The penetration depth is
 /// stationary in the normal, so its error is about `K |Δn|²/2` with `K` the summed radii of

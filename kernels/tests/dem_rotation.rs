@@ -9,7 +9,8 @@ const STEPS: usize = 1_000_000;
 /// Rotation per step, |ω| h (rad): about 600 steps per turn.
 const OMEGA_H: f64 = 0.01;
 /// World angular momentum drift after 10⁶ steps, relative: only round-off of the
-/// quaternion renormalisation and the frame change (measured 2.3e-16).
+/// quaternion renormalisation and the frame change (measured 2.2e-15 at the end; up to
+/// 3.1e-15 along the run, 2.8e-15 with the platform's `sin_cos`).
 const MOMENTUM_REL: f64 = 1e-11;
 /// Energy error bound, relative: DLM's error is O((ω h)²) and bounded (no drift); measured
 /// max 6.9e-7 for the inertia (1, 2, 3) body below, spun near the unstable intermediate axis

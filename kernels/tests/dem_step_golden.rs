@@ -90,7 +90,7 @@ fn scene(params: Params, m: usize, sphere: impl Fn(usize) -> bool) -> World {
 
 /// Scales the box by `squeeze` per axis, then steps `n` times with the walls' controls; the
 /// digest of every step's state and contacts folded into one.
-fn run(mut w: World, squeeze: f64, controls: [WallControl; 6], n: u64) -> u64 {
+fn run(name: &str, mut w: World, squeeze: f64, controls: [WallControl; 6], n: u64) -> u64 {
     w.affine_scale(Vec3::splat(squeeze)).unwrap();
     w.set_dt_fraction(0.4).unwrap();
     for (k, c) in controls.into_iter().enumerate() {
@@ -105,7 +105,28 @@ fn run(mut w: World, squeeze: f64, controls: [WallControl; 6], n: u64) -> u64 {
     }
     // the scene exercises what it names: particle and wall contacts are active
     assert!(pc >= 300 && wc >= 300, "{pc} particle and {wc} wall contact-steps");
+    dump(name, &w);
     d.0
+}
+
+/// With `CURVDEM_GOLDEN_DUMP=DIR`, writes the final state of scene `name` to `DIR/name.csv`
+/// (`kind,index,values…`: positions, velocities, angular velocities, orientations, contacts with their normal force
+/// and secant stiffness), so that two builds' scenes can be compared number by number when a
+/// digest is re-recorded.
+fn dump(name: &str, w: &World) {
+    let Ok(dir) = std::env::var("CURVDEM_GOLDEN_DUMP") else { return };
+    let mut s = String::new();
+    for i in 0..w.len() {
+        let (p, v, o, q) = (w.positions()[i], w.velocities()[i], w.angular_velocities()[i], w.orientations()[i]);
+        s += &format!("pos,{i},{:e},{:e},{:e}\nvel,{i},{:e},{:e},{:e}\nomega,{i},{:e},{:e},{:e}\nquat,{i},{:e},{:e},{:e},{:e}\n", p.x, p.y, p.z, v.x, v.y, v.z, o.x, o.y, o.z, q.w, q.x, q.y, q.z);
+    }
+    for c in w.contacts() {
+        s += &format!("contact,{}-{},{:e},{:e},{:e}\n", c.i, c.j, c.delta, c.fn_, c.kn_secant);
+    }
+    for c in w.wall_contacts() {
+        s += &format!("wall,{}-{},{:e},{:e}\n", c.particle, c.wall, c.fn_, c.kn_secant);
+    }
+    std::fs::write(format!("{dir}/{name}.csv"), s).unwrap();
 }
 
 /// The box scale of the superellipsoid scenes (smaller bodies than the spheres').
@@ -119,7 +140,7 @@ fn hm_wall(friction: f64) -> WallLaw { WallLaw::HertzMindlin { wall: QUARTZ, fri
 fn spheres_hm_frictional_walls_servo() {
     let p = Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.3), normal_damping: 0.1, history: TangentialHistory::Displacement, ..Params::default() };
     let w = scene(p, 3, |_| true);
-    let d = run(w, 0.985, [WallControl::Stress(1e5); 6], 300);
+    let d = run("spheres", w, 0.985, [WallControl::Stress(1e5); 6], 300);
     assert_eq!(d, GOLDEN[0], "digest {d:#018x}");
 }
 
@@ -130,7 +151,7 @@ fn superellipsoids_hm_linear_walls_strain_rate() {
     let mut c = [WallControl::Stress(1e5); 6];
     c[4] = WallControl::StrainRate(0.5);
     c[5] = WallControl::StrainRate(0.5);
-    let d = run(w, SQUEEZE, c, 200);
+    let d = run("super_hm", w, SQUEEZE, c, 200);
     assert_eq!(d, GOLDEN[1], "digest {d:#018x}");
 }
 
@@ -140,7 +161,7 @@ fn superellipsoids_ls_damped_walls_velocity() {
     let w = scene(p, 3, |_| false);
     let mut c = [WallControl::Fixed; 6];
     c[5] = WallControl::Velocity(1e-3);
-    let d = run(w, SQUEEZE, c, 200);
+    let d = run("super_ls", w, SQUEEZE, c, 200);
     assert_eq!(d, GOLDEN[2], "digest {d:#018x}");
 }
 
@@ -148,7 +169,7 @@ fn superellipsoids_ls_damped_walls_velocity() {
 fn mixed_hm_frictional_hm_walls() {
     let p = Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.5), normal_damping: 0.05, ..Params::default() };
     let w = scene(p, 3, |k| k % 3 == 0);
-    let d = run(w, SQUEEZE, [WallControl::Stress(2e5); 6], 200);
+    let d = run("mixed_hm", w, SQUEEZE, [WallControl::Stress(2e5); 6], 200);
     assert_eq!(d, GOLDEN[3], "digest {d:#018x}");
 }
 
@@ -163,4 +184,12 @@ fn mixed_hm_frictional_hm_walls() {
 /// the full runs, positions within 4.1e-9 m (4.1e-6 of the radius) and 3.3e-9 m, normal
 /// forces within 5.0e-4 and 6.8e-5 of the largest, secant stiffnesses within 8.1e-4 and
 /// 2.3e-5 (relative), the same contact sets; the LS scene (2) and the spheres (0) unchanged.
-const GOLDEN: [u64; 4] = [0x7694_9937_87c9_d0cc, 0x6beb_5b1b_245d_64ed, 0x8fc8_12c0_14df_6988, 0xf093_a639_e516_00c7];
+/// The three superellipsoid scenes (1–3) re-recorded when the rotation step took its sines
+/// and cosines from the crate's small-angle polynomials (`math::sin_cos_half`, one evaluation
+/// per sub-rotation) and the contact angle ω the crate's own `atan2`
+/// (`math::atan2_first_quadrant`): against the previous loop, after the full runs
+/// (`CURVDEM_GOLDEN_DUMP`), the same contact sets; scene 1 positions within 2.8e-17 m
+/// (2.8e-14 r0), normal forces 3.6e-14 of the largest, secant stiffnesses 2.1e-13; scene 3
+/// 3.5e-17 m, 5.5e-13, 2.2e-12; scene 2 (LS) bit-identical at the end (its digest, which folds
+/// every step, differs); the spheres (0) unchanged.
+const GOLDEN: [u64; 4] = [0x7694_9937_87c9_d0cc, 0x1e2c_9929_cda8_a9ea, 0x5d80_5dfb_58ff_a66a, 0x5896_a7b9_305a_5ff3];

@@ -13,8 +13,12 @@
 //! rotation, so `|L|` and the world-frame momentum `q L q*` are conserved to round-off, and
 //! the energy error stays bounded (no drift). Measured by `tests/dem_rotation.rs` over 10⁶
 //! steps with `|ω| h = 0.01` for an asymmetric top (1, 2, 3) tumbling about its intermediate
-//! axis: max |ΔE/E| = 6.9e-7, |ΔL|/|L| = 2.3e-16; symmetric-top precession phase error
-//! 6.5e-7 rad after 2000 steps.
+//! axis: max |ΔE/E| = 6.9e-7, |ΔL|/|L| = 2.2e-15 at the end (round-off of the frame change:
+//! at most 3.1e-15 over 1000 samples along the run, 2.8e-15 with the platform's `sin_cos`; no
+//! drift); symmetric-top precession phase error 6.5e-7 rad after 2000 steps. Each sub-rotation
+//! takes its half-angle and angle pairs from one [`math::sin_cos_half`] (Taylor polynomials,
+//! within 1.3 ulp against mpmath; the platform's `sin_cos` twice before, 10 calls per body and
+//! step).
 //!
 //! The DEM loop applies torques as a kick of the world-frame angular momentum before the free
 //! rotation (leapfrog), so the scheme reduces to DLM when the torque vanishes.
@@ -36,15 +40,15 @@ fn rot_axis(v: Vec3, k: usize, c: f64, s: f64) -> Vec3 {
 #[inline(always)]
 fn sub_rotation(q: &mut Quat, l: &mut Vec3, inv_i: Vec3, k: usize, tau: f64) {
     let theta = tau * l[k] * inv_i[k];
-    let (s2, c2) = math::sin_cos(0.5 * theta);
+    // One small-angle evaluation for the quaternion's half angle and the momentum's angle −θ.
+    let ((s2, c2), (s, c)) = math::sin_cos_half(theta);
     let dq = match k {
         0 => Quat::new(c2, s2, 0.0, 0.0),
         1 => Quat::new(c2, 0.0, s2, 0.0),
         _ => Quat::new(c2, 0.0, 0.0, s2),
     };
     *q = q.mul(dq);
-    let (s, c) = math::sin_cos(-theta);
-    *l = rot_axis(*l, k, c, s);
+    *l = rot_axis(*l, k, c, -s);
 }
 
 /// One DLM step of length `h` for a torque-free body: orientation `q` (body → world, unit)

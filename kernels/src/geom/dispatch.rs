@@ -85,13 +85,15 @@ pub fn contact_plane(shape: &Shape, pose: &Pose, plane: &Plane) -> Result<Option
 }
 
 /// The angle ω ∈ [0, π/2] between two tangent directions taken as lines, in the plane ⊥ `n`
-/// (both are projected onto it first). Returns 0 if either projection vanishes.
+/// (both are projected onto it first). Returns 0 if either projection vanishes. The angle is
+/// the crate's own [`crate::math::atan2_first_quadrant`] (within [`tol::ATAN2_ULP`] ulp; the
+/// platform's `atan2` before, which cost 140 instructions per HM contact-step).
 pub fn principal_angle(d_i: Vec3, d_j: Vec3, n: Vec3) -> f64 {
     let a = d_i - n * n.dot(d_i);
     let b = d_j - n * n.dot(d_j);
     let c = crate::math::abs(a.dot(b));
     let s = crate::math::abs(a.cross(b).dot(n));
-    if a.norm2() == 0.0 || b.norm2() == 0.0 { 0.0 } else { crate::math::atan2(s, c) }
+    if a.norm2() == 0.0 || b.norm2() == 0.0 { 0.0 } else { crate::math::atan2_first_quadrant(s, c) }
 }
 
 /// Principal curvatures and directions of both bodies at a contact found by [`contact`], and
