@@ -40,7 +40,8 @@ pub fn sin_cos_small(x: f64) -> (f64, f64) {
     let z = x * x;
     let s = x + (x * z) * (S1 + z * (S2 + z * (S3 + z * S4)));
     let c = 1.0 + z * (C1 + z * (C2 + z * (C3 + z * C4)));
-    (s, c)
+    // sin(±0) = ±0 as the backend gives it (the sum above turns −0 into +0).
+    (if x == 0.0 { x } else { s }, c)
 }
 
 #[cold]
@@ -66,6 +67,8 @@ mod tests {
         assert_eq!(sin_cos_small(-0.0).0.to_bits(), (-0.0f64).to_bits());
         assert_eq!(sin_cos_small(5e-324), (5e-324, 1.0));
         assert_eq!(sin_cos_half(0.0), ((0.0, 1.0), (0.0, 1.0)));
+        let ((sh, _), (s, _)) = sin_cos_half(-0.0);
+        assert!(sh.to_bits() == (-0.0f64).to_bits() && s.to_bits() == (-0.0f64).to_bits());
         let (s, c) = sin_cos_small(f64::NAN);
         assert!(s.is_nan() && c.is_nan());
     }
