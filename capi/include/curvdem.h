@@ -136,6 +136,25 @@ curvdem_status curvdem_contact_curvatures(const curvdem_body *body_i, const curv
                                           const curvdem_contact_result *contact,
                                           curvdem_curvature_pair *out);
 
+/* The curvature bounds of curvdem's own loop: each body's curvatures are clamped to
+ * [floor / L_max, ceiling / L_min] (L_max, L_min its largest and smallest semi-axis; a sphere's
+ * radius for both) before the Hertz-Mindlin stiffness. Defaults 0.01 and 100: no surface flatter
+ * than a sphere of 100 L_max (flat faces: A + B > 0), none sharper than L_min / 100 (tips). */
+#define CURVDEM_CURVATURE_FLOOR_FACTOR 0.01
+#define CURVDEM_CURVATURE_CEILING_FACTOR 100.0
+typedef struct {
+    double floor;   /* (0, 1] */
+    double ceiling; /* [1, inf) */
+} curvdem_curvature_regularisation;
+
+/* Clamps pair's curvatures in place by each body's bounds, as curvdem's loop does; reg NULL:
+ * the defaults. Refused, pair unchanged: floor or ceiling outside their ranges (fields
+ * "curvature.floor", "curvature.ceiling"), a NaN or negative curvature ("pair.rho1_i", ...),
+ * an invalid body. */
+curvdem_status curvdem_regularise_curvatures(const curvdem_body *body_i, const curvdem_body *body_j,
+                                             const curvdem_curvature_regularisation *reg,
+                                             curvdem_curvature_pair *pair);
+
 enum { CURVDEM_HISTORY_FORCE = 0, CURVDEM_HISTORY_DISPLACEMENT = 1 };
 
 /* Tangential history of one contact: zero-initialise when the contact forms. */

@@ -29,7 +29,7 @@ use curvdem_kernels::geom::{self, ContactStatus, Pose, WarmStart};
 use curvdem_kernels::law::tangential::{tangential_update_checked, ContactHistory, TangentialHistory};
 use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic, ContactCurvatures, HmElliptic};
 use curvdem_kernels::phys::{self, ElasticMaterial, LinearSpring};
-use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
+use curvdem_kernels::shape::{CurvatureRegularisation, Shape, Sphere, Superellipsoid};
 use curvdem_kernels::{tol, Error, Method, Quat, Vec3};
 
 /// Success.
@@ -448,6 +448,47 @@ pub unsafe extern "C" fn curvdem_contact_curvatures(
         finite_out("out.rho", &[r.rho1_i, r.rho2_i, r.rho1_j, r.rho2_j])?;
         finite_out("out.omega", &[r.omega])?;
         write(out, "out", r)
+    })
+}
+
+/// The curvature regularisation (`curvdem_curvature_regularisation`): the kernel's `#[repr(C)]`
+/// type, floor and ceiling factors.
+pub type CurvdemCurvatureRegularisation = CurvatureRegularisation;
+
+/// curvdem's default floor factor (`CURVATURE_FLOOR_FACTOR`, 0.01: no surface flatter than a
+/// sphere of 100 × the largest semi-axis).
+pub const CURVDEM_CURVATURE_FLOOR_FACTOR: f64 = curvdem_kernels::shape::superellipsoid_curvature::CURVATURE_FLOOR_FACTOR;
+/// curvdem's default ceiling factor (`CURVATURE_CEILING_FACTOR`, 100: no radius of curvature
+/// below 1 % of the smallest semi-axis).
+pub const CURVDEM_CURVATURE_CEILING_FACTOR: f64 = curvdem_kernels::shape::superellipsoid_curvature::CURVATURE_CEILING_FACTOR;
+
+/// Each body's principal curvatures in `pair` clamped to its shape's bounds — `floor / L_max`
+/// to `ceiling / L_min`, with the shape's largest and smallest semi-axis (a sphere's radius for
+/// both) — ω kept: what curvdem's own loop (`dem::step`, `ContactCurvatures::regularised_with`)
+/// feeds the Hertz–Mindlin stiffness. `reg` NULL: curvdem's defaults
+/// (`CURVDEM_CURVATURE_FLOOR_FACTOR`, `CURVDEM_CURVATURE_CEILING_FACTOR`). Refused, `pair`
+/// unchanged: `reg` outside `0 < floor <= 1 <= ceiling < inf` (fields `curvature.floor`,
+/// `curvature.ceiling`); a curvature that is NaN or negative (`pair.rho*`; +inf is allowed and
+/// becomes the ceiling); an invalid body.
+#[no_mangle]
+pub unsafe extern "C" fn curvdem_regularise_curvatures(
+    body_i: *const CurvdemBody,
+    body_j: *const CurvdemBody,
+    reg: *const CurvdemCurvatureRegularisation,
+    pair: *mut CurvdemContactCurvatures,
+) -> CurvdemStatus {
+    guarded(|| {
+        let (si, _) = read(body_i, "body_i")?.shape_pose()?;
+        let (sj, _) = read(body_j, "body_j")?.shape_pose()?;
+        let r = if reg.is_null() { CurvatureRegularisation::DEFAULT } else { *reg };
+        r.validate()?;
+        let c = read(pair as *const CurvdemContactCurvatures, "pair")?;
+        for (name, v) in [("pair.rho1_i", c.rho1_i), ("pair.rho2_i", c.rho2_i), ("pair.rho1_j", c.rho1_j), ("pair.rho2_j", c.rho2_j)] {
+            if !(v >= 0.0) {
+                return Err(CurvdemStatus::with(CURVDEM_INVALID_PARAMETER, name, v, "0 <= curvature <= inf (1/m)"));
+            }
+        }
+        write(pair, "pair", c.regularised_with(&si, &sj, r))
     })
 }
 

@@ -9,7 +9,7 @@ use curvdem_kernels::geom::{self, Pose, WarmStart};
 use curvdem_kernels::law::tangential::{tangential_update, ContactHistory, TangentialHistory};
 use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic, ContactCurvatures};
 use curvdem_kernels::phys::{hertz_mindlin_sphere, ElasticMaterial, LinearSpring};
-use curvdem_kernels::shape::{Shape, Sphere, Superellipsoid};
+use curvdem_kernels::shape::{CurvatureRegularisation, Shape, Sphere, Superellipsoid};
 use curvdem_kernels::{Method, Quat, Vec3};
 
 /// Builds the static library (`cargo build --release -p curvdem-capi --lib`) into a target
@@ -147,6 +147,11 @@ fn c_results_equal_rust_results_bit_for_bit() {
             for (n, v) in [k.rho1_i, k.rho2_i, k.rho1_j, k.rho2_j, k.omega].into_iter().enumerate() {
                 rust.insert(format!("contact_{p}_{pass}_k{n}"), v.to_bits());
             }
+            let d = k.regularised(&si, &sj);
+            let x = k.regularised_with(&si, &sj, CurvatureRegularisation { floor: 0.5, ceiling: 2.0 });
+            for (n, v) in [d.rho1_i, d.rho2_i, d.rho1_j, d.rho2_j, d.omega, x.rho1_i, x.rho2_i, x.rho1_j, x.rho2_j, x.omega].into_iter().enumerate() {
+                rust.insert(format!("contact_{p}_{pass}_r{n}"), v.to_bits());
+            }
         }
     }
 
@@ -174,6 +179,7 @@ fn c_results_equal_rust_results_bit_for_bit() {
     assert!(stdout.contains("status bad_eps1 1 eps1"), "{stdout}");
     assert!(stdout.contains("status bad_method 1 method"), "{stdout}");
     assert!(stdout.contains("status bad_mu 1 mu"), "{stdout}");
+    assert!(stdout.contains("status bad_floor 1 curvature.floor"), "{stdout}");
 }
 
 #[test]

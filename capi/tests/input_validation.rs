@@ -189,3 +189,51 @@ fn superellipsoid_curvature_refuses_semi_axes_outside_the_measured_range() {
         assert!(out.rho1.is_finite() && out.rho1 > 0.0 && out.rho2 > 0.0);
     }
 }
+
+#[test]
+fn regularise_curvatures_clamps_like_the_loop_and_refuses_bad_factors() {
+    // se_body(1e-3): semi-axes 1e-3, 0.8e-3, 0.6e-3 m → defaults [0.01 / 1e-3, 100 / 0.6e-3] 1/m;
+    // sphere_body(5e-4): [0.01 / 5e-4, 100 / 5e-4]
+    let (i, j) = (se_body(1e-3, 0.0), sphere_body(5e-4, 1.4e-3));
+    let pair = CurvdemContactCurvatures { rho1_i: 1e6, rho2_i: 0.0, rho1_j: f64::INFINITY, rho2_j: 1.0, omega: 0.3 };
+    let mut k = pair;
+    let s = unsafe { curvdem_regularise_curvatures(&i, &j, std::ptr::null(), &mut k) };
+    assert_eq!(s.code, CURVDEM_OK, "{}", field(&s));
+    assert_eq!([k.rho1_i, k.rho2_i, k.rho1_j, k.rho2_j, k.omega], [100.0 / 0.6e-3, 0.01 / 1e-3, 100.0 / 5e-4, 0.01 / 5e-4, 0.3]);
+    assert_eq!((CURVDEM_CURVATURE_FLOOR_FACTOR, CURVDEM_CURVATURE_CEILING_FACTOR), (0.01, 100.0));
+    // inside the bounds: unchanged, bit for bit
+    let inside = CurvdemContactCurvatures { rho1_i: 1500.0, rho2_i: 300.0, rho1_j: 2000.0, rho2_j: 2000.0, omega: 1.0 };
+    let mut k = inside;
+    assert_eq!(unsafe { curvdem_regularise_curvatures(&i, &j, std::ptr::null(), &mut k) }.code, CURVDEM_OK);
+    assert_eq!([k.rho1_i, k.rho2_i, k.rho1_j, k.rho2_j], [inside.rho1_i, inside.rho2_i, inside.rho1_j, inside.rho2_j]);
+    // explicit factors: floor 0.5 → 0.5 / 1e-3 on body i
+    let r = CurvdemCurvatureRegularisation { floor: 0.5, ceiling: 100.0 };
+    let mut k = inside;
+    assert_eq!(unsafe { curvdem_regularise_curvatures(&i, &j, &r, &mut k) }.code, CURVDEM_OK);
+    assert_eq!(k.rho2_i, 0.5 / 1e-3);
+    // refusals leave the pair unchanged
+    for (r, want) in [
+        (CurvdemCurvatureRegularisation { floor: 0.0, ceiling: 100.0 }, "curvature.floor"),
+        (CurvdemCurvatureRegularisation { floor: 1.5, ceiling: 100.0 }, "curvature.floor"),
+        (CurvdemCurvatureRegularisation { floor: f64::NAN, ceiling: 100.0 }, "curvature.floor"),
+        (CurvdemCurvatureRegularisation { floor: 0.01, ceiling: 0.5 }, "curvature.ceiling"),
+        (CurvdemCurvatureRegularisation { floor: 0.01, ceiling: f64::INFINITY }, "curvature.ceiling"),
+    ] {
+        let mut k = pair;
+        unsafe { assert_invalid(curvdem_regularise_curvatures(&i, &j, &r, &mut k), want) };
+        assert_eq!(k.rho1_i.to_bits(), pair.rho1_i.to_bits());
+    }
+    for (bad, want) in [
+        (CurvdemContactCurvatures { rho2_i: f64::NAN, ..inside }, "pair.rho2_i"),
+        (CurvdemContactCurvatures { rho1_j: -1.0, ..inside }, "pair.rho1_j"),
+    ] {
+        let mut k = bad;
+        unsafe { assert_invalid(curvdem_regularise_curvatures(&i, &j, std::ptr::null(), &mut k), want) };
+        assert_eq!(k.rho1_i, bad.rho1_i);
+    }
+    let bad_body = CurvdemBody { shape: CurvdemSuperellipsoid { eps1: 2.5, ..i.shape }, ..i };
+    let mut k = inside;
+    assert_eq!(unsafe { curvdem_regularise_curvatures(&bad_body, &j, std::ptr::null(), &mut k) }.code, CURVDEM_INVALID_PARAMETER);
+    let s = unsafe { curvdem_regularise_curvatures(&i, &j, std::ptr::null(), std::ptr::null_mut()) };
+    assert_eq!((s.code, field(&s).as_str()), (CURVDEM_NULL_POINTER, "pair"));
+}

@@ -15,7 +15,11 @@
  *    curvdem_contact_curvatures gives the principal curvatures of each body at its own point
  *    and the angle ω between the ρI directions (paper eq. 9–12 / Appendix 4), and
  *    curvdem_hm_elliptic the elliptical Hertz–Mindlin force and stiffnesses (paper eq. 13–25):
- *    Fn, Kn = Fn/δ, kn = dFn/dδ and the Mindlin ks = (kx + ky)/2;
+ *    Fn, Kn = Fn/δ, kn = dFn/dδ and the Mindlin ks = (kx + ky)/2. Between the two, as in
+ *    curvdem's own loop, curvdem_regularise_curvatures clamps each body's curvatures to
+ *    [curvatureFloor / L_max, curvatureCeiling / L_min] (defaults 0.01 and 100, curvdem's;
+ *    `curvatureBounds off` skips it; at a blocky grain's face one principal curvature is ~0
+ *    and the floor bounds it);
  *  - sphere pair (any other surface model): curvdem_hm_sphere, the same closed form as
  *    LIGGGHTS' `hertz` (Fn = 4/3 E* √R δ^{3/2}, ks = 8 G* √(R δ)); equal to round-off.
  * Damping, Coulomb slip and torques follow `hertz` exactly: γn = −2√(5/6) β √(kn m*),
@@ -65,6 +69,9 @@ namespace ContactModels
       tangential_damping(true),
       limitForce(false),
       paperMethod(false),
+      curvatureBounds(true),
+      curvatureFloor(CURVDEM_CURVATURE_FLOOR_FACTOR),
+      curvatureCeiling(CURVDEM_CURVATURE_CEILING_FACTOR),
       alpha1_offset(-1),
       alpha2_offset(-1)
     {}
@@ -75,6 +82,12 @@ namespace ContactModels
       settings.registerOnOff("limitForce", limitForce);
       // off: curvdem's accurate elliptic integrals; on: the paper's closed-form approximations
       settings.registerOnOff("paperMethod", paperMethod, false);
+      // on: each body's curvatures clamped to [floor / L_max, ceiling / L_min] as in curvdem's
+      // own loop (flat blocky faces, tips); off: the raw curvatures (a face-to-face contact of
+      // blocky bodies then stops the run, A/B out of range)
+      settings.registerOnOff("curvatureBounds", curvatureBounds, true);
+      settings.registerDoubleSetting("curvatureFloor", curvatureFloor, CURVDEM_CURVATURE_FLOOR_FACTOR);
+      settings.registerDoubleSetting("curvatureCeiling", curvatureCeiling, CURVDEM_CURVATURE_CEILING_FACTOR);
     }
 
     inline void postSettings(IContactHistorySetup *, ContactModelBase *cmb)
@@ -144,6 +157,11 @@ namespace ContactModels
         renormalize(c.normal);
         curvdem_curvature_pair curv;
         check(curvdem_contact_curvatures(&bi, &bj, &c, &curv), "curvdem_contact_curvatures");
+        if (curvatureBounds)
+        {
+          const curvdem_curvature_regularisation reg = { curvatureFloor, curvatureCeiling };
+          check(curvdem_regularise_curvatures(&bi, &bj, &reg, &curv), "curvdem_regularise_curvatures");
+        }
         curvdem_hm_elliptic_result hm;
         check(curvdem_hm_elliptic(&curv, sidata.deltan, &mat_i, &mat_j,
                                   paperMethod ? CURVDEM_METHOD_PAPER : CURVDEM_METHOD_ACCURATE, &hm),
@@ -225,6 +243,9 @@ namespace ContactModels
     bool tangential_damping;
     bool limitForce;
     bool paperMethod;
+    bool curvatureBounds;
+    double curvatureFloor;
+    double curvatureCeiling;
     int alpha1_offset;
     int alpha2_offset;
 

@@ -114,6 +114,13 @@ int main(void) {
             }
             double v[5] = {cc.rho1_i, cc.rho2_i, cc.rho1_j, cc.rho2_j, cc.omega};
             for (int q = 0; q < 5; q++) { snprintf(name, sizeof name, "contact_%d_%d_k%d", p, pass, q); put(name, v[q]); }
+            /* the loop's curvature bounds, defaults (NULL) and explicit factors */
+            curvdem_curvature_pair cd = cc, cx = cc;
+            curvdem_curvature_regularisation rg = {0.5, 2.0};
+            expect_code("regularise", curvdem_regularise_curvatures(&bodies[pairs[p][0]], &bodies[pairs[p][1]], NULL, &cd), CURVDEM_OK, NULL);
+            expect_code("regularise", curvdem_regularise_curvatures(&bodies[pairs[p][0]], &bodies[pairs[p][1]], &rg, &cx), CURVDEM_OK, NULL);
+            double w[10] = {cd.rho1_i, cd.rho2_i, cd.rho1_j, cd.rho2_j, cd.omega, cx.rho1_i, cx.rho2_i, cx.rho1_j, cx.rho2_j, cx.omega};
+            for (int q = 0; q < 10; q++) { snprintf(name, sizeof name, "contact_%d_%d_r%d", p, pass, q); put(name, w[q]); }
         }
     }
 
@@ -134,5 +141,8 @@ int main(void) {
     double fs_dummy[3], n0[3] = {1.0, 0.0, 0.0};
     curvdem_tangential_history th0 = {{0.0, 0.0, 0.0}, 0};
     expect_code("bad_mu", curvdem_tangential_update(0, &th0, n0, n0, 3e5, 0.1, -0.3, fs_dummy), CURVDEM_INVALID_PARAMETER, "mu");
+    curvdem_curvature_pair kp = {1.0, 1.0, 1.0, 1.0, 0.0};
+    curvdem_curvature_regularisation bad_floor = {0.0, 100.0};
+    expect_code("bad_floor", curvdem_regularise_curvatures(&bodies[0], &bodies[1], &bad_floor, &kp), CURVDEM_INVALID_PARAMETER, "curvature.floor");
     return failures ? 1 : 0;
 }
