@@ -36,13 +36,14 @@ The same deck on 2 MPI ranks against 1: packing_mpi.csv, and the wall-clock rati
 
 Tolerances (measured values in brackets; the script exits non-zero naming each one exceeded):
   TOL_PAIR90  record 0, contact by contact (the same 536 contacts in both): 90 % quantile of
-              |f_L/f_A - 1| <= 2e-4 [5.2e-5; median 4.6e-6] -- the contact-definition difference
+              |f_L/f_A - 1| <= 2e-4 [3.9e-5; median 4.0e-6] -- the contact-definition difference
               of cross-check (a);
-  TOL_PAIRMAX record 0, largest |f_L/f_A - 1| <= 3e-2 [1.4e-2]: every contact above 2e-3 has one
-              principal curvature near zero (0.02-20 1/m against ~3000 1/m; a blocky grain's
-              face), where the curvature changes fastest with the contact point's position and
-              curvdem's loop applies its curvature floor, which the C ABI does not;
-  TOL_F0      record 0, |<f>_L/<f>_A - 1| <= 1e-3 [2.2e-4];
+  TOL_PAIRMAX record 0, largest |f_L/f_A - 1| <= 3e-3 [6.0e-4]. The glue clamps each body's
+              curvatures as curvdem's loop does (curvdem_regularise_curvatures, floor 0.01 /
+              L_max); without it (`--variant no_bounds`, `curvatureBounds off`) the largest was
+              1.4e-2: the contacts above 2e-3 all had one principal curvature near zero
+              (0.02-20 1/m against ~3000 1/m, a blocky grain's face, below the floor ~25 1/m);
+  TOL_F0      record 0, |<f>_L/<f>_A - 1| <= 3e-4 [3.7e-5; 2.2e-4 without the bounds];
   TOL_W0      record 0, each wall |F_L/F_A - 1| <= 2e-8 [1.9e-9]: linear walls, the same overlaps;
   TOL_F, TOL_W later records, |L/A - 1| in <f> <= 2e-2 [5.7e-3] and per wall <= 1e-2 [3.9e-3].
               The round-off rerun stays at |B/A - 1| <= 5e-8 over the whole segment, so this
@@ -55,10 +56,12 @@ LIGGGHTS' own `hertz` (H) is 100x outside TOL_F0 at record 0 and 5x outside TOL_
 
 Usage: crosscheck_packing.py LMP_BINARY CURVDEM_BINARY OUT_DIR [--variant NAME]
   --variant g_wrong: LIGGGHTS grains with youngsModulus from G * 1.1 (a wrong shear modulus);
-  writes OUT_DIR/packing_g_wrong.csv and must fail.
+  --variant no_bounds: the glue without curvdem's curvature bounds (`curvatureBounds off`);
+  each writes OUT_DIR/packing_VARIANT.csv, runs only A and L, and must fail.
 Writes OUT_DIR/packing.csv, OUT_DIR/packing_mpi.csv, OUT_DIR/packing_state.csv (the initial state).
 """
 import csv
+import gzip
 import json
 import math
 import os
@@ -72,9 +75,10 @@ G, NU, RHO, MU = 29e9, 0.31, 2650e6, 0.3
 E = 2.0 * G * (1.0 + NU)
 N_STEPS, REC = 2000, 100
 STRAIN = 0.002
-TOL_PAIR90, TOL_PAIRMAX, TOL_F0, TOL_W0, TOL_F, TOL_W, TOL_MPI = 2e-4, 3e-2, 1e-3, 2e-8, 2e-2, 1e-2, 5e-9
+TOL_PAIR90, TOL_PAIRMAX, TOL_F0, TOL_W0, TOL_F, TOL_W, TOL_MPI = 2e-4, 3e-3, 3e-4, 2e-8, 2e-2, 1e-2, 5e-9
 WALLS = ["xlo", "xhi", "ylo", "yhi", "zlo", "zhi"]
 WALL_KN = 1e6        # N/m, the paper's wall stiffness (linear walls)
+NICE = os.environ.get("CROSSCHECK_NICE", "15")   # the runs' niceness
 WALL_LAW = os.environ.get("CROSSCHECK_WALLS", "linear")   # or "hertz" (see the header)
 if WALL_LAW not in ("linear", "hertz"):
     sys.exit(f"CROSSCHECK_WALLS: `{WALL_LAW}` is not linear or hertz")
@@ -87,7 +91,7 @@ def wall_spec():
 
 
 def sh(cmd, cwd):
-    p = subprocess.run(["nice", "-n", "15"] + cmd, cwd=cwd, capture_output=True, text=True)
+    p = subprocess.run(["nice", "-n", NICE] + cmd, cwd=cwd, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit(f"{' '.join(cmd)} failed:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
     return p.stdout
@@ -102,40 +106,61 @@ def snap(eps):
     return 2.0 / k if abs(n - k) < 1.1e-2 else eps
 
 
-def initial_state(curvdem, work):
-    sh([curvdem, "triaxial", "--group", "G3", "--particles", "300", "--model", "HM", "--strain", "0.0002",
-        "--out", "prep"], work)
-    w = json.load(open(os.path.join(work, "prep", "G3-HM.world.json")))["world"]
-    rows = list(csv.DictReader(open(os.path.join(work, "prep", "G3-HM-compression_start_particles.csv"))))
+def adapt(rows):
+    """Rows (x, y, z, rx, ry, rz, eps1, eps2, qw, qx, qy, qz) of a curvdem specimen → rows LIGGGHTS
+    accepts: eps > 1 → the inscribed ellipsoid (eps = 1, semi-axes × 3^((1-eps)/2)), then `snap`."""
+    out = []
+    for r in rows:
+        e1, e2 = r[6], r[7]
+        s = 3.0 ** ((1.0 - max(e1, e2)) / 2.0) if max(e1, e2) > 1.0 else 1.0
+        out.append(r[:3] + [r[3] * s, r[4] * s, r[5] * s, snap(min(e1, 1.0)), snap(min(e2, 1.0))] + r[8:12])
+    return out
+
+
+def world_rows(w):
+    """(rows, lo, hi) of a curvdem world (JSON `world` object): particles and the six wall planes."""
+    rows = []
+    for pos, q, s in zip(w["pos"], w["orient"], w["shape"]):
+        s = s["Superellipsoid"]
+        rows.append([pos["x"], pos["y"], pos["z"], s["rx"], s["ry"], s["rz"], s["eps1"], s["eps2"],
+                     q["w"], q["x"], q["y"], q["z"]])
+    off = [wl["plane"]["offset"] for wl in w["walls"]]
+    return rows, [off[0], off[2], off[4]], [-off[1], -off[3], -off[5]]
+
+
+def initial_state(curvdem, work, particles=300, world=None, cons_steps=12000):
+    """The common initial state: the consolidated G3 specimen (`curvdem triaxial --particles
+    PARTICLES`, or the curvdem world JSON file WORLD, gzip allowed), adapted (`adapt`) and
+    re-consolidated by `curvdem run` (CONS_STEPS steps at 100 kPa on all six walls, servo, local
+    damping 0.3). Returns (rows, lo, hi, dt)."""
+    if world is None:
+        sh([curvdem, "triaxial", "--group", "G3", "--particles", str(particles), "--model", "HM", "--strain", "0.0002",
+            "--out", "prep"], work)
+        w = json.load(open(os.path.join(work, "prep", "G3-HM.world.json")))["world"]
+        rows = [[float(p[k]) for k in ("x", "y", "z", "rx", "ry", "rz", "eps1", "eps2", "qw", "qx", "qy", "qz")]
+                for p in csv.DictReader(open(os.path.join(work, "prep", "G3-HM-compression_start_particles.csv")))]
+        _, lo, hi = world_rows(w)
+    else:
+        opener = gzip.open if world.endswith(".gz") else open
+        w = json.load(opener(world, "rt"))["world"]
+        rows, lo, hi = world_rows(w)
     with open(os.path.join(work, "clamped.csv"), "w") as f:
         f.write("x,y,z,rx,ry,rz,eps1,eps2,qw,qx,qy,qz\n")
-        for p in rows:
-            e1, e2 = float(p["eps1"]), float(p["eps2"])
-            s = 3.0 ** ((1.0 - max(e1, e2)) / 2.0) if max(e1, e2) > 1.0 else 1.0
-            e1, e2 = snap(min(e1, 1.0)), snap(min(e2, 1.0))
-            vals = [float(p[k]) for k in ("x", "y", "z")] + [float(p[k]) * s for k in ("rx", "ry", "rz")] \
-                + [e1, e2] + [float(p[k]) for k in ("qw", "qx", "qy", "qz")]
-            f.write(",".join(repr(v) for v in vals) + "\n")
-    off = [wl["plane"]["offset"] for wl in w["walls"]]
-    lo, hi = [off[0], off[2], off[4]], [-off[1], -off[3], -off[5]]
+        for r in adapt(rows):
+            f.write(",".join(repr(v) for v in r) + "\n")
     with open(os.path.join(work, "cons.toml"), "w") as f:
         f.write(f"""[box]\nlo = {lo!r}\nhi = {hi!r}\n[particles]\ncsv = "clamped.csv"\ndensity = {RHO!r}
 [model]\nkind = "hm"\nshear_modulus = {G!r}\npoisson = {NU!r}\nfriction = {MU!r}
 [damping]\nlocal = 0.3\nnormal = 0.0
 [walls]\nkn = 1e6\ncontrol = {['stress:1e5'] * 6!r}\nservo_alpha = 0.5\nservo_max_velocity = 0.002\nservo_integral = 0.002
-[run]\nsteps = 12000\ndt = {w['dt']!r}\ncheckpoint = "cons.ckpt.json"\ncheckpoint_every = 12000\n""".replace("'", '"'))
+[run]\nsteps = {cons_steps}\ndt = {w['dt']!r}\ncheckpoint = "cons.ckpt.json"\ncheckpoint_every = {cons_steps}\n""".replace("'", '"'))
     sh([curvdem, "run", "--quiet", "--force", "cons.toml"], work)
     c = json.load(open(os.path.join(work, "cons.ckpt.json")))["world"]
-    state = []
-    for pos, q, s in zip(c["pos"], c["orient"], c["shape"]):
-        s = s["Superellipsoid"]
-        state.append([pos["x"], pos["y"], pos["z"], s["rx"], s["ry"], s["rz"], s["eps1"], s["eps2"],
-                      q["w"], q["x"], q["y"], q["z"]])
-    off = [wl["plane"]["offset"] for wl in c["walls"]]
-    return state, [off[0], off[2], off[4]], [-off[1], -off[3], -off[5]], w["dt"]
+    state, lo, hi = world_rows(c)
+    return state, lo, hi, w["dt"]
 
 
-def curvdem_segment(curvdem, work, name, state, lo, hi, dt, v_top, scale):
+def curvdem_segment(curvdem, work, name, state, lo, hi, dt, v_top, scale, n_steps=N_STEPS, rec=REC):
     d = os.path.join(work, name)
     os.makedirs(d, exist_ok=True)
     with open(os.path.join(d, "p.csv"), "w") as f:
@@ -146,9 +171,9 @@ def curvdem_segment(curvdem, work, name, state, lo, hi, dt, v_top, scale):
     recs = []
     # record 0: `curvdem run` checkpoints only after a step, so the initial forces come from
     # one step of 1e-12 s (positions move by ~a dt^2 ~ 1e-25 m) in a scene of its own
-    for k in range(N_STEPS // REC + 1):
+    for k in range(n_steps // rec + 1):
         scene = "s0.toml" if k == 0 else "s.toml"
-        steps, h, every = (1, 1e-12, 1) if k == 0 else (k * REC, dt, REC)
+        steps, h, every = (1, 1e-12, 1) if k == 0 else (k * rec, dt, rec)
         with open(os.path.join(d, scene), "w") as f:
             f.write(f"""[box]\nlo = {lo!r}\nhi = {hi!r}\n[particles]\ncsv = "p.csv"\ndensity = {RHO!r}
 [model]\nkind = "hm"\nshear_modulus = {G!r}\npoisson = {NU!r}\nfriction = {MU!r}\nhistory = "displacement"
@@ -159,44 +184,58 @@ def curvdem_segment(curvdem, work, name, state, lo, hi, dt, v_top, scale):
         w = json.load(open(os.path.join(d, "ck0.json" if k == 0 else "ck.json")))["world"]
         f = {(min(c["i"], c["j"]), max(c["i"], c["j"])): math.hypot(c["fn_"], *[c["fs"][a] for a in "xyz"])
              for c in w["contacts"] if c["fn_"] > 0.0}
-        recs.append((k * REC, [wl["force"] for wl in w["walls"]], 2.0 * len(f) / len(state),
+        recs.append((k * rec, [wl["force"] for wl in w["walls"]], 2.0 * len(f) / len(state),
                      sum(f.values()) / len(f), f))
     return recs
 
 
-def stl(axis, c, lo, hi):
+def triangle(axis, c, lo, hi):
     """One triangle in the plane x_axis = c covering the box face with margin: a plate of two
     triangles double-counts a superquadric touching both at their shared diagonal (measured:
-    three of six walls 7-10 % high at the same state)."""
+    three of six walls 7-10 % high at the same state). In-plane axes a < b: the base runs along b
+    at a = lo_a - m, symmetric about the face centre, the apex at a = lo_a - m + 2 (L_a + 2 m);
+    the x and y walls (b = z) thus extend equally above and below the specimen, so the
+    simulation box (which must contain the mesh) is centred on the specimen in z and a
+    1 x 1 x NP processor grid cuts the specimen, not the empty box (a box from lo - L to lo + 5 L,
+    as before, put every grain on rank 0 of 2)."""
     a, b = [k for k in range(3) if k != axis]
-    e = 0.5 * max(hi[k] - lo[k] for k in range(3))
-    side = 4.0 * max(hi[k] - lo[k] for k in range(3))
+    m = 0.25 * max(hi[k] - lo[k] for k in range(3))
+    la, lb, bc = hi[a] - lo[a], hi[b] - lo[b], 0.5 * (lo[b] + hi[b])
     def v(u, w):
         p = [0.0] * 3
         p[axis], p[a], p[b] = c, u, w
-        return " ".join(repr(x) for x in p)
-    u0, w0 = lo[a] - e, lo[b] - e
-    tri = ((u0, w0), (u0 + side, w0), (u0, w0 + side))
-    return ("solid plate\n facet normal 0 0 0\n  outer loop\n" + "".join(f"   vertex {v(*p)}\n" for p in tri)
+        return p
+    a0, h = lo[a] - m, lb + 2.0 * m
+    return [v(a0, bc - h), v(a0, bc + h), v(a0 + 2.0 * (la + 2.0 * m), bc)]
+
+
+def stl(tri):
+    return ("solid plate\n facet normal 0 0 0\n  outer loop\n"
+            + "".join("   vertex " + " ".join(repr(x) for x in p) + "\n" for p in tri)
             + "  endloop\n endfacet\nendsolid plate\n")
 
 
-def liggghts_segment(lmp, work, name, state, lo, hi, dt, v_top, model, e_grain, np_=1):
+def liggghts_segment(lmp, work, name, state, lo, hi, dt, v_top, model, e_grain, np_=1, n_steps=N_STEPS, rec=REC, settings=""):
     d = os.path.join(work, name)
     os.makedirs(d, exist_ok=True)
     wc = [lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]]
-    for k, wn in enumerate(WALLS):
-        open(os.path.join(d, f"{wn}.stl"), "w").write(stl(k // 2, wc[k], lo, hi))
-    L = [hi[k] - lo[k] for k in range(3)]
+    tris = [triangle(k // 2, wc[k], lo, hi) for k in range(6)]
+    for wn, t in zip(WALLS, tris):
+        open(os.path.join(d, f"{wn}.stl"), "w").write(stl(t))
+    # the box: the mesh's extent and a margin of 5 % of it (centred on the specimen in z)
+    blo = [min(p[k] for t in tris for p in t) for k in range(3)]
+    bhi = [max(p[k] for t in tris for p in t) for k in range(3)]
+    mg = [0.05 * (bhi[k] - blo[k]) for k in range(3)]
     s = ["atom_style superquadric", "atom_modify map array", "boundary f f f", "newton off",
          "communicate single vel yes", "units si", "hard_particles yes",
-         "region reg block " + " ".join(f"{lo[k] - max(L)!r} {lo[k] + 5.0 * max(L)!r}" for k in range(3)) + " units box",
+         f"processors 1 1 {np_}",
+         "region reg block " + " ".join(f"{blo[k] - mg[k]!r} {bhi[k] + mg[k]!r}" for k in range(3)) + " units box",
          "create_box 2 reg", "neighbor 1e-4 bin", "neigh_modify delay 0",
          f"fix m1 all property/global youngsModulus peratomtype {e_grain!r} {E!r}",
          f"fix m2 all property/global poissonsRatio peratomtype {NU!r} {NU!r}",
          "fix m3 all property/global coefficientRestitution peratomtypepair 2 1.0 1.0 1.0 1.0",
          f"fix m4 all property/global coefficientFriction peratomtypepair 2 {MU!r} 0.0 0.0 0.0",
-         f"pair_style gran model {model} tangential history surface superquadric", "pair_coeff * *",
+         f"pair_style gran model {model} tangential history surface superquadric {settings}".rstrip(), "pair_coeff * *",
          "timestep 1e-12"]
     for i, r in enumerate(state, start=1):
         s.append(f"create_atoms 1 single {r[0]!r} {r[1]!r} {r[2]!r}")
@@ -225,19 +264,19 @@ def liggghts_segment(lmp, work, name, state, lo, hi, dt, v_top, model, e_grain, 
     # ids i, j, periodic flag; the contact force (3). Not `force_normal`: it projects onto the
     # centre line (compute_pair_gran_local.cpp), which is not the contact normal of a superquadric
     s.append("compute pgl all pair/gran/local id force")
-    s.append(f"dump dl all local {REC} pairs.local c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5] c_pgl[6]")
+    s.append(f"dump dl all local {rec} pairs.local c_pgl[1] c_pgl[2] c_pgl[3] c_pgl[4] c_pgl[5] c_pgl[6]")
     s.append("dump_modify dl format \"%.17g %.17g %.17g %.17g %.17g %.17g\"")
     s.append("thermo_style custom step v_F0 v_F1 v_F2 v_F3 v_F4 v_F5")
     s.append("thermo_modify format float %.17g")
     # LIGGGHTS' mesh forces read 0 at a run's setup: record 0 is one step of 1e-12 s, as in
     # curvdem_segment, then the clock restarts
-    s += ["thermo 1", "run 1", f"timestep {dt!r}", "reset_timestep 0", f"thermo {REC}", f"run {N_STEPS}"]
+    s += ["thermo 1", "run 1", f"timestep {dt!r}", "reset_timestep 0", f"thermo {rec}", f"run {n_steps}"]
     open(os.path.join(d, "in.deck"), "w").write("\n".join(s) + "\n")
     cmd = ["stdbuf", "-o0", lmp, "-in", "in.deck", "-log", "log", "-echo", "none"]
     if np_ > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np_)] + cmd
     t0 = time.time()
-    p = subprocess.run(["nice", "-n", "15"] + cmd, cwd=d, capture_output=True, text=True, errors="replace")
+    p = subprocess.run(["nice", "-n", NICE] + cmd, cwd=d, capture_output=True, text=True, errors="replace")
     wall = time.time() - t0
     log = open(os.path.join(d, "log")).read() if os.path.exists(os.path.join(d, "log")) else ""
     if p.returncode != 0 or "ERROR" in log:
@@ -273,8 +312,8 @@ def liggghts_segment(lmp, work, name, state, lo, hi, dt, v_top, model, e_grain, 
                 i, j = int(v[0]) - 1, int(v[1]) - 1
                 pairs[step].append(((min(i, j), max(i, j)), f))
     recs = []
-    for k in range(N_STEPS // REC + 1):
-        st = k * REC
+    for k in range(n_steps // rec + 1):
+        st = k * rec
         f = dict(pairs.get(st, []))
         recs.append((st, walls[st], 2.0 * len(f) / len(state), sum(f.values()) / len(f) if f else float("nan"), f))
     return recs, wall, log
@@ -299,13 +338,19 @@ def main():
                 + f" dt {dt!r} v_top {v_top!r}\nx,y,z,rx,ry,rz,eps1,eps2,qw,qx,qy,qz\n")
         for r in state:
             f.write(",".join(repr(v) for v in r) + "\n")
-    if variant not in (None, "g_wrong"):
-        sys.exit(f"--variant: `{variant}` is not g_wrong")
+    if variant not in (None, "g_wrong", "no_bounds"):
+        sys.exit(f"--variant: `{variant}` is not g_wrong or no_bounds")
     e_grain = E * 1.1 if variant == "g_wrong" else E
+    settings = "curvatureBounds off" if variant == "no_bounds" else ""
     A = curvdem_segment(curvdem, work, "cA", state, lo, hi, dt, v_top, 1.0)
-    B = curvdem_segment(curvdem, work, "cB", state, lo, hi, dt, v_top, 1.0 + 1e-12)
-    Lr, tL, _ = liggghts_segment(lmp, work, "lC", state, lo, hi, dt, v_top, "curvdem", e_grain)
-    Hr, tH, _ = liggghts_segment(lmp, work, "lH", state, lo, hi, dt, v_top, "hertz", e_grain)
+    Lr, tL, _ = liggghts_segment(lmp, work, "lC", state, lo, hi, dt, v_top, "curvdem", e_grain, settings=settings)
+    if variant is None:
+        B = curvdem_segment(curvdem, work, "cB", state, lo, hi, dt, v_top, 1.0 + 1e-12)
+        Hr, tH, _ = liggghts_segment(lmp, work, "lH", state, lo, hi, dt, v_top, "hertz", e_grain)
+    else:
+        # a wrong variant is judged on L against A only: B and H are not run (their columns
+        # repeat A and L)
+        B, Hr, tH = A, Lr, 0.0
     hdr = ["step"] + [f"F_{w}_{c}" for c in "ABLH" for w in WALLS] + [f"Z_{c}" for c in "ABLH"] + [f"f_{c}" for c in "ABLH"]
     hdr += [f"d{c}_{q}" for c in "BLH" for q in WALLS + ["Z", "f"]]
     fails = []
