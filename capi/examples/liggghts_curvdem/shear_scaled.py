@@ -13,11 +13,16 @@ history, linear frictionless walls kn = 1e6 N/m, dt = the specimen's curvdem ste
 Stages (each writes into OUT; WORK keeps the state and the runs between stages):
   shear   LIGGGHTS + curvdem, 1 rank, STEPS steps to STRAIN, a record every REC steps
           → OUT/shear5000.csv (with `curvdem run` on the same deck unless --no-curvdem);
+          exits non-zero if record 0 (the common state) fails cross-check (b)'s tolerances
+          (crosscheck_packing.TOL_PAIR90, TOL_PAIRMAX, TOL_F0, TOL_W0: the same contacts, each
+          contact force, <f>, each wall); later records are reported only: over 1 % strain
+          the two codes' trajectories separate (different integrators and history rules, see
+          the README) and no round-off rerun at this size bounds that separation here;
   mpi     the first MPI_STEPS steps of the same deck on 1 and on 2 ranks, back to back
           → OUT/shear5000_mpi.csv and the wall-clock times (printed; see the README).
 
 Usage: shear_scaled.py LMP CURVDEM OUT --world WORLD.json[.gz] [--work DIR] [--stage shear|mpi]
-       [--steps N] [--rec R] [--strain S] [--mpi-steps M] [--no-curvdem]
+       [--steps N] [--rec R] [--strain S] [--mpi-steps M] [--no-curvdem] [--settings "curvatureBounds off"]
 """
 import argparse
 import json
@@ -65,7 +70,7 @@ def stage_shear(args, st, lo, hi, dt):
     if not args.no_curvdem:
         th.start()
     Lr, tL, log = cp.liggghts_segment(args.lmp, args.work, "lC", st, lo, hi, dt, v_top, "curvdem", cp.E,
-                                      n_steps=args.steps, rec=args.rec)
+                                      n_steps=args.steps, rec=args.rec, settings=args.settings)
     print(f"LIGGGHTS + curvdem, 1 rank, {args.steps} steps: {tL:.0f} s wall")
     if not args.no_curvdem:
         th.join()
@@ -91,17 +96,33 @@ def stage_shear(args, st, lo, hi, dt):
             rows.append(row)
             f.write(",".join(f"{v:.10g}" for v in row) + "\n")
             print(" ".join(f"{h}={v:.4g}" for h, v in zip(hdr, row) if not h.startswith("F_")))
+    fails = []
     if A:
+        # record 0 is the common state: the checks of cross-check (b), with its tolerances (they
+        # do not depend on the size); later records are reported, not checked (see the README)
         fa, fl = A[0][4], Lr[0][4]
         common = set(fa) & set(fl)
         d = sorted(abs(fl[c] / fa[c] - 1.0) for c in common)
         print(f"record 0: {len(fa)} contacts in curvdem, {len(fl)} in LIGGGHTS, {len(common)} common; "
               f"|f_L/f_A - 1| median {d[len(d) // 2]:.2e}, 90 % {d[9 * len(d) // 10]:.2e}, 99 % {d[99 * len(d) // 100]:.2e}, max {d[-1]:.2e}")
+        if set(fa) != set(fl):
+            fails.append(f"record 0: {len(set(fa) ^ set(fl))} contacts differ")
+        if d[9 * len(d) // 10] > cp.TOL_PAIR90:
+            fails.append(f"record 0 per-contact 90 % quantile {d[9 * len(d) // 10]:.3e} > {cp.TOL_PAIR90}")
+        if d[-1] > cp.TOL_PAIRMAX:
+            fails.append(f"record 0 per-contact max {d[-1]:.3e} > {cp.TOL_PAIRMAX}")
+        if abs(rows[0][-2]) > cp.TOL_F0:
+            fails.append(f"record 0 <f> {rows[0][-2]:.3e} > {cp.TOL_F0}")
+        if rows[0][-1] > cp.TOL_W0:
+            fails.append(f"record 0 walls {rows[0][-1]:.3e} > {cp.TOL_W0}")
     # inertial number I = ε̇ d sqrt(ρ / p), d the mean equivalent diameter
     d50 = sum(2.0 * (r[3] * r[4] * r[5]) ** (1.0 / 3.0) for r in st) / len(st)
     rate = v_top / (hi[2] - lo[2])
     print(f"v_top {v_top:.4e} m/s, strain rate {rate:.4e} 1/s, mean d {d50:.4e} m, "
           f"inertial number at p = 1e5 Pa: {rate * d50 * math.sqrt(cp.RHO / 1e5):.2e}")
+    if fails:
+        print("FAIL:\n  " + "\n  ".join(fails))
+        sys.exit(1)
     return rows
 
 
@@ -140,6 +161,8 @@ def main():
     ap.add_argument("--mpi-steps", type=int, default=500)
     ap.add_argument("--cons-steps", type=int, default=12000)
     ap.add_argument("--no-curvdem", action="store_true")
+    # extra `pair_style gran model curvdem` settings, e.g. "curvatureBounds off" (a wrong variant)
+    ap.add_argument("--settings", default="")
     args = ap.parse_args()
     args.lmp, args.curvdem, args.out = [os.path.abspath(a) for a in (args.lmp, args.curvdem, args.out)]
     args.world = os.path.abspath(args.world)
