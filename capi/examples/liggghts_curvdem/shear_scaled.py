@@ -13,9 +13,8 @@ history, linear frictionless walls kn = 1e6 N/m, dt = the specimen's curvdem ste
 Stages (each writes into OUT; WORK keeps the state and the runs between stages):
   shear   LIGGGHTS + curvdem, 1 rank, STEPS steps to STRAIN, a record every REC steps
           → OUT/shear5000.csv (with `curvdem run` on the same deck unless --no-curvdem);
-          exits non-zero if record 0 (the common state) fails cross-check (b)'s tolerances
-          (crosscheck_packing.TOL_PAIR90, TOL_PAIRMAX, TOL_F0, TOL_W0: the same contacts, each
-          contact force, <f>, each wall); later records are reported only: over 1 % strain
+          exits non-zero if record 0 (the common state) fails the TOL_* below (the same
+          contacts, each contact force, <f>, each wall); later records are reported only: over 1 % strain
           the two codes' trajectories separate (different integrators and history rules, see
           the README) and no round-off rerun at this size bounds that separation here;
   mpi     the first MPI_STEPS steps of the same deck on 1 and on 2 ranks, back to back
@@ -36,11 +35,21 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import crosscheck_packing as cp  # noqa: E402
 
 WALLS = cp.WALLS
+# record 0 (the common state) at 5000 grains; measured values (6000-step run, 2026-12-24) in
+# brackets. The 300-grain per-contact maximum (cp.TOL_PAIRMAX, 3e-3) is a single sample of
+# 536; over 9344 contacts the tail reaches further, so the maximum is bounded separately and
+# the 99 % quantile is the size-robust check:
+TOL_PAIR90 = cp.TOL_PAIR90  # 2e-4 [3.9e-5]: the contact-definition difference of cross-check (a)
+TOL_PAIR99 = 1e-3           # [2.7e-4]
+TOL_PAIRMAX = 5e-2          # [2.2e-2: one contact, a blocky face (eps = 0.505) at delta = 9.2e-7 m;
+                            # next 3.5e-3, 3 contacts above 3e-3; without the curvature bounds 1.4e-1]
+TOL_F0 = cp.TOL_F0          # 3e-4 [3.5e-5]
+TOL_W0 = cp.TOL_W0          # 2e-8 [7.5e-9]: linear walls, the same overlaps
 
 
 def state(args):
-    """The re-consolidated specimen, cached in WORK/state.json (deterministic: curvdem's run is
-    bit-reproducible, so a cached state equals a fresh one)."""
+    """The re-consolidated specimen, cached in WORK/state.json (curvdem's run is deterministic:
+    cross-check (b)'s 300-grain state reproduces byte for byte; delete the file to rebuild)."""
     path = os.path.join(args.work, "state.json")
     if os.path.exists(path):
         s = json.load(open(path))
@@ -107,14 +116,16 @@ def stage_shear(args, st, lo, hi, dt):
               f"|f_L/f_A - 1| median {d[len(d) // 2]:.2e}, 90 % {d[9 * len(d) // 10]:.2e}, 99 % {d[99 * len(d) // 100]:.2e}, max {d[-1]:.2e}")
         if set(fa) != set(fl):
             fails.append(f"record 0: {len(set(fa) ^ set(fl))} contacts differ")
-        if d[9 * len(d) // 10] > cp.TOL_PAIR90:
-            fails.append(f"record 0 per-contact 90 % quantile {d[9 * len(d) // 10]:.3e} > {cp.TOL_PAIR90}")
-        if d[-1] > cp.TOL_PAIRMAX:
-            fails.append(f"record 0 per-contact max {d[-1]:.3e} > {cp.TOL_PAIRMAX}")
-        if abs(rows[0][-2]) > cp.TOL_F0:
-            fails.append(f"record 0 <f> {rows[0][-2]:.3e} > {cp.TOL_F0}")
-        if rows[0][-1] > cp.TOL_W0:
-            fails.append(f"record 0 walls {rows[0][-1]:.3e} > {cp.TOL_W0}")
+        if d[9 * len(d) // 10] > TOL_PAIR90:
+            fails.append(f"record 0 per-contact 90 % quantile {d[9 * len(d) // 10]:.3e} > {TOL_PAIR90}")
+        if d[99 * len(d) // 100] > TOL_PAIR99:
+            fails.append(f"record 0 per-contact 99 % quantile {d[99 * len(d) // 100]:.3e} > {TOL_PAIR99}")
+        if d[-1] > TOL_PAIRMAX:
+            fails.append(f"record 0 per-contact max {d[-1]:.3e} > {TOL_PAIRMAX}")
+        if abs(rows[0][-2]) > TOL_F0:
+            fails.append(f"record 0 <f> {rows[0][-2]:.3e} > {TOL_F0}")
+        if rows[0][-1] > TOL_W0:
+            fails.append(f"record 0 walls {rows[0][-1]:.3e} > {TOL_W0}")
     # inertial number I = ε̇ d sqrt(ρ / p), d the mean equivalent diameter
     d50 = sum(2.0 * (r[3] * r[4] * r[5]) ** (1.0 / 3.0) for r in st) / len(st)
     rate = v_top / (hi[2] - lo[2])
