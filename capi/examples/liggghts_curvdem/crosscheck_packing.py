@@ -45,13 +45,13 @@ Tolerances (measured values in brackets; the script exits non-zero naming each o
               (0.02-20 1/m against ~3000 1/m, a blocky grain's face, below the floor ~25 1/m);
   TOL_F0      record 0, |<f>_L/<f>_A - 1| <= 3e-4 [3.7e-5; 2.2e-4 without the bounds];
   TOL_W0      record 0, each wall |F_L/F_A - 1| <= 2e-8 [1.9e-9]: linear walls, the same overlaps;
-  TOL_F, TOL_W later records, |L/A - 1| in <f> <= 2e-2 [5.7e-3] and per wall <= 1e-2 [3.9e-3].
+  TOL_F, TOL_W later records, |L/A - 1| in <f> <= 2e-2 [4.8e-3] and per wall <= 1e-2 [4.9e-3].
               The round-off rerun stays at |B/A - 1| <= 5e-8 over the whole segment, so this
               growth is not chaotic amplification but the two codes' different steps (not
               separated here: the record-0 contact differences above, LIGGGHTS' nve/superquadric
               integrator against curvdem's, LIGGGHTS' history projection against curvdem's
               rotation of it);
-  TOL_MPI     2 ranks against 1, every record, walls and <f>: <= 5e-9 [4.7e-10].
+  TOL_MPI     2 ranks against 1 (150 / 150 grains), every record, walls and <f>: <= 5e-9 [1.0e-9].
 LIGGGHTS' own `hertz` (H) is 100x outside TOL_F0 at record 0 and 5x outside TOL_F later.
 
 Usage: crosscheck_packing.py LMP_BINARY CURVDEM_BINARY OUT_DIR [--variant NAME]
