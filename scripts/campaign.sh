@@ -158,7 +158,7 @@ case $cmd in
     printf '%-16s %-12s %s\n' run cpu_s progress
     runs | while read -r name args; do
       [ -n "$only" ] && [ "$name" != "$only" ] && continue
-      cpu=$( [ -f "$store/$name/cpu.log" ] && awk '{s+=$2} END{print s+0}' "$store/$name/cpu.log" || echo 0)
+      cpu=$( [ -f "$store/$name/cpu.log" ] && awk '!/^#/ {s+=$2} END{print s+0}' "$store/$name/cpu.log" || echo 0)
       state="not started"
       if [ -d "$store/$name" ]; then
         d=$(mktemp -d); for f in "$store/$name"/*.csv; do [ -f "$f" ] && cp "$f" "$d/"; done

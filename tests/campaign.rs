@@ -107,6 +107,13 @@ fn a_run_advanced_by_model_equals_one_process() {
     let log = std::fs::read_to_string(store.join("cpu.log")).unwrap();
     assert_eq!(log.lines().count(), 2, "{log}");
     assert!(log.lines().all(|l| l.split(' ').nth(1).and_then(|c| c.parse::<f64>().ok()).is_some_and(|c| c > 0.0)), "{log}");
+    // status sums the advances' CPU seconds; a note line (`#`) is not one, whatever its words
+    let logged: f64 = log.lines().map(|l| l.split(' ').nth(1).unwrap().parse::<f64>().unwrap()).sum();
+    std::fs::write(store.join("cpu.log"), format!("{log}# 2026-12-24 a note: 1456 s by hand\n")).unwrap();
+    let st = Command::new("bash").arg(root().join("scripts/campaign.sh")).arg("status").arg(&campaign).output().unwrap();
+    let st = String::from_utf8_lossy(&st.stdout);
+    let shown: f64 = st.lines().find(|l| l.starts_with(&name)).and_then(|l| l.split_whitespace().nth(1)).and_then(|c| c.parse().ok()).unwrap_or(f64::NAN);
+    assert!((shown - logged).abs() < 0.01, "status {shown} against the log's {logged}: {st}");
     let _ = std::fs::remove_dir_all(&base);
     let _ = std::fs::remove_dir_all(root().join("target/campaign").join(&name));
 }
