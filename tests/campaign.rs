@@ -24,25 +24,31 @@ fn advance_with(campaign: &Path, abort_at: Option<u64>, extra: &[&str]) -> Strin
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
+/// A one-run test campaign under a fresh temporary directory: the run `TAG-PID` with `run_args`
+/// after a scene of `checkpoint_every = 300`, and the same run done uninterrupted into
+/// `BASE/straight` as the reference. Returns (base, name, runs.txt, straight).
+fn small_campaign(tag: &str, run_args: &str) -> (PathBuf, String, PathBuf, PathBuf) {
+    let base = std::env::temp_dir().join(format!("curvdem-campaign-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    std::fs::create_dir_all(&base).unwrap();
+    std::fs::write(base.join("small.toml"), "checkpoint_every = 300\n").unwrap();
+    let name = format!("{tag}-{}", std::process::id());
+    let args = format!("--scene {} {run_args}", base.join("small.toml").display());
+    let campaign = base.join("runs.txt");
+    std::fs::write(&campaign, format!("# a test campaign\n{name} {args}\n")).unwrap();
+    let straight = base.join("straight");
+    let o = Command::new(env!("CARGO_BIN_EXE_curvdem")).arg("triaxial").args(args.split(' ')).arg("--out").arg(&straight).arg("--quiet").output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    (base, name, campaign, straight)
+}
+
 /// Caught: a pack that drops the checkpoint (the second advance restarts the shear: the records
 /// repeat or the manifest refuses), a pack that keeps records beyond the checkpoint without the
 /// resume truncating them (a duplicated row), a non-exact compression (the resumed state
 /// differs), a finished run that keeps its checkpoint.
 #[test]
 fn a_campaign_run_advanced_in_pieces_equals_an_uninterrupted_run() {
-    let base = std::env::temp_dir().join(format!("curvdem-campaign-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&base);
-    std::fs::create_dir_all(&base).unwrap();
-    std::fs::write(base.join("small.toml"), "checkpoint_every = 300\n").unwrap();
-    let name = format!("small-{}", std::process::id());
-    let args = format!("--scene {} {ARGS}", base.join("small.toml").display());
-    let campaign = base.join("runs.txt");
-    std::fs::write(&campaign, format!("# a test campaign\n{name} {args}\n")).unwrap();
-
-    // uninterrupted reference
-    let straight = base.join("straight");
-    let o = Command::new(env!("CARGO_BIN_EXE_curvdem")).arg("triaxial").args(args.split(' ')).arg("--out").arg(&straight).arg("--quiet").output().unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (base, name, campaign, straight) = small_campaign("small", ARGS);
 
     // killed after the checkpoint at step 600, before the next: records past it must go
     advance(&campaign, Some(750));
@@ -75,17 +81,7 @@ fn a_campaign_run_advanced_in_pieces_equals_an_uninterrupted_run() {
 /// CPU is not logged; `curvdem triaxial --only-model` itself is tested in tests/lab_triaxial.rs.
 #[test]
 fn a_run_advanced_by_model_equals_one_process() {
-    let base = std::env::temp_dir().join(format!("curvdem-campaign-parts-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&base);
-    std::fs::create_dir_all(&base).unwrap();
-    std::fs::write(base.join("small.toml"), "checkpoint_every = 300\n").unwrap();
-    let name = format!("parts-{}", std::process::id());
-    let args = format!("--scene {} --group G1 --particles 40 --model HM,LS1,LS2 --strain 0.006 --strain-rate 0.02 --seed 5", base.join("small.toml").display());
-    let campaign = base.join("runs.txt");
-    std::fs::write(&campaign, format!("{name} {args}\n")).unwrap();
-    let straight = base.join("straight");
-    let o = Command::new(env!("CARGO_BIN_EXE_curvdem")).arg("triaxial").args(args.split(' ')).arg("--out").arg(&straight).arg("--quiet").output().unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (base, name, campaign, straight) = small_campaign("parts", "--group G1 --particles 40 --model HM,LS1,LS2 --strain 0.006 --strain-rate 0.02 --seed 5");
 
     let by_model = ["--only", name.as_str(), "--jobs", "2", "--by-model"];
     let parts_refused = || {
