@@ -8,6 +8,10 @@
 #                                 (`curvdem triaxial --only-model`): the HM part first (it
 #                                 prepares), an LS part once the parts before it have
 #                                 consolidated; the files are those of one process
+#   scripts/campaign.sh stop    [CAMPAIGN]
+#                                 stops the advances of CAMPAIGN under way cleanly: their parts get TERM
+#                                 (a stop between checkpoints is safe), their CPU seconds are
+#                                 logged and their runs packed, as at the end of a budget
 #   scripts/campaign.sh pack    [CAMPAIGN] --only NAME [--cpu SECONDS]
 #                                 packs target/campaign/NAME (a run continued by hand with
 #                                 `curvdem triaxial ... --out target/campaign/NAME --resume`,
@@ -45,6 +49,31 @@ store=$(dirname "$campaign")
 bin=${CURVDEM:-$root/target/release/curvdem}
 
 runs() { grep -v '^\s*#' "$campaign" | grep -v '^\s*$'; }
+
+# `stop`: an advance keeps its pid and its campaign file in target/campaign/advance.PID.pid. On TERM or INT it starts
+# no further part, sends TERM to the `timeout` of each running part (which passes it on to
+# curvdem, so that /usr/bin/time still writes the part's CPU seconds), and packs and logs as at
+# the end of its budget.
+stopping=0
+# The descendants of process $1 whose command is `timeout` (from /proc, no procps needed).
+timeouts_under() {
+  local s pid comm state ppid rest kids=()
+  for s in /proc/[0-9]*/stat; do
+    read -r pid comm state ppid rest < "$s" 2>/dev/null || continue
+    [ "$ppid" = "$1" ] && kids+=("$pid:$comm")
+  done
+  local k
+  for k in "${kids[@]}"; do
+    [ "${k#*:}" = "(timeout)" ] && echo "${k%%:*}"
+    timeouts_under "${k%%:*}"
+  done
+  return 0
+}
+on_stop() {
+  stopping=1
+  local t
+  for t in $(timeouts_under $$); do kill -TERM "$t" 2>/dev/null || true; done
+}
 
 # The last record's |εz| and the final strain of a run directory.
 progress() {
@@ -127,7 +156,7 @@ advance_by_model() {
     local alive=()
     for part in "${pids[@]}"; do kill -0 "$part" 2>/dev/null && alive+=("$part"); done
     pids=("${alive[@]}")
-    if [ $i -lt ${#models[@]} ] && [ ${#pids[@]} -lt "$jobs" ] && [ $left -gt 60 ] && ready $i; then
+    if [ $stopping = 0 ] && [ $i -lt ${#models[@]} ] && [ ${#pids[@]} -lt "$jobs" ] && [ $left -gt 60 ] && ready $i; then
       m=${models[$i]}
       resume=""; [ -f "$work/manifest.json" ] && resume=--resume
       # shellcheck disable=SC2086
@@ -143,7 +172,7 @@ advance_by_model() {
   local all_done=1
   for m in "${models[@]}"; do ls "$work"/*-"$m"-*.done.json >/dev/null 2>&1 || all_done=0; done
   ls "$work"/*.ckpt.json >/dev/null 2>&1 && all_done=0
-  if [ $all_done = 1 ] && [ $(( deadline - $(date +%s) )) -gt 30 ]; then
+  if [ $stopping = 0 ] && [ $all_done = 1 ] && [ $(( deadline - $(date +%s) )) -gt 30 ]; then
     # shellcheck disable=SC2086
     /usr/bin/time -f "%U %S" -o "$work.summary.time" timeout -s TERM -k 30 $(( deadline - $(date +%s) )) nice -n 10 "$bin" triaxial $args --out "$work" --resume --quiet > "$work.summary.log" 2>&1 || true
   fi
@@ -170,6 +199,10 @@ case $cmd in
   advance)
     [ "$budget" -gt 0 ] || { echo "campaign: advance needs --budget SECONDS" >&2; exit 2; }
     [ -x "$bin" ] || { echo "campaign: $bin missing (cargo build --release)" >&2; exit 2; }
+    mkdir -p target/campaign
+    echo "$$ $(realpath "$campaign")" > "target/campaign/advance.$$.pid"
+    trap 'rm -f "target/campaign/advance.$$.pid"' EXIT
+    trap on_stop TERM INT
     pending=()
     while read -r name args; do
       [ -n "$only" ] && [ "$name" != "$only" ] && continue
@@ -184,6 +217,7 @@ case $cmd in
     fi
     running=0
     for name in "${pending[@]}"; do
+      [ $stopping = 1 ] && break
       args=$(runs | awk -v n="$name" '$1==n {$1=""; print substr($0,2)}')
       unpack "$name"
       resume=""; [ -f "target/campaign/$name/manifest.json" ] && resume=--resume
@@ -199,10 +233,27 @@ case $cmd in
       running=$((running + 1))
       if [ $running -ge "$jobs" ]; then wait -n || true; running=$((running - 1)); fi
     done
-    wait ;;
+    # `wait` returns early when a stop's trap runs: wait again for the runs to pack
+    while [ -n "$(jobs -p)" ]; do wait || true; done ;;
+  stop)
+    found=0
+    for f in target/campaign/advance.*.pid; do
+      [ -f "$f" ] || continue
+      read -r pid of < "$f" || continue
+      [ "$of" = "$(realpath "$campaign")" ] || continue
+      kill -0 "$pid" 2>/dev/null || { rm -f "$f"; continue; }
+      found=1
+      kill -TERM "$pid"
+      # the parts end within seconds (TERM), then the runs are packed (gzip of the checkpoints);
+      # the advance removes its pid file as it exits (a zombie still answers `kill -0`)
+      for _ in $(seq 1 600); do [ -f "$f" ] && kill -0 "$pid" 2>/dev/null || break; sleep 1; done
+      if [ -f "$f" ] && kill -0 "$pid" 2>/dev/null; then echo "campaign: advance $pid still running after 600 s" >&2; exit 1; fi
+      echo "campaign: advance $pid stopped"
+    done
+    [ $found = 1 ] || echo "campaign: no advance under way" ;;
   pack)
     [ -n "$only" ] && [ -d "target/campaign/$only" ] || { echo "campaign: pack needs --only NAME with target/campaign/NAME" >&2; exit 2; }
     pack "$only"
     echo "$(date -u +%FT%TZ) $cpu_given 0" >> "$store/$only/cpu.log" ;;
-  *) echo "campaign: status, advance or pack" >&2; exit 2 ;;
+  *) echo "campaign: status, advance, stop or pack" >&2; exit 2 ;;
 esac

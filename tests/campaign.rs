@@ -27,7 +27,10 @@ fn advance_with(campaign: &Path, abort_at: Option<u64>, extra: &[&str]) -> Strin
 /// A one-run test campaign under a fresh temporary directory: the run `TAG-PID` with `run_args`
 /// after a scene of `checkpoint_every = 300`, and the same run done uninterrupted into
 /// `BASE/straight` as the reference. Returns (base, name, runs.txt, straight).
-fn small_campaign(tag: &str, run_args: &str) -> (PathBuf, String, PathBuf, PathBuf) {
+fn small_campaign(tag: &str, run_args: &str) -> (PathBuf, String, PathBuf, PathBuf) { small_campaign_with(tag, run_args, true) }
+
+/// [`small_campaign`], with the uninterrupted reference run only if `reference`.
+fn small_campaign_with(tag: &str, run_args: &str, reference: bool) -> (PathBuf, String, PathBuf, PathBuf) {
     let base = std::env::temp_dir().join(format!("curvdem-campaign-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&base);
     std::fs::create_dir_all(&base).unwrap();
@@ -37,6 +40,9 @@ fn small_campaign(tag: &str, run_args: &str) -> (PathBuf, String, PathBuf, PathB
     let campaign = base.join("runs.txt");
     std::fs::write(&campaign, format!("# a test campaign\n{name} {args}\n")).unwrap();
     let straight = base.join("straight");
+    if !reference {
+        return (base, name, campaign, straight);
+    }
     let o = Command::new(env!("CARGO_BIN_EXE_curvdem")).arg("triaxial").args(args.split(' ')).arg("--out").arg(&straight).arg("--quiet").output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     (base, name, campaign, straight)
@@ -113,3 +119,54 @@ fn a_run_advanced_by_model_equals_one_process() {
     let _ = std::fs::remove_dir_all(&base);
     let _ = std::fs::remove_dir_all(root().join("target/campaign").join(&name));
 }
+
+/// `campaign.sh stop` during an advance (by model, then one process per run): the parts end, their
+/// CPU seconds are logged and the run is packed with its checkpoint, as at the end of a budget.
+/// Caught: a stop that ends /usr/bin/time with the parts (the CPU is lost: `pkill -f` on the
+/// command line does this), an advance without the trap (it dies unpacked, with no log line).
+fn stop_during_advance(tag: &str, extra: &[&str]) {
+    let (base, name, campaign, _) = small_campaign_with(tag, "--group G1 --particles 40 --model HM,LS1 --strain 0.3 --strain-rate 0.02 --seed 5", false);
+    let mut extra: Vec<&str> = extra.to_vec();
+    if extra.contains(&"--by-model") {
+        extra.extend(["--only", name.as_str()]);
+    }
+    let advance = Command::new("bash")
+        .arg(root().join("scripts/campaign.sh"))
+        .arg("advance")
+        .arg(&campaign)
+        .args(["--budget", "600"])
+        .args(&extra)
+        .env("CURVDEM", env!("CARGO_BIN_EXE_curvdem"))
+        .env_remove("CURVDEM_ABORT_AT_STEP")
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let ckpt = root().join("target/campaign").join(&name).join("G1-HM-compression.ckpt.json");
+    let t0 = std::time::Instant::now();
+    while !ckpt.exists() {
+        assert!(t0.elapsed().as_secs() < 300, "no shear checkpoint after 300 s");
+        std::thread::sleep(std::time::Duration::from_millis(200));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    // the stop of this campaign file only (an advance of another campaign goes on)
+    let stop = Command::new("bash").arg(root().join("scripts/campaign.sh")).arg("stop").arg(&campaign).output().unwrap();
+    let said = String::from_utf8_lossy(&stop.stdout);
+    assert!(stop.status.success() && said.contains("stopped"), "stop: {said} {}", String::from_utf8_lossy(&stop.stderr));
+    let out = advance.wait_with_output().unwrap();
+    assert!(out.status.success(), "the stopped advance failed");
+    let store = base.join(&name);
+    assert!(store.join("G1-HM-compression.ckpt.json.gz").exists(), "checkpoint packed");
+    assert!(!store.join("summary.csv").exists(), "stopped before the end");
+    let log = std::fs::read_to_string(store.join("cpu.log")).unwrap();
+    assert_eq!(log.lines().count(), 1, "{log}");
+    let cpu: f64 = log.split(' ').nth(1).and_then(|c| c.parse().ok()).unwrap_or(0.0);
+    assert!(cpu > 0.0, "CPU seconds of the stopped parts logged: {log}");
+    let _ = std::fs::remove_dir_all(&base);
+    let _ = std::fs::remove_dir_all(root().join("target/campaign").join(&name));
+}
+
+#[test]
+fn a_stopped_advance_by_model_logs_its_cpu_and_packs_its_run() { stop_during_advance("stop-parts", &["--jobs", "2", "--by-model"]); }
+
+#[test]
+fn a_stopped_advance_logs_its_cpu_and_packs_its_run() { stop_during_advance("stop-runs", &[]); }
