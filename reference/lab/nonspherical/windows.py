@@ -28,7 +28,7 @@ def main(argv):
             mean = lambda k: sum(r[k] for r in sel) / n
             qp = mean('qp')
             sd = math.sqrt(sum((r['qp'] - qp) ** 2 for r in sel) / max(n - 1, 1))
-            w.writerow([spec, f'{lo:.2f}-{hi:.2f}', n, f'{qp:.3f}', f'{sd:.3f}']
+            w.writerow([spec, f'{lo:g}-{hi:g}', n, f'{qp:.3f}', f'{sd:.3f}']
                        + [f'{mean(c):.4g}' for c in COLUMNS]
                        + [f"{sum(r['mean_ks'] / r['mean_kn'] for r in sel) / n:.3f}"])
 
