@@ -163,3 +163,39 @@ fn a_run_split_by_model_writes_the_files_of_one_process() {
     }
     std::fs::remove_dir_all(&base).unwrap();
 }
+
+/// `protocol.shear_overlap_limit`: resumed with a limit below the shear's overlaps, a run stops
+/// at the watchdog (the scene's limit applies, not the checkpoint's); resumed again without it
+/// (the manifest lets this input differ) it ends with every file of a run that never had it.
+/// Caught: the limit not applied to a resumed shear (no trip), the limit compared on resume
+/// (refused), the limit set through `World::set_params` (its neighbour-list rebuild and
+/// cleared certificates change the bits of the final state, `G1-HM-compression.done.json`).
+#[test]
+fn a_shear_may_be_resumed_with_another_overlap_limit() {
+    let mut scene = TriaxialScene { particles: 60, models: vec![ModelName::HM], ..TriaxialScene::default() };
+    scene.protocol.final_strain = 0.004;
+    scene.protocol.strain_rate = STRAIN_RATE;
+    scene.checkpoint_every = 1000;
+    let base = std::env::temp_dir().join(format!("curvdem-lab-overlap-limit-{}", std::process::id()));
+    let (a, b) = (base.join("straight"), base.join("resumed"));
+    let opt = |out: &std::path::Path, resume: bool, stop_after: Option<u64>| RunOptions { out: out.to_path_buf(), resume, force: false, quiet: true, stop_after, only_model: None };
+    let rows_a = triaxial::run(&scene, &opt(&a, false, None)).unwrap();
+    assert!(triaxial::run(&scene, &opt(&b, false, Some(2000))).unwrap().is_empty());
+    assert!(b.join("G1-HM-compression.ckpt.json").exists());
+    // HM overlaps at 100 kPa are ~1e-3 of a grain's size: 1e-6 trips at once
+    let tight = TriaxialScene { protocol: protocol::ProtocolConfig { shear_overlap_limit: Some(1e-6), ..scene.protocol.clone() }, ..scene.clone() };
+    let e = triaxial::run(&tight, &opt(&b, true, None)).unwrap_err().to_string();
+    assert!(e.contains("watchdog") && e.contains("overlap"), "{e}");
+    let rows_b = triaxial::run(&scene, &opt(&b, true, None)).unwrap();
+    assert_eq!(rows_a, rows_b);
+    let (fa, fb) = (run_files(&a), run_files(&b));
+    assert_eq!(fa.keys().collect::<Vec<_>>(), fb.keys().collect::<Vec<_>>());
+    for (name, bytes) in &fa {
+        assert!(bytes == &fb[name], "{name} differs from the run that never had the limit");
+    }
+    // out of range: the error names the field and its range
+    let bad = TriaxialScene { protocol: protocol::ProtocolConfig { shear_overlap_limit: Some(1.5), ..scene.protocol.clone() }, ..scene.clone() };
+    let e = bad.validate().unwrap_err().to_string();
+    assert!(e.contains("shear_overlap_limit") && e.contains("<= 1"), "{e}");
+    std::fs::remove_dir_all(&base).unwrap();
+}

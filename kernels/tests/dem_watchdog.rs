@@ -52,6 +52,35 @@ fn overlap_trip_names_both_particles_and_keeps_the_last_good_state() {
     assert!(msg.contains("particle 0") && msg.contains("particle 1") && msg.contains("overlap"), "{msg}");
 }
 
+/// `set_max_overlap_fraction` changes the check alone: a pair pressed together, its limit
+/// raised in the middle of the run, steps bit for bit as a world that had the higher limit from
+/// the start, and the lower limit trips where that run passes. Caught: a setter through
+/// `set_params` (its neighbour-list rebuild and cleared certificates), one that ignores the
+/// value. Out of range: an error naming the field.
+#[test]
+fn the_overlap_limit_alone_may_change_between_steps() {
+    let p = Params { model: ContactLaw::LinearSpring(LinearSpring::LS2), ..Params::default() };
+    // 0.05 m/s: the springs stop the pair at ≈ 0.37 of its radius
+    let mut raised = two(0.05, p);
+    raised.set_dt_fraction(0.1).unwrap();
+    let mut high = raised.clone();
+    high.set_max_overlap_fraction(0.9).unwrap();
+    // the first steps below both limits, then the limit raised in one of them
+    raised.step(5).unwrap();
+    high.step(5).unwrap();
+    raised.set_max_overlap_fraction(0.9).unwrap();
+    let mut low = raised.clone();
+    low.set_max_overlap_fraction(0.1).unwrap();
+    let (a, b) = (raised.step(3000), high.step(3000));
+    assert!(a.is_ok() && b.is_ok(), "{a:?} {b:?}");
+    assert_eq!(format!("{:?}", raised), format!("{:?}", high), "the raised world differs from the one that had the limit throughout");
+    assert!(matches!(low.step(3000), Err(StepError::Watchdog { trip: Trip::Overlap { .. }, .. })), "the 0.1 limit trips where 0.9 passes");
+    for bad in [0.0, -1.0, 1.5, f64::NAN] {
+        let e = raised.set_max_overlap_fraction(bad).unwrap_err().to_string();
+        assert!(e.contains("max_overlap_fraction"), "{e}");
+    }
+}
+
 #[test]
 fn a_forced_unstable_step_is_stopped_as_an_energy_blow_up() {
     // A sphere squeezed off-centre between two walls, dt 3x the critical step: the oscillation

@@ -92,6 +92,13 @@ pub struct ProtocolConfig {
     /// overlaps, the paper's "induced particle overlap is not considered".
     #[serde(skip_serializing_if = "Option::is_none")]
     pub prep_overlap_limit: Option<f64>,
+    /// Overlap watchdog limit (fraction of the particle size) during shear; absent (the
+    /// default) = the DEM default, 0.1. A soft spring carries a strong force chain at a large
+    /// overlap: G3-LS2 (3e4 N/m) at 5000 grains reaches 10 % of a grain's size near the peak
+    /// (fn ≈ 0.9 N, 13 ⟨fn⟩). A check, not physics: it changes no bit of a shear that does not
+    /// trip, so a run may be resumed with another value (the manifest does not compare it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shear_overlap_limit: Option<f64>,
     /// Servo relaxation factor α in (0, 1] (ours).
     pub servo_alpha: f64,
     /// Servo integral gain γ per step in [0, 1] (ours: 0.002, see
@@ -143,6 +150,7 @@ impl Default for ProtocolConfig {
             zero_interval: 200,
             prep_friction: None,
             prep_overlap_limit: None,
+            shear_overlap_limit: None,
             servo_alpha: 0.5,
             servo_integral: SERVO_INTEGRAL,
             max_wall_step: 1e-4,
@@ -182,6 +190,11 @@ impl ProtocolConfig {
         if let Some(f) = self.prep_overlap_limit {
             if !(f > 0.0 && f <= 1.0) {
                 return Err(Error::range("prep_overlap_limit", f, "0 < prep_overlap_limit <= 1"));
+            }
+        }
+        if let Some(f) = self.shear_overlap_limit {
+            if !(f > 0.0 && f <= 1.0) {
+                return Err(Error::range("shear_overlap_limit", f, "0 < shear_overlap_limit <= 1"));
             }
         }
         pos("max_wall_step", self.max_wall_step)?;

@@ -555,9 +555,21 @@ fn save_ckpt<S: serde::Serialize>(rig: &DemRig, path: &Path, out: &Path, manifes
 fn load_ckpt(path: &Path, manifest: &checkpoint::Manifest) -> Result<checkpoint::Checkpoint> {
     let c = checkpoint::load_checkpoint(path)?;
     let m = c.manifest.as_ref().ok_or_else(|| Error::resume(path, "no manifest (written by an older curvdem); start afresh with --force"))?;
-    m.check_resume(manifest, path, &[])?;
+    m.check_resume(manifest, path, RESUME_MAY_DIFFER)?;
     Ok(c)
 }
+
+/// The shear's overlap watchdog, `protocol.shear_overlap_limit` (absent: the DEM default),
+/// set without touching the world's caches (`World::set_max_overlap_fraction`): a no-op
+/// where the world has it already, so resumed runs stay bit-identical.
+fn set_shear_overlap_limit(rig: &mut DemRig, cfg: &protocol::ProtocolConfig) -> Result<()> {
+    let f = cfg.shear_overlap_limit.unwrap_or(Params::default().max_overlap_fraction);
+    rig.world.set_max_overlap_fraction(f).map_err(|e| Error::input("protocol.shear_overlap_limit", e.to_string()))
+}
+
+/// Inputs a run may be resumed with at another value: checks that change no bit of a run they
+/// do not stop (`protocol.shear_overlap_limit`, the shear's overlap watchdog).
+const RESUME_MAY_DIFFER: &[&str] = &["protocol.shear_overlap_limit"];
 
 /// The preparation's phases, steps (a)–(c), in order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -674,7 +686,7 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>> {
     }
     if opt.resume {
         if manifest_path.exists() {
-            checkpoint::Manifest::read(&manifest_path)?.check_resume(&manifest, &manifest_path, &[])?;
+            checkpoint::Manifest::read(&manifest_path)?.check_resume(&manifest, &manifest_path, RESUME_MAY_DIFFER)?;
         } else if !earlier.is_empty() {
             return Err(Error::resume(&manifest_path, format!("missing, so the results in {} cannot be checked against the scene; start afresh with --force", out.display())));
         }
@@ -788,7 +800,10 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>> {
                     }
                     c.reconcile_outputs(out, &ckpt)?;
                     bar.message(&format!("{run}: resuming at step {}", st.steps));
-                    (DemRig::from_world(c.world, scene.dt_fraction), st)
+                    let mut rig = DemRig::from_world(c.world, scene.dt_fraction);
+                    // the scene's limit, not the checkpoint's (a run may be resumed with another)
+                    set_shear_overlap_limit(&mut rig, cfg)?;
+                    (rig, st)
                 } else {
                     if opt.resume && csv.exists() {
                         bar.message(&format!("{run}: no checkpoint {}: the shear restarts from step 0", ckpt.display()));
@@ -797,6 +812,7 @@ pub fn run(scene: &TriaxialScene, opt: &RunOptions) -> Result<Vec<SummaryRow>> {
                     // Shear always uses the paper's friction (preparation may have used
                     // `protocol.prep_friction`).
                     rig.set_friction(scene.material.friction);
+                    set_shear_overlap_limit(&mut rig, cfg)?;
                     let st = ShearState::start(&rig, loading);
                     let _ = std::fs::remove_file(&csv);
                     vtk::write_snapshot(out, &format!("{run}_start"), &rig.snapshot()).map_err(Error::Write)?;

@@ -219,6 +219,18 @@ impl World {
         Ok(())
     }
 
+    /// Sets the overlap watchdog limit ([`Params::max_overlap_fraction`]) alone. It is a check
+    /// that no cached state depends on, so — unlike [`World::set_params`] — the neighbour list,
+    /// the separation certificates and the energy budget are kept: a run continued with another
+    /// limit is bit-identical to one that had it from the start, up to any trip. The error
+    /// names `max_overlap_fraction` and its range (0, 1].
+    pub fn set_max_overlap_fraction(&mut self, fraction: f64) -> Result<(), Error> {
+        let p = Params { max_overlap_fraction: fraction, ..self.params };
+        p.validate()?;
+        self.params = p;
+        Ok(())
+    }
+
     /// The time step, s.
     pub fn dt(&self) -> f64 { self.dt }
     /// Simulated time, s.
