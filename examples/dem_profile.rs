@@ -1,10 +1,11 @@
-//! Steps a packing for profiling: `dem_profile PACKING MODEL STEPS`.
+//! Steps a packing for profiling: `dem_profile PACKING MODEL STEPS [REUSE]`.
 //! PACKING is a cached bench packing `KIND_N` (`target/bench_packings/KIND_N.json`, made by
 //! `cargo bench --bench dem`) stepped with MODEL = HM or LS at half the critical step, or a
 //! path to a world or checkpoint file (e.g. the campaign's consolidated G3 specimen,
 //! `reference/lab/campaign/g3-5000-s1/G3-HM.world.json.gz` unpacked) stepped with its own
 //! parameters and time step (MODEL `-`). Prints the time, Z, and ns per contact-step.
 use curvdem_kernels::dem::Params;
+use curvdem_kernels::geom::SolverSettings;
 use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
 
@@ -22,13 +23,19 @@ fn main() {
         w.set_dt_fraction(0.5).unwrap();
     }
     let steps: u64 = a.get(3).and_then(|s| s.parse().ok()).unwrap_or(20);
+    // REUSE: the contact solver's reuse angle, rad (`SolverSettings::reuse_angle`; given as 0,
+    // the parameters are set again as for any other value, so that both runs rebuild alike)
+    if let Some(angle) = a.get(4).map(|s| s.parse::<f64>().expect("REUSE: a number")) {
+        let p = Params { solver: SolverSettings { reuse_angle: angle, ..w.params().solver }, ..*w.params() };
+        w.set_params(p).unwrap();
+    }
     let (t, c0) = (std::time::Instant::now(), thread_cpu_ns());
     let st = w.step(steps).unwrap();
     let (el, cpu) = (t.elapsed().as_secs_f64(), (thread_cpu_ns() - c0) as f64 * 1e-9);
     let cs = st.contact_steps;
     println!(
-        "{} steps in {:.3} s wall, {:.3} s CPU, Z = {:.2}, {:.0} ns CPU per contact-step ({} contact-steps, {:.3} solver iterations per solve), state digest {:016x}",
-        steps, el, cpu, curvdem_kernels::measure::coordination_number(&w), cpu * 1e9 / cs as f64, cs, st.solver_iterations as f64 / st.solves.max(1) as f64, digest(&w)
+        "{} steps in {:.3} s wall, {:.3} s CPU, Z = {:.2}, {:.0} ns CPU per contact-step ({} contact-steps, {:.3} solver iterations per solve, {} solves, {} reused), state digest {:016x}",
+        steps, el, cpu, curvdem_kernels::measure::coordination_number(&w), cpu * 1e9 / cs as f64, cs, st.solver_iterations as f64 / st.solves.max(1) as f64, st.solves, st.reused, digest(&w)
     );
 }
 

@@ -184,6 +184,10 @@ fn run_scene_solver_settings_reach_the_loop() {
     assert_ne!(t_bits, d_bits, "tolerance = 1e-4 left the run unchanged");
     assert!(loose.solver_iterations < d.solver_iterations, "{loose:?} against {d:?}");
     assert_eq!(se_run(&se_scene("solver-loose-direct", ""), Some(SolverSettings { tolerance: 1e-4, ..SolverSettings::DEFAULT })).0, t_bits);
+    let (r_bits, reuse) = se_run(&se_scene("solver-reuse", "[solver]\nreuse_angle = 1e-4\n"), None);
+    assert!(reuse.reused > 0 && d.reused == 0, "{reuse:?} against {d:?}");
+    assert_ne!(r_bits, d_bits, "reuse_angle = 1e-4 left the run unchanged");
+    assert_eq!(se_run(&se_scene("solver-reuse-direct", ""), Some(SolverSettings { reuse_angle: 1e-4, ..SolverSettings::DEFAULT })).0, r_bits);
     // recorded in the manifest (every key of the scene file)
     let p = se_scene("solver-cap", "[solver]\nmax_iterations = 1\n");
     let m = curvdem_lab::scene::manifest(&p, &RunScene::load(&p).unwrap()).unwrap();
@@ -194,7 +198,7 @@ fn run_scene_solver_settings_reach_the_loop() {
 /// `solver.<key>` and its range.
 #[test]
 fn run_scene_bad_solver_settings_are_refused_naming_the_key() {
-    for (key, v, range) in [("tolerance", "0.0", "1e-14 <= tolerance <= 1e-2"), ("tolerance", "0.5", "1e-14 <= tolerance <= 1e-2"), ("max_iterations", "0", "1 <= max_iterations <= 10000")] {
+    for (key, v, range) in [("tolerance", "0.0", "1e-14 <= tolerance <= 1e-2"), ("tolerance", "0.5", "1e-14 <= tolerance <= 1e-2"), ("max_iterations", "0", "1 <= max_iterations <= 10000"), ("reuse_angle", "1e-3", "0 <= reuse_angle <= 1e-4")] {
         let e = err(&format!("bad-solver-{key}-{v}"), &format!("{BOX}{GRID}{HM}[solver]\n{key} = {v}\n{WALLS}{RUN}"));
         assert!(e.contains(&format!("solver.{key}")) && e.contains(range), "{key} = {v}: {e}");
     }
@@ -210,7 +214,7 @@ fn run_scene_bad_solver_settings_are_refused_naming_the_key() {
 fn triaxial_scene_solver_settings_reach_every_model() {
     use curvdem_kernels::geom::SolverSettings;
     let s = TriaxialScene::from_toml("[solver]\ntolerance = 1e-6\nmax_iterations = 5\nwarm_start = false").unwrap();
-    let want = SolverSettings { tolerance: 1e-6, max_iterations: 5, warm_start: false };
+    let want = SolverSettings { tolerance: 1e-6, max_iterations: 5, warm_start: false, reuse_angle: 0.0 };
     for m in [ModelName::HM, ModelName::LS1, ModelName::LS2] {
         assert_eq!(s.params(m).solver, want);
     }
@@ -224,4 +228,10 @@ fn triaxial_scene_solver_settings_reach_every_model() {
     assert!(e.contains("solver.tolerance") && e.contains("1e-14 <= solver.tolerance <= 1e-2"), "{e}");
     let e = TriaxialScene::from_toml("[solver]\nmax_iterations = 0").unwrap_err().to_string();
     assert!(e.contains("solver.max_iterations") && e.contains("1 <= solver.max_iterations"), "{e}");
+    // the reuse angle: in every model's params, in the manifest, its range refused by name
+    let r = TriaxialScene::from_toml("[solver]\nreuse_angle = 1e-5").unwrap();
+    assert_eq!(r.params(ModelName::LS2).solver, SolverSettings { reuse_angle: 1e-5, ..SolverSettings::DEFAULT });
+    assert_eq!(keys(&r).get("solver.reuse_angle").map(String::as_str), Some("0.00001"), "{:?}", keys(&r));
+    let e = TriaxialScene::from_toml("[solver]\nreuse_angle = 1e-3").unwrap_err().to_string();
+    assert!(e.contains("solver.reuse_angle") && e.contains("0 <= solver.reuse_angle <= 1e-4"), "{e}");
 }

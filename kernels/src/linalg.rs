@@ -151,7 +151,7 @@ impl Mat3 {
     pub fn mul_vec(&self, v: Vec3) -> Vec3 { Vec3::new(self.row(0).dot(v), self.row(1).dot(v), self.row(2).dot(v)) }
     /// `selfᵀ v`.
     #[inline(always)]
-    pub fn tr_mul_vec(&self, v: Vec3) -> Vec3 { self.col(0) * v.x + self.col(1) * v.y + self.col(2) * v.z }
+    pub fn tr_mul_vec(&self, v: Vec3) -> Vec3 { self.row(0) * v.x + self.row(1) * v.y + self.row(2) * v.z }
     /// Matrix product.
     pub fn mul_mat(&self, o: &Mat3) -> Mat3 {
         let mut r = Mat3::ZERO;

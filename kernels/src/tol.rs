@@ -294,3 +294,15 @@ pub const SOLVER_COLD_DELTA_REL: f64 = 1e-12;
 /// the largest relative difference is at least this. Measured: 7.0e-6 (the overlap's error is
 /// second order in the angle: `K θ²/2` with `K` ~ the semi-axes and δ ~ 1e-2 of them).
 pub const SOLVER_LOOSE_DELTA_REL_MIN: f64 = 1e-6;
+
+/// Kinematic contact reuse (`kernels/tests/dem_contact_reuse.rs`): the largest normal error of a
+/// recorded contact against a fresh solve, as a fraction of the reuse angle. The claim is the
+/// angle itself (`dem::reuse_rates`, first order); measured 0.64 on the pressed, compressed
+/// 64-grain scene at 1e-5 rad over 60 steps (57 % of the contacts reused). The same check on a
+/// reuse at 1e-4 rad gives 6.4: it fails a reuse looser than its claim.
+pub const REUSE_NORMAL_OF_ANGLE: f64 = 1.0;
+/// The same test's largest overlap error as a fraction of `(R_i + R_j) θ²/2`; measured 0.11.
+pub const REUSE_DELTA_OF_BOUND: f64 = 1.0;
+/// The same scene without reuse: the loop's normals against fresh cold solves, rad (the noise
+/// floor of the reuse check; measured 1.1e-9, the stopping angle).
+pub const REUSE_SOLVE_NOISE: f64 = 1e-8;

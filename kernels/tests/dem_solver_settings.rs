@@ -77,7 +77,7 @@ fn delta_difference(a: &World, b: &World) -> f64 {
 /// set through `set_params` must equal the untouched run).
 #[test]
 fn default_settings_are_the_loop_as_before() {
-    assert_eq!(SolverSettings::default(), SolverSettings { tolerance: curvdem_kernels::tol::CONTACT_NORMAL_ANGLE, max_iterations: geom::common_normal::MAX_ITERATIONS, warm_start: true });
+    assert_eq!(SolverSettings::default(), SolverSettings { tolerance: curvdem_kernels::tol::CONTACT_NORMAL_ANGLE, max_iterations: geom::common_normal::MAX_ITERATIONS, warm_start: true, reuse_angle: 0.0 });
     assert_eq!(Params::default().solver, SolverSettings::DEFAULT);
     let base = packed(SolverSettings::DEFAULT);
     let mut plain = base.clone();
@@ -153,13 +153,16 @@ fn contact_with_reads_the_budget() {
 /// fallback).
 #[test]
 fn bad_settings_are_refused_naming_the_field() {
-    let cases: [(SolverSettings, &str, &str); 6] = [
+    let cases: [(SolverSettings, &str, &str); 9] = [
         (SolverSettings { tolerance: 0.0, ..SolverSettings::DEFAULT }, "solver.tolerance", "1e-14 <= solver.tolerance <= 1e-2"),
         (SolverSettings { tolerance: f64::NAN, ..SolverSettings::DEFAULT }, "solver.tolerance", "1e-14 <= solver.tolerance <= 1e-2"),
         (SolverSettings { tolerance: 1e-15, ..SolverSettings::DEFAULT }, "solver.tolerance", "1e-14 <= solver.tolerance <= 1e-2"),
         (SolverSettings { tolerance: 0.1, ..SolverSettings::DEFAULT }, "solver.tolerance", "1e-14 <= solver.tolerance <= 1e-2"),
         (SolverSettings { max_iterations: 0, ..SolverSettings::DEFAULT }, "solver.max_iterations", "1 <= solver.max_iterations <= 10000"),
         (SolverSettings { max_iterations: 10_001, ..SolverSettings::DEFAULT }, "solver.max_iterations", "1 <= solver.max_iterations <= 10000"),
+        (SolverSettings { reuse_angle: -1e-6, ..SolverSettings::DEFAULT }, "solver.reuse_angle", "0 <= solver.reuse_angle <= 1e-4"),
+        (SolverSettings { reuse_angle: 2e-4, ..SolverSettings::DEFAULT }, "solver.reuse_angle", "0 <= solver.reuse_angle <= 1e-4"),
+        (SolverSettings { reuse_angle: f64::NAN, ..SolverSettings::DEFAULT }, "solver.reuse_angle", "0 <= solver.reuse_angle <= 1e-4"),
     ];
     for (s, field, range) in cases {
         let p = Params { solver: s, ..Params::default() };
@@ -172,6 +175,6 @@ fn bad_settings_are_refused_naming_the_field() {
         }
         assert!(World::new(p, Vec3::ZERO, Vec3::splat(1.0)).is_err());
     }
-    let ok = SolverSettings { tolerance: 1e-14, max_iterations: 10_000, warm_start: false };
+    let ok = SolverSettings { tolerance: 1e-14, max_iterations: 10_000, warm_start: false, reuse_angle: 1e-4 };
     assert!(Params { solver: ok, ..Params::default() }.validate().is_ok());
 }

@@ -25,7 +25,9 @@
 //! [solver]                   # the common-normal contact solver (non-spherical pairs)
 //! # tolerance = 1e-9         # stopping angle, rad, in [1e-14, 1e-2]
 //! # max_iterations = 40      # Newton iterations before the fallback, in [1, 10000]
-//! # warm_start = true        # false: every solve from a cold start (defaults as shown)
+//! # warm_start = true        # false: every solve from a cold start
+//! # reuse_angle = 0          # > 0: reuse a solved contact while its normal is within
+//! #                          # this angle, rad, in [0, 1e-4] (defaults as shown)
 //!
 //! [damping]
 //! local = 0.3
@@ -108,6 +110,8 @@ pub struct SolverSpec {
     pub max_iterations: Option<u32>,
     /// Start each solve from the pair's last normal (default true).
     pub warm_start: Option<bool>,
+    /// Kinematic contact reuse angle, rad, in [0, 1e-4] (default 0: none).
+    pub reuse_angle: Option<f64>,
 }
 
 /// `[box]`.
@@ -264,6 +268,7 @@ fn scene_key(name: &str) -> &str {
         "curvature.ceiling" => "curvature_ceiling",
         "solver.tolerance" => "tolerance",
         "solver.max_iterations" => "max_iterations",
+        "solver.reuse_angle" => "reuse_angle",
         "box" => "lo/hi",
         other => other,
     }
@@ -429,6 +434,7 @@ impl RunScene {
                 tolerance: self.solver.tolerance.unwrap_or(d.solver.tolerance),
                 max_iterations: self.solver.max_iterations.unwrap_or(d.solver.max_iterations),
                 warm_start: self.solver.warm_start.unwrap_or(d.solver.warm_start),
+                reuse_angle: self.solver.reuse_angle.unwrap_or(d.solver.reuse_angle),
             },
             servo: ServoParams {
                 alpha: self.walls.servo_alpha.unwrap_or(d.servo.alpha),

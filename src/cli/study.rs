@@ -229,6 +229,10 @@ pub struct SolverArgs {
     /// Warm start settings (comma-separated true/false).
     #[arg(long, value_delimiter = ',', default_value = "true,false")]
     pub warm: Vec<bool>,
+    /// Kinematic reuse angles, rad (comma-separated, each in (0, 1e-4]), each with the default
+    /// solver otherwise.
+    #[arg(long, value_delimiter = ',', default_value = "1e-6,1e-5,1e-4")]
+    pub reuse: Vec<f64>,
     /// The reference run's stopping angle, rad.
     #[arg(long, default_value_t = 1e-12)]
     pub reference_tolerance: f64,
@@ -322,6 +326,7 @@ pub fn run(c: StudyCommand) -> Result<()> {
                 tolerances: a.tolerances,
                 caps: a.caps,
                 warm: a.warm,
+                reuse: a.reuse,
                 reference_tolerance: a.reference_tolerance,
                 work: a.work,
                 quiet: a.quiet,

@@ -67,7 +67,7 @@ pub use error::{FailedPair, Other, StepError, Trip};
 pub use neighbour::NeighbourList;
 pub use params::Params;
 pub use particle::ParticleSpec;
-pub use records::{separation_certificate, ContactRecord, PairState, WallContactRecord};
+pub use records::{reuse_rates, separation_certificate, ContactRecord, ContactReuse, PairState, WallContactRecord};
 pub use wall::{box_extent, wall_area, wall_coordinate, ServoParams, Wall, WallControl};
 pub use world::{StepStats, World};
 

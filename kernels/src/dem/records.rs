@@ -3,7 +3,8 @@
 
 use crate::geom::WarmStart;
 use crate::law::ContactState;
-use crate::linalg::Vec3;
+use crate::linalg::{Quat, Vec3};
+use crate::shape::ContactCurvatures;
 
 /// One active particle–particle contact, as recorded by the last step.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -108,4 +109,80 @@ pub struct PairState {
 pub fn separation_certificate(gap: f64, moved: f64) -> f64 {
     let until = moved + 0.999 * gap - 1e-9 * moved;
     if gap > 0.0 && until > moved { until } else { 0.0 }
+}
+
+/// A superellipsoid pair's last solved contact, kept by the loop for kinematic reuse
+/// ([`crate::geom::SolverSettings::reuse_angle`]): the support points fixed in the bodies,
+/// the curvatures the law used, the relative pose of the solve and the rates of
+/// [`reuse_rates`]. The normal is the warm start's (`WarmStart::normal_body_i`, body `i`'s
+/// frame), which the solve left at the contact normal. `Default` is "nothing to reuse".
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ContactReuse {
+    /// `point_i − x_i` of the solve in body `i`'s frame, m.
+    pub point_i: Vec3,
+    /// `point_j − x_j` of the solve in body `j`'s frame, m.
+    pub point_j: Vec3,
+    /// `x_j − x_i` of the solve in body `i`'s frame, m.
+    pub centre_j: Vec3,
+    /// `q_i⁻¹ q_j` of the solve (body `j`'s orientation in `i`'s frame).
+    pub turn_j: Quat,
+    /// The curvatures of the solve, regularised as the law used them.
+    pub curvatures: ContactCurvatures,
+    /// The rates of [`reuse_rates`] over the reuse angle: the contact may be reused while
+    /// `shift · |u| + turn · Φ ≤ 1` (1/m and 1/rad; `shift` 0: nothing to reuse).
+    pub shift: f64,
+    /// See `shift`.
+    pub turn: f64,
+}
+
+impl ContactReuse {
+    /// True when the relative pose `(centre_j, turn_j)` (body `j`'s centre and orientation in
+    /// body `i`'s frame now) is within the reuse bound of this solve's: with `u` the translation's
+    /// part ⊥ the solve's normal `normal_body_i` (the part along it changes the overlap, not the
+    /// normal) and the rotation angle `Φ ≤ 2.001 |Δq|` (`|Δq| = 2 sin(Φ/4)` for the sign with
+    /// `q·q' ≥ 0`, `|Δq| ≤ 0.1`), `shift · |u| + turn · Φ ≤ 1`.
+    #[inline(always)]
+    pub fn holds(&self, centre_j: Vec3, turn_j: Quat, normal_body_i: Vec3) -> bool {
+        let (a, b) = (self.turn_j, turn_j);
+        let d = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+        let s = if d < 0.0 { -1.0 } else { 1.0 };
+        let (w, x, y, z) = (b.w * s - a.w, b.x * s - a.x, b.y * s - a.y, b.z * s - a.z);
+        let dq2 = w * w + x * x + y * y + z * z;
+        let du = centre_j - self.centre_j;
+        let u = (du - normal_body_i * normal_body_i.dot(du)).norm();
+        self.shift > 0.0 && dq2 <= 0.01 && self.shift * u + self.turn * 2.001 * crate::math::sqrt(dq2) <= 1.0
+    }
+}
+
+/// The reuse rates of a contact: `(shift, turn)` such that its normal, fixed in body `i`'s
+/// frame, stays within `angle` (rad) of the true contact normal to first order while body
+/// `j`, seen from body `i`, moves by `u` tangentially (⊥ the normal) and turns by `Φ` with
+/// `shift·|u| + turn·Φ ≤ 1`; `None`
+/// when no reuse is allowed. `r_j` is body `j`'s bounding radius, `raw` the solve's principal
+/// curvatures before regularisation (`ρI ≥ ρII`), `reg` after, `delta` the overlap.
+///
+/// Why it holds (to first order; everything in body `i`'s frame, where `i` is at rest): the
+/// common-normal condition's residual at the old normal is the tangential part of the support
+/// points' displacement, and Newton's correction `K⁻¹·residual`, `K = R_i + R_j − δ I`
+/// (radius-of-curvature tensors; smallest eigenvalue at least `λ = 1/ρI_i + 1/ρI_j − δ`),
+/// bounds the normal's change. The material points of `j` near the contact move tangentially
+/// by at most `|u| + r_j Φ` (a move along the normal changes the overlap only), which
+/// contributes at most `(|u| + r_j Φ)/λ`; the turn slides `j`'s support
+/// point by `R_j Φ`, which contributes at most `‖K⁻¹ R_j‖ Φ ≤ min(R_j/λ, 1 + R_i/λ) Φ`
+/// (`K⁻¹ R_j = I − K⁻¹ (R_i − δ I)`), with `R = 1/ρII` the largest radius (of the
+/// regularised curvatures: flat points are bounded by the curvature floor). Hence
+/// `shift = 1/(λ θ)` and `turn = (r_j/λ + min(R_j/λ, 1 + R_i/λ))/θ`, with θ = 0.999 `angle`
+/// for rounding. The reused overlap `n·(p_i − p_j)` from the carried points is then within
+/// `(R_i + R_j) angle²/2` of the solved one: δ is stationary in `n`, body `i`'s support value
+/// is exact along the carried normal and body `j`'s is second order in `Φ`. Measured against a
+/// solve at every step in `kernels/tests/dem_contact_reuse.rs`.
+#[inline]
+pub fn reuse_rates(angle: f64, r_j: f64, raw: &ContactCurvatures, reg: &ContactCurvatures, delta: f64) -> Option<(f64, f64)> {
+    let lambda = 1.0 / raw.rho1_i + 1.0 / raw.rho1_j - delta;
+    let (big_i, big_j) = (1.0 / reg.rho2_i, 1.0 / reg.rho2_j);
+    let theta = 0.999 * angle;
+    let shift = 1.0 / (lambda * theta);
+    let turn = (r_j / lambda + (big_j / lambda).min(1.0 + big_i / lambda)) / theta;
+    (lambda > 0.0 && shift.is_finite() && shift > 0.0 && turn.is_finite() && turn >= 0.0).then_some((shift, turn))
 }

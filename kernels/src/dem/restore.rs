@@ -209,6 +209,16 @@ impl World {
                 return Err(err("hist", Some(k), Error::invalid("clear_until", self.hist[k].clear_until, "0 when the checkpoint has no `motion`")));
             }
         }
+        if !(self.reuse.is_empty() || self.reuse.len() == nl.pairs.len()) {
+            return Err(err("reuse", None, Error::invalid("length", self.reuse.len() as f64, "0, or one entry per listed pair (the length of `nl.pairs`)")));
+        }
+        for (k, r) in self.reuse.iter().enumerate() {
+            let c = &r.curvatures;
+            let finite = r.point_i.is_finite() && r.point_j.is_finite() && r.centre_j.is_finite() && r.turn_j.is_finite() && [c.rho1_i, c.rho2_i, c.rho1_j, c.rho2_j, c.omega].iter().all(|x| x.is_finite());
+            if !(finite && r.shift >= 0.0 && r.shift.is_finite() && r.turn >= 0.0 && r.turn.is_finite()) {
+                return Err(err("reuse", Some(k), Error::invalid("shift", r.shift, "finite, >= 0 (with a finite turn >= 0 and finite points, pose and curvatures)")));
+            }
+        }
         self.wall_state.validate(6 * n).map_err(|(field, index, e)| err(field, index, e))?;
         if self.active > nl.pairs.len() {
             return Err(err("active", None, Error::invalid("active", self.active as f64, "0 <= active <= the length of `nl.pairs`")));

@@ -8,7 +8,7 @@
 use alloc::boxed::Box;
 
 use crate::error::Error;
-use crate::geom::{contact_sphere_plane, contact_sphere_sphere, CurvatureFrame, Pose, PreparedSuperellipsoid};
+use crate::geom::{contact_sphere_plane, contact_sphere_sphere, Contact, ContactStatus, CurvatureFrame, Pose, PreparedSuperellipsoid};
 use crate::law::{local_damping_vec, ContactState, ContactStiffness, PairGeometry, PairKinematics, WallGeometry, WallKinematics};
 use crate::linalg::{Quat, Vec3};
 use crate::math;
@@ -18,7 +18,7 @@ use crate::shape::{CurvatureRegularisation, Shape};
 use super::timestep::timestep_mass;
 use super::wall::{self, box_extent, wall_area, Wall, WallControl};
 use super::error::{FailedPair, Other, StepError, Trip};
-use super::records::{separation_certificate, ContactRecord, PairState, WallContactRecord};
+use super::records::{reuse_rates, separation_certificate, ContactRecord, ContactReuse, PairState, WallContactRecord};
 use super::world::World;
 
 /// What the contact stages sum over the step.
@@ -35,12 +35,14 @@ struct ContactSums {
     solves: u64,
     iterations: u64,
     fallbacks: u64,
+    /// Contacts of non-spherical pairs taken from the pair's last solve (kinematic reuse).
+    reused: u64,
 }
 
 impl World {
     /// One step; returns the contact solver's counts of the step (solves that found a
-    /// contact, their iterations, fallbacks).
-    pub(super) fn step_once(&mut self) -> Result<[u64; 3], StepError> {
+    /// contact, their iterations, fallbacks, contacts reused without a solve).
+    pub(super) fn step_once(&mut self) -> Result<[u64; 4], StepError> {
         self.refresh_neighbour_list();
         self.prepare_step();
         // per-contact time-step check: `k h² > m'` trips (never, when the step was forced)
@@ -52,7 +54,7 @@ impl World {
         let (kinetic, mut work) = self.integrate()?;
         work += self.move_walls(&mut walls)?;
         let budget = self.energy_watchdog(kinetic, sums.elastic_energy, work)?;
-        let counts = [sums.solves, sums.iterations, sums.fallbacks];
+        let counts = [sums.solves, sums.iterations, sums.fallbacks, sums.reused];
         self.commit(walls, sums, budget);
         Ok(counts)
     }
@@ -65,13 +67,16 @@ impl World {
         }
         if self.nl.needs_rebuild(&self.pos) {
             self.nl.build(&self.pos, &self.radius, &mut self.hist, &mut self.scratch.hist_swap);
+            // the reusable contacts are not carried to the new list: every contact is solved
+            // on the step after a rebuild
+            self.reuse.clear();
         }
     }
 
     /// Sizes the scratch buffers: forces start from gravity, pair states and records empty.
     fn prepare_step(&mut self) {
         let n = self.len();
-        let World { params, mass, inertia, radius, motion, nl, scratch: s, .. } = self;
+        let World { params, mass, inertia, radius, motion, nl, reuse, scratch: s, .. } = self;
         if motion.len() != n {
             motion.resize(n, 0.0);
         }
@@ -86,14 +91,26 @@ impl World {
         s.hist.clear();
         s.hist.resize(nl.pairs.len(), PairState::default());
         s.contacts.clear();
+        // the reusable contacts (none kept when reuse is off)
+        s.reuse.clear();
+        if params.solver.reuse_angle > 0.0 {
+            if reuse.len() != nl.pairs.len() {
+                reuse.clear();
+                reuse.resize(nl.pairs.len(), ContactReuse::default());
+            }
+            s.reuse.resize(nl.pairs.len(), ContactReuse::default());
+        } else {
+            reuse.clear();
+        }
     }
 
     /// 2. Particle–particle contacts, in pair order: geometry → law → forces and torques.
     fn particle_contacts(&mut self, h2: f64, sums: &mut ContactSums) -> Result<(), StepError> {
         let h = self.dt;
         let step = self.steps;
-        let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, motion, nl, hist, scratch: s, .. } = self;
+        let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, motion, nl, hist, reuse, scratch: s, .. } = self;
         let law = p.interaction().pairs();
+        let reuse_angle = p.solver.reuse_angle;
         // each superellipsoid's rotation matrix and shape constants once per step for all its
         // pairs (`None`: a sphere, another shape, or a shape or pose that fails validation,
         // whose pairs take the dispatcher's path and its error)
@@ -110,7 +127,9 @@ impl World {
         let (force, torque) = (&mut s.force[..n], &mut s.torque[..n]);
         let np = nl.pairs.len();
         let (hist, next) = (&hist[..np], &mut s.hist[..np]);
-        for (k, pr) in nl.pairs.iter().enumerate() {
+        // the reusable contacts, at the pair count when reuse is on (`prepare_step`), else empty
+        let (reuse, reuse_next) = (&reuse[..], &mut s.reuse[..]);
+        'pairs: for (k, pr) in nl.pairs.iter().enumerate() {
             let (i, j) = (pr[0] as usize, pr[1] as usize);
             if i >= n || j >= n {
                 // the list is built from these positions: never taken
@@ -139,49 +158,75 @@ impl World {
                 };
                 (c, None)
             } else {
-                // bounding spheres apart: no contact (skips the dispatcher's support-function
-                // broad phase, which costs powf calls)
-                let rs = ri + rj;
-                if (pos[j] - pos[i]).norm2() >= rs * rs {
-                    next[k] = PairState { law: ContactState::default(), ..ps };
-                    continue;
-                }
-                // apart at the last solve by more than both have moved since: still apart
-                let moved = motion[i] + motion[j];
-                if ps.clear_until > moved {
-                    next[k] = PairState { law: ContactState::default(), ..ps };
-                    continue;
-                }
-                ps.warm.gap = 0.0;
-                let pi = Pose { position: pos[i], orientation: orient[i] };
-                let pj = Pose { position: pos[j], orientation: orient[j] };
-                let warm_before = ps.warm;
-                let curved = law.needs_curvatures();
-                let found = match (prepared.get(i).and_then(Option::as_ref), prepared.get(j).and_then(Option::as_ref)) {
-                    (Some(a), Some(b)) if curved => crate::geom::contact_and_curvatures_prepared(a, b, &mut ps.warm, &p.solver),
-                    (Some(a), Some(b)) => crate::geom::contact_prepared(a, b, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default()))),
-                    _ if curved => crate::geom::contact_and_curvatures_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver),
-                    _ => crate::geom::contact_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default()))),
-                };
-                let (c, curv) = match found {
-                    Ok(Some(c)) => c,
-                    Ok(None) => {
-                        let clear_until = separation_certificate(ps.warm.gap, moved);
-                        next[k] = PairState { law: ContactState::default(), warm: ps.warm, clear_until };
-                        continue;
+                'found: {
+                    // bounding spheres apart: no contact (skips the dispatcher's support-function
+                    // broad phase, which costs powf calls)
+                    let rs = ri + rj;
+                    if (pos[j] - pos[i]).norm2() >= rs * rs {
+                        next[k] = PairState { law: ContactState::default(), ..ps };
+                        continue 'pairs;
                     }
-                    Err(error) => {
-                        let pair = FailedPair { shape_i: shape[i], pose_i: pi, shape_j: shape[j], pose_j: pj, warm: warm_before };
-                        return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: Some(Box::new(pair)) });
+                    // apart at the last solve by more than both have moved since: still apart
+                    let moved = motion[i] + motion[j];
+                    if ps.clear_until > moved {
+                        next[k] = PairState { law: ContactState::default(), ..ps };
+                        continue 'pairs;
                     }
-                };
-                // each body's curvature bounds with the run's factors (tips and flat faces, see
-                // `CURVATURE_CEILING_FACTOR`)
-                let curv = if curved { curv.regularised_with(&shape[i], &shape[j], p.curvature) } else { curv };
-                sums.solves += 1;
-                sums.iterations += c.iterations as u64;
-                sums.fallbacks += (c.status == crate::geom::ContactStatus::Fallback) as u64;
-                (c, Some(curv))
+                    let bodies = (prepared.get(i).and_then(Option::as_ref), prepared.get(j).and_then(Option::as_ref));
+                    // the last solve's contact while its normal is within the reuse angle
+                    if let (Some(r), (Some(a), Some(b))) = (reuse.get(k), bodies) {
+                        if r.shift > 0.0 {
+                            let (centre_j, turn_j) = relative_pose(a, b);
+                            if r.holds(centre_j, turn_j, ps.warm.normal_body_i) {
+                                if let Some(c) = reused_contact(a, b, ps.warm.normal_body_i, r) {
+                                    if let Some(slot) = reuse_next.get_mut(k) {
+                                        *slot = *r;
+                                    }
+                                    sums.reused += 1;
+                                    break 'found (c, Some(r.curvatures));
+                                }
+                            }
+                        }
+                    }
+                    ps.warm.gap = 0.0;
+                    let pi = Pose { position: pos[i], orientation: orient[i] };
+                    let pj = Pose { position: pos[j], orientation: orient[j] };
+                    let warm_before = ps.warm;
+                    // reuse needs the curvatures for its budget (see `reuse_until`)
+                    let curved = law.needs_curvatures() || reuse_angle > 0.0;
+                    let found = match bodies {
+                        (Some(a), Some(b)) if curved => crate::geom::contact_and_curvatures_prepared(a, b, &mut ps.warm, &p.solver),
+                        (Some(a), Some(b)) => crate::geom::contact_prepared(a, b, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default()))),
+                        _ if curved => crate::geom::contact_and_curvatures_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver),
+                        _ => crate::geom::contact_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default()))),
+                    };
+                    let (c, curv) = match found {
+                        Ok(Some(c)) => c,
+                        Ok(None) => {
+                            let clear_until = separation_certificate(ps.warm.gap, moved);
+                            next[k] = PairState { law: ContactState::default(), warm: ps.warm, clear_until };
+                            continue 'pairs;
+                        }
+                        Err(error) => {
+                            let pair = FailedPair { shape_i: shape[i], pose_i: pi, shape_j: shape[j], pose_j: pj, warm: warm_before };
+                            return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: Some(Box::new(pair)) });
+                        }
+                    };
+                    // each body's curvature bounds with the run's factors (tips and flat faces, see
+                    // `CURVATURE_CEILING_FACTOR`)
+                    let raw = curv;
+                    let curv = if curved { curv.regularised_with(&shape[i], &shape[j], p.curvature) } else { curv };
+                    if reuse_angle > 0.0 && c.status == ContactStatus::Converged {
+                        if let (Some(slot), (Some(a), Some(b)), Some((shift, turn))) = (reuse_next.get_mut(k), bodies, reuse_rates(reuse_angle, rj, &raw, &curv, c.delta)) {
+                            let (centre_j, turn_j) = relative_pose(a, b);
+                            *slot = ContactReuse { point_i: a.rot.tr_mul_vec(c.point_i - pos[i]), point_j: b.rot.tr_mul_vec(c.point_j - pos[j]), centre_j, turn_j, curvatures: curv, shift, turn };
+                        }
+                    }
+                    sums.solves += 1;
+                    sums.iterations += c.iterations as u64;
+                    sums.fallbacks += (c.status == ContactStatus::Fallback) as u64;
+                    (c, Some(curv))
+                }
             };
             check_overlap(c.delta, size[i].min(size[j]), p.max_overlap_fraction).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
             let nrm = c.normal;
@@ -423,6 +468,7 @@ impl World {
         core::mem::swap(&mut self.angmom, &mut s.angmom);
         core::mem::swap(&mut self.motion, &mut s.motion);
         core::mem::swap(&mut self.hist, &mut s.hist);
+        core::mem::swap(&mut self.reuse, &mut s.reuse);
         core::mem::swap(&mut self.wall_state, &mut s.wall_state);
         self.walls = walls;
         if self.params.record_contacts {
@@ -440,6 +486,28 @@ impl World {
         self.steps += 1;
         self.time += self.dt;
     }
+}
+
+/// The contact of two prepared superellipsoids from their last solve `r` (see
+/// [`reuse_until`]): the support points carried with the bodies, the normal `normal_body_i`
+/// turned with body `i`, the overlap `n·(p_i − p_j)`; `None` when that is not positive (the
+/// pair is solved instead).
+#[inline(always)]
+fn reused_contact(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid, normal_body_i: Vec3, r: &ContactReuse) -> Option<Contact> {
+    let normal = a.rot.mul_vec(normal_body_i);
+    let point_i = a.pose.position + a.rot.mul_vec(r.point_i);
+    let point_j = b.pose.position + b.rot.mul_vec(r.point_j);
+    let delta = normal.dot(point_i - point_j);
+    if !(delta > 0.0) {
+        return None;
+    }
+    Some(Contact { delta, normal, point: (point_i + point_j) * 0.5, point_i, point_j, iterations: 0, status: ContactStatus::Converged })
+}
+
+/// Body `j`'s centre and orientation in body `i`'s frame: `(R_iᵀ (x_j − x_i), q_i⁻¹ q_j)`.
+#[inline(always)]
+fn relative_pose(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid) -> (Vec3, Quat) {
+    (a.rot.tr_mul_vec(b.pose.position - a.pose.position), a.pose.orientation.conj().mul(b.pose.orientation))
 }
 
 /// The overlap watchdog: `delta` above `max_fraction` of the smaller particle `size` trips.

@@ -13,7 +13,7 @@ use super::error::StepError;
 use super::neighbour::NeighbourList;
 use super::params::Params;
 use super::particle::ParticleSpec;
-use super::records::{ContactRecord, PairState, WallContactRecord};
+use super::records::{ContactRecord, ContactReuse, PairState, WallContactRecord};
 use super::rotation;
 use super::wall::{self, box_extent, wall_area, Wall, WallControl};
 
@@ -49,6 +49,12 @@ pub struct World {
     pub(super) motion: Vec<f64>,
     pub(super) nl: NeighbourList,
     pub(super) hist: Vec<PairState>,
+    /// Per listed pair (parallel to `hist`), its solved contact kept for reuse
+    /// ([`crate::geom::SolverSettings::reuse_angle`]); empty when reuse is off, and emptied when
+    /// the list is rebuilt or particles move outside the step (left out of records when empty,
+    /// so that they read and write as before it existed).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "Vec::is_empty"))]
+    pub(super) reuse: Vec<ContactReuse>,
     /// The laws' state of particle `i` against wall `k` at `6 i + k`, owned by
     /// [`crate::law`]; its fields are the world's in the serialised form (see
     /// [`WallStates`]).
@@ -76,6 +82,7 @@ pub(super) struct Scratch {
     pub(super) torque: Vec<Vec3>,
     pub(super) hist: Vec<PairState>,
     pub(super) hist_swap: Vec<PairState>,
+    pub(super) reuse: Vec<ContactReuse>,
     pub(super) wall_state: WallStates,
     pub(super) contacts: Vec<ContactRecord>,
     pub(super) wall_contacts: Vec<WallContactRecord>,
@@ -111,6 +118,9 @@ pub struct StepStats {
     /// Those of them the solver's fallback produced (the primary run did not converge within
     /// `Params::solver.max_iterations`).
     pub solver_fallbacks: u64,
+    /// Contacts of non-spherical pairs taken from the pair's last solve instead of a solve
+    /// ([`crate::geom::SolverSettings::reuse_angle`]; 0 when reuse is off).
+    pub reused: u64,
 }
 
 impl World {
@@ -144,6 +154,7 @@ impl World {
             motion: Vec::new(),
             nl: NeighbourList::new(0.0),
             hist: Vec::new(),
+            reuse: Vec::new(),
             wall_state: WallStates::default(),
             wall_kmax: 0.0,
             contacts: Vec::new(),
@@ -203,6 +214,8 @@ impl World {
         self.budget_stale = true;
         // particles may have moved or appeared outside the step: no certificate survives
         self.hist.iter_mut().for_each(|h| h.clear_until = 0.0);
+        // nor a reusable contact
+        self.reuse.clear();
     }
 
     // ---------------------------------------------------------------- parameters
@@ -337,6 +350,10 @@ impl World {
     pub fn neighbour_list(&self) -> &NeighbourList { &self.nl }
     /// The state of each listed pair, in the order of `neighbour_list().pairs`.
     pub fn pair_states(&self) -> &[PairState] { &self.hist }
+
+    /// Per listed pair, its solved contact kept for kinematic reuse (empty when reuse is off or
+    /// the list was just rebuilt; see [`crate::geom::SolverSettings::reuse_angle`]).
+    pub fn reuse_states(&self) -> &[ContactReuse] { &self.reuse }
     /// Per particle, the accumulated displacement bound of its points, m (see
     /// [`separation_certificate`]; empty before the first step).
     pub fn motion(&self) -> &[f64] { &self.motion }
@@ -359,8 +376,8 @@ impl World {
         cap(&self.shape) + cap(&self.is_sphere) + cap(&self.radius) + cap(&self.size) + cap(&self.mass)
             + cap(&self.inertia) + cap(&self.pos) + cap(&self.vel) + cap(&self.omega) + cap(&self.orient)
             + cap(&self.angmom) + cap(&self.motion) + cap(&self.nl.pairs) + cap(&self.nl.ref_pos)
-            + cap(&self.hist) + ws(&self.wall_state) + cap(&self.contacts) + cap(&self.wall_contacts)
-            + cap(&s.force) + cap(&s.torque) + cap(&s.hist) + cap(&s.hist_swap) + ws(&s.wall_state)
+            + cap(&self.hist) + cap(&self.reuse) + ws(&self.wall_state) + cap(&self.contacts) + cap(&self.wall_contacts)
+            + cap(&s.force) + cap(&s.torque) + cap(&s.hist) + cap(&s.hist_swap) + cap(&s.reuse) + ws(&s.wall_state)
             + cap(&s.contacts) + cap(&s.wall_contacts) + cap(&s.dt_mass) + cap(&s.pos) + cap(&s.vel)
             + cap(&s.omega) + cap(&s.orient) + cap(&s.angmom) + cap(&s.motion) + cap(&s.prepared)
     }
@@ -436,8 +453,9 @@ impl World {
         }
         let mut st = StepStats::default();
         for _ in 0..n {
-            let [solves, iterations, fallbacks] = self.step_once()?;
+            let [solves, iterations, fallbacks, reused] = self.step_once()?;
             st.solves += solves;
+            st.reused += reused;
             st.solver_iterations += iterations;
             st.solver_fallbacks += fallbacks;
             st.particle_steps += self.len() as u64;

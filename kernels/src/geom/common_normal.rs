@@ -79,7 +79,21 @@ pub struct SolverSettings {
     /// Start each solve from the extrapolation of the pair's last two normals (default); when
     /// false, every solve is a cold start (centre line, then the 14 candidate directions).
     pub warm_start: bool,
+    /// Kinematic contact reuse, rad: the DEM loop keeps a superellipsoid pair's last solved
+    /// contact — its support points fixed in the bodies, its normal turning with body `i`, its
+    /// curvatures as solved — while the first-order bound of the normal's change since that solve
+    /// is at most this angle, and solves again after (see
+    /// [`crate::dem::reuse_rates`]). 0 (the default): every contact is solved every
+    /// step. In [0, [`SolverSettings::REUSE_ANGLE_MAX`]]. Contact routines outside the loop do
+    /// not read it.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "is_zero"))]
+    pub reuse_angle: f64,
 }
+
+/// Serialisation filter: a field at its default 0 is left out of records (so that they read
+/// and write as before it existed).
+#[cfg(feature = "serde")]
+fn is_zero(x: &f64) -> bool { *x == 0.0 }
 
 impl Default for SolverSettings {
     fn default() -> Self { SolverSettings::DEFAULT }
@@ -87,7 +101,7 @@ impl Default for SolverSettings {
 
 impl SolverSettings {
     /// The validated solver: 1e-9 rad, 40 iterations, warm start.
-    pub const DEFAULT: SolverSettings = SolverSettings { tolerance: tol::CONTACT_NORMAL_ANGLE, max_iterations: MAX_ITERATIONS, warm_start: true };
+    pub const DEFAULT: SolverSettings = SolverSettings { tolerance: tol::CONTACT_NORMAL_ANGLE, max_iterations: MAX_ITERATIONS, warm_start: true, reuse_angle: 0.0 };
     /// Smallest stopping angle, rad: the tangential gradient of `g` is known to round-off,
     /// ~1e-16 of the pair's size, so the Newton step cannot be resolved much below 1e-14 rad
     /// (a run would end in the fallback, or fail).
@@ -97,18 +111,26 @@ impl SolverSettings {
     pub const TOLERANCE_MAX: f64 = 1e-2;
     /// Largest iteration budget of the primary run.
     pub const MAX_ITERATIONS_MAX: u32 = 10_000;
+    /// Largest reuse angle, rad: the reused overlap's error is second order in the angle,
+    /// `≲ 2 θ² (R_i + 2 R_j)` for radii of curvature `R` (see
+    /// [`crate::dem::reuse_rates`]), which at 1e-4 rad is ~1e-7 of a flat face's
+    /// radius — the order of the smallest overlaps of a consolidated packing.
+    pub const REUSE_ANGLE_MAX: f64 = 1e-4;
 
     /// True for [`SolverSettings::DEFAULT`] (records leave the default out).
     pub fn is_default(&self) -> bool { *self == SolverSettings::DEFAULT }
 
-    /// Checks both numbers; the error names `solver.tolerance` or `solver.max_iterations` and
-    /// the valid range.
+    /// Checks the numbers; the error names `solver.tolerance`, `solver.max_iterations` or
+    /// `solver.reuse_angle` and the valid range.
     pub fn validate(&self) -> Result<(), crate::Error> {
         if !(self.tolerance >= Self::TOLERANCE_MIN && self.tolerance <= Self::TOLERANCE_MAX) {
             return Err(crate::Error::invalid("solver.tolerance", self.tolerance, "1e-14 <= solver.tolerance <= 1e-2 (rad)"));
         }
         if !(self.max_iterations >= 1 && self.max_iterations <= Self::MAX_ITERATIONS_MAX) {
             return Err(crate::Error::invalid("solver.max_iterations", self.max_iterations as f64, "1 <= solver.max_iterations <= 10000"));
+        }
+        if !(self.reuse_angle >= 0.0 && self.reuse_angle <= Self::REUSE_ANGLE_MAX) {
+            return Err(crate::Error::invalid("solver.reuse_angle", self.reuse_angle, "0 <= solver.reuse_angle <= 1e-4 (rad; 0: no reuse)"));
         }
         Ok(())
     }

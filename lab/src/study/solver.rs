@@ -1,11 +1,12 @@
 //! `curvdem study solver`: the common-normal contact solver's settings (`geom::SolverSettings`:
-//! stopping angle, iteration budget, warm start) against the accuracy of the contacts in a
-//! sheared packing and the cost of a step.
+//! stopping angle, iteration budget, warm start, kinematic reuse angle) against the accuracy of
+//! the contacts in a sheared packing and the cost of a step.
 //!
 //! The consolidated HM specimen of [`super::dt`]'s preparation (same scene and work directory)
 //! is sheared in triaxial compression (`σ3 = 100 kPa`, the laboratory's strain rate and servo)
 //! for `steps` steps at `dt_fraction` of its critical step, once per setting of the grid
-//! tolerance × iteration cap × warm start, and once with the reference setting (a tight
+//! tolerance × iteration cap × warm start, once per reuse angle (with the default solver
+//! otherwise), and once with the reference setting (a tight
 //! stopping angle, the default budget, warm start). After the first step (the same
 //! configuration for every run: the error of the solves alone) and after the last (the solver's
 //! error and its effect on the trajectory), each run's contact list is matched pair by pair with
@@ -52,6 +53,9 @@ pub struct SolverStudy {
     pub caps: Vec<u32>,
     /// Warm start on, off, or both.
     pub warm: Vec<bool>,
+    /// Kinematic reuse angles studied, rad (each a valid `solver.reuse_angle` > 0), each with
+    /// the default solver otherwise; may be empty.
+    pub reuse: Vec<f64>,
     /// The reference run's stopping angle, rad, below every studied one (default 1e-12).
     pub reference_tolerance: f64,
     /// Where the specimen is prepared (shared with `study dt`; reused when present).
@@ -73,6 +77,7 @@ impl Default for SolverStudy {
             tolerances: vec![1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-9],
             caps: vec![1, 2, 3, 5, 40],
             warm: vec![true, false],
+            reuse: vec![1e-6, 1e-5, 1e-4],
             reference_tolerance: 1e-12,
             work: PathBuf::from("study-work"),
             quiet: false,
@@ -94,6 +99,10 @@ impl SolverStudy {
         });
         for &t in &self.tolerances { check(SolverSettings { tolerance: t, ..SolverSettings::DEFAULT }, "tolerances")?; }
         for &c in &self.caps { check(SolverSettings { max_iterations: c, ..SolverSettings::DEFAULT }, "caps")?; }
+        for &r in &self.reuse {
+            if !(r > 0.0) { return Err(Error::range("reuse", r, "0 < reuse <= 1e-4 (rad)")); }
+            check(SolverSettings { reuse_angle: r, ..SolverSettings::DEFAULT }, "reuse")?;
+        }
         check(SolverSettings { tolerance: self.reference_tolerance, ..SolverSettings::DEFAULT }, "reference_tolerance")?;
         let smallest = self.tolerances.iter().cloned().fold(f64::INFINITY, f64::min);
         if self.reference_tolerance >= smallest { return Err(Error::range("reference_tolerance", self.reference_tolerance, format!("1e-14 <= reference_tolerance < {smallest} (the smallest studied tolerance)"))); }
@@ -116,6 +125,8 @@ pub struct SolverRow {
     pub max_iterations: u32,
     /// Warm start.
     pub warm_start: bool,
+    /// Kinematic reuse angle, rad (0: none).
+    pub reuse_angle: f64,
     /// Steps done.
     pub steps: u64,
     /// Contacts after the last step.
@@ -140,6 +151,8 @@ pub struct SolverRow {
     pub fn_err_mean: f64,
     /// Contacts found on the solver's path, summed over the steps.
     pub solves: u64,
+    /// Contacts taken from the pair's last solve instead (kinematic reuse), summed over the steps.
+    pub reused: u64,
     /// Newton iterations per contact (the fallback's included).
     pub iterations_per_contact: f64,
     /// Contacts the fallback produced (the primary run did not converge within the cap).
@@ -214,6 +227,7 @@ fn segment(world: &World, scene: &TriaxialScene, dt: f64, steps: u64, solver: So
                 stats.solves += s.solves;
                 stats.solver_iterations += s.solver_iterations;
                 stats.solver_fallbacks += s.solver_fallbacks;
+                stats.reused += s.reused;
             }
             Err(e) => {
                 stopped = Some(e.to_string());
@@ -263,9 +277,12 @@ pub fn run(s: &SolverStudy) -> Result<Vec<SolverRow>> {
     for &w in &s.warm {
         for &c in &s.caps {
             for &t in &s.tolerances {
-                jobs.push(("study", SolverSettings { tolerance: t, max_iterations: c, warm_start: w }));
+                jobs.push(("study", SolverSettings { tolerance: t, max_iterations: c, warm_start: w, ..SolverSettings::DEFAULT }));
             }
         }
+    }
+    for &r in &s.reuse {
+        jobs.push(("study", SolverSettings { reuse_angle: r, ..SolverSettings::DEFAULT }));
     }
     // the most expensive first (cold, small caps), for the workers' balance
     let mut order: Vec<usize> = (0..jobs.len()).collect();
@@ -302,6 +319,7 @@ pub fn run(s: &SolverStudy) -> Result<Vec<SolverRow>> {
                 tolerance: st.tolerance,
                 max_iterations: st.max_iterations,
                 warm_start: st.warm_start,
+                reuse_angle: st.reuse_angle,
                 steps: g.steps,
                 contacts: g.last.len(),
                 unmatched,
@@ -314,6 +332,7 @@ pub fn run(s: &SolverStudy) -> Result<Vec<SolverRow>> {
                 fn_err_max: e[2],
                 fn_err_mean: e[3],
                 solves: g.stats.solves,
+                reused: g.stats.reused,
                 iterations_per_contact: if g.stats.solves > 0 { g.stats.solver_iterations as f64 / g.stats.solves as f64 } else { f64::NAN },
                 fallbacks: g.stats.solver_fallbacks,
                 status: if g.stopped.is_some() { "stopped".into() } else { "ok".into() },
@@ -336,7 +355,8 @@ fn say(quiet: bool, m: &str) {
 /// The charts: overlap error against cost, errors against the stopping angle, and the
 /// fallbacks and iterations against the cap.
 pub fn charts(rows: &[SolverRow]) -> Vec<(&'static str, Chart)> {
-    let study: Vec<&SolverRow> = rows.iter().filter(|r| r.role == "study" && r.status == "ok").collect();
+    let study: Vec<&SolverRow> = rows.iter().filter(|r| r.role == "study" && r.status == "ok" && r.reuse_angle == 0.0).collect();
+    let reuse: Vec<&SolverRow> = rows.iter().filter(|r| r.role == "study" && r.status == "ok" && r.reuse_angle > 0.0).collect();
     let floor = rows.iter().find(|r| r.role == "roundoff");
     let mut caps: Vec<u32> = study.iter().map(|r| r.max_iterations).collect();
     caps.sort_unstable();
@@ -351,8 +371,13 @@ pub fn charts(rows: &[SolverRow]) -> Vec<(&'static str, Chart)> {
             }
         }
     }
+    if !reuse.is_empty() {
+        let lo = reuse.iter().map(|r| r.reuse_angle).fold(f64::INFINITY, f64::min);
+        let hi = reuse.iter().map(|r| r.reuse_angle).fold(0.0, f64::max);
+        cost = cost.with(Series::new(format!("warm, cap 40, tolerance 1e-9, reuse angle {lo:e} … {hi:e}"), reuse.iter().map(|r| (r.timing_ms_per_step, r.delta_err_max)).collect(), Style::DashDot));
+    }
     if let Some(f) = floor {
-        let xs: Vec<f64> = study.iter().map(|r| r.timing_ms_per_step).collect();
+        let xs: Vec<f64> = study.iter().chain(&reuse).map(|r| r.timing_ms_per_step).collect();
         let (lo, hi) = (xs.iter().cloned().fold(f64::INFINITY, f64::min), xs.iter().cloned().fold(0.0, f64::max));
         cost = cost.with(Series::new("round-off rerun (centres × (1 ± 1e-12))", vec![(lo, f.delta_err_max), (hi, f.delta_err_max)], Style::Dotted));
     }
@@ -418,15 +443,16 @@ mod tests {
     #[test]
     fn studies_smoke() {
         let work = std::env::temp_dir().join(format!("curvdem-study-smoke-{}", std::process::id()));
-        let s = SolverStudy { particles: 27, steps: 3, tolerances: vec![1e-4, 1e-9], caps: vec![40], warm: vec![true, false], work: work.clone(), quiet: true, threads: 2, ..SolverStudy::default() };
+        let s = SolverStudy { particles: 27, steps: 3, tolerances: vec![1e-4, 1e-9], caps: vec![40], warm: vec![true, false], reuse: vec![1e-4], work: work.clone(), quiet: true, threads: 2, ..SolverStudy::default() };
         let a = run(&s).unwrap();
-        assert_eq!(a.len(), 6);
+        assert_eq!(a.len(), 7);
         assert_eq!((a[0].role.as_str(), a[1].role.as_str()), ("reference", "roundoff"));
         assert_eq!(a[0].delta_err_max, 0.0);
         assert!(a[0].contacts > 0);
         assert!(a[1].delta_err_max_first > 0.0, "the round-off rerun equals the reference");
-        let grid: Vec<(f64, bool)> = a[2..].iter().map(|r| (r.tolerance, r.warm_start)).collect();
-        assert_eq!(grid, vec![(1e-4, true), (1e-9, true), (1e-4, false), (1e-9, false)]);
+        let grid: Vec<(f64, bool, f64)> = a[2..].iter().map(|r| (r.tolerance, r.warm_start, r.reuse_angle)).collect();
+        assert_eq!(grid, vec![(1e-4, true, 0.0), (1e-9, true, 0.0), (1e-4, false, 0.0), (1e-9, false, 0.0), (1e-9, true, 1e-4)]);
+        assert!(a[..6].iter().all(|r| r.reused == 0));
         let untimed = |r: &SolverRow| SolverRow { timing_cpu_s: 0.0, timing_ms_per_step: 0.0, timing_cost_over_default: 0.0, ..r.clone() };
         let b = run(&SolverStudy { threads: 1, ..s }).unwrap();
         assert_eq!(a.iter().map(untimed).collect::<Vec<_>>(), b.iter().map(untimed).collect::<Vec<_>>());
