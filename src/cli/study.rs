@@ -188,6 +188,10 @@ pub struct MethodArgs {
     /// Time step over the critical step.
     #[arg(long, default_value_t = 0.2)]
     pub dt_fraction: f64,
+    /// Kinematic contact reuse angles, rad (comma-separated, each in (0, 1e-4]): one more
+    /// Accurate shear per angle.
+    #[arg(long, value_delimiter = ',', default_value = "1e-5,1e-4")]
+    pub reuse: Vec<f64>,
     /// Where the specimens are prepared (reused when present).
     #[arg(long, default_value = "study-work")]
     pub work: PathBuf,
@@ -347,6 +351,7 @@ pub fn run(c: StudyCommand) -> Result<()> {
                 seed: a.seed,
                 strain: a.strain,
                 dt_fraction: a.dt_fraction,
+                reuse: a.reuse,
                 work: a.work,
                 quiet: a.quiet,
                 threads: a.threads,

@@ -11,7 +11,9 @@
 //! strains), the deviation of q/p, εv, Z and ⟨fn⟩ (relative) of the `Paper` run and of the
 //! perturbed run from the `Accurate` run: when the method's deviation is not above the
 //! perturbed run's, the two methods are indistinguishable in this test (the packing's chaos
-//! hides the difference). The cost is each run's thread CPU time per 1 % of axial strain.
+//! hides the difference). The cost is each run's thread CPU time per 1 % of axial strain. One
+//! more `Accurate` shear per kinematic reuse angle (`SolverSettings::reuse_angle`) puts the
+//! reuse's speed against its effect on the curve.
 
 use std::path::{Path, PathBuf};
 
@@ -35,6 +37,9 @@ pub struct MethodStudy {
     pub strain: f64,
     /// Time step over the consolidated specimen's critical step, in (0, 1] (default 0.2).
     pub dt_fraction: f64,
+    /// Kinematic contact reuse angles, rad (`solver.reuse_angle`, each in (0, 1e-4]): one more
+    /// `Accurate` shear per angle, named `reuse-ANGLE` (default 1e-5 and 1e-4; may be empty).
+    pub reuse: Vec<f64>,
     /// Where the specimens are prepared (shared with `study dt`; reused when present).
     pub work: PathBuf,
     /// No progress lines.
@@ -45,7 +50,7 @@ pub struct MethodStudy {
 
 impl Default for MethodStudy {
     fn default() -> Self {
-        MethodStudy { groups: vec![Group::G3, Group::G2], particles: 300, seed: 1, strain: 0.03, dt_fraction: 0.2, work: PathBuf::from("study-work"), quiet: false, threads: 2 }
+        MethodStudy { groups: vec![Group::G3, Group::G2], particles: 300, seed: 1, strain: 0.03, dt_fraction: 0.2, reuse: vec![1e-5, 1e-4], work: PathBuf::from("study-work"), quiet: false, threads: 2 }
     }
 }
 
@@ -57,6 +62,9 @@ impl MethodStudy {
         if !(self.strain > 0.0 && self.strain <= 0.4) { return Err(Error::range("strain", self.strain, "0 < strain <= 0.4")); }
         if !(self.dt_fraction > 0.0 && self.dt_fraction <= 1.0) { return Err(Error::range("dt_fraction", self.dt_fraction, "0 < dt_fraction <= 1")); }
         if !(1..=64).contains(&self.threads) { return Err(Error::range("threads", self.threads, "1 <= threads <= 64")); }
+        for &r in &self.reuse {
+            if !(r > 0.0 && r <= curvdem_kernels::geom::SolverSettings::REUSE_ANGLE_MAX) { return Err(Error::range("reuse", r, "0 < reuse <= 1e-4 (rad)")); }
+        }
         Ok(())
     }
 }
@@ -67,7 +75,8 @@ impl MethodStudy {
 pub struct MethodRow {
     /// `G1`, `G2`, `G3`.
     pub group: String,
-    /// `accurate`, `paper`, or `roundoff` (accurate from the perturbed centres).
+    /// `accurate`, `paper`, `roundoff` (accurate from the perturbed centres), or `reuse-ANGLE`
+    /// (accurate with kinematic contact reuse at ANGLE rad).
     pub run: String,
     /// Time step, s.
     pub dt: f64,
@@ -106,7 +115,7 @@ pub struct MethodRow {
 pub struct MethodCurveRow {
     /// `G1`, `G2`, `G3`.
     pub group: String,
-    /// `paper` or `roundoff`.
+    /// `paper`, `roundoff` or `reuse-ANGLE`.
     pub run: String,
     /// Axial strain of the accurate run's record.
     pub ez: f64,
@@ -150,8 +159,8 @@ fn say(quiet: bool, m: &str) {
     }
 }
 
-/// Runs the study (see the module documentation); the three shears of a group run on
-/// `threads` workers.
+/// Runs the study (see the module documentation); the shears of a group run on `threads`
+/// workers.
 pub fn run(s: &MethodStudy) -> Result<MethodReport> {
     s.validate()?;
     let mut rep = MethodReport::default();
@@ -165,9 +174,18 @@ pub fn run(s: &MethodStudy) -> Result<MethodReport> {
             w.set_params(curvdem_kernels::dem::Params { model: p.model.with_method(m), ..p })?;
             Ok(w)
         };
-        let runs = [("accurate", with_method(&acc, Method::Accurate)?), ("paper", with_method(&acc, Method::Paper)?), ("roundoff", super::solver::perturbed_centres(&acc, super::solver::ROUNDOFF_REL)?)];
+        let with_reuse = |w: &curvdem_kernels::dem::World, angle: f64| -> Result<curvdem_kernels::dem::World> {
+            let mut w = with_method(w, Method::Accurate)?;
+            let p = *w.params();
+            w.set_params(curvdem_kernels::dem::Params { solver: curvdem_kernels::geom::SolverSettings { reuse_angle: angle, ..p.solver }, ..p })?;
+            Ok(w)
+        };
+        let mut runs = vec![("accurate".to_string(), with_method(&acc, Method::Accurate)?), ("paper".to_string(), with_method(&acc, Method::Paper)?), ("roundoff".to_string(), super::solver::perturbed_centres(&acc, super::solver::ROUNDOFF_REL)?)];
+        for &r in &s.reuse {
+            runs.push((format!("reuse-{r:e}"), with_reuse(&acc, r)?));
+        }
         let dt = s.dt_fraction * acc.critical_timestep();
-        say(s.quiet, &format!("{}: 3 shears to {} on {} threads", g.name(), s.strain, s.threads));
+        say(s.quiet, &format!("{}: {} shears to {} on {} threads", g.name(), runs.len(), s.strain, s.threads));
         let shears = super::dt::parallel(&runs, s.threads, |(name, w)| {
             let r = super::dt::shear(w, &scene, dt, false);
             if let Ok(sh) = &r {
@@ -187,7 +205,7 @@ pub fn run(s: &MethodStudy) -> Result<MethodReport> {
             let cost = sh.cpu / (100.0 * sh.strain);
             rep.rows.push(MethodRow {
                 group: g.name().into(),
-                run: (*name).into(),
+                run: name.clone(),
                 dt: sh.dt,
                 steps: sh.steps,
                 strain: sh.strain,
@@ -204,7 +222,7 @@ pub fn run(s: &MethodStudy) -> Result<MethodReport> {
                 timing_cpu_s_per_pct: cost,
                 timing_cost_over_accurate: cost / ref_cost,
             });
-            if *name != "accurate" {
+            if name != "accurate" {
                 rep.curves.extend(dev);
             }
         }
@@ -216,14 +234,23 @@ pub fn run(s: &MethodStudy) -> Result<MethodReport> {
 pub fn charts(rep: &MethodReport) -> Vec<(&'static str, Chart)> {
     let mut groups: Vec<String> = rep.rows.iter().map(|r| r.group.clone()).collect();
     groups.dedup();
-    let label = |run: &str| if run == "paper" { "Paper − Accurate" } else { "round-off rerun − Accurate" };
+    let label = |run: &str| match run {
+        "paper" => "Paper − Accurate".to_string(),
+        "roundoff" => "round-off rerun − Accurate".to_string(),
+        r => format!("reuse {} rad − Accurate", r.strip_prefix("reuse-").unwrap_or(r)),
+    };
+    let mut runs: Vec<String> = rep.curves.iter().map(|c| c.run.clone()).collect();
+    runs.dedup();
+    runs.sort_by_key(|r| (r != "paper", r != "roundoff", r.clone()));
+    runs.dedup();
     let mut macro_ = Chart::new("HM kernels: Paper against Accurate over the triaxial curve, with the round-off divergence", Axis::linear("axial strain εz"), Axis::log("|deviation from the Accurate run|"));
     let mut micro = Chart::new("HM kernels: coordination and mean normal force, Paper and round-off against Accurate", Axis::linear("axial strain εz"), Axis::log("|deviation from the Accurate run|"));
     for g in &groups {
-        for run in ["paper", "roundoff"] {
+        for run in &runs {
+            let run = run.as_str();
             let c: Vec<&MethodCurveRow> = rep.curves.iter().filter(|c| &c.group == g && c.run == run).collect();
-            let st = if run == "paper" { Style::LinePoints } else { Style::Dashed };
-            let st2 = if run == "paper" { Style::Line } else { Style::Dotted };
+            if c.is_empty() { continue; }
+            let (st, st2) = match run { "paper" => (Style::LinePoints, Style::Line), "roundoff" => (Style::Dashed, Style::Dotted), _ => (Style::DashDot, Style::DashDot) };
             macro_ = macro_
                 .with(Series::new(format!("{g} q/p, {}", label(run)), c.iter().map(|d| (d.ez, d.dqp.abs())).collect(), st))
                 .with(Series::new(format!("{g} εv, {}", label(run)), c.iter().map(|d| (d.ez, d.dev.abs())).collect(), st2));

@@ -458,12 +458,12 @@ mod tests {
         assert_eq!(a.iter().map(untimed).collect::<Vec<_>>(), b.iter().map(untimed).collect::<Vec<_>>());
         assert_eq!(charts(&a).len(), 3);
 
-        let m = super::super::method::MethodStudy { groups: vec![Group::G3], particles: 27, strain: 4e-4, work: work.clone(), quiet: true, ..Default::default() };
+        let m = super::super::method::MethodStudy { groups: vec![Group::G3], particles: 27, strain: 4e-4, reuse: vec![1e-4], work: work.clone(), quiet: true, ..Default::default() };
         let r = super::super::method::run(&m).unwrap();
         let runs: Vec<&str> = r.rows.iter().map(|x| x.run.as_str()).collect();
-        assert_eq!(runs, ["accurate", "paper", "roundoff"]);
+        assert_eq!(runs, ["accurate", "paper", "roundoff", "reuse-1e-4"]);
         assert_eq!(r.rows[0].qp_dev_max, 0.0);
-        assert!(r.rows[0].records >= 2 && r.curves.len() == 2 * r.rows[0].records);
+        assert!(r.rows[0].records >= 2 && r.curves.len() == 3 * r.rows[0].records);
         let untimed = |x: &super::super::method::MethodRow| super::super::method::MethodRow { timing_cpu_s: 0.0, timing_cpu_s_per_pct: 0.0, timing_cost_over_accurate: 0.0, ..x.clone() };
         let r2 = super::super::method::run(&super::super::method::MethodStudy { threads: 1, ..m }).unwrap();
         assert_eq!(r.rows.iter().map(untimed).collect::<Vec<_>>(), r2.rows.iter().map(untimed).collect::<Vec<_>>());
