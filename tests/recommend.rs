@@ -42,8 +42,10 @@ fn g1_and_g3_at_a_loose_and_a_tight_tolerance() {
 
 /// The coordination number, where the dt study has no measurement: LS1 at its own step is the
 /// answer for G3 at 0.2 (largest |ΔZ| over three seeds 0.167, cost 0.55) and G1 at 0.15
-/// (0.140, 0.78); G3 at 0.15 takes the paper's kernels (0.127, 0.93). Fails if Z read q/p's
-/// column (G3 at 0.15 would then take LS1, whose q/p deviation is 0.087).
+/// (0.140, 0.78); G3 at 0.15 takes kinematic contact reuse at 1e-4 rad (`method_study.csv`:
+/// 0.140, 0.71; the paper's kernels moved from 0.127 to 0.167 when the table was remade, above
+/// the tolerance). Fails if Z read q/p's column (G3 at 0.15 would then take HM at the critical
+/// step, whose q/p bound is 0.034 at 0.35).
 #[test]
 fn coordination_number_answers_are_the_models() {
     let (_, out, _) = recommend("g3-300.toml", &["--tolerance", "0.2", "--quantity", "z"]);
@@ -51,7 +53,7 @@ fn coordination_number_answers_are_the_models() {
     let (_, out, _) = recommend("g1-300.toml", &["--tolerance", "0.15", "--quantity", "z"]);
     assert_eq!(answer(&out), "use LS1, dt = 0.200 of its critical step", "{out}");
     let (_, out, _) = recommend("g3-300.toml", &["--tolerance", "0.15", "--quantity", "z"]);
-    assert_eq!(answer(&out), "use HM, paper's kernels, dt = 0.200 of its critical step", "{out}");
+    assert_eq!(answer(&out), "use HM, accurate kernels, contact reuse 1e-4 rad ([solver] reuse_angle), dt = 0.200 of its critical step", "{out}");
 }
 
 /// The paper's scene (5000 grains to εz = 40 %) lies outside the measured region: a warning for

@@ -7,7 +7,8 @@
 //!   same seed's HM, at the common step and at each model's own fraction of its critical step,
 //!   several seeds; and HM of every seed against seed 1's (the spread between specimens);
 //! - `reference/charts/method_study.csv` (`curvdem study method`): HM with the paper's kernels
-//!   (`Method::Paper`) against the accurate ones at 0.2 of the critical step;
+//!   (`Method::Paper`), and with kinematic contact reuse (`[solver] reuse_angle`, rows
+//!   `reuse-ANGLE`), against the accurate ones at 0.2 of the critical step;
 //! - `reference/charts/dt_study.csv` (`curvdem study dt`): HM at larger fractions of the
 //!   critical step (at most 1: the loop's own step check on). Its deviations are from a run
 //!   at 0.025, so the deviation from HM at 0.2 is bounded by the triangle inequality,
@@ -153,7 +154,7 @@ impl ModelsMeasurement {
 pub struct MethodMeasurement {
     /// Group.
     pub group: String,
-    /// `accurate`, `paper`, `roundoff`.
+    /// `accurate`, `paper`, `roundoff`, `reuse-ANGLE`.
     pub run: String,
     /// Strain reached.
     pub strain: f64,
@@ -237,6 +238,8 @@ pub struct Choice {
     pub method: Method,
     /// The time step over the model's own critical step.
     pub dt_fraction: f64,
+    /// The kinematic contact reuse angle, rad (`[solver] reuse_angle`; 0: none).
+    pub reuse_angle: f64,
     /// The largest measured deviation of the quantity from the reference, over the test and
     /// the seeds (for the dt-study choices, the triangle-inequality bound).
     pub error: f64,
@@ -253,13 +256,14 @@ pub struct Choice {
 impl Choice {
     fn describe(&self) -> String {
         let method = if self.model == ModelName::HM { format!(", {} kernels", if self.method.is_accurate() { "accurate" } else { "paper's" }) } else { String::new() };
-        format!("{}{method}, dt = {:.3} of its critical step", self.model.name(), self.dt_fraction)
+        let reuse = if self.reuse_angle > 0.0 { format!(", contact reuse {:e} rad ([solver] reuse_angle)", self.reuse_angle) } else { String::new() };
+        format!("{}{method}{reuse}, dt = {:.3} of its critical step", self.model.name(), self.dt_fraction)
     }
 }
 
 /// The reference: HM, accurate kernels, at [`REFERENCE_DT_FRACTION`].
 fn reference_choice() -> Choice {
-    Choice { model: ModelName::HM, method: Method::Accurate, dt_fraction: REFERENCE_DT_FRACTION, error: 0.0, cost: 1.0, seeds: 0, strain: 0.0, source: "the reference of every measurement" }
+    Choice { model: ModelName::HM, method: Method::Accurate, dt_fraction: REFERENCE_DT_FRACTION, reuse_angle: 0.0, error: 0.0, cost: 1.0, seeds: 0, strain: 0.0, source: "the reference of every measurement" }
 }
 
 fn near(a: f64, b: f64) -> bool { (a - b).abs() <= FRACTION_SLACK * a.abs().max(b.abs()) }
@@ -289,6 +293,7 @@ pub fn choices(m: &Measurements, group: Group, q: Quantity) -> Vec<Choice> {
             model: name,
             method: Method::Accurate,
             dt_fraction: fraction,
+            reuse_angle: 0.0,
             error,
             cost: set.iter().map(|r| r.timing_cost_over_hm).sum::<f64>() / set.len() as f64,
             seeds: set.len(),
@@ -303,11 +308,33 @@ pub fn choices(m: &Measurements, group: Group, q: Quantity) -> Vec<Choice> {
             model: ModelName::HM,
             method: Method::Paper,
             dt_fraction: METHOD_STUDY_DT_FRACTION,
+            reuse_angle: 0.0,
             error: paper.iter().map(|r| r.dev().of(q)).fold(0.0f64, f64::max),
             cost: paper.iter().map(|r| r.timing_cost_over_accurate).sum::<f64>() / paper.len() as f64,
             seeds: paper.len(),
             strain: paper.iter().map(|r| r.strain).fold(f64::INFINITY, f64::min),
             source: "study method (the paper's kernels against the accurate ones)",
+        });
+    }
+    // HM with kinematic contact reuse, one choice per measured angle.
+    let mut angles: Vec<f64> = m.method.iter().filter(|r| r.group == g).filter_map(|r| r.run.strip_prefix("reuse-")?.parse().ok()).collect();
+    angles.sort_by(f64::total_cmp);
+    angles.dedup();
+    for angle in angles {
+        let set: Vec<&MethodMeasurement> = m.method.iter().filter(|r| r.group == g && r.run.strip_prefix("reuse-").and_then(|a| a.parse::<f64>().ok()) == Some(angle)).collect();
+        if set.iter().any(|r| r.status != "ok") {
+            continue;
+        }
+        out.push(Choice {
+            model: ModelName::HM,
+            method: Method::Accurate,
+            dt_fraction: METHOD_STUDY_DT_FRACTION,
+            reuse_angle: angle,
+            error: set.iter().map(|r| r.dev().of(q)).fold(0.0f64, f64::max),
+            cost: set.iter().map(|r| r.timing_cost_over_accurate).sum::<f64>() / set.len() as f64,
+            seeds: set.len(),
+            strain: set.iter().map(|r| r.strain).fold(f64::INFINITY, f64::min),
+            source: "study method (kinematic contact reuse against solving every contact)",
         });
     }
     // HM at other fractions (q/p and εv only), bounded through the dt study's reference run.
@@ -324,6 +351,7 @@ pub fn choices(m: &Measurements, group: Group, q: Quantity) -> Vec<Choice> {
                 model: ModelName::HM,
                 method: Method::Accurate,
                 dt_fraction: r.dt_fraction,
+                reuse_angle: 0.0,
                 error: e + e0,
                 cost: r.cpu_s_per_pct / base.cpu_s_per_pct,
                 seeds: 1,
@@ -578,6 +606,23 @@ G3,study,3.0,0.001,1,0,0,stopped
         }
         let g1 = recommend(&table(), &scene(Group::G1), Quantity::Qp, 0.1).unwrap();
         assert!(g1.fallback && g1.warnings.iter().any(|w| w.contains("no measurement")), "{:?}", g1.warnings);
+    }
+
+    /// Kinematic reuse rows (`reuse-ANGLE`) are choices: with a reuse at 1e-4 rad of q/p error
+    /// 0.035 at 0.45 of the cost, 0.04 takes it over HM at 0.5 (0.03 at 0.5); the answer names
+    /// the scene key. A reuse angle with a stopped run is left out (1e-5 at 0.2 would otherwise
+    /// win at 0.1), and a reuse above the tolerance is not taken (0.025 stays HM paper).
+    #[test]
+    fn reuse_rows_are_choices() {
+        let method = format!("{METHOD}G3,reuse-1e-4,0.03,0.035,1e-4,0.1,0.05,ok,0.45\nG3,reuse-1e-5,0.03,0.001,1e-5,0.01,0.001,stopped,0.2\n");
+        let t = Measurements::from_csv(MODELS, &method, DT).unwrap();
+        let r = recommend(&t, &scene(Group::G3), Quantity::Qp, 0.04).unwrap();
+        assert_eq!((r.choice.model, r.choice.method, r.choice.reuse_angle, r.choice.cost), (ModelName::HM, Method::Accurate, 1e-4, 0.45));
+        assert!(r.to_string().contains("contact reuse 1e-4 rad ([solver] reuse_angle)"), "{r}");
+        let r = recommend(&t, &scene(Group::G3), Quantity::Qp, 0.1).unwrap();
+        assert_eq!(r.choice.model, ModelName::LS1);
+        let r = recommend(&t, &scene(Group::G3), Quantity::Qp, 0.025).unwrap();
+        assert_eq!((r.choice.method, r.choice.reuse_angle), (Method::Paper, 0.0));
     }
 
     /// Tolerances that are not positive and finite, and unknown quantities, are refused naming
