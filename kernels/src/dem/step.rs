@@ -192,7 +192,7 @@ impl World {
                     let pi = Pose { position: pos[i], orientation: orient[i] };
                     let pj = Pose { position: pos[j], orientation: orient[j] };
                     let warm_before = ps.warm;
-                    // reuse needs the curvatures for its budget (see `reuse_until`)
+                    // reuse needs the curvatures for its budget (see `reuse_rates`)
                     let curved = law.needs_curvatures() || reuse_angle > 0.0;
                     let found = match bodies {
                         (Some(a), Some(b)) if curved => crate::geom::contact_and_curvatures_prepared(a, b, &mut ps.warm, &p.solver),
