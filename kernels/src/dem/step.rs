@@ -489,7 +489,7 @@ impl World {
 }
 
 /// The contact of two prepared superellipsoids from their last solve `r` (see
-/// [`reuse_until`]): the support points carried with the bodies, the normal `normal_body_i`
+/// [`reuse_rates`]): the support points carried with the bodies, the normal `normal_body_i`
 /// turned with body `i`, the overlap `n·(p_i − p_j)`; `None` when that is not positive (the
 /// pair is solved instead).
 #[inline(always)]
