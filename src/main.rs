@@ -102,9 +102,9 @@ fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
         Command::Run { scene, resume, force, quiet } => {
             let (w, r) = curvdem_lab::scene::run_with(&scene, curvdem_lab::scene::RunFlags { resume, force, quiet })?;
             let m = curvdem_kernels::measure::stress_from_walls(&w);
-            println!("steps {} (this run {}), time {:.6e} s, dt {:.6e} s = {:.3} of critical", r.steps, r.steps_here, w.time(), r.dt, r.dt_fraction);
-            println!("particles {}, contacts {}, Z {:.3}, wall stress [{:.6e}, {:.6e}, {:.6e}] Pa", w.len(), w.contacts().len(), curvdem_kernels::measure::coordination_number(&w), m.x, m.y, m.z);
-            println!("cost {:.1} ns per particle-step, {:.1} ns per contact-step", r.ns_per_particle_step, r.ns_per_contact_step);
+            curvdem::outln!("steps {} (this run {}), time {:.6e} s, dt {:.6e} s = {:.3} of critical", r.steps, r.steps_here, w.time(), r.dt, r.dt_fraction)?;
+            curvdem::outln!("particles {}, contacts {}, Z {:.3}, wall stress [{:.6e}, {:.6e}, {:.6e}] Pa", w.len(), w.contacts().len(), curvdem_kernels::measure::coordination_number(&w), m.x, m.y, m.z)?;
+            curvdem::outln!("cost {:.1} ns per particle-step, {:.1} ns per contact-step", r.ns_per_particle_step, r.ns_per_contact_step)?;
             Ok(())
         }
         Command::Triaxial(a) => curvdem::cli::lab::triaxial(a),
@@ -119,6 +119,10 @@ fn run(cli: Cli) -> Result<(), curvdem::cli::Error> {
 
 fn main() {
     if let Err(e) = run(Cli::parse()) {
+        if e.is_broken_pipe() {
+            // the reader of standard output has gone (`curvdem … | head`): it chose to stop
+            return;
+        }
         eprintln!("error: {e}");
         std::process::exit(2);
     }

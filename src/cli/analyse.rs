@@ -31,27 +31,27 @@ pub struct AnalyseArgs {
 pub fn run(a: AnalyseArgs) -> Result<(), super::Error> {
     let r = analyse(&a.dirs, &a.out, &AnalyseOptions { bins: a.bins, points_per_particle: a.points_per_particle })?;
     for i in &r.inputs {
-        println!("{i}");
+        crate::outln!("{i}")?;
     }
     for s in &r.stiffness {
         let better = if s.weibull.ks_distance < s.gauss.ks_distance { "Weibull" } else { "Gaussian" };
-        println!(
+        crate::outln!(
             "fig6 {}/{}-{} {} {}: n {}, mean {:.4e} N/m, sd {:.4e}; Gaussian μ {:.4e} σ {:.4e} D {:.4}; Weibull λ {:.4e} k {:.3} D {:.4} ({better} closer)",
             s.dir, s.group, s.model, s.when.name(), s.quantity, s.n, s.mean, s.sd, s.gauss.mu, s.gauss.sigma, s.gauss.ks_distance, s.weibull.scale, s.weibull.shape, s.weibull.ks_distance
-        );
+        )?;
     }
     for f in &r.forces {
-        println!(
+        crate::outln!(
             "fig8 {}/{}-{} {}: n {}, ⟨fn⟩ {:.4e} N; β1 {:.3} (D {:.4}), α1 {:.3} (D {:.4}); within 0.5–2⟨fn⟩ {:.1} %, below 0.1⟨fn⟩ {:.1} %, below ⟨fn⟩ {:.1} %",
             f.dir, f.group, f.model, f.when.name(), f.n, f.mean_fn, f.eq10.beta1, f.eq10.ks_below, f.eq10.alpha1, f.eq10.ks_above, 100.0 * f.share_05_2, 100.0 * f.share_below_01, 100.0 * f.share_below_1
-        );
+        )?;
     }
     for v in &r.voids {
-        println!(
+        crate::outln!(
             "fig7 {}/{}-{} {}: {} {} cells{} (box: {}), e {:.4}, eq. 9 e_ms/e − 1 = {:.1e}, cells/box − 1 = {:.1e}; lognormal m {:.4} s {:.4}",
             v.dir, v.group, v.model, v.when.name(), v.n, v.method, if v.points_per_particle > 0 { format!(", {} points per grain", v.points_per_particle) } else { String::new() }, v.box_source, v.e_global, v.e_ms / v.e_global - 1.0, v.tiling_error, v.lognormal_m, v.lognormal_s
-        );
+        )?;
     }
-    println!("wrote {} files to {}", r.written.len(), a.out.display());
+    crate::outln!("wrote {} files to {}", r.written.len(), a.out.display())?;
     Ok(())
 }

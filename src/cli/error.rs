@@ -74,6 +74,9 @@ pub enum Error {
     /// The output could not be flushed.
     #[error("writing the output: {0}")]
     Flush(#[source] std::io::Error),
+    /// A report line could not be written to standard output ([`crate::outln`]).
+    #[error("writing to standard output: {0}")]
+    Stdout(#[source] std::io::Error),
     /// An error of one row (1-based data row).
     #[error("row {row}: {source}")]
     Row {
@@ -123,6 +126,19 @@ pub enum Error {
 }
 
 impl Error {
+    /// Whether the error is, or was caused by, a write into a pipe whose reader has gone
+    /// (`curvdem … | head`): the reader chose to stop, so `main` ends quietly.
+    pub fn is_broken_pipe(&self) -> bool {
+        let mut e: Option<&(dyn std::error::Error + 'static)> = Some(self);
+        while let Some(x) = e {
+            if x.downcast_ref::<std::io::Error>().is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe) {
+                return true;
+            }
+            e = x.source();
+        }
+        false
+    }
+
     /// `self` as the error of data row `row` (1-based).
     pub fn at_row(self, row: usize) -> Self { Error::Row { row, source: Box::new(self) } }
 }

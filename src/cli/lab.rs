@@ -110,11 +110,11 @@ fn run_and_report(scene: &TriaxialScene, opt: RunOptions) -> Result<()> {
     let t0 = std::time::Instant::now();
     let rows = triaxial::run(scene, &opt)?;
     if rows.is_empty() { return Ok(()); }
-    println!("\n{}", triaxial::summary_table(&rows));
+    crate::outln!("\n{}", triaxial::summary_table(&rows))?;
     let plots = opt.out.join("plots");
     let n = figures::write_all(&[opt.out.clone()], &plots)?;
-    println!("{n} figures in {}; records, snapshots (CSV, VTK) and summary in {}", plots.display(), opt.out.display());
-    println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+    crate::outln!("{n} figures in {}; records, snapshots (CSV, VTK) and summary in {}", plots.display(), opt.out.display())?;
+    crate::outln!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64())?;
     Ok(())
 }
 
@@ -124,7 +124,7 @@ pub fn triaxial(a: TriaxialArgs) -> Result<()> {
     let scene = scene_from_args(&a)?;
     let only_model = a.only_model.as_deref().map(|m| ModelName::parse(m).map_err(|_| curvdem_lab::Error::input("--only-model", format!("`{m}`: valid is HM, LS1 or LS2")))).transpose()?;
     if a.print_scene {
-        print!("{}", scene.to_toml());
+        crate::out!("{}", scene.to_toml())?;
         return Ok(());
     }
     let out = a.out.clone().unwrap_or_else(|| PathBuf::from(format!("curvdem-{}", scene.group.name())));
@@ -143,6 +143,6 @@ pub fn demo(out: PathBuf, force: bool) -> Result<()> {
 pub fn plot(dirs: &[PathBuf], out: Option<PathBuf>) -> Result<()> {
     let out = out.unwrap_or_else(|| dirs[0].join("plots"));
     let n = figures::write_all(dirs, Path::new(&out))?;
-    println!("{n} figures written to {}", out.display());
+    crate::outln!("{n} figures written to {}", out.display())?;
     Ok(())
 }

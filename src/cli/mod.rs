@@ -12,6 +12,25 @@ pub mod eval_shape;
 pub mod eval_contact;
 
 use crate::cli::csv_eval::RowKernel;
+
+/// `println!` for the CLI's reports that returns the write's error ([`Error::Stdout`]) instead
+/// of panicking, so that a closed pipe (`curvdem … | head`) ends the command cleanly.
+#[macro_export]
+macro_rules! outln {
+    ($($arg:tt)*) => { $crate::cli::write_stdout(format_args!("{}\n", format_args!($($arg)*))) };
+}
+
+/// [`outln`] without the line end (`print!`).
+#[macro_export]
+macro_rules! out {
+    ($($arg:tt)*) => { $crate::cli::write_stdout(format_args!($($arg)*)) };
+}
+
+/// Writes `text` to standard output ([`outln`], [`out`]).
+pub fn write_stdout(text: std::fmt::Arguments<'_>) -> Result<()> {
+    use std::io::Write as _;
+    std::io::stdout().lock().write_fmt(text).map_err(Error::Stdout)
+}
 pub use crate::cli::error::{Error, Result};
 use curvdem_kernels::Method;
 

@@ -38,7 +38,7 @@ pub fn run(a: RecommendArgs) -> Result<()> {
     }
     let scene = TriaxialScene::from_toml(&text)?;
     let r = recommend(&Measurements::committed()?, &scene, q, a.tolerance)?;
-    print!("{r}");
+    crate::out!("{r}")?;
     Ok(())
 }
 

@@ -76,13 +76,13 @@ pub fn run(a: StiffnessArgs) -> Result<(), super::Error> {
         let p = (0..6).map(|k| w.wall_stress(k)).sum::<f64>() / 6.0;
         let model = w.params().model.family();
         let name = path.display().to_string();
-        println!("{name} ({model}): {} particles, {} rattlers, {} springs ({} sliding), {} DOFs ({} decoupled), free modes {}/{}, p_wall {:.1} kPa", s.particles, s.rattlers, s.springs, s.sliding, s.dofs, s.decoupled_dofs, s.free_modes[0], s.free_modes[1], p / 1e3);
-        println!("  K = {:.4e} Pa, E = {:.4e} Pa, ν = {:.4} (x {:.4}, y {:.4}), G = E/(2(1+ν)) = {:.4e} Pa", s.bulk_modulus, s.young_modulus, s.poisson, s.poisson_x, s.poisson_y, s.shear_modulus);
-        println!("  oedometric M = {:.4e} Pa, Δσ_lat/Δσ_z = {:.4}", s.constrained_modulus, s.lateral_ratio);
-        println!("  isotropic Δσ/ε per axis [{:.4e}, {:.4e}, {:.4e}] Pa; residual {:.1e}, min pivot {:.1e}, factor nnz {}, geometric/elastic {:.1e}, gauge reaction {:.1e}; {:.2} s", s.iso_axis_moduli[0], s.iso_axis_moduli[1], s.iso_axis_moduli[2], s.residual, s.min_pivot, s.factor_nnz, s.geometric_ratio, s.gauge_reaction, secs);
+        crate::outln!("{name} ({model}): {} particles, {} rattlers, {} springs ({} sliding), {} DOFs ({} decoupled), free modes {}/{}, p_wall {:.1} kPa", s.particles, s.rattlers, s.springs, s.sliding, s.dofs, s.decoupled_dofs, s.free_modes[0], s.free_modes[1], p / 1e3)?;
+        crate::outln!("  K = {:.4e} Pa, E = {:.4e} Pa, ν = {:.4} (x {:.4}, y {:.4}), G = E/(2(1+ν)) = {:.4e} Pa", s.bulk_modulus, s.young_modulus, s.poisson, s.poisson_x, s.poisson_y, s.shear_modulus)?;
+        crate::outln!("  oedometric M = {:.4e} Pa, Δσ_lat/Δσ_z = {:.4}", s.constrained_modulus, s.lateral_ratio)?;
+        crate::outln!("  isotropic Δσ/ε per axis [{:.4e}, {:.4e}, {:.4e}] Pa; residual {:.1e}, min pivot {:.1e}, factor nnz {}, geometric/elastic {:.1e}, gauge reaction {:.1e}; {:.2} s", s.iso_axis_moduli[0], s.iso_axis_moduli[1], s.iso_axis_moduli[2], s.residual, s.min_pivot, s.factor_nnz, s.geometric_ratio, s.gauge_reaction, secs)?;
         csv.push_str(&row(&name, model, p, &s));
     }
     curvdem_lab::io_util::write_atomic(&a.csv, csv.as_bytes()).map_err(curvdem_lab::Error::Write)?;
-    println!("wrote {}", a.csv.display());
+    crate::outln!("wrote {}", a.csv.display())?;
     if failed.is_empty() { Ok(()) } else { Err(super::Error::Failing { failures: failed }) }
 }

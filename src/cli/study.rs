@@ -315,9 +315,9 @@ pub fn run(c: StudyCommand) -> Result<()> {
             let t0 = std::time::Instant::now();
             let rep = dt::run(&s)?;
             for p in dt::write(&rep, &a.out)? {
-                println!("wrote {}", p.display());
+                crate::outln!("wrote {}", p.display())?;
             }
-            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            crate::outln!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64())?;
             Ok(())
         }
         StudyCommand::Solver(a) => {
@@ -339,9 +339,9 @@ pub fn run(c: StudyCommand) -> Result<()> {
             let t0 = std::time::Instant::now();
             let rows = solver::run(&s)?;
             for p in solver::write(&rows, &a.out)? {
-                println!("wrote {}", p.display());
+                crate::outln!("wrote {}", p.display())?;
             }
-            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            crate::outln!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64())?;
             Ok(())
         }
         StudyCommand::Method(a) => {
@@ -359,9 +359,9 @@ pub fn run(c: StudyCommand) -> Result<()> {
             let t0 = std::time::Instant::now();
             let rep = method::run(&s)?;
             for p in method::write(&rep, &a.out)? {
-                println!("wrote {}", p.display());
+                crate::outln!("wrote {}", p.display())?;
             }
-            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            crate::outln!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64())?;
             Ok(())
         }
         StudyCommand::Models(a) => {
@@ -381,9 +381,9 @@ pub fn run(c: StudyCommand) -> Result<()> {
                 rep.campaign = models::campaign_g1(&a.campaign, s.strain)?;
             }
             for p in models::write(&rep, &a.out)? {
-                println!("wrote {}", p.display());
+                crate::outln!("wrote {}", p.display())?;
             }
-            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            crate::outln!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64())?;
             Ok(())
         }
         StudyCommand::Stability(a) => {
@@ -404,12 +404,12 @@ pub fn run(c: StudyCommand) -> Result<()> {
             let t0 = std::time::Instant::now();
             let rep = stability::run(&s)?;
             for r in &rep.map {
-                println!("{}: failed at {}", r.failure, r.failed);
+                crate::outln!("{}: failed at {}", r.failure, r.failed)?;
             }
             for p in stability::write(&rep, &a.out)? {
-                println!("wrote {}", p.display());
+                crate::outln!("wrote {}", p.display())?;
             }
-            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            crate::outln!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64())?;
             Ok(())
         }
         StudyCommand::Scaling(a) => {
@@ -427,12 +427,12 @@ pub fn run(c: StudyCommand) -> Result<()> {
             let t0 = std::time::Instant::now();
             let rep = scaling::run(&s)?;
             for f in &rep.fits {
-                println!("{} {}: CPU per step ∝ N^{:.3} (least squares on log–log, {} points)", f.group, f.model, f.timing_exponent_step, f.points);
+                crate::outln!("{} {}: CPU per step ∝ N^{:.3} (least squares on log–log, {} points)", f.group, f.model, f.timing_exponent_step, f.points)?;
             }
             for p in scaling::write(&rep, &a.out)? {
-                println!("wrote {}", p.display());
+                crate::outln!("wrote {}", p.display())?;
             }
-            println!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64());
+            crate::outln!("wall-clock time {:.1} s", t0.elapsed().as_secs_f64())?;
             Ok(())
         }
     }
