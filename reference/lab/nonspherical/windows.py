@@ -7,7 +7,9 @@ records, the mean and the standard deviation (one record to the next) of q/p, an
 eps_v, e, Z, <fn>, zeta_s, zeta_w, A_c, A_bv, A_f, <Kn> and <ks>/<Kn>. A window the records do
 not reach is left out.
 """
-import csv, glob, math, os, sys
+import csv, math, sys
+
+from compare import specimens
 
 COLUMNS = ['ev', 'e', 'z', 'mean_fn', 'zeta_s', 'zeta_w', 'a_c', 'a_bv', 'a_f', 'mean_kn']
 
@@ -17,9 +19,7 @@ def main(argv):
     windows = [tuple(float(x) for x in w.split(':')) for w in argv[1:]] or [(0.30, 0.35), (0.35, 0.40)]
     w = csv.writer(sys.stdout)
     w.writerow(['specimen', 'window', 'records', 'qp_mean', 'qp_std'] + [c + '_mean' for c in COLUMNS] + ['ks_over_kn_mean'])
-    for f in sorted(glob.glob(os.path.join(d, '*-compression.csv'))):
-        rows = [{k: float(v) for k, v in r.items() if k != 'phase' and v != ''} for r in csv.DictReader(open(f))]
-        spec = os.path.basename(f).replace('-compression.csv', '')
+    for spec, rows in specimens(d):
         for lo, hi in windows:
             sel = [r for r in rows if lo <= r['ez'] < hi]
             if not sel or rows[-1]['ez'] < hi - 1e-6:
