@@ -3,7 +3,7 @@
 
 mod common;
 use common::{read_vectors, rel};
-use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic_unchecked, relative_curvatures_unchecked};
+use curvdem_kernels::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic_unchecked, hm_elliptic_factors_unchecked, hm_from_factors, relative_curvatures_unchecked};
 use curvdem_kernels::phys::{hertz_mindlin_elliptic, hertz_mindlin_sphere, relative_curvatures, ContactCurvatures, ElasticMaterial, HmElliptic};
 use curvdem_kernels::tol::{ACCURATE_STIFFNESS_REL, PAPER_ALPHA_ABS, SPHERE_LIMIT_REL};
 use curvdem_kernels::{Error, Method};
@@ -195,6 +195,22 @@ proptest! {
         for om in [c.omega + core::f64::consts::PI, -c.omega] {
             let (a2, b2) = relative_curvatures_unchecked(&ContactCurvatures { omega: om, ..c });
             prop_assert!(rel(a2, a) <= 1e-12 && rel(b2, b) <= 1e-9 * (a / b).max(1.0));
+        }
+    }
+
+    /// The overlap-independent factors of one contact's curvatures and materials give, at
+    /// every overlap, the checked kernel's result bit for bit: what a kept contact
+    /// (`dem::ContactReuse::factors`) relies on when its overlap changes and its curvatures do
+    /// not. Fails for a factor that depends on δ (it would match at one overlap only) or that
+    /// drops body `j`'s material (`mi ≠ mj` here).
+    #[test]
+    fn cached_factors_equal_checked_at_any_overlap(c in any_curvatures(), d in 1e-9f64..1e-5, mi in any_material(), mj in any_material()) {
+        prop_assume!({ let (a, b) = relative_curvatures_unchecked(&c); a <= 1e8 * b });
+        for method in [Method::Accurate, Method::Paper] {
+            let f = hm_elliptic_factors_unchecked(&c, &mi, &mj, method);
+            for delta in [d, 0.37 * d, 2.9 * d, 0.0] {
+                prop_assert_eq!(hertz_mindlin_elliptic(&c, delta, &mi, &mj, method).unwrap(), hm_from_factors(&f, delta));
+            }
         }
     }
 

@@ -116,7 +116,7 @@ pub fn separation_certificate(gap: f64, moved: f64) -> f64 {
 /// the curvatures the law used, the relative pose of the solve and the rates of
 /// [`reuse_rates`]. The normal is the warm start's (`WarmStart::normal_body_i`, body `i`'s
 /// frame), which the solve left at the contact normal. `Default` is "nothing to reuse".
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(Clone, Copy, Debug, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ContactReuse {
     /// `point_i − x_i` of the solve in body `i`'s frame, m.
@@ -134,6 +134,20 @@ pub struct ContactReuse {
     pub shift: f64,
     /// See `shift`.
     pub turn: f64,
+    /// The law's elliptical factors at `curvatures` (`law::PairInteraction::elliptic_factors`;
+    /// `None`: LS, or not yet computed). Not serialised: a pure function of `curvatures` and
+    /// the law, computed again on the first reuse after a restore, with the same bits.
+    #[cfg_attr(feature = "serde", serde(skip))]
+    pub factors: Option<crate::phys::HmEllipticFactors>,
+}
+
+/// Two kept contacts are equal when their solves are: `factors` is a cache of `curvatures`
+/// (a restored world has none until its first reuse, and steps the same bits).
+impl PartialEq for ContactReuse {
+    fn eq(&self, o: &Self) -> bool {
+        let ContactReuse { point_i, point_j, centre_j, turn_j, curvatures, shift, turn, factors: _ } = *self;
+        (point_i, point_j, centre_j, turn_j, curvatures, shift, turn) == (o.point_i, o.point_j, o.centre_j, o.turn_j, o.curvatures, o.shift, o.turn)
+    }
 }
 
 impl ContactReuse {

@@ -150,13 +150,13 @@ impl World {
             }
             // the sphere path reads and writes only the laws' part of the state
             let mut ps = if both_spheres { PairState { law: hist[k].law, ..PairState::default() } } else { hist[k] };
-            let (c, curvatures) = if both_spheres {
+            let (c, curvatures, factors) = if both_spheres {
                 let c = match contact_sphere_sphere(pos[i], ri, pos[j], rj) {
                     Ok(Some(c)) => c,
                     Ok(None) => continue,
                     Err(error) => return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: None }),
                 };
-                (c, None)
+                (c, None, None)
             } else {
                 'found: {
                     // bounding spheres apart: no contact (skips the dispatcher's support-function
@@ -179,11 +179,14 @@ impl World {
                             let (centre_j, turn_j) = relative_pose(a, b);
                             if r.holds(centre_j, turn_j, ps.warm.normal_body_i) {
                                 if let Some(c) = reused_contact(a, b, ps.warm.normal_body_i, r) {
+                                    // the law's factors at the kept curvatures: cached, or
+                                    // computed once after a restore
+                                    let factors = r.factors.or_else(|| law.elliptic_factors(&r.curvatures));
                                     if let Some(slot) = reuse_next.get_mut(k) {
-                                        *slot = *r;
+                                        *slot = ContactReuse { factors, ..*r };
                                     }
                                     sums.reused += 1;
-                                    break 'found (c, Some(r.curvatures));
+                                    break 'found (c, Some(r.curvatures), factors);
                                 }
                             }
                         }
@@ -216,16 +219,18 @@ impl World {
                     // `CURVATURE_CEILING_FACTOR`)
                     let raw = curv;
                     let curv = if curved { curv.regularised_with(&shape[i], &shape[j], p.curvature) } else { curv };
+                    let mut factors = None;
                     if reuse_angle > 0.0 && c.status == ContactStatus::Converged {
                         if let (Some(slot), (Some(a), Some(b)), Some((shift, turn))) = (reuse_next.get_mut(k), bodies, reuse_rates(reuse_angle, rj, &raw, &curv, c.delta)) {
                             let (centre_j, turn_j) = relative_pose(a, b);
-                            *slot = ContactReuse { point_i: a.rot.tr_mul_vec(c.point_i - pos[i]), point_j: b.rot.tr_mul_vec(c.point_j - pos[j]), centre_j, turn_j, curvatures: curv, shift, turn };
+                            factors = law.elliptic_factors(&curv);
+                            *slot = ContactReuse { point_i: a.rot.tr_mul_vec(c.point_i - pos[i]), point_j: b.rot.tr_mul_vec(c.point_j - pos[j]), centre_j, turn_j, curvatures: curv, shift, turn, factors };
                         }
                     }
                     sums.solves += 1;
                     sums.iterations += c.iterations as u64;
                     sums.fallbacks += (c.status == ContactStatus::Fallback) as u64;
-                    (c, Some(curv))
+                    (c, Some(curv), factors)
                 }
             };
             check_overlap(c.delta, size[i].min(size[j]), p.max_overlap_fraction).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
@@ -234,7 +239,7 @@ impl World {
             let aj = c.point - pos[j];
             // R* of the bounding radii (the radii of spheres)
             let r_eff = ri * rj / (ri + rj);
-            let geometry = PairGeometry { delta: c.delta, normal: nrm, r_eff, curvatures };
+            let geometry = PairGeometry { delta: c.delta, normal: nrm, r_eff, curvatures, factors };
             let v_rel = (vel[j] + omega[j].cross(aj)) - (vel[i] + omega[i].cross(ai));
             let kinematics = PairKinematics { v_rel, omega_rel: omega[j] - omega[i], mass_i: mass[i], mass_j: mass[j], dt: h };
             let cf = law.evaluate(&geometry, &kinematics, &mut ps.law);

@@ -18,7 +18,7 @@ use crate::law::tangential::{tangential_update, ContactHistory, TangentialHistor
 use crate::law::damping::viscous_normal_coefficient;
 use crate::linalg::Vec3;
 use crate::math;
-use crate::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic_unchecked, ContactCurvatures};
+use crate::phys::hertz_mindlin_elliptic::{hertz_mindlin_elliptic_unchecked, hm_elliptic_factors_unchecked, hm_from_factors, ContactCurvatures, HmEllipticFactors};
 use crate::phys::hertz_mindlin_sphere::hertz_mindlin_sphere_unchecked;
 use crate::phys::{ElasticMaterial, LinearSpring};
 use crate::Method;
@@ -184,6 +184,29 @@ impl PairLaw {
             PairLaw::LinearSpring { kn, ks } => ContactStiffness { kn_secant: kn, kn, ks },
             PairLaw::HertzMindlin { material, method, .. } => {
                 let hm = hertz_mindlin_elliptic_unchecked(curv, delta, &material, &material, method);
+                ContactStiffness { kn_secant: hm.kn_secant, kn: hm.kn, ks: hm.ks }
+            }
+        }
+    }
+
+    /// The elliptical kernel's overlap-independent factors at `curv` (HM), for a contact whose
+    /// curvatures stay as they are over several steps; `None` for LS, whose stiffness has none.
+    #[inline]
+    pub fn elliptic_factors(&self, curv: &ContactCurvatures) -> Option<HmEllipticFactors> {
+        match *self {
+            PairLaw::LinearSpring { .. } => None,
+            PairLaw::HertzMindlin { material, method, .. } => Some(hm_elliptic_factors_unchecked(curv, &material, &material, method)),
+        }
+    }
+
+    /// [`Self::curved`] from the factors [`Self::elliptic_factors`] gave for the contact's
+    /// curvatures: the same bits, without the ellipse ratio and `K, E`.
+    #[inline]
+    pub fn curved_from_factors(&self, f: &HmEllipticFactors, delta: f64) -> ContactStiffness {
+        match *self {
+            PairLaw::LinearSpring { kn, ks } => ContactStiffness { kn_secant: kn, kn, ks },
+            PairLaw::HertzMindlin { .. } => {
+                let hm = hm_from_factors(f, delta);
                 ContactStiffness { kn_secant: hm.kn_secant, kn: hm.kn, ks: hm.ks }
             }
         }

@@ -263,6 +263,10 @@ pub struct PairGeometry {
     pub r_eff: f64,
     /// Principal curvatures at a curved contact (`None`: two spheres, closed form on `r_eff`).
     pub curvatures: Option<ContactCurvatures>,
+    /// The law's elliptical factors at these `curvatures` when known
+    /// ([`PairInteraction::elliptic_factors`]: a kept contact's, whose curvatures stay as
+    /// solved); `None` computes them. Used in place of `curvatures` when given.
+    pub factors: Option<crate::phys::HmEllipticFactors>,
 }
 
 /// The motion of a particle–particle contact.
@@ -295,6 +299,11 @@ impl PairInteraction {
     #[inline]
     pub fn needs_curvatures(&self) -> bool { self.law.needs_curvatures() }
 
+    /// The elliptical stiffness's overlap-independent factors at `curv`, for
+    /// [`PairGeometry::factors`] (HM; `None` for LS).
+    #[inline]
+    pub fn elliptic_factors(&self, curv: &ContactCurvatures) -> Option<crate::phys::HmEllipticFactors> { self.law.elliptic_factors(curv) }
+
     /// The stiffest particle–particle contact the critical time step must resolve, N/m, as
     /// the running maximum from `kmax`: LS `max(kn, ks)`; HM the `kn`, `ks` of a contact
     /// between the largest and the smallest of the particle `sizes` at an overlap of
@@ -324,9 +333,10 @@ impl PairInteraction {
     /// ([`contact_force`]), EPSD2 rolling torque ([`rolling`]); updates `state`.
     #[inline(always)]
     pub fn evaluate(&self, g: &PairGeometry, k: &PairKinematics, state: &mut ContactState) -> ContactForce {
-        let stiffness = match &g.curvatures {
-            None => self.law.spheres(g.r_eff, g.delta),
-            Some(curv) => self.law.curved(curv, g.delta),
+        let stiffness = match (&g.curvatures, &g.factors) {
+            (_, Some(f)) => self.law.curved_from_factors(f, g.delta),
+            (None, None) => self.law.spheres(g.r_eff, g.delta),
+            (Some(curv), None) => self.law.curved(curv, g.delta),
         };
         let nrm = g.normal;
         let vn = nrm.dot(k.v_rel);

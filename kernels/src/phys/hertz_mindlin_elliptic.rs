@@ -232,7 +232,7 @@ pub fn hertz_mindlin_elliptic(
         Method::Paper => ellipse_ratio_paper(beta),
         Method::Accurate => ellipse_ratio_accurate(beta)?,
     };
-    let h = hm_from_ratio(&ratio, a_rel + b_rel, delta, mat_i, mat_j);
+    let h = hm_from_factors(&factors_from_ratio(&ratio, a_rel + b_rel, mat_i, mat_j), delta);
     const OVERFLOW: &str = "finite: delta/(A+B) or the stiffness overflows, reduce delta or raise the curvatures";
     for (name, v) in [("a", h.a), ("b", h.b), ("Fn", h.fn_), ("Kn", h.kn_secant), ("kn", h.kn), ("kx", h.kx), ("ky", h.ky), ("ks", h.ks)] {
         crate::phys::check_output(name, v, OVERFLOW)?;
@@ -250,37 +250,76 @@ pub fn hertz_mindlin_elliptic_unchecked(
     mat_j: &ElasticMaterial,
     method: Method,
 ) -> HmElliptic {
+    hm_from_factors(&hm_elliptic_factors_unchecked(curv, mat_i, mat_j, method), delta)
+}
+
+/// The overlap-independent factors of the elliptical stiffness at given curvatures, materials
+/// and method: every output of [`hm_from_factors`] is `δ` or `√δ` times one of them. The
+/// factors and [`hm_from_factors`] are the two halves of [`hertz_mindlin_elliptic_unchecked`]
+/// (eq. 17–25 by the same operations in the same order), so a contact whose curvatures stay as
+/// solved — a kept contact, `dem::ContactReuse` — gets the same bits from its cached factors
+/// and skips the ellipse ratio and `K, E` (≈ 400 instructions).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HmEllipticFactors {
+    /// `α = a/b`.
+    pub alpha: f64,
+    /// `E(m)`.
+    pub e: f64,
+    /// `(A + B) K α²`: the major semi-axis is `b = √(δ E / den)` (eq. 17).
+    pub den: f64,
+    /// `1/μ1 = Gi Gj/(Gi + Gj)`.
+    pub inv_mu1: f64,
+    /// `kn = 2π b (1/μ1) · kn_per_c` and likewise `kx`, `ky` (eq. 22–24).
+    pub kn_per_c: f64,
+    /// See `kn_per_c`.
+    pub kx_per_c: f64,
+    /// See `kn_per_c`.
+    pub ky_per_c: f64,
+}
+
+/// [`HmEllipticFactors`] without input checks (valid inputs as for [`hertz_mindlin_elliptic`]);
+/// the accurate method falls back to the paper fit's α if its Newton iteration ever fails.
+#[inline]
+pub fn hm_elliptic_factors_unchecked(curv: &ContactCurvatures, mat_i: &ElasticMaterial, mat_j: &ElasticMaterial, method: Method) -> HmEllipticFactors {
     let (a_rel, b_rel, beta) = relative_curvatures_beta(curv);
     let ratio = match method {
         Method::Paper => ellipse_ratio_paper(beta),
         Method::Accurate => ellipse_ratio_accurate(beta).unwrap_or_else(|_| ellipse_ratio_paper(beta)),
     };
-    hm_from_ratio(&ratio, a_rel + b_rel, delta, mat_i, mat_j)
+    factors_from_ratio(&ratio, a_rel + b_rel, mat_i, mat_j)
 }
 
-/// Eq. 17–25 from the ellipse ratio. Written so that one division waits for `K, E` (the
-/// semi-axis `b² = δE/((A+B) K m1)`), the material constants cost one division
-/// (`1/μ1 = Gi Gj/(Gi+Gj)`, `τ = μ2/μ1 = (νi Gj + νj Gi)/(Gi+Gj)`, `G* = (1/μ1)/(1 − τ)`), and
-/// the three stiffness denominators `K(1 − τ)`, `K − τD1`, `K + τD2` share one reciprocal;
-/// all are O(1) (`K ≤ 12` for β ≤ 1e8, `τ ≤ 1/2`), so their product cannot overflow.
+/// Eq. 17–25 from the ellipse ratio, the overlap-independent half. Written so that one
+/// division waits for `K, E` (the semi-axis `b² = δE/((A+B) K m1)`), the material constants
+/// cost one division (`1/μ1 = Gi Gj/(Gi+Gj)`, `τ = μ2/μ1 = (νi Gj + νj Gi)/(Gi+Gj)`,
+/// `G* = (1/μ1)/(1 − τ)`), and the three stiffness denominators `K(1 − τ)`, `K − τD1`,
+/// `K + τD2` share one reciprocal; all are O(1) (`K ≤ 12` for β ≤ 1e8, `τ ≤ 1/2`), so their
+/// product cannot overflow.
 #[inline(always)]
-fn hm_from_ratio(r: &EllipseRatio, sum_ab: f64, delta: f64, mat_i: &ElasticMaterial, mat_j: &ElasticMaterial) -> HmElliptic {
+fn factors_from_ratio(r: &EllipseRatio, sum_ab: f64, mat_i: &ElasticMaterial, mat_j: &ElasticMaterial) -> HmEllipticFactors {
     let (gi, gj) = (mat_i.shear_modulus, mat_j.shear_modulus);
     let rg = 1.0 / (gi + gj);
     let inv_mu1 = gi * (gj * rg); // 1/μ1, no overflow for any finite G
     let tau = (mat_i.poisson * gj + mat_j.poisson * gi) * rg; // μ2/μ1 ∈ [0, 1/2]
     let ke = &r.ke;
-    let b = math::sqrt(delta * ke.e / (sum_ab * ke.k * r.m1));
-    let a = r.alpha * b;
     let dn = ke.k * (1.0 - tau); // K/(G* μ1)
     let dx = ke.k - tau * ke.d1;
     let dy = ke.k + tau * ke.d2;
     let pxy = dx * dy;
     let q = 1.0 / (dn * pxy);
-    let c = 2.0 * core::f64::consts::PI * b * inv_mu1;
-    let kn = c * (pxy * q); // 2π b G*/K
-    let kx = c * (dn * dy * q); // 2π b/(μ1 K − μ2 D1)
-    let ky = c * (dn * dx * q); // 2π b/(μ1 K + μ2 D2)
+    HmEllipticFactors { alpha: r.alpha, e: ke.e, den: sum_ab * ke.k * r.m1, inv_mu1, kn_per_c: pxy * q, kx_per_c: dn * dy * q, ky_per_c: dn * dx * q }
+}
+
+/// Eq. 17–25 at overlap `delta` from the factors of [`hm_elliptic_factors_unchecked`]: one
+/// division and one `√` (`b`), then products.
+#[inline(always)]
+pub fn hm_from_factors(f: &HmEllipticFactors, delta: f64) -> HmElliptic {
+    let b = math::sqrt(delta * f.e / f.den);
+    let a = f.alpha * b;
+    let c = 2.0 * core::f64::consts::PI * b * f.inv_mu1;
+    let kn = c * f.kn_per_c; // 2π b G*/K
+    let kx = c * f.kx_per_c; // 2π b/(μ1 K − μ2 D1)
+    let ky = c * f.ky_per_c; // 2π b/(μ1 K + μ2 D2)
     let kn_secant = kn * (2.0 / 3.0);
-    HmElliptic { alpha: r.alpha, a, b, fn_: kn_secant * delta, kn_secant, kn, kx, ky, ks: 0.5 * (kx + ky) }
+    HmElliptic { alpha: f.alpha, a, b, fn_: kn_secant * delta, kn_secant, kn, kx, ky, ks: 0.5 * (kx + ky) }
 }

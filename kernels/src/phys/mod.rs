@@ -10,7 +10,7 @@ pub use hertz_mindlin_sphere::{hertz_mindlin_sphere, HmSphere};
 pub use linear_spring::LinearSpring;
 pub use material::ElasticMaterial;
 pub mod hertz_mindlin_elliptic;
-pub use hertz_mindlin_elliptic::{hertz_mindlin_elliptic, hertz_mindlin_elliptic_unchecked, relative_curvatures, ContactCurvatures, HmElliptic};
+pub use hertz_mindlin_elliptic::{hertz_mindlin_elliptic, hertz_mindlin_elliptic_unchecked, relative_curvatures, ContactCurvatures, HmElliptic, HmEllipticFactors};
 
 use crate::error::Error;
 

@@ -61,7 +61,7 @@ pub fn run(pair: &Pair, pert: Perturbation) -> Result<Chain> {
     let t = n.any_orthonormal();
     let du = c.delta * TANGENTIAL_FRACTION;
     let dt = 1.0;
-    let geometry = PairGeometry { delta: c.delta, normal: n, r_eff: r_eff(pair), curvatures: Some(law_curv) };
+    let geometry = PairGeometry { delta: c.delta, normal: n, r_eff: r_eff(pair), curvatures: Some(law_curv), factors: None };
     let kinematics = PairKinematics { v_rel: t * (du / dt), omega_rel: Vec3::ZERO, mass_i: 1.0, mass_j: 1.0, dt };
     let mut state = ContactState::default();
     let f = law.evaluate(&geometry, &kinematics, &mut state);
