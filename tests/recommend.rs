@@ -41,15 +41,17 @@ fn g1_and_g3_at_a_loose_and_a_tight_tolerance() {
 }
 
 /// The coordination number, where the dt study has no measurement: LS1 at its own step is the
-/// answer for G3 at 0.2 (largest |ΔZ| over three seeds 0.167, cost 0.55) and G1 at 0.15
-/// (0.140, 0.78); G3 at 0.15 takes kinematic contact reuse at 1e-4 rad (`method_study.csv`:
-/// 0.140, 0.71; the paper's kernels moved from 0.127 to 0.167 when the table was remade, above
-/// the tolerance). Fails if Z read q/p's column (G3 at 0.15 would then take HM at the critical
-/// step, whose q/p bound is 0.034 at 0.35).
+/// answer for G1 at 0.15 (largest |ΔZ| over three seeds 0.140, cost 0.78); G3 at 0.2 and at
+/// 0.15 takes kinematic contact reuse at 1e-4 rad (`method_study.csv`: 0.140 at 0.53, cheaper
+/// than LS1's 0.167 at 0.55 since the kept contacts keep the HM law's factors — before that,
+/// 0.71, and LS1 was G3's answer at 0.2; the paper's kernels, 0.167, are above 0.15). Fails if
+/// Z read q/p's column (G3 at 0.15 would then take HM at the critical step, whose q/p bound is
+/// 0.034 at 0.35).
 #[test]
 fn coordination_number_answers_are_the_models() {
     let (_, out, _) = recommend("g3-300.toml", &["--tolerance", "0.2", "--quantity", "z"]);
-    assert_eq!(answer(&out), "use LS1, dt = 0.200 of its critical step", "{out}");
+    assert_eq!(answer(&out), "use HM, accurate kernels, contact reuse 1e-4 rad ([solver] reuse_angle), dt = 0.200 of its critical step", "{out}");
+    assert!(out.contains("cost 0.53×"), "{out}");
     let (_, out, _) = recommend("g1-300.toml", &["--tolerance", "0.15", "--quantity", "z"]);
     assert_eq!(answer(&out), "use LS1, dt = 0.200 of its critical step", "{out}");
     let (_, out, _) = recommend("g3-300.toml", &["--tolerance", "0.15", "--quantity", "z"]);
