@@ -254,11 +254,13 @@ pub fn hertz_mindlin_elliptic_unchecked(
 }
 
 /// The overlap-independent factors of the elliptical stiffness at given curvatures, materials
-/// and method: every output of [`hm_from_factors`] is `δ` or `√δ` times one of them. The
+/// and method: every output of [`hm_from_factors`] is `√δ` (`a`, `b`, the stiffnesses) or
+/// `δ^{3/2}` (`Fn`) times a product of them. The
 /// factors and [`hm_from_factors`] are the two halves of [`hertz_mindlin_elliptic_unchecked`]
 /// (eq. 17–25 by the same operations in the same order), so a contact whose curvatures stay as
 /// solved — a kept contact, `dem::ContactReuse` — gets the same bits from its cached factors
-/// and skips the ellipse ratio and `K, E` (≈ 400 instructions).
+/// and skips the ellipse ratio and `K, E` (≈ 400 instructions). Equality with the checked
+/// kernel at any overlap from one set of factors: `kernels/tests/hm_elliptic.rs`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HmEllipticFactors {
     /// `α = a/b`.
