@@ -87,6 +87,24 @@ progress() {
   echo "final $final;${last:- no shear yet}"
 }
 
+# Projected CPU seconds left for run directory $1 with $2 CPU seconds spent and final strain
+# $3: the CPU spent per unit of shear strain so far (the preparation included, so that an
+# early estimate is high) times the strain still to go over the scene's models × loadings;
+# "?" before the first shear record.
+cpu_left() {
+  local dir=$1 cpu=$2 final=$3 n reached=0 f
+  [ -f "$dir/scene.toml" ] || { echo "?"; return 0; }
+  n=$(awk -F'[][]' '/^models *=/ {m = gsub(/"/, "", $2) / 2} /^loadings *=/ {l = gsub(/"/, "", $2) / 2} END {print m * l}' "$dir/scene.toml")
+  for f in "$dir"/*-compression.csv "$dir"/*-extension.csv "$dir"/*-constant-b.csv; do
+    [ -s "$f" ] || continue
+    reached=$(tail -n 1 "$f" | awk -F, -v r="$reached" -v fin="$final" '{e = $4 < 0 ? -$4 : $4; if (e > fin) e = fin; print r + e}')
+  done
+  awk -v c="$cpu" -v r="$reached" -v n="$n" -v f="$final" 'BEGIN {if (r <= 0 || n <= 0) print "?"; else printf "%.0f\n", c * (n * f - r) / r}'
+}
+
+# `--group G --particles N` of a run's arguments: runs alike in cost.
+kind() { echo "$1" | sed -n 's/.*--group \([^ ]*\).*--particles \([^ ]*\).*/\1-\2/p'; }
+
 unpack() {
   local name=$1 work=target/campaign/$1
   rm -rf "$work"; mkdir -p "$work"
@@ -184,17 +202,24 @@ advance_by_model() {
 
 case $cmd in
   status)
-    printf '%-16s %-12s %s\n' run cpu_s progress
+    # CPU left: projected from the run's own rate (cpu_left); for a run not started, the mean
+    # CPU of the finished runs of its group and size, or "?" when there are none
+    spent() { [ -f "$store/$1/cpu.log" ] && awk '!/^#/ {s+=$2} END{print s+0}' "$store/$1/cpu.log" || echo 0; }
+    finished() { [ -f "$store/$1/summary.csv" ] && ! ls "$store/$1"/*.ckpt.json.gz >/dev/null 2>&1; }
+    alike=$(runs | while read -r name args; do if finished "$name"; then echo "$(kind "$args") $(spent "$name")"; fi; done)
+    printf '%-18s %-10s %-12s %s\n' run cpu_s cpu_left_s progress
     runs | while read -r name args; do
       [ -n "$only" ] && [ "$name" != "$only" ] && continue
-      cpu=$( [ -f "$store/$name/cpu.log" ] && awk '!/^#/ {s+=$2} END{print s+0}' "$store/$name/cpu.log" || echo 0)
+      cpu=$(spent "$name")
+      final=$(echo "$args" | sed -n 's/.*--strain \([0-9.e+-]*\).*/\1/p'); final=${final:-0.40}
       state="not started"
+      left=$(echo "$alike" | awk -v k="$(kind "$args")" '$1 == k {s += $2; n++} END {if (n) printf "%.0f\n", s / n; else print "?"}')
       if [ -d "$store/$name" ]; then
-        d=$(mktemp -d); for f in "$store/$name"/*.csv; do [ -f "$f" ] && cp "$f" "$d/"; done
-        state=$(progress "$d" "$args"); rm -rf "$d"
-        [ -f "$store/$name/summary.csv" ] && ! ls "$store/$name"/*.ckpt.json.gz >/dev/null 2>&1 && state="finished; $state"
+        d=$(mktemp -d); for f in "$store/$name"/*.csv "$store/$name"/scene.toml; do [ -f "$f" ] && cp "$f" "$d/"; done
+        state=$(progress "$d" "$args"); left=$(cpu_left "$d" "$cpu" "$final"); rm -rf "$d"
+        if finished "$name"; then state="finished; $state"; left=0; fi
       fi
-      printf '%-16s %-12s %s\n' "$name" "$cpu" "$state"
+      printf '%-18s %-10s %-12s %s\n' "$name" "$cpu" "$left" "$state"
     done ;;
   advance)
     [ "$budget" -gt 0 ] || { echo "campaign: advance needs --budget SECONDS" >&2; exit 2; }

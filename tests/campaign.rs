@@ -24,6 +24,15 @@ fn advance_with(campaign: &Path, abort_at: Option<u64>, extra: &[&str]) -> Strin
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
+/// `campaign.sh status`'s CPU seconds spent and projected CPU seconds left for run `name`.
+fn status_cpu(campaign: &Path, name: &str) -> (f64, f64) {
+    let st = Command::new("bash").arg(root().join("scripts/campaign.sh")).arg("status").arg(campaign).output().unwrap();
+    let st = String::from_utf8_lossy(&st.stdout);
+    let row: Vec<&str> = st.lines().find(|l| l.starts_with(name)).map(|l| l.split_whitespace().collect()).unwrap_or_default();
+    let num = |k: usize| row.get(k).and_then(|c| c.parse::<f64>().ok()).unwrap_or_else(|| panic!("status column {k}: {st}"));
+    (num(1), num(2))
+}
+
 /// A one-run test campaign under a fresh temporary directory: the run `TAG-PID` with `run_args`
 /// after a scene of `checkpoint_every = 300`, and the same run done uninterrupted into
 /// `BASE/straight` as the reference. Returns (base, name, runs.txt, straight).
@@ -98,6 +107,18 @@ fn a_run_advanced_by_model_equals_one_process() {
     let store = base.join(&name);
     assert!(!store.join("summary.csv").exists(), "not finished yet");
     assert!(store.join("G1-HM-compression.ckpt.json.gz").exists());
+    // status projects the CPU left from the run's rate per unit strain over its three models
+    // (caught: one model counted, or the strain reached taken as the strain to go)
+    let (cpu, left) = status_cpu(&campaign, &name);
+    let reached: f64 = ["HM", "LS1", "LS2"]
+        .iter()
+        .filter_map(|m| std::fs::read_to_string(store.join(format!("G1-{m}-compression.csv"))).ok())
+        .filter_map(|t| t.lines().last().and_then(|l| l.split(',').nth(3)).and_then(|e| e.parse::<f64>().ok()))
+        .map(|e| e.abs().min(0.006))
+        .sum();
+    assert!(reached > 0.0 && reached < 3.0 * 0.006, "strain reached {reached}");
+    let expected = cpu * (3.0 * 0.006 - reached) / reached;
+    assert!((left - expected).abs() <= 0.5 + 1e-9 * expected, "CPU left {left} against {expected} (CPU {cpu}, strain reached {reached})");
     advance_with(&campaign, None, &by_model);
     assert!(parts_refused().is_empty(), "{:?}", parts_refused());
     for f in ["prep.csv", "G1-HM-compression.csv", "G1-LS1-compression.csv", "G1-LS2-compression.csv", "summary.csv", "manifest.json"] {
@@ -116,6 +137,7 @@ fn a_run_advanced_by_model_equals_one_process() {
     let st = String::from_utf8_lossy(&st.stdout);
     let shown: f64 = st.lines().find(|l| l.starts_with(&name)).and_then(|l| l.split_whitespace().nth(1)).and_then(|c| c.parse().ok()).unwrap_or(f64::NAN);
     assert!((shown - logged).abs() < 0.01, "status {shown} against the log's {logged}: {st}");
+    assert_eq!(status_cpu(&campaign, &name).1, 0.0, "a finished run has no CPU left: {st}");
     let _ = std::fs::remove_dir_all(&base);
     let _ = std::fs::remove_dir_all(root().join("target/campaign").join(&name));
 }
