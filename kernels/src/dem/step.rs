@@ -292,17 +292,23 @@ impl World {
         s.wall_state.begin_fresh(6 * n, &law);
         s.wall_contacts.clear();
         let dt_mass = &s.dt_mass[..];
+        let (pos, radius, is_sphere) = (&pos[..n], &radius[..n], &is_sphere[..n]);
         for i in 0..n {
+            let (x, r, sphere) = (pos[i], radius[i], is_sphere[i]);
             for (wk, w) in walls.iter_mut().enumerate() {
+                // clear of the wall, by the tests of the two paths below, before any other work
+                // of the slot: the sphere's `contact_sphere_plane` (δ = r − dist not positive),
+                // the bounding sphere of another shape (dist ≥ r; a NaN goes on to its error)
+                let dist = w.plane.normal.dot(x) - w.plane.offset;
+                if if sphere { !(r - dist > 0.0) } else { dist >= r } {
+                    continue;
+                }
                 let other = Some(Other::Wall(wk as u8));
                 let slot = 6 * i + wk;
                 // built only for a particle near the wall (not six times per particle)
                 let pose = || Pose { position: pos[i], orientation: orient[i] };
-                let c = if is_sphere[i] {
-                    contact_sphere_plane(pos[i], radius[i], &w.plane)
-                } else if w.plane.normal.dot(pos[i]) - w.plane.offset >= radius[i] {
-                    // bounding sphere clear of the wall
-                    None
+                let c = if sphere {
+                    contact_sphere_plane(x, r, &w.plane)
                 } else {
                     crate::geom::contact_plane(&shape[i], &pose(), &w.plane).map_err(|error| StepError::Kernel { step, particle: i as u32, other, error, pair: None })?
                 };
