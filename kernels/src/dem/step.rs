@@ -48,7 +48,13 @@ impl World {
         // per-contact time-step check: `k h² > m'` trips (never, when the step was forced)
         let h2 = if self.dt_forced { 0.0 } else { self.dt * self.dt };
         let mut sums = ContactSums::default();
-        self.particle_contacts(h2, &mut sums)?;
+        // a world of spheres only takes the loop without the other shapes' path (the same
+        // operations on every pair)
+        if self.is_sphere.iter().all(|&b| b) {
+            self.particle_contacts::<true>(h2, &mut sums)?;
+        } else {
+            self.particle_contacts::<false>(h2, &mut sums)?;
+        }
         let mut walls = self.walls;
         self.wall_contacts_into(&mut walls, h2, &mut sums)?;
         let (kinetic, mut work) = self.integrate()?;
@@ -105,7 +111,10 @@ impl World {
     }
 
     /// 2. Particle–particle contacts, in pair order: geometry → law → forces and torques.
-    fn particle_contacts(&mut self, h2: f64, sums: &mut ContactSums) -> Result<(), StepError> {
+    /// `ALL_SPHERES`: every particle is a sphere (the caller's test), so that every pair takes
+    /// the sphere path and the compiled loop holds no other.
+    #[inline(never)]
+    fn particle_contacts<const ALL_SPHERES: bool>(&mut self, h2: f64, sums: &mut ContactSums) -> Result<(), StepError> {
         let h = self.dt;
         let step = self.steps;
         let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, motion, nl, hist, reuse, scratch: s, .. } = self;
@@ -116,7 +125,7 @@ impl World {
         // whose pairs take the dispatcher's path and its error)
         s.prepared.clear();
         // (none at all when every particle is a sphere: no pair reaches the dispatcher's path)
-        if !is_sphere.iter().all(|&b| b) {
+        if !ALL_SPHERES {
             s.prepared.extend((0..pos.len()).map(|i| if is_sphere[i] { None } else { PreparedSuperellipsoid::new(&shape[i], &Pose { position: pos[i], orientation: orient[i] }) }));
         }
         let n = pos.len();
@@ -137,7 +146,7 @@ impl World {
             }
             let (ri, rj) = (radius[i], radius[j]);
             let other = Some(Other::Particle { j: j as u32, pair: k as u32 });
-            let both_spheres = is_sphere[i] && is_sphere[j];
+            let both_spheres = ALL_SPHERES || (is_sphere[i] && is_sphere[j]);
             if both_spheres {
                 // sphere pair apart (`contact_sphere_sphere`'s test; a non-finite centre goes on to its
                 // error):
