@@ -217,6 +217,83 @@ fn spheres_hm_rolling_frictional_walls() {
     assert_eq!(ds, STATE_GOLDEN[4], "state digest {ds:#018x}");
 }
 
+/// The digest of the kept contacts of kinematic reuse (`World::reuse_states`), every field the
+/// next step reads or a checkpoint holds (all but the `factors` cache).
+fn reuse_digest(w: &World) -> u64 {
+    let mut d = Digest::new();
+    for r in w.reuse_states() {
+        d.v(r.point_i);
+        d.v(r.point_j);
+        d.v(r.centre_j);
+        d.f(r.turn_j.w); d.f(r.turn_j.x); d.f(r.turn_j.y); d.f(r.turn_j.z);
+        let c = &r.curvatures;
+        d.f(c.rho1_i); d.f(c.rho2_i); d.f(c.rho1_j); d.f(c.rho2_j); d.f(c.omega);
+        d.f(r.shift);
+        d.f(r.turn);
+    }
+    d.word(w.reuse_states().len() as u64);
+    d.0
+}
+
+/// Superellipsoids and spheres (HM) with kinematic contact reuse at the largest angle: 4³ bodies
+/// pressed into each other by ~1e-4 semi-axes on a grid (as in `dem_contact_reuse.rs`), every
+/// fourth one a sphere of 0.93 r0 (in contact with its superellipsoid neighbours along z only,
+/// apart from the other spheres), the top wall moving down slowly. The step digest, the
+/// carried pair states and the kept contacts of every step are folded. The scene reuses
+/// contacts (asserted), and its sphere pairs take their paths with reuse on.
+#[test]
+fn mixed_hm_contact_reuse() {
+    use curvdem_kernels::geom::SolverSettings;
+    let solver = SolverSettings { reuse_angle: SolverSettings::REUSE_ANGLE_MAX, ..SolverSettings::DEFAULT };
+    let r0 = 1e-3;
+    let m = 4;
+    let pitch = Vec3::new(1.9996, 1.9196, 1.8596) * r0;
+    let params = Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.3), solver, ..Params::default() };
+    let half = Vec3::new(0.9999, 0.9599, 0.9299) * r0;
+    let lo = Vec3::splat(2.0 * r0) + pitch * 0.5 - half;
+    let hi = Vec3::splat(2.0 * r0) + pitch * (m as f64 - 0.5) + half;
+    let mut w = World::new(params, lo, hi).unwrap();
+    let mut k = 0;
+    for i in 0..m {
+        for j in 0..m {
+            for l in 0..m {
+                let c = Vec3::new((i as f64 + 0.5) * pitch.x, (j as f64 + 0.5) * pitch.y, (l as f64 + 0.5) * pitch.z) + Vec3::splat(2.0 * r0)
+                    + Vec3::new(weyl(k, 0.618_033_988_7) - 0.5, weyl(k, 0.414_213_562_3) - 0.5, weyl(k, 0.732_050_807_5) - 0.5) * (1e-4 * r0);
+                let spec = if k % 4 == 0 {
+                    ParticleSpec::sphere(0.93 * r0, c, PAPER_DENSITY).unwrap()
+                } else {
+                    let eps = 0.6 + 0.8 * weyl(k, 0.302_775_637_7);
+                    let s = Superellipsoid::new(r0, 0.96 * r0, 0.93 * r0, eps, 1.0 + 0.3 * (eps - 1.0)).unwrap();
+                    let q = Quat { w: 1.0, x: 1e-3 * (weyl(k, 0.162_277_660_2) - 0.5), y: 1e-3 * (weyl(k, 0.605_551_275_5) - 0.5), z: 1e-3 * (weyl(k, 0.872_983_346_2) - 0.5) }.try_normalize().unwrap();
+                    ParticleSpec::superellipsoid(s, c, q, PAPER_DENSITY).unwrap()
+                };
+                w.add_particle(spec).unwrap();
+                k += 1;
+            }
+        }
+    }
+    w.set_dt_fraction(0.4).unwrap();
+    w.set_wall_control(5, WallControl::Velocity(-1e-4)).unwrap();
+    let (mut d, mut ds, mut dr, mut reused, mut pc) = (Digest::new(), Digest::new(), Digest::new(), 0, 0);
+    for _ in 0..600 {
+        reused += w.step(1).unwrap().reused;
+        pc += w.contacts().len();
+        d.word(digest(&w));
+        ds.word(state_digest(&w));
+        dr.word(reuse_digest(&w));
+    }
+    assert!(reused >= 1000 && pc >= 10_000, "{reused} contacts reused, {pc} contact-steps");
+    let sphere_pairs = w.neighbour_list().pairs.iter().filter(|p| p[0] % 4 == 0 && p[1] % 4 == 0).count();
+    assert!(sphere_pairs >= 10, "{sphere_pairs} listed sphere pairs");
+    let (d, ds, dr) = (d.0, ds.0, dr.0);
+    assert_eq!([d, ds, dr], REUSE_GOLDEN, "digests {d:#018x} {ds:#018x} {dr:#018x}; {reused} reused, {pc} contact-steps");
+}
+
+/// [`mixed_hm_contact_reuse`]'s digests (step, carried pair states, kept contacts), recorded
+/// from the loop at commit acf8fa9, before the per-step fills of the pair-state and
+/// kept-contact buffers were dropped (every pair's entry written in the pair loop instead).
+const REUSE_GOLDEN: [u64; 3] = [0x2887_61fe_8b0e_3083, 0x1be9_8c2c_a018_bab2, 0x0828_9a10_c112_8e3a];
+
 /// Scenes 0 and 4 recorded from the loop at commit 5dbfcbe (before the sphere fast path and the
 /// wall states written per contact; 4 is the rolling scene); the superellipsoid scenes 1–3
 /// re-recorded with the rotation sines and contact angle of [`GOLDEN`]'s note (the same change,
