@@ -14,7 +14,7 @@ use curvdem_kernels::dem::{ParticleSpec, Params, WallControl, World, PAPER_DENSI
 use curvdem_kernels::law::{ContactLaw, WallLaw};
 use curvdem_kernels::law::{RollingResistance, TangentialHistory};
 use curvdem_kernels::phys::{ElasticMaterial, LinearSpring};
-use curvdem_kernels::shape::Superellipsoid;
+use curvdem_kernels::shape::{Shape, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
 
 /// FNV-1a over 64-bit words.
@@ -236,13 +236,11 @@ fn reuse_digest(w: &World) -> u64 {
 }
 
 /// Superellipsoids and spheres (HM) with kinematic contact reuse at the largest angle: 4³ bodies
-/// pressed into each other by ~1e-4 semi-axes on a grid (as in `dem_contact_reuse.rs`), every
-/// fourth one a sphere of 0.93 r0 (in contact with its superellipsoid neighbours along z only,
-/// apart from the other spheres), the top wall moving down slowly. The step digest, the
-/// carried pair states and the kept contacts of every step are folded. The scene reuses
-/// contacts (asserted), and its sphere pairs take their paths with reuse on.
-#[test]
-fn mixed_hm_contact_reuse() {
+/// pressed into each other by ~1e-4 semi-axes on a grid (as in `dem_contact_reuse.rs`); in the
+/// lower two layers every other column of spheres of 0.93 r0 (in contact along z with each
+/// other and with the superellipsoids above, apart across the layer), the top wall moving down
+/// slowly.
+fn pressed_mixed() -> World {
     use curvdem_kernels::geom::SolverSettings;
     let solver = SolverSettings { reuse_angle: SolverSettings::REUSE_ANGLE_MAX, ..SolverSettings::DEFAULT };
     let r0 = 1e-3;
@@ -259,7 +257,7 @@ fn mixed_hm_contact_reuse() {
             for l in 0..m {
                 let c = Vec3::new((i as f64 + 0.5) * pitch.x, (j as f64 + 0.5) * pitch.y, (l as f64 + 0.5) * pitch.z) + Vec3::splat(2.0 * r0)
                     + Vec3::new(weyl(k, 0.618_033_988_7) - 0.5, weyl(k, 0.414_213_562_3) - 0.5, weyl(k, 0.732_050_807_5) - 0.5) * (1e-4 * r0);
-                let spec = if k % 4 == 0 {
+                let spec = if sphere_at(i, j, l) {
                     ParticleSpec::sphere(0.93 * r0, c, PAPER_DENSITY).unwrap()
                 } else {
                     let eps = 0.6 + 0.8 * weyl(k, 0.302_775_637_7);
@@ -274,25 +272,69 @@ fn mixed_hm_contact_reuse() {
     }
     w.set_dt_fraction(0.4).unwrap();
     w.set_wall_control(5, WallControl::Velocity(-1e-4)).unwrap();
-    let (mut d, mut ds, mut dr, mut reused, mut pc) = (Digest::new(), Digest::new(), Digest::new(), 0, 0);
+    w
+}
+
+/// Body `(i, j, l)` of [`pressed_mixed`]'s grid is a sphere.
+fn sphere_at(i: usize, j: usize, l: usize) -> bool { l < 2 && (i + j) % 2 == 0 }
+
+/// [`pressed_mixed`] over 600 steps: the step digest, the carried pair states and the kept
+/// contacts of every step are folded. The scene reuses contacts (asserted), and its sphere
+/// pairs take their paths with reuse on.
+#[test]
+fn mixed_hm_contact_reuse() {
+    let mut w = pressed_mixed();
+    let (mut d, mut ds, mut dr, mut reused, mut pc, mut sphere_contacts) = (Digest::new(), Digest::new(), Digest::new(), 0, 0, 0);
     for _ in 0..600 {
         reused += w.step(1).unwrap().reused;
         pc += w.contacts().len();
+        let sphere = |b: u32| matches!(w.shapes()[b as usize], Shape::Sphere { .. });
+        sphere_contacts += w.contacts().iter().filter(|c| sphere(c.i) && sphere(c.j)).count();
         d.word(digest(&w));
         ds.word(state_digest(&w));
         dr.word(reuse_digest(&w));
     }
     assert!(reused >= 1000 && pc >= 10_000, "{reused} contacts reused, {pc} contact-steps");
-    let sphere_pairs = w.neighbour_list().pairs.iter().filter(|p| p[0] % 4 == 0 && p[1] % 4 == 0).count();
-    assert!(sphere_pairs >= 10, "{sphere_pairs} listed sphere pairs");
+    assert!(sphere_contacts >= 1000, "{sphere_contacts} sphere–sphere contact-steps");
     let (d, ds, dr) = (d.0, ds.0, dr.0);
     assert_eq!([d, ds, dr], REUSE_GOLDEN, "digests {d:#018x} {ds:#018x} {dr:#018x}; {reused} reused, {pc} contact-steps");
+}
+
+/// After every step, a kept contact (`shift > 0`) is only at a listed pair of two
+/// superellipsoids that is in contact at that step: the pair loop writes every pair's entry
+/// of the kept contacts (the buffer it writes is two steps old, and after a list rebuild
+/// its entries are other pairs'). [`pressed_mixed`] is pressed for 300 steps, then expanded
+/// by 10 % at once (every contact opens, the list is rebuilt and shortened) and pressed again.
+#[test]
+fn kept_contacts_only_at_touching_superellipsoid_pairs() {
+    let mut w = pressed_mixed();
+    let mut lists = Vec::new();
+    let mut kept_total = 0;
+    for step in 0..400 {
+        if step == 300 {
+            w.affine_scale(Vec3::splat(1.1)).unwrap();
+        }
+        w.step(1).unwrap();
+        lists.push(w.neighbour_list().pairs.len());
+        let touching: std::collections::HashSet<(u32, u32)> = w.contacts().iter().map(|c| (c.i, c.j)).collect();
+        for (p, r) in w.neighbour_list().pairs.iter().zip(w.reuse_states()) {
+            if r.shift > 0.0 {
+                kept_total += 1;
+                let sphere = |b: u32| matches!(w.shapes()[b as usize], Shape::Sphere { .. });
+                assert!(!sphere(p[0]) && !sphere(p[1]), "step {step}: a kept contact at pair {p:?}, with a sphere");
+                assert!(touching.contains(&(p[0], p[1])), "step {step}: a kept contact at pair {p:?}, which is apart");
+            }
+        }
+    }
+    // the scene does what the check needs: contacts kept, a shorter list after the expansion
+    assert!(kept_total >= 10_000, "{kept_total} kept contact-steps");
+    assert!(lists[301] < lists[299], "list lengths {} then {}", lists[299], lists[301]);
 }
 
 /// [`mixed_hm_contact_reuse`]'s digests (step, carried pair states, kept contacts), recorded
 /// from the loop at commit acf8fa9, before the per-step fills of the pair-state and
 /// kept-contact buffers were dropped (every pair's entry written in the pair loop instead).
-const REUSE_GOLDEN: [u64; 3] = [0x2887_61fe_8b0e_3083, 0x1be9_8c2c_a018_bab2, 0x0828_9a10_c112_8e3a];
+const REUSE_GOLDEN: [u64; 3] = [0x411c_cc6e_11d0_571c, 0x4f30_6ab5_8154_e0c7, 0xc97b_53b5_a420_49a9];
 
 /// Scenes 0 and 4 recorded from the loop at commit 5dbfcbe (before the sphere fast path and the
 /// wall states written per contact; 4 is the rolling scene); the superellipsoid scenes 1–3

@@ -79,7 +79,9 @@ impl World {
         }
     }
 
-    /// Sizes the scratch buffers: forces start from gravity, pair states and records empty.
+    /// Sizes the scratch buffers: forces start from gravity, records empty. The next pair
+    /// states and kept contacts are sized to the list and not filled: the pair loop writes
+    /// every pair's entry (a fill per step wrote each twice).
     fn prepare_step(&mut self) {
         let n = self.len();
         let World { params, mass, inertia, radius, motion, nl, reuse, scratch: s, .. } = self;
@@ -94,11 +96,9 @@ impl World {
         s.force.extend(mass.iter().map(|&m| params.gravity * m));
         s.torque.clear();
         s.torque.resize(n, Vec3::ZERO);
-        s.hist.clear();
         s.hist.resize(nl.pairs.len(), PairState::default());
         s.contacts.clear();
         // the reusable contacts (none kept when reuse is off)
-        s.reuse.clear();
         if params.solver.reuse_angle > 0.0 {
             if reuse.len() != nl.pairs.len() {
                 reuse.clear();
@@ -107,6 +107,7 @@ impl World {
             s.reuse.resize(nl.pairs.len(), ContactReuse::default());
         } else {
             reuse.clear();
+            s.reuse.clear();
         }
     }
 
@@ -154,6 +155,8 @@ impl World {
                 let d2 = (pos[j] - pos[i]).norm2();
                 let rs = ri + rj;
                 if d2 >= rs * rs && (d2 + rs).is_finite() {
+                    next[k] = PairState::default();
+                    forget(reuse_next, k);
                     continue;
                 }
             }
@@ -162,7 +165,11 @@ impl World {
             let (c, curvatures, factors) = if both_spheres {
                 let c = match contact_sphere_sphere(pos[i], ri, pos[j], rj) {
                     Ok(Some(c)) => c,
-                    Ok(None) => continue,
+                    Ok(None) => {
+                        next[k] = PairState::default();
+                        forget(reuse_next, k);
+                        continue;
+                    }
                     Err(error) => return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: None }),
                 };
                 (c, None, None)
@@ -173,12 +180,14 @@ impl World {
                     let rs = ri + rj;
                     if (pos[j] - pos[i]).norm2() >= rs * rs {
                         next[k] = PairState { law: ContactState::default(), ..ps };
+                        forget(reuse_next, k);
                         continue 'pairs;
                     }
                     // apart at the last solve by more than both have moved since: still apart
                     let moved = motion[i] + motion[j];
                     if ps.clear_until > moved {
                         next[k] = PairState { law: ContactState::default(), ..ps };
+                        forget(reuse_next, k);
                         continue 'pairs;
                     }
                     let bodies = (prepared.get(i).and_then(Option::as_ref), prepared.get(j).and_then(Option::as_ref));
@@ -217,6 +226,7 @@ impl World {
                         Ok(None) => {
                             let clear_until = separation_certificate(ps.warm.gap, moved);
                             next[k] = PairState { law: ContactState::default(), warm: ps.warm, clear_until };
+                            forget(reuse_next, k);
                             continue 'pairs;
                         }
                         Err(error) => {
@@ -229,12 +239,17 @@ impl World {
                     let raw = curv;
                     let curv = if curved { curv.regularised_with(&shape[i], &shape[j], p.curvature) } else { curv };
                     let mut factors = None;
-                    if reuse_angle > 0.0 && c.status == ContactStatus::Converged {
-                        if let (Some(slot), (Some(a), Some(b)), Some((shift, turn))) = (reuse_next.get_mut(k), bodies, reuse_rates(reuse_angle, rj, &raw, &curv, c.delta)) {
-                            let (centre_j, turn_j) = relative_pose(a, b);
-                            factors = law.elliptic_factors(&curv);
-                            *slot = ContactReuse { point_i: a.rot.tr_mul_vec(c.point_i - pos[i]), point_j: b.rot.tr_mul_vec(c.point_j - pos[j]), centre_j, turn_j, curvatures: curv, shift, turn, factors };
-                        }
+                    // with reuse on, the pair's next kept contact: this one, or nothing to reuse
+                    if let Some(slot) = reuse_next.get_mut(k) {
+                        let rates = if c.status == ContactStatus::Converged { reuse_rates(reuse_angle, rj, &raw, &curv, c.delta) } else { None };
+                        *slot = match (bodies, rates) {
+                            ((Some(a), Some(b)), Some((shift, turn))) => {
+                                let (centre_j, turn_j) = relative_pose(a, b);
+                                factors = law.elliptic_factors(&curv);
+                                ContactReuse { point_i: a.rot.tr_mul_vec(c.point_i - pos[i]), point_j: b.rot.tr_mul_vec(c.point_j - pos[j]), centre_j, turn_j, curvatures: curv, shift, turn, factors }
+                            }
+                            _ => ContactReuse::default(),
+                        };
                     }
                     sums.solves += 1;
                     sums.iterations += c.iterations as u64;
@@ -267,10 +282,9 @@ impl World {
             }
             ps.clear_until = 0.0;
             if both_spheres {
-                // the warm start and certificate of a sphere pair stay as they were
-                // (`next[k]` starts at the default: its certificate is 0 already)
-                next[k].law = ps.law;
-                next[k].warm = hist[k].warm;
+                // the warm start of a sphere pair stays as it was, its certificate 0
+                next[k] = PairState { law: ps.law, warm: hist[k].warm, clear_until: 0.0 };
+                forget(reuse_next, k);
             } else {
                 next[k] = ps;
             }
@@ -522,6 +536,15 @@ fn reused_contact(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid, normal
         return None;
     }
     Some(Contact { delta, normal, point: (point_i + point_j) * 0.5, point_i, point_j, iterations: 0, status: ContactStatus::Converged })
+}
+
+/// Pair `k` keeps no contact for reuse: its entry of the next kept contacts (empty when reuse
+/// is off) is the default, "nothing to reuse".
+#[inline(always)]
+fn forget(reuse_next: &mut [ContactReuse], k: usize) {
+    if let Some(slot) = reuse_next.get_mut(k) {
+        *slot = ContactReuse::default();
+    }
 }
 
 /// Body `j`'s centre and orientation in body `i`'s frame: `(R_iᵀ (x_j − x_i), q_i⁻¹ q_j)`.
