@@ -8,8 +8,9 @@
 //! has settled the grains turn by ~1e-6 rad per step against each other (as in the laboratory's
 //! sheared G3 specimen: 1.5e-6).
 
-use curvdem_kernels::dem::{reuse_rates, ParticleSpec, Params, World, PAPER_DENSITY};
-use curvdem_kernels::dem::WallControl;
+mod common;
+
+use curvdem_kernels::dem::{reuse_rates, Params, World};
 use curvdem_kernels::geom::{self, Pose, SolverSettings, WarmStart};
 use curvdem_kernels::law::ContactLaw;
 use curvdem_kernels::phys::ElasticMaterial;
@@ -17,41 +18,15 @@ use curvdem_kernels::shape::{ContactCurvatures, CurvatureRegularisation, Shape, 
 use curvdem_kernels::tol::{REUSE_DELTA_OF_BOUND, REUSE_NORMAL_OF_ANGLE, REUSE_SOLVE_NOISE};
 use curvdem_kernels::{Quat, Vec3};
 
-fn weyl(k: usize, a: f64) -> f64 { (k as f64 * a).fract() }
-
 const R0: f64 = 1e-3;
 /// Steps before the check: the released overlaps' rattle has decayed (local damping).
 const SETTLE: u64 = 400;
 
-/// 4³ superellipsoids on a grid of pitch 1.9996, 1.9196, 1.8596 r0 against semi-axes of 1,
-/// 0.96, 0.93 r0 (jittered by 1e-4 r0, turned by up to 5e-4 rad), the walls touching the outer
-/// grains, the top wall moving down at 1e-4 m/s; `steps` steps with `solver`.
+/// The pressed grid of superellipsoids ([`common::pressed_grid`]) after `steps` steps with
+/// `solver`.
 fn pressed(solver: SolverSettings, steps: u64) -> World {
-    let m = 4;
-    let pitch = Vec3::new(1.9996, 1.9196, 1.8596) * R0;
     let params = Params { model: ContactLaw::hertz_mindlin(ElasticMaterial::QUARTZ), solver, ..Params::default() };
-    // walls touching the outer grains (semi-axes 1, 0.96, 0.93 r0), so that the pressed
-    // packing stays together
-    let half = Vec3::new(0.9999, 0.9599, 0.9299) * R0;
-    let lo = Vec3::splat(2.0 * R0) + pitch * 0.5 - half;
-    let hi = Vec3::splat(2.0 * R0) + pitch * (m as f64 - 0.5) + half;
-    let mut w = World::new(params, lo, hi).unwrap();
-    let mut k = 0;
-    for i in 0..m {
-        for j in 0..m {
-            for l in 0..m {
-                let c = Vec3::new((i as f64 + 0.5) * pitch.x, (j as f64 + 0.5) * pitch.y, (l as f64 + 0.5) * pitch.z) + Vec3::splat(2.0 * R0)
-                    + Vec3::new(weyl(k, 0.618_033_988_7) - 0.5, weyl(k, 0.414_213_562_3) - 0.5, weyl(k, 0.732_050_807_5) - 0.5) * (1e-4 * R0);
-                let eps = 0.6 + 0.8 * weyl(k, 0.302_775_637_7);
-                let s = Superellipsoid::new(R0, 0.96 * R0, 0.93 * R0, eps, 1.0 + 0.3 * (eps - 1.0)).unwrap();
-                let q = Quat { w: 1.0, x: 1e-3 * (weyl(k, 0.162_277_660_2) - 0.5), y: 1e-3 * (weyl(k, 0.605_551_275_5) - 0.5), z: 1e-3 * (weyl(k, 0.872_983_346_2) - 0.5) }.try_normalize().unwrap();
-                w.add_particle(ParticleSpec::superellipsoid(s, c, q, PAPER_DENSITY).unwrap()).unwrap();
-                k += 1;
-            }
-        }
-    }
-    w.set_dt_fraction(0.4).unwrap();
-    w.set_wall_control(5, WallControl::Velocity(-1e-4)).unwrap();
+    let mut w = common::pressed_grid(params, R0, |_, _, _| None);
     w.step(steps).unwrap();
     w
 }

@@ -10,6 +10,8 @@
 //! state, warm start, separation certificate) and every particle–wall slot's state
 //! (`STATE_GOLDEN`, recorded from the loop before the sphere fast path, commit 5dbfcbe).
 
+mod common;
+
 use curvdem_kernels::dem::{ParticleSpec, Params, WallControl, World, PAPER_DENSITY};
 use curvdem_kernels::law::{ContactLaw, WallLaw};
 use curvdem_kernels::law::{RollingResistance, TangentialHistory};
@@ -243,36 +245,9 @@ fn reuse_digest(w: &World) -> u64 {
 fn pressed_mixed() -> World {
     use curvdem_kernels::geom::SolverSettings;
     let solver = SolverSettings { reuse_angle: SolverSettings::REUSE_ANGLE_MAX, ..SolverSettings::DEFAULT };
-    let r0 = 1e-3;
-    let m = 4;
-    let pitch = Vec3::new(1.9996, 1.9196, 1.8596) * r0;
     let params = Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.3), solver, ..Params::default() };
-    let half = Vec3::new(0.9999, 0.9599, 0.9299) * r0;
-    let lo = Vec3::splat(2.0 * r0) + pitch * 0.5 - half;
-    let hi = Vec3::splat(2.0 * r0) + pitch * (m as f64 - 0.5) + half;
-    let mut w = World::new(params, lo, hi).unwrap();
-    let mut k = 0;
-    for i in 0..m {
-        for j in 0..m {
-            for l in 0..m {
-                let c = Vec3::new((i as f64 + 0.5) * pitch.x, (j as f64 + 0.5) * pitch.y, (l as f64 + 0.5) * pitch.z) + Vec3::splat(2.0 * r0)
-                    + Vec3::new(weyl(k, 0.618_033_988_7) - 0.5, weyl(k, 0.414_213_562_3) - 0.5, weyl(k, 0.732_050_807_5) - 0.5) * (1e-4 * r0);
-                let spec = if sphere_at(i, j, l) {
-                    ParticleSpec::sphere(0.93 * r0, c, PAPER_DENSITY).unwrap()
-                } else {
-                    let eps = 0.6 + 0.8 * weyl(k, 0.302_775_637_7);
-                    let s = Superellipsoid::new(r0, 0.96 * r0, 0.93 * r0, eps, 1.0 + 0.3 * (eps - 1.0)).unwrap();
-                    let q = Quat { w: 1.0, x: 1e-3 * (weyl(k, 0.162_277_660_2) - 0.5), y: 1e-3 * (weyl(k, 0.605_551_275_5) - 0.5), z: 1e-3 * (weyl(k, 0.872_983_346_2) - 0.5) }.try_normalize().unwrap();
-                    ParticleSpec::superellipsoid(s, c, q, PAPER_DENSITY).unwrap()
-                };
-                w.add_particle(spec).unwrap();
-                k += 1;
-            }
-        }
-    }
-    w.set_dt_fraction(0.4).unwrap();
-    w.set_wall_control(5, WallControl::Velocity(-1e-4)).unwrap();
-    w
+    let r0 = 1e-3;
+    common::pressed_grid(params, r0, |i, j, l| sphere_at(i, j, l).then_some(0.93 * r0))
 }
 
 /// Body `(i, j, l)` of [`pressed_mixed`]'s grid is a sphere.
