@@ -155,6 +155,14 @@ fn kept_contacts_resume_bit_for_bit() {
     let negative: World = serde_json::from_value(v).unwrap();
     let e = negative.validate_restored().unwrap_err();
     assert_eq!((e.field, e.index), ("reuse", Some(0)));
+    // an entry with shift 0 holds nothing: one that keeps a contact's fields with it is
+    // refused (the step tells kept contacts by `shift > 0` and would carry the stale fields on)
+    let k = straight.reuse_states().iter().position(|r| r.shift > 0.0).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    v["reuse"][k]["shift"] = serde_json::json!(0.0);
+    let stale: World = serde_json::from_value(v).unwrap();
+    let e = stale.validate_restored().unwrap_err();
+    assert_eq!((e.field, e.index), ("reuse", Some(k)), "{e}");
 }
 
 /// Off, the world's serialised form has no `reuse` field (checkpoints read and write as before

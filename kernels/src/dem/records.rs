@@ -151,6 +151,17 @@ impl PartialEq for ContactReuse {
 }
 
 impl ContactReuse {
+    /// True when every field holds the bits of the default, "nothing to reuse" (`factors`, a
+    /// cache, aside). The step keeps every entry with `shift` 0 so (a restore checks it), and
+    /// so tells an entry that holds a contact by `shift > 0` alone.
+    pub fn holds_nothing(&self) -> bool { self.bits() == ContactReuse::default().bits() }
+
+    /// The bits of every field but `factors`.
+    fn bits(&self) -> [u64; 20] {
+        let (c, q) = (&self.curvatures, self.turn_j);
+        [self.point_i.x, self.point_i.y, self.point_i.z, self.point_j.x, self.point_j.y, self.point_j.z, self.centre_j.x, self.centre_j.y, self.centre_j.z, q.w, q.x, q.y, q.z, c.rho1_i, c.rho2_i, c.rho1_j, c.rho2_j, c.omega, self.shift, self.turn].map(f64::to_bits)
+    }
+
     /// True when the relative pose `(centre_j, turn_j)` (body `j`'s centre and orientation in
     /// body `i`'s frame now) is within the reuse bound of this solve's: with `u` the translation's
     /// part ⊥ the solve's normal `normal_body_i` (the part along it changes the overlap, not the

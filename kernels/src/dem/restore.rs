@@ -218,6 +218,9 @@ impl World {
             if !(finite && r.shift >= 0.0 && r.shift.is_finite() && r.turn >= 0.0 && r.turn.is_finite()) {
                 return Err(err("reuse", Some(k), Error::invalid("shift", r.shift, "finite, >= 0 (with a finite turn >= 0 and finite points, pose and curvatures)")));
             }
+            if !(r.shift > 0.0 || r.holds_nothing()) {
+                return Err(err("reuse", Some(k), Error::invalid("shift", r.shift, "> 0, or 0 with every field of the entry 0 (nothing to reuse)")));
+            }
         }
         self.wall_state.validate(6 * n).map_err(|(field, index, e)| err(field, index, e))?;
         if self.active > nl.pairs.len() {

@@ -6,6 +6,7 @@
 //! leaves the last good state in place.
 
 use alloc::boxed::Box;
+use alloc::vec::Vec;
 
 use crate::error::Error;
 use crate::geom::{contact_sphere_plane, contact_sphere_sphere, Contact, ContactStatus, CurvatureFrame, Pose, PreparedSuperellipsoid};
@@ -98,17 +99,16 @@ impl World {
         s.torque.resize(n, Vec3::ZERO);
         s.hist.resize(nl.pairs.len(), PairState::default());
         s.contacts.clear();
-        // the reusable contacts (none kept when reuse is off)
+        // the reusable contacts (none kept when reuse is off) and the step's changes to them
         if params.solver.reuse_angle > 0.0 {
             if reuse.len() != nl.pairs.len() {
                 reuse.clear();
                 reuse.resize(nl.pairs.len(), ContactReuse::default());
             }
-            s.reuse.resize(nl.pairs.len(), ContactReuse::default());
         } else {
             reuse.clear();
-            s.reuse.clear();
         }
+        s.reuse_changes.clear();
     }
 
     /// 2. Particle–particle contacts, in pair order: geometry → law → forces and torques.
@@ -137,8 +137,9 @@ impl World {
         let (force, torque) = (&mut s.force[..n], &mut s.torque[..n]);
         let np = nl.pairs.len();
         let (hist, next) = (&hist[..np], &mut s.hist[..np]);
-        // the reusable contacts, at the pair count when reuse is on (`prepare_step`), else empty
-        let (reuse, reuse_next) = (&reuse[..], &mut s.reuse[..]);
+        // the reusable contacts, at the pair count when reuse is on (`prepare_step`), else
+        // empty; the step records its changes to them, applied at the commit
+        let (reuse, reuse_next) = (&reuse[..], &mut s.reuse_changes);
         'pairs: for (k, pr) in nl.pairs.iter().enumerate() {
             let (i, j) = (pr[0] as usize, pr[1] as usize);
             if i >= n || j >= n {
@@ -156,7 +157,7 @@ impl World {
                 let rs = ri + rj;
                 if d2 >= rs * rs && (d2 + rs).is_finite() {
                     next[k] = PairState::default();
-                    forget(reuse_next, k);
+                    forget(reuse, reuse_next, k);
                     continue;
                 }
             }
@@ -167,7 +168,7 @@ impl World {
                     Ok(Some(c)) => c,
                     Ok(None) => {
                         next[k] = PairState::default();
-                        forget(reuse_next, k);
+                        forget(reuse, reuse_next, k);
                         continue;
                     }
                     Err(error) => return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: None }),
@@ -180,14 +181,14 @@ impl World {
                     let rs = ri + rj;
                     if (pos[j] - pos[i]).norm2() >= rs * rs {
                         next[k] = PairState { law: ContactState::default(), ..ps };
-                        forget(reuse_next, k);
+                        forget(reuse, reuse_next, k);
                         continue 'pairs;
                     }
                     // apart at the last solve by more than both have moved since: still apart
                     let moved = motion[i] + motion[j];
                     if ps.clear_until > moved {
                         next[k] = PairState { law: ContactState::default(), ..ps };
-                        forget(reuse_next, k);
+                        forget(reuse, reuse_next, k);
                         continue 'pairs;
                     }
                     let bodies = (prepared.get(i).and_then(Option::as_ref), prepared.get(j).and_then(Option::as_ref));
@@ -200,8 +201,8 @@ impl World {
                                     // the law's factors at the kept curvatures: cached, or
                                     // computed once after a restore
                                     let factors = r.factors.or_else(|| law.elliptic_factors(&r.curvatures));
-                                    if let Some(slot) = reuse_next.get_mut(k) {
-                                        *slot = ContactReuse { factors, ..*r };
+                                    if r.factors.is_none() && factors.is_some() {
+                                        reuse_next.push((k as u32, ContactReuse { factors, ..*r }));
                                     }
                                     sums.reused += 1;
                                     break 'found (c, Some(r.curvatures), factors);
@@ -226,7 +227,7 @@ impl World {
                         Ok(None) => {
                             let clear_until = separation_certificate(ps.warm.gap, moved);
                             next[k] = PairState { law: ContactState::default(), warm: ps.warm, clear_until };
-                            forget(reuse_next, k);
+                            forget(reuse, reuse_next, k);
                             continue 'pairs;
                         }
                         Err(error) => {
@@ -240,9 +241,9 @@ impl World {
                     let curv = if curved { curv.regularised_with(&shape[i], &shape[j], p.curvature) } else { curv };
                     let mut factors = None;
                     // with reuse on, the pair's next kept contact: this one, or nothing to reuse
-                    if let Some(slot) = reuse_next.get_mut(k) {
+                    if !reuse.is_empty() {
                         let rates = if c.status == ContactStatus::Converged { reuse_rates(reuse_angle, rj, &raw, &curv, c.delta) } else { None };
-                        *slot = match (bodies, rates) {
+                        let kept = match (bodies, rates) {
                             ((Some(a), Some(b)), Some((shift, turn))) => {
                                 let (centre_j, turn_j) = relative_pose(a, b);
                                 factors = law.elliptic_factors(&curv);
@@ -250,6 +251,8 @@ impl World {
                             }
                             _ => ContactReuse::default(),
                         };
+                        // (every solve: its entry replaces whatever the pair kept)
+                        reuse_next.push((k as u32, kept));
                     }
                     sums.solves += 1;
                     sums.iterations += c.iterations as u64;
@@ -284,7 +287,7 @@ impl World {
             if both_spheres {
                 // the warm start of a sphere pair stays as it was, its certificate 0
                 next[k] = PairState { law: ps.law, warm: hist[k].warm, clear_until: 0.0 };
-                forget(reuse_next, k);
+                forget(reuse, reuse_next, k);
             } else {
                 next[k] = ps;
             }
@@ -502,7 +505,9 @@ impl World {
         core::mem::swap(&mut self.angmom, &mut s.angmom);
         core::mem::swap(&mut self.motion, &mut s.motion);
         core::mem::swap(&mut self.hist, &mut s.hist);
-        core::mem::swap(&mut self.reuse, &mut s.reuse);
+        for (k, r) in s.reuse_changes.drain(..) {
+            self.reuse[k as usize] = r;
+        }
         core::mem::swap(&mut self.wall_state, &mut s.wall_state);
         self.walls = walls;
         if self.params.record_contacts {
@@ -538,12 +543,13 @@ fn reused_contact(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid, normal
     Some(Contact { delta, normal, point: (point_i + point_j) * 0.5, point_i, point_j, iterations: 0, status: ContactStatus::Converged })
 }
 
-/// Pair `k` keeps no contact for reuse: its entry of the next kept contacts (empty when reuse
-/// is off) is the default, "nothing to reuse".
+/// Pair `k` keeps no contact for reuse: its kept contact (none when reuse is off) becomes the
+/// default, "nothing to reuse" — a change only when it holds one (`shift > 0`; an entry with
+/// `shift` 0 is the default, see [`ContactReuse::holds_nothing`]).
 #[inline(always)]
-fn forget(reuse_next: &mut [ContactReuse], k: usize) {
-    if let Some(slot) = reuse_next.get_mut(k) {
-        *slot = ContactReuse::default();
+fn forget(reuse: &[ContactReuse], changes: &mut Vec<(u32, ContactReuse)>, k: usize) {
+    if reuse.get(k).is_some_and(|r| r.shift > 0.0) {
+        changes.push((k as u32, ContactReuse::default()));
     }
 }
 

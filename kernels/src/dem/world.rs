@@ -82,7 +82,10 @@ pub(super) struct Scratch {
     pub(super) torque: Vec<Vec3>,
     pub(super) hist: Vec<PairState>,
     pub(super) hist_swap: Vec<PairState>,
-    pub(super) reuse: Vec<ContactReuse>,
+    /// The step's changes to the kept contacts, `(pair, entry)` in pair order, applied at the
+    /// commit: most entries carry over unchanged, so the kept contacts are not copied into a
+    /// second buffer every step (see `particle_contacts`).
+    pub(super) reuse_changes: Vec<(u32, ContactReuse)>,
     pub(super) wall_state: WallStates,
     pub(super) contacts: Vec<ContactRecord>,
     pub(super) wall_contacts: Vec<WallContactRecord>,
@@ -377,7 +380,7 @@ impl World {
             + cap(&self.inertia) + cap(&self.pos) + cap(&self.vel) + cap(&self.omega) + cap(&self.orient)
             + cap(&self.angmom) + cap(&self.motion) + cap(&self.nl.pairs) + cap(&self.nl.ref_pos)
             + cap(&self.hist) + cap(&self.reuse) + ws(&self.wall_state) + cap(&self.contacts) + cap(&self.wall_contacts)
-            + cap(&s.force) + cap(&s.torque) + cap(&s.hist) + cap(&s.hist_swap) + cap(&s.reuse) + ws(&s.wall_state)
+            + cap(&s.force) + cap(&s.torque) + cap(&s.hist) + cap(&s.hist_swap) + cap(&s.reuse_changes) + ws(&s.wall_state)
             + cap(&s.contacts) + cap(&s.wall_contacts) + cap(&s.dt_mass) + cap(&s.pos) + cap(&s.vel)
             + cap(&s.omega) + cap(&s.orient) + cap(&s.angmom) + cap(&s.motion) + cap(&s.prepared)
     }
