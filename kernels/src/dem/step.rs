@@ -127,7 +127,12 @@ impl World {
         s.prepared.clear();
         // (none at all when every particle is a sphere: no pair reaches the dispatcher's path)
         if !ALL_SPHERES {
-            s.prepared.extend((0..pos.len()).map(|i| if is_sphere[i] { None } else { PreparedSuperellipsoid::new(&shape[i], &Pose { position: pos[i], orientation: orient[i] }) }));
+            // the shapes' constants once: shapes never change, a particle added resizes
+            if s.prepared_shapes.len() != pos.len() {
+                s.prepared_shapes.clear();
+                s.prepared_shapes.extend((0..pos.len()).map(|i| if is_sphere[i] { None } else { PreparedSuperellipsoid::of_shape(&shape[i]) }));
+            }
+            s.prepared.extend(s.prepared_shapes.iter().zip(pos.iter().zip(orient.iter())).map(|(b, (&position, &orientation))| b.as_ref().and_then(|b| b.at(&Pose { position, orientation }))));
         }
         let n = pos.len();
         // every per-particle slice at the particle count, the pair lists at the pair count: one

@@ -100,6 +100,9 @@ pub(super) struct Scratch {
     pub(super) motion: Vec<f64>,
     /// Per particle, its prepared superellipsoid of this step (see `particle_contacts`).
     pub(super) prepared: Vec<Option<crate::geom::PreparedSuperellipsoid>>,
+    /// Per particle, its superellipsoid's constants at the identity pose, from which
+    /// `prepared` is posed each step (built when the particle count changes).
+    pub(super) prepared_shapes: Vec<Option<crate::geom::PreparedSuperellipsoid>>,
 }
 
 /// Scratch buffers carry no state between steps: they never make two worlds differ.
@@ -382,7 +385,7 @@ impl World {
             + cap(&self.hist) + cap(&self.reuse) + ws(&self.wall_state) + cap(&self.contacts) + cap(&self.wall_contacts)
             + cap(&s.force) + cap(&s.torque) + cap(&s.hist) + cap(&s.hist_swap) + cap(&s.reuse_changes) + ws(&s.wall_state)
             + cap(&s.contacts) + cap(&s.wall_contacts) + cap(&s.dt_mass) + cap(&s.pos) + cap(&s.vel)
-            + cap(&s.omega) + cap(&s.orient) + cap(&s.angmom) + cap(&s.motion) + cap(&s.prepared)
+            + cap(&s.omega) + cap(&s.orient) + cap(&s.angmom) + cap(&s.motion) + cap(&s.prepared) + cap(&s.prepared_shapes)
     }
 
     /// Sets every particle's velocity and angular velocity to zero (the paper's energy

@@ -7,7 +7,7 @@ use crate::geom::common_normal::SolverSettings;
 use crate::geom::contact_convex::{contact_convex_plane, contact_convex_with, contact_superellipsoids, contact_superellipsoids_curvatures};
 use crate::geom::curvature::{curvature_frame, curvature_from_tensor};
 use crate::geom::{contact_capsule_capsule, contact_capsule_plane, contact_sphere_plane, contact_sphere_sphere, Contact, Plane, Pose, WarmStart};
-use crate::linalg::{Mat3, Vec3};
+use crate::linalg::{Mat3, Quat, Vec3};
 use crate::shape::superellipsoid_posed::EqualEpsForm;
 use crate::shape::{each_shape, ContactCurvatures, CurvatureFrame, Shape, Superellipsoid};
 use crate::tol;
@@ -197,6 +197,24 @@ impl PreparedSuperellipsoid {
             return None;
         }
         Some(Self::of_valid(s, pose))
+    }
+
+    /// `shape`'s constants at the identity pose (for [`Self::at`]), or `None` when `shape` is
+    /// not a superellipsoid or fails [`validate_shape`].
+    #[inline]
+    pub fn of_shape(shape: &Shape) -> Option<Self> {
+        let Shape::Superellipsoid(s) = shape else { return None };
+        validate_shape(shape).ok()?;
+        Some(Self::of_valid(s, &Pose { position: Vec3::ZERO, orientation: Quat::IDENTITY }))
+    }
+
+    /// This body's shape at `pose`: [`Self::new`] of the same shape and `pose`, bit for bit,
+    /// without computing the shape's constants again (`None` when `pose` fails
+    /// [`validate_pose`]).
+    #[inline(always)]
+    pub fn at(&self, pose: &Pose) -> Option<Self> {
+        validate_pose(pose, "pose.position", "pose.orientation").ok()?;
+        Some(PreparedSuperellipsoid { pose: *pose, rot: pose.orientation.to_mat3(), ..*self })
     }
 
     /// The prepared body of a shape and pose already validated.
