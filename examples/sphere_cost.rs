@@ -21,7 +21,9 @@
 //!
 //! Measured 2026-12-24 on the shared 2-core machine (load 8–10), curvdem / LIGGGHTS per
 //! particle-step: 1.23–1.40 at N = 5184 (1000 steps, four runs), 1.19 at 50 653 (200 steps);
-//! the table row and the run before the sphere fast path are in README's Speed section.
+//! after the pair buffers were written once per pair 0.79 and 0.85 (N = 5184, two runs), and
+//! 1.15 on 2026-12-25 (one run, a campaign part on the other core): the ratio moves with the
+//! load by more than the changes. The table rows are in README's Speed section.
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;

@@ -81,8 +81,9 @@ impl World {
     }
 
     /// Sizes the scratch buffers: forces start from gravity, records empty. The next pair
-    /// states and kept contacts are sized to the list and not filled: the pair loop writes
-    /// every pair's entry (a fill per step wrote each twice).
+    /// states are sized to the list and not filled: the pair loop writes every pair's entry
+    /// (a fill per step wrote each twice). The kept contacts stay in one buffer (at the
+    /// list's length with reuse on, else empty); the loop records its changes to them.
     fn prepare_step(&mut self) {
         let n = self.len();
         let World { params, mass, inertia, radius, motion, nl, reuse, scratch: s, .. } = self;
