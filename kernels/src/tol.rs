@@ -114,6 +114,14 @@ pub const CONTACT_MAX_RADIUS_REL: f64 = 1e12;
 /// unnormalised input.
 pub const POSE_QUAT_NORM: f64 = 1e-9;
 
+/// Margin of the two regions of `Superellipsoid::contains_point` that decide a point without
+/// the powers: points beyond `1 + m` on an axis are outside and points within `1 − m` of the
+/// inner sphere or octahedron inside by at least `m` in `f`, while the floating-point `f`
+/// errs by a few 1e-16 (libm's `pow` within an ulp, the nested power's exponent ≤ 5 in the
+/// paper's range): 1e-6 leaves a factor > 1e8, and the points between (a shell of relative
+/// thickness 2e-6 about each region's edge) go to `f` itself, so the answer is unchanged.
+pub const CONTAINS_MARGIN: f64 = 1e-6;
+
 /// Contact curvatures: a surface point is treated as umbilic (ρI direction undefined, ω
 /// reported as 0) when `ρI − ρII ≤` this times ρI. At that level the ω term of eq. 14
 /// changes F_ρ by less than 1e-10.

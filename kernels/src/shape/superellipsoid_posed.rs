@@ -108,7 +108,7 @@ impl ConvexShape for Superellipsoid {
     fn volume(&self) -> f64 { Superellipsoid::volume(self) }
     fn inertia_per_density(&self) -> Vec3 { Superellipsoid::inertia_per_density(self) }
     fn equivalent_diameter(&self) -> f64 { Superellipsoid::equivalent_diameter(self) }
-    fn contains(&self, p: Vec3) -> bool { self.implicit(p) <= 0.0 }
+    fn contains(&self, p: Vec3) -> bool { self.contains_point(p) }
     fn bounding_radius(&self) -> f64 { Superellipsoid::bounding_radius(self) }
     fn aabb_half_extents(&self, q: Quat) -> Vec3 { Superellipsoid::aabb_half_extents(self, q) }
     #[inline]

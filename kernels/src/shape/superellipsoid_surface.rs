@@ -140,6 +140,32 @@ impl Superellipsoid {
         math::powf(ip.u, self.eps1 / self.eps2) + math::powf(abs(ip.q.z), 2.0 / self.eps2) - 1.0
     }
 
+    /// `F(p) ≤ 0` ([`Self::implicit`]), the same answer for every `p`, without the powers
+    /// where two regions decide it (ε1, ε2 ≤ 2, not an ellipsoid; `X = x/rx`, ...):
+    /// `max(|X|, |Y|, |Z|) > 1 + m` is outside (one term of `f` is then `≥ (1 + m)^(2/ε2)`),
+    /// and `X² + Y² + Z² ≤ 1 − m` (ε1, ε2 ≤ 1: `f` is at most `(X² + Y² + Z²)^(1/ε2)`, by
+    /// `a^q + b^q ≤ (a + b)^q` for `q ≥ 1`) or else `|X| + |Y| + |Z| ≤ 1 − m` (the hull of
+    /// the six vertices, inside the convex body; `f` homogeneous of degree `2/ε2 ≥ 1`) is
+    /// inside. The margin `m` = [`crate::tol::CONTAINS_MARGIN`] (1e-6) keeps both tests
+    /// clear of `F`'s rounding (a few 1e-16), so that the floating-point `F` agrees; points
+    /// between go to `F`. Checked against `implicit(p) <= 0.0` on random shapes and points
+    /// near the surface, the regions' edges and the axes (`shape::superellipsoid` tests).
+    #[inline]
+    pub fn contains_point(&self, p: Vec3) -> bool {
+        if !self.is_ellipsoid() && self.eps1 <= 2.0 && self.eps2 <= 2.0 {
+            let m = crate::tol::CONTAINS_MARGIN;
+            let (x, y, z) = (abs(p.x / self.rx), abs(p.y / self.ry), abs(p.z / self.rz));
+            if x > 1.0 + m || y > 1.0 + m || z > 1.0 + m {
+                return false;
+            }
+            let inner = if self.eps1 <= 1.0 && self.eps2 <= 1.0 { x * x + y * y + z * z } else { x + y + z };
+            if inner <= 1.0 - m {
+                return true;
+            }
+        }
+        self.implicit(p) <= 0.0
+    }
+
     /// The better-scaled inside–outside function `G(p) = f(p)^(ε2/2) − 1`, homogeneous of
     /// degree one plus a constant: `G(p) = |p| / |p_s| − 1` with `p_s` the surface point on the
     /// ray through `p`. Same zero set and normal direction as [`Self::implicit`].
@@ -311,6 +337,76 @@ impl Superellipsoid {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `contains_point` gives `implicit(p) <= 0.0` for every point: random shapes over
+    /// 0.1 ≤ ε ≤ 2 (both sides of ε = 1, where the inner region changes) and points on random
+    /// rays at the surface (±1e-12 to ±0.1 in `f`), at the inner regions' edges (±1e-9 about
+    /// `1 − m`) and on the axes about `1 + m`; each region decides some of them and the rest
+    /// reach `f`. Catches the inner sphere used for ε > 1 (it leaves the body there) and an
+    /// outer test without its margin's sign.
+    #[test]
+    fn contains_point_is_the_implicit_test() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let m = crate::tol::CONTAINS_MARGIN;
+        let mut decided = [0usize; 3]; // outside by the box, inside by the inner region, by f
+        for _ in 0..400 {
+            let eps = |u: f64| [0.1 + 0.8 * u, 0.999, 1.0, 1.001, 1.0 + 0.99 * u, 2.0][(u * 6.0) as usize % 6];
+            let (e1, e2) = (eps(uniform()), eps(uniform()));
+            let s = Superellipsoid { rx: 0.5 + uniform(), ry: 0.5 + uniform(), rz: 0.5 + uniform(), eps1: e1, eps2: e2 };
+            for _ in 0..50 {
+                let d = Vec3::new(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5);
+                let d = d * (1.0 / d.norm());
+                let q = Vec3::new(d.x / s.rx, d.y / s.ry, d.z / s.rz);
+                let f = s.implicit(d) + 1.0;
+                let (sphere, octahedron) = (q.norm(), abs(q.x) + abs(q.y) + abs(q.z));
+                let mut radii = std::vec::Vec::new();
+                // about the surface: f(t d) = t^(2/ε2) f(d)
+                let surface = f.powf(-0.5 * e2);
+                for k in [0.0, 1e-12, -1e-12, 1e-7, -1e-7, 1e-6, -1e-6, 2e-6, -2e-6, 1e-3, -1e-3, 0.1, -0.1] {
+                    radii.push(surface * (1.0 + k));
+                }
+                // about the inner regions' edges (both regions, whichever the shape uses)
+                for edge in [(1.0 - m).sqrt() / sphere, (1.0 - m) / octahedron] {
+                    for k in [0.0, 1e-9, -1e-9] {
+                        radii.push(edge * (1.0 + k));
+                    }
+                }
+                for t in radii {
+                    let p = d * t;
+                    let (got, want) = (s.contains_point(p), s.implicit(p) <= 0.0);
+                    assert_eq!(got, want, "eps {e1} {e2}, point {p:?}: contains_point {got}, implicit {}", s.implicit(p));
+                }
+            }
+            // on the axes, about the outer test's 1 + m
+            for axis in 0..3 {
+                for k in [0.0, 1e-9, -1e-9, 2e-6, -2e-6] {
+                    let r = [s.rx, s.ry, s.rz][axis] * (1.0 + m) * (1.0 + k);
+                    let p = [Vec3::new(r, 0.0, 0.0), Vec3::new(0.0, r, 0.0), Vec3::new(0.0, 0.0, r)][axis];
+                    assert_eq!(s.contains_point(p), s.implicit(p) <= 0.0, "eps {e1} {e2}, axis point {p:?}");
+                }
+            }
+            // which test decides, over points spread through the bounding box
+            for _ in 0..50 {
+                let p = Vec3::new((2.0 * uniform() - 1.0) * s.rx, (2.0 * uniform() - 1.0) * s.ry, (2.0 * uniform() - 1.0) * s.rz) * 1.2;
+                let q = Vec3::new(abs(p.x / s.rx), abs(p.y / s.ry), abs(p.z / s.rz));
+                let inner = if e1 <= 1.0 && e2 <= 1.0 { q.norm2() } else { q.x + q.y + q.z };
+                decided[if q.x.max(q.y).max(q.z) > 1.0 + m { 0 } else if inner <= 1.0 - m { 1 } else { 2 }] += 1;
+                assert_eq!(s.contains_point(p), s.implicit(p) <= 0.0);
+            }
+        }
+        assert!(decided.iter().all(|&n| n > 1000), "each test decides some points: {decided:?}");
+        // non-finite points: outside, as `implicit`'s NaN or infinity says
+        let s = Superellipsoid { rx: 1.0, ry: 1.0, rz: 1.0, eps1: 0.5, eps2: 0.5 };
+        for p in [Vec3::new(f64::NAN, 0.0, 0.0), Vec3::new(f64::NAN, 2.0, 0.0), Vec3::new(f64::INFINITY, 0.0, 0.0)] {
+            assert_eq!(s.contains_point(p), s.implicit(p) <= 0.0, "{p:?}");
+        }
+    }
 
     /// Distance in ulps of two positive finite doubles.
     fn ulps(a: f64, b: f64) -> f64 { (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs() as f64 }
