@@ -356,8 +356,12 @@ mod tests {
         let m = crate::tol::CONTAINS_MARGIN;
         let mut decided = [0usize; 3]; // outside by the box, inside by the inner region, by f
         for _ in 0..400 {
-            let eps = |u: f64| [0.1 + 0.8 * u, 0.999, 1.0, 1.001, 1.0 + 0.99 * u, 2.0][(u * 6.0) as usize % 6];
-            let (e1, e2) = (eps(uniform()), eps(uniform()));
+            // each exponent: uniform on [0.1, 1] or [1, 2], or at 1 ± 1e-3, 1 or 2
+            let mut eps = || {
+                let (pick, u) = (uniform(), uniform());
+                [0.1 + 0.9 * u, 0.999, 1.0, 1.001, 1.0 + u, 2.0][(pick * 6.0) as usize % 6]
+            };
+            let (e1, e2) = (eps(), eps());
             let s = Superellipsoid { rx: 0.5 + uniform(), ry: 0.5 + uniform(), rz: 0.5 + uniform(), eps1: e1, eps2: e2 };
             for _ in 0..50 {
                 let d = Vec3::new(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5);
