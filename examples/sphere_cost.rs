@@ -1,5 +1,5 @@
 //! Sphere loop cost, curvdem against LIGGGHTS on the same random packing and scene:
-//! `sphere_cost N STEPS [DIR]`.
+//! `sphere_cost N STEPS [DIR] [REPEATS]`.
 //!
 //! The packing: a jittered grid of ≈ N quartz spheres (radii uniform in [0.8, 1] · 0.3 mm, the
 //! paper's scaled density) compressed in curvdem (HM, μ = 0.1, frictionless walls, local
@@ -12,12 +12,15 @@
 //! rebuild at half the skin in both). The scene is written as `DIR/scene_N.json` so that
 //! `dem_profile DIR/scene_N.json - STEPS` steps exactly it (old and new builds: same digest).
 //!
-//! Timed: curvdem's thread CPU over STEPS steps after 10 warm-up steps; LIGGGHTS' process CPU
-//! (user + system of the child, `/proc/self/stat`) of a deck running 10 + STEPS steps minus
-//! that of the same deck running 10 steps (start-up, reading and the warm-up cancel), one
-//! process on one core. Printed: CPU ns per particle-step of each, their ratio, the contact
-//! counts at the end, and curvdem's heap per particle (particles, pairs with their states,
-//! contact records, wall states, scratch), against LIGGGHTS' own "Memory usage per processor".
+//! Timed, REPEATS times (default 3), each time curvdem then LIGGGHTS: curvdem's thread CPU
+//! over STEPS steps after 10 warm-up steps; LIGGGHTS' process CPU (user + system of the child,
+//! `/proc/self/stat`) of a deck running 10 + STEPS steps minus that of the same deck running
+//! 10 steps (start-up, reading and the warm-up cancel), one process on one core. Printed: the
+//! median CPU ns per particle-step of each, the median of the pairs' ratios with their range
+//! and each pair (the machine's load moves a single run by more than a change to the loop
+//! does; the two runs of a pair share a load), the contact counts at the end, and curvdem's
+//! heap per particle (particles, pairs with their states, contact records, wall states,
+//! scratch), against LIGGGHTS' own "Memory usage per processor".
 //!
 //! Measured 2026-12-24 on the shared 2-core machine (load 8–10), curvdem / LIGGGHTS per
 //! particle-step: 1.23–1.40 at N = 5184 (1000 steps, four runs), 1.19 at 50 653 (200 steps);
@@ -47,30 +50,60 @@ fn main() {
     let n: usize = a.get(1).and_then(|s| s.parse().ok()).unwrap_or(5000);
     let steps: u64 = a.get(2).and_then(|s| s.parse().ok()).unwrap_or(1000);
     let dir = PathBuf::from(a.get(3).map_or("target/sphere_cost", |s| s));
+    let repeats: usize = match a.get(4).map(|s| s.parse::<usize>()) {
+        None => 3,
+        Some(Ok(r)) if r >= 1 => r,
+        _ => {
+            eprintln!("REPEATS: a whole number >= 1 (the curvdem/LIGGGHTS pairs of runs)");
+            std::process::exit(2);
+        }
+    };
     std::fs::create_dir_all(&dir).expect("output directory");
     let packing = packing(n, &dir);
     let scene = scene(&packing);
     curvdem_lab::checkpoint::save(&scene, &dir.join(format!("scene_{n}.json"))).expect("scene");
     let n = scene.len();
-    let mut w = scene.clone();
-    w.step(10).expect("warm-up");
-    let c0 = thread_cpu_ns();
-    let st = w.step(steps).expect("timed steps");
-    let cpu = (thread_cpu_ns() - c0) as f64 * 1e-9;
-    let ns_c = cpu * 1e9 / (n as f64 * steps as f64);
+    // curvdem and LIGGGHTS one after the other, REPEATS times: each pair of runs sees about the
+    // same load, and the spread of the ratios shows how much the load moved it
+    let mut runs = Vec::new();
+    let mut last = None;
+    for _ in 0..repeats {
+        let mut w = scene.clone();
+        w.step(10).expect("warm-up");
+        let c0 = thread_cpu_ns();
+        let st = w.step(steps).expect("timed steps");
+        let cpu = (thread_cpu_ns() - c0) as f64 * 1e-9;
+        let ns_c = cpu * 1e9 / (n as f64 * steps as f64);
+        let (lig_cpu, lig_contacts, lig_mem) = liggghts(&scene, &dir, steps);
+        let ns_l = lig_cpu * 1e9 / (n as f64 * steps as f64);
+        runs.push((ns_c, ns_l));
+        last = Some((w, st, lig_contacts, lig_mem));
+    }
+    let (w, st, lig_contacts, lig_mem) = last.expect("REPEATS >= 1");
     let heap = w.heap_bytes() as f64 / n as f64;
-    let (lig_cpu, lig_contacts, lig_mem) = liggghts(&scene, &dir, steps);
-    let ns_l = lig_cpu * 1e9 / (n as f64 * steps as f64);
+    let mut ratios: Vec<f64> = runs.iter().map(|(c, l)| c / l).collect();
+    ratios.sort_by(f64::total_cmp);
+    let median = |v: &[f64]| if v.len() % 2 == 1 { v[v.len() / 2] } else { 0.5 * (v[v.len() / 2 - 1] + v[v.len() / 2]) };
+    let mut ns_c: Vec<f64> = runs.iter().map(|r| r.0).collect();
+    let mut ns_l: Vec<f64> = runs.iter().map(|r| r.1).collect();
+    ns_c.sort_by(f64::total_cmp);
+    ns_l.sort_by(f64::total_cmp);
+    let each: Vec<String> = runs.iter().map(|(c, l)| format!("{:.1}/{:.1} = {:.3}", c, l, c / l)).collect();
     println!(
-        "N = {n}, {steps} steps, dt = {:.3e} s; curvdem: Z = {:.2}, {} contacts, {:.0} contact-steps per particle-step, {:.1} listed pairs per contact, {ns_c:.1} ns CPU per particle-step, heap {heap:.0} B per particle ({}); LIGGGHTS: {lig_contacts} contacts, {ns_l:.1} ns CPU per particle-step, {:.0} B per particle (its \"Memory usage per processor\"); curvdem / LIGGGHTS = {:.3}",
+        "N = {n}, {steps} steps, dt = {:.3e} s; curvdem: Z = {:.2}, {} contacts, {:.0} contact-steps per particle-step, {:.1} listed pairs per contact, {:.1} ns CPU per particle-step (median of {repeats}), heap {heap:.0} B per particle ({}); LIGGGHTS: {lig_contacts} contacts, {:.1} ns CPU per particle-step (median), {:.0} B per particle (its \"Memory usage per processor\"); curvdem / LIGGGHTS = {:.3} (median of {repeats} interleaved pairs, range {:.3}–{:.3}; each pair curvdem/LIGGGHTS ns: {})",
         scene.dt(),
         curvdem_kernels::measure::coordination_number(&w),
         w.contacts().len(),
         st.contact_steps as f64 / st.particle_steps as f64,
         w.neighbour_list().pairs.len() as f64 / w.contacts().len().max(1) as f64,
+        median(&ns_c),
         heap_breakdown(&w),
+        median(&ns_l),
         lig_mem * 1048576.0 / n as f64,
-        ns_c / ns_l
+        median(&ratios),
+        ratios[0],
+        ratios[ratios.len() - 1],
+        each.join(", ")
     );
 }
 

@@ -27,7 +27,7 @@
 # the resume starts from the last checkpoint and truncates records written after it — and
 # packs it back: checkpoints replaced, not accumulated. A finished run keeps its records,
 # summary and final snapshot; its checkpoints are deleted. CPU seconds per advance are appended
-# to NAME/cpu.log.
+# to NAME/cpu.log, with the wall seconds and the build's git commit.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -47,6 +47,8 @@ while [ $# -gt 0 ]; do
 done
 store=$(dirname "$campaign")
 bin=${CURVDEM:-$root/target/release/curvdem}
+# the build's git commit, as `curvdem --version` prints it ("unknown" for a binary that does not)
+build_of() { "$bin" --version 2>/dev/null | sed -n 's/.*(git \(.*\))$/\1/p' | grep . || echo unknown; }
 
 runs() { grep -v '^\s*#' "$campaign" | grep -v '^\s*$'; }
 
@@ -196,7 +198,7 @@ advance_by_model() {
   fi
   local cpu; cpu=$(cat "$work".*.time 2>/dev/null | awk 'NF==2 {s+=$1+$2} END{printf "%.2f", s+0}')
   pack "$name"
-  echo "$(date -u +%FT%TZ) $cpu $(( $(date +%s) - start ))" >> "$store/$name/cpu.log"
+  echo "$(date -u +%FT%TZ) $cpu $(( $(date +%s) - start )) $(build_of)" >> "$store/$name/cpu.log"
   echo "campaign: $name: $(progress "$work" "$args"); CPU $cpu s (by model)"
 }
 
@@ -252,7 +254,7 @@ case $cmd in
         /usr/bin/time -f "%U %S" -o "target/campaign/$name.time" timeout -s TERM -k 30 "$budget" nice -n 10 "$bin" triaxial $args --out "target/campaign/$name" $resume --quiet > "target/campaign/$name.log" 2>&1 || true
         cpu=$(awk 'END{print $1+$2}' "target/campaign/$name.time" 2>/dev/null || echo 0)
         pack "$name"
-        echo "$(date -u +%FT%TZ) $cpu $(( $(date +%s) - start ))" >> "$store/$name/cpu.log"
+        echo "$(date -u +%FT%TZ) $cpu $(( $(date +%s) - start )) $(build_of)" >> "$store/$name/cpu.log"
         echo "campaign: $name: $(progress "target/campaign/$name" "$args"); CPU $cpu s"
       ) &
       running=$((running + 1))

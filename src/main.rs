@@ -4,7 +4,7 @@ use clap::{Parser, Subcommand};
 use curvdem::cli;
 
 #[derive(Parser)]
-#[command(name = "curvdem", version, about = "DEM with curvature-related (Hertz–Mindlin) contact models")]
+#[command(name = "curvdem", version = curvdem_lab::checkpoint::CODE_VERSION, about = "DEM with curvature-related (Hertz–Mindlin) contact models")]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -24,6 +24,21 @@ fn advance_with(campaign: &Path, abort_at: Option<u64>, extra: &[&str]) -> Strin
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
+/// Every advance line of `cpu.log` (not a `#` note) ends with the git commit of the build that
+/// advanced it: the commit of `curvdem --version` (the version the run's manifest records).
+/// Caught: a line without it, a line with "unknown" or another build's commit.
+fn assert_builds_logged(log: &str, store: &Path) {
+    let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(store.join("manifest.json")).unwrap()).unwrap();
+    let version = manifest["version"].as_str().unwrap();
+    let commit = version.split("(git ").nth(1).and_then(|c| c.strip_suffix(')')).unwrap_or_else(|| panic!("manifest version {version}"));
+    let printed = Command::new(env!("CARGO_BIN_EXE_curvdem")).arg("--version").output().unwrap();
+    let printed = String::from_utf8_lossy(&printed.stdout);
+    assert!(printed.trim().ends_with(&format!("(git {commit})")), "curvdem --version {printed:?} against the manifest's {version}");
+    for l in log.lines().filter(|l| !l.starts_with('#')) {
+        assert_eq!(l.split(' ').nth(3), Some(commit), "cpu.log line without the build's commit {commit}: {l:?}");
+    }
+}
+
 /// `campaign.sh status`'s CPU seconds spent and projected CPU seconds left for run `name`.
 fn status_cpu(campaign: &Path, name: &str) -> (f64, f64) {
     let st = Command::new("bash").arg(root().join("scripts/campaign.sh")).arg("status").arg(campaign).output().unwrap();
@@ -129,6 +144,7 @@ fn a_run_advanced_by_model_equals_one_process() {
     assert!(!std::fs::read_dir(&store).unwrap().any(|e| e.unwrap().file_name().to_string_lossy().ends_with(".ckpt.json.gz")), "finished: no checkpoint");
     let log = std::fs::read_to_string(store.join("cpu.log")).unwrap();
     assert_eq!(log.lines().count(), 2, "{log}");
+    assert_builds_logged(&log, &store);
     assert!(log.lines().all(|l| l.split(' ').nth(1).and_then(|c| c.parse::<f64>().ok()).is_some_and(|c| c > 0.0)), "{log}");
     // status sums the advances' CPU seconds; a note line (`#`) is not one, whatever its words
     let logged: f64 = log.lines().map(|l| l.split(' ').nth(1).unwrap().parse::<f64>().unwrap()).sum();
@@ -181,6 +197,7 @@ fn stop_during_advance(tag: &str, extra: &[&str]) {
     assert!(!store.join("summary.csv").exists(), "stopped before the end");
     let log = std::fs::read_to_string(store.join("cpu.log")).unwrap();
     assert_eq!(log.lines().count(), 1, "{log}");
+    assert_builds_logged(&log, &store);
     let cpu: f64 = log.split(' ').nth(1).and_then(|c| c.parse().ok()).unwrap_or(0.0);
     assert!(cpu > 0.0, "CPU seconds of the stopped parts logged: {log}");
     let _ = std::fs::remove_dir_all(&base);

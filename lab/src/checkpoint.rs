@@ -79,8 +79,12 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
 }
 
 /// The code version: the package version and the git commit it was built from ("unknown"
-/// outside a git checkout).
-pub fn code_version() -> String { format!("{} (git {})", env!("CARGO_PKG_VERSION"), env!("CURVDEM_GIT_COMMIT")) }
+/// outside a git checkout, "-dirty" after it when the tree had changes); also `curvdem
+/// --version`.
+pub const CODE_VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (git ", env!("CURVDEM_GIT_COMMIT"), ")");
+
+/// [`CODE_VERSION`], owned.
+pub fn code_version() -> String { CODE_VERSION.to_string() }
 
 /// The effective inputs of a run, their hash and the code version.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
