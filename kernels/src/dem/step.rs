@@ -4,6 +4,9 @@
 //! the integration, the walls' motion, the energy watchdog and the commit. Each stage is one
 //! function below; the step writes only scratch buffers until the commit, so a tripped step
 //! leaves the last good state in place.
+//!
+//! The stages are out of line (`#[inline(never)]`, one call each per step), so that a profile
+//! names each: `valgrind --tool=callgrind --toggle-collect='*World*integrate*'` etc.
 
 use alloc::boxed::Box;
 use alloc::vec::Vec;
@@ -67,6 +70,7 @@ impl World {
     }
 
     /// 1. Rebuilds the Verlet list when a particle moved more than half the skin.
+    #[inline(never)]
     fn refresh_neighbour_list(&mut self) {
         if self.nl.ref_pos.is_empty() && !self.pos.is_empty() {
             let rmax = self.radius.iter().cloned().fold(0.0, f64::max);
@@ -84,6 +88,7 @@ impl World {
     /// states are sized to the list and not filled: the pair loop writes every pair's entry
     /// (a fill per step wrote each twice). The kept contacts stay in one buffer (at the
     /// list's length with reuse on, else empty); the loop records its changes to them.
+    #[inline(never)]
     fn prepare_step(&mut self) {
         let n = self.len();
         let World { params, mass, inertia, radius, motion, nl, reuse, scratch: s, .. } = self;
@@ -309,6 +314,7 @@ impl World {
     /// 3. Particle–wall contacts, in (particle, wall) order, into the walls of the next state
     /// (`walls`: their force, stiffness and contact count): geometry → law → forces and
     /// torques.
+    #[inline(never)]
     fn wall_contacts_into(&mut self, walls: &mut [Wall; 6], h2: f64, sums: &mut ContactSums) -> Result<(), StepError> {
         let n = self.len();
         let h = self.dt;
@@ -390,6 +396,7 @@ impl World {
     /// 4. Cundall local damping, then leapfrog into the scratch state (slices of equal, known
     /// length: no bounds checks in the loop). Returns the new kinetic energy and the work of
     /// gravity, J.
+    #[inline(never)]
     fn integrate(&mut self) -> Result<(f64, f64), StepError> {
         let n = self.len();
         let h = self.dt;
@@ -502,6 +509,7 @@ impl World {
     }
 
     /// Makes the scratch state the world's.
+    #[inline(never)]
     fn commit(&mut self, walls: [Wall; 6], sums: ContactSums, budget: f64) {
         let s = &mut self.scratch;
         core::mem::swap(&mut self.pos, &mut s.pos);
