@@ -5,8 +5,9 @@
 //! function below; the step writes only scratch buffers until the commit, so a tripped step
 //! leaves the last good state in place.
 //!
-//! The stages are out of line (`#[inline(never)]`, one call each per step), so that a profile
-//! names each: `valgrind --tool=callgrind --toggle-collect='*World*integrate*'` etc.
+//! The stages but the two small ones (the walls' motion, the watchdog) are out of line
+//! (`#[inline(never)]`, one call each per step), so that a profile names each:
+//! `valgrind --tool=callgrind --toggle-collect='*World*integrate*'` etc.
 
 use alloc::boxed::Box;
 use alloc::vec::Vec;
