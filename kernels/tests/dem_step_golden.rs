@@ -337,3 +337,31 @@ const STATE_GOLDEN: [u64; 5] = [0x9049_7500_6492_85b8, 0x7ad8_17c6_2b4a_9a30, 0x
 /// 3.5e-17 m, 5.5e-13, 2.2e-12; scene 2 (LS) bit-identical at the end (its digest, which folds
 /// every step, differs); the spheres (0) unchanged.
 const GOLDEN: [u64; 4] = [0x7694_9937_87c9_d0cc, 0x1e2c_9929_cda8_a9ea, 0x5d80_5dfb_58ff_a66a, 0x5896_a7b9_305a_5ff3];
+
+/// A call of `n` steps leaves what `n` calls of one step leave (the records are written on a
+/// call's last step only, the step they show): state, walls, energies and records by
+/// [`digest`], the carried state by [`state_digest`], for the frictional sphere scene and the
+/// mixed one, in calls of 37 and 1, 50, 13. Caught: records written on the call's first step
+/// (stale by the rest of the call), or on no step.
+#[test]
+fn a_call_of_many_steps_records_its_last_step() {
+    let scenes = [
+        (Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.3), history: TangentialHistory::Displacement, ..Params::default() }, (|_| true) as fn(usize) -> bool),
+        (Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.5), ..Params::default() }, (|k| k % 3 == 0) as fn(usize) -> bool),
+    ];
+    for (p, sphere) in scenes {
+        let mut single = scene(p, 3, sphere);
+        single.affine_scale(Vec3::splat(SQUEEZE)).unwrap();
+        single.set_dt_fraction(0.4).unwrap();
+        let mut calls = single.clone();
+        for n in [37, 1, 50, 13] {
+            for _ in 0..n {
+                single.step(1).unwrap();
+            }
+            calls.step(n).unwrap();
+            assert!(!calls.contacts().is_empty() && !calls.wall_contacts().is_empty(), "{} particle, {} wall contacts", calls.contacts().len(), calls.wall_contacts().len());
+            assert_eq!(digest(&calls), digest(&single), "after a call of {n} steps");
+            assert_eq!(state_digest(&calls), state_digest(&single));
+        }
+    }
+}

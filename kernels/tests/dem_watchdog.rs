@@ -50,6 +50,13 @@ fn overlap_trip_names_both_particles_and_keeps_the_last_good_state() {
     assert_eq!(w.contacts(), last.contacts());
     let msg = err.to_string();
     assert!(msg.contains("particle 0") && msg.contains("particle 1") && msg.contains("overlap"), "{msg}");
+    // in one call of many steps the same trip keeps the same state; the records, written on a
+    // call's last step only, are empty (the last good step was not the call's last)
+    let mut one_call = two(1.0, Params { model: ContactLaw::LinearSpring(LinearSpring::LS2), ..Params::default() });
+    one_call.set_dt_fraction(0.1).unwrap();
+    assert!(matches!(one_call.step(u64::MAX), Err(StepError::Watchdog { trip: Trip::Overlap { .. }, .. })));
+    assert_eq!((one_call.steps(), one_call.positions(), one_call.velocities()), (last.steps(), last.positions(), last.velocities()));
+    assert!(one_call.contacts().is_empty() && !last.contacts().is_empty(), "{} records", one_call.contacts().len());
 }
 
 /// `set_max_overlap_fraction` changes the check alone: a pair pressed together, its limit

@@ -58,7 +58,8 @@ pub struct Params {
     pub energy_blowup_factor: f64,
     /// Servo constants.
     pub servo: ServoParams,
-    /// Record the list of active contacts every step (needed by the measures).
+    /// Record the list of active contacts (needed by the measures): on the last step of each
+    /// [`World::step`] call, the step the records show.
     pub record_contacts: bool,
 }
 

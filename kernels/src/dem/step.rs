@@ -46,8 +46,9 @@ struct ContactSums {
 
 impl World {
     /// One step; returns the contact solver's counts of the step (solves that found a
-    /// contact, their iterations, fallbacks, contacts reused without a solve).
-    pub(super) fn step_once(&mut self) -> Result<[u64; 4], StepError> {
+    /// contact, their iterations, fallbacks, contacts reused without a solve). `record`:
+    /// write the contact records (else the world's are emptied at the commit).
+    pub(super) fn step_once(&mut self, record: bool) -> Result<[u64; 4], StepError> {
         self.refresh_neighbour_list();
         self.prepare_step();
         // per-contact time-step check: `k h² > m'` trips (never, when the step was forced)
@@ -56,17 +57,17 @@ impl World {
         // a world of spheres only takes the loop without the other shapes' path (the same
         // operations on every pair)
         if self.is_sphere.iter().all(|&b| b) {
-            self.particle_contacts::<true>(h2, &mut sums)?;
+            self.particle_contacts::<true>(h2, record, &mut sums)?;
         } else {
-            self.particle_contacts::<false>(h2, &mut sums)?;
+            self.particle_contacts::<false>(h2, record, &mut sums)?;
         }
         let mut walls = self.walls;
-        self.wall_contacts_into(&mut walls, h2, &mut sums)?;
+        self.wall_contacts_into(&mut walls, h2, record, &mut sums)?;
         let (kinetic, mut work) = self.integrate()?;
         work += self.move_walls(&mut walls)?;
         let budget = self.energy_watchdog(kinetic, sums.elastic_energy, work)?;
         let counts = [sums.solves, sums.iterations, sums.fallbacks, sums.reused];
-        self.commit(walls, sums, budget);
+        self.commit(walls, sums, budget, record);
         Ok(counts)
     }
 
@@ -122,7 +123,7 @@ impl World {
     /// `ALL_SPHERES`: every particle is a sphere (the caller's test), so that every pair takes
     /// the sphere path and the compiled loop holds no other.
     #[inline(never)]
-    fn particle_contacts<const ALL_SPHERES: bool>(&mut self, h2: f64, sums: &mut ContactSums) -> Result<(), StepError> {
+    fn particle_contacts<const ALL_SPHERES: bool>(&mut self, h2: f64, record: bool, sums: &mut ContactSums) -> Result<(), StepError> {
         let h = self.dt;
         let step = self.steps;
         let World { params: p, pos, vel, omega, orient, shape, is_sphere, radius, size, mass, motion, nl, hist, reuse, scratch: s, .. } = self;
@@ -304,7 +305,7 @@ impl World {
                 next[k] = ps;
             }
             sums.active += 1;
-            if p.record_contacts {
+            if record {
                 let k = &cf.stiffness;
                 s.contacts.push(ContactRecord { i: i as u32, j: j as u32, delta: c.delta, normal: nrm, point: c.point, branch: pos[j] - pos[i], fn_: cf.fn_elastic, fs: cf.fs, kn_secant: k.kn_secant, ks: k.ks, sliding: cf.sliding });
             }
@@ -316,7 +317,7 @@ impl World {
     /// (`walls`: their force, stiffness and contact count): geometry → law → forces and
     /// torques.
     #[inline(never)]
-    fn wall_contacts_into(&mut self, walls: &mut [Wall; 6], h2: f64, sums: &mut ContactSums) -> Result<(), StepError> {
+    fn wall_contacts_into(&mut self, walls: &mut [Wall; 6], h2: f64, record: bool, sums: &mut ContactSums) -> Result<(), StepError> {
         let n = self.len();
         let h = self.dt;
         let step = self.steps;
@@ -385,7 +386,7 @@ impl World {
                     sums.wall_kmax = sums.wall_kmax.max(k);
                 }
                 check_time_step(&cf.stiffness, h2, dt_mass[i]).map_err(|trip| StepError::Watchdog { step, trip, particle: i as u32, other })?;
-                if p.record_contacts {
+                if record {
                     let k = &cf.stiffness;
                     s.wall_contacts.push(WallContactRecord { particle: i as u32, wall: wk as u8, delta: c.delta, point, fn_: cf.fn_total, fn_elastic: cf.fn_elastic, fs: cf.fs, kn_secant: k.kn_secant, ks: k.ks, sliding: cf.sliding });
                 }
@@ -511,7 +512,7 @@ impl World {
 
     /// Makes the scratch state the world's.
     #[inline(never)]
-    fn commit(&mut self, walls: [Wall; 6], sums: ContactSums, budget: f64) {
+    fn commit(&mut self, walls: [Wall; 6], sums: ContactSums, budget: f64, record: bool) {
         let s = &mut self.scratch;
         core::mem::swap(&mut self.pos, &mut s.pos);
         core::mem::swap(&mut self.vel, &mut s.vel);
@@ -525,7 +526,7 @@ impl World {
         }
         core::mem::swap(&mut self.wall_state, &mut s.wall_state);
         self.walls = walls;
-        if self.params.record_contacts {
+        if record {
             core::mem::swap(&mut self.contacts, &mut s.contacts);
             core::mem::swap(&mut self.wall_contacts, &mut s.wall_contacts);
         } else {

@@ -342,7 +342,7 @@ impl World {
     /// Particle sizes used by the overlap watchdog (radius, or smallest semi-axis), m.
     pub fn sizes(&self) -> &[f64] { &self.size }
     /// Active particle–particle contacts of the last step, in `(i, j)` order (empty unless
-    /// `record_contacts`).
+    /// `record_contacts`; see [`World::step`]).
     pub fn contacts(&self) -> &[ContactRecord] { &self.contacts }
     /// Active particle–wall contacts of the last step, in (particle, wall) order (empty unless
     /// `record_contacts`): the forces the step applied.
@@ -452,14 +452,19 @@ impl World {
     // ---------------------------------------------------------------- stepping
 
     /// Advances `n` steps, stopping at the first failure (the state before the failing step
-    /// is kept). Returns the cost counters.
+    /// is kept). Returns the cost counters. With `record_contacts`, the contact records are
+    /// written on the call's last step only, the one [`World::contacts`] shows after it (after
+    /// a failure at a later step than the first, they are empty).
     pub fn step(&mut self, n: u64) -> Result<StepStats, StepError> {
         if !(self.dt > 0.0) {
             return Err(StepError::Kernel { step: self.steps, particle: 0, other: None, error: Error::invalid("dt", self.dt, "set a time step first: 0 < dt"), pair: None });
         }
         let mut st = StepStats::default();
-        for _ in 0..n {
-            let [solves, iterations, fallbacks, reused] = self.step_once()?;
+        for k in 0..n {
+            // the records of a step are read only after the call (each step replaces them):
+            // only its last step writes them
+            let record = self.params.record_contacts && k + 1 == n;
+            let [solves, iterations, fallbacks, reused] = self.step_once(record)?;
             st.solves += solves;
             st.reused += reused;
             st.solver_iterations += iterations;

@@ -13,7 +13,7 @@ use crate::linalg::Vec3;
 /// `c_j − r_j n`; the contact point is their midpoint. Cost of the checks: two compares on
 /// the overlap path (`|c_j − c_i|² = 0`, `r_i + r_j = ∞`, both on values already computed),
 /// one finiteness test on the separated path.
-#[inline]
+#[inline(always)]
 pub fn contact_sphere_sphere(c_i: Vec3, r_i: f64, c_j: Vec3, r_j: f64) -> Result<Option<Contact>, Error> {
     let d = c_j - c_i;
     let dist2 = d.norm2();
