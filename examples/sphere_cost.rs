@@ -26,7 +26,10 @@
 //! particle-step: 1.23–1.40 at N = 5184 (1000 steps, four runs), 1.19 at 50 653 (200 steps);
 //! after the pair buffers were written once per pair 0.79 and 0.85 (N = 5184, two runs), and
 //! 1.15 on 2026-12-25 (one run, a campaign part on the other core): the ratio moves with the
-//! load by more than the changes. The table rows are in README's Speed section.
+//! load by more than the changes. With the records written on a call's last step only, 0.976
+//! (median of three pairs, range 0.608–0.995, a campaign part on the other core; curvdem 1 887
+//! instructions per particle-step, LIGGGHTS 2 137 by callgrind). The table rows are in README's
+//! Speed section.
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
