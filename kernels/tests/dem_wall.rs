@@ -450,3 +450,41 @@ fn ellipsoid_on_hm_wall_matches_the_elliptical_hertz_reference() {
         assert!(rel(ks, ks_ref) <= ELLIPSOID_WALL_REL, "ks {ks}");
     }
 }
+
+// ---------------------------------------------------------------- walls off the box's axes
+
+/// Round-off of a linear wall's `kn δ` through the step (`δ = r − (n·x − o)` from a centre
+/// at ~3 mm: a few ulps of 3e-3 in 1e-5, ≈ 1e-13 relative).
+const TILTED_WALL_REL: f64 = 1e-11;
+
+/// A restored world whose x-min wall is tilted off its box axis (a unit normal the
+/// checkpoint's validation accepts) is stepped against its own plane: the step's distance
+/// test uses `±x_a − o` only for the box's axis normals. A sphere clear of the axis plane by
+/// 0.02 r but pressed 0.01 r into the tilted one: one wall contact with the linear wall's
+/// `kn δ`, and none in the world before the tilt.
+#[cfg(feature = "serde")]
+#[test]
+fn a_wall_off_the_box_axes_is_stepped_by_its_own_plane() {
+    let (r, l) = (1e-3, 4e-3);
+    let mut w = World::new(Params::default(), Vec3::splat(-l), Vec3::splat(l)).unwrap();
+    let centre = Vec3::new(-l + 1.02 * r, -0.675 * r, 0.0);
+    w.add_particle(ParticleSpec::sphere(r, centre, 2650.0).unwrap()).unwrap();
+    w.set_dt_fraction(0.2).unwrap();
+    let mut axis = w.clone();
+    axis.step(1).unwrap();
+    assert_eq!(axis.walls()[0].contacts, 0, "clear of the axis plane");
+    let theta: f64 = 0.05;
+    let normal = Vec3::new(theta.cos(), theta.sin(), 0.0);
+    let mut json: serde_json::Value = serde_json::to_value(&w).unwrap();
+    json["walls"][0]["plane"]["normal"] = serde_json::to_value(normal).unwrap();
+    let mut tilted: World = serde_json::from_value(json).unwrap();
+    tilted.validate_restored().unwrap();
+    let offset = tilted.walls()[0].plane.offset;
+    let delta = r - (normal.dot(centre) - offset);
+    assert!(delta > 0.009 * r && delta < 0.011 * r, "the scene: δ = {delta:e}");
+    tilted.step(1).unwrap();
+    let WallLaw::LinearSpring { kn } = Params::default().wall else { panic!("the default wall is linear") };
+    let wall = &tilted.walls()[0];
+    assert_eq!(wall.contacts, 1, "pressed into the tilted plane");
+    assert!((wall.force - kn * delta).abs() <= TILTED_WALL_REL * kn * delta, "force {:e} against kn δ {:e}", wall.force, kn * delta);
+}

@@ -13,7 +13,7 @@ use alloc::boxed::Box;
 use alloc::vec::Vec;
 
 use crate::error::Error;
-use crate::geom::{contact_sphere_plane, contact_sphere_sphere, Contact, ContactStatus, CurvatureFrame, Pose, PreparedSuperellipsoid};
+use crate::geom::{contact_sphere_plane, contact_sphere_sphere, Contact, ContactStatus, CurvatureFrame, Plane, Pose, PreparedSuperellipsoid};
 use crate::law::{local_damping_vec, ContactState, ContactStiffness, PairGeometry, PairKinematics, WallGeometry, WallKinematics};
 use crate::linalg::{Quat, Vec3};
 use crate::math;
@@ -333,14 +333,21 @@ impl World {
         s.wall_contacts.clear();
         let dt_mass = &s.dt_mass[..];
         let (pos, radius, is_sphere) = (&pos[..n], &radius[..n], &is_sphere[..n]);
+        // the six planes at the step's start (the loop below changes only the walls' loads)
+        let planes = WallPlanes::of(walls);
         for i in 0..n {
             let (x, r, sphere) = (pos[i], radius[i], is_sphere[i]);
+            // the walls the particle may touch, by the tests of the two paths below, before
+            // any other work of its slots: the sphere's `contact_sphere_plane` (δ = r − dist
+            // positive), the bounding sphere of another shape (not dist ≥ r; a NaN goes on to
+            // its error). All six in one branch-free pass; most particles touch none.
+            let dist = planes.distances(x);
+            let near = if sphere { wall_mask(&dist, |d| r - d > 0.0) } else { wall_mask(&dist, |d| !(d >= r)) };
+            if near == 0 {
+                continue;
+            }
             for (wk, w) in walls.iter_mut().enumerate() {
-                // clear of the wall, by the tests of the two paths below, before any other work
-                // of the slot: the sphere's `contact_sphere_plane` (δ = r − dist not positive),
-                // the bounding sphere of another shape (dist ≥ r; a NaN goes on to its error)
-                let dist = w.plane.normal.dot(x) - w.plane.offset;
-                if if sphere { !(r - dist > 0.0) } else { dist >= r } {
+                if near & (1 << wk) == 0 {
                     continue;
                 }
                 let other = Some(Other::Wall(wk as u8));
@@ -541,6 +548,48 @@ impl World {
         self.steps += 1;
         self.time += self.dt;
     }
+}
+
+/// The six wall planes of a step, for the particles' distances to them.
+struct WallPlanes {
+    planes: [Plane; 6],
+    /// Every normal is its box axis exactly (`wall::wall_axis`, `+` for the minimum walls),
+    /// as the box builds them: then `n·x − o` is `±x_a − o`.
+    axis_box: bool,
+}
+
+impl WallPlanes {
+    fn of(walls: &[Wall; 6]) -> Self {
+        let planes: [Plane; 6] = core::array::from_fn(|k| walls[k].plane);
+        let e = [Vec3::X, Vec3::Y, Vec3::Z];
+        let axis_box = planes.iter().enumerate().all(|(k, p)| p.normal == if k % 2 == 0 { e[wall::wall_axis(k)] } else { -e[wall::wall_axis(k)] });
+        WallPlanes { planes, axis_box }
+    }
+
+    /// The signed distances `n_k·x − o_k` of `x` to the six planes. With the box's axis
+    /// normals and a finite `x`, `±x_a − o`: the dot product's value (its other two terms are
+    /// zeros; only the sign of a zero distance can differ, which no test of the wall stage
+    /// sees). Otherwise the dot products (a non-finite coordinate makes every distance NaN,
+    /// as before).
+    #[inline(always)]
+    fn distances(&self, x: Vec3) -> [f64; 6] {
+        let o = |k: usize| self.planes[k].offset;
+        if self.axis_box && (x.x + x.y + x.z).is_finite() {
+            [x.x - o(0), -x.x - o(1), x.y - o(2), -x.y - o(3), x.z - o(4), -x.z - o(5)]
+        } else {
+            core::array::from_fn(|k| self.planes[k].normal.dot(x) - o(k))
+        }
+    }
+}
+
+/// Bit `k` set where `test` holds for `dist[k]`.
+#[inline(always)]
+fn wall_mask(dist: &[f64; 6], test: impl Fn(f64) -> bool) -> u32 {
+    let mut mask = 0u32;
+    for (k, &d) in dist.iter().enumerate() {
+        mask |= (test(d) as u32) << k;
+    }
+    mask
 }
 
 /// The contact of two prepared superellipsoids from their last solve `r` (see
