@@ -365,3 +365,72 @@ fn a_call_of_many_steps_records_its_last_step() {
         }
     }
 }
+
+/// A sphere pair's carried state holds the law's part only: after every step, each listed
+/// sphere–sphere pair has no warm start and certificate 0 (the pair loop of a world of spheres
+/// only writes only the law's part, on that invariant), in the frictional sphere scene and the
+/// mixed one, whose rebuilt lists put sphere pairs at entries that held other pairs' states.
+/// Caught: the law's part alone written in a mixed world too (a stale superellipsoid pair's
+/// warm start left at a sphere pair's entry).
+#[test]
+fn sphere_pairs_carry_the_law_only() {
+    let scenes = [
+        (Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.3), ..Params::default() }, (|_| true) as fn(usize) -> bool),
+        (Params { model: ContactLaw::hertz_mindlin(QUARTZ), wall: hm_wall(0.5), ..Params::default() }, (|k| k % 2 == 0) as fn(usize) -> bool),
+    ];
+    for (p, sphere) in scenes {
+        let mut w = scene(p, 4, sphere);
+        w.affine_scale(Vec3::splat(SQUEEZE)).unwrap();
+        w.set_dt_fraction(0.4).unwrap();
+        for k in 0..6 {
+            w.set_wall_control(k, WallControl::Stress(2e5)).unwrap();
+        }
+        // stirred: random velocities that move a particle ~1.5 r0 over the run, so that the
+        // list is rebuilt several times
+        let speed = 1.5e-3 / (300.0 * w.dt());
+        for i in 0..w.len() {
+            let v = Vec3::new(weyl(i, 0.318_309_886_2) - 0.5, weyl(i, 0.577_215_664_9) - 0.5, weyl(i, 0.693_147_180_6) - 0.5) * speed;
+            w.set_velocity(i, v, Vec3::ZERO).unwrap();
+        }
+        let (mut sphere_pairs, mut changed) = (0, 0);
+        let (builds, mut pairs) = (w.neighbour_list().builds, w.neighbour_list().pairs.clone());
+        for _ in 0..300 {
+            w.step(1).unwrap();
+            let shapes = w.shapes();
+            for (pr, s) in w.neighbour_list().pairs.iter().zip(w.pair_states()) {
+                if shapes[pr[0] as usize].as_sphere().is_some() && shapes[pr[1] as usize].as_sphere().is_some() {
+                    assert_eq!((s.warm, s.clear_until), (Default::default(), 0.0), "sphere pair {pr:?} at step {}", w.steps());
+                    sphere_pairs += 1;
+                }
+            }
+            changed += (w.neighbour_list().pairs != pairs) as u32;
+            pairs.clone_from(&w.neighbour_list().pairs);
+        }
+        let rebuilt = w.neighbour_list().builds - builds;
+        let mixed = w.shapes().iter().any(|s| s.as_sphere().is_none());
+        assert!(sphere_pairs > 1000 && rebuilt >= 3 && (changed >= 2 || !mixed), "{sphere_pairs} sphere pair-steps, {rebuilt} rebuilds, {changed} of them changing the list");
+    }
+}
+
+/// A restored sphere pair with a warm start or a certificate (an edited file: the step never
+/// sets them, and a world of spheres only would carry them in one of its two buffers only) is
+/// refused, naming the field and the pair's entry.
+#[cfg(feature = "serde")]
+#[test]
+fn a_restored_sphere_pair_with_a_warm_start_is_refused() {
+    let mut w = scene(Params { model: ContactLaw::hertz_mindlin(QUARTZ), ..Params::default() }, 3, |_| true);
+    w.affine_scale(Vec3::splat(SQUEEZE)).unwrap();
+    w.set_dt_fraction(0.4).unwrap();
+    w.step(5).unwrap();
+    let saved = serde_json::to_value(&w).unwrap();
+    let restore = |edit: &dyn Fn(&mut serde_json::Value)| {
+        let mut v = saved.clone();
+        edit(&mut v["hist"][2]);
+        serde_json::from_value::<World>(v).unwrap().validate_restored().map_err(|e| (e.field, e.index, e.to_string()))
+    };
+    assert!(restore(&|_| {}).is_ok());
+    let e = restore(&|h| h["warm"]["valid"] = true.into()).unwrap_err();
+    assert!(e.0 == "hist" && e.1 == Some(2) && e.2.contains("warm"), "{e:?}");
+    let e = restore(&|h| h["clear_until"] = 1e-6.into()).unwrap_err();
+    assert!(e.0 == "hist" && e.1 == Some(2) && e.2.contains("clear_until"), "{e:?}");
+}

@@ -6,7 +6,8 @@
 //! restored state (the same kernel functions: [`Params::validate`], each shape's
 //! [`ConvexShape::validate`](crate::shape::ConvexShape::validate), positive mass and inertia, finite kinematics) and adds what the
 //! step relies on without checking: every per-particle array has one entry per particle, the
-//! per-pair history is parallel to the neighbour list, the list's pairs are sorted and refer
+//! per-pair history is parallel to the neighbour list (a sphere pair's holding no warm start
+//! or certificate, which the step never sets), the list's pairs are sorted and refer
 //! to existing particles, and the derived arrays (`radius`, `size`, `is_sphere`) agree with the
 //! shapes. A world that passes can be stepped without an out-of-bounds index or a silent
 //! loss of particles; one that fails reports the field (its name in the checkpoint), the
@@ -18,6 +19,7 @@ use super::params::Params;
 use super::wall::WallControl;
 use super::world::World;
 use crate::error::{check_positive, Error};
+use crate::geom::WarmStart;
 
 /// Largest `| |q| − 1 |` of a restored superellipsoid orientation (and `| |n| − 1 |` of a
 /// wall normal). The step keeps `q` unit to
@@ -195,6 +197,17 @@ impl World {
             }
             if !(h.clear_until >= 0.0 && h.clear_until.is_finite() && h.warm.gap >= 0.0 && h.warm.gap.is_finite()) {
                 return Err(err("hist", Some(k), Error::invalid("clear_until", h.clear_until, "finite, >= 0 (with a finite gap >= 0)")));
+            }
+            // a sphere pair's contact is closed-form: the step never sets its warm start or
+            // certificate (and in a world of spheres only writes only its law's part)
+            let [i, j] = nl.pairs[k];
+            if self.is_sphere[i as usize] && self.is_sphere[j as usize] {
+                if h.warm != WarmStart::default() {
+                    return Err(err("hist", Some(k), Error::invalid("warm", h.warm.normal_body_i.norm(), "the default (none) for a sphere pair")));
+                }
+                if h.clear_until != 0.0 {
+                    return Err(err("hist", Some(k), Error::invalid("clear_until", h.clear_until, "0 for a sphere pair")));
+                }
             }
         }
         if !(self.motion.is_empty() || self.motion.len() == n) {

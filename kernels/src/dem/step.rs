@@ -169,7 +169,7 @@ impl World {
                 let d2 = (pos[j] - pos[i]).norm2();
                 let rs = ri + rj;
                 if d2 >= rs * rs && (d2 + rs).is_finite() {
-                    next[k] = PairState::default();
+                    set_sphere_pair::<ALL_SPHERES>(&mut next[k], ContactState::default());
                     forget(reuse, reuse_next, k);
                     continue;
                 }
@@ -180,7 +180,7 @@ impl World {
                 let c = match contact_sphere_sphere(pos[i], ri, pos[j], rj) {
                     Ok(Some(c)) => c,
                     Ok(None) => {
-                        next[k] = PairState::default();
+                        set_sphere_pair::<ALL_SPHERES>(&mut next[k], ContactState::default());
                         forget(reuse, reuse_next, k);
                         continue;
                     }
@@ -298,8 +298,7 @@ impl World {
             }
             ps.clear_until = 0.0;
             if both_spheres {
-                // the warm start of a sphere pair stays as it was, its certificate 0
-                next[k] = PairState { law: ps.law, warm: hist[k].warm, clear_until: 0.0 };
+                set_sphere_pair::<ALL_SPHERES>(&mut next[k], ps.law);
                 forget(reuse, reuse_next, k);
             } else {
                 next[k] = ps;
@@ -606,6 +605,21 @@ fn reused_contact(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid, normal
         return None;
     }
     Some(Contact { delta, normal, point: (point_i + point_j) * 0.5, point_i, point_j, iterations: 0, status: ContactStatus::Converged })
+}
+
+/// A sphere pair's next state `next`: the law's part `law`, no warm start, certificate 0 — a
+/// sphere pair never sets them (its contact is closed-form), so every sphere pair's entry has
+/// them at the default (`World::validate_restored` holds restored states to that). In a world
+/// of spheres only, every entry of both pair-state buffers is a sphere pair's, so only the law's
+/// part is written (the other 72 of the 128 bytes are already the default); in another world
+/// the entry may hold another pair's state from before a rebuild, so all of it is written.
+#[inline(always)]
+fn set_sphere_pair<const ALL_SPHERES: bool>(next: &mut PairState, law: ContactState) {
+    if ALL_SPHERES {
+        next.law = law;
+    } else {
+        *next = PairState { law, ..PairState::default() };
+    }
 }
 
 /// Pair `k` keeps no contact for reuse: its kept contact (none when reuse is off) becomes the
