@@ -5,9 +5,13 @@
 //! 64 solves against the constructed common normal and overlap (r = 1), and the wall time per
 //! pair of the repeated loop (indicative: use callgrind, or interleaved runs, for ratios).
 //!
-//! Run: `valgrind --tool=callgrind --callgrind-out-file=/dev/null target/release/examples/contact_cost 0.5 200 warm`
+//! With a fourth argument `prepared`, the same solves go through the DEM loop's route
+//! ([`contact_prepared`] of bodies prepared once), which leaves out the per-call validation
+//! and the shape's constants: the difference is what `contact` adds per call.
+//!
+//! Run: `valgrind --tool=callgrind --callgrind-out-file=/dev/null target/release/examples/contact_cost 0.5 200 warm [prepared]`
 
-use curvdem_kernels::geom::{contact, Pose, WarmStart};
+use curvdem_kernels::geom::{contact, contact_prepared, Pose, PreparedSuperellipsoid, SolverSettings, WarmStart};
 use curvdem_kernels::shape::{Shape, Superellipsoid};
 use curvdem_kernels::{Quat, Vec3};
 use std::hint::black_box;
@@ -21,6 +25,7 @@ fn main() {
     let eps: f64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(0.5);
     let reps: usize = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(100);
     let warm_start = args.get(3).map_or(true, |a| a != "cold");
+    let prepared = args.get(4).is_some_and(|a| a == "prepared");
     let s = Superellipsoid::paper_family(1.0, 1.5, eps).unwrap();
     let shape = Shape::Superellipsoid(s);
     let mut rng = SplitMix::new(0xbe_4c4);
@@ -49,12 +54,17 @@ fn main() {
     }
     let mut iters = 0u64;
     let start = std::time::Instant::now();
+    let bodies: Vec<(PreparedSuperellipsoid, PreparedSuperellipsoid)> = cases
+        .iter()
+        .map(|(pi, pj, ..)| (PreparedSuperellipsoid::new(&shape, pi).expect("valid"), PreparedSuperellipsoid::new(&shape, pj).expect("valid")))
+        .collect();
     for _ in 0..reps {
-        for (pi, pj, w, _, _) in &cases {
+        for ((pi, pj, w, _, _), (bi, bj)) in cases.iter().zip(&bodies) {
             let mut w = if warm_start { *w } else { WarmStart::default() };
-            if let Some(c) = black_box(contact(&shape, pi, &shape, pj, &mut w).unwrap()) { iters += u64::from(c.iterations); }
+            let c = if prepared { contact_prepared(bi, bj, &mut w, &SolverSettings::DEFAULT) } else { contact(&shape, pi, &shape, pj, &mut w) };
+            if let Some(c) = black_box(c.unwrap()) { iters += u64::from(c.iterations); }
         }
     }
     let ns = start.elapsed().as_secs_f64() * 1e9 / (64 * reps.max(1)) as f64;
-    println!("eps {eps} reps {reps} warm {warm_start} {ns:.0} ns per pair; mean iterations {:.3}; against the construction: max |δ − δ0|/r {err_delta:.2e}, normal {err_normal:.2e} rad", iters as f64 / (64 * reps.max(1)) as f64);
+    println!("eps {eps} reps {reps} warm {warm_start} prepared {prepared} {ns:.0} ns per pair; mean iterations {:.3}; against the construction: max |δ − δ0|/r {err_delta:.2e}, normal {err_normal:.2e} rad", iters as f64 / (64 * reps.max(1)) as f64);
 }

@@ -276,6 +276,27 @@ mod tests {
         assert!((a.norm() - v.norm()).abs() < 1e-15 * 4.0);
     }
 
+    /// `tr_mul_vec` is the transpose's `mul_vec`, bit for bit (the support maps take world
+    /// vectors to the body frame with it instead of a stored transpose). Reassociating its sum
+    /// (`row(0)·x + (row(1)·y + row(2)·z)`) fails this.
+    #[test]
+    fn transposed_product_is_the_transpose_times_the_vector_bit_for_bit() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for _ in 0..10_000 {
+            let q = Quat::new(next(), next(), next(), next()).try_normalize().unwrap_or(Quat::IDENTITY);
+            let m = q.to_mat3();
+            let v = Vec3::new(next(), next() * 1e3, next() * 1e-3);
+            let (a, b) = (m.tr_mul_vec(v), m.transpose().mul_vec(v));
+            assert_eq!([a.x.to_bits(), a.y.to_bits(), a.z.to_bits()], [b.x.to_bits(), b.y.to_bits(), b.z.to_bits()], "{m:?} {v:?}");
+        }
+    }
+
     #[test]
     fn product_composes_rotations() {
         let p = Quat::from_axis_angle(Vec3::Z, 0.4);

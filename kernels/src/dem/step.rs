@@ -224,16 +224,17 @@ impl World {
                         }
                     }
                     ps.warm.gap = 0.0;
-                    let pi = Pose { position: pos[i], orientation: orient[i] };
-                    let pj = Pose { position: pos[j], orientation: orient[j] };
+                    // (the poses are built where they are read: the unprepared routes and the
+                    // error report)
+                    let pose = |b: usize| Pose { position: pos[b], orientation: orient[b] };
                     let warm_before = ps.warm;
                     // reuse needs the curvatures for its budget (see `reuse_rates`)
                     let curved = law.needs_curvatures() || reuse_angle > 0.0;
                     let found = match bodies {
                         (Some(a), Some(b)) if curved => crate::geom::contact_and_curvatures_prepared(a, b, &mut ps.warm, &p.solver),
                         (Some(a), Some(b)) => crate::geom::contact_prepared(a, b, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default()))),
-                        _ if curved => crate::geom::contact_and_curvatures_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver),
-                        _ => crate::geom::contact_with(&shape[i], &pi, &shape[j], &pj, &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default()))),
+                        _ if curved => crate::geom::contact_and_curvatures_with(&shape[i], &pose(i), &shape[j], &pose(j), &mut ps.warm, &p.solver),
+                        _ => crate::geom::contact_with(&shape[i], &pose(i), &shape[j], &pose(j), &mut ps.warm, &p.solver).map(|c| c.map(|c| (c, ContactCurvatures::default()))),
                     };
                     let (c, curv) = match found {
                         Ok(Some(c)) => c,
@@ -244,7 +245,7 @@ impl World {
                             continue 'pairs;
                         }
                         Err(error) => {
-                            let pair = FailedPair { shape_i: shape[i], pose_i: pi, shape_j: shape[j], pose_j: pj, warm: warm_before };
+                            let pair = FailedPair { shape_i: shape[i], pose_i: pose(i), shape_j: shape[j], pose_j: pose(j), warm: warm_before };
                             return Err(StepError::Kernel { step, particle: i as u32, other, error, pair: Some(Box::new(pair)) });
                         }
                     };

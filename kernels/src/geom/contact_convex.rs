@@ -93,30 +93,38 @@ pub fn contact_convex_plane<S: ConvexShape>(s: &S, pose: &Pose, plane: &Plane) -
 }
 
 /// The support maps of two prepared superellipsoids (body `a` = `i`) in the pair's frame
-/// (origin `a`'s centre), the origin and the pair's length scale: what
+/// (origin `a`'s centre, `d` = `b`'s centre in it) with the pair's length scale `scale`: what
 /// [`contact_convex_with`] builds for them, bit for bit, from the bodies' own rotation matrices
-/// and constants. Errors name `pose_a.position` / `pose_b.position` (coincident or too distant
-/// centres; the poses themselves were validated by [`PreparedSuperellipsoid::new`]).
+/// and constants.
 #[inline(always)]
-fn superellipsoid_pair<'a>(a: &'a PreparedSuperellipsoid, b: &'a PreparedSuperellipsoid) -> Result<(SuperellipsoidSupport<'a>, SuperellipsoidSupport<'a>, Vec3, f64), Error> {
-    let o = a.pose.position;
-    let d = centre_offset(o, b.pose.position, "pose_a.position", "pose_b.position")?;
-    let scale = a.shape.length_scale().min(b.shape.length_scale());
-    let sa = SuperellipsoidSupport::with_rotation_form(&a.shape, Vec3::ZERO, a.pose.orientation, a.rot, a.form, scale);
-    let sb = SuperellipsoidSupport::with_rotation_form(&b.shape, d, b.pose.orientation, b.rot, b.form, scale);
-    Ok((sa, sb, o, scale))
+fn superellipsoid_supports<'a>(a: &'a PreparedSuperellipsoid, b: &'a PreparedSuperellipsoid, d: Vec3, scale: f64) -> (SuperellipsoidSupport<'a>, SuperellipsoidSupport<'a>) {
+    (
+        SuperellipsoidSupport::with_rotation_form(&a.shape, Vec3::ZERO, a.pose.orientation, a.rot, a.form, scale),
+        SuperellipsoidSupport::with_rotation_form(&b.shape, d, b.pose.orientation, b.rot, b.form, scale),
+    )
+}
+
+/// `b`'s centre in the pair's frame (origin `a`'s centre) and the pair's length scale; errors
+/// name `pose_a.position` / `pose_b.position` (coincident or too distant centres; the poses
+/// themselves were validated by [`PreparedSuperellipsoid::new`]).
+#[inline(always)]
+fn superellipsoid_frame(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid) -> Result<(Vec3, f64), Error> {
+    let d = centre_offset(a.pose.position, b.pose.position, "pose_a.position", "pose_b.position")?;
+    Ok((d, a.shape.length_scale().min(b.shape.length_scale())))
 }
 
 /// [`contact_convex_with`] of two prepared superellipsoids: the same contact and warm start,
 /// bit for bit.
 pub fn contact_superellipsoids(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<Contact>, Error> {
-    let (sa, sb, o, scale) = superellipsoid_pair(a, b)?;
-    iterative_contact(&sa, &sb, o, a.pose.orientation, scale, warm, settings)
+    let (d, scale) = superellipsoid_frame(a, b)?;
+    let (sa, sb) = superellipsoid_supports(a, b, d, scale);
+    iterative_contact(&sa, &sb, a.pose.position, a.pose.orientation, scale, warm, settings)
 }
 
 /// [`contact_convex_curvatures`] of two prepared superellipsoids: the same result, bit for
 /// bit.
 pub fn contact_superellipsoids_curvatures(a: &PreparedSuperellipsoid, b: &PreparedSuperellipsoid, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<(Contact, SolverCurvatures)>, Error> {
-    let (sa, sb, o, scale) = superellipsoid_pair(a, b)?;
-    iterative_contact_curvatures(&sa, &sb, o, a.pose.orientation, scale, warm, settings)
+    let (d, scale) = superellipsoid_frame(a, b)?;
+    let (sa, sb) = superellipsoid_supports(a, b, d, scale);
+    iterative_contact_curvatures(&sa, &sb, a.pose.position, a.pose.orientation, scale, warm, settings)
 }

@@ -47,6 +47,9 @@ pub fn contact(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, w
 /// warm start); closed-form pairs do not read them. `SolverSettings::DEFAULT` is [`contact`],
 /// bit for bit.
 pub fn contact_with(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<Contact>, Error> {
+    if let Some((a, b)) = superellipsoid_pair(shape_i, pose_i, shape_j, pose_j)? {
+        return contact_prepared(&a, &b, warm, settings);
+    }
     let Some((hi, hj)) = near_pair(shape_i, pose_i, shape_j, pose_j)? else { return Ok(None) };
     if !Aabb::of_oriented_box(hi, pose_i).overlaps(&Aabb::of_oriented_box(hj, pose_j)) {
         return Ok(None);
@@ -151,17 +154,30 @@ pub fn contact_and_curvatures(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, p
 /// [`contact_and_curvatures`] with the common-normal solver's `settings` (see
 /// [`contact_with`]).
 pub fn contact_and_curvatures_with(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose, warm: &mut WarmStart, settings: &SolverSettings) -> Result<Option<(Contact, ContactCurvatures)>, Error> {
-    let (Shape::Superellipsoid(a), Shape::Superellipsoid(b)) = (shape_i, shape_j) else {
-        return match contact_with(shape_i, pose_i, shape_j, pose_j, warm, settings)? {
-            Some(c) => Ok(Some((c, contact_curvatures(shape_i, pose_i, shape_j, pose_j, &c)?))),
-            None => Ok(None),
-        };
-    };
+    if let Some((a, b)) = superellipsoid_pair(shape_i, pose_i, shape_j, pose_j)? {
+        return contact_and_curvatures_prepared(&a, &b, warm, settings);
+    }
+    match contact_with(shape_i, pose_i, shape_j, pose_j, warm, settings)? {
+        Some(c) => Ok(Some((c, contact_curvatures(shape_i, pose_i, shape_j, pose_j, &c)?))),
+        None => Ok(None),
+    }
+}
+
+/// Two superellipsoids prepared for one solve, after the checks of the other pairs
+/// ([`validate_shape`] of `i` then `j`, then [`validate_pose`] of `i` then `j`, with the
+/// fields' names); `None` for any other pair of shapes. Both entry points take the DEM step's
+/// route for such a pair (one mechanism: each body's rotation matrix and constants built once
+/// per call, not once for the broad phase and again for the solve); the generic support-map
+/// route behind the same broad phase gives the same contact and warm start, bit for bit
+/// (`kernels/tests/geom_prepared.rs`).
+#[inline(always)]
+fn superellipsoid_pair(shape_i: &Shape, pose_i: &Pose, shape_j: &Shape, pose_j: &Pose) -> Result<Option<(PreparedSuperellipsoid, PreparedSuperellipsoid)>, Error> {
+    let (Shape::Superellipsoid(a), Shape::Superellipsoid(b)) = (shape_i, shape_j) else { return Ok(None) };
     validate_shape(shape_i)?;
     validate_shape(shape_j)?;
     validate_pose(pose_i, "pose_i.position", "pose_i.orientation")?;
     validate_pose(pose_j, "pose_j.position", "pose_j.orientation")?;
-    contact_and_curvatures_prepared(&PreparedSuperellipsoid::of_valid(a, pose_i), &PreparedSuperellipsoid::of_valid(b, pose_j), warm, settings)
+    Ok(Some((PreparedSuperellipsoid::of_valid(a, pose_i), PreparedSuperellipsoid::of_valid(b, pose_j))))
 }
 
 /// A validated superellipsoid at a validated pose with what every contact solve of the body

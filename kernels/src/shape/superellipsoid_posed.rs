@@ -59,11 +59,13 @@ pub struct SuperellipsoidSupport<'a> {
     pub q: Quat,
     /// Smallest curvature the Newton model uses, 1/m.
     pub min_curvature: f64,
-    /// `q` as a rotation matrix (body → world), built once per pair: a matrix–vector product
-    /// is cheaper than a quaternion rotation, and each support evaluation does four.
+    /// `q` as a rotation matrix (body → world), built once per body and step
+    /// ([`crate::geom::PreparedSuperellipsoid`]) or once per pair: a matrix–vector product is
+    /// cheaper than a quaternion rotation, and each support evaluation does four — three
+    /// world → body by the transpose's product ([`crate::linalg::Mat3::tr_mul_vec`], the
+    /// arithmetic of `rot.transpose().mul_vec`, so no transpose is stored or copied per pair),
+    /// one body → world.
     pub rot: crate::linalg::Mat3,
-    /// Its transpose (world → body).
-    pub rot_t: crate::linalg::Mat3,
     /// The shape's ε1 = ε2 constants (`None` for ε1 ≠ ε2), built once per pair.
     pub form: Option<EqualEpsForm>,
 }
@@ -85,7 +87,7 @@ impl<'a> SuperellipsoidSupport<'a> {
     /// ([`crate::geom::PreparedSuperellipsoid`]).
     #[inline]
     pub fn with_rotation_form(shape: &'a Superellipsoid, c: Vec3, q: Quat, rot: crate::linalg::Mat3, form: Option<EqualEpsForm>, scale: f64) -> Self {
-        SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale), rot, rot_t: rot.transpose(), form }
+        SuperellipsoidSupport { shape, c, q, min_curvature: 1.0 / (crate::tol::CONTACT_MAX_RADIUS_REL * scale), rot, form }
     }
 }
 

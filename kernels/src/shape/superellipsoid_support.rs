@@ -232,7 +232,7 @@ impl SuperellipsoidSupport<'_> {
     /// The body-frame normal and tangents of a world normal `n` and basis `(t1, t2)`.
     #[inline(always)]
     fn body_frame(&self, n: Vec3, t1: Vec3, t2: Vec3) -> (Vec3, Vec3, Vec3) {
-        (self.rot_t.mul_vec(n), self.rot_t.mul_vec(t1), self.rot_t.mul_vec(t2))
+        (self.rot.tr_mul_vec(n), self.rot.tr_mul_vec(t1), self.rot.tr_mul_vec(t2))
     }
 
     /// `(Tᵀ ∇∇f T, nbᵀ adj(∇∇f) nb)` for the diagonal Hessian `d` (ε1 = ε2).
@@ -288,7 +288,7 @@ impl SuperellipsoidSupport<'_> {
 impl SupportMap for SuperellipsoidSupport<'_> {
     #[inline]
     fn support(&self, n: Vec3) -> Option<Vec3> {
-        let p = self.c + self.rot.mul_vec(self.shape.point_with_normal(self.rot_t.mul_vec(n)));
+        let p = self.c + self.rot.mul_vec(self.shape.point_with_normal(self.rot.tr_mul_vec(n)));
         if p.is_finite() { Some(p) } else { None }
     }
     #[inline]
