@@ -442,8 +442,10 @@ const PREDICT_MARGIN: f64 = 1e-2;
 #[inline(always)]
 fn predicted_end<K: Keep>(e: &Eval<K>, s1: f64, s2: f64, max_move: f64, iterations: u32, fallback: bool) -> Option<Outcome> {
     let n = unit(e.n + e.t1 * s1 + e.t2 * s2)?;
-    let mv = |r: &Sym2| e.t1 * (r.a * s1 + r.b * s2) + e.t2 * (r.b * s1 + r.c * s2);
-    let (move_a, move_b) = (mv(&e.ra), mv(&e.rb));
+    // (a function, not a closure: the closure was left out of line, a call per body)
+    #[inline(always)]
+    fn mv(t1: Vec3, t2: Vec3, r: &Sym2, s1: f64, s2: f64) -> Vec3 { t1 * (r.a * s1 + r.b * s2) + t2 * (r.b * s1 + r.c * s2) }
+    let (move_a, move_b) = (mv(e.t1, e.t2, &e.ra, s1, s2), mv(e.t1, e.t2, &e.rb, s1, s2));
     if !(move_a.norm2() <= max_move * max_move && move_b.norm2() <= max_move * max_move) {
         return None;
     }
