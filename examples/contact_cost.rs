@@ -52,12 +52,12 @@ fn main() {
         err_delta = err_delta.max((c.delta - delta).abs());
         err_normal = err_normal.max((c.normal - *n).norm());
     }
-    let mut iters = 0u64;
-    let start = std::time::Instant::now();
     let bodies: Vec<(PreparedSuperellipsoid, PreparedSuperellipsoid)> = cases
         .iter()
         .map(|(pi, pj, ..)| (PreparedSuperellipsoid::new(&shape, pi).expect("valid"), PreparedSuperellipsoid::new(&shape, pj).expect("valid")))
         .collect();
+    let mut iters = 0u64;
+    let start = std::time::Instant::now();
     for _ in 0..reps {
         for ((pi, pj, w, _, _), (bi, bj)) in cases.iter().zip(&bodies) {
             let mut w = if warm_start { *w } else { WarmStart::default() };
